@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.25)
+project(Prism VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PRISM_BUILD_TESTS "Build Prism's tests" ON)
+option(PRISM_BUILD_SAMPLES "Build Prism's sample executables" ON)
+option(PRISM_BUILD_BENCHMARKS "Build Prism's benchmarks" ON)
+option(PRISM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(PrismDependencies)
+include(PrismWarnings)
+include(PrismSanitizers)
+include(PrismShaders)
+
+add_subdirectory(shaders)
+add_subdirectory(engine)
+if(PRISM_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+if(PRISM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

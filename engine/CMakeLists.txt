@@ -1,0 +1,31 @@
+add_library(prism
+  src/vk/check.cpp
+  src/vk/commands.cpp
+  src/vk/context.cpp
+  src/vk/debug_names.cpp
+  src/vk/device_memory.cpp
+  src/vk/dispatch.cpp
+  src/vk/formats.cpp
+  src/vk/pipelines.cpp
+  src/vk/range_allocator.cpp
+  src/vk/resources.cpp
+  src/vk/validation_messenger.cpp
+  src/image/atomic_write.cpp
+  src/image/image_io.cpp)
+add_library(Prism::prism ALIAS prism)
+
+target_include_directories(prism
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Prism calls Vulkan only through its per-context dispatch table.
+target_compile_definitions(prism PRIVATE VK_NO_PROTOTYPES)
+target_link_libraries(prism
+  PUBLIC Vulkan::Headers
+  PRIVATE Vulkan::Vulkan prism_shaders OpenImageIO::OpenImageIO glm::glm)
+prism_set_warnings(prism)
+
+# Prism's internals, for its own tests, benchmarks and samples only.
+add_library(prism_internal INTERFACE)
+target_include_directories(prism_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(prism_internal INTERFACE VK_NO_PROTOTYPES)
+target_link_libraries(prism_internal INTERFACE prism prism_shaders)

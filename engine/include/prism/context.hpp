@@ -1,0 +1,98 @@
+// prism::Context: the Vulkan device Prism works on, made headless (Prism owns the
+// instance and device: samples, tests, bake tools) or from a host engine's handles
+// (the host owns everything; Prism records into command buffers it is given).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "prism/result.hpp"
+
+namespace prism {
+
+// What a host must enable on its VkDevice before handing it to Prism.
+struct DeviceRequirements {
+  uint32_t apiVersion = VK_API_VERSION_1_3;
+  std::vector<const char*> deviceExtensions;  // all Prism needs is core 1.3
+
+  // Sets Prism's required feature bits in the host's feature structs (leaving the
+  // host's own bits alone); chain them into VkDeviceCreateInfo as usual.
+  static void enableFeatures(VkPhysicalDeviceFeatures2& features,
+                             VkPhysicalDeviceVulkan11Features& vulkan11,
+                             VkPhysicalDeviceVulkan13Features& vulkan13);
+};
+
+struct HeadlessContextOptions {
+  // VK_LAYER_KHRONOS_validation with synchronization validation, counted by a
+  // messenger (see Context::validationReport).
+  bool validation = false;
+  // Device choice: "lavapipe" or a substring of the device name; empty means the
+  // PRISM_DEVICE environment variable, and failing that the first suitable device.
+  std::string device;
+};
+
+struct HostContextInfo {
+  uint32_t apiVersion = VK_API_VERSION_1_3;  // the version the host created its device with
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  uint32_t queueFamilyIndex = 0;  // graphics + compute family Prism records for
+  uint32_t queueIndex = 0;
+  PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
+  const VkAllocationCallbacks* allocationCallbacks = nullptr;
+  VkPipelineCache pipelineCache = VK_NULL_HANDLE;
+  bool debugUtilsEnabled = false;  // VK_EXT_debug_utils enabled on the instance
+};
+
+struct DeviceInfo {
+  std::string name;
+  std::string driverName;
+  std::string driverInfo;
+  uint32_t apiVersion = 0;
+  bool lavapipe = false;
+};
+
+struct ValidationReport {
+  uint32_t errors = 0;
+  uint32_t warnings = 0;
+  std::vector<std::string> messages;  // "[ERROR] VUID-...: text", oldest first
+};
+
+class Context {
+ public:
+  static Result<Context> createHeadless(const HeadlessContextOptions& options = {});
+  static Result<Context> createFromHost(const HostContextInfo& info);
+  static DeviceRequirements requirements();
+
+  Context(Context&&) noexcept;
+  Context& operator=(Context&&) noexcept;
+  ~Context();
+
+  bool headless() const;
+  const DeviceInfo& deviceInfo() const;
+  VkDevice device() const;
+  VkPhysicalDevice physicalDevice() const;
+
+  // Messages seen by Prism's own messenger (headless with validation); a host
+  // context reports nothing here: the host's messenger sees the messages.
+  ValidationReport validationReport() const;
+  void clearValidationReport();
+
+  // Device memory Prism has handed out to live resources, and reserved in blocks.
+  uint64_t deviceBytesInUse() const;
+  uint64_t deviceBytesReserved() const;
+
+  struct State;  // Prism-internal
+  State& state() { return *state_; }
+  const State& state() const { return *state_; }
+
+ private:
+  explicit Context(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace prism

@@ -1,0 +1,41 @@
+// Image files in and out: linear float RGBA in memory, whatever is on disk.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "prism/result.hpp"
+
+namespace prism {
+
+// Linear, scene-referred RGBA, rows top to bottom, 4 floats a pixel.
+struct ImageRgba32f {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<float> pixels;
+
+  static ImageRgba32f filled(uint32_t width, uint32_t height, float r, float g, float b,
+                             float a = 1.0f);
+  float* at(uint32_t x, uint32_t y) { return &pixels[(size_t(y) * width + x) * 4]; }
+  const float* at(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 4]; }
+};
+
+// Loads HDR, EXR (linear as stored), PNG and JPG (8/16-bit sRGB-encoded, decoded to
+// linear). Grey and grey+alpha expand to RGBA; missing alpha is 1.
+Result<ImageRgba32f> loadImage(const std::filesystem::path& path);
+
+enum class ExrPixelType { Half, Float };
+
+// Writes are atomic: to a temporary file beside the target, renamed on success, so a
+// failed write leaves no partial file.
+Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image,
+                ExrPixelType pixelType = ExrPixelType::Half);
+// 8-bit, sRGB-encoded (linear values are clamped to [0, 1] first), with alpha.
+Status writePng(const std::filesystem::path& path, const ImageRgba32f& image);
+
+// The sRGB transfer function, IEC 61966-2-1.
+float srgbToLinear(float encoded);
+float linearToSrgb(float linear);
+
+}  // namespace prism

@@ -1,0 +1,53 @@
+// Shader modules from the embedded SPIR-V, descriptor and pipeline objects.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "prism/context.hpp"
+#include "vk/resources.hpp"
+
+namespace prism::vk {
+
+Result<ShaderModule> createShaderModule(Context::State& state, std::string_view shaderName);
+
+Result<DescriptorSetLayout> createDescriptorSetLayout(
+    Context::State& state, std::span<const VkDescriptorSetLayoutBinding> bindings,
+    std::string_view name);
+
+Result<PipelineLayout> createPipelineLayout(Context::State& state,
+                                            std::span<const VkDescriptorSetLayout> setLayouts,
+                                            std::span<const VkPushConstantRange> pushConstants,
+                                            std::string_view name);
+
+Result<Pipeline> createComputePipeline(Context::State& state, VkPipelineLayout layout,
+                                       std::string_view shaderName, std::string_view name);
+
+// A pipeline for dynamic rendering: viewport and scissor are dynamic state.
+struct GraphicsPipelineDesc {
+  std::string_view vertexShader;
+  std::string_view fragmentShader;
+  std::vector<VkFormat> colorFormats;
+  VkFormat depthFormat = VK_FORMAT_UNDEFINED;
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+  VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  bool depthTest = false;
+  bool depthWrite = false;
+  std::vector<VkVertexInputBindingDescription> vertexBindings;
+  std::vector<VkVertexInputAttributeDescription> vertexAttributes;
+};
+
+Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout layout,
+                                        const GraphicsPipelineDesc& desc, std::string_view name);
+
+Result<DescriptorPool> createDescriptorPool(Context::State& state, uint32_t maxSets,
+                                            std::span<const VkDescriptorPoolSize> sizes,
+                                            std::string_view name);
+Result<VkDescriptorSet> allocateDescriptorSet(Context::State& state, VkDescriptorPool pool,
+                                              VkDescriptorSetLayout layout, std::string_view name);
+
+}  // namespace prism::vk

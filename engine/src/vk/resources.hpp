@@ -1,0 +1,136 @@
+// RAII Vulkan objects. Each one is created named, destroyed through its context's
+// dispatch table, movable and never copied.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "prism/context.hpp"
+#include "vk/device_memory.hpp"
+
+namespace prism::vk {
+
+// Destroys any handle Prism owns without memory of its own.
+void destroyHandle(Context::State& state, VkImageView handle);
+void destroyHandle(Context::State& state, VkSampler handle);
+void destroyHandle(Context::State& state, VkShaderModule handle);
+void destroyHandle(Context::State& state, VkPipeline handle);
+void destroyHandle(Context::State& state, VkPipelineLayout handle);
+void destroyHandle(Context::State& state, VkDescriptorSetLayout handle);
+void destroyHandle(Context::State& state, VkDescriptorPool handle);
+void destroyHandle(Context::State& state, VkCommandPool handle);
+void destroyHandle(Context::State& state, VkFence handle);
+void destroyHandle(Context::State& state, VkQueryPool handle);
+
+template <typename Handle>
+class Owned {
+ public:
+  Owned() = default;
+  Owned(Context::State& state, Handle handle) : state_(&state), handle_(handle) {}
+  Owned(Owned&& other) noexcept
+      : state_(other.state_), handle_(std::exchange(other.handle_, Handle(VK_NULL_HANDLE))) {}
+  Owned& operator=(Owned&& other) noexcept {
+    if (this != &other) {
+      reset();
+      state_ = other.state_;
+      handle_ = std::exchange(other.handle_, Handle(VK_NULL_HANDLE));
+    }
+    return *this;
+  }
+  ~Owned() { reset(); }
+
+  Handle get() const { return handle_; }
+  explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
+  void reset() {
+    if (handle_ != VK_NULL_HANDLE) destroyHandle(*state_, handle_);
+    handle_ = VK_NULL_HANDLE;
+  }
+
+ private:
+  Context::State* state_ = nullptr;
+  Handle handle_ = VK_NULL_HANDLE;
+};
+
+using ImageView = Owned<VkImageView>;
+using Sampler = Owned<VkSampler>;
+using ShaderModule = Owned<VkShaderModule>;
+using Pipeline = Owned<VkPipeline>;
+using PipelineLayout = Owned<VkPipelineLayout>;
+using DescriptorSetLayout = Owned<VkDescriptorSetLayout>;
+using DescriptorPool = Owned<VkDescriptorPool>;
+using Fence = Owned<VkFence>;
+
+struct BufferDesc {
+  VkDeviceSize size = 0;
+  VkBufferUsageFlags usage = 0;
+  MemoryUsage memory = MemoryUsage::DeviceLocal;
+};
+
+class Buffer {
+ public:
+  Buffer() = default;
+  Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+  Buffer& operator=(Buffer&& other) noexcept;
+  ~Buffer() { reset(); }
+
+  VkBuffer get() const { return buffer_; }
+  VkDeviceSize size() const { return size_; }
+  std::byte* mapped() const { return allocation_.mapped; }  // null unless host-visible
+  void reset();
+
+ private:
+  friend Result<Buffer> createBuffer(Context::State&, const BufferDesc&, std::string_view);
+  Context::State* state_ = nullptr;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
+  MemoryAllocation allocation_;
+};
+
+struct ImageDesc {
+  VkImageType type = VK_IMAGE_TYPE_2D;
+  VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+  VkExtent3D extent{1, 1, 1};
+  uint32_t mipLevels = 1;
+  uint32_t arrayLayers = 1;
+  VkImageUsageFlags usage = 0;
+  VkImageCreateFlags flags = 0;  // VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT for cubes
+};
+
+class Image {
+ public:
+  Image() = default;
+  Image(Image&& other) noexcept { *this = std::move(other); }
+  Image& operator=(Image&& other) noexcept;
+  ~Image() { reset(); }
+
+  VkImage get() const { return image_; }
+  const ImageDesc& desc() const { return desc_; }
+  void reset();
+
+ private:
+  friend Result<Image> createImage(Context::State&, const ImageDesc&, std::string_view);
+  Context::State* state_ = nullptr;
+  VkImage image_ = VK_NULL_HANDLE;
+  ImageDesc desc_;
+  MemoryAllocation allocation_;
+};
+
+Result<Buffer> createBuffer(Context::State& state, const BufferDesc& desc, std::string_view name);
+Result<Image> createImage(Context::State& state, const ImageDesc& desc, std::string_view name);
+
+// A view of `image` with the aspect its format implies. viewType defaults to the
+// image's own shape (2D, 2D array, cube when cube-compatible with 6 layers, 3D).
+Result<ImageView> createImageView(Context::State& state, const Image& image, std::string_view name,
+                                  VkImageSubresourceRange range = {},
+                                  VkImageViewType viewType = VK_IMAGE_VIEW_TYPE_MAX_ENUM);
+Result<Sampler> createSampler(Context::State& state, const VkSamplerCreateInfo& info,
+                              std::string_view name);
+
+VkImageAspectFlags aspectOf(VkFormat format);
+// The whole image: every mip and layer.
+VkImageSubresourceRange wholeRange(const Image& image);
+
+}  // namespace prism::vk

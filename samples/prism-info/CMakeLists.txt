@@ -1,0 +1,1 @@
+add_executable(prism-info main.cpp)

@@ -1,0 +1,8 @@
+# Every shader Prism embeds; shaders/common holds the GLSL they include.
+prism_add_shaders(
+  TARGET prism_shaders
+  INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/common"
+  SOURCES
+    fill_pattern.comp
+    triangle.vert
+    triangle.frag)
