@@ -11,7 +11,9 @@ add_library(prism
   src/vk/resources.cpp
   src/vk/validation_messenger.cpp
   src/image/atomic_write.cpp
-  src/image/image_io.cpp)
+  src/image/image_io.cpp
+  src/passes/debug_triangle.cpp
+  src/passes/fill_pattern.cpp)
 add_library(Prism::prism ALIAS prism)
 
 target_include_directories(prism

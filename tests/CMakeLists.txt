@@ -1,1 +1,50 @@
+include(GoogleTest)
 
+# GPU tests run on lavapipe; gpu_fixture.cpp pins it (and what makes its output
+# repeatable) in the test process itself, so a test binary run by hand behaves as
+# under ctest.
+file(GLOB PRISM_LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd*.json)
+if(NOT PRISM_LAVAPIPE_ICD)
+  message(FATAL_ERROR "Prism's GPU tests need lavapipe: install the Debian package 'mesa-vulkan-drivers'.")
+endif()
+list(GET PRISM_LAVAPIPE_ICD 0 PRISM_LAVAPIPE_ICD)
+
+add_library(prism_test_support STATIC
+  support/gpu_fixture.cpp
+  support/image_diff.cpp)
+target_include_directories(prism_test_support PUBLIC support)
+target_compile_definitions(prism_test_support PUBLIC
+  PRISM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  PRISM_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  PRISM_LAVAPIPE_ICD="${PRISM_LAVAPIPE_ICD}"
+  PRISM_XDG_RUNTIME_DIR="${CMAKE_BINARY_DIR}/xdg-runtime")
+target_link_libraries(prism_test_support PUBLIC prism_internal GTest::gtest OpenImageIO::OpenImageIO)
+prism_set_warnings(prism_test_support)
+
+# prism_add_test(<name> LABEL <unit|gpu|window|golden> SOURCES <file>...)
+function(prism_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE prism_test_support GTest::gtest_main)
+  prism_set_warnings(${name})
+  # One label a binary: gtest_discover_tests cannot pass a list-valued property.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${ARG_LABEL})
+endfunction()
+
+prism_add_test(prism_unit_tests LABEL unit SOURCES
+  unit/image_io_test.cpp
+  unit/memory_type_test.cpp
+  unit/range_allocator_test.cpp
+  unit/result_test.cpp
+  unit/shader_registry_test.cpp)
+
+prism_add_test(prism_gpu_tests LABEL gpu SOURCES
+  gpu/compute_pattern_test.cpp
+  gpu/context_test.cpp
+  gpu/host_context_test.cpp
+  gpu/memory_test.cpp
+  gpu/validation_fixture_test.cpp)
+
+# Golden-image tests run on lavapipe too; `ctest -L 'gpu|golden'` runs every GPU test.
+prism_add_test(prism_golden_tests LABEL golden SOURCES
+  gpu/triangle_test.cpp)

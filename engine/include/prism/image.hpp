@@ -9,7 +9,8 @@
 
 namespace prism {
 
-// Linear, scene-referred RGBA, rows top to bottom, 4 floats a pixel.
+// Linear, scene-referred RGBA, rows top to bottom, 4 floats a pixel; alpha is straight
+// (colour is not premultiplied), as PNG stores it.
 struct ImageRgba32f {
   uint32_t width = 0;
   uint32_t height = 0;

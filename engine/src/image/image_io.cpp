@@ -75,7 +75,10 @@ float linearToSrgb(float linear) {
 Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) return fileError(path, "no such file");
-  auto input = OIIO::ImageInput::open(path.string());
+  // Keep alpha as stored: OIIO would otherwise premultiply PNG colour on read.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto input = OIIO::ImageInput::open(path.string(), &config);
   if (!input) return fileError(path, "not a readable image: " + trimmed(OIIO::geterror()));
 
   const OIIO::ImageSpec& spec = input->spec();
@@ -133,6 +136,7 @@ Status writePng(const std::filesystem::path& path, const ImageRgba32f& image) {
   }
   OIIO::ImageSpec spec(int(image.width), int(image.height), 4, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // colour is not premultiplied by alpha
   return writeWithOiio(path, "png", spec, OIIO::TypeDesc::UINT8, encoded.data());
 }
 

@@ -68,6 +68,7 @@ Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice,
   const std::pair<const char*, VkBool32> required[] = {
       {"dynamicRendering", v13.dynamicRendering},
       {"synchronization2", v13.synchronization2},
+      {"maintenance4", v13.maintenance4},  // SPIR-V 1.6 compute shaders use LocalSizeId
       {"multiview", v11.multiview},
       {"samplerAnisotropy", features.features.samplerAnisotropy},
   };
@@ -125,6 +126,7 @@ void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
   vulkan11.multiview = VK_TRUE;
   vulkan13.dynamicRendering = VK_TRUE;
   vulkan13.synchronization2 = VK_TRUE;
+  vulkan13.maintenance4 = VK_TRUE;
 }
 
 DeviceRequirements Context::requirements() { return DeviceRequirements{}; }

@@ -35,14 +35,14 @@ std::optional<uint32_t> chooseMemoryType(const VkPhysicalDeviceMemoryProperties&
                                          uint32_t allowedTypes, MemoryUsage usage) {
   const UsageFlags flags = flagsFor(usage);
   std::optional<uint32_t> best;
-  int bestScore = -1;
+  int bestScore = 0;
   for (uint32_t type = 0; type < properties.memoryTypeCount; ++type) {
     if ((allowedTypes & (1u << type)) == 0) continue;
     const VkMemoryPropertyFlags have = properties.memoryTypes[type].propertyFlags;
     if ((have & flags.required) != flags.required) continue;
     const int score = 2 * std::popcount(have & flags.preferred) -
                       std::popcount(have & flags.avoided);
-    if (score > bestScore) {
+    if (!best || score > bestScore) {
       best = type;
       bestScore = score;
     }

@@ -1,0 +1,62 @@
+#include "passes/debug_triangle.hpp"
+
+#include "try.hpp"
+#include "vk/context_state.hpp"
+#include "vk/pipelines.hpp"
+
+namespace prism::passes {
+namespace {
+struct PushConstants {
+  float corners[3][4];  // std430 vec4 per corner
+};
+}  // namespace
+
+Result<DebugTriangle> DebugTriangle::create(Context::State& state, VkFormat colorFormat) {
+  DebugTriangle pass;
+  pass.state_ = &state;
+  const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(PushConstants)};
+  PRISM_TRY_ASSIGN(pass.pipelineLayout_,
+                   vk::createPipelineLayout(state, {}, {&push, 1}, "debug_triangle.pipeline_layout"));
+  vk::GraphicsPipelineDesc desc;
+  desc.vertexShader = "triangle.vert";
+  desc.fragmentShader = "triangle.frag";
+  desc.colorFormats = {colorFormat};
+  PRISM_TRY_ASSIGN(pass.pipeline_, vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc,
+                                                              "debug_triangle"));
+  return pass;
+}
+
+void DebugTriangle::record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent,
+                           const TriangleCorners& corners, const std::array<float, 4>& clear) {
+  const vk::Dispatch& vk = state_->vk;
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = target;
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color = {{clear[0], clear[1], clear[2], clear[3]}};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, extent};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &color;
+
+  PushConstants push{};
+  for (int i = 0; i < 3; ++i) {
+    push.corners[i][0] = corners.corners[i][0];
+    push.corners[i][1] = corners.corners[i][1];
+  }
+  const VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
+  const VkRect2D scissor{{0, 0}, extent};
+
+  vk.vkCmdBeginRendering(commands, &rendering);
+  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+  vk.vkCmdSetViewport(commands, 0, 1, &viewport);
+  vk.vkCmdSetScissor(commands, 0, 1, &scissor);
+  vk.vkCmdPushConstants(commands, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0,
+                        sizeof(push), &push);
+  vk.vkCmdDraw(commands, 3, 1, 0, 0);
+  vk.vkCmdEndRendering(commands);
+}
+
+}  // namespace prism::passes

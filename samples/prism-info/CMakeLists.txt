@@ -1,1 +1,0 @@
-add_executable(prism-info main.cpp)

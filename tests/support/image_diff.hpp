@@ -1,0 +1,30 @@
+// Golden-image comparison through OpenImageIO's ImageBufAlgo::compare. The actual
+// image is written as the 8-bit sRGB PNG it would be on disk and compared with
+// tests/golden/<name>.png; on failure the actual and a difference image land under the
+// build folder and their paths are printed. PRISM_UPDATE_GOLDENS=1 rewrites the golden.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "prism/image.hpp"
+
+namespace prism::test {
+
+// Errors are in encoded [0, 1] units (1/255 is one 8-bit step). Defaults follow
+// OpenImageIO's testsuite: fail 0.004, 0.02% of pixels may exceed it, hard fail 0.012.
+struct DiffThresholds {
+  float fail = 0.004f;          // a pixel counts as failing above this error
+  float failFraction = 0.0002f; // fraction of pixels allowed to fail
+  float hardFail = 0.012f;      // no pixel may exceed this
+  float maxRms = 0.002f;        // root-mean-square error over all channels
+};
+
+::testing::AssertionResult matchesGolden(const ImageRgba32f& actual, const std::string& name,
+                                         const DiffThresholds& thresholds = {});
+
+// Where tests write what they produce (inside the build folder).
+std::string testOutputDir();
+
+}  // namespace prism::test

@@ -1,0 +1,160 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "image_diff.hpp"
+#include "prism/image.hpp"
+
+namespace prism {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ImageIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(test::testOutputDir()) / "image_io" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  fs::path dir_;
+};
+
+// Values across magnitudes, including ones float16 cannot hold exactly.
+ImageRgba32f hdrRamp(uint32_t width, uint32_t height) {
+  ImageRgba32f image = ImageRgba32f::filled(width, height, 0, 0, 0, 1);
+  for (uint32_t y = 0; y < height; ++y) {
+    for (uint32_t x = 0; x < width; ++x) {
+      float* p = image.at(x, y);
+      p[0] = std::ldexp(1.0f + float(x) / 7.0f, int(y) - 8);
+      p[1] = 1000.0f * float(x + 1) / float(y + 3);
+      p[2] = 1e-3f * float(x * y);
+      p[3] = float(x) / float(width);
+    }
+  }
+  return image;
+}
+
+bool containsTemporaryFiles(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().string().find("prism-tmp") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST_F(ImageIo, FloatExrRoundTripIsExact) {
+  const ImageRgba32f original = hdrRamp(13, 17);
+  const fs::path path = dir_ / "ramp.exr";
+  ASSERT_TRUE(writeExr(path, original, ExrPixelType::Float).ok());
+  const auto loaded = loadImage(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->width, 13u);
+  EXPECT_EQ(loaded->height, 17u);
+  EXPECT_EQ(loaded->pixels, original.pixels);  // bit for bit
+}
+
+TEST_F(ImageIo, HalfExrRoundsToHalfPrecision) {
+  const ImageRgba32f original = hdrRamp(8, 8);
+  const fs::path path = dir_ / "ramp_half.exr";
+  ASSERT_TRUE(writeExr(path, original, ExrPixelType::Half).ok());
+  const auto loaded = loadImage(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  for (size_t i = 0; i < original.pixels.size(); ++i) {
+    const float expected = original.pixels[i];
+    // float16 keeps 11 significant bits: relative error <= 2^-11 for normal values.
+    EXPECT_NEAR(loaded->pixels[i], expected, std::abs(expected) * 4.9e-4f + 6.2e-5f) << i;
+  }
+}
+
+TEST_F(ImageIo, PngRoundTripWithinOneStep) {
+  ImageRgba32f original = ImageRgba32f::filled(16, 16, 0, 0, 0, 1);
+  for (uint32_t y = 0; y < 16; ++y) {
+    for (uint32_t x = 0; x < 16; ++x) {
+      float* p = original.at(x, y);
+      p[0] = float(x) / 15.0f;
+      p[1] = float(y) / 15.0f;
+      p[2] = float(x * y) / 225.0f;
+      p[3] = float(x + y) / 30.0f;
+    }
+  }
+  const fs::path path = dir_ / "gradient.png";
+  ASSERT_TRUE(writePng(path, original).ok());
+  const auto loaded = loadImage(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  for (size_t i = 0; i < original.pixels.size(); ++i) {
+    // PNG stores sRGB-encoded 8-bit values: compare in that encoding.
+    const bool alpha = i % 4 == 3;
+    const float want = alpha ? original.pixels[i] : linearToSrgb(original.pixels[i]);
+    const float got = alpha ? loaded->pixels[i] : linearToSrgb(loaded->pixels[i]);
+    EXPECT_NEAR(got, want, 1.0f / 255.0f) << "component " << i;
+  }
+}
+
+TEST_F(ImageIo, MissingFileNamesThePath) {
+  const fs::path path = dir_ / "does_not_exist.exr";
+  const auto loaded = loadImage(path);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.error().message.find(path.string()), std::string::npos) << loaded.error().message;
+  EXPECT_NE(loaded.error().message.find("no such file"), std::string::npos);
+}
+
+TEST_F(ImageIo, TruncatedExrIsAnErrorNamingThePath) {
+  const fs::path whole = dir_ / "whole.exr";
+  ASSERT_TRUE(writeExr(whole, hdrRamp(64, 64), ExrPixelType::Float).ok());
+  const auto size = fs::file_size(whole);
+  for (const auto keep : {size / 2, size_t(40), size - 1}) {
+    const fs::path truncated = dir_ / ("truncated_" + std::to_string(keep) + ".exr");
+    fs::copy_file(whole, truncated);
+    fs::resize_file(truncated, keep);
+    const auto loaded = loadImage(truncated);
+    ASSERT_FALSE(loaded.ok()) << "kept " << keep << " of " << size << " bytes";
+    EXPECT_NE(loaded.error().message.find(truncated.string()), std::string::npos)
+        << loaded.error().message;
+  }
+}
+
+TEST_F(ImageIo, TextFileNamedPngIsAnErrorNamingThePath) {
+  const fs::path path = dir_ / "notes.png";
+  std::ofstream(path) << "this is not a PNG file\n";
+  const auto loaded = loadImage(path);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.error().message.find(path.string()), std::string::npos) << loaded.error().message;
+}
+
+TEST_F(ImageIo, FailedWriteLeavesNoFile) {
+  // The destination is a directory: the rename fails after the temporary was written.
+  const fs::path occupied = dir_ / "occupied.exr";
+  fs::create_directories(occupied / "child");
+  const Status status = writeExr(occupied, hdrRamp(4, 4));
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().message.find(occupied.string()), std::string::npos);
+  EXPECT_FALSE(containsTemporaryFiles(dir_));
+
+  const fs::path missingDir = dir_ / "no_such_dir" / "out.png";
+  const Status png = writePng(missingDir, hdrRamp(4, 4));
+  ASSERT_FALSE(png.ok());
+  EXPECT_NE(png.error().message.find(missingDir.string()), std::string::npos) << png.error().message;
+  EXPECT_FALSE(fs::exists(missingDir));
+}
+
+TEST_F(ImageIo, RejectsInconsistentImages) {
+  ImageRgba32f broken{4, 4, std::vector<float>(10)};
+  const Status status = writeExr(dir_ / "broken.exr", broken);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().message.find("needs 64"), std::string::npos) << status.error().message;
+  EXPECT_FALSE(fs::exists(dir_ / "broken.exr"));
+}
+
+TEST(Srgb, TransferFunctionRoundTrips) {
+  for (int i = 0; i <= 255; ++i) {
+    const float encoded = float(i) / 255.0f;
+    EXPECT_NEAR(linearToSrgb(srgbToLinear(encoded)), encoded, 1e-6f);
+  }
+  EXPECT_NEAR(srgbToLinear(0.5f), 0.214041f, 1e-5f);  // IEC 61966-2-1 reference value
+}
+
+}  // namespace
+}  // namespace prism
