@@ -19,6 +19,7 @@ include(PrismShaders)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
+include(PrismInstall)
 if(PRISM_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()

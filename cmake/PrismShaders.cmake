@@ -69,6 +69,6 @@ std::span<const uint32_t> find(std::string_view name) {
 " @ONLY)
 
   add_library(${ARG_TARGET} STATIC "${registry}" ${headers})
-  target_include_directories(${ARG_TARGET} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(${ARG_TARGET} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
   set_target_properties(${ARG_TARGET} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()

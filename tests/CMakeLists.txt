@@ -43,6 +43,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/context_test.cpp
   gpu/host_context_test.cpp
   gpu/memory_test.cpp
+  gpu/transfer_test.cpp
   gpu/validation_fixture_test.cpp)
 
 # Golden-image tests run on lavapipe too; `ctest -L 'gpu|golden'` runs every GPU test.
