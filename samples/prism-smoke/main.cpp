@@ -9,8 +9,6 @@
 #include "passes/debug_triangle.hpp"
 #include "prism/context.hpp"
 #include "prism/image.hpp"
-#include "try.hpp"
-#include "vk/commands.hpp"
 
 namespace {
 
@@ -59,30 +57,6 @@ prism::Result<Options> parse(int argc, char** argv) {
   return options;
 }
 
-prism::Result<prism::ImageRgba32f> drawTriangle(prism::Context& context, uint32_t size) {
-  using namespace prism;
-  Context::State& state = context.state();
-  vk::ImageDesc desc;
-  desc.format = VK_FORMAT_R8G8B8A8_UNORM;
-  desc.extent = {size, size, 1};
-  desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  PRISM_TRY_ASSIGN(vk::Image target, vk::createImage(state, desc, "smoke.target"));
-  PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, target, "smoke.target.view"));
-  PRISM_TRY_ASSIGN(passes::DebugTriangle triangle, passes::DebugTriangle::create(state, desc.format));
-  const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-  const passes::TriangleCorners corners{{{-0.8f, -0.7f}, {0.75f, -0.2f}, {-0.3f, 0.85f}}};
-  PRISM_TRY(vk::submitOneShot(state, "smoke.draw", [&](VkCommandBuffer cmd) {
-    vk::imageBarrier(state, cmd, target.get(), vk::wholeRange(target), {}, attachment);
-    triangle.record(cmd, view.get(), {size, size}, corners, {0.02f, 0.03f, 0.05f, 1.0f});
-  }));
-  PRISM_TRY_ASSIGN(const auto texels, vk::readImage(state, target, 0, 0, attachment));
-  ImageRgba32f image = ImageRgba32f::filled(size, size, 0, 0, 0, 0);
-  for (size_t i = 0; i < texels.size(); ++i) image.pixels[i] = float(texels[i]) / 255.0f;
-  return image;
-}
-
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-smoke: %s\n", message.c_str());
   return 1;
@@ -103,7 +77,8 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "prism-smoke: device %s (%s %s)\n", device.name.c_str(),
                device.driverName.c_str(), device.driverInfo.c_str());
 
-  const auto image = drawTriangle(*context, options->size);
+  const auto image =
+      prism::passes::drawDebugTriangle(context->state(), {options->size, options->size});
   if (!image) return fail(image.error().message);
   const prism::ValidationReport report = context->validationReport();
   for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());

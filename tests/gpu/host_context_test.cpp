@@ -160,15 +160,7 @@ TEST_F(HostEngine, PrismRecordsIntoTheHostsCommandBuffer) {
   region.imageExtent = {kSize, kSize, 1};
   vk_.vkCmdCopyImageToBuffer(commands_, image->get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                              readback->get(), 1, &region);
-  VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.memoryBarrierCount = 1;
-  dependency.pMemoryBarriers = &toHost;
-  vk_.vkCmdPipelineBarrier2(commands_, &dependency);
+  vk::transferToHostBarrier(state, commands_);
   ASSERT_EQ(vk_.vkEndCommandBuffer(commands_), VK_SUCCESS);
   submitAndWait();
 

@@ -6,8 +6,6 @@
 #include "gpu_fixture.hpp"
 #include "image_diff.hpp"
 #include "passes/debug_triangle.hpp"
-#include "try.hpp"
-#include "vk/commands.hpp"
 
 namespace prism {
 namespace {
@@ -15,8 +13,8 @@ namespace {
 class Triangle : public test::GpuTest {};
 
 constexpr uint32_t kWidth = 96, kHeight = 64;
-constexpr std::array<float, 4> kClear = {0.02f, 0.03f, 0.05f, 1.0f};
-constexpr passes::TriangleCorners kCorners{{{-0.8f, -0.7f}, {0.75f, -0.2f}, {-0.3f, 0.85f}}};
+constexpr auto kClear = passes::kSmokeClear;
+constexpr auto kCorners = passes::kSmokeCorners;
 
 struct Point {
   double x, y;
@@ -33,35 +31,14 @@ double edgeDistance(Point a, Point b, Point opposite, Point p) {
   return std::copysign(1.0, side) * cross / std::hypot(b.x - a.x, b.y - a.y);
 }
 
-Result<ImageRgba32f> renderTriangle(Context::State& state) {
-  vk::ImageDesc desc;
-  desc.format = VK_FORMAT_R8G8B8A8_UNORM;
-  desc.extent = {kWidth, kHeight, 1};
-  desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  PRISM_TRY_ASSIGN(vk::Image target, vk::createImage(state, desc, "test.triangle_target"));
-  PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, target, "test.triangle_target.view"));
-  PRISM_TRY_ASSIGN(passes::DebugTriangle triangle, passes::DebugTriangle::create(state, desc.format));
-  const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
-  PRISM_TRY(vk::submitOneShot(state, "test.triangle", [&](VkCommandBuffer cmd) {
-    vk::imageBarrier(state, cmd, target.get(), vk::wholeRange(target), {}, attachment);
-    triangle.record(cmd, view.get(), {kWidth, kHeight}, kCorners, kClear);
-  }));
-  PRISM_TRY_ASSIGN(const std::vector<std::byte> texels, vk::readImage(state, target, 0, 0, attachment));
-  ImageRgba32f image = ImageRgba32f::filled(kWidth, kHeight, 0, 0, 0, 0);
-  for (size_t i = 0; i < texels.size(); ++i) image.pixels[i] = float(texels[i]) / 255.0f;
-  return image;
-}
-
 TEST_F(Triangle, MatchesGolden) {
-  auto image = renderTriangle(state());
+  auto image = passes::drawDebugTriangle(state(), {kWidth, kHeight});
   ASSERT_TRUE(image.ok()) << image.error().message;
   EXPECT_TRUE(test::matchesGolden(*image, "triangle"));
 }
 
 TEST_F(Triangle, CoverageMatchesTheEdgeFunctions) {
-  auto image = renderTriangle(state());
+  auto image = passes::drawDebugTriangle(state(), {kWidth, kHeight});
   ASSERT_TRUE(image.ok()) << image.error().message;
   const Point a = toPixels(kCorners.corners[0]), b = toPixels(kCorners.corners[1]),
               c = toPixels(kCorners.corners[2]);

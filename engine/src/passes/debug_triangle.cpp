@@ -1,6 +1,7 @@
 #include "passes/debug_triangle.hpp"
 
 #include "try.hpp"
+#include "vk/commands.hpp"
 #include "vk/context_state.hpp"
 #include "vk/pipelines.hpp"
 
@@ -57,6 +58,29 @@ void DebugTriangle::record(VkCommandBuffer commands, VkImageView target, VkExten
                         sizeof(push), &push);
   vk.vkCmdDraw(commands, 3, 1, 0, 0);
   vk.vkCmdEndRendering(commands);
+}
+
+Result<ImageRgba32f> drawDebugTriangle(Context::State& state, VkExtent2D extent,
+                                       const TriangleCorners& corners,
+                                       const std::array<float, 4>& clear) {
+  vk::ImageDesc desc;
+  desc.format = VK_FORMAT_R8G8B8A8_UNORM;
+  desc.extent = {extent.width, extent.height, 1};
+  desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  PRISM_TRY_ASSIGN(vk::Image target, vk::createImage(state, desc, "debug_triangle.target"));
+  PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, target, "debug_triangle.target.view"));
+  PRISM_TRY_ASSIGN(DebugTriangle triangle, DebugTriangle::create(state, desc.format));
+  const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+  PRISM_TRY(vk::submitOneShot(state, "debug_triangle", [&](VkCommandBuffer commands) {
+    vk::imageBarrier(state, commands, target.get(), vk::wholeRange(target), {}, attachment);
+    triangle.record(commands, view.get(), extent, corners, clear);
+  }));
+  PRISM_TRY_ASSIGN(const std::vector<std::byte> texels, vk::readImage(state, target, 0, 0, attachment));
+  ImageRgba32f image = ImageRgba32f::filled(extent.width, extent.height, 0, 0, 0, 0);
+  for (size_t i = 0; i < texels.size(); ++i) image.pixels[i] = float(texels[i]) / 255.0f;
+  return image;
 }
 
 }  // namespace prism::passes

@@ -108,6 +108,18 @@ void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image
   state.vk.vkCmdPipelineBarrier2(commands, &dependency);
 }
 
+void transferToHostBarrier(Context::State& state, VkCommandBuffer commands) {
+  VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.memoryBarrierCount = 1;
+  dependency.pMemoryBarriers = &toHost;
+  state.vk.vkCmdPipelineBarrier2(commands, &dependency);
+}
+
 Status uploadImage(Context::State& state, const Image& image, uint32_t mip, uint32_t layer,
                    std::span<const std::byte> texels, const ImageState& after) {
   PRISM_TRY_ASSIGN(const VkDeviceSize bytes, subresourceBytes(image, mip, layer));
@@ -146,15 +158,7 @@ Result<std::vector<std::byte>> readImage(Context::State& state, const Image& ima
     imageBarrier(state, commands, image.get(), range, current, kTransferSrc);
     state.vk.vkCmdCopyImageToBuffer(commands, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                     staging.get(), 1, &region);
-    VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.memoryBarrierCount = 1;
-    dependency.pMemoryBarriers = &toHost;
-    state.vk.vkCmdPipelineBarrier2(commands, &dependency);
+    transferToHostBarrier(state, commands);
     if (current.layout != VK_IMAGE_LAYOUT_UNDEFINED) {
       imageBarrier(state, commands, image.get(), range, kTransferSrc, back);
     }

@@ -31,6 +31,9 @@ Status submitOneShot(Context::State& state, std::string_view label,
 void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image,
                   VkImageSubresourceRange range, const ImageState& from, const ImageState& to);
 
+// Makes transfer writes visible to host reads after the submission's fence.
+void transferToHostBarrier(Context::State& state, VkCommandBuffer commands);
+
 // Replaces one mip of one layer with tightly packed texels; the subresource ends in `after`.
 Status uploadImage(Context::State& state, const Image& image, uint32_t mip, uint32_t layer,
                    std::span<const std::byte> texels, const ImageState& after);
