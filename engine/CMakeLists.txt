@@ -10,6 +10,11 @@ add_library(prism
   src/vk/range_allocator.cpp
   src/vk/resources.cpp
   src/vk/validation_messenger.cpp
+  src/graph/access_table.cpp
+  src/graph/barrier_planner.cpp
+  src/graph/compile.cpp
+  src/graph/frame_graph.cpp
+  src/graph/memory_placement.cpp
   src/image/atomic_write.cpp
   src/image/image_io.cpp
   src/passes/debug_triangle.cpp

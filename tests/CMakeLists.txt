@@ -11,7 +11,8 @@ list(GET PRISM_LAVAPIPE_ICD 0 PRISM_LAVAPIPE_ICD)
 
 add_library(prism_test_support STATIC
   support/gpu_fixture.cpp
-  support/image_diff.cpp)
+  support/image_diff.cpp
+  support/mock_graph_device.cpp)
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -32,6 +33,7 @@ function(prism_add_test name)
 endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES
+  unit/graph_barrier_test.cpp
   unit/image_io_test.cpp
   unit/memory_type_test.cpp
   unit/range_allocator_test.cpp

@@ -1,0 +1,109 @@
+// Frame graph resource declarations: typed, versioned handles, descriptions, and
+// subresource ranges (mip range x layer range).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+
+namespace prism::graph {
+
+constexpr uint32_t kInvalidIndex = ~0u;
+
+// A version of a texture: every write returns a new one, so passes that use it are
+// ordered after the writer. Handles from an older version can no longer be used.
+struct Texture {
+  uint32_t node = kInvalidIndex;
+  bool valid() const { return node != kInvalidIndex; }
+  friend bool operator==(Texture, Texture) = default;
+};
+
+struct Buffer {
+  uint32_t node = kInvalidIndex;
+  bool valid() const { return node != kInvalidIndex; }
+  friend bool operator==(Buffer, Buffer) = default;
+};
+
+enum class TextureType { Tex2D, Array2D, Cube, Tex3D };
+
+struct TextureDesc {
+  TextureType type = TextureType::Tex2D;
+  VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+  uint32_t width = 1;
+  uint32_t height = 1;
+  uint32_t depth = 1;     // Tex3D only
+  uint32_t mipLevels = 1;
+  uint32_t layers = 1;    // Cube: 6 (faces +X,-X,+Y,-Y,+Z,-Z)
+  friend bool operator==(const TextureDesc&, const TextureDesc&) = default;
+
+  static TextureDesc image2D(VkFormat format, uint32_t width, uint32_t height, uint32_t mips = 1);
+  static TextureDesc cube(VkFormat format, uint32_t size, uint32_t mips = 1);
+};
+
+struct BufferDesc {
+  VkDeviceSize size = 0;
+  friend bool operator==(const BufferDesc&, const BufferDesc&) = default;
+};
+
+// A block of mips x layers. kAll means "to the end" and is resolved at declaration.
+struct Subresource {
+  static constexpr uint32_t kAll = ~0u;
+  uint32_t baseMip = 0;
+  uint32_t mipCount = kAll;
+  uint32_t baseLayer = 0;
+  uint32_t layerCount = kAll;
+  friend bool operator==(const Subresource&, const Subresource&) = default;
+
+  static Subresource all() { return {}; }
+  static Subresource mip(uint32_t mip) { return {mip, 1, 0, kAll}; }
+  static Subresource layer(uint32_t layer) { return {0, kAll, layer, 1}; }
+  static Subresource mipLayer(uint32_t mip, uint32_t layer) { return {mip, 1, layer, 1}; }
+};
+
+// Where a resource stands: its layout (images) and the last stage/access that used it.
+struct ResourceState {
+  VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
+  VkAccessFlags2 access = VK_ACCESS_2_NONE;
+  friend bool operator==(const ResourceState&, const ResourceState&) = default;
+};
+
+// A host image the graph uses but does not own. Prism barriers from `entry` and leaves
+// the image in `exit` (by default the state it came in).
+struct ImportedTexture {
+  VkImage image = VK_NULL_HANDLE;
+  TextureDesc desc;
+  VkImageUsageFlags usage = 0;  // what the host created it with
+  ResourceState entry;
+  bool hasExit = false;
+  ResourceState exit;
+  bool readOnly = false;  // writing it is a declaration error
+};
+
+struct ImportedBuffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  BufferDesc desc;
+  VkBufferUsageFlags usage = 0;
+  ResourceState entry;
+  bool hasExit = false;
+  ResourceState exit;
+  bool readOnly = false;
+};
+
+enum class AttachmentLoad {
+  Preserve,  // keep what is there: LOAD, or DONT_CARE when nothing defined is there yet
+  Clear,     // clear to the given value
+  Discard,   // previous content is not needed
+};
+
+struct ColorAttachment {
+  AttachmentLoad load = AttachmentLoad::Preserve;
+  VkClearColorValue clear{};
+};
+
+struct DepthAttachment {
+  AttachmentLoad load = AttachmentLoad::Clear;
+  float clearDepth = 1.0f;
+};
+
+}  // namespace prism::graph
