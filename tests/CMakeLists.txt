@@ -34,6 +34,8 @@ endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/graph_barrier_test.cpp
+  unit/graph_errors_test.cpp
+  unit/graph_memory_test.cpp
   unit/image_io_test.cpp
   unit/memory_type_test.cpp
   unit/range_allocator_test.cpp
