@@ -13,6 +13,9 @@ add_library(prism
   src/graph/access_table.cpp
   src/graph/barrier_planner.cpp
   src/graph/compile.cpp
+  src/graph/dot_export.cpp
+  src/graph/graph_executor.cpp
+  src/graph/graph_resources.cpp
   src/graph/frame_graph.cpp
   src/graph/memory_placement.cpp
   src/image/atomic_write.cpp

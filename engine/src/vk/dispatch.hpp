@@ -51,6 +51,8 @@ namespace prism::vk {
   X(vkCreateImage)                     \
   X(vkDestroyImage)                    \
   X(vkGetImageMemoryRequirements)      \
+  X(vkGetDeviceImageMemoryRequirements) \
+  X(vkGetDeviceBufferMemoryRequirements) \
   X(vkBindImageMemory)                 \
   X(vkCreateImageView)                 \
   X(vkDestroyImageView)                \

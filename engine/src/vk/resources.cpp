@@ -58,31 +58,15 @@ void Image::reset() {
   allocation_ = {};
 }
 
-Result<Buffer> createBuffer(Context::State& state, const BufferDesc& desc, std::string_view name) {
-  const std::string label = "buffer '" + std::string(name) + "'";
-  if (desc.size == 0) return Error{"createBuffer (" + label + "): size is 0"};
+VkBufferCreateInfo bufferCreateInfo(const BufferDesc& desc) {
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = desc.size;
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  Buffer buffer;
-  buffer.state_ = &state;
-  buffer.size_ = desc.size;
-  PRISM_TRY(check(state.vk.vkCreateBuffer(state.device, &info, state.callbacks, &buffer.buffer_),
-                  "vkCreateBuffer", label));
-  VkMemoryRequirements requirements;
-  state.vk.vkGetBufferMemoryRequirements(state.device, buffer.buffer_, &requirements);
-  PRISM_TRY_ASSIGN(buffer.allocation_,
-                   state.memory->allocate(requirements, desc.memory, ResourceTiling::Linear));
-  PRISM_TRY(check(state.vk.vkBindBufferMemory(state.device, buffer.buffer_, buffer.allocation_.memory,
-                                              buffer.allocation_.offset),
-                  "vkBindBufferMemory", label));
-  setName(state, buffer.buffer_, name);
-  return buffer;
+  return info;
 }
 
-Result<Image> createImage(Context::State& state, const ImageDesc& desc, std::string_view name) {
-  const std::string label = "image '" + std::string(name) + "'";
+VkImageCreateInfo imageCreateInfo(const ImageDesc& desc) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.flags = desc.flags;
   info.imageType = desc.type;
@@ -95,18 +79,77 @@ Result<Image> createImage(Context::State& state, const ImageDesc& desc, std::str
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  return info;
+}
+
+namespace {
+std::string label(std::string_view kind, std::string_view name) {
+  return std::string(kind) + " '" + std::string(name) + "'";
+}
+}  // namespace
+
+Result<Buffer> createBuffer(Context::State& state, const BufferDesc& desc, std::string_view name) {
+  if (desc.size == 0) return Error{"createBuffer (" + label("buffer", name) + "): size is 0"};
+  const VkBufferCreateInfo info = bufferCreateInfo(desc);
+  Buffer buffer;
+  buffer.state_ = &state;
+  buffer.size_ = desc.size;
+  PRISM_TRY(check(state.vk.vkCreateBuffer(state.device, &info, state.callbacks, &buffer.buffer_),
+                  "vkCreateBuffer", label("buffer", name)));
+  VkMemoryRequirements requirements;
+  state.vk.vkGetBufferMemoryRequirements(state.device, buffer.buffer_, &requirements);
+  PRISM_TRY_ASSIGN(buffer.allocation_,
+                   state.memory->allocate(requirements, desc.memory, ResourceTiling::Linear));
+  PRISM_TRY(check(state.vk.vkBindBufferMemory(state.device, buffer.buffer_, buffer.allocation_.memory,
+                                              buffer.allocation_.offset),
+                  "vkBindBufferMemory", label("buffer", name)));
+  setName(state, buffer.buffer_, name);
+  return buffer;
+}
+
+Result<Buffer> createBufferAt(Context::State& state, const BufferDesc& desc, VkDeviceMemory memory,
+                              VkDeviceSize offset, std::string_view name) {
+  if (desc.size == 0) return Error{"createBuffer (" + label("buffer", name) + "): size is 0"};
+  const VkBufferCreateInfo info = bufferCreateInfo(desc);
+  Buffer buffer;
+  buffer.state_ = &state;
+  buffer.size_ = desc.size;
+  PRISM_TRY(check(state.vk.vkCreateBuffer(state.device, &info, state.callbacks, &buffer.buffer_),
+                  "vkCreateBuffer", label("buffer", name)));
+  PRISM_TRY(check(state.vk.vkBindBufferMemory(state.device, buffer.buffer_, memory, offset),
+                  "vkBindBufferMemory", label("buffer", name)));
+  setName(state, buffer.buffer_, name);
+  return buffer;
+}
+
+Result<Image> createImage(Context::State& state, const ImageDesc& desc, std::string_view name) {
+  const VkImageCreateInfo info = imageCreateInfo(desc);
   Image image;
   image.state_ = &state;
   image.desc_ = desc;
   PRISM_TRY(check(state.vk.vkCreateImage(state.device, &info, state.callbacks, &image.image_),
-                  "vkCreateImage", label));
+                  "vkCreateImage", label("image", name)));
   VkMemoryRequirements requirements;
   state.vk.vkGetImageMemoryRequirements(state.device, image.image_, &requirements);
   PRISM_TRY_ASSIGN(image.allocation_, state.memory->allocate(requirements, MemoryUsage::DeviceLocal,
                                                              ResourceTiling::Optimal));
   PRISM_TRY(check(state.vk.vkBindImageMemory(state.device, image.image_, image.allocation_.memory,
                                              image.allocation_.offset),
-                  "vkBindImageMemory", label));
+                  "vkBindImageMemory", label("image", name)));
+  setName(state, image.image_, name);
+  return image;
+}
+
+Result<Image> createImageAt(Context::State& state, const ImageDesc& desc, VkDeviceMemory memory,
+                            VkDeviceSize offset, std::string_view name) {
+  const VkImageCreateInfo info = imageCreateInfo(desc);
+  Image image;
+  image.state_ = &state;
+  image.desc_ = desc;
+  PRISM_TRY(check(state.vk.vkCreateImage(state.device, &info, state.callbacks, &image.image_),
+                  "vkCreateImage", label("image", name)));
+  PRISM_TRY(check(state.vk.vkBindImageMemory(state.device, image.image_, memory, offset), "vkBindImageMemory",
+                  label("image", name)));
   setName(state, image.image_, name);
   return image;
 }

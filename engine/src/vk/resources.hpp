@@ -83,6 +83,8 @@ class Buffer {
 
  private:
   friend Result<Buffer> createBuffer(Context::State&, const BufferDesc&, std::string_view);
+  friend Result<Buffer> createBufferAt(Context::State&, const BufferDesc&, VkDeviceMemory, VkDeviceSize,
+                                       std::string_view);
   Context::State* state_ = nullptr;
   VkBuffer buffer_ = VK_NULL_HANDLE;
   VkDeviceSize size_ = 0;
@@ -112,6 +114,8 @@ class Image {
 
  private:
   friend Result<Image> createImage(Context::State&, const ImageDesc&, std::string_view);
+  friend Result<Image> createImageAt(Context::State&, const ImageDesc&, VkDeviceMemory, VkDeviceSize,
+                                     std::string_view);
   Context::State* state_ = nullptr;
   VkImage image_ = VK_NULL_HANDLE;
   ImageDesc desc_;
@@ -120,6 +124,18 @@ class Image {
 
 Result<Buffer> createBuffer(Context::State& state, const BufferDesc& desc, std::string_view name);
 Result<Image> createImage(Context::State& state, const ImageDesc& desc, std::string_view name);
+
+// Resources bound to memory someone else owns (the frame graph's aliased heaps); they
+// free nothing but themselves.
+Result<Buffer> createBufferAt(Context::State& state, const BufferDesc& desc, VkDeviceMemory memory,
+                              VkDeviceSize offset, std::string_view name);
+Result<Image> createImageAt(Context::State& state, const ImageDesc& desc, VkDeviceMemory memory,
+                            VkDeviceSize offset, std::string_view name);
+
+// The create infos Prism uses (optimal tiling, exclusive, starting UNDEFINED), shared
+// by creation and memory-requirement queries.
+VkImageCreateInfo imageCreateInfo(const ImageDesc& desc);
+VkBufferCreateInfo bufferCreateInfo(const BufferDesc& desc);
 
 // A view of `image` with the aspect its format implies. viewType defaults to the
 // image's own shape (2D, 2D array, cube when cube-compatible with 6 layers, 3D).

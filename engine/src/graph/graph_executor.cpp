@@ -1,0 +1,157 @@
+// FrameGraph::execute: records the compiled plan into a command buffer.
+#include <vector>
+
+#include "graph/graph_resources_impl.hpp"
+#include "try.hpp"
+#include "vk/debug_names.hpp"
+
+namespace prism::graph {
+namespace {
+
+using detail::GraphState;
+
+class ExecutionContext final : public PassContext {
+ public:
+  ExecutionContext(const GraphState& graph, GraphResources::Impl& resources, VkCommandBuffer commands)
+      : graph_(graph), resources_(resources), commands_(commands) {}
+
+  VkCommandBuffer commands() const override { return commands_; }
+  VkImage image(Texture texture) const override { return resources_.frameImages.at(resourceOf(texture.node)); }
+  VkBuffer buffer(Buffer buffer) const override { return resources_.frameBuffers.at(resourceOf(buffer.node)); }
+  const TextureDesc& desc(Texture texture) const override {
+    return graph_.resources.at(resourceOf(texture.node)).textureDesc;
+  }
+  VkImageView view(Texture texture, Subresource range, VkImageViewType type) const override {
+    auto view = resources_.view(graph_, resourceOf(texture.node), range, type);
+    if (!view) {
+      firstError_ = view.error().message;
+      return VK_NULL_HANDLE;
+    }
+    return *view;
+  }
+
+  // A pass's execute function cannot return errors; the first one is reported after it.
+  const std::string& firstError() const { return firstError_; }
+
+ private:
+  uint32_t resourceOf(uint32_t node) const { return node < graph_.nodes.size() ? graph_.nodes[node].resource : 0; }
+  const GraphState& graph_;
+  GraphResources::Impl& resources_;
+  VkCommandBuffer commands_;
+  mutable std::string firstError_;
+};
+
+void recordBarriers(Context::State& state, const GraphState& graph, const GraphResources::Impl& resources,
+                    const PassPlan& pass, VkCommandBuffer commands, std::vector<VkImageMemoryBarrier2>& images,
+                    std::vector<VkBufferMemoryBarrier2>& buffers) {
+  const CompiledGraph& plan = graph.compiled;
+  images.clear();
+  buffers.clear();
+  for (uint32_t i = pass.imageBarriers.first; i < pass.imageBarriers.first + pass.imageBarriers.count; ++i) {
+    const ImageBarrierPlan& b = plan.imageBarriers[i];
+    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = b.srcStage;
+    barrier.srcAccessMask = b.srcAccess;
+    barrier.dstStageMask = b.dstStage;
+    barrier.dstAccessMask = b.dstAccess;
+    barrier.oldLayout = b.oldLayout;
+    barrier.newLayout = b.newLayout;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = resources.frameImages[b.resource];
+    barrier.subresourceRange = {vk::aspectOf(graph.resources[b.resource].textureDesc.format), b.baseMip, b.mipCount,
+                                b.baseLayer, b.layerCount};
+    images.push_back(barrier);
+  }
+  for (uint32_t i = pass.bufferBarriers.first; i < pass.bufferBarriers.first + pass.bufferBarriers.count; ++i) {
+    const BufferBarrierPlan& b = plan.bufferBarriers[i];
+    VkBufferMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+    barrier.srcStageMask = b.srcStage;
+    barrier.srcAccessMask = b.srcAccess;
+    barrier.dstStageMask = b.dstStage;
+    barrier.dstAccessMask = b.dstAccess;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.buffer = resources.frameBuffers[b.resource];
+    barrier.size = VK_WHOLE_SIZE;
+    buffers.push_back(barrier);
+  }
+  if (images.empty() && buffers.empty()) return;
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.imageMemoryBarrierCount = uint32_t(images.size());
+  dependency.pImageMemoryBarriers = images.data();
+  dependency.bufferMemoryBarrierCount = uint32_t(buffers.size());
+  dependency.pBufferMemoryBarriers = buffers.data();
+  state.vk.vkCmdPipelineBarrier2(commands, &dependency);
+}
+
+Status beginRendering(Context::State& state, const GraphState& graph, GraphResources::Impl& resources,
+                      const PassPlan& pass, VkCommandBuffer commands) {
+  const CompiledGraph& plan = graph.compiled;
+  std::vector<VkRenderingAttachmentInfo> colors;
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  bool hasDepth = false;
+  VkExtent2D extent{~0u, ~0u};
+  uint32_t layers = 1;
+  for (uint32_t i = pass.attachments.first; i < pass.attachments.first + pass.attachments.count; ++i) {
+    const AttachmentPlan& a = plan.attachments[i];
+    const TextureDesc& desc = graph.resources[a.resource].textureDesc;
+    PRISM_TRY_ASSIGN(const VkImageView view,
+                     resources.view(graph, a.resource, a.range,
+                                    a.range.layerCount > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D));
+    VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    info.imageView = view;
+    info.imageLayout = accessInfo(a.depth ? Access::DepthAttachmentWrite : Access::ColorAttachmentWrite).layout;
+    info.loadOp = a.load;
+    info.storeOp = a.store;
+    info.clearValue = a.clear;
+    extent.width = std::min(extent.width, std::max(1u, desc.width >> a.range.baseMip));
+    extent.height = std::min(extent.height, std::max(1u, desc.height >> a.range.baseMip));
+    layers = a.range.layerCount;
+    if (a.depth) {
+      depth = info;
+      hasDepth = true;
+    } else {
+      colors.push_back(info);
+    }
+  }
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, extent};
+  rendering.layerCount = layers;
+  rendering.colorAttachmentCount = uint32_t(colors.size());
+  rendering.pColorAttachments = colors.data();
+  rendering.pDepthAttachment = hasDepth ? &depth : nullptr;
+  state.vk.vkCmdBeginRendering(commands, &rendering);
+  return {};
+}
+
+}  // namespace
+
+Status FrameGraph::execute(GraphResources& resources, VkCommandBuffer commands) {
+  const GraphState& graph = *state_;
+  if (!graph.compiledOk) return Error{"frame graph: execute needs a successful compile first"};
+  GraphResources::Impl& physical = resources.impl();
+  Context::State& state = physical.state;
+  PRISM_TRY(physical.prepare(graph));
+
+  std::vector<VkImageMemoryBarrier2> imageBarriers;
+  std::vector<VkBufferMemoryBarrier2> bufferBarriers;
+  ExecutionContext context(graph, physical, commands);
+  for (const PassPlan& pass : graph.compiled.passes) {
+    const detail::PassRecord& record = graph.passes[pass.pass];
+    vk::DebugLabel label(state, commands, record.name);
+    recordBarriers(state, graph, physical, pass, commands, imageBarriers, bufferBarriers);
+    const bool rendering = pass.attachments.count > 0;
+    if (rendering) PRISM_TRY(beginRendering(state, graph, physical, pass, commands));
+    record.node->execute(context);
+    if (rendering) state.vk.vkCmdEndRendering(commands);
+    if (!context.firstError().empty()) {
+      return Error{"pass '" + record.name + "': " + context.firstError()};
+    }
+  }
+  recordBarriers(state, graph, physical, graph.compiled.exit, commands, imageBarriers, bufferBarriers);
+  physical.finishFrame(graph);
+  return {};
+}
+
+}  // namespace prism::graph
