@@ -34,6 +34,7 @@ endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/graph_barrier_test.cpp
+  unit/graph_dot_test.cpp
   unit/graph_errors_test.cpp
   unit/graph_memory_test.cpp
   unit/image_io_test.cpp
@@ -54,3 +55,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
 # Golden-image tests run on lavapipe too; `ctest -L 'gpu|golden'` runs every GPU test.
 prism_add_test(prism_golden_tests LABEL golden SOURCES
   gpu/triangle_test.cpp)
+
+if(PRISM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -83,6 +83,7 @@ class Planner {
   std::vector<std::pair<const uint32_t*, uint32_t>> predecessors_;
   std::vector<PendingUse> pending_;
   std::vector<std::pair<PendingUse, Transition>> transitions_;
+  std::vector<ImageBarrierPlan> openBlocks_, nextBlocks_;  // scratch of emitImageBlocks
 };
 
 void Planner::initialize(uint32_t r) {
@@ -165,7 +166,9 @@ void Planner::apply(SubState& state, const PendingUse& use, bool barrier) const 
 // Turns per-subresource transitions of one resource into blocks: runs of layers per mip,
 // then runs of mips with identical layer runs.
 void Planner::emitImageBlocks(uint32_t r, std::vector<std::pair<PendingUse, Transition>>& items) {
-  std::vector<ImageBarrierPlan> open, next;
+  std::vector<ImageBarrierPlan>& open = openBlocks_;
+  std::vector<ImageBarrierPlan>& next = nextBlocks_;
+  open.clear();
   auto toPlan = [&](const PendingUse& use, const Transition& t, uint32_t layerCount) {
     return ImageBarrierPlan{r, use.mip, 1, use.layer, layerCount, t.srcStage, t.dstStage,
                             t.srcAccess, t.dstAccess, t.oldLayout, t.newLayout};

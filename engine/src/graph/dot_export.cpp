@@ -50,7 +50,12 @@ std::string FrameGraph::toDot() const {
         << "\", fillcolor=\"" << (live[p] ? "#ffd27f" : "#dddddd") << "\"" << (live[p] ? "" : ", fontcolor=\"#888888\"")
         << "];\n";
   }
+  // Version 0 of a transient is "not yet written": the first writer creates it.
+  auto shown = [&](uint32_t n) {
+    return graph.nodes[n].version > 0 || graph.resources[graph.nodes[n].resource].kind != ResourceKind::Transient;
+  };
   for (uint32_t n = 0; n < graph.nodes.size(); ++n) {
+    if (!shown(n)) continue;
     const detail::VersionNode& node = graph.nodes[n];
     const bool culled = plan.resources.empty() || plan.resources[node.resource].culled;
     const detail::ResourceRecord& resource = graph.resources[node.resource];
@@ -81,6 +86,10 @@ std::string FrameGraph::toDot() const {
         }
       }
       if (access.output != kInvalidIndex) {
+        // A write builds on the version before it (it may change only some subresources).
+        if (shown(access.input)) {
+          dot << "  node" << access.input << " -> pass" << p << " [style=dashed, color=\"" << color << "\"];\n";
+        }
         dot << "  pass" << p << " -> node" << access.output;
       } else {
         dot << "  node" << access.input << " -> pass" << p;

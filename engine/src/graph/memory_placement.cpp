@@ -66,6 +66,7 @@ PlacementResult placeMemory(const std::vector<PlacementRequest>& requests, Compi
   using Live = std::pair<uint32_t, uint32_t>;  // (last pass, request)
   std::priority_queue<Live, std::vector<Live>, std::greater<>> live;
   std::vector<uint32_t> heapOf(requests.size());
+  std::vector<uint32_t> replaced;
   std::vector<uint64_t> offsetOf(requests.size());
 
   for (uint32_t request : order) {
@@ -91,7 +92,7 @@ PlacementResult placeMemory(const std::vector<PlacementRequest>& requests, Compi
     heap.highWater = std::max(heap.highWater, offset + size);
     heap.alignment = std::max(heap.alignment, alignment);
 
-    std::vector<uint32_t> replaced;
+    replaced.clear();
     occupy(heap, offset, offset + size, wanted.resource, replaced);
     result.predecessorSpans[request] = {uint32_t(result.predecessors.size()), uint32_t(replaced.size())};
     result.predecessors.insert(result.predecessors.end(), replaced.begin(), replaced.end());

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string>
 
+#include "prism/graph/access.hpp"
 #include "vk/check.hpp"
 #include "vk/context_state.hpp"
 #include "vk/debug_names.hpp"
@@ -11,10 +12,13 @@
 namespace prism::vk {
 namespace {
 
-constexpr ImageState kTransferDst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                  VK_ACCESS_2_TRANSFER_WRITE_BIT};
-constexpr ImageState kTransferSrc{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                  VK_ACCESS_2_TRANSFER_READ_BIT};
+// Stage/access/layout come from the one access table.
+ImageState stateFor(graph::Access access) {
+  const graph::AccessInfo& info = graph::accessInfo(access);
+  return {info.layout, info.stage, info.access};
+}
+const ImageState kTransferDst = stateFor(graph::Access::TransferDst);
+const ImageState kTransferSrc = stateFor(graph::Access::TransferSrc);
 
 VkExtent3D mipExtent(const ImageDesc& desc, uint32_t mip) {
   return {std::max(1u, desc.extent.width >> mip), std::max(1u, desc.extent.height >> mip),

@@ -1,0 +1,4 @@
+# Benchmarks are programs, never timed tests: run them by hand (see BENCHMARKS.md).
+add_executable(prism_graph_bench graph_compile_bench.cpp)
+target_link_libraries(prism_graph_bench PRIVATE prism_test_support benchmark::benchmark)
+prism_set_warnings(prism_graph_bench)
