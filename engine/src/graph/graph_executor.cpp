@@ -3,6 +3,7 @@
 
 #include "graph/graph_resources_impl.hpp"
 #include "try.hpp"
+#include "vk/commands.hpp"
 #include "vk/debug_names.hpp"
 
 namespace prism::graph {
@@ -49,18 +50,11 @@ void recordBarriers(Context::State& state, const GraphState& graph, const GraphR
   buffers.clear();
   for (uint32_t i = pass.imageBarriers.first; i < pass.imageBarriers.first + pass.imageBarriers.count; ++i) {
     const ImageBarrierPlan& b = plan.imageBarriers[i];
-    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    barrier.srcStageMask = b.srcStage;
-    barrier.srcAccessMask = b.srcAccess;
-    barrier.dstStageMask = b.dstStage;
-    barrier.dstAccessMask = b.dstAccess;
-    barrier.oldLayout = b.oldLayout;
-    barrier.newLayout = b.newLayout;
-    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.image = resources.frameImages[b.resource];
-    barrier.subresourceRange = {vk::aspectOf(graph.resources[b.resource].textureDesc.format), b.baseMip, b.mipCount,
-                                b.baseLayer, b.layerCount};
+    const VkImageSubresourceRange range{vk::aspectOf(graph.resources[b.resource].textureDesc.format), b.baseMip,
+                                        b.mipCount, b.baseLayer, b.layerCount};
+    const VkImageMemoryBarrier2 barrier = vk::makeImageBarrier(resources.frameImages[b.resource], range,
+                                                               {b.oldLayout, b.srcStage, b.srcAccess},
+                                                               {b.newLayout, b.dstStage, b.dstAccess});
     images.push_back(barrier);
   }
   for (uint32_t i = pass.bufferBarriers.first; i < pass.bufferBarriers.first + pass.bufferBarriers.count; ++i) {

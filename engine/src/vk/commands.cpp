@@ -93,8 +93,8 @@ Status submitOneShot(Context::State& state, std::string_view label,
                "vkWaitForFences", label);
 }
 
-void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image,
-                  VkImageSubresourceRange range, const ImageState& from, const ImageState& to) {
+VkImageMemoryBarrier2 makeImageBarrier(VkImage image, VkImageSubresourceRange range, const ImageState& from,
+                                       const ImageState& to) {
   VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
   barrier.srcStageMask = from.stage;
   barrier.srcAccessMask = from.access;
@@ -106,6 +106,12 @@ void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image
   barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.image = image;
   barrier.subresourceRange = range;
+  return barrier;
+}
+
+void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image,
+                  VkImageSubresourceRange range, const ImageState& from, const ImageState& to) {
+  const VkImageMemoryBarrier2 barrier = makeImageBarrier(image, range, from, to);
   VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dependency.imageMemoryBarrierCount = 1;
   dependency.pImageMemoryBarriers = &barrier;

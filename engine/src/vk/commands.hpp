@@ -27,7 +27,11 @@ struct ImageState {
 Status submitOneShot(Context::State& state, std::string_view label,
                      const std::function<void(VkCommandBuffer)>& record);
 
-// One image barrier from `from` to `to` over `range`.
+// A VkImageMemoryBarrier2 from `from` to `to` over `range` (no queue transfer).
+VkImageMemoryBarrier2 makeImageBarrier(VkImage image, VkImageSubresourceRange range, const ImageState& from,
+                                       const ImageState& to);
+
+// Records one image barrier from `from` to `to` over `range`.
 void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image,
                   VkImageSubresourceRange range, const ImageState& from, const ImageState& to);
 

@@ -88,70 +88,76 @@ std::string label(std::string_view kind, std::string_view name) {
 }
 }  // namespace
 
+// Creates a buffer or image and binds it: to `placed` memory when given (it then owns
+// no memory), else to a fresh allocation of its own.
+struct ResourceFactory {
+  static Result<Buffer> buffer(Context::State& state, const BufferDesc& desc, const MemoryAllocation* placed,
+                               std::string_view name) {
+    if (desc.size == 0) return Error{"createBuffer (" + label("buffer", name) + "): size is 0"};
+    const VkBufferCreateInfo info = bufferCreateInfo(desc);
+    Buffer buffer;
+    buffer.state_ = &state;
+    buffer.size_ = desc.size;
+    PRISM_TRY(check(state.vk.vkCreateBuffer(state.device, &info, state.callbacks, &buffer.buffer_),
+                    "vkCreateBuffer", label("buffer", name)));
+    MemoryAllocation memory;
+    if (placed != nullptr) {
+      memory = *placed;
+    } else {
+      VkMemoryRequirements requirements;
+      state.vk.vkGetBufferMemoryRequirements(state.device, buffer.buffer_, &requirements);
+      PRISM_TRY_ASSIGN(buffer.allocation_, state.memory->allocate(requirements, desc.memory, ResourceTiling::Linear));
+      memory = buffer.allocation_;
+    }
+    PRISM_TRY(check(state.vk.vkBindBufferMemory(state.device, buffer.buffer_, memory.memory, memory.offset),
+                    "vkBindBufferMemory", label("buffer", name)));
+    setName(state, buffer.buffer_, name);
+    return buffer;
+  }
+
+  static Result<Image> image(Context::State& state, const ImageDesc& desc, const MemoryAllocation* placed,
+                             std::string_view name) {
+    const VkImageCreateInfo info = imageCreateInfo(desc);
+    Image image;
+    image.state_ = &state;
+    image.desc_ = desc;
+    PRISM_TRY(check(state.vk.vkCreateImage(state.device, &info, state.callbacks, &image.image_), "vkCreateImage",
+                    label("image", name)));
+    MemoryAllocation memory;
+    if (placed != nullptr) {
+      memory = *placed;
+    } else {
+      VkMemoryRequirements requirements;
+      state.vk.vkGetImageMemoryRequirements(state.device, image.image_, &requirements);
+      PRISM_TRY_ASSIGN(image.allocation_,
+                       state.memory->allocate(requirements, MemoryUsage::DeviceLocal, ResourceTiling::Optimal));
+      memory = image.allocation_;
+    }
+    PRISM_TRY(check(state.vk.vkBindImageMemory(state.device, image.image_, memory.memory, memory.offset),
+                    "vkBindImageMemory", label("image", name)));
+    setName(state, image.image_, name);
+    return image;
+  }
+};
+
 Result<Buffer> createBuffer(Context::State& state, const BufferDesc& desc, std::string_view name) {
-  if (desc.size == 0) return Error{"createBuffer (" + label("buffer", name) + "): size is 0"};
-  const VkBufferCreateInfo info = bufferCreateInfo(desc);
-  Buffer buffer;
-  buffer.state_ = &state;
-  buffer.size_ = desc.size;
-  PRISM_TRY(check(state.vk.vkCreateBuffer(state.device, &info, state.callbacks, &buffer.buffer_),
-                  "vkCreateBuffer", label("buffer", name)));
-  VkMemoryRequirements requirements;
-  state.vk.vkGetBufferMemoryRequirements(state.device, buffer.buffer_, &requirements);
-  PRISM_TRY_ASSIGN(buffer.allocation_,
-                   state.memory->allocate(requirements, desc.memory, ResourceTiling::Linear));
-  PRISM_TRY(check(state.vk.vkBindBufferMemory(state.device, buffer.buffer_, buffer.allocation_.memory,
-                                              buffer.allocation_.offset),
-                  "vkBindBufferMemory", label("buffer", name)));
-  setName(state, buffer.buffer_, name);
-  return buffer;
+  return ResourceFactory::buffer(state, desc, nullptr, name);
 }
 
 Result<Buffer> createBufferAt(Context::State& state, const BufferDesc& desc, VkDeviceMemory memory,
                               VkDeviceSize offset, std::string_view name) {
-  if (desc.size == 0) return Error{"createBuffer (" + label("buffer", name) + "): size is 0"};
-  const VkBufferCreateInfo info = bufferCreateInfo(desc);
-  Buffer buffer;
-  buffer.state_ = &state;
-  buffer.size_ = desc.size;
-  PRISM_TRY(check(state.vk.vkCreateBuffer(state.device, &info, state.callbacks, &buffer.buffer_),
-                  "vkCreateBuffer", label("buffer", name)));
-  PRISM_TRY(check(state.vk.vkBindBufferMemory(state.device, buffer.buffer_, memory, offset),
-                  "vkBindBufferMemory", label("buffer", name)));
-  setName(state, buffer.buffer_, name);
-  return buffer;
+  const MemoryAllocation placed{memory, offset};
+  return ResourceFactory::buffer(state, desc, &placed, name);
 }
 
 Result<Image> createImage(Context::State& state, const ImageDesc& desc, std::string_view name) {
-  const VkImageCreateInfo info = imageCreateInfo(desc);
-  Image image;
-  image.state_ = &state;
-  image.desc_ = desc;
-  PRISM_TRY(check(state.vk.vkCreateImage(state.device, &info, state.callbacks, &image.image_),
-                  "vkCreateImage", label("image", name)));
-  VkMemoryRequirements requirements;
-  state.vk.vkGetImageMemoryRequirements(state.device, image.image_, &requirements);
-  PRISM_TRY_ASSIGN(image.allocation_, state.memory->allocate(requirements, MemoryUsage::DeviceLocal,
-                                                             ResourceTiling::Optimal));
-  PRISM_TRY(check(state.vk.vkBindImageMemory(state.device, image.image_, image.allocation_.memory,
-                                             image.allocation_.offset),
-                  "vkBindImageMemory", label("image", name)));
-  setName(state, image.image_, name);
-  return image;
+  return ResourceFactory::image(state, desc, nullptr, name);
 }
 
 Result<Image> createImageAt(Context::State& state, const ImageDesc& desc, VkDeviceMemory memory,
                             VkDeviceSize offset, std::string_view name) {
-  const VkImageCreateInfo info = imageCreateInfo(desc);
-  Image image;
-  image.state_ = &state;
-  image.desc_ = desc;
-  PRISM_TRY(check(state.vk.vkCreateImage(state.device, &info, state.callbacks, &image.image_),
-                  "vkCreateImage", label("image", name)));
-  PRISM_TRY(check(state.vk.vkBindImageMemory(state.device, image.image_, memory, offset), "vkBindImageMemory",
-                  label("image", name)));
-  setName(state, image.image_, name);
-  return image;
+  const MemoryAllocation placed{memory, offset};
+  return ResourceFactory::image(state, desc, &placed, name);
 }
 
 VkImageAspectFlags aspectOf(VkFormat format) {

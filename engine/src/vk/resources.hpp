@@ -82,9 +82,7 @@ class Buffer {
   void reset();
 
  private:
-  friend Result<Buffer> createBuffer(Context::State&, const BufferDesc&, std::string_view);
-  friend Result<Buffer> createBufferAt(Context::State&, const BufferDesc&, VkDeviceMemory, VkDeviceSize,
-                                       std::string_view);
+  friend struct ResourceFactory;
   Context::State* state_ = nullptr;
   VkBuffer buffer_ = VK_NULL_HANDLE;
   VkDeviceSize size_ = 0;
@@ -113,9 +111,7 @@ class Image {
   void reset();
 
  private:
-  friend Result<Image> createImage(Context::State&, const ImageDesc&, std::string_view);
-  friend Result<Image> createImageAt(Context::State&, const ImageDesc&, VkDeviceMemory, VkDeviceSize,
-                                     std::string_view);
+  friend struct ResourceFactory;
   Context::State* state_ = nullptr;
   VkImage image_ = VK_NULL_HANDLE;
   ImageDesc desc_;
