@@ -7,6 +7,7 @@
 
 #include "gpu_fixture.hpp"
 #include "prism/graph/frame_graph.hpp"
+#include "passes/fill_pattern.hpp"
 #include "prism/graph/graph_resources.hpp"
 #include "try.hpp"
 #include "vk/commands.hpp"
@@ -305,6 +306,72 @@ TEST_F(GraphExecution, HundredFramesCreateNothingAfterTheFirst) {
   EXPECT_EQ(now.buffersCreated, afterFirst.buffersCreated);
   EXPECT_EQ(now.heapsAllocated, afterFirst.heapsAllocated);
   EXPECT_EQ(context().deviceBytesReserved(), reservedAfterFirst);
+}
+
+TEST_F(GraphExecution, PersistentTextureKeepsItsContentAcrossFrames) {
+  constexpr uint32_t kHistory = 8, kSeed = 99;
+  const auto desc = TextureDesc::image2D(VK_FORMAT_R32G32B32A32_UINT, kHistory, kHistory);
+  auto fill = passes::FillPattern::create(state());
+  ASSERT_TRUE(fill.ok()) << fill.error().message;
+  auto readback = vk::createBuffer(state(), {kHistory * kHistory * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                             vk::MemoryUsage::Readback},
+                                   "test.history_readback");
+  ASSERT_TRUE(readback.ok());
+  std::memset(readback->mapped(), 0, readback->size());
+  struct One {
+    Texture history;
+    Buffer target;
+  };
+  auto run = [&](FrameGraph& graph) {
+    ASSERT_TRUE(graph.compile(*resources_).ok());
+    Status executed;
+    ASSERT_TRUE(vk::submitOneShot(state(), "test.frame", [&](VkCommandBuffer cmd) {
+                  executed = graph.execute(*resources_, cmd);
+                }).ok());
+    ASSERT_TRUE(executed.ok()) << executed.error().message;
+  };
+
+  // Frame 1 writes the history; nothing reads it this frame, yet it is kept.
+  FrameGraph first;
+  first.addPass<One>("write_history", Queue::Compute,
+                     [&](Builder& b, One& d) { d.history = b.write(b.persistent("history", desc), Access::StorageWriteCompute); },
+                     [&](const One& d, PassContext& pass) {
+                       fill->record(pass.commands(), pass.view(d.history), {kHistory, kHistory}, kSeed);
+                     });
+  run(first);
+  EXPECT_TRUE(resources_->persistentExists("history", desc));
+  const VkImage image = resources_->persistentImage("history");
+
+  // Frame 2 only copies it out.
+  FrameGraph second;
+  ImportedBuffer host;
+  host.buffer = readback->get();
+  host.desc = {readback->size()};
+  host.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  host.hasExit = true;
+  host.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
+  second.addPass<One>("read_history", Queue::Graphics,
+                      [&](Builder& b, One& d) {
+                        d.history = b.read(b.persistent("history", desc), Access::TransferSrc);
+                        d.target = b.write(b.importBuffer("readback", host), Access::TransferDst);
+                      },
+                      [&](const One& d, PassContext& pass) {
+                        VkBufferImageCopy region{};
+                        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                        region.imageExtent = {kHistory, kHistory, 1};
+                        state().vk.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.history),
+                                                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pass.buffer(d.target), 1,
+                                                          &region);
+                      });
+  run(second);
+  EXPECT_EQ(resources_->persistentImage("history"), image) << "the same image, not a new one";
+  const auto* words = reinterpret_cast<const uint32_t*>(readback->mapped());
+  for (uint32_t y = 0; y < kHistory; ++y) {
+    for (uint32_t x = 0; x < kHistory; ++x) {
+      const auto want = passes::fillPatternTexel(x, y, kSeed);
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(words[(y * kHistory + x) * 4 + c], want[c]) << x << "," << y;
+    }
+  }
 }
 
 }  // namespace

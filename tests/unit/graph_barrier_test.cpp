@@ -341,3 +341,44 @@ TEST(GraphOrder, ShuffledIndependentPassesGiveEquivalentPlans) {
 
 }  // namespace
 }  // namespace prism::graph
+
+namespace prism::graph {
+namespace {
+
+TEST_F(GraphBarriers, PersistentTextureRestsBetweenFrames) {
+  const auto desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16);
+  // Frame 1: nothing survives yet; the write is kept (it is visible next frame).
+  Texture history;
+  graph.addPass<Handles>("accumulate", Queue::Compute,
+                         [&](Builder& b, Handles& h) {
+                           history = b.persistent("history", desc);
+                           h.texture = b.write(history, Access::StorageWriteCompute);
+                         },
+                         kNoExecute);
+  compile();
+  const uint32_t r = graph.resourceOf(history);
+  ASSERT_EQ(graph.compiled().passes.size(), 1u);
+  EXPECT_EQ(imageBarriers("accumulate"),
+            (std::vector{expected(r, 0, 1, 0, 1, 0, 0, VK_IMAGE_LAYOUT_UNDEFINED, kCompute, kStorageWrite,
+                                  VK_IMAGE_LAYOUT_GENERAL)}));
+  EXPECT_EQ(imageBarriers(graph.compiled().exit),
+            (std::vector{expected(r, 0, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL, kCompute | kFragment,
+                                  kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
+  EXPECT_EQ(graph.compiled().resources[r].heap, kInvalidIndex) << "persistent textures are never aliased";
+
+  // Frame 2: it survived and rests readable; sampling it in compute needs no barrier.
+  graph.reset();
+  device.persistent.insert("history");
+  graph.addPass<Handles>("use", Queue::Compute,
+                         [&](Builder& b, Handles& h) {
+                           h.texture = b.read(b.persistent("history", desc), Access::SampledCompute);
+                           b.sideEffect();
+                         },
+                         kNoExecute);
+  compile();
+  EXPECT_TRUE(imageBarriers("use").empty());
+  EXPECT_TRUE(imageBarriers(graph.compiled().exit).empty());
+}
+
+}  // namespace
+}  // namespace prism::graph

@@ -96,7 +96,7 @@ void Planner::initialize(uint32_t r) {
     initial.layout = record.texture ? entry.layout : VK_IMAGE_LAYOUT_UNDEFINED;
     // What the host did last is what Prism's first use must wait for.
     initial.writeStage = entry.stage;
-    initial.writeAccess = entry.access;
+    initial.writeAccess = entry.access & kWriteAccessBits;
     initial.visibleStages = entry.stage;
     initial.visibleAccess = entry.access & ~kWriteAccessBits;
     initial.defined = true;
@@ -104,7 +104,7 @@ void Planner::initialize(uint32_t r) {
              device_.persistentExists(record.name, record.textureDesc)) {
     initial.layout = kPersistentRestState.layout;
     initial.writeStage = kPersistentRestState.stage;
-    initial.writeAccess = kPersistentRestState.access;
+    initial.writeAccess = 0;  // the rest state is reached by a barrier that made writes visible
     initial.visibleStages = kPersistentRestState.stage;
     initial.visibleAccess = kPersistentRestState.access;
     initial.defined = true;

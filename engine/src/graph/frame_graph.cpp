@@ -70,6 +70,38 @@ bool validTextureDesc(const TextureDesc& desc, std::string& why) {
   return true;
 }
 
+Texture importTexture(GraphState& graph, std::string_view name, const ImportedTexture& texture,
+                      const std::source_location& at) {
+  std::string why;
+  if (texture.image == VK_NULL_HANDLE || !validTextureDesc(texture.desc, why)) {
+    graph.addError("", name, at, texture.image == VK_NULL_HANDLE ? "imported image is null" : "bad texture description: " + why);
+    return {};
+  }
+  ResourceRecord record;
+  record.name = name;
+  record.kind = ResourceKind::Imported;
+  record.textureDesc = texture.desc;
+  record.importedTexture = texture;
+  record.declaredAt = at;
+  return {graph.resources[graph.addResource(std::move(record))].latestNode};
+}
+
+Buffer importBuffer(GraphState& graph, std::string_view name, const ImportedBuffer& buffer,
+                    const std::source_location& at) {
+  if (buffer.buffer == VK_NULL_HANDLE || buffer.desc.size == 0) {
+    graph.addError("", name, at, "imported buffer is null or empty");
+    return {};
+  }
+  ResourceRecord record;
+  record.name = name;
+  record.kind = ResourceKind::Imported;
+  record.texture = false;
+  record.bufferDesc = buffer.desc;
+  record.importedBuffer = buffer;
+  record.declaredAt = at;
+  return {graph.resources[graph.addResource(std::move(record))].latestNode};
+}
+
 // Adds one access of `pass` to the node behind `handle`; returns the new node for writes.
 uint32_t declareAccess(GraphState& graph, uint32_t pass, uint32_t node, bool texture, Access access,
                        Subresource range, AttachmentKind attachment, const std::source_location& at) {
@@ -267,33 +299,19 @@ Builder FrameGraph::beginPass(std::string_view name, Queue queue, std::unique_pt
 }
 
 Texture FrameGraph::importTexture(std::string_view name, const ImportedTexture& texture, std::source_location at) {
-  std::string why;
-  if (texture.image == VK_NULL_HANDLE || !detail::validTextureDesc(texture.desc, why)) {
-    state_->addError("", name, at, texture.image == VK_NULL_HANDLE ? "imported image is null" : "bad texture description: " + why);
-    return {};
-  }
-  ResourceRecord record;
-  record.name = name;
-  record.kind = ResourceKind::Imported;
-  record.textureDesc = texture.desc;
-  record.importedTexture = texture;
-  record.declaredAt = at;
-  return {state_->resources[state_->addResource(std::move(record))].latestNode};
+  return detail::importTexture(*state_, name, texture, at);
 }
 
 Buffer FrameGraph::importBuffer(std::string_view name, const ImportedBuffer& buffer, std::source_location at) {
-  if (buffer.buffer == VK_NULL_HANDLE || buffer.desc.size == 0) {
-    state_->addError("", name, at, "imported buffer is null or empty");
-    return {};
-  }
-  ResourceRecord record;
-  record.name = name;
-  record.kind = ResourceKind::Imported;
-  record.texture = false;
-  record.bufferDesc = buffer.desc;
-  record.importedBuffer = buffer;
-  record.declaredAt = at;
-  return {state_->resources[state_->addResource(std::move(record))].latestNode};
+  return detail::importBuffer(*state_, name, buffer, at);
+}
+
+Texture Builder::importTexture(std::string_view name, const ImportedTexture& texture, Location at) {
+  return detail::importTexture(graph_, name, texture, at);
+}
+
+Buffer Builder::importBuffer(std::string_view name, const ImportedBuffer& buffer, Location at) {
+  return detail::importBuffer(graph_, name, buffer, at);
 }
 
 const CompiledGraph& FrameGraph::compiled() const { return state_->compiled; }

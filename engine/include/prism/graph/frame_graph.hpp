@@ -82,6 +82,11 @@ class Builder {
 
   Texture create(std::string_view name, const TextureDesc& desc, Location at = Location::current());
   Buffer create(std::string_view name, const BufferDesc& desc, Location at = Location::current());
+  // Host resources, as FrameGraph::importTexture/importBuffer (for passes that bring
+  // their own inputs).
+  Texture importTexture(std::string_view name, const ImportedTexture& texture, Location at = Location::current());
+  Buffer importBuffer(std::string_view name, const ImportedBuffer& buffer, Location at = Location::current());
+
   // A texture kept across frames by name ("history"); never aliased.
   Texture persistent(std::string_view name, const TextureDesc& desc,
                      Location at = Location::current());
