@@ -74,11 +74,10 @@ int main(int argc, char** argv) {
   auto context = prism::Context::createHeadless(contextOptions);
   if (!context) return fail(context.error().message);
   const prism::DeviceInfo& device = context->deviceInfo();
-  std::fprintf(stderr, "prism-smoke: device %s (%s %s)\n", device.name.c_str(),
-               device.driverName.c_str(), device.driverInfo.c_str());
+  std::fprintf(stderr, "prism-smoke: device %s (%s %s)\n", device.name.c_str(), device.driverName.c_str(),
+               device.driverInfo.c_str());
 
-  const auto image =
-      prism::passes::drawDebugTriangle(context->state(), {options->size, options->size});
+  const auto image = prism::passes::drawDebugTriangle(context->state(), {options->size, options->size});
   if (!image) return fail(image.error().message);
   const prism::ValidationReport report = context->validationReport();
   for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());

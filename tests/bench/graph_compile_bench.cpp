@@ -19,13 +19,14 @@ void declareLinear(FrameGraph& graph, int passes) {
   Texture previous;
   for (int i = 0; i < passes; ++i) {
     previous = graph
-                   .addPass<One>("linear", Queue::Compute,
-                                 [&](Builder& b, One& d) {
-                                   if (previous.valid()) (void)b.read(previous, Access::SampledCompute);
-                                   d.out = b.write(b.create("t", kDesc), Access::StorageWriteCompute);
-                                   if (i + 1 == passes) b.sideEffect();
-                                 },
-                                 kNoExecute)
+                   .addPass<One>(
+                       "linear", Queue::Compute,
+                       [&](Builder& b, One& d) {
+                         if (previous.valid()) (void)b.read(previous, Access::SampledCompute);
+                         d.out = b.write(b.create("t", kDesc), Access::StorageWriteCompute);
+                         if (i + 1 == passes) b.sideEffect();
+                       },
+                       kNoExecute)
                    .out;
   }
 }
@@ -37,14 +38,15 @@ void declareDiamonds(FrameGraph& graph, int passes) {
   for (int i = 0; i + 3 < passes || i == 0; i += 4) {
     auto pass = [&](std::initializer_list<Texture> reads) {
       return graph
-          .addPass<One>("diamond", Queue::Compute,
-                        [&](Builder& b, One& d) {
-                          for (Texture t : reads) {
-                            if (t.valid()) (void)b.read(t, Access::SampledCompute);
-                          }
-                          d.out = b.write(b.create("t", kDesc), Access::StorageWriteCompute);
-                        },
-                        kNoExecute)
+          .addPass<One>(
+              "diamond", Queue::Compute,
+              [&](Builder& b, One& d) {
+                for (Texture t : reads) {
+                  if (t.valid()) (void)b.read(t, Access::SampledCompute);
+                }
+                d.out = b.write(b.create("t", kDesc), Access::StorageWriteCompute);
+              },
+              kNoExecute)
           .out;
     };
     const Texture top = pass({input});
@@ -52,12 +54,13 @@ void declareDiamonds(FrameGraph& graph, int passes) {
     const Texture right = pass({top});
     input = pass({left, right});
   }
-  graph.addPass<One>("present", Queue::Graphics,
-                     [&](Builder& b, One&) {
-                       (void)b.read(input, Access::SampledFragment);
-                       b.sideEffect();
-                     },
-                     kNoExecute);
+  graph.addPass<One>(
+      "present", Queue::Graphics,
+      [&](Builder& b, One&) {
+        (void)b.read(input, Access::SampledFragment);
+        b.sideEffect();
+      },
+      kNoExecute);
 }
 
 template <void (*Declare)(FrameGraph&, int)>
@@ -88,12 +91,24 @@ void declareAndCompile(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 
-BENCHMARK(compileOnly<declareLinear>)->Name("compile/linear")->RangeMultiplier(10)->Range(10, 10000)
-    ->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
-BENCHMARK(compileOnly<declareDiamonds>)->Name("compile/diamond")->RangeMultiplier(10)->Range(10, 10000)
-    ->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
-BENCHMARK(declareAndCompile<declareLinear>)->Name("declare+compile/linear")->RangeMultiplier(10)
-    ->Range(10, 10000)->Unit(benchmark::kMicrosecond)->Complexity(benchmark::oN);
+BENCHMARK(compileOnly<declareLinear>)
+    ->Name("compile/linear")
+    ->RangeMultiplier(10)
+    ->Range(10, 10000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity(benchmark::oN);
+BENCHMARK(compileOnly<declareDiamonds>)
+    ->Name("compile/diamond")
+    ->RangeMultiplier(10)
+    ->Range(10, 10000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity(benchmark::oN);
+BENCHMARK(declareAndCompile<declareLinear>)
+    ->Name("declare+compile/linear")
+    ->RangeMultiplier(10)
+    ->Range(10, 10000)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity(benchmark::oN);
 
 }  // namespace
 }  // namespace prism::graph

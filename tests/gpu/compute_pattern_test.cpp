@@ -11,8 +11,7 @@ namespace {
 
 class ComputePattern : public test::GpuTest {};
 
-constexpr vk::ImageState kStorageWrite{VK_IMAGE_LAYOUT_GENERAL,
-                                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+constexpr vk::ImageState kStorageWrite{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                        VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
 
 TEST_F(ComputePattern, StorageImageReadbackMatchesExactly) {

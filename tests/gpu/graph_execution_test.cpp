@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "gpu_fixture.hpp"
-#include "prism/graph/frame_graph.hpp"
 #include "passes/fill_pattern.hpp"
+#include "prism/graph/frame_graph.hpp"
 #include "prism/graph/graph_resources.hpp"
 #include "try.hpp"
 #include "vk/commands.hpp"
@@ -18,8 +18,8 @@ namespace prism::graph {
 namespace {
 
 constexpr uint32_t kSize = 32;
-constexpr uint32_t kMips = 6;        // 32 .. 1
-constexpr uint32_t kShownMip = 2;    // drawn at its own size: 8 x 8
+constexpr uint32_t kMips = 6;      // 32 .. 1
+constexpr uint32_t kShownMip = 2;  // drawn at its own size: 8 x 8
 constexpr uint32_t kShownSize = kSize >> kShownMip;
 constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
@@ -31,7 +31,8 @@ std::vector<std::vector<Texel>> referenceChain() {
   chain[0].resize(kSize * kSize);
   for (uint32_t y = 0; y < kSize; ++y) {
     for (uint32_t x = 0; x < kSize; ++x) {
-      chain[0][y * kSize + x] = {float(x) / kSize, float(y) / kSize, float(x + y) / kSize, float(kSize) / kSize};
+      chain[0][y * kSize + x] = {float(x) / kSize, float(y) / kSize, float(x + y) / kSize,
+                                 float(kSize) / kSize};
     }
   }
   for (uint32_t mip = 1; mip < kMips; ++mip) {
@@ -63,36 +64,43 @@ struct Pipelines {
 
   static Result<Pipelines> create(Context::State& state) {
     Pipelines p;
-    const VkDescriptorSetLayoutBinding storage{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT};
+    const VkDescriptorSetLayoutBinding storage{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
+                                               VK_SHADER_STAGE_COMPUTE_BIT};
     const VkDescriptorSetLayoutBinding downsample[] = {
         {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT}};
     const VkDescriptorSetLayoutBinding show{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                             VK_SHADER_STAGE_FRAGMENT_BIT};
-    PRISM_TRY_ASSIGN(p.storageLayout, vk::createDescriptorSetLayout(state, {&storage, 1}, "test.storage_layout"));
-    PRISM_TRY_ASSIGN(p.downsampleLayout, vk::createDescriptorSetLayout(state, downsample, "test.downsample_layout"));
+    PRISM_TRY_ASSIGN(p.storageLayout,
+                     vk::createDescriptorSetLayout(state, {&storage, 1}, "test.storage_layout"));
+    PRISM_TRY_ASSIGN(p.downsampleLayout,
+                     vk::createDescriptorSetLayout(state, downsample, "test.downsample_layout"));
     PRISM_TRY_ASSIGN(p.showLayout, vk::createDescriptorSetLayout(state, {&show, 1}, "test.show_layout"));
     const VkDescriptorSetLayout storageSet = p.storageLayout.get(), downsampleSet = p.downsampleLayout.get(),
                                 showSet = p.showLayout.get();
     const VkPushConstantRange lod{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(float)};
-    PRISM_TRY_ASSIGN(p.gradientLayout, vk::createPipelineLayout(state, {&storageSet, 1}, {}, "test.gradient"));
+    PRISM_TRY_ASSIGN(p.gradientLayout,
+                     vk::createPipelineLayout(state, {&storageSet, 1}, {}, "test.gradient"));
     PRISM_TRY_ASSIGN(p.downsamplePipelineLayout,
                      vk::createPipelineLayout(state, {&downsampleSet, 1}, {}, "test.downsample"));
-    PRISM_TRY_ASSIGN(p.showPipelineLayout, vk::createPipelineLayout(state, {&showSet, 1}, {&lod, 1}, "test.show"));
-    PRISM_TRY_ASSIGN(p.gradient, vk::createComputePipeline(state, p.gradientLayout.get(), "test_gradient.comp",
-                                                           "test.gradient"));
+    PRISM_TRY_ASSIGN(p.showPipelineLayout,
+                     vk::createPipelineLayout(state, {&showSet, 1}, {&lod, 1}, "test.show"));
+    PRISM_TRY_ASSIGN(p.gradient, vk::createComputePipeline(state, p.gradientLayout.get(),
+                                                           "test_gradient.comp", "test.gradient"));
     PRISM_TRY_ASSIGN(p.downsample, vk::createComputePipeline(state, p.downsamplePipelineLayout.get(),
                                                              "test_downsample.comp", "test.downsample"));
     vk::GraphicsPipelineDesc showDesc;
     showDesc.vertexShader = "fullscreen.vert";
     showDesc.fragmentShader = "test_show_mip.frag";
     showDesc.colorFormats = {kFormat};
-    PRISM_TRY_ASSIGN(p.show, vk::createGraphicsPipeline(state, p.showPipelineLayout.get(), showDesc, "test.show"));
+    PRISM_TRY_ASSIGN(p.show,
+                     vk::createGraphicsPipeline(state, p.showPipelineLayout.get(), showDesc, "test.show"));
 
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMips},
                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMips}};
     PRISM_TRY_ASSIGN(p.pool, vk::createDescriptorPool(state, kMips + 1, sizes, "test.pool"));
-    PRISM_TRY_ASSIGN(p.gradientSet, vk::allocateDescriptorSet(state, p.pool.get(), storageSet, "test.gradient"));
+    PRISM_TRY_ASSIGN(p.gradientSet,
+                     vk::allocateDescriptorSet(state, p.pool.get(), storageSet, "test.gradient"));
     PRISM_TRY_ASSIGN(p.showSet, vk::allocateDescriptorSet(state, p.pool.get(), showSet, "test.show"));
     for (uint32_t mip = 1; mip < kMips; ++mip) {
       PRISM_TRY_ASSIGN(VkDescriptorSet set,
@@ -102,7 +110,8 @@ struct Pipelines {
     VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sampler.magFilter = sampler.minFilter = VK_FILTER_NEAREST;
     sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    sampler.addressModeU = sampler.addressModeV = sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    sampler.addressModeU = sampler.addressModeV = sampler.addressModeW =
+        VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     sampler.maxLod = VK_LOD_CLAMP_NONE;
     PRISM_TRY_ASSIGN(p.nearest, vk::createSampler(state, sampler, "test.nearest"));
     return p;
@@ -128,47 +137,49 @@ void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, 
   };
   const Texture mip0 =
       graph
-          .addPass<Chain>("gradient", Queue::Compute,
-                          [&](Builder& b, Chain& d) {
-                            d.texture = b.create("chain", TextureDesc::image2D(kFormat, kSize, kSize, kMips));
-                            d.texture = b.write(d.texture, Access::StorageWriteCompute, Subresource::mip(0));
-                          },
-                          [&state, &p](const Chain& d, PassContext& pass) {
-                            writeImage(state, p.gradientSet, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                                       pass.view(d.texture, Subresource::mip(0)), VK_NULL_HANDLE,
-                                       VK_IMAGE_LAYOUT_GENERAL);
-                            state.vk.vkCmdBindPipeline(pass.commands(), VK_PIPELINE_BIND_POINT_COMPUTE, p.gradient.get());
-                            state.vk.vkCmdBindDescriptorSets(pass.commands(), VK_PIPELINE_BIND_POINT_COMPUTE,
-                                                             p.gradientLayout.get(), 0, 1, &p.gradientSet, 0, nullptr);
-                            state.vk.vkCmdDispatch(pass.commands(), kSize / 8, kSize / 8, 1);
-                          })
+          .addPass<Chain>(
+              "gradient", Queue::Compute,
+              [&](Builder& b, Chain& d) {
+                d.texture = b.create("chain", TextureDesc::image2D(kFormat, kSize, kSize, kMips));
+                d.texture = b.write(d.texture, Access::StorageWriteCompute, Subresource::mip(0));
+              },
+              [&state, &p](const Chain& d, PassContext& pass) {
+                writeImage(state, p.gradientSet, 0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                           pass.view(d.texture, Subresource::mip(0)), VK_NULL_HANDLE,
+                           VK_IMAGE_LAYOUT_GENERAL);
+                state.vk.vkCmdBindPipeline(pass.commands(), VK_PIPELINE_BIND_POINT_COMPUTE, p.gradient.get());
+                state.vk.vkCmdBindDescriptorSets(pass.commands(), VK_PIPELINE_BIND_POINT_COMPUTE,
+                                                 p.gradientLayout.get(), 0, 1, &p.gradientSet, 0, nullptr);
+                state.vk.vkCmdDispatch(pass.commands(), kSize / 8, kSize / 8, 1);
+              })
           .texture;
 
   Texture chain = mip0;
   for (uint32_t mip = 1; mip < kMips; ++mip) {
-    chain = graph
-                .addPass<Chain>("downsample" + std::to_string(mip), Queue::Compute,
-                                [&](Builder& b, Chain& d) {
-                                  d.texture = b.read(chain, Access::SampledCompute, Subresource::mip(mip - 1));
-                                  d.texture = b.write(d.texture, Access::StorageWriteCompute, Subresource::mip(mip));
-                                },
-                                [&state, &p, mip](const Chain& d, PassContext& pass) {
-                                  const VkDescriptorSet set = p.downsampleSets[mip - 1];
-                                  writeImage(state, set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                             pass.view(d.texture, Subresource::mip(mip - 1)), p.nearest.get(),
-                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-                                  writeImage(state, set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                                             pass.view(d.texture, Subresource::mip(mip)), VK_NULL_HANDLE,
-                                             VK_IMAGE_LAYOUT_GENERAL);
-                                  const uint32_t groups = std::max(1u, (kSize >> mip) / 8 + ((kSize >> mip) % 8 != 0));
-                                  state.vk.vkCmdBindPipeline(pass.commands(), VK_PIPELINE_BIND_POINT_COMPUTE,
-                                                             p.downsample.get());
-                                  state.vk.vkCmdBindDescriptorSets(pass.commands(), VK_PIPELINE_BIND_POINT_COMPUTE,
-                                                                   p.downsamplePipelineLayout.get(), 0, 1, &set, 0,
-                                                                   nullptr);
-                                  state.vk.vkCmdDispatch(pass.commands(), groups, groups, 1);
-                                })
-                .texture;
+    chain =
+        graph
+            .addPass<Chain>(
+                "downsample" + std::to_string(mip), Queue::Compute,
+                [&](Builder& b, Chain& d) {
+                  d.texture = b.read(chain, Access::SampledCompute, Subresource::mip(mip - 1));
+                  d.texture = b.write(d.texture, Access::StorageWriteCompute, Subresource::mip(mip));
+                },
+                [&state, &p, mip](const Chain& d, PassContext& pass) {
+                  const VkDescriptorSet set = p.downsampleSets[mip - 1];
+                  writeImage(state, set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                             pass.view(d.texture, Subresource::mip(mip - 1)), p.nearest.get(),
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+                  writeImage(state, set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                             pass.view(d.texture, Subresource::mip(mip)), VK_NULL_HANDLE,
+                             VK_IMAGE_LAYOUT_GENERAL);
+                  const uint32_t groups = std::max(1u, (kSize >> mip) / 8 + ((kSize >> mip) % 8 != 0));
+                  state.vk.vkCmdBindPipeline(pass.commands(), VK_PIPELINE_BIND_POINT_COMPUTE,
+                                             p.downsample.get());
+                  state.vk.vkCmdBindDescriptorSets(pass.commands(), VK_PIPELINE_BIND_POINT_COMPUTE,
+                                                   p.downsamplePipelineLayout.get(), 0, 1, &set, 0, nullptr);
+                  state.vk.vkCmdDispatch(pass.commands(), groups, groups, 1);
+                })
+            .texture;
   }
 
   struct Show {
@@ -189,9 +200,10 @@ void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, 
         const VkRect2D scissor{{0, 0}, {kShownSize, kShownSize}};
         const VkCommandBuffer cmd = pass.commands();
         state.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.show.get());
-        state.vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.showPipelineLayout.get(), 0, 1,
-                                         &p.showSet, 0, nullptr);
-        state.vk.vkCmdPushConstants(cmd, p.showPipelineLayout.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(lod), &lod);
+        state.vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.showPipelineLayout.get(), 0,
+                                         1, &p.showSet, 0, nullptr);
+        state.vk.vkCmdPushConstants(cmd, p.showPipelineLayout.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                    sizeof(lod), &lod);
         state.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
         state.vk.vkCmdSetScissor(cmd, 0, 1, &scissor);
         state.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
@@ -218,8 +230,9 @@ void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, 
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {kShownSize, kShownSize, 1};
-        state.vk.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.picture), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                        pass.buffer(d.target), 1, &region);
+        state.vk.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.picture),
+                                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pass.buffer(d.target), 1,
+                                        &region);
       });
 }
 
@@ -230,8 +243,9 @@ class GraphExecution : public test::GpuTest {
     auto pipelines = Pipelines::create(state());
     ASSERT_TRUE(pipelines.ok()) << pipelines.error().message;
     pipelines_ = std::make_unique<Pipelines>(std::move(pipelines).value());
-    auto readback = vk::createBuffer(state(), {kShownSize * kShownSize * sizeof(Texel), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                               vk::MemoryUsage::Readback},
+    auto readback = vk::createBuffer(state(),
+                                     {kShownSize * kShownSize * sizeof(Texel),
+                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
                                      "test.readback");
     ASSERT_TRUE(readback.ok()) << readback.error().message;
     readback_ = std::move(readback).value();
@@ -254,9 +268,8 @@ class GraphExecution : public test::GpuTest {
       return {};
     }
     Status executed;
-    const Status submitted = vk::submitOneShot(state(), "test.frame", [&](VkCommandBuffer cmd) {
-      executed = graph.execute(*resources_, cmd);
-    });
+    const Status submitted = vk::submitOneShot(
+        state(), "test.frame", [&](VkCommandBuffer cmd) { executed = graph.execute(*resources_, cmd); });
     EXPECT_TRUE(executed.ok()) << executed.error().message;
     EXPECT_TRUE(submitted.ok()) << submitted.error().message;
     std::vector<Texel> picture(kShownSize * kShownSize);
@@ -313,9 +326,9 @@ TEST_F(GraphExecution, PersistentTextureKeepsItsContentAcrossFrames) {
   const auto desc = TextureDesc::image2D(VK_FORMAT_R32G32B32A32_UINT, kHistory, kHistory);
   auto fill = passes::FillPattern::create(state());
   ASSERT_TRUE(fill.ok()) << fill.error().message;
-  auto readback = vk::createBuffer(state(), {kHistory * kHistory * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                             vk::MemoryUsage::Readback},
-                                   "test.history_readback");
+  auto readback = vk::createBuffer(
+      state(), {kHistory * kHistory * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
+      "test.history_readback");
   ASSERT_TRUE(readback.ok());
   std::memset(readback->mapped(), 0, readback->size());
   struct One {
@@ -333,11 +346,14 @@ TEST_F(GraphExecution, PersistentTextureKeepsItsContentAcrossFrames) {
 
   // Frame 1 writes the history; nothing reads it this frame, yet it is kept.
   FrameGraph first;
-  first.addPass<One>("write_history", Queue::Compute,
-                     [&](Builder& b, One& d) { d.history = b.write(b.persistent("history", desc), Access::StorageWriteCompute); },
-                     [&](const One& d, PassContext& pass) {
-                       fill->record(pass.commands(), pass.view(d.history), {kHistory, kHistory}, kSeed);
-                     });
+  first.addPass<One>(
+      "write_history", Queue::Compute,
+      [&](Builder& b, One& d) {
+        d.history = b.write(b.persistent("history", desc), Access::StorageWriteCompute);
+      },
+      [&](const One& d, PassContext& pass) {
+        fill->record(pass.commands(), pass.view(d.history), {kHistory, kHistory}, kSeed);
+      });
   run(first);
   EXPECT_TRUE(resources_->persistentExists("history", desc));
   const VkImage image = resources_->persistentImage("history");
@@ -350,19 +366,20 @@ TEST_F(GraphExecution, PersistentTextureKeepsItsContentAcrossFrames) {
   host.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   host.hasExit = true;
   host.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-  second.addPass<One>("read_history", Queue::Graphics,
-                      [&](Builder& b, One& d) {
-                        d.history = b.read(b.persistent("history", desc), Access::TransferSrc);
-                        d.target = b.write(b.importBuffer("readback", host), Access::TransferDst);
-                      },
-                      [&](const One& d, PassContext& pass) {
-                        VkBufferImageCopy region{};
-                        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                        region.imageExtent = {kHistory, kHistory, 1};
-                        state().vk.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.history),
-                                                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pass.buffer(d.target), 1,
-                                                          &region);
-                      });
+  second.addPass<One>(
+      "read_history", Queue::Graphics,
+      [&](Builder& b, One& d) {
+        d.history = b.read(b.persistent("history", desc), Access::TransferSrc);
+        d.target = b.write(b.importBuffer("readback", host), Access::TransferDst);
+      },
+      [&](const One& d, PassContext& pass) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {kHistory, kHistory, 1};
+        state().vk.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.history),
+                                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pass.buffer(d.target), 1,
+                                          &region);
+      });
   run(second);
   EXPECT_EQ(resources_->persistentImage("history"), image) << "the same image, not a new one";
   const auto* words = reinterpret_cast<const uint32_t*>(readback->mapped());

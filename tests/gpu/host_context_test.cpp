@@ -25,8 +25,7 @@ class HostEngine : public ::testing::Test {
     test::pinLavapipeEnvironment();
     ASSERT_TRUE(vk_.loadLoader(&::vkGetInstanceProcAddr).ok());
     const char* layers[] = {"VK_LAYER_KHRONOS_validation"};
-    const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME,
-                                VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME};
+    const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME};
     const VkValidationFeatureEnableEXT sync = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
     VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
     features.enabledValidationFeatureCount = 1;
@@ -139,9 +138,9 @@ TEST_F(HostEngine, PrismRecordsIntoTheHostsCommandBuffer) {
   ASSERT_TRUE(image.ok()) << image.error().message;
   auto view = vk::createImageView(state, *image, "host_test.pattern.view");
   ASSERT_TRUE(view.ok());
-  auto readback = vk::createBuffer(state, {kSize * kSize * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                           vk::MemoryUsage::Readback},
-                                   "host_test.readback");
+  auto readback = vk::createBuffer(
+      state, {kSize * kSize * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
+      "host_test.readback");
   ASSERT_TRUE(readback.ok()) << readback.error().message;
   auto fill = passes::FillPattern::create(state);
   ASSERT_TRUE(fill.ok()) << fill.error().message;
@@ -158,8 +157,8 @@ TEST_F(HostEngine, PrismRecordsIntoTheHostsCommandBuffer) {
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {kSize, kSize, 1};
-  vk_.vkCmdCopyImageToBuffer(commands_, image->get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                             readback->get(), 1, &region);
+  vk_.vkCmdCopyImageToBuffer(commands_, image->get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback->get(),
+                             1, &region);
   vk::transferToHostBarrier(state, commands_);
   ASSERT_EQ(vk_.vkEndCommandBuffer(commands_), VK_SUCCESS);
   submitAndWait();

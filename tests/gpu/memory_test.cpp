@@ -15,9 +15,9 @@ TEST_F(DeviceMemoryTest, SmallBuffersShareOneBlock) {
   const size_t blocksBefore = state().memory->blockCount();
   std::vector<vk::Buffer> buffers;
   for (int i = 0; i < 200; ++i) {
-    auto buffer = vk::createBuffer(state(), {1000 + VkDeviceSize(i), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                             vk::MemoryUsage::DeviceLocal},
-                                   "test.small_buffer");
+    auto buffer = vk::createBuffer(
+        state(), {1000 + VkDeviceSize(i), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::DeviceLocal},
+        "test.small_buffer");
     ASSERT_TRUE(buffer.ok()) << buffer.error().message;
     buffers.push_back(std::move(buffer).value());
   }

@@ -28,8 +28,7 @@ TEST_F(Transfer, UploadThenReadBackEveryMipAndLayer) {
   desc.extent = {8, 4, 1};
   desc.mipLevels = 3;
   desc.arrayLayers = 2;
-  desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-               VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   auto image = vk::createImage(state(), desc, "test.transfer");
   ASSERT_TRUE(image.ok()) << image.error().message;
   for (uint32_t layer = 0; layer < 2; ++layer) {

@@ -52,8 +52,8 @@ TEST_F(Triangle, CoverageMatchesTheEdgeFunctions) {
   for (uint32_t y = 0; y < kHeight; ++y) {
     for (uint32_t x = 0; x < kWidth; ++x) {
       const Point center{x + 0.5, y + 0.5};
-      const double distance = std::min({edgeDistance(a, b, c, center), edgeDistance(b, c, a, center),
-                                         edgeDistance(c, a, b, center)});
+      const double distance = std::min(
+          {edgeDistance(a, b, c, center), edgeDistance(b, c, a, center), edgeDistance(c, a, b, center)});
       if (std::abs(distance) < 0.01) continue;  // on an edge: the fill rule decides
       const bool covered = distance > 0;
       (covered ? inside : outside)++;

@@ -21,9 +21,9 @@ TEST_F(ValidationFixture, MissingBarrierIsReported) {
   ASSERT_TRUE(image.ok()) << image.error().message;
   auto view = vk::createImageView(state(), *image, "test.hazard_image.view");
   ASSERT_TRUE(view.ok());
-  auto buffer = vk::createBuffer(state(), {kSize * kSize * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                           vk::MemoryUsage::Readback},
-                                 "test.hazard_readback");
+  auto buffer = vk::createBuffer(
+      state(), {kSize * kSize * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
+      "test.hazard_readback");
   ASSERT_TRUE(buffer.ok());
   auto fill = passes::FillPattern::create(state());
   ASSERT_TRUE(fill.ok());
@@ -37,8 +37,7 @@ TEST_F(ValidationFixture, MissingBarrierIsReported) {
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {kSize, kSize, 1};
-    state().vk.vkCmdCopyImageToBuffer(cmd, image->get(), VK_IMAGE_LAYOUT_GENERAL, buffer->get(), 1,
-                                      &region);
+    state().vk.vkCmdCopyImageToBuffer(cmd, image->get(), VK_IMAGE_LAYOUT_GENERAL, buffer->get(), 1, &region);
   });
   ASSERT_TRUE(submitted.ok()) << submitted.error().message;
 

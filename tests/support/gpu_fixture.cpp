@@ -12,8 +12,8 @@ void pinLavapipeEnvironment() {
   setenv("XDG_RUNTIME_DIR", PRISM_XDG_RUNTIME_DIR, 0);
   setenv("VK_ICD_FILENAMES", PRISM_LAVAPIPE_ICD, 0);
   setenv("PRISM_DEVICE", "lavapipe", 0);
-  setenv("LP_NATIVE_VECTOR_WIDTH", "256", 0);       // one vector width: bit-identical output
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);   // no state carried between runs
+  setenv("LP_NATIVE_VECTOR_WIDTH", "256", 0);      // one vector width: bit-identical output
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);  // no state carried between runs
 }
 
 std::unique_ptr<Context> GpuTest::context_;
@@ -26,8 +26,8 @@ void GpuTest::SetUpTestSuite() {
   ASSERT_TRUE(created.ok()) << created.error().message;
   context_ = std::make_unique<Context>(std::move(created).value());
   const DeviceInfo& info = context_->deviceInfo();
-  std::cout << "[ prism    ] device: " << info.name << " (" << info.driverName << ", "
-            << info.driverInfo << ")\n";
+  std::cout << "[ prism    ] device: " << info.name << " (" << info.driverName << ", " << info.driverInfo
+            << ")\n";
 }
 
 void GpuTest::TearDownTestSuite() {

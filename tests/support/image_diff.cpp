@@ -32,9 +32,8 @@ std::string testOutputDir() {
     return ::testing::AssertionSuccess();
   }
   if (!fs::exists(goldenPath)) {
-    return ::testing::AssertionFailure()
-           << "no golden " << goldenPath << "; review " << actualPath
-           << " and run with PRISM_UPDATE_GOLDENS=1 to accept it";
+    return ::testing::AssertionFailure() << "no golden " << goldenPath << "; review " << actualPath
+                                         << " and run with PRISM_UPDATE_GOLDENS=1 to accept it";
   }
 
   OIIO::ImageBuf actualBuffer(actualPath.string());
@@ -46,22 +45,20 @@ std::string testOutputDir() {
   const OIIO::ImageSpec& g = goldenBuffer.spec();
   if (a.width != g.width || a.height != g.height || a.nchannels != g.nchannels) {
     return ::testing::AssertionFailure()
-           << name << ": actual is " << a.width << "x" << a.height << "x" << a.nchannels
-           << ", golden is " << g.width << "x" << g.height << "x" << g.nchannels << " (actual at "
-           << actualPath << ")";
+           << name << ": actual is " << a.width << "x" << a.height << "x" << a.nchannels << ", golden is "
+           << g.width << "x" << g.height << "x" << g.nchannels << " (actual at " << actualPath << ")";
   }
 
-  const auto result = OIIO::ImageBufAlgo::compare(actualBuffer, goldenBuffer, thresholds.fail,
-                                                  thresholds.fail);
+  const auto result =
+      OIIO::ImageBufAlgo::compare(actualBuffer, goldenBuffer, thresholds.fail, thresholds.fail);
   const double pixels = double(a.width) * a.height;
   const double failedFraction = double(result.nfail) / pixels;
-  const bool pass = result.maxerror <= thresholds.hardFail &&
-                    failedFraction <= thresholds.failFraction &&
+  const bool pass = result.maxerror <= thresholds.hardFail && failedFraction <= thresholds.failFraction &&
                     result.rms_error <= thresholds.maxRms;
   std::ostringstream summary;
-  summary << name << ": max error " << result.maxerror << " at (" << result.maxx << ", "
-          << result.maxy << "), " << result.nfail << " pixels over " << thresholds.fail << " ("
-          << failedFraction * 100.0 << "%), rms " << result.rms_error;
+  summary << name << ": max error " << result.maxerror << " at (" << result.maxx << ", " << result.maxy
+          << "), " << result.nfail << " pixels over " << thresholds.fail << " (" << failedFraction * 100.0
+          << "%), rms " << result.rms_error;
   if (pass) return ::testing::AssertionSuccess() << summary.str();
 
   OIIO::ImageBuf difference = OIIO::ImageBufAlgo::absdiff(actualBuffer, goldenBuffer);
@@ -69,8 +66,8 @@ std::string testOutputDir() {
   const int rgb[] = {0, 1, 2};  // alpha differences would make the picture transparent
   difference = OIIO::ImageBufAlgo::channels(difference, 3, rgb);
   difference.write(diffPath.string());
-  return ::testing::AssertionFailure() << summary.str() << "\n  actual:     " << actualPath
-                                       << "\n  difference: " << diffPath << " (x16)";
+  return ::testing::AssertionFailure()
+         << summary.str() << "\n  actual:     " << actualPath << "\n  difference: " << diffPath << " (x16)";
 }
 
 }  // namespace prism::test

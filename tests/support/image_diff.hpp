@@ -15,10 +15,10 @@ namespace prism::test {
 // Errors are in encoded [0, 1] units (1/255 is one 8-bit step). Defaults follow
 // OpenImageIO's testsuite: fail 0.004, 0.02% of pixels may exceed it, hard fail 0.012.
 struct DiffThresholds {
-  float fail = 0.004f;          // a pixel counts as failing above this error
-  float failFraction = 0.0002f; // fraction of pixels allowed to fail
-  float hardFail = 0.012f;      // no pixel may exceed this
-  float maxRms = 0.002f;        // root-mean-square error over all channels
+  float fail = 0.004f;           // a pixel counts as failing above this error
+  float failFraction = 0.0002f;  // fraction of pixels allowed to fail
+  float hardFail = 0.012f;       // no pixel may exceed this
+  float maxRms = 0.002f;         // root-mean-square error over all channels
 };
 
 ::testing::AssertionResult matchesGolden(const ImageRgba32f& actual, const std::string& name,

@@ -23,7 +23,8 @@ VkMemoryRequirements MockGraphDevice::bufferRequirements(const graph::BufferDesc
 
 VkFormatFeatureFlags MockGraphDevice::formatFeatures(VkFormat format) const {
   VkFormatFeatureFlags all = VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT |
-                             VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                             VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
+                             VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT |
                              VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
   if (format == VK_FORMAT_R8G8B8A8_SRGB) all &= ~VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT;
   return all;

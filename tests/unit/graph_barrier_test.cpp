@@ -45,38 +45,44 @@ class GraphBarriers : public ::testing::Test {
     return {all.begin() + pass.imageBarriers.first,
             all.begin() + pass.imageBarriers.first + pass.imageBarriers.count};
   }
-  std::vector<ImageBarrierPlan> imageBarriers(std::string_view pass) const { return imageBarriers(planOf(pass)); }
+  std::vector<ImageBarrierPlan> imageBarriers(std::string_view pass) const {
+    return imageBarriers(planOf(pass));
+  }
 
   // A pass that writes `range` of `texture` with `access` (creating the texture if invalid).
   Texture writer(const std::string& name, Texture texture, Access access, Subresource range,
                  const TextureDesc& desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 64, 64, 4)) {
     return graph
-        .addPass<Handles>(name, Queue::Compute,
-                          [&](Builder& b, Handles& h) {
-                            h.texture = texture.valid() ? texture : b.create(name + ".out", desc);
-                            h.texture = b.write(h.texture, access, range);
-                          },
-                          kNoExecute)
+        .addPass<Handles>(
+            name, Queue::Compute,
+            [&](Builder& b, Handles& h) {
+              h.texture = texture.valid() ? texture : b.create(name + ".out", desc);
+              h.texture = b.write(h.texture, access, range);
+            },
+            kNoExecute)
         .texture;
   }
 
   void sideEffectReader(const std::string& name, Texture texture, Access access, Subresource range) {
-    graph.addPass<Handles>(name, Queue::Graphics,
-                           [&](Builder& b, Handles& h) {
-                             h.texture = b.read(texture, access, range);
-                             b.sideEffect();
-                           },
-                           kNoExecute);
+    graph.addPass<Handles>(
+        name, Queue::Graphics,
+        [&](Builder& b, Handles& h) {
+          h.texture = b.read(texture, access, range);
+          b.sideEffect();
+        },
+        kNoExecute);
   }
 
   FrameGraph graph;
   test::MockGraphDevice device;
 };
 
-ImageBarrierPlan expected(uint32_t resource, uint32_t baseMip, uint32_t mips, uint32_t baseLayer, uint32_t layers,
-                          VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkImageLayout oldLayout,
-                          VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess, VkImageLayout newLayout) {
-  return {resource, baseMip, mips, baseLayer, layers, srcStage, dstStage, srcAccess, dstAccess, oldLayout, newLayout};
+ImageBarrierPlan expected(uint32_t resource, uint32_t baseMip, uint32_t mips, uint32_t baseLayer,
+                          uint32_t layers, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                          VkImageLayout oldLayout, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess,
+                          VkImageLayout newLayout) {
+  return {resource, baseMip,   mips,      baseLayer, layers,   srcStage,
+          dstStage, srcAccess, dstAccess, oldLayout, newLayout};
 }
 
 TEST_F(GraphBarriers, WriteMipZeroThenSampleMipZero) {
@@ -84,9 +90,8 @@ TEST_F(GraphBarriers, WriteMipZeroThenSampleMipZero) {
   sideEffectReader("sample", written, Access::SampledFragment, Subresource::mip(0));
   compile();
   const uint32_t r = graph.resourceOf(written);
-  EXPECT_EQ(imageBarriers("fill"),
-            (std::vector{expected(r, 0, 1, 0, 1, 0, 0, VK_IMAGE_LAYOUT_UNDEFINED, kCompute, kStorageWrite,
-                                  VK_IMAGE_LAYOUT_GENERAL)}));
+  EXPECT_EQ(imageBarriers("fill"), (std::vector{expected(r, 0, 1, 0, 1, 0, 0, VK_IMAGE_LAYOUT_UNDEFINED,
+                                                         kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL)}));
   EXPECT_EQ(imageBarriers("sample"),
             (std::vector{expected(r, 0, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL, kFragment,
                                   kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
@@ -99,12 +104,13 @@ TEST_F(GraphBarriers, MipChainDownsampleHasOneNarrowBarrierPerStep) {
   Texture chain = writer("mip0", {}, Access::StorageWriteCompute, Subresource::mip(0), desc);
   for (uint32_t mip = 1; mip < kMips; ++mip) {
     chain = graph
-                .addPass<Handles>("down" + std::to_string(mip), Queue::Compute,
-                                  [&](Builder& b, Handles& h) {
-                                    h.texture = b.read(chain, Access::SampledCompute, Subresource::mip(mip - 1));
-                                    h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(mip));
-                                  },
-                                  kNoExecute)
+                .addPass<Handles>(
+                    "down" + std::to_string(mip), Queue::Compute,
+                    [&](Builder& b, Handles& h) {
+                      h.texture = b.read(chain, Access::SampledCompute, Subresource::mip(mip - 1));
+                      h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(mip));
+                    },
+                    kNoExecute)
                 .texture;
   }
   sideEffectReader("use", chain, Access::SampledCompute, Subresource::all());
@@ -113,31 +119,32 @@ TEST_F(GraphBarriers, MipChainDownsampleHasOneNarrowBarrierPerStep) {
   for (uint32_t mip = 1; mip < kMips; ++mip) {
     // Reading mip-1 waits for its write; mip starts fresh. Neither touches other mips.
     EXPECT_EQ(imageBarriers("down" + std::to_string(mip)),
-              (std::vector{expected(r, mip - 1, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL, kCompute,
-                                    kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+              (std::vector{expected(r, mip - 1, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL,
+                                    kCompute, kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
                            expected(r, mip, 1, 0, 1, 0, 0, VK_IMAGE_LAYOUT_UNDEFINED, kCompute, kStorageWrite,
                                     VK_IMAGE_LAYOUT_GENERAL)}))
         << "mip " << mip;
   }
   // Mips 0..4 are already readable by compute: only the last mip needs a barrier.
   EXPECT_EQ(imageBarriers("use"),
-            (std::vector{expected(r, kMips - 1, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL, kCompute,
-                                  kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
+            (std::vector{expected(r, kMips - 1, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL,
+                                  kCompute, kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
 }
 
 TEST_F(GraphBarriers, SixFaceWritesThenOneReadOfTheCube) {
   Texture cube;
   for (uint32_t face = 0; face < 6; ++face) {
     cube = graph
-               .addPass<Handles>("face" + std::to_string(face), Queue::Graphics,
-                                 [&](Builder& b, Handles& h) {
-                                   h.texture = cube.valid() ? cube
-                                                            : b.create("cube", TextureDesc::cube(
-                                                                                   VK_FORMAT_R16G16B16A16_SFLOAT, 32));
-                                   h.texture = b.colorAttachment(h.texture, {AttachmentLoad::Clear},
-                                                                 Subresource::mipLayer(0, face));
-                                 },
-                                 kNoExecute)
+               .addPass<Handles>(
+                   "face" + std::to_string(face), Queue::Graphics,
+                   [&](Builder& b, Handles& h) {
+                     h.texture = cube.valid()
+                                     ? cube
+                                     : b.create("cube", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 32));
+                     h.texture = b.colorAttachment(h.texture, {AttachmentLoad::Clear},
+                                                   Subresource::mipLayer(0, face));
+                   },
+                   kNoExecute)
                .texture;
   }
   sideEffectReader("sample_cube", cube, Access::SampledFragment, Subresource::all());
@@ -145,12 +152,13 @@ TEST_F(GraphBarriers, SixFaceWritesThenOneReadOfTheCube) {
   const uint32_t r = graph.resourceOf(cube);
   for (uint32_t face = 0; face < 6; ++face) {
     EXPECT_EQ(imageBarriers("face" + std::to_string(face)),
-              (std::vector{expected(r, 0, 1, face, 1, 0, 0, VK_IMAGE_LAYOUT_UNDEFINED, kColorOutput, kColorReadWrite,
-                                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL)}));
+              (std::vector{expected(r, 0, 1, face, 1, 0, 0, VK_IMAGE_LAYOUT_UNDEFINED, kColorOutput,
+                                    kColorReadWrite, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL)}));
   }
   EXPECT_EQ(imageBarriers("sample_cube"),
-            (std::vector{expected(r, 0, 1, 0, 6, kColorOutput, kColorWrite, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                  kFragment, kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}))
+            (std::vector{expected(r, 0, 1, 0, 6, kColorOutput, kColorWrite,
+                                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kFragment, kSampled,
+                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}))
       << "one barrier over all six faces";
   // Each face is cleared and read later: CLEAR + STORE.
   for (const AttachmentPlan& attachment : graph.compiled().attachments) {
@@ -175,8 +183,8 @@ TEST_F(GraphBarriers, ReadInANewStageWaitsForTheWriteAgain) {
   compile();
   const uint32_t r = graph.resourceOf(written);
   EXPECT_EQ(imageBarriers("fragment_read"),
-            (std::vector{expected(r, 0, 4, 0, 1, kCompute, 0, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment,
-                                  kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
+            (std::vector{expected(r, 0, 4, 0, 1, kCompute, 0, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                  kFragment, kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
 }
 
 TEST_F(GraphBarriers, UnreadPassIsCulledWithItsResources) {
@@ -196,7 +204,8 @@ TEST_F(GraphBarriers, UnreadPassIsCulledWithItsResources) {
 }
 
 TEST_F(GraphBarriers, SideEffectPassIsNeverCulled) {
-  graph.addPass<Handles>("upload", Queue::Compute, [](Builder& b, Handles&) { b.sideEffect(); }, kNoExecute);
+  graph.addPass<Handles>(
+      "upload", Queue::Compute, [](Builder& b, Handles&) { b.sideEffect(); }, kNoExecute);
   compile();
   EXPECT_EQ(graph.compiled().passes.size(), 1u);
   EXPECT_TRUE(graph.compiled().culledPasses.empty());
@@ -213,18 +222,20 @@ TEST_F(GraphBarriers, ImportedImageEndsInItsExitState) {
   host.exit = {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                VK_ACCESS_2_TRANSFER_READ_BIT};
   const Texture target = graph.importTexture("backbuffer", host);
-  graph.addPass<Handles>("draw", Queue::Graphics,
-                         [&](Builder& b, Handles& h) { h.texture = b.colorAttachment(target); }, kNoExecute);
+  graph.addPass<Handles>(
+      "draw", Queue::Graphics, [&](Builder& b, Handles& h) { h.texture = b.colorAttachment(target); },
+      kNoExecute);
   compile();
   const uint32_t r = graph.resourceOf(target);
   EXPECT_EQ(imageBarriers("draw"),
             (std::vector{expected(r, 0, 1, 0, 1, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0,
                                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kColorOutput, kColorReadWrite,
                                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL)}));
-  EXPECT_EQ(imageBarriers(graph.compiled().exit),
-            (std::vector{expected(r, 0, 1, 0, 1, kColorOutput, kColorWrite, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL)}));
+  EXPECT_EQ(
+      imageBarriers(graph.compiled().exit),
+      (std::vector{expected(r, 0, 1, 0, 1, kColorOutput, kColorWrite,
+                            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                            VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL)}));
   EXPECT_EQ(graph.compiled().passes.size(), 1u) << "writing an imported image is visible: not culled";
   ASSERT_EQ(graph.compiled().attachments.size(), 1u);
   EXPECT_EQ(graph.compiled().attachments[0].load, VK_ATTACHMENT_LOAD_OP_LOAD) << "imported content is kept";
@@ -242,8 +253,8 @@ TEST_F(GraphBarriers, ImportedImageWithoutExitReturnsToItsEntryState) {
   compile();
   const uint32_t r = graph.resourceOf(target);
   EXPECT_EQ(imageBarriers(graph.compiled().exit),
-            (std::vector{expected(r, 0, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL, kFragment, kSampled,
-                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
+            (std::vector{expected(r, 0, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL, kFragment,
+                                  kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
 }
 
 TEST_F(GraphBarriers, UntouchedSubresourcesGetNoBarrier) {
@@ -262,16 +273,17 @@ TEST_F(GraphBarriers, UntouchedSubresourcesGetNoBarrier) {
 
 // A canonical form of a plan that does not depend on declaration order: per pass name,
 // its barriers with resource names instead of indices.
-using CanonicalBarrier = std::tuple<std::string, uint32_t, uint32_t, uint32_t, uint32_t, uint64_t, uint64_t, uint64_t,
-                                    uint64_t, int, int>;
+using CanonicalBarrier = std::tuple<std::string, uint32_t, uint32_t, uint32_t, uint32_t, uint64_t, uint64_t,
+                                    uint64_t, uint64_t, int, int>;
 std::map<std::string, std::vector<CanonicalBarrier>> canonical(const FrameGraph& graph) {
   std::map<std::string, std::vector<CanonicalBarrier>> result;
   for (const PassPlan& pass : graph.compiled().passes) {
     auto& list = result[std::string(graph.passName(pass.pass))];
     for (uint32_t i = 0; i < pass.imageBarriers.count; ++i) {
       const ImageBarrierPlan& b = graph.compiled().imageBarriers[pass.imageBarriers.first + i];
-      list.emplace_back(std::string(graph.resourceName(b.resource)), b.baseMip, b.mipCount, b.baseLayer, b.layerCount,
-                        b.srcStage, b.dstStage, b.srcAccess, b.dstAccess, int(b.oldLayout), int(b.newLayout));
+      list.emplace_back(std::string(graph.resourceName(b.resource)), b.baseMip, b.mipCount, b.baseLayer,
+                        b.layerCount, b.srcStage, b.dstStage, b.srcAccess, b.dstAccess, int(b.oldLayout),
+                        int(b.newLayout));
     }
     std::sort(list.begin(), list.end());
   }
@@ -303,30 +315,32 @@ TEST(GraphOrder, ShuffledIndependentPassesGiveEquivalentPlans) {
       const std::string name = "chain" + std::to_string(step.chain) + ".stage" + std::to_string(step.stage);
       latest[step.chain] =
           graph
-              .addPass<Handles>(name, Queue::Compute,
-                                [&](Builder& b, Handles& h) {
-                                  Texture& t = latest[step.chain];
-                                  if (step.stage == 0) {
-                                    h.texture = b.create("image" + std::to_string(step.chain),
-                                                         TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 2));
-                                    h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(0));
-                                  } else if (step.stage == 1) {
-                                    h.texture = b.read(t, Access::SampledCompute, Subresource::mip(0));
-                                    h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(1));
-                                  } else {
-                                    h.texture = b.read(t, Access::SampledCompute, Subresource::mip(1));
-                                    h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(0));
-                                  }
-                                },
-                                kNoExecute)
+              .addPass<Handles>(
+                  name, Queue::Compute,
+                  [&](Builder& b, Handles& h) {
+                    Texture& t = latest[step.chain];
+                    if (step.stage == 0) {
+                      h.texture = b.create("image" + std::to_string(step.chain),
+                                           TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 2));
+                      h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(0));
+                    } else if (step.stage == 1) {
+                      h.texture = b.read(t, Access::SampledCompute, Subresource::mip(0));
+                      h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(1));
+                    } else {
+                      h.texture = b.read(t, Access::SampledCompute, Subresource::mip(1));
+                      h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(0));
+                    }
+                  },
+                  kNoExecute)
               .texture;
     }
-    graph.addPass<Handles>("present", Queue::Graphics,
-                           [&](Builder& b, Handles&) {
-                             for (const Texture& t : latest) (void)b.read(t, Access::SampledFragment);
-                             b.sideEffect();
-                           },
-                           kNoExecute);
+    graph.addPass<Handles>(
+        "present", Queue::Graphics,
+        [&](Builder& b, Handles&) {
+          for (const Texture& t : latest) (void)b.read(t, Access::SampledFragment);
+          b.sideEffect();
+        },
+        kNoExecute);
     const Status status = graph.compile(device);
     ASSERT_TRUE(status.ok()) << status.error().message;
     const auto plan = canonical(graph);
@@ -349,32 +363,35 @@ TEST_F(GraphBarriers, PersistentTextureRestsBetweenFrames) {
   const auto desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16);
   // Frame 1: nothing survives yet; the write is kept (it is visible next frame).
   Texture history;
-  graph.addPass<Handles>("accumulate", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           history = b.persistent("history", desc);
-                           h.texture = b.write(history, Access::StorageWriteCompute);
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "accumulate", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        history = b.persistent("history", desc);
+        h.texture = b.write(history, Access::StorageWriteCompute);
+      },
+      kNoExecute);
   compile();
   const uint32_t r = graph.resourceOf(history);
   ASSERT_EQ(graph.compiled().passes.size(), 1u);
   EXPECT_EQ(imageBarriers("accumulate"),
             (std::vector{expected(r, 0, 1, 0, 1, 0, 0, VK_IMAGE_LAYOUT_UNDEFINED, kCompute, kStorageWrite,
                                   VK_IMAGE_LAYOUT_GENERAL)}));
-  EXPECT_EQ(imageBarriers(graph.compiled().exit),
-            (std::vector{expected(r, 0, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL, kCompute | kFragment,
-                                  kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
+  EXPECT_EQ(
+      imageBarriers(graph.compiled().exit),
+      (std::vector{expected(r, 0, 1, 0, 1, kCompute, kStorageWrite, VK_IMAGE_LAYOUT_GENERAL,
+                            kCompute | kFragment, kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
   EXPECT_EQ(graph.compiled().resources[r].heap, kInvalidIndex) << "persistent textures are never aliased";
 
   // Frame 2: it survived and rests readable; sampling it in compute needs no barrier.
   graph.reset();
   device.persistent.insert("history");
-  graph.addPass<Handles>("use", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           h.texture = b.read(b.persistent("history", desc), Access::SampledCompute);
-                           b.sideEffect();
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "use", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        h.texture = b.read(b.persistent("history", desc), Access::SampledCompute);
+        b.sideEffect();
+      },
+      kNoExecute);
   compile();
   EXPECT_TRUE(imageBarriers("use").empty());
   EXPECT_TRUE(imageBarriers(graph.compiled().exit).empty());

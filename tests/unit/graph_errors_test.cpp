@@ -28,14 +28,15 @@ std::string here(int line) { return "graph_errors_test.cpp:" + std::to_string(li
 TEST(GraphErrors, ReadingANeverWrittenResource) {
   FrameGraph graph;
   int line = 0;
-  graph.addPass<Handles>("blur", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           h.texture = b.create("scratch", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8));
-                           line = __LINE__ + 1;
-                           h.texture = b.read(h.texture, Access::SampledCompute);
-                           b.sideEffect();
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "blur", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        h.texture = b.create("scratch", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8));
+        line = __LINE__ + 1;
+        h.texture = b.read(h.texture, Access::SampledCompute);
+        b.sideEffect();
+      },
+      kNoExecute);
   expectError(graph, {"pass 'blur'", "resource 'scratch'", here(line), "no pass has written"});
 }
 
@@ -50,90 +51,99 @@ TEST(GraphErrors, WritingAReadOnlyImport) {
   host.readOnly = true;
   const Texture environment = graph.importTexture("host_environment", host);
   int line = 0;
-  graph.addPass<Handles>("scribble", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           line = __LINE__ + 1;
-                           h.texture = b.write(environment, Access::StorageWriteCompute);
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "scribble", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        line = __LINE__ + 1;
+        h.texture = b.write(environment, Access::StorageWriteCompute);
+      },
+      kNoExecute);
   expectError(graph, {"pass 'scribble'", "resource 'host_environment'", here(line), "imported read-only"});
 }
 
 TEST(GraphErrors, UsageTheFormatDoesNotSupport) {
   FrameGraph graph;
   int line = 0;
-  graph.addPass<Handles>("store_srgb", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           h.texture = b.create("srgb", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_SRGB, 8, 8));
-                           line = __LINE__ + 1;
-                           h.texture = b.write(h.texture, Access::StorageWriteCompute);
-                           b.sideEffect();
-                         },
-                         kNoExecute);
-  expectError(graph, {"pass 'store_srgb'", "resource 'srgb'", here(line), "StorageWriteCompute is not supported"});
+  graph.addPass<Handles>(
+      "store_srgb", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        h.texture = b.create("srgb", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_SRGB, 8, 8));
+        line = __LINE__ + 1;
+        h.texture = b.write(h.texture, Access::StorageWriteCompute);
+        b.sideEffect();
+      },
+      kNoExecute);
+  expectError(graph,
+              {"pass 'store_srgb'", "resource 'srgb'", here(line), "StorageWriteCompute is not supported"});
 }
 
 TEST(GraphErrors, SubresourceOutOfRange) {
   FrameGraph graph;
   int line = 0;
-  graph.addPass<Handles>("too_deep", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           h.texture = b.create("chain", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 3));
-                           line = __LINE__ + 1;
-                           h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(3));
-                           b.sideEffect();
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "too_deep", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        h.texture = b.create("chain", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 3));
+        line = __LINE__ + 1;
+        h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(3));
+        b.sideEffect();
+      },
+      kNoExecute);
   expectError(graph, {"pass 'too_deep'", "resource 'chain'", here(line), "out of range", "3 mips"});
 }
 
 TEST(GraphErrors, StaleHandleAfterAWrite) {
   FrameGraph graph;
   Texture first, second;
-  graph.addPass<Handles>("fill", Queue::Compute,
-                         [&](Builder& b, Handles&) {
-                           first = b.create("image", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8));
-                           second = b.write(first, Access::StorageWriteCompute);
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "fill", Queue::Compute,
+      [&](Builder& b, Handles&) {
+        first = b.create("image", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8));
+        second = b.write(first, Access::StorageWriteCompute);
+      },
+      kNoExecute);
   int line = 0;
-  graph.addPass<Handles>("late", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           line = __LINE__ + 1;
-                           h.texture = b.write(first, Access::StorageWriteCompute);  // should use `second`
-                           b.sideEffect();
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "late", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        line = __LINE__ + 1;
+        h.texture = b.write(first, Access::StorageWriteCompute);  // should use `second`
+        b.sideEffect();
+      },
+      kNoExecute);
   expectError(graph, {"pass 'late'", "resource 'image'", here(line), "stale handle"});
 }
 
 TEST(GraphErrors, TwoLayoutsForOneSubresourceInOnePass) {
   FrameGraph graph;
   Texture image;
-  graph.addPass<Handles>("fill", Queue::Compute,
-                         [&](Builder& b, Handles&) {
-                           image = b.write(b.create("image", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8)),
-                                           Access::StorageWriteCompute);
-                         },
-                         kNoExecute);
-  graph.addPass<Handles>("confused", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           (void)b.read(image, Access::SampledCompute);
-                           h.texture = b.write(image, Access::StorageWriteCompute);
-                           b.sideEffect();
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "fill", Queue::Compute,
+      [&](Builder& b, Handles&) {
+        image = b.write(b.create("image", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8)),
+                        Access::StorageWriteCompute);
+      },
+      kNoExecute);
+  graph.addPass<Handles>(
+      "confused", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        (void)b.read(image, Access::SampledCompute);
+        h.texture = b.write(image, Access::StorageWriteCompute);
+        b.sideEffect();
+      },
+      kNoExecute);
   expectError(graph, {"pass 'confused'", "resource 'image'", "two layouts"});
 }
 
 TEST(GraphErrors, EveryErrorIsReportedAtOnce) {
   FrameGraph graph;
-  graph.addPass<Handles>("a", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           h.texture = b.create("x", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 0, 8));
-                           (void)b.read(Texture{}, Access::SampledCompute);
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "a", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        h.texture = b.create("x", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 0, 8));
+        (void)b.read(Texture{}, Access::SampledCompute);
+      },
+      kNoExecute);
   expectError(graph, {"2 frame graph errors", "bad texture description", "invalid handle"});
 }
 
@@ -152,9 +162,10 @@ TEST(AccessTable, CoversEveryAccess) {
     if (info.forBuffers) {
       EXPECT_NE(info.bufferUsage, 0u) << info.name;
     }
-    const bool writeBits = (info.access & (VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-                                           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                                           VK_ACCESS_2_TRANSFER_WRITE_BIT)) != 0;
+    const bool writeBits =
+        (info.access & (VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+                        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT)) !=
+        0;
     EXPECT_EQ(info.writes, writeBits) << info.name << ": 'writes' must match its access mask";
   }
 }

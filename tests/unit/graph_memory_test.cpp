@@ -21,21 +21,23 @@ std::vector<Texture> chain(FrameGraph& graph, uint32_t length, const TextureDesc
   std::vector<Texture> textures;
   for (uint32_t i = 0; i < length; ++i) {
     textures.push_back(graph
-                           .addPass<Handles>("step" + std::to_string(i), Queue::Compute,
-                                             [&](Builder& b, Handles& h) {
-                                               if (i > 0) (void)b.read(textures.back(), Access::SampledCompute);
-                                               h.texture = b.create("t" + std::to_string(i), desc);
-                                               h.texture = b.write(h.texture, Access::StorageWriteCompute);
-                                             },
-                                             kNoExecute)
+                           .addPass<Handles>(
+                               "step" + std::to_string(i), Queue::Compute,
+                               [&](Builder& b, Handles& h) {
+                                 if (i > 0) (void)b.read(textures.back(), Access::SampledCompute);
+                                 h.texture = b.create("t" + std::to_string(i), desc);
+                                 h.texture = b.write(h.texture, Access::StorageWriteCompute);
+                               },
+                               kNoExecute)
                            .texture);
   }
-  graph.addPass<Handles>("present", Queue::Graphics,
-                         [&](Builder& b, Handles&) {
-                           (void)b.read(textures.back(), Access::SampledFragment);
-                           b.sideEffect();
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "present", Queue::Graphics,
+      [&](Builder& b, Handles&) {
+        (void)b.read(textures.back(), Access::SampledFragment);
+        b.sideEffect();
+      },
+      kNoExecute);
   return textures;
 }
 
@@ -57,7 +59,8 @@ TEST(GraphMemory, DisjointLifetimesShareOverlappingNever) {
     }
   }
   // t0 lives in steps 0-1 and t2 in steps 2-3: they reuse the same bytes.
-  EXPECT_TRUE(overlap(plan.resources[graph.resourceOf(textures[0])], plan.resources[graph.resourceOf(textures[2])]));
+  EXPECT_TRUE(
+      overlap(plan.resources[graph.resourceOf(textures[0])], plan.resources[graph.resourceOf(textures[2])]));
   const VkDeviceSize one = device.imageRequirements(desc, 0).size;
   EXPECT_EQ(plan.unaliasedTransientBytes, 6 * one);
   EXPECT_EQ(plan.peakTransientBytes, 2 * one) << "a chain needs two textures' worth at any time";
@@ -66,7 +69,8 @@ TEST(GraphMemory, DisjointLifetimesShareOverlappingNever) {
 TEST(GraphMemory, AliasedFirstUseWaitsForThePreviousOccupant) {
   FrameGraph graph;
   test::MockGraphDevice device;
-  const std::vector<Texture> textures = chain(graph, 3, TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 32, 32));
+  const std::vector<Texture> textures =
+      chain(graph, 3, TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 32, 32));
   ASSERT_TRUE(graph.compile(device).ok());
   const CompiledGraph& plan = graph.compiled();
   const uint32_t t2 = graph.resourceOf(textures[2]);
@@ -92,14 +96,15 @@ TEST(GraphMemory, ImagesAndBuffersNeverShareAHeap) {
     Texture texture;
     Buffer buffer;
   };
-  graph.addPass<Both>("both", Queue::Compute,
-                      [](Builder& b, Both& d) {
-                        d.texture = b.write(b.create("image", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8)),
-                                            Access::StorageWriteCompute);
-                        d.buffer = b.write(b.create("buffer", BufferDesc{4096}), Access::StorageBufferWriteCompute);
-                        b.sideEffect();
-                      },
-                      [](const Both&, PassContext&) {});
+  graph.addPass<Both>(
+      "both", Queue::Compute,
+      [](Builder& b, Both& d) {
+        d.texture = b.write(b.create("image", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8)),
+                            Access::StorageWriteCompute);
+        d.buffer = b.write(b.create("buffer", BufferDesc{4096}), Access::StorageBufferWriteCompute);
+        b.sideEffect();
+      },
+      [](const Both&, PassContext&) {});
   ASSERT_TRUE(graph.compile(device).ok());
   const CompiledGraph& plan = graph.compiled();
   ASSERT_EQ(plan.heaps.size(), 2u);

@@ -111,8 +111,7 @@ TEST_F(ImageIo, TruncatedExrIsAnErrorNamingThePath) {
     fs::resize_file(truncated, keep);
     const auto loaded = loadImage(truncated);
     ASSERT_FALSE(loaded.ok()) << "kept " << keep << " of " << size << " bytes";
-    EXPECT_NE(loaded.error().message.find(truncated.string()), std::string::npos)
-        << loaded.error().message;
+    EXPECT_NE(loaded.error().message.find(truncated.string()), std::string::npos) << loaded.error().message;
   }
 }
 

@@ -8,8 +8,8 @@ namespace {
 TEST(RangeAllocator, AlignsEveryAllocation) {
   RangeAllocator ranges(1024);
   EXPECT_EQ(ranges.allocate(10, 1), 0u);
-  EXPECT_EQ(ranges.allocate(16, 64), 64u);   // 10..63 skipped for alignment
-  EXPECT_EQ(ranges.allocate(4, 4), 12u);     // the padding before 64 is reused
+  EXPECT_EQ(ranges.allocate(16, 64), 64u);  // 10..63 skipped for alignment
+  EXPECT_EQ(ranges.allocate(4, 4), 12u);    // the padding before 64 is reused
   EXPECT_EQ(ranges.bytesInUse(), 30u);
 }
 

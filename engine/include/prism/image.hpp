@@ -16,8 +16,7 @@ struct ImageRgba32f {
   uint32_t height = 0;
   std::vector<float> pixels;
 
-  static ImageRgba32f filled(uint32_t width, uint32_t height, float r, float g, float b,
-                             float a = 1.0f);
+  static ImageRgba32f filled(uint32_t width, uint32_t height, float r, float g, float b, float a = 1.0f);
   float* at(uint32_t x, uint32_t y) { return &pixels[(size_t(y) * width + x) * 4]; }
   const float* at(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 4]; }
 };

@@ -18,8 +18,8 @@ constexpr AccessInfo image(const char* name, VkPipelineStageFlags2 stage, VkAcce
   return {name, stage, access, layout, writes, true, false, usage, 0, feature};
 }
 
-constexpr AccessInfo buffer(const char* name, VkPipelineStageFlags2 stage, VkAccessFlags2 access,
-                            bool writes, VkBufferUsageFlags usage) {
+constexpr AccessInfo buffer(const char* name, VkPipelineStageFlags2 stage, VkAccessFlags2 access, bool writes,
+                            VkBufferUsageFlags usage) {
   return {name, stage, access, VK_IMAGE_LAYOUT_UNDEFINED, writes, false, true, 0, usage, 0};
 }
 
@@ -32,15 +32,13 @@ constexpr std::array<AccessInfo, size_t(Access::Count)> kTable = {{
           VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT),
     image("StorageReadCompute", VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
           VK_IMAGE_LAYOUT_GENERAL, false, VK_IMAGE_USAGE_STORAGE_BIT, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT),
-    image("StorageWriteCompute", VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL, true, VK_IMAGE_USAGE_STORAGE_BIT,
-          VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT),
-    image("StorageReadWriteCompute", VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+    image("StorageWriteCompute", VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
           VK_IMAGE_LAYOUT_GENERAL, true, VK_IMAGE_USAGE_STORAGE_BIT, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT),
-    image("StorageReadFragment", VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-          VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL, false, VK_IMAGE_USAGE_STORAGE_BIT,
-          VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT),
+    image("StorageReadWriteCompute", VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL,
+          true, VK_IMAGE_USAGE_STORAGE_BIT, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT),
+    image("StorageReadFragment", VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
+          VK_IMAGE_LAYOUT_GENERAL, false, VK_IMAGE_USAGE_STORAGE_BIT, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT),
     image("ColorAttachmentWrite", VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
           VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, true, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,

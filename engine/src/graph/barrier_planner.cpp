@@ -14,7 +14,7 @@ struct SubState {
   VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
   VkPipelineStageFlags2 writeStage = 0;  // last write (or layout transition)
   VkAccessFlags2 writeAccess = 0;
-  VkPipelineStageFlags2 readStages = 0;  // reads since that write
+  VkPipelineStageFlags2 readStages = 0;     // reads since that write
   VkPipelineStageFlags2 visibleStages = 0;  // where the last write is already visible
   VkAccessFlags2 visibleAccess = 0;
   bool defined = false;  // holds content written this frame or brought in
@@ -125,15 +125,23 @@ bool Planner::transitionFor(const SubState& state, const PendingUse& use, Transi
   const bool priorAccess = state.writeStage != 0 || state.readStages != 0 || state.writeAccess != 0;
   if (layoutChange || use.writes) {
     if (!layoutChange && !priorAccess) return false;  // first write of fresh memory, no transition
-    out = {state.writeStage | state.readStages, use.stage, state.writeAccess & kWriteAccessBits, use.access,
-           image ? state.layout : VK_IMAGE_LAYOUT_UNDEFINED, image ? use.layout : VK_IMAGE_LAYOUT_UNDEFINED};
+    out = {state.writeStage | state.readStages,
+           use.stage,
+           state.writeAccess & kWriteAccessBits,
+           use.access,
+           image ? state.layout : VK_IMAGE_LAYOUT_UNDEFINED,
+           image ? use.layout : VK_IMAGE_LAYOUT_UNDEFINED};
     return true;
   }
   if (state.writeStage == 0 && state.writeAccess == 0) return false;  // nothing to wait for
   const bool visible = (use.stage & ~state.visibleStages) == 0 && (use.access & ~state.visibleAccess) == 0;
   if (visible) return false;
-  out = {state.writeStage, use.stage, state.writeAccess & kWriteAccessBits, use.access,
-         image ? state.layout : VK_IMAGE_LAYOUT_UNDEFINED, image ? use.layout : VK_IMAGE_LAYOUT_UNDEFINED};
+  out = {state.writeStage,
+         use.stage,
+         state.writeAccess & kWriteAccessBits,
+         use.access,
+         image ? state.layout : VK_IMAGE_LAYOUT_UNDEFINED,
+         image ? use.layout : VK_IMAGE_LAYOUT_UNDEFINED};
   return true;
 }
 
@@ -170,8 +178,8 @@ void Planner::emitImageBlocks(uint32_t r, std::vector<std::pair<PendingUse, Tran
   std::vector<ImageBarrierPlan>& next = nextBlocks_;
   open.clear();
   auto toPlan = [&](const PendingUse& use, const Transition& t, uint32_t layerCount) {
-    return ImageBarrierPlan{r, use.mip, 1, use.layer, layerCount, t.srcStage, t.dstStage,
-                            t.srcAccess, t.dstAccess, t.oldLayout, t.newLayout};
+    return ImageBarrierPlan{r,          use.mip,     1,           use.layer,   layerCount, t.srcStage,
+                            t.dstStage, t.srcAccess, t.dstAccess, t.oldLayout, t.newLayout};
   };
   auto sameBarrier = [](const ImageBarrierPlan& a, const ImageBarrierPlan& b) {
     return a.baseLayer == b.baseLayer && a.layerCount == b.layerCount && a.srcStage == b.srcStage &&
@@ -185,7 +193,8 @@ void Planner::emitImageBlocks(uint32_t r, std::vector<std::pair<PendingUse, Tran
     while (i < items.size() && items[i].first.mip == mip) {
       size_t end = i + 1;
       while (end < items.size() && items[end].first.mip == mip &&
-             items[end].first.layer == items[end - 1].first.layer + 1 && items[end].second == items[i].second) {
+             items[end].first.layer == items[end - 1].first.layer + 1 &&
+             items[end].second == items[i].second) {
         ++end;
       }
       ImageBarrierPlan run = toPlan(items[i].first, items[i].second, uint32_t(end - i));
@@ -225,9 +234,9 @@ Status Planner::planPass(uint32_t order) {
         if (stamp_[index] == order) {
           PendingUse& use = pending_[slot_[index]];
           if (record.texture && use.layout != info.layout) {
-            return Error{"pass '" + pass.name + "', resource '" + record.name + "' (" + formatLocation(access.at) +
-                         "): mip " + std::to_string(mip) + " layer " + std::to_string(layer) +
-                         " is used in two layouts in one pass"};
+            return Error{"pass '" + pass.name + "', resource '" + record.name + "' (" +
+                         formatLocation(access.at) + "): mip " + std::to_string(mip) + " layer " +
+                         std::to_string(layer) + " is used in two layouts in one pass"};
           }
           use.stage |= info.stage;
           use.access |= info.access;
@@ -236,7 +245,8 @@ Status Planner::planPass(uint32_t order) {
         }
         stamp_[index] = order;
         slot_[index] = uint32_t(pending_.size());
-        pending_.push_back({index, access.resource, mip, layer, info.stage, info.access, info.layout, info.writes});
+        pending_.push_back(
+            {index, access.resource, mip, layer, info.stage, info.access, info.layout, info.writes});
       }
     }
   }
@@ -249,17 +259,20 @@ Status Planner::planPass(uint32_t order) {
     const ResourceRecord& record = resource(access.resource);
     const ResourcePlan& resourcePlan = plan_.resources[access.resource];
     bool defined = true;
-    for (uint32_t layer = access.range.baseLayer; layer < access.range.baseLayer + access.range.layerCount; ++layer) {
-      defined &= states_[firstSub_[access.resource] + access.range.baseMip * record.textureDesc.layers + layer].defined;
+    for (uint32_t layer = access.range.baseLayer; layer < access.range.baseLayer + access.range.layerCount;
+         ++layer) {
+      defined &=
+          states_[firstSub_[access.resource] + access.range.baseMip * record.textureDesc.layers + layer]
+              .defined;
     }
     AttachmentPlan attachment;
     attachment.resource = access.resource;
     attachment.range = access.range;
     attachment.depth = access.attachment == AttachmentKind::Depth;
     attachment.clear = access.clear;
-    attachment.load = access.load == AttachmentLoad::Clear                ? VK_ATTACHMENT_LOAD_OP_CLEAR
+    attachment.load = access.load == AttachmentLoad::Clear                 ? VK_ATTACHMENT_LOAD_OP_CLEAR
                       : access.load == AttachmentLoad::Preserve && defined ? VK_ATTACHMENT_LOAD_OP_LOAD
-                                                                          : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+                                                                           : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     const bool usedLater = resourcePlan.lastPass > order || record.kind != ResourceKind::Transient;
     attachment.store = usedLater ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
     plan_.attachments.push_back(attachment);
@@ -322,13 +335,18 @@ void Planner::planExit() {
       const SubState& state = states_[index];
       const bool touched = stamp_[index] != kInvalidIndex;
       const bool layoutChange = record.texture && state.layout != target.layout;
-      const bool needsOrdering = touched && (state.writeAccess != 0 || (state.readStages & ~target.stage) != 0);
+      const bool needsOrdering =
+          touched && (state.writeAccess != 0 || (state.readStages & ~target.stage) != 0);
       if (!layoutChange && !needsOrdering) continue;
       const uint32_t local = index - firstSub_[r];
       const uint32_t layers = record.texture ? record.textureDesc.layers : 1;
-      PendingUse where{index, r, local / layers, local % layers, target.stage, target.access, target.layout, false};
-      Transition t{state.writeStage | state.readStages, target.stage, state.writeAccess & kWriteAccessBits,
-                   target.access, record.texture ? state.layout : VK_IMAGE_LAYOUT_UNDEFINED,
+      PendingUse where{index,         r,    local / layers, local % layers, target.stage, target.access,
+                       target.layout, false};
+      Transition t{state.writeStage | state.readStages,
+                   target.stage,
+                   state.writeAccess & kWriteAccessBits,
+                   target.access,
+                   record.texture ? state.layout : VK_IMAGE_LAYOUT_UNDEFINED,
                    record.texture ? target.layout : VK_IMAGE_LAYOUT_UNDEFINED};
       transitions_.push_back({where, t});
     }
@@ -345,8 +363,9 @@ void Planner::planExit() {
 
 }  // namespace
 
-Status planBarriers(const GraphState& graph, const GraphDevice& device, const std::vector<uint32_t>& transients,
-                    const PlacementResult& aliasing, CompiledGraph& plan) {
+Status planBarriers(const GraphState& graph, const GraphDevice& device,
+                    const std::vector<uint32_t>& transients, const PlacementResult& aliasing,
+                    CompiledGraph& plan) {
   Planner planner(graph, device, plan);
   for (size_t i = 0; i < transients.size(); ++i) {
     const Span span = aliasing.predecessorSpans[i];

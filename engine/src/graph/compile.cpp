@@ -13,7 +13,8 @@ namespace {
 using detail::GraphState;
 
 std::string joinErrors(const std::vector<std::string>& errors) {
-  std::string message = std::to_string(errors.size()) + " frame graph error" + (errors.size() == 1 ? "" : "s") + ":";
+  std::string message =
+      std::to_string(errors.size()) + " frame graph error" + (errors.size() == 1 ? "" : "s") + ":";
   for (const std::string& error : errors) message += "\n  " + error;
   return message;
 }
@@ -65,8 +66,8 @@ std::string usageProblem(const detail::ResourceRecord& resource, const AccessInf
   if (resource.texture) {
     const VkFormatFeatureFlags features = formats.features(resource.textureDesc.format);
     if ((features & info.formatFeature) != info.formatFeature) {
-      return std::string(info.name) + " is not supported by format " + std::to_string(resource.textureDesc.format) +
-             " (optimal tiling)";
+      return std::string(info.name) + " is not supported by format " +
+             std::to_string(resource.textureDesc.format) + " (optimal tiling)";
     }
     if (resource.kind == ResourceKind::Imported &&
         (resource.importedTexture.usage & info.imageUsage) != info.imageUsage) {
@@ -148,7 +149,8 @@ Status FrameGraph::compile(const GraphDevice& device) {
   }
   const detail::PlacementResult aliasing = detail::placeMemory(requests, plan);
 
-  if (Status planned = detail::planBarriers(graph, device, transients, aliasing, plan); !planned) return planned;
+  if (Status planned = detail::planBarriers(graph, device, transients, aliasing, plan); !planned)
+    return planned;
   graph.compiledOk = true;
   return {};
 }

@@ -9,15 +9,24 @@ namespace {
 
 const char* layoutName(VkImageLayout layout) {
   switch (layout) {
-    case VK_IMAGE_LAYOUT_UNDEFINED: return "UNDEFINED";
-    case VK_IMAGE_LAYOUT_GENERAL: return "GENERAL";
-    case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL: return "COLOR_ATTACHMENT";
-    case VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL: return "DEPTH_ATTACHMENT";
-    case VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL: return "DEPTH_READ_ONLY";
-    case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL: return "SHADER_READ_ONLY";
-    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL: return "TRANSFER_SRC";
-    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL: return "TRANSFER_DST";
-    default: return "OTHER";
+    case VK_IMAGE_LAYOUT_UNDEFINED:
+      return "UNDEFINED";
+    case VK_IMAGE_LAYOUT_GENERAL:
+      return "GENERAL";
+    case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL:
+      return "COLOR_ATTACHMENT";
+    case VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL:
+      return "DEPTH_ATTACHMENT";
+    case VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL:
+      return "DEPTH_READ_ONLY";
+    case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL:
+      return "SHADER_READ_ONLY";
+    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL:
+      return "TRANSFER_SRC";
+    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL:
+      return "TRANSFER_DST";
+    default:
+      return "OTHER";
   }
 }
 
@@ -47,21 +56,23 @@ std::string FrameGraph::toDot() const {
       << "  edge [fontname=\"Helvetica\", fontsize=8];\n";
   for (uint32_t p = 0; p < graph.passes.size(); ++p) {
     dot << "  pass" << p << " [shape=box, style=\"rounded,filled\", label=\"" << escaped(graph.passes[p].name)
-        << "\", fillcolor=\"" << (live[p] ? "#ffd27f" : "#dddddd") << "\"" << (live[p] ? "" : ", fontcolor=\"#888888\"")
-        << "];\n";
+        << "\", fillcolor=\"" << (live[p] ? "#ffd27f" : "#dddddd") << "\""
+        << (live[p] ? "" : ", fontcolor=\"#888888\"") << "];\n";
   }
   // Version 0 of a transient is "not yet written": the first writer creates it.
   auto shown = [&](uint32_t n) {
-    return graph.nodes[n].version > 0 || graph.resources[graph.nodes[n].resource].kind != ResourceKind::Transient;
+    return graph.nodes[n].version > 0 ||
+           graph.resources[graph.nodes[n].resource].kind != ResourceKind::Transient;
   };
   for (uint32_t n = 0; n < graph.nodes.size(); ++n) {
     if (!shown(n)) continue;
     const detail::VersionNode& node = graph.nodes[n];
     const bool culled = plan.resources.empty() || plan.resources[node.resource].culled;
     const detail::ResourceRecord& resource = graph.resources[node.resource];
-    const char* fill = culled ? "#dddddd" : resource.kind == ResourceKind::Imported ? "#9fd3a8"
-                                          : resource.kind == ResourceKind::Persistent ? "#b7c7f0"
-                                                                                      : "#e8f1fb";
+    const char* fill = culled                                      ? "#dddddd"
+                       : resource.kind == ResourceKind::Imported   ? "#9fd3a8"
+                       : resource.kind == ResourceKind::Persistent ? "#b7c7f0"
+                                                                   : "#e8f1fb";
     dot << "  node" << n << " [shape=ellipse, style=filled, fillcolor=\"" << fill << "\", label=\""
         << escaped(resource.name) << " v" << node.version << "\"" << (culled ? ", fontcolor=\"#888888\"" : "")
         << "];\n";
@@ -78,17 +89,19 @@ std::string FrameGraph::toDot() const {
           const ImageBarrierPlan& b = plan.imageBarriers[passPlan->imageBarriers.first + i];
           const Subresource& r = access.range;
           const bool overlaps = b.resource == access.resource && b.baseMip < r.baseMip + r.mipCount &&
-                                r.baseMip < b.baseMip + b.mipCount && b.baseLayer < r.baseLayer + r.layerCount &&
+                                r.baseMip < b.baseMip + b.mipCount &&
+                                b.baseLayer < r.baseLayer + r.layerCount &&
                                 r.baseLayer < b.baseLayer + b.layerCount;
           if (!overlaps) continue;
-          label += std::string("\\n") + layoutName(b.oldLayout) + " -> " + layoutName(b.newLayout) + " (mip " +
-                   std::to_string(b.baseMip) + "+" + std::to_string(b.mipCount) + ")";
+          label += std::string("\\n") + layoutName(b.oldLayout) + " -> " + layoutName(b.newLayout) +
+                   " (mip " + std::to_string(b.baseMip) + "+" + std::to_string(b.mipCount) + ")";
         }
       }
       if (access.output != kInvalidIndex) {
         // A write builds on the version before it (it may change only some subresources).
         if (shown(access.input)) {
-          dot << "  node" << access.input << " -> pass" << p << " [style=dashed, color=\"" << color << "\"];\n";
+          dot << "  node" << access.input << " -> pass" << p << " [style=dashed, color=\"" << color
+              << "\"];\n";
         }
         dot << "  pass" << p << " -> node" << access.output;
       } else {

@@ -30,11 +30,12 @@ uint32_t GraphState::addResource(ResourceRecord record) {
   return resource;
 }
 
-void GraphState::addError(std::string_view pass, std::string_view resource,
-                          const std::source_location& at, const std::string& problem) {
+void GraphState::addError(std::string_view pass, std::string_view resource, const std::source_location& at,
+                          const std::string& problem) {
   std::string message;
   if (!pass.empty()) message += "pass '" + std::string(pass) + "'";
-  if (!resource.empty()) message += std::string(message.empty() ? "" : ", ") + "resource '" + std::string(resource) + "'";
+  if (!resource.empty())
+    message += std::string(message.empty() ? "" : ", ") + "resource '" + std::string(resource) + "'";
   message += " (" + formatLocation(at) + "): " + problem;
   errors.push_back(std::move(message));
 }
@@ -51,7 +52,8 @@ bool validTextureDesc(const TextureDesc& desc, std::string& why) {
     why = "extent, mip count and layer count must all be at least 1";
     return false;
   }
-  const uint32_t largest = std::max({desc.width, desc.height, desc.type == TextureType::Tex3D ? desc.depth : 1u});
+  const uint32_t largest =
+      std::max({desc.width, desc.height, desc.type == TextureType::Tex3D ? desc.depth : 1u});
   uint32_t fullChain = 1;
   while ((largest >> fullChain) > 0) ++fullChain;
   if (desc.mipLevels > fullChain) {
@@ -74,7 +76,9 @@ Texture importTexture(GraphState& graph, std::string_view name, const ImportedTe
                       const std::source_location& at) {
   std::string why;
   if (texture.image == VK_NULL_HANDLE || !validTextureDesc(texture.desc, why)) {
-    graph.addError("", name, at, texture.image == VK_NULL_HANDLE ? "imported image is null" : "bad texture description: " + why);
+    graph.addError(
+        "", name, at,
+        texture.image == VK_NULL_HANDLE ? "imported image is null" : "bad texture description: " + why);
     return {};
   }
   ResourceRecord record;
@@ -114,7 +118,8 @@ uint32_t declareAccess(GraphState& graph, uint32_t pass, uint32_t node, bool tex
   ResourceRecord& resource = graph.resources[resourceIndex];
   const AccessInfo& info = accessInfo(access);
   if (resource.texture != texture) {
-    graph.addError(passName, resource.name, at, "handle is not a " + std::string(texture ? "texture" : "buffer"));
+    graph.addError(passName, resource.name, at,
+                   "handle is not a " + std::string(texture ? "texture" : "buffer"));
     return kInvalidIndex;
   }
   if (texture ? !info.forImages : !info.forBuffers) {
@@ -124,34 +129,39 @@ uint32_t declareAccess(GraphState& graph, uint32_t pass, uint32_t node, bool tex
   }
   if (node != resource.latestNode) {
     graph.addError(passName, resource.name, at,
-                   "stale handle: version " + std::to_string(graph.nodes[node].version) + " used after version " +
-                       std::to_string(graph.nodes[resource.latestNode].version) +
+                   "stale handle: version " + std::to_string(graph.nodes[node].version) +
+                       " used after version " + std::to_string(graph.nodes[resource.latestNode].version) +
                        " was written (use the handle the last write returned)");
     return kInvalidIndex;
   }
   if (texture) {
     const TextureDesc& desc = resource.textureDesc;
-    if (range.mipCount == Subresource::kAll) range.mipCount = desc.mipLevels > range.baseMip ? desc.mipLevels - range.baseMip : 0;
-    if (range.layerCount == Subresource::kAll) range.layerCount = desc.layers > range.baseLayer ? desc.layers - range.baseLayer : 0;
+    if (range.mipCount == Subresource::kAll)
+      range.mipCount = desc.mipLevels > range.baseMip ? desc.mipLevels - range.baseMip : 0;
+    if (range.layerCount == Subresource::kAll)
+      range.layerCount = desc.layers > range.baseLayer ? desc.layers - range.baseLayer : 0;
     if (range.mipCount == 0 || range.layerCount == 0 || range.baseMip + range.mipCount > desc.mipLevels ||
         range.baseLayer + range.layerCount > desc.layers) {
       graph.addError(passName, resource.name, at,
                      "subresource out of range: " + describeRange(range) + " of a texture with " +
-                         std::to_string(desc.mipLevels) + " mips and " + std::to_string(desc.layers) + " layers");
+                         std::to_string(desc.mipLevels) + " mips and " + std::to_string(desc.layers) +
+                         " layers");
       return kInvalidIndex;
     }
   } else {
     range = {0, 1, 0, 1};
   }
   if (info.writes && resource.readOnly()) {
-    graph.addError(passName, resource.name, at, std::string(info.name) + " writes a resource imported read-only");
+    graph.addError(passName, resource.name, at,
+                   std::string(info.name) + " writes a resource imported read-only");
     return kInvalidIndex;
   }
   // Reading what nobody wrote: transients start undefined. Imported and persistent
   // resources come with content.
   const bool written = graph.nodes[node].writer != kInvalidIndex;
   if (!info.writes && !written && resource.kind == ResourceKind::Transient) {
-    graph.addError(passName, resource.name, at, std::string(info.name) + " reads a resource no pass has written");
+    graph.addError(passName, resource.name, at,
+                   std::string(info.name) + " reads a resource no pass has written");
     return kInvalidIndex;
   }
 
@@ -219,7 +229,8 @@ Texture Builder::persistent(std::string_view name, const TextureDesc& desc, Loca
 
 Texture Builder::read(Texture texture, Access access, Subresource range, Location at) {
   if (accessInfo(access).writes) {
-    graph_.addError(graph_.passes[pass_].name, "", at, std::string(accessInfo(access).name) + " writes: use write()");
+    graph_.addError(graph_.passes[pass_].name, "", at,
+                    std::string(accessInfo(access).name) + " writes: use write()");
     return {};
   }
   return {detail::declareAccess(graph_, pass_, texture.node, true, access, range, AttachmentKind::None, at)};
@@ -227,7 +238,8 @@ Texture Builder::read(Texture texture, Access access, Subresource range, Locatio
 
 Texture Builder::write(Texture texture, Access access, Subresource range, Location at) {
   if (!accessInfo(access).writes) {
-    graph_.addError(graph_.passes[pass_].name, "", at, std::string(accessInfo(access).name) + " only reads: use read()");
+    graph_.addError(graph_.passes[pass_].name, "", at,
+                    std::string(accessInfo(access).name) + " only reads: use read()");
     return {};
   }
   return {detail::declareAccess(graph_, pass_, texture.node, true, access, range, AttachmentKind::None, at)};
@@ -235,7 +247,8 @@ Texture Builder::write(Texture texture, Access access, Subresource range, Locati
 
 Buffer Builder::read(Buffer buffer, Access access, Location at) {
   if (accessInfo(access).writes) {
-    graph_.addError(graph_.passes[pass_].name, "", at, std::string(accessInfo(access).name) + " writes: use write()");
+    graph_.addError(graph_.passes[pass_].name, "", at,
+                    std::string(accessInfo(access).name) + " writes: use write()");
     return {};
   }
   return {detail::declareAccess(graph_, pass_, buffer.node, false, access, {}, AttachmentKind::None, at)};
@@ -243,13 +256,15 @@ Buffer Builder::read(Buffer buffer, Access access, Location at) {
 
 Buffer Builder::write(Buffer buffer, Access access, Location at) {
   if (!accessInfo(access).writes) {
-    graph_.addError(graph_.passes[pass_].name, "", at, std::string(accessInfo(access).name) + " only reads: use read()");
+    graph_.addError(graph_.passes[pass_].name, "", at,
+                    std::string(accessInfo(access).name) + " only reads: use read()");
     return {};
   }
   return {detail::declareAccess(graph_, pass_, buffer.node, false, access, {}, AttachmentKind::None, at)};
 }
 
-Texture Builder::colorAttachment(Texture texture, ColorAttachment attachment, Subresource range, Location at) {
+Texture Builder::colorAttachment(Texture texture, ColorAttachment attachment, Subresource range,
+                                 Location at) {
   const uint32_t node = detail::declareAccess(graph_, pass_, texture.node, true, Access::ColorAttachmentWrite,
                                               range, AttachmentKind::Color, at);
   if (node != kInvalidIndex) {
@@ -263,7 +278,8 @@ Texture Builder::colorAttachment(Texture texture, ColorAttachment attachment, Su
   return {node};
 }
 
-Texture Builder::depthAttachment(Texture texture, DepthAttachment attachment, Subresource range, Location at) {
+Texture Builder::depthAttachment(Texture texture, DepthAttachment attachment, Subresource range,
+                                 Location at) {
   const uint32_t node = detail::declareAccess(graph_, pass_, texture.node, true, Access::DepthAttachmentWrite,
                                               range, AttachmentKind::Depth, at);
   if (node != kInvalidIndex) {
@@ -298,11 +314,13 @@ Builder FrameGraph::beginPass(std::string_view name, Queue queue, std::unique_pt
   return Builder(graph, uint32_t(graph.passes.size() - 1));
 }
 
-Texture FrameGraph::importTexture(std::string_view name, const ImportedTexture& texture, std::source_location at) {
+Texture FrameGraph::importTexture(std::string_view name, const ImportedTexture& texture,
+                                  std::source_location at) {
   return detail::importTexture(*state_, name, texture, at);
 }
 
-Buffer FrameGraph::importBuffer(std::string_view name, const ImportedBuffer& buffer, std::source_location at) {
+Buffer FrameGraph::importBuffer(std::string_view name, const ImportedBuffer& buffer,
+                                std::source_location at) {
   return detail::importBuffer(*state_, name, buffer, at);
 }
 
@@ -329,7 +347,9 @@ void FrameGraph::reset() {
 uint32_t FrameGraph::passCount() const { return uint32_t(state_->passes.size()); }
 uint32_t FrameGraph::resourceCount() const { return uint32_t(state_->resources.size()); }
 std::string_view FrameGraph::passName(uint32_t pass) const { return state_->passes.at(pass).name; }
-std::string_view FrameGraph::resourceName(uint32_t resource) const { return state_->resources.at(resource).name; }
+std::string_view FrameGraph::resourceName(uint32_t resource) const {
+  return state_->resources.at(resource).name;
+}
 uint32_t FrameGraph::resourceOf(Texture texture) const {
   return texture.node < state_->nodes.size() ? state_->nodes[texture.node].resource : kInvalidIndex;
 }

@@ -17,8 +17,12 @@ class ExecutionContext final : public PassContext {
       : graph_(graph), resources_(resources), commands_(commands) {}
 
   VkCommandBuffer commands() const override { return commands_; }
-  VkImage image(Texture texture) const override { return resources_.frameImages.at(resourceOf(texture.node)); }
-  VkBuffer buffer(Buffer buffer) const override { return resources_.frameBuffers.at(resourceOf(buffer.node)); }
+  VkImage image(Texture texture) const override {
+    return resources_.frameImages.at(resourceOf(texture.node));
+  }
+  VkBuffer buffer(Buffer buffer) const override {
+    return resources_.frameBuffers.at(resourceOf(buffer.node));
+  }
   const TextureDesc& desc(Texture texture) const override {
     return graph_.resources.at(resourceOf(texture.node)).textureDesc;
   }
@@ -35,7 +39,9 @@ class ExecutionContext final : public PassContext {
   const std::string& firstError() const { return firstError_; }
 
  private:
-  uint32_t resourceOf(uint32_t node) const { return node < graph_.nodes.size() ? graph_.nodes[node].resource : 0; }
+  uint32_t resourceOf(uint32_t node) const {
+    return node < graph_.nodes.size() ? graph_.nodes[node].resource : 0;
+  }
   const GraphState& graph_;
   GraphResources::Impl& resources_;
   VkCommandBuffer commands_;
@@ -43,21 +49,23 @@ class ExecutionContext final : public PassContext {
 };
 
 void recordBarriers(Context::State& state, const GraphState& graph, const GraphResources::Impl& resources,
-                    const PassPlan& pass, VkCommandBuffer commands, std::vector<VkImageMemoryBarrier2>& images,
+                    const PassPlan& pass, VkCommandBuffer commands,
+                    std::vector<VkImageMemoryBarrier2>& images,
                     std::vector<VkBufferMemoryBarrier2>& buffers) {
   const CompiledGraph& plan = graph.compiled;
   images.clear();
   buffers.clear();
   for (uint32_t i = pass.imageBarriers.first; i < pass.imageBarriers.first + pass.imageBarriers.count; ++i) {
     const ImageBarrierPlan& b = plan.imageBarriers[i];
-    const VkImageSubresourceRange range{vk::aspectOf(graph.resources[b.resource].textureDesc.format), b.baseMip,
-                                        b.mipCount, b.baseLayer, b.layerCount};
-    const VkImageMemoryBarrier2 barrier = vk::makeImageBarrier(resources.frameImages[b.resource], range,
-                                                               {b.oldLayout, b.srcStage, b.srcAccess},
-                                                               {b.newLayout, b.dstStage, b.dstAccess});
+    const VkImageSubresourceRange range{vk::aspectOf(graph.resources[b.resource].textureDesc.format),
+                                        b.baseMip, b.mipCount, b.baseLayer, b.layerCount};
+    const VkImageMemoryBarrier2 barrier =
+        vk::makeImageBarrier(resources.frameImages[b.resource], range, {b.oldLayout, b.srcStage, b.srcAccess},
+                             {b.newLayout, b.dstStage, b.dstAccess});
     images.push_back(barrier);
   }
-  for (uint32_t i = pass.bufferBarriers.first; i < pass.bufferBarriers.first + pass.bufferBarriers.count; ++i) {
+  for (uint32_t i = pass.bufferBarriers.first; i < pass.bufferBarriers.first + pass.bufferBarriers.count;
+       ++i) {
     const BufferBarrierPlan& b = plan.bufferBarriers[i];
     VkBufferMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
     barrier.srcStageMask = b.srcStage;
@@ -90,12 +98,14 @@ Status beginRendering(Context::State& state, const GraphState& graph, GraphResou
   for (uint32_t i = pass.attachments.first; i < pass.attachments.first + pass.attachments.count; ++i) {
     const AttachmentPlan& a = plan.attachments[i];
     const TextureDesc& desc = graph.resources[a.resource].textureDesc;
-    PRISM_TRY_ASSIGN(const VkImageView view,
-                     resources.view(graph, a.resource, a.range,
-                                    a.range.layerCount > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D));
+    PRISM_TRY_ASSIGN(
+        const VkImageView view,
+        resources.view(graph, a.resource, a.range,
+                       a.range.layerCount > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D));
     VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     info.imageView = view;
-    info.imageLayout = accessInfo(a.depth ? Access::DepthAttachmentWrite : Access::ColorAttachmentWrite).layout;
+    info.imageLayout =
+        accessInfo(a.depth ? Access::DepthAttachmentWrite : Access::ColorAttachmentWrite).layout;
     info.loadOp = a.load;
     info.storeOp = a.store;
     info.clearValue = a.clear;

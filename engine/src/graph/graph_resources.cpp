@@ -32,7 +32,8 @@ GraphResources::Impl::~Impl() {
   for (Heap& heap : heaps) state.memory->free(heap.memory);
 }
 
-VkMemoryRequirements GraphResources::imageRequirements(const TextureDesc& desc, VkImageUsageFlags usage) const {
+VkMemoryRequirements GraphResources::imageRequirements(const TextureDesc& desc,
+                                                       VkImageUsageFlags usage) const {
   const VkImageCreateInfo info = vk::imageCreateInfo(toImageDesc(desc, usage));
   VkDeviceImageMemoryRequirements query{VK_STRUCTURE_TYPE_DEVICE_IMAGE_MEMORY_REQUIREMENTS};
   query.pCreateInfo = &info;
@@ -41,7 +42,8 @@ VkMemoryRequirements GraphResources::imageRequirements(const TextureDesc& desc, 
   return requirements.memoryRequirements;
 }
 
-VkMemoryRequirements GraphResources::bufferRequirements(const BufferDesc& desc, VkBufferUsageFlags usage) const {
+VkMemoryRequirements GraphResources::bufferRequirements(const BufferDesc& desc,
+                                                        VkBufferUsageFlags usage) const {
   const VkBufferCreateInfo info = vk::bufferCreateInfo({desc.size, usage});
   VkDeviceBufferMemoryRequirements query{VK_STRUCTURE_TYPE_DEVICE_BUFFER_MEMORY_REQUIREMENTS};
   query.pCreateInfo = &info;
@@ -81,9 +83,10 @@ Status GraphResources::Impl::prepareHeaps(const CompiledGraph& plan) {
     std::erase_if(buffers, [&](const auto& entry) { return std::get<0>(entry.first) == i; });
     if (i < heaps.size()) state.memory->free(heaps[i].memory);
     const VkMemoryRequirements requirements{wanted.size, wanted.alignment, wanted.memoryTypeBits};
-    PRISM_TRY_ASSIGN(vk::MemoryAllocation memory,
-                     state.memory->allocate(requirements, vk::MemoryUsage::DeviceLocal,
-                                            wanted.images ? vk::ResourceTiling::Optimal : vk::ResourceTiling::Linear));
+    PRISM_TRY_ASSIGN(
+        vk::MemoryAllocation memory,
+        state.memory->allocate(requirements, vk::MemoryUsage::DeviceLocal,
+                               wanted.images ? vk::ResourceTiling::Optimal : vk::ResourceTiling::Linear));
     if (i >= heaps.size()) heaps.resize(i + 1);
     heaps[i] = {memory, wanted};
     stats.heapsAllocated++;
@@ -91,16 +94,17 @@ Status GraphResources::Impl::prepareHeaps(const CompiledGraph& plan) {
   return {};
 }
 
-Result<GraphResources::Impl::ImageEntry*> GraphResources::Impl::transientImage(const detail::ResourceRecord& record,
-                                                                               const ResourcePlan& plan) {
+Result<GraphResources::Impl::ImageEntry*> GraphResources::Impl::transientImage(
+    const detail::ResourceRecord& record, const ResourcePlan& plan) {
   const TextureDesc& d = record.textureDesc;
-  const ImageKey key{plan.heap, plan.offset, uint32_t(d.type), d.format, d.width, d.height, d.depth, d.mipLevels,
-                     d.layers, plan.imageUsage};
+  const ImageKey key{plan.heap, plan.offset, uint32_t(d.type), d.format, d.width,
+                     d.height,  d.depth,     d.mipLevels,      d.layers, plan.imageUsage};
   auto it = images.find(key);
   if (it == images.end()) {
     const Heap& heap = heaps[plan.heap];
-    PRISM_TRY_ASSIGN(vk::Image image, vk::createImageAt(state, toImageDesc(d, plan.imageUsage), heap.memory.memory,
-                                                        heap.memory.offset + plan.offset, record.name));
+    PRISM_TRY_ASSIGN(vk::Image image,
+                     vk::createImageAt(state, toImageDesc(d, plan.imageUsage), heap.memory.memory,
+                                       heap.memory.offset + plan.offset, record.name));
     stats.imagesCreated++;
     it = images.emplace(key, ImageEntry{std::move(image), {}, plan.imageUsage, 0}).first;
   }
@@ -108,7 +112,8 @@ Result<GraphResources::Impl::ImageEntry*> GraphResources::Impl::transientImage(c
   return &it->second;
 }
 
-Result<GraphResources::Impl::ImageEntry*> GraphResources::Impl::persistentImage(const detail::ResourceRecord& record) {
+Result<GraphResources::Impl::ImageEntry*> GraphResources::Impl::persistentImage(
+    const detail::ResourceRecord& record) {
   auto it = persistent.find(record.name);
   if (it != persistent.end() && it->second.desc == record.textureDesc) return &it->second.entry;
   // Persistent images take every usage their format allows: later frames may use them
@@ -120,17 +125,21 @@ Result<GraphResources::Impl::ImageEntry*> GraphResources::Impl::persistentImage(
   if (features & VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT) usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
   if (features & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT) usage |= VK_IMAGE_USAGE_STORAGE_BIT;
   if (features & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT) usage |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-  if (features & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT) usage |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-  PRISM_TRY_ASSIGN(vk::Image image, vk::createImage(state, toImageDesc(record.textureDesc, usage), record.name));
+  if (features & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)
+    usage |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+  PRISM_TRY_ASSIGN(vk::Image image,
+                   vk::createImage(state, toImageDesc(record.textureDesc, usage), record.name));
   stats.imagesCreated++;
   if (it != persistent.end()) persistent.erase(it);
-  it = persistent.emplace(record.name, PersistentEntry{record.textureDesc, ImageEntry{std::move(image), {}, usage, 0},
-                                                       false})
+  it = persistent
+           .emplace(record.name,
+                    PersistentEntry{record.textureDesc, ImageEntry{std::move(image), {}, usage, 0}, false})
            .first;
   return &it->second.entry;
 }
 
-Result<VkBuffer> GraphResources::Impl::transientBuffer(const detail::ResourceRecord& record, const ResourcePlan& plan) {
+Result<VkBuffer> GraphResources::Impl::transientBuffer(const detail::ResourceRecord& record,
+                                                       const ResourcePlan& plan) {
   const BufferKey key{plan.heap, plan.offset, record.bufferDesc.size, plan.bufferUsage};
   auto it = buffers.find(key);
   if (it == buffers.end()) {
@@ -172,8 +181,10 @@ Status GraphResources::Impl::prepare(const detail::GraphState& graph) {
   }
   // Physical resources no graph has used for a while go (their frames have finished).
   constexpr uint64_t kEvictAfterFrames = 4;
-  std::erase_if(images, [&](const auto& entry) { return entry.second.lastFrame + kEvictAfterFrames < frame; });
-  std::erase_if(buffers, [&](const auto& entry) { return entry.second.lastFrame + kEvictAfterFrames < frame; });
+  std::erase_if(images,
+                [&](const auto& entry) { return entry.second.lastFrame + kEvictAfterFrames < frame; });
+  std::erase_if(buffers,
+                [&](const auto& entry) { return entry.second.lastFrame + kEvictAfterFrames < frame; });
   return {};
 }
 
@@ -184,15 +195,14 @@ Result<VkImageView> GraphResources::Impl::view(const detail::GraphState& graph, 
   if (range.mipCount == Subresource::kAll) range.mipCount = desc.mipLevels - range.baseMip;
   if (range.layerCount == Subresource::kAll) range.layerCount = desc.layers - range.baseLayer;
   if (type == VK_IMAGE_VIEW_TYPE_MAX_ENUM) {
-    type = desc.type == TextureType::Tex3D                                 ? VK_IMAGE_VIEW_TYPE_3D
-           : desc.type == TextureType::Cube && range.layerCount % 6 == 0 ? (range.layerCount == 6
-                                                                                  ? VK_IMAGE_VIEW_TYPE_CUBE
-                                                                                  : VK_IMAGE_VIEW_TYPE_CUBE_ARRAY)
-           : range.layerCount > 1                                          ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
-                                                                           : VK_IMAGE_VIEW_TYPE_2D;
+    type = desc.type == TextureType::Tex3D ? VK_IMAGE_VIEW_TYPE_3D
+           : desc.type == TextureType::Cube && range.layerCount % 6 == 0
+               ? (range.layerCount == 6 ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_CUBE_ARRAY)
+           : range.layerCount > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                  : VK_IMAGE_VIEW_TYPE_2D;
   }
-  const VkImageSubresourceRange vkRange{vk::aspectOf(desc.format), range.baseMip, range.mipCount, range.baseLayer,
-                                        range.layerCount};
+  const VkImageSubresourceRange vkRange{vk::aspectOf(desc.format), range.baseMip, range.mipCount,
+                                        range.baseLayer, range.layerCount};
   const std::string name = record.name + ".view";
   ImageEntry* entry = frameEntries[r];
   if (entry == nullptr) {  // imported: views live for this frame only
@@ -202,8 +212,8 @@ Result<VkImageView> GraphResources::Impl::view(const detail::GraphState& graph, 
     info.format = desc.format;
     info.subresourceRange = vkRange;
     VkImageView view = VK_NULL_HANDLE;
-    PRISM_TRY(vk::check(state.vk.vkCreateImageView(state.device, &info, state.callbacks, &view), "vkCreateImageView",
-                        name));
+    PRISM_TRY(vk::check(state.vk.vkCreateImageView(state.device, &info, state.callbacks, &view),
+                        "vkCreateImageView", name));
     vk::setName(state, view, name);
     stats.imageViewsCreated++;
     importedViews.emplace_back(state, view);

@@ -32,8 +32,8 @@ struct GraphResources::Impl {
     VkImageViewType type;
     bool operator<(const ViewKey& other) const {
       return std::tie(range.baseMip, range.mipCount, range.baseLayer, range.layerCount, type) <
-             std::tie(other.range.baseMip, other.range.mipCount, other.range.baseLayer, other.range.layerCount,
-                      other.type);
+             std::tie(other.range.baseMip, other.range.mipCount, other.range.baseLayer,
+                      other.range.layerCount, other.type);
     }
   };
   struct ImageEntry {
@@ -47,8 +47,8 @@ struct GraphResources::Impl {
     HeapPlan plan;
   };
   // What identifies a transient's physical image: where it lives and what it is.
-  using ImageKey = std::tuple<uint32_t, VkDeviceSize, uint32_t, VkFormat, uint32_t, uint32_t, uint32_t, uint32_t,
-                              uint32_t, VkImageUsageFlags>;
+  using ImageKey = std::tuple<uint32_t, VkDeviceSize, uint32_t, VkFormat, uint32_t, uint32_t, uint32_t,
+                              uint32_t, uint32_t, VkImageUsageFlags>;
   using BufferKey = std::tuple<uint32_t, VkDeviceSize, VkDeviceSize, VkBufferUsageFlags>;
   struct BufferEntry {
     vk::Buffer buffer;

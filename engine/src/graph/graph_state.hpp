@@ -25,8 +25,7 @@ struct ResourceRecord {
 
   uint32_t subresourceCount() const { return texture ? textureDesc.mipLevels * textureDesc.layers : 1; }
   bool readOnly() const {
-    return kind == ResourceKind::Imported &&
-           (texture ? importedTexture.readOnly : importedBuffer.readOnly);
+    return kind == ResourceKind::Imported && (texture ? importedTexture.readOnly : importedBuffer.readOnly);
   }
 };
 
@@ -44,7 +43,7 @@ struct AccessRecord {
   uint32_t input = kInvalidIndex;   // version read (for a write: the version it builds on)
   uint32_t output = kInvalidIndex;  // version written, or kInvalidIndex for a read
   Access access = Access::Count;
-  Subresource range;                // resolved, never kAll
+  Subresource range;  // resolved, never kAll
   AttachmentKind attachment = AttachmentKind::None;
   AttachmentLoad load = AttachmentLoad::Preserve;
   VkClearValue clear{};

@@ -41,7 +41,8 @@ void occupy(HeapBuilder& heap, uint64_t begin, uint64_t end, uint32_t resource,
       replaced.push_back(segment.resource);
     }
     it = heap.occupants.erase(it);
-    if (segmentBegin < begin) heap.occupants.emplace(segmentBegin, HeapBuilder::Segment{begin, segment.resource});
+    if (segmentBegin < begin)
+      heap.occupants.emplace(segmentBegin, HeapBuilder::Segment{begin, segment.resource});
     if (segment.end > end) heap.occupants.emplace(end, HeapBuilder::Segment{segment.end, segment.resource});
   }
   heap.occupants.emplace(begin, HeapBuilder::Segment{end, resource});
@@ -79,8 +80,9 @@ PlacementResult placeMemory(const std::vector<PlacementRequest>& requests, Compi
     }
 
     uint32_t heapIndex = 0;
-    while (heapIndex < heaps.size() && (heaps[heapIndex].memoryTypeBits != wanted.requirements.memoryTypeBits ||
-                                        heaps[heapIndex].image != wanted.image)) {
+    while (heapIndex < heaps.size() &&
+           (heaps[heapIndex].memoryTypeBits != wanted.requirements.memoryTypeBits ||
+            heaps[heapIndex].image != wanted.image)) {
       ++heapIndex;
     }
     if (heapIndex == heaps.size()) heaps.push_back({wanted.requirements.memoryTypeBits, wanted.image});

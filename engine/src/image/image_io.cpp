@@ -26,20 +26,20 @@ std::string trimmed(std::string text) {
 Status checkWritable(const std::filesystem::path& path, const ImageRgba32f& image) {
   if (image.width == 0 || image.height == 0) return fileError(path, "cannot write an empty image");
   if (image.pixels.size() != size_t(image.width) * image.height * 4) {
-    return fileError(path, "pixel buffer holds " + std::to_string(image.pixels.size()) +
-                               " floats, " + std::to_string(image.width) + "x" +
-                               std::to_string(image.height) + " RGBA needs " +
-                               std::to_string(size_t(image.width) * image.height * 4));
+    return fileError(path, "pixel buffer holds " + std::to_string(image.pixels.size()) + " floats, " +
+                               std::to_string(image.width) + "x" + std::to_string(image.height) +
+                               " RGBA needs " + std::to_string(size_t(image.width) * image.height * 4));
   }
   return {};
 }
 
 // `pixels` are of `pixelType`; OIIO converts them to the file's spec.format.
-Status writeWithOiio(const std::filesystem::path& path, const char* format,
-                     const OIIO::ImageSpec& spec, OIIO::TypeDesc pixelType, const void* pixels) {
+Status writeWithOiio(const std::filesystem::path& path, const char* format, const OIIO::ImageSpec& spec,
+                     OIIO::TypeDesc pixelType, const void* pixels) {
   return image::writeAtomically(path, [&](const std::filesystem::path& temporary) -> Status {
     auto output = OIIO::ImageOutput::create(format);
-    if (!output) return fileError(path, "no " + std::string(format) + " writer: " + trimmed(OIIO::geterror()));
+    if (!output)
+      return fileError(path, "no " + std::string(format) + " writer: " + trimmed(OIIO::geterror()));
     if (!output->open(temporary.string(), spec)) {
       return fileError(path, "cannot open for writing: " + trimmed(output->geterror()));
     }
@@ -52,8 +52,7 @@ Status writeWithOiio(const std::filesystem::path& path, const char* format,
 
 }  // namespace
 
-ImageRgba32f ImageRgba32f::filled(uint32_t width, uint32_t height, float r, float g, float b,
-                                  float a) {
+ImageRgba32f ImageRgba32f::filled(uint32_t width, uint32_t height, float r, float g, float b, float a) {
   ImageRgba32f image{width, height, std::vector<float>(size_t(width) * height * 4)};
   for (size_t i = 0; i < image.pixels.size(); i += 4) {
     image.pixels[i] = r;
@@ -98,8 +97,7 @@ Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
 
   // Integer formats (PNG, JPG) hold sRGB-encoded values unless they say otherwise.
   const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
-  const bool srgb = !spec.format.is_floating_point() && colorSpace != "Linear" &&
-                    colorSpace != "linear";
+  const bool srgb = !spec.format.is_floating_point() && colorSpace != "Linear" && colorSpace != "linear";
   auto decode = [&](float value) { return srgb ? srgbToLinear(value) : value; };
 
   ImageRgba32f image{width, height, std::vector<float>(size_t(width) * height * 4)};
@@ -117,8 +115,7 @@ Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
   return image;
 }
 
-Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image,
-                ExrPixelType pixelType) {
+Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image, ExrPixelType pixelType) {
   PRISM_TRY(checkWritable(path, image));
   OIIO::ImageSpec spec(int(image.width), int(image.height), 4,
                        pixelType == ExrPixelType::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);

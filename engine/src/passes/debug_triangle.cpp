@@ -22,8 +22,8 @@ Result<DebugTriangle> DebugTriangle::create(Context::State& state, VkFormat colo
   desc.vertexShader = "triangle.vert";
   desc.fragmentShader = "triangle.frag";
   desc.colorFormats = {colorFormat};
-  PRISM_TRY_ASSIGN(pass.pipeline_, vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc,
-                                                              "debug_triangle"));
+  PRISM_TRY_ASSIGN(pass.pipeline_,
+                   vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "debug_triangle"));
   return pass;
 }
 
@@ -54,15 +54,13 @@ void DebugTriangle::record(VkCommandBuffer commands, VkImageView target, VkExten
   vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
   vk.vkCmdSetViewport(commands, 0, 1, &viewport);
   vk.vkCmdSetScissor(commands, 0, 1, &scissor);
-  vk.vkCmdPushConstants(commands, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0,
-                        sizeof(push), &push);
+  vk.vkCmdPushConstants(commands, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
   vk.vkCmdDraw(commands, 3, 1, 0, 0);
   vk.vkCmdEndRendering(commands);
 }
 
 Result<ImageRgba32f> drawDebugTriangle(Context::State& state, VkExtent2D extent,
-                                       const TriangleCorners& corners,
-                                       const std::array<float, 4>& clear) {
+                                       const TriangleCorners& corners, const std::array<float, 4>& clear) {
   vk::ImageDesc desc;
   desc.format = VK_FORMAT_R8G8B8A8_UNORM;
   desc.extent = {extent.width, extent.height, 1};

@@ -23,8 +23,8 @@ class DebugTriangle {
   static Result<DebugTriangle> create(Context::State& state, VkFormat colorFormat);
 
   // Clears `target` (COLOR_ATTACHMENT_OPTIMAL) to `clear` and draws the triangle.
-  void record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent,
-              const TriangleCorners& corners, const std::array<float, 4>& clear);
+  void record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent, const TriangleCorners& corners,
+              const std::array<float, 4>& clear);
 
  private:
   Context::State* state_ = nullptr;

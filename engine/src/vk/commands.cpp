@@ -50,8 +50,9 @@ VkBufferImageCopy copyRegion(const Image& image, uint32_t mip, uint32_t layer) {
 Status submitOneShot(Context::State& state, std::string_view label,
                      const std::function<void(VkCommandBuffer)>& record) {
   if (!state.ownsDevice) {
-    return Error{std::string(label) + ": one-shot submission needs a headless context "
-                                      "(a host context only records; the host submits)"};
+    return Error{std::string(label) +
+                 ": one-shot submission needs a headless context "
+                 "(a host context only records; the host submits)"};
   }
   VkCommandBufferAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   allocateInfo.commandPool = state.oneShotPool;
@@ -89,8 +90,8 @@ Status submitOneShot(Context::State& state, std::string_view label,
   submit.commandBufferInfoCount = 1;
   submit.pCommandBufferInfos = &commandInfo;
   PRISM_TRY(check(state.vk.vkQueueSubmit2(state.queue, 1, &submit, rawFence), "vkQueueSubmit2", label));
-  return check(state.vk.vkWaitForFences(state.device, 1, &rawFence, VK_TRUE, UINT64_MAX),
-               "vkWaitForFences", label);
+  return check(state.vk.vkWaitForFences(state.device, 1, &rawFence, VK_TRUE, UINT64_MAX), "vkWaitForFences",
+               label);
 }
 
 VkImageMemoryBarrier2 makeImageBarrier(VkImage image, VkImageSubresourceRange range, const ImageState& from,
@@ -154,10 +155,9 @@ Status uploadImage(Context::State& state, const Image& image, uint32_t mip, uint
 Result<std::vector<std::byte>> readImage(Context::State& state, const Image& image, uint32_t mip,
                                          uint32_t layer, const ImageState& current) {
   PRISM_TRY_ASSIGN(const VkDeviceSize bytes, subresourceBytes(image, mip, layer));
-  PRISM_TRY_ASSIGN(Buffer staging, createBuffer(state,
-                                                {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                                 MemoryUsage::Readback},
-                                                "prism.readback_staging"));
+  PRISM_TRY_ASSIGN(Buffer staging,
+                   createBuffer(state, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback},
+                                "prism.readback_staging"));
   const VkImageSubresourceRange range{aspectOf(image.desc().format), mip, 1, layer, 1};
   const VkBufferImageCopy region = copyRegion(image, mip, layer);
   // Whatever uses the image next must wait for this copy's read (and see the layout

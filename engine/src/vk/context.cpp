@@ -19,9 +19,8 @@ namespace {
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
 std::string versionString(uint32_t version) {
-  return std::to_string(VK_API_VERSION_MAJOR(version)) + "." +
-         std::to_string(VK_API_VERSION_MINOR(version)) + "." +
-         std::to_string(VK_API_VERSION_PATCH(version));
+  return std::to_string(VK_API_VERSION_MAJOR(version)) + "." + std::to_string(VK_API_VERSION_MINOR(version)) +
+         "." + std::to_string(VK_API_VERSION_PATCH(version));
 }
 
 bool hasInstanceExtension(const vk::Dispatch& vk, const char* layer, const char* extension) {
@@ -39,9 +38,8 @@ bool hasLayer(const vk::Dispatch& vk, const char* name) {
   vk.vkEnumerateInstanceLayerProperties(&count, nullptr);
   std::vector<VkLayerProperties> layers(count);
   vk.vkEnumerateInstanceLayerProperties(&count, layers.data());
-  return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& layer) {
-    return std::strcmp(layer.layerName, name) == 0;
-  });
+  return std::any_of(layers.begin(), layers.end(),
+                     [&](const VkLayerProperties& layer) { return std::strcmp(layer.layerName, name) == 0; });
 }
 
 DeviceInfo describe(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice) {
@@ -53,14 +51,13 @@ DeviceInfo describe(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice) {
   info.driverName = driver.driverName;
   info.driverInfo = driver.driverInfo;
   info.apiVersion = properties.properties.apiVersion;
-  info.lavapipe = driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE ||
-                  info.name.find("llvmpipe") != std::string::npos;
+  info.lavapipe =
+      driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE || info.name.find("llvmpipe") != std::string::npos;
   return info;
 }
 
 // Every feature Prism's passes use, checked against what the device offers.
-Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice,
-                     const std::string& deviceName) {
+Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, const std::string& deviceName) {
   VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v13};
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v11};
@@ -100,8 +97,8 @@ Status finishState(Context::State& state) {
   state.vk.vkGetPhysicalDeviceProperties(state.physicalDevice, &state.properties);
   state.vk.vkGetPhysicalDeviceMemoryProperties(state.physicalDevice, &state.memoryProperties);
   state.vk.vkGetDeviceQueue(state.device, state.queueFamilyIndex, state.queueIndex, &state.queue);
-  state.memory = std::make_unique<vk::DeviceMemory>(state.vk, state.device, state.memoryProperties,
-                                                    state.callbacks);
+  state.memory =
+      std::make_unique<vk::DeviceMemory>(state.vk, state.device, state.memoryProperties, state.callbacks);
   vk::setName(state, state.device, "prism.device");
   vk::setName(state, state.queue, "prism.queue");
   return {};
@@ -174,8 +171,7 @@ Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
   instanceInfo.ppEnabledLayerNames = layers.data();
   instanceInfo.enabledExtensionCount = uint32_t(extensions.size());
   instanceInfo.ppEnabledExtensionNames = extensions.data();
-  PRISM_TRY(vk::check(vk.vkCreateInstance(&instanceInfo, nullptr, &state->instance),
-                      "vkCreateInstance"));
+  PRISM_TRY(vk::check(vk.vkCreateInstance(&instanceInfo, nullptr, &state->instance), "vkCreateInstance"));
   PRISM_TRY(vk.loadInstance(state->instance, state->debugUtils));
   if (state->messenger) PRISM_TRY(state->messenger->attach(state->instance, vk.vkGetInstanceProcAddr));
 

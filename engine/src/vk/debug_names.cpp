@@ -6,8 +6,7 @@
 
 namespace prism::vk {
 
-void setObjectName(Context::State& state, VkObjectType type, uint64_t handle,
-                   std::string_view name) {
+void setObjectName(Context::State& state, VkObjectType type, uint64_t handle, std::string_view name) {
   if (!state.debugUtils || handle == 0) return;
   const std::string terminated(name);
   VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};

@@ -14,9 +14,9 @@ void setObjectName(Context::State& state, VkObjectType type, uint64_t handle, st
 
 template <typename Handle>
 struct ObjectTypeOf;
-#define PRISM_OBJECT_TYPE(Handle, Type) \
-  template <>                           \
-  struct ObjectTypeOf<Handle> {         \
+#define PRISM_OBJECT_TYPE(Handle, Type)         \
+  template <>                                   \
+  struct ObjectTypeOf<Handle> {                 \
     static constexpr VkObjectType value = Type; \
   };
 PRISM_OBJECT_TYPE(VkBuffer, VK_OBJECT_TYPE_BUFFER)

@@ -40,8 +40,7 @@ std::optional<uint32_t> chooseMemoryType(const VkPhysicalDeviceMemoryProperties&
     if ((allowedTypes & (1u << type)) == 0) continue;
     const VkMemoryPropertyFlags have = properties.memoryTypes[type].propertyFlags;
     if ((have & flags.required) != flags.required) continue;
-    const int score = 2 * std::popcount(have & flags.preferred) -
-                      std::popcount(have & flags.avoided);
+    const int score = 2 * std::popcount(have & flags.preferred) - std::popcount(have & flags.avoided);
     if (!best || score > bestScore) {
       best = type;
       bestScore = score;
@@ -53,8 +52,7 @@ std::optional<uint32_t> chooseMemoryType(const VkPhysicalDeviceMemoryProperties&
 DeviceMemory::DeviceMemory(const Dispatch& vk, VkDevice device,
                            const VkPhysicalDeviceMemoryProperties& properties,
                            const VkAllocationCallbacks* callbacks, VkDeviceSize blockSize)
-    : vk_(vk), device_(device), properties_(properties), callbacks_(callbacks),
-      blockSize_(blockSize) {}
+    : vk_(vk), device_(device), properties_(properties), callbacks_(callbacks), blockSize_(blockSize) {}
 
 DeviceMemory::~DeviceMemory() {
   for (Block& block : blocks_) {
@@ -62,19 +60,18 @@ DeviceMemory::~DeviceMemory() {
   }
 }
 
-Result<uint32_t> DeviceMemory::newBlock(uint32_t memoryType, ResourceTiling tiling,
-                                        VkDeviceSize size, bool dedicated) {
+Result<uint32_t> DeviceMemory::newBlock(uint32_t memoryType, ResourceTiling tiling, VkDeviceSize size,
+                                        bool dedicated) {
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = size;
   info.memoryTypeIndex = memoryType;
   Block block;
-  PRISM_TRY(check(vk_.vkAllocateMemory(device_, &info, callbacks_, &block.memory),
-                  "vkAllocateMemory", std::to_string(size) + " bytes, type " +
-                                          std::to_string(memoryType)));
+  PRISM_TRY(check(vk_.vkAllocateMemory(device_, &info, callbacks_, &block.memory), "vkAllocateMemory",
+                  std::to_string(size) + " bytes, type " + std::to_string(memoryType)));
   if (properties_.memoryTypes[memoryType].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
     void* mapped = nullptr;
-    if (auto status = check(vk_.vkMapMemory(device_, block.memory, 0, VK_WHOLE_SIZE, 0, &mapped),
-                            "vkMapMemory");
+    if (auto status =
+            check(vk_.vkMapMemory(device_, block.memory, 0, VK_WHOLE_SIZE, 0, &mapped), "vkMapMemory");
         !status) {
       vk_.vkFreeMemory(device_, block.memory, callbacks_);
       return status.error();
@@ -96,8 +93,8 @@ Result<uint32_t> DeviceMemory::newBlock(uint32_t memoryType, ResourceTiling tili
   return uint32_t(blocks_.size() - 1);
 }
 
-Result<MemoryAllocation> DeviceMemory::allocate(const VkMemoryRequirements& requirements,
-                                                MemoryUsage usage, ResourceTiling tiling) {
+Result<MemoryAllocation> DeviceMemory::allocate(const VkMemoryRequirements& requirements, MemoryUsage usage,
+                                                ResourceTiling tiling) {
   const auto memoryType = chooseMemoryType(properties_, requirements.memoryTypeBits, usage);
   if (!memoryType) {
     return Error{"no memory type fits the resource (allowed type mask " +
@@ -126,11 +123,9 @@ Result<MemoryAllocation> DeviceMemory::allocate(const VkMemoryRequirements& requ
     }
   }
   PRISM_TRY_ASSIGN(const uint32_t index,
-                   newBlock(*memoryType, tiling, dedicated ? requirements.size : blockSize_,
-                            dedicated));
+                   newBlock(*memoryType, tiling, dedicated ? requirements.size : blockSize_, dedicated));
   if (auto allocation = place(index)) return *allocation;
-  return Error{"device memory: a fresh block could not hold " +
-               std::to_string(requirements.size) + " bytes"};
+  return Error{"device memory: a fresh block could not hold " + std::to_string(requirements.size) + " bytes"};
 }
 
 void DeviceMemory::free(const MemoryAllocation& allocation) {

@@ -66,8 +66,7 @@ class DeviceMemory {
     bool dedicated = false;
     RangeAllocator ranges{0};
   };
-  Result<uint32_t> newBlock(uint32_t memoryType, ResourceTiling tiling, VkDeviceSize size,
-                            bool dedicated);
+  Result<uint32_t> newBlock(uint32_t memoryType, ResourceTiling tiling, VkDeviceSize size, bool dedicated);
 
   const Dispatch& vk_;
   VkDevice device_;

@@ -9,8 +9,8 @@ Error missing(const char* name) {
 }
 }  // namespace
 
-#define PRISM_VK_LOAD(getter, object, name)                                           \
-  name = reinterpret_cast<PFN_##name>(getter(object, #name));                         \
+#define PRISM_VK_LOAD(getter, object, name)                   \
+  name = reinterpret_cast<PFN_##name>(getter(object, #name)); \
   if (name == nullptr) return missing(#name);
 
 Status Dispatch::loadLoader(PFN_vkGetInstanceProcAddr getInstanceProcAddr) {

@@ -27,9 +27,9 @@ Result<ShaderModule> createShaderModule(Context::State& state, std::string_view 
   return ShaderModule(state, module);
 }
 
-Result<DescriptorSetLayout> createDescriptorSetLayout(
-    Context::State& state, std::span<const VkDescriptorSetLayoutBinding> bindings,
-    std::string_view name) {
+Result<DescriptorSetLayout> createDescriptorSetLayout(Context::State& state,
+                                                      std::span<const VkDescriptorSetLayoutBinding> bindings,
+                                                      std::string_view name) {
   VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   info.bindingCount = uint32_t(bindings.size());
   info.pBindings = bindings.data();
@@ -77,9 +77,8 @@ Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout 
                                         const GraphicsPipelineDesc& desc, std::string_view name) {
   PRISM_TRY_ASSIGN(const ShaderModule vertex, createShaderModule(state, desc.vertexShader));
   PRISM_TRY_ASSIGN(const ShaderModule fragment, createShaderModule(state, desc.fragmentShader));
-  VkPipelineShaderStageCreateInfo stages[2] = {
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
   stages[0].module = vertex.get();
   stages[0].pName = "main";
@@ -87,8 +86,7 @@ Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout 
   stages[1].module = fragment.get();
   stages[1].pName = "main";
 
-  VkPipelineVertexInputStateCreateInfo vertexInput{
-      VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vertexInput.vertexBindingDescriptionCount = uint32_t(desc.vertexBindings.size());
   vertexInput.pVertexBindingDescriptions = desc.vertexBindings.data();
   vertexInput.vertexAttributeDescriptionCount = uint32_t(desc.vertexAttributes.size());
@@ -99,24 +97,21 @@ Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout 
   VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   viewport.viewportCount = 1;
   viewport.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo raster{
-      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
   raster.cullMode = desc.cullMode;
   raster.frontFace = desc.frontFace;
   raster.lineWidth = 1.0f;
-  VkPipelineMultisampleStateCreateInfo multisample{
-      VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo depth{
-      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = desc.depthTest;
   depth.depthWriteEnable = desc.depthWrite;
   depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   std::vector<VkPipelineColorBlendAttachmentState> blends(desc.colorFormats.size());
   for (auto& blend : blends) {
-    blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                           VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                           VK_COLOR_COMPONENT_A_BIT;
   }
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = uint32_t(blends.size());
@@ -172,8 +167,8 @@ Result<VkDescriptorSet> allocateDescriptorSet(Context::State& state, VkDescripto
   info.descriptorSetCount = 1;
   info.pSetLayouts = &layout;
   VkDescriptorSet set = VK_NULL_HANDLE;
-  PRISM_TRY(check(state.vk.vkAllocateDescriptorSets(state.device, &info, &set),
-                  "vkAllocateDescriptorSets", quoted("set", name)));
+  PRISM_TRY(check(state.vk.vkAllocateDescriptorSets(state.device, &info, &set), "vkAllocateDescriptorSets",
+                  quoted("set", name)));
   setName(state, set, name);
   return set;
 }

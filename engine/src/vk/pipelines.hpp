@@ -14,9 +14,9 @@ namespace prism::vk {
 
 Result<ShaderModule> createShaderModule(Context::State& state, std::string_view shaderName);
 
-Result<DescriptorSetLayout> createDescriptorSetLayout(
-    Context::State& state, std::span<const VkDescriptorSetLayoutBinding> bindings,
-    std::string_view name);
+Result<DescriptorSetLayout> createDescriptorSetLayout(Context::State& state,
+                                                      std::span<const VkDescriptorSetLayoutBinding> bindings,
+                                                      std::string_view name);
 
 Result<PipelineLayout> createPipelineLayout(Context::State& state,
                                             std::span<const VkDescriptorSetLayout> setLayouts,

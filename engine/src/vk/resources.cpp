@@ -6,9 +6,9 @@
 
 namespace prism::vk {
 
-#define PRISM_DESTROY(Handle, function)                          \
-  void destroyHandle(Context::State& state, Handle handle) {     \
-    state.vk.function(state.device, handle, state.callbacks);    \
+#define PRISM_DESTROY(Handle, function)                       \
+  void destroyHandle(Context::State& state, Handle handle) {  \
+    state.vk.function(state.device, handle, state.callbacks); \
   }
 PRISM_DESTROY(VkImageView, vkDestroyImageView)
 PRISM_DESTROY(VkSampler, vkDestroySampler)
@@ -106,7 +106,8 @@ struct ResourceFactory {
     } else {
       VkMemoryRequirements requirements;
       state.vk.vkGetBufferMemoryRequirements(state.device, buffer.buffer_, &requirements);
-      PRISM_TRY_ASSIGN(buffer.allocation_, state.memory->allocate(requirements, desc.memory, ResourceTiling::Linear));
+      PRISM_TRY_ASSIGN(buffer.allocation_,
+                       state.memory->allocate(requirements, desc.memory, ResourceTiling::Linear));
       memory = buffer.allocation_;
     }
     PRISM_TRY(check(state.vk.vkBindBufferMemory(state.device, buffer.buffer_, memory.memory, memory.offset),
@@ -121,16 +122,16 @@ struct ResourceFactory {
     Image image;
     image.state_ = &state;
     image.desc_ = desc;
-    PRISM_TRY(check(state.vk.vkCreateImage(state.device, &info, state.callbacks, &image.image_), "vkCreateImage",
-                    label("image", name)));
+    PRISM_TRY(check(state.vk.vkCreateImage(state.device, &info, state.callbacks, &image.image_),
+                    "vkCreateImage", label("image", name)));
     MemoryAllocation memory;
     if (placed != nullptr) {
       memory = *placed;
     } else {
       VkMemoryRequirements requirements;
       state.vk.vkGetImageMemoryRequirements(state.device, image.image_, &requirements);
-      PRISM_TRY_ASSIGN(image.allocation_,
-                       state.memory->allocate(requirements, MemoryUsage::DeviceLocal, ResourceTiling::Optimal));
+      PRISM_TRY_ASSIGN(image.allocation_, state.memory->allocate(requirements, MemoryUsage::DeviceLocal,
+                                                                 ResourceTiling::Optimal));
       memory = image.allocation_;
     }
     PRISM_TRY(check(state.vk.vkBindImageMemory(state.device, image.image_, memory.memory, memory.offset),
@@ -204,11 +205,10 @@ Result<ImageView> createImageView(Context::State& state, const Image& image, std
   return ImageView(state, view);
 }
 
-Result<Sampler> createSampler(Context::State& state, const VkSamplerCreateInfo& info,
-                              std::string_view name) {
+Result<Sampler> createSampler(Context::State& state, const VkSamplerCreateInfo& info, std::string_view name) {
   VkSampler sampler = VK_NULL_HANDLE;
-  PRISM_TRY(check(state.vk.vkCreateSampler(state.device, &info, state.callbacks, &sampler),
-                  "vkCreateSampler", "sampler '" + std::string(name) + "'"));
+  PRISM_TRY(check(state.vk.vkCreateSampler(state.device, &info, state.callbacks, &sampler), "vkCreateSampler",
+                  "sampler '" + std::string(name) + "'"));
   setName(state, sampler, name);
   return Sampler(state, sampler);
 }

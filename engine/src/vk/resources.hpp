@@ -138,8 +138,7 @@ VkBufferCreateInfo bufferCreateInfo(const BufferDesc& desc);
 Result<ImageView> createImageView(Context::State& state, const Image& image, std::string_view name,
                                   VkImageSubresourceRange range = {},
                                   VkImageViewType viewType = VK_IMAGE_VIEW_TYPE_MAX_ENUM);
-Result<Sampler> createSampler(Context::State& state, const VkSamplerCreateInfo& info,
-                              std::string_view name);
+Result<Sampler> createSampler(Context::State& state, const VkSamplerCreateInfo& info, std::string_view name);
 
 VkImageAspectFlags aspectOf(VkFormat format);
 // The whole image: every mip and layer.

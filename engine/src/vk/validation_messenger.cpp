@@ -8,8 +8,8 @@ namespace prism::vk {
 
 void ValidationMessenger::fillCreateInfo(VkDebugUtilsMessengerCreateInfoEXT& info) {
   info = {VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                         VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                      VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
@@ -17,8 +17,7 @@ void ValidationMessenger::fillCreateInfo(VkDebugUtilsMessengerCreateInfoEXT& inf
   info.pUserData = this;
 }
 
-Status ValidationMessenger::attach(VkInstance instance,
-                                   PFN_vkGetInstanceProcAddr getInstanceProcAddr) {
+Status ValidationMessenger::attach(VkInstance instance, PFN_vkGetInstanceProcAddr getInstanceProcAddr) {
   auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
       getInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
   destroy_ = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
@@ -51,8 +50,7 @@ void ValidationMessenger::clear() {
 
 VkBool32 ValidationMessenger::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                         VkDebugUtilsMessageTypeFlagsEXT,
-                                        const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                        void* self) {
+                                        const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
   auto& messenger = *static_cast<ValidationMessenger*>(self);
   const bool error = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0;
   std::string text = error ? "[ERROR] " : "[WARNING] ";

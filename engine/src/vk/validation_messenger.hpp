@@ -25,9 +25,10 @@ class ValidationMessenger {
   void clear();
 
  private:
-  static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(
-      VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
-      const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
+  static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                  VkDebugUtilsMessageTypeFlagsEXT types,
+                                                  const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                  void* self);
 
   mutable std::mutex mutex_;  // the layer may call back from driver threads
   ValidationReport report_;

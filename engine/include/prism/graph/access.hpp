@@ -44,8 +44,8 @@ struct AccessInfo {
   bool writes;
   bool forImages;
   bool forBuffers;
-  VkImageUsageFlags imageUsage;      // what the image must be created with
-  VkBufferUsageFlags bufferUsage;    // what the buffer must be created with
+  VkImageUsageFlags imageUsage;        // what the image must be created with
+  VkBufferUsageFlags bufferUsage;      // what the buffer must be created with
   VkFormatFeatureFlags formatFeature;  // what the image format must support (optimal tiling)
 };
 

@@ -37,10 +37,8 @@ class GraphResources;
 class GraphDevice {
  public:
   virtual ~GraphDevice() = default;
-  virtual VkMemoryRequirements imageRequirements(const TextureDesc& desc,
-                                                 VkImageUsageFlags usage) const = 0;
-  virtual VkMemoryRequirements bufferRequirements(const BufferDesc& desc,
-                                                  VkBufferUsageFlags usage) const = 0;
+  virtual VkMemoryRequirements imageRequirements(const TextureDesc& desc, VkImageUsageFlags usage) const = 0;
+  virtual VkMemoryRequirements bufferRequirements(const BufferDesc& desc, VkBufferUsageFlags usage) const = 0;
   virtual VkFormatFeatureFlags formatFeatures(VkFormat format) const = 0;
   // Whether a persistent texture of this name and description survives from an earlier
   // frame (its content is then defined and in the persistent rest state).
@@ -84,15 +82,14 @@ class Builder {
   Buffer create(std::string_view name, const BufferDesc& desc, Location at = Location::current());
   // Host resources, as FrameGraph::importTexture/importBuffer (for passes that bring
   // their own inputs).
-  Texture importTexture(std::string_view name, const ImportedTexture& texture, Location at = Location::current());
+  Texture importTexture(std::string_view name, const ImportedTexture& texture,
+                        Location at = Location::current());
   Buffer importBuffer(std::string_view name, const ImportedBuffer& buffer, Location at = Location::current());
 
   // A texture kept across frames by name ("history"); never aliased.
-  Texture persistent(std::string_view name, const TextureDesc& desc,
-                     Location at = Location::current());
+  Texture persistent(std::string_view name, const TextureDesc& desc, Location at = Location::current());
 
-  Texture read(Texture texture, Access access, Subresource range = {},
-               Location at = Location::current());
+  Texture read(Texture texture, Access access, Subresource range = {}, Location at = Location::current());
   [[nodiscard]] Texture write(Texture texture, Access access, Subresource range = {},
                               Location at = Location::current());
   Buffer read(Buffer buffer, Access access, Location at = Location::current());

@@ -50,7 +50,7 @@ struct PassPlan {
   uint32_t pass = kInvalidIndex;  // declaration index
   Span imageBarriers;             // recorded before the pass, in one vkCmdPipelineBarrier2
   Span bufferBarriers;
-  Span attachments;               // non-empty: the graph begins dynamic rendering around it
+  Span attachments;  // non-empty: the graph begins dynamic rendering around it
 };
 
 enum class ResourceKind { Transient, Imported, Persistent };
@@ -61,9 +61,9 @@ struct ResourcePlan {
   bool culled = true;                  // no surviving pass uses it
   uint32_t firstPass = kInvalidIndex;  // lifetime, as indices into CompiledGraph::passes
   uint32_t lastPass = kInvalidIndex;
-  VkImageUsageFlags imageUsage = 0;    // union of every surviving use
+  VkImageUsageFlags imageUsage = 0;  // union of every surviving use
   VkBufferUsageFlags bufferUsage = 0;
-  uint32_t heap = kInvalidIndex;       // transients: where their memory lives
+  uint32_t heap = kInvalidIndex;  // transients: where their memory lives
   VkDeviceSize offset = 0;
   VkDeviceSize size = 0;
 };
@@ -76,16 +76,16 @@ struct HeapPlan {
 };
 
 struct CompiledGraph {
-  std::vector<PassPlan> passes;        // surviving passes, in execution order
-  std::vector<uint32_t> culledPasses;  // declaration indices
-  std::vector<ResourcePlan> resources; // indexed like the graph's resources
+  std::vector<PassPlan> passes;         // surviving passes, in execution order
+  std::vector<uint32_t> culledPasses;   // declaration indices
+  std::vector<ResourcePlan> resources;  // indexed like the graph's resources
   std::vector<ImageBarrierPlan> imageBarriers;
   std::vector<BufferBarrierPlan> bufferBarriers;
   std::vector<AttachmentPlan> attachments;
-  PassPlan exit;                       // barriers after the last pass: imported/persistent exit states
+  PassPlan exit;  // barriers after the last pass: imported/persistent exit states
   std::vector<HeapPlan> heaps;
-  VkDeviceSize peakTransientBytes = 0;      // sum of heap sizes (with aliasing)
-  VkDeviceSize unaliasedTransientBytes = 0; // what the transients would need without it
+  VkDeviceSize peakTransientBytes = 0;       // sum of heap sizes (with aliasing)
+  VkDeviceSize unaliasedTransientBytes = 0;  // what the transients would need without it
 };
 
 }  // namespace prism::graph

@@ -31,9 +31,9 @@ struct TextureDesc {
   VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
   uint32_t width = 1;
   uint32_t height = 1;
-  uint32_t depth = 1;     // Tex3D only
+  uint32_t depth = 1;  // Tex3D only
   uint32_t mipLevels = 1;
-  uint32_t layers = 1;    // Cube: 6 (faces +X,-X,+Y,-Y,+Z,-Z)
+  uint32_t layers = 1;  // Cube: 6 (faces +X,-X,+Y,-Y,+Z,-Z)
   friend bool operator==(const TextureDesc&, const TextureDesc&) = default;
 
   static TextureDesc image2D(VkFormat format, uint32_t width, uint32_t height, uint32_t mips = 1);
