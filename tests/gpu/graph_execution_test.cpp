@@ -391,5 +391,20 @@ TEST_F(GraphExecution, PersistentTextureKeepsItsContentAcrossFrames) {
   }
 }
 
+TEST_F(GraphExecution, BadHandleInExecuteIsAnErrorNamingThePass) {
+  FrameGraph graph;
+  struct Nothing {};
+  graph.addPass<Nothing>("confused", Queue::Compute, [](Builder& b, Nothing&) { b.sideEffect(); },
+                         [](const Nothing&, PassContext& pass) { EXPECT_EQ(pass.image(Texture{}), VK_NULL_HANDLE); });
+  ASSERT_TRUE(graph.compile(*resources_).ok());
+  Status executed;
+  ASSERT_TRUE(vk::submitOneShot(state(), "test.frame", [&](VkCommandBuffer cmd) {
+                executed = graph.execute(*resources_, cmd);
+              }).ok());
+  ASSERT_FALSE(executed.ok());
+  EXPECT_NE(executed.error().message.find("pass 'confused': invalid handle"), std::string::npos)
+      << executed.error().message;
+}
+
 }  // namespace
 }  // namespace prism::graph

@@ -2,6 +2,7 @@
 // -fno-exceptions). An Error names what failed: the Vulkan call, the file, the pass.
 #pragma once
 
+#include <cassert>
 #include <optional>
 #include <string>
 #include <utility>
@@ -22,17 +23,30 @@ class [[nodiscard]] Result {
   bool ok() const { return std::holds_alternative<T>(storage_); }
   explicit operator bool() const { return ok(); }
 
-  T& value() & { return std::get<T>(storage_); }
-  const T& value() const& { return std::get<T>(storage_); }
-  T&& value() && { return std::get<T>(std::move(storage_)); }
+  // Only on success (asserted): like std::expected, never throws.
+  T& value() & { return *valuePointer(); }
+  const T& value() const& { return *valuePointer(); }
+  T&& value() && { return std::move(*valuePointer()); }
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
   T& operator*() & { return value(); }
   const T& operator*() const& { return value(); }
 
-  const Error& error() const { return std::get<Error>(storage_); }
+  // Only on failure (asserted).
+  const Error& error() const {
+    assert(!ok());
+    return *std::get_if<Error>(&storage_);
+  }
 
  private:
+  T* valuePointer() {
+    assert(ok());
+    return std::get_if<T>(&storage_);
+  }
+  const T* valuePointer() const {
+    assert(ok());
+    return std::get_if<T>(&storage_);
+  }
   std::variant<T, Error> storage_;
 };
 
@@ -44,7 +58,10 @@ class [[nodiscard]] Status {
 
   bool ok() const { return !error_.has_value(); }
   explicit operator bool() const { return ok(); }
-  const Error& error() const { return *error_; }
+  const Error& error() const {
+    assert(!ok());
+    return *error_;
+  }
 
  private:
   std::optional<Error> error_;

@@ -346,9 +346,12 @@ void FrameGraph::reset() {
 
 uint32_t FrameGraph::passCount() const { return uint32_t(state_->passes.size()); }
 uint32_t FrameGraph::resourceCount() const { return uint32_t(state_->resources.size()); }
-std::string_view FrameGraph::passName(uint32_t pass) const { return state_->passes.at(pass).name; }
+std::string_view FrameGraph::passName(uint32_t pass) const {
+  return pass < state_->passes.size() ? std::string_view(state_->passes[pass].name) : std::string_view();
+}
 std::string_view FrameGraph::resourceName(uint32_t resource) const {
-  return state_->resources.at(resource).name;
+  return resource < state_->resources.size() ? std::string_view(state_->resources[resource].name)
+                                             : std::string_view();
 }
 uint32_t FrameGraph::resourceOf(Texture texture) const {
   return texture.node < state_->nodes.size() ? state_->nodes[texture.node].resource : kInvalidIndex;

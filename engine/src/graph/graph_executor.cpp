@@ -18,18 +18,23 @@ class ExecutionContext final : public PassContext {
 
   VkCommandBuffer commands() const override { return commands_; }
   VkImage image(Texture texture) const override {
-    return resources_.frameImages.at(resourceOf(texture.node));
+    const uint32_t r = resourceOf(texture.node, true);
+    return r == kInvalidIndex ? VK_NULL_HANDLE : resources_.frameImages[r];
   }
   VkBuffer buffer(Buffer buffer) const override {
-    return resources_.frameBuffers.at(resourceOf(buffer.node));
+    const uint32_t r = resourceOf(buffer.node, false);
+    return r == kInvalidIndex ? VK_NULL_HANDLE : resources_.frameBuffers[r];
   }
   const TextureDesc& desc(Texture texture) const override {
-    return graph_.resources.at(resourceOf(texture.node)).textureDesc;
+    const uint32_t r = resourceOf(texture.node, true);
+    return r == kInvalidIndex ? invalidDesc_ : graph_.resources[r].textureDesc;
   }
   VkImageView view(Texture texture, Subresource range, VkImageViewType type) const override {
-    auto view = resources_.view(graph_, resourceOf(texture.node), range, type);
+    const uint32_t r = resourceOf(texture.node, true);
+    if (r == kInvalidIndex) return VK_NULL_HANDLE;
+    auto view = resources_.view(graph_, r, range, type);
     if (!view) {
-      firstError_ = view.error().message;
+      fail(view.error().message);
       return VK_NULL_HANDLE;
     }
     return *view;
@@ -39,13 +44,32 @@ class ExecutionContext final : public PassContext {
   const std::string& firstError() const { return firstError_; }
 
  private:
-  uint32_t resourceOf(uint32_t node) const {
-    return node < graph_.nodes.size() ? graph_.nodes[node].resource : 0;
+  // The resource behind a handle this frame, or kInvalidIndex (and an error).
+  uint32_t resourceOf(uint32_t node, bool texture) const {
+    if (node >= graph_.nodes.size()) {
+      fail("invalid handle");
+      return kInvalidIndex;
+    }
+    const uint32_t r = graph_.nodes[node].resource;
+    if (graph_.resources[r].texture != texture) {
+      fail("resource '" + graph_.resources[r].name + "' is not a " + (texture ? "texture" : "buffer"));
+      return kInvalidIndex;
+    }
+    if (texture ? resources_.frameImages[r] == VK_NULL_HANDLE : resources_.frameBuffers[r] == VK_NULL_HANDLE) {
+      fail("resource '" + graph_.resources[r].name + "' is not used by any pass that survived culling");
+      return kInvalidIndex;
+    }
+    return r;
   }
+  void fail(const std::string& message) const {
+    if (firstError_.empty()) firstError_ = message;
+  }
+
   const GraphState& graph_;
   GraphResources::Impl& resources_;
   VkCommandBuffer commands_;
   mutable std::string firstError_;
+  TextureDesc invalidDesc_{};
 };
 
 void recordBarriers(Context::State& state, const GraphState& graph, const GraphResources::Impl& resources,
