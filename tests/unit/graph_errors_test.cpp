@@ -92,6 +92,20 @@ TEST(GraphErrors, SubresourceOutOfRange) {
   expectError(graph, {"pass 'too_deep'", "resource 'chain'", here(line), "out of range", "3 mips"});
 }
 
+TEST(GraphErrors, AbsurdRangesDoNotWrapAround) {
+  FrameGraph graph;
+  graph.addPass<Handles>("absurd", Queue::Compute,
+                         [&](Builder& b, Handles& h) {
+                           const auto desc = TextureDesc::cube(VK_FORMAT_R8G8B8A8_UNORM, 16, 2);
+                           (void)b.write(b.create("mips", desc), Access::StorageWriteCompute, {0xFFFFFFF0u, 0x20, 0, 6});
+                           h.texture = b.write(b.create("layers", desc), Access::StorageWriteCompute,
+                                               {0, 1, 1, 0xFFFFFFFFu - 1});
+                           b.sideEffect();
+                         },
+                         kNoExecute);
+  expectError(graph, {"2 frame graph errors", "resource 'mips'", "resource 'layers'", "out of range"});
+}
+
 TEST(GraphErrors, StaleHandleAfterAWrite) {
   FrameGraph graph;
   Texture first, second;

@@ -140,8 +140,11 @@ uint32_t declareAccess(GraphState& graph, uint32_t pass, uint32_t node, bool tex
       range.mipCount = desc.mipLevels > range.baseMip ? desc.mipLevels - range.baseMip : 0;
     if (range.layerCount == Subresource::kAll)
       range.layerCount = desc.layers > range.baseLayer ? desc.layers - range.baseLayer : 0;
-    if (range.mipCount == 0 || range.layerCount == 0 || range.baseMip + range.mipCount > desc.mipLevels ||
-        range.baseLayer + range.layerCount > desc.layers) {
+    // Written so that no sum can wrap around.
+    const bool mipsInside = range.baseMip < desc.mipLevels && range.mipCount - 1 < desc.mipLevels - range.baseMip;
+    const bool layersInside =
+        range.baseLayer < desc.layers && range.layerCount - 1 < desc.layers - range.baseLayer;
+    if (!mipsInside || !layersInside) {
       graph.addError(passName, resource.name, at,
                      "subresource out of range: " + describeRange(range) + " of a texture with " +
                          std::to_string(desc.mipLevels) + " mips and " + std::to_string(desc.layers) +
