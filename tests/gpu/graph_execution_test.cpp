@@ -93,6 +93,8 @@ struct Pipelines {
     showDesc.vertexShader = "fullscreen.vert";
     showDesc.fragmentShader = "test_show_mip.frag";
     showDesc.colorFormats = {kFormat};
+    showDesc.depthFormat = VK_FORMAT_D32_SFLOAT;
+    showDesc.depthTest = showDesc.depthWrite = true;
     PRISM_TRY_ASSIGN(p.show,
                      vk::createGraphicsPipeline(state, p.showPipelineLayout.get(), showDesc, "test.show"));
 
@@ -183,7 +185,7 @@ void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, 
   }
 
   struct Show {
-    Texture chain, picture;
+    Texture chain, picture, depth;
   };
   const Show& show = graph.addPass<Show>(
       "show", Queue::Graphics,
@@ -191,6 +193,7 @@ void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, 
         d.chain = b.read(chain, Access::SampledFragment);
         d.picture = b.create("picture", TextureDesc::image2D(kFormat, kShownSize, kShownSize));
         d.picture = b.colorAttachment(d.picture, {AttachmentLoad::Clear});
+        d.depth = b.depthAttachment(b.create("depth", TextureDesc::image2D(VK_FORMAT_D32_SFLOAT, kShownSize, kShownSize)));
       },
       [&state, &p](const Show& d, PassContext& pass) {
         writeImage(state, p.showSet, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, pass.view(d.chain),

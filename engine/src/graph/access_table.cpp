@@ -1,5 +1,6 @@
 // The one access table: every graph access -> {stage2, access2, layout, usage, format
-// feature}. Keep it complete: tests walk every Access value.
+// feature}. Keep it complete: tests walk every Access value. Depth uses the combined
+// depth-stencil layouts, which need no separateDepthStencilLayouts feature.
 #include "prism/graph/access.hpp"
 
 #include <array>
@@ -45,10 +46,10 @@ constexpr std::array<AccessInfo, size_t(Access::Count)> kTable = {{
           VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT),
     image("DepthAttachmentWrite", kFragmentTests,
           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-          VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, true, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+          VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, true, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
           VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT),
     image("DepthAttachmentRead", kFragmentTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
-          VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, false, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+          VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, false, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
           VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT),
     {"TransferSrc", VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, false, true, true, VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
