@@ -122,21 +122,18 @@ void Planner::initialize(uint32_t r) {
 bool Planner::transitionFor(const SubState& state, const PendingUse& use, Transition& out) const {
   const bool image = resource(use.resource).texture;
   const bool layoutChange = image && state.layout != use.layout;
-  const bool priorAccess = state.writeStage != 0 || state.readStages != 0 || state.writeAccess != 0;
+  VkPipelineStageFlags2 waitFor = 0;
   if (layoutChange || use.writes) {
-    if (!layoutChange && !priorAccess) return false;  // first write of fresh memory, no transition
-    out = {state.writeStage | state.readStages,
-           use.stage,
-           state.writeAccess & kWriteAccessBits,
-           use.access,
-           image ? state.layout : VK_IMAGE_LAYOUT_UNDEFINED,
-           image ? use.layout : VK_IMAGE_LAYOUT_UNDEFINED};
-    return true;
+    // Transitions and writes wait for the last write and every read since.
+    waitFor = state.writeStage | state.readStages;
+    if (!layoutChange && waitFor == 0 && state.writeAccess == 0) return false;  // fresh memory
+  } else {
+    // A read waits for the last write, unless an earlier barrier already made it visible here.
+    const bool visible = (use.stage & ~state.visibleStages) == 0 && (use.access & ~state.visibleAccess) == 0;
+    if ((state.writeStage == 0 && state.writeAccess == 0) || visible) return false;
+    waitFor = state.writeStage;
   }
-  if (state.writeStage == 0 && state.writeAccess == 0) return false;  // nothing to wait for
-  const bool visible = (use.stage & ~state.visibleStages) == 0 && (use.access & ~state.visibleAccess) == 0;
-  if (visible) return false;
-  out = {state.writeStage,
+  out = {waitFor,
          use.stage,
          state.writeAccess & kWriteAccessBits,
          use.access,

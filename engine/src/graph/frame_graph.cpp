@@ -141,7 +141,8 @@ uint32_t declareAccess(GraphState& graph, uint32_t pass, uint32_t node, bool tex
     if (range.layerCount == Subresource::kAll)
       range.layerCount = desc.layers > range.baseLayer ? desc.layers - range.baseLayer : 0;
     // Written so that no sum can wrap around.
-    const bool mipsInside = range.baseMip < desc.mipLevels && range.mipCount - 1 < desc.mipLevels - range.baseMip;
+    const bool mipsInside =
+        range.baseMip < desc.mipLevels && range.mipCount - 1 < desc.mipLevels - range.baseMip;
     const bool layersInside =
         range.baseLayer < desc.layers && range.layerCount - 1 < desc.layers - range.baseLayer;
     if (!mipsInside || !layersInside) {
@@ -230,70 +231,64 @@ Texture Builder::persistent(std::string_view name, const TextureDesc& desc, Loca
   return texture;
 }
 
+// read() takes only reading accesses and write() only writing ones, so the returned
+// handle's version is never a surprise.
+bool Builder::accessMatches(Access access, bool write, const Location& at) {
+  if (accessInfo(access).writes == write) return true;
+  graph_.addError(
+      graph_.passes[pass_].name, "", at,
+      std::string(accessInfo(access).name) + (write ? " only reads: use read()" : " writes: use write()"));
+  return false;
+}
+
 Texture Builder::read(Texture texture, Access access, Subresource range, Location at) {
-  if (accessInfo(access).writes) {
-    graph_.addError(graph_.passes[pass_].name, "", at,
-                    std::string(accessInfo(access).name) + " writes: use write()");
-    return {};
-  }
+  if (!accessMatches(access, false, at)) return {};
   return {detail::declareAccess(graph_, pass_, texture.node, true, access, range, AttachmentKind::None, at)};
 }
 
 Texture Builder::write(Texture texture, Access access, Subresource range, Location at) {
-  if (!accessInfo(access).writes) {
-    graph_.addError(graph_.passes[pass_].name, "", at,
-                    std::string(accessInfo(access).name) + " only reads: use read()");
-    return {};
-  }
+  if (!accessMatches(access, true, at)) return {};
   return {detail::declareAccess(graph_, pass_, texture.node, true, access, range, AttachmentKind::None, at)};
 }
 
 Buffer Builder::read(Buffer buffer, Access access, Location at) {
-  if (accessInfo(access).writes) {
-    graph_.addError(graph_.passes[pass_].name, "", at,
-                    std::string(accessInfo(access).name) + " writes: use write()");
-    return {};
-  }
+  if (!accessMatches(access, false, at)) return {};
   return {detail::declareAccess(graph_, pass_, buffer.node, false, access, {}, AttachmentKind::None, at)};
 }
 
 Buffer Builder::write(Buffer buffer, Access access, Location at) {
-  if (!accessInfo(access).writes) {
-    graph_.addError(graph_.passes[pass_].name, "", at,
-                    std::string(accessInfo(access).name) + " only reads: use read()");
-    return {};
-  }
+  if (!accessMatches(access, true, at)) return {};
   return {detail::declareAccess(graph_, pass_, buffer.node, false, access, {}, AttachmentKind::None, at)};
+}
+
+Texture Builder::attachment(Texture texture, bool depth, AttachmentLoad load, VkClearValue clear,
+                            Subresource range, const Location& at) {
+  const uint32_t node = detail::declareAccess(
+      graph_, pass_, texture.node, true, depth ? Access::DepthAttachmentWrite : Access::ColorAttachmentWrite,
+      range, depth ? AttachmentKind::Depth : AttachmentKind::Color, at);
+  if (node == kInvalidIndex) return {};
+  detail::AccessRecord& record = graph_.accesses.back();
+  record.load = load;
+  record.clear = clear;
+  if (record.range.mipCount != 1) {
+    graph_.addError(graph_.passes[pass_].name, graph_.resources[record.resource].name, at,
+                    "an attachment is one mip");
+  }
+  return {node};
 }
 
 Texture Builder::colorAttachment(Texture texture, ColorAttachment attachment, Subresource range,
                                  Location at) {
-  const uint32_t node = detail::declareAccess(graph_, pass_, texture.node, true, Access::ColorAttachmentWrite,
-                                              range, AttachmentKind::Color, at);
-  if (node != kInvalidIndex) {
-    graph_.accesses.back().load = attachment.load;
-    graph_.accesses.back().clear.color = attachment.clear;
-    if (graph_.accesses.back().range.mipCount != 1) {
-      graph_.addError(graph_.passes[pass_].name, graph_.resources[graph_.nodes[node].resource].name, at,
-                      "an attachment is one mip");
-    }
-  }
-  return {node};
+  VkClearValue clear{};
+  clear.color = attachment.clear;
+  return this->attachment(texture, false, attachment.load, clear, range, at);
 }
 
 Texture Builder::depthAttachment(Texture texture, DepthAttachment attachment, Subresource range,
                                  Location at) {
-  const uint32_t node = detail::declareAccess(graph_, pass_, texture.node, true, Access::DepthAttachmentWrite,
-                                              range, AttachmentKind::Depth, at);
-  if (node != kInvalidIndex) {
-    graph_.accesses.back().load = attachment.load;
-    graph_.accesses.back().clear.depthStencil = {attachment.clearDepth, 0};
-    if (graph_.accesses.back().range.mipCount != 1) {
-      graph_.addError(graph_.passes[pass_].name, graph_.resources[graph_.nodes[node].resource].name, at,
-                      "an attachment is one mip");
-    }
-  }
-  return {node};
+  VkClearValue clear{};
+  clear.depthStencil = {attachment.clearDepth, 0};
+  return this->attachment(texture, true, attachment.load, clear, range, at);
 }
 
 void Builder::sideEffect() { graph_.passes[pass_].sideEffect = true; }

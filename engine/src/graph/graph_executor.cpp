@@ -55,7 +55,8 @@ class ExecutionContext final : public PassContext {
       fail("resource '" + graph_.resources[r].name + "' is not a " + (texture ? "texture" : "buffer"));
       return kInvalidIndex;
     }
-    if (texture ? resources_.frameImages[r] == VK_NULL_HANDLE : resources_.frameBuffers[r] == VK_NULL_HANDLE) {
+    if (texture ? resources_.frameImages[r] == VK_NULL_HANDLE
+                : resources_.frameBuffers[r] == VK_NULL_HANDLE) {
       fail("resource '" + graph_.resources[r].name + "' is not used by any pass that survived culling");
       return kInvalidIndex;
     }

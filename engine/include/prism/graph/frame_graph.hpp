@@ -110,6 +110,9 @@ class Builder {
  private:
   friend class FrameGraph;
   Builder(detail::GraphState& graph, uint32_t pass) : graph_(graph), pass_(pass) {}
+  bool accessMatches(Access access, bool write, const Location& at);
+  Texture attachment(Texture texture, bool depth, AttachmentLoad load, VkClearValue clear, Subresource range,
+                     const Location& at);
   detail::GraphState& graph_;
   uint32_t pass_;
 };
