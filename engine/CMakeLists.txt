@@ -19,6 +19,8 @@ add_library(prism
   src/graph/frame_graph.cpp
   src/graph/memory_placement.cpp
   src/image/atomic_write.cpp
+  src/math/cube_map.cpp
+  src/math/environment_mapping.cpp
   src/image/image_io.cpp
   src/passes/debug_triangle.cpp
   src/passes/fill_pattern.cpp)

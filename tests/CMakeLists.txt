@@ -33,6 +33,7 @@ function(prism_add_test name)
 endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES
+  unit/cube_map_test.cpp
   unit/graph_barrier_test.cpp
   unit/graph_dot_test.cpp
   unit/graph_errors_test.cpp
