@@ -19,6 +19,7 @@ add_library(prism
   src/graph/frame_graph.cpp
   src/graph/memory_placement.cpp
   src/image/atomic_write.cpp
+  src/image/exr_cube.cpp
   src/math/cube_map.cpp
   src/math/environment_mapping.cpp
   src/image/image_io.cpp
@@ -33,7 +34,7 @@ target_include_directories(prism
 target_compile_definitions(prism PRIVATE VK_NO_PROTOTYPES)
 target_link_libraries(prism
   PUBLIC Vulkan::Headers
-  PRIVATE Vulkan::Vulkan prism_shaders OpenImageIO::OpenImageIO glm::glm)
+  PRIVATE Vulkan::Vulkan prism_shaders OpenImageIO::OpenImageIO OpenEXR::OpenEXR glm::glm)
 prism_set_warnings(prism)
 
 # Prism's internals, for its own tests, benchmarks and samples only.

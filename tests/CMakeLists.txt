@@ -19,7 +19,8 @@ target_compile_definitions(prism_test_support PUBLIC
   PRISM_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
   PRISM_LAVAPIPE_ICD="${PRISM_LAVAPIPE_ICD}"
   PRISM_XDG_RUNTIME_DIR="${CMAKE_BINARY_DIR}/xdg-runtime")
-target_link_libraries(prism_test_support PUBLIC prism_internal GTest::gtest OpenImageIO::OpenImageIO)
+target_link_libraries(prism_test_support PUBLIC prism_internal GTest::gtest OpenImageIO::OpenImageIO
+                                                OpenEXR::OpenEXR glm::glm)
 prism_set_warnings(prism_test_support)
 
 # prism_add_test(<name> LABEL <unit|gpu|window|golden> SOURCES <file>...)
@@ -34,6 +35,7 @@ endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/cube_map_test.cpp
+  unit/exr_cube_test.cpp
   unit/graph_barrier_test.cpp
   unit/graph_dot_test.cpp
   unit/graph_errors_test.cpp

@@ -34,6 +34,20 @@ Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image,
 // 8-bit, sRGB-encoded (linear values are clamped to [0, 1] first), with alpha.
 Status writePng(const std::filesystem::path& path, const ImageRgba32f& image);
 
+// A cube's six faces in Prism's (Vulkan) convention: faces[i] is array layer i
+// (+X, -X, +Y, -Y, +Z, -Z), each `size` x `size`, rows top to bottom (t down, s right).
+struct CubeRgba32f {
+  uint32_t size = 0;
+  ImageRgba32f faces[6];
+};
+
+// OpenEXR cube environment maps (envmap attribute ENVMAP_CUBE, one N x 6N strip in
+// OpenEXR's own face layout and orientation, readable by other EXR tools). Texels are
+// mapped through Imf::CubeMap, so the directions agree with Prism's convention.
+Status writeExrCube(const std::filesystem::path& path, const CubeRgba32f& cube,
+                    ExrPixelType pixelType = ExrPixelType::Half);
+Result<CubeRgba32f> loadExrCube(const std::filesystem::path& path);
+
 // The sRGB transfer function, IEC 61966-2-1.
 float srgbToLinear(float encoded);
 float linearToSrgb(float linear);
