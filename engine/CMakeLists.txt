@@ -7,6 +7,7 @@ add_library(prism
   src/vk/dispatch.cpp
   src/vk/formats.cpp
   src/vk/pipelines.cpp
+  src/vk/push_descriptors.cpp
   src/vk/range_allocator.cpp
   src/vk/resources.cpp
   src/vk/validation_messenger.cpp

@@ -193,7 +193,8 @@ void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, 
         d.chain = b.read(chain, Access::SampledFragment);
         d.picture = b.create("picture", TextureDesc::image2D(kFormat, kShownSize, kShownSize));
         d.picture = b.colorAttachment(d.picture, {AttachmentLoad::Clear});
-        d.depth = b.depthAttachment(b.create("depth", TextureDesc::image2D(VK_FORMAT_D32_SFLOAT, kShownSize, kShownSize)));
+        d.depth = b.depthAttachment(
+            b.create("depth", TextureDesc::image2D(VK_FORMAT_D32_SFLOAT, kShownSize, kShownSize)));
       },
       [&state, &p](const Show& d, PassContext& pass) {
         writeImage(state, p.showSet, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, pass.view(d.chain),
@@ -397,8 +398,9 @@ TEST_F(GraphExecution, PersistentTextureKeepsItsContentAcrossFrames) {
 TEST_F(GraphExecution, BadHandleInExecuteIsAnErrorNamingThePass) {
   FrameGraph graph;
   struct Nothing {};
-  graph.addPass<Nothing>("confused", Queue::Compute, [](Builder& b, Nothing&) { b.sideEffect(); },
-                         [](const Nothing&, PassContext& pass) { EXPECT_EQ(pass.image(Texture{}), VK_NULL_HANDLE); });
+  graph.addPass<Nothing>(
+      "confused", Queue::Compute, [](Builder& b, Nothing&) { b.sideEffect(); },
+      [](const Nothing&, PassContext& pass) { EXPECT_EQ(pass.image(Texture{}), VK_NULL_HANDLE); });
   ASSERT_TRUE(graph.compile(*resources_).ok());
   Status executed;
   ASSERT_TRUE(vk::submitOneShot(state(), "test.frame", [&](VkCommandBuffer cmd) {

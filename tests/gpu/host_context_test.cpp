@@ -63,9 +63,12 @@ class HostEngine : public ::testing::Test {
     queueInfo.queueFamilyIndex = 0;  // lavapipe's one family does graphics + compute
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
+    const DeviceRequirements requirements = Context::requirements();
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &deviceFeatures};
     deviceInfo.queueCreateInfoCount = 1;
     deviceInfo.pQueueCreateInfos = &queueInfo;
+    deviceInfo.enabledExtensionCount = uint32_t(requirements.deviceExtensions.size());
+    deviceInfo.ppEnabledExtensionNames = requirements.deviceExtensions.data();
     ASSERT_EQ(vk_.vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_), VK_SUCCESS);
     ASSERT_TRUE(vk_.loadDevice(device_).ok());
     vk_.vkGetDeviceQueue(device_, 0, 0, &queue_);

@@ -17,7 +17,8 @@ namespace prism {
 // What a host must enable on its VkDevice before handing it to Prism.
 struct DeviceRequirements {
   uint32_t apiVersion = VK_API_VERSION_1_3;
-  std::vector<const char*> deviceExtensions;  // all Prism needs is core 1.3
+  // Push descriptors: passes bind per dispatch and keep no descriptor pools.
+  std::vector<const char*> deviceExtensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
 
   // Sets Prism's required feature bits in the host's feature structs (leaving the
   // host's own bits alone); chain them into VkDeviceCreateInfo as usual.

@@ -3,6 +3,7 @@
 #include "try.hpp"
 #include "vk/context_state.hpp"
 #include "vk/pipelines.hpp"
+#include "vk/push_descriptors.hpp"
 
 namespace prism::passes {
 
@@ -16,33 +17,21 @@ Result<FillPattern> FillPattern::create(Context::State& state) {
   const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
                                              VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
   PRISM_TRY_ASSIGN(pass.setLayout_,
-                   vk::createDescriptorSetLayout(state, {&binding, 1}, "fill_pattern.set_layout"));
+                   vk::createDescriptorSetLayout(state, {&binding, 1}, "fill_pattern.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
   const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(uint32_t)};
   PRISM_TRY_ASSIGN(pass.pipelineLayout_, vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1},
                                                                   "fill_pattern.pipeline_layout"));
   PRISM_TRY_ASSIGN(pass.pipeline_, vk::createComputePipeline(state, pass.pipelineLayout_.get(),
                                                              "fill_pattern.comp", "fill_pattern"));
-  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1};
-  PRISM_TRY_ASSIGN(pass.pool_, vk::createDescriptorPool(state, 1, {&size, 1}, "fill_pattern.pool"));
-  PRISM_TRY_ASSIGN(pass.set_,
-                   vk::allocateDescriptorSet(state, pass.pool_.get(), setLayout, "fill_pattern.set"));
   return pass;
 }
 
 void FillPattern::record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent, uint32_t seed) {
   const vk::Dispatch& vk = state_->vk;
-  const VkDescriptorImageInfo image{VK_NULL_HANDLE, target, VK_IMAGE_LAYOUT_GENERAL};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = set_;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  write.pImageInfo = &image;
-  vk.vkUpdateDescriptorSets(state_->device, 1, &write, 0, nullptr);
-
   vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
-  vk.vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &set_, 0,
-                             nullptr);
+  vk::PushDescriptors().storageImage(0, target).push(*state_, commands, VK_PIPELINE_BIND_POINT_COMPUTE,
+                                                     pipelineLayout_.get());
   vk.vkCmdPushConstants(commands, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(seed), &seed);
   vk.vkCmdDispatch(commands, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
 }

@@ -28,8 +28,6 @@ class FillPattern {
   vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout pipelineLayout_;
   vk::Pipeline pipeline_;
-  vk::DescriptorPool pool_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
 
 }  // namespace prism::passes

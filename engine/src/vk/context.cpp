@@ -72,6 +72,16 @@ Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, co
   for (const auto& [name, supported] : required) {
     if (!supported) return Error{deviceName + ": missing device feature " + name};
   }
+  uint32_t count = 0;
+  vk.vkEnumerateDeviceExtensionProperties(physicalDevice, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> extensions(count);
+  vk.vkEnumerateDeviceExtensionProperties(physicalDevice, nullptr, &count, extensions.data());
+  for (const char* wanted : DeviceRequirements{}.deviceExtensions) {
+    const bool found = std::any_of(extensions.begin(), extensions.end(), [&](const VkExtensionProperties& e) {
+      return std::strcmp(e.extensionName, wanted) == 0;
+    });
+    if (!found) return Error{deviceName + ": missing device extension " + wanted};
+  }
   return {};
 }
 
@@ -221,9 +231,12 @@ Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
   VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v13};
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v11};
   DeviceRequirements::enableFeatures(features, v11, v13);
+  const DeviceRequirements requirements;
   VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
+  deviceInfo.enabledExtensionCount = uint32_t(requirements.deviceExtensions.size());
+  deviceInfo.ppEnabledExtensionNames = requirements.deviceExtensions.data();
   PRISM_TRY(vk::check(vk.vkCreateDevice(state->physicalDevice, &deviceInfo, nullptr, &state->device),
                       "vkCreateDevice", state->info.name));
   PRISM_TRY(vk.loadDevice(state->device));

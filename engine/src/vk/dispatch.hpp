@@ -101,7 +101,8 @@ namespace prism::vk {
   X(vkCmdSetViewport)                    \
   X(vkCmdSetScissor)                     \
   X(vkCmdDraw)                           \
-  X(vkCmdDrawIndexed)
+  X(vkCmdDrawIndexed)                    \
+  X(vkCmdPushDescriptorSetKHR)
 
 #define PRISM_VK_DECLARE(name) PFN_##name name = nullptr;
 

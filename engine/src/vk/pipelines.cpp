@@ -29,8 +29,9 @@ Result<ShaderModule> createShaderModule(Context::State& state, std::string_view 
 
 Result<DescriptorSetLayout> createDescriptorSetLayout(Context::State& state,
                                                       std::span<const VkDescriptorSetLayoutBinding> bindings,
-                                                      std::string_view name) {
+                                                      std::string_view name, bool push) {
   VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  info.flags = push ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
   info.bindingCount = uint32_t(bindings.size());
   info.pBindings = bindings.data();
   VkDescriptorSetLayout layout = VK_NULL_HANDLE;

@@ -14,9 +14,10 @@ namespace prism::vk {
 
 Result<ShaderModule> createShaderModule(Context::State& state, std::string_view shaderName);
 
+// `push`: a layout for vkCmdPushDescriptorSetKHR (what Prism's passes use).
 Result<DescriptorSetLayout> createDescriptorSetLayout(Context::State& state,
                                                       std::span<const VkDescriptorSetLayoutBinding> bindings,
-                                                      std::string_view name);
+                                                      std::string_view name, bool push = false);
 
 Result<PipelineLayout> createPipelineLayout(Context::State& state,
                                             std::span<const VkDescriptorSetLayout> setLayouts,
