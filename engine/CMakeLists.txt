@@ -1,6 +1,7 @@
 add_library(prism
   src/vk/check.cpp
   src/vk/commands.cpp
+  src/vk/compute_program.cpp
   src/vk/context.cpp
   src/vk/debug_names.cpp
   src/vk/device_memory.cpp

@@ -3,6 +3,9 @@ prism_add_shaders(
   TARGET prism_shaders
   INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/common"
   SOURCES
+    cube_to_environment.comp
+    downsample.comp
+    environment_to_cube.comp
     fill_pattern.comp
     fullscreen.vert
     test_downsample.comp

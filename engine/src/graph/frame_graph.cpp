@@ -351,6 +351,11 @@ std::string_view FrameGraph::resourceName(uint32_t resource) const {
   return resource < state_->resources.size() ? std::string_view(state_->resources[resource].name)
                                              : std::string_view();
 }
+TextureDesc FrameGraph::textureDesc(Texture texture) const {
+  const uint32_t r = resourceOf(texture);
+  return r == kInvalidIndex ? TextureDesc{} : state_->resources[r].textureDesc;
+}
+
 uint32_t FrameGraph::resourceOf(Texture texture) const {
   return texture.node < state_->nodes.size() ? state_->nodes[texture.node].resource : kInvalidIndex;
 }

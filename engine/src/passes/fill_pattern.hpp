@@ -9,7 +9,7 @@
 #include <cstdint>
 
 #include "prism/context.hpp"
-#include "vk/resources.hpp"
+#include "vk/compute_program.hpp"
 
 namespace prism::passes {
 
@@ -21,13 +21,10 @@ class FillPattern {
   static Result<FillPattern> create(Context::State& state);
 
   // Records the fill; `target` must be an RGBA32_UINT storage view in GENERAL layout.
-  void record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent, uint32_t seed);
+  void record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent, uint32_t seed) const;
 
  private:
-  Context::State* state_ = nullptr;
-  vk::DescriptorSetLayout setLayout_;
-  vk::PipelineLayout pipelineLayout_;
-  vk::Pipeline pipeline_;
+  vk::ComputeProgram program_;
 };
 
 }  // namespace prism::passes

@@ -164,6 +164,8 @@ class FrameGraph {
   uint32_t resourceCount() const;
   std::string_view passName(uint32_t pass) const;
   std::string_view resourceName(uint32_t resource) const;
+  // What a texture handle was declared with (a default description for a bad handle).
+  TextureDesc textureDesc(Texture texture) const;
   // The resource a handle is a version of.
   uint32_t resourceOf(Texture texture) const;
   uint32_t resourceOf(Buffer buffer) const;
