@@ -11,6 +11,7 @@ add_library(prism
   src/vk/push_descriptors.cpp
   src/vk/range_allocator.cpp
   src/vk/resources.cpp
+  src/vk/texture_io.cpp
   src/vk/validation_messenger.cpp
   src/graph/access_table.cpp
   src/graph/barrier_planner.cpp
@@ -25,8 +26,12 @@ add_library(prism
   src/math/cube_map.cpp
   src/math/environment_mapping.cpp
   src/image/image_io.cpp
+  src/passes/cube_to_environment.cpp
   src/passes/debug_triangle.cpp
-  src/passes/fill_pattern.cpp)
+  src/passes/environment_to_cube.cpp
+  src/passes/fill_pattern.cpp
+  src/passes/linear_sampler.cpp
+  src/passes/mipgen.cpp)
 add_library(Prism::prism ALIAS prism)
 
 target_include_directories(prism

@@ -1,7 +1,9 @@
 #version 460
 // Equirect or sphere-map image -> mip 0 of a cube (one invocation a texel, z = face).
-// Filtered: the source mip is chosen from how many source texels one cube texel covers,
-// so downsampling does not alias; equirect u wraps (REPEAT sampler), so no seam.
+// Filtered: each cube texel's footprint in the source (where its neighbours land) picks
+// the mip from the footprint's short side and spreads up to 16 taps along its long side,
+// so downsampling neither aliases nor over-blurs where the source is stretched (the
+// equirect poles, the sphere map's rim). Equirect u wraps (REPEAT sampler): no seam.
 #extension GL_GOOGLE_include_directive : require
 #include "cube_map.glsl"
 #include "environment_mapping.glsl"
@@ -13,6 +15,27 @@ layout(push_constant) uniform Push {
   uint mapping;  // kLayoutEquirect or kLayoutSphereMap
   uint size;    // cube face size
 } push;
+
+// The footprint is the parallelogram spanned by dx and dy (in source uv); its ellipse's
+// axes are the singular vectors of [dx dy], from the eigenvalues of J J^T.
+vec3 filteredSample(vec2 uv, vec2 dx, vec2 dy) {
+  const vec2 texels = vec2(textureSize(source, 0));
+  const vec2 ax = dx * texels, ay = dy * texels;
+  const float a = ax.x * ax.x + ay.x * ay.x, b = ax.x * ax.y + ay.x * ay.y, c = ax.y * ax.y + ay.y * ay.y;
+  const float root = sqrt(0.25 * (a - c) * (a - c) + b * b);
+  const float major2 = 0.5 * (a + c) + root, minor2 = max(0.5 * (a + c) - root, 0.0);
+  vec2 axis = abs(a) >= abs(c) ? vec2(major2 - c, b) : vec2(b, major2 - a);
+  axis = dot(axis, axis) > 1e-12 ? normalize(axis) : vec2(1.0, 0.0);
+  const float majorLength = sqrt(major2), minorLength = max(sqrt(minor2), 1e-6);
+  const float taps = clamp(ceil(majorLength / minorLength), 1.0, 16.0);
+  const float lod = max(0.0, log2(max(minorLength, majorLength / 16.0)));
+  const vec2 span = axis * majorLength / texels;  // the long axis, back in uv
+  vec3 sum = vec3(0.0);
+  for (float i = 0.0; i < taps; i += 1.0) {
+    sum += textureLod(source, uv + span * ((i + 0.5) / taps - 0.5), lod).rgb;
+  }
+  return sum / taps;
+}
 
 void main() {
   const uvec3 id = gl_GlobalInvocationID;
@@ -27,8 +50,5 @@ void main() {
     dx.x -= round(dx.x);  // across the wrap seam
     dy.x -= round(dy.x);
   }
-  const vec2 texels = vec2(textureSize(source, 0));
-  const float footprint = max(length(dx * texels), length(dy * texels));
-  const float lod = max(0.0, log2(max(footprint, 1e-6)));
-  imageStore(cube, ivec3(id), vec4(textureLod(source, uv, lod).rgb, 1.0));
+  imageStore(cube, ivec3(id), vec4(filteredSample(uv, dx, dy), 1.0));
 }

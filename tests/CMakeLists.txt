@@ -49,6 +49,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
 prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/compute_pattern_test.cpp
   gpu/context_test.cpp
+  gpu/environment_conversion_test.cpp
   gpu/graph_execution_test.cpp
   gpu/host_context_test.cpp
   gpu/memory_test.cpp

@@ -11,12 +11,13 @@ std::array<uint32_t, 4> fillPatternTexel(uint32_t x, uint32_t y, uint32_t seed) 
 Result<FillPattern> FillPattern::create(Context::State& state) {
   FillPattern pass;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
-  PRISM_TRY_ASSIGN(pass.program_,
-                   vk::ComputeProgram::create(state, "fill_pattern.comp", bindings, sizeof(uint32_t), "fill_pattern"));
+  PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "fill_pattern.comp", bindings,
+                                                             sizeof(uint32_t), "fill_pattern"));
   return pass;
 }
 
-void FillPattern::record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent, uint32_t seed) const {
+void FillPattern::record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent,
+                         uint32_t seed) const {
   program_.bind(commands, vk::PushDescriptors().storageImage(0, target), &seed);
   program_.dispatch(commands, vk::groupsFor(extent.width, 8), vk::groupsFor(extent.height, 8), 1);
 }

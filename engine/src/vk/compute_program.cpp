@@ -24,11 +24,13 @@ Result<ComputeProgram> ComputeProgram::create(Context::State& state, std::string
                    createDescriptorSetLayout(state, layoutBindings, base + ".set_layout", true));
   const VkDescriptorSetLayout setLayout = program.setLayout_.get();
   const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
-  PRISM_TRY_ASSIGN(program.pipelineLayout_,
-                   createPipelineLayout(state, {&setLayout, 1},
-                                        pushConstantBytes ? std::span(&push, 1) : std::span<const VkPushConstantRange>(),
-                                        base + ".pipeline_layout"));
-  PRISM_TRY_ASSIGN(program.pipeline_, createComputePipeline(state, program.pipelineLayout_.get(), shader, name));
+  PRISM_TRY_ASSIGN(
+      program.pipelineLayout_,
+      createPipelineLayout(state, {&setLayout, 1},
+                           pushConstantBytes ? std::span(&push, 1) : std::span<const VkPushConstantRange>(),
+                           base + ".pipeline_layout"));
+  PRISM_TRY_ASSIGN(program.pipeline_,
+                   createComputePipeline(state, program.pipelineLayout_.get(), shader, name));
   return program;
 }
 

@@ -19,7 +19,8 @@ class ComputeProgram {
                                        std::string_view name);
 
   // Binds the pipeline, pushes `descriptors` and `pushConstants` (pushConstantBytes long).
-  void bind(VkCommandBuffer commands, const PushDescriptors& descriptors, const void* pushConstants = nullptr) const;
+  void bind(VkCommandBuffer commands, const PushDescriptors& descriptors,
+            const void* pushConstants = nullptr) const;
   void dispatch(VkCommandBuffer commands, uint32_t x, uint32_t y, uint32_t z) const;
 
  private:

@@ -1,0 +1,23 @@
+// Cube -> equirect or sphere-map image (frame graph pass), for exports and checks. The
+// cube is sampled through its mip chain at the footprint of each output pixel; the
+// target is a 2D RGBA16F texture (mip 0 written).
+#pragma once
+
+#include "passes/environment_to_cube.hpp"
+
+namespace prism::passes {
+
+class CubeToEnvironment {
+ public:
+  static Result<CubeToEnvironment> create(Context::State& state);
+
+  // Returns the target's new version.
+  graph::Texture add(graph::FrameGraph& graph, graph::Texture cube, EnvironmentLayout layout,
+                     graph::Texture target) const;
+
+ private:
+  vk::ComputeProgram program_;
+  vk::Sampler sampler_;
+};
+
+}  // namespace prism::passes

@@ -1,0 +1,46 @@
+#include "passes/environment_to_cube.hpp"
+
+#include "passes/linear_sampler.hpp"
+#include "try.hpp"
+
+namespace prism::passes {
+
+Result<EnvironmentToCube> EnvironmentToCube::create(Context::State& state) {
+  EnvironmentToCube pass;
+  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                       VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
+  PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "environment_to_cube.comp", bindings,
+                                                             2 * sizeof(uint32_t), "environment_to_cube"));
+  PRISM_TRY_ASSIGN(pass.repeatU_, createLinearSampler(state, true, "environment_to_cube.equirect_sampler"));
+  PRISM_TRY_ASSIGN(pass.clamped_, createLinearSampler(state, false, "environment_to_cube.sphere_sampler"));
+  return pass;
+}
+
+graph::Texture EnvironmentToCube::add(graph::FrameGraph& graph, graph::Texture source,
+                                      EnvironmentLayout layout, graph::Texture cube) const {
+  struct Data {
+    graph::Texture source, cube;
+  };
+  const uint32_t size = graph.textureDesc(cube).width;
+  const VkSampler sampler = layout == EnvironmentLayout::Equirect ? repeatU_.get() : clamped_.get();
+  return graph
+      .addPass<Data>(
+          "environment_to_cube", graph::Queue::Compute,
+          [&](graph::Builder& b, Data& d) {
+            d.source = b.read(source, graph::Access::SampledCompute);
+            d.cube = b.write(cube, graph::Access::StorageWriteCompute, graph::Subresource::mip(0));
+          },
+          [this, layout, size, sampler](const Data& d, graph::PassContext& pass) {
+            const uint32_t push[2] = {uint32_t(layout), size};
+            program_.bind(pass.commands(),
+                          vk::PushDescriptors()
+                              .sampledImage(0, pass.view(d.source, {}, VK_IMAGE_VIEW_TYPE_2D), sampler)
+                              .storageImage(1, pass.view(d.cube, graph::Subresource::mip(0),
+                                                         VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                          push);
+            program_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+          })
+      .cube;
+}
+
+}  // namespace prism::passes

@@ -1,0 +1,27 @@
+// Equirect or sphere-map image -> cube (frame graph pass). The source is a 2D RGBA16F
+// texture with its mip chain (see MipChain), sampled trilinearly at the mip that matches
+// each cube texel's footprint; the cube (RGBA16F) gets mip 0 of all six faces.
+#pragma once
+
+#include "prism/graph/frame_graph.hpp"
+#include "vk/compute_program.hpp"
+
+namespace prism::passes {
+
+enum class EnvironmentLayout : uint32_t { Equirect = 0, SphereMap = 1 };  // see math/environment_mapping.hpp
+
+class EnvironmentToCube {
+ public:
+  static Result<EnvironmentToCube> create(Context::State& state);
+
+  // Returns the cube's new version.
+  graph::Texture add(graph::FrameGraph& graph, graph::Texture source, EnvironmentLayout layout,
+                     graph::Texture cube) const;
+
+ private:
+  vk::ComputeProgram program_;
+  vk::Sampler repeatU_;
+  vk::Sampler clamped_;
+};
+
+}  // namespace prism::passes

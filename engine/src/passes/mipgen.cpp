@@ -1,0 +1,55 @@
+#include "passes/mipgen.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "passes/linear_sampler.hpp"
+#include "try.hpp"
+
+namespace prism::passes {
+
+Result<MipChain> MipChain::create(Context::State& state) {
+  MipChain pass;
+  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                       VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
+  PRISM_TRY_ASSIGN(pass.program_,
+                   vk::ComputeProgram::create(state, "downsample.comp", bindings, 0, "mipgen"));
+  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "mipgen.sampler"));
+  return pass;
+}
+
+graph::Texture MipChain::add(graph::FrameGraph& graph, graph::Texture texture) const {
+  struct Data {
+    graph::Texture texture;
+  };
+  const graph::TextureDesc desc = graph.textureDesc(texture);
+  for (uint32_t mip = 1; mip < desc.mipLevels; ++mip) {
+    const uint32_t width = std::max(1u, desc.width >> mip), height = std::max(1u, desc.height >> mip);
+    texture =
+        graph
+            .addPass<Data>(
+                "mipgen." + std::to_string(mip), graph::Queue::Compute,
+                [&](graph::Builder& b, Data& d) {
+                  d.texture =
+                      b.read(texture, graph::Access::SampledCompute, graph::Subresource::mip(mip - 1));
+                  d.texture =
+                      b.write(d.texture, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
+                },
+                [this, mip, width, height, layers = desc.layers](const Data& d, graph::PassContext& pass) {
+                  program_.bind(pass.commands(),
+                                vk::PushDescriptors()
+                                    .sampledImage(0,
+                                                  pass.view(d.texture, graph::Subresource::mip(mip - 1),
+                                                            VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                                                  sampler_.get())
+                                    .storageImage(1, pass.view(d.texture, graph::Subresource::mip(mip),
+                                                               VK_IMAGE_VIEW_TYPE_2D_ARRAY)));
+                  program_.dispatch(pass.commands(), vk::groupsFor(width, 8), vk::groupsFor(height, 8),
+                                    layers);
+                })
+            .texture;
+  }
+  return texture;
+}
+
+}  // namespace prism::passes

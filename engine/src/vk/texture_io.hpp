@@ -1,0 +1,30 @@
+// RGBA16F textures to and from CPU images (headless contexts): what tools and tests use
+// to bring environment images into a frame graph and to read results back.
+#pragma once
+
+#include "prism/graph/resources.hpp"
+#include "prism/image.hpp"
+#include "vk/commands.hpp"
+#include "vk/resources.hpp"
+
+namespace prism::vk {
+
+// Where these textures rest between uses: sampled by compute or fragment shaders.
+inline constexpr ImageState kSampledRest{
+    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+
+// An RGBA16F texture described by `desc` (format forced to RGBA16F), usable as sampled,
+// storage and transfer source/destination. `layers` (when given) fill mip 0 of layers
+// 0..n-1; every subresource ends in kSampledRest.
+Result<Image> createRgba16fTexture(Context::State& state, const graph::TextureDesc& desc,
+                                   std::span<const ImageRgba32f> layers, std::string_view name);
+
+// Mip `mip` of layer `layer`, decoded to float. The image must rest in kSampledRest.
+Result<ImageRgba32f> readRgba16f(Context::State& state, const Image& image, uint32_t mip, uint32_t layer);
+
+// The image as a frame graph import that starts and ends in kSampledRest.
+graph::ImportedTexture importRested(const Image& image, const graph::TextureDesc& desc);
+
+}  // namespace prism::vk

@@ -1,0 +1,208 @@
+// Environment sources into cubes and back, on lavapipe with validation: orientation
+// against the CPU mappings, the cube mip chain against a CPU box filter, and the
+// equirect -> cube -> equirect round trip's mean radiance.
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+
+#include <cmath>
+
+#include "gpu_fixture.hpp"
+#include "math/cube_map.hpp"
+#include "math/environment_mapping.hpp"
+#include "passes/cube_to_environment.hpp"
+#include "passes/environment_to_cube.hpp"
+#include "passes/mipgen.hpp"
+#include "prism/graph/graph_resources.hpp"
+#include "vk/texture_io.hpp"
+
+namespace prism {
+namespace {
+
+using graph::TextureDesc;
+using passes::EnvironmentLayout;
+
+uint32_t fullChain(uint32_t size) {
+  uint32_t mips = 1;
+  while ((size >> mips) > 0) ++mips;
+  return mips;
+}
+
+// An environment image whose texels hold f(direction at the texel centre).
+template <typename Radiance>
+ImageRgba32f environmentImage(EnvironmentLayout layout, uint32_t width, uint32_t height, Radiance radiance) {
+  ImageRgba32f image = ImageRgba32f::filled(width, height, 0, 0, 0, 1);
+  for (uint32_t y = 0; y < height; ++y) {
+    for (uint32_t x = 0; x < width; ++x) {
+      const glm::vec2 uv((x + 0.5f) / width, (y + 0.5f) / height);
+      const glm::vec3 d = layout == EnvironmentLayout::Equirect ? math::directionFromEquirect(uv)
+                                                                : math::directionFromSphereMap(uv);
+      const glm::vec3 value = radiance(d);
+      float* p = image.at(x, y);
+      p[0] = value.x, p[1] = value.y, p[2] = value.z;
+    }
+  }
+  return image;
+}
+
+class EnvironmentConversion : public test::GpuTest {
+ protected:
+  void SetUp() override {
+    test::GpuTest::SetUp();
+    auto toCube = passes::EnvironmentToCube::create(state());
+    auto fromCube = passes::CubeToEnvironment::create(state());
+    auto mips = passes::MipChain::create(state());
+    ASSERT_TRUE(toCube.ok() && fromCube.ok() && mips.ok());
+    toCube_ = std::make_unique<passes::EnvironmentToCube>(std::move(toCube).value());
+    fromCube_ = std::make_unique<passes::CubeToEnvironment>(std::move(fromCube).value());
+    mips_ = std::make_unique<passes::MipChain>(std::move(mips).value());
+    resources_ = std::make_unique<graph::GraphResources>(context());
+  }
+  void TearDown() override {
+    resources_.reset();
+    toCube_.reset();
+    fromCube_.reset();
+    mips_.reset();
+    test::GpuTest::TearDown();
+  }
+
+  void run(graph::FrameGraph& graph) {
+    const Status compiled = graph.compile(*resources_);
+    ASSERT_TRUE(compiled.ok()) << compiled.error().message;
+    Status executed;
+    ASSERT_TRUE(vk::submitOneShot(state(), "test.environment", [&](VkCommandBuffer cmd) {
+                  executed = graph.execute(*resources_, cmd);
+                }).ok());
+    ASSERT_TRUE(executed.ok()) << executed.error().message;
+  }
+
+  // source image (with mips) -> cube of `size` (with mips); returns the cube image.
+  vk::Image toCube(const ImageRgba32f& source, EnvironmentLayout layout, uint32_t size) {
+    const TextureDesc sourceDesc =
+        TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, source.width, source.height,
+                             fullChain(std::max(source.width, source.height)));
+    const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size, fullChain(size));
+    auto sourceImage = vk::createRgba16fTexture(state(), sourceDesc, {&source, 1}, "test.source");
+    auto cubeImage = vk::createRgba16fTexture(state(), cubeDesc, {}, "test.cube");
+    EXPECT_TRUE(sourceImage.ok() && cubeImage.ok());
+    graph::FrameGraph graph;
+    graph::Texture sourceTexture = graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc));
+    sourceTexture = mips_->add(graph, sourceTexture);
+    graph::Texture cube = graph.importTexture("cube", vk::importRested(*cubeImage, cubeDesc));
+    cube = toCube_->add(graph, sourceTexture, layout, cube);
+    mips_->add(graph, cube);
+    run(graph);
+    return std::move(cubeImage).value();
+  }
+
+  std::unique_ptr<passes::EnvironmentToCube> toCube_;
+  std::unique_ptr<passes::CubeToEnvironment> fromCube_;
+  std::unique_ptr<passes::MipChain> mips_;
+  std::unique_ptr<graph::GraphResources> resources_;
+};
+
+// Every cube texel must hold the direction it stands for, within a texel's angle.
+void expectDirectionsMatch(Context::State& state, const vk::Image& cube, uint32_t size, float minZ) {
+  const float texelAngle = 2.0f / size;
+  float worst = 0.0f;
+  for (uint32_t face = 0; face < 6; ++face) {
+    auto texels = vk::readRgba16f(state, cube, 0, face);
+    ASSERT_TRUE(texels.ok()) << texels.error().message;
+    for (uint32_t y = 0; y < size; ++y) {
+      for (uint32_t x = 0; x < size; ++x) {
+        const glm::vec3 expected = math::cubeTexelDirection(math::CubeFace(face), x, y, size);
+        if (expected.z < minZ) continue;
+        const float* p = texels->at(x, y);
+        const glm::vec3 got = glm::normalize(glm::vec3(p[0], p[1], p[2]));
+        const float angle = std::acos(std::clamp(glm::dot(got, expected), -1.0f, 1.0f));
+        worst = std::max(worst, angle);
+        ASSERT_LT(angle, texelAngle) << "face " << face << " texel " << x << "," << y;
+      }
+    }
+  }
+  std::cout << "[ prism    ] worst direction error " << worst / texelAngle << " texels\n";
+}
+
+TEST_F(EnvironmentConversion, EquirectToCubeMatchesTheCpuMapping) {
+  const ImageRgba32f source =
+      environmentImage(EnvironmentLayout::Equirect, 256, 128, [](const glm::vec3& d) { return d; });
+  const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 32);
+  expectDirectionsMatch(state(), cube, 32, -1.0f);
+}
+
+TEST_F(EnvironmentConversion, SphereMapToCubeMatchesTheCpuMapping) {
+  const ImageRgba32f source =
+      environmentImage(EnvironmentLayout::SphereMap, 256, 256, [](const glm::vec3& d) { return d; });
+  const vk::Image cube = toCube(source, EnvironmentLayout::SphereMap, 32);
+  // Behind the ball (towards -Z) the sphere map squeezes directions into its rim.
+  expectDirectionsMatch(state(), cube, 32, -0.8f);
+}
+
+TEST_F(EnvironmentConversion, CubeMipChainIsTheBoxFilter) {
+  const ImageRgba32f source = environmentImage(EnvironmentLayout::Equirect, 128, 64, [](const glm::vec3& d) {
+    return glm::vec3(1.0f + d.x, 2.0f + d.y * d.y, 0.5f + 0.5f * d.z);
+  });
+  const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 16);
+  for (uint32_t face = 0; face < 6; ++face) {
+    auto mip0 = vk::readRgba16f(state(), cube, 0, face);
+    auto mip1 = vk::readRgba16f(state(), cube, 1, face);
+    ASSERT_TRUE(mip0.ok() && mip1.ok());
+    for (uint32_t y = 0; y < 8; ++y) {
+      for (uint32_t x = 0; x < 8; ++x) {
+        for (int c = 0; c < 3; ++c) {
+          const float box = 0.25f * (mip0->at(2 * x, 2 * y)[c] + mip0->at(2 * x + 1, 2 * y)[c] +
+                                     mip0->at(2 * x, 2 * y + 1)[c] + mip0->at(2 * x + 1, 2 * y + 1)[c]);
+          ASSERT_NEAR(mip1->at(x, y)[c], box, 2e-3f * std::abs(box) + 1e-3f) << face << " " << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
+TEST_F(EnvironmentConversion, EquirectRoundTripKeepsMeanRadiance) {
+  // A smooth HDR sky: brighter overhead, a soft warm glow, a darker ground.
+  const glm::vec3 glow = glm::normalize(glm::vec3(0.4f, 0.5f, -0.6f));
+  auto sky = [&](const glm::vec3& d) {
+    const float overhead = std::max(0.0f, d.y);
+    const float soft = std::exp(-6.0f * (1.0f - glm::dot(d, glow)));
+    return glm::vec3(0.2f + 1.5f * overhead * overhead + 6.0f * soft, 0.3f + 1.2f * overhead + 3.0f * soft,
+                     0.5f + 2.0f * overhead + 0.5f * soft);
+  };
+  constexpr uint32_t kWidth = 256, kHeight = 128;
+  const ImageRgba32f source = environmentImage(EnvironmentLayout::Equirect, kWidth, kHeight, sky);
+  const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 64);
+
+  const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 64, fullChain(64));
+  const TextureDesc backDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kWidth, kHeight);
+  auto backImage = vk::createRgba16fTexture(state(), backDesc, {}, "test.back");
+  ASSERT_TRUE(backImage.ok());
+  graph::FrameGraph graph;
+  const graph::Texture cubeTexture = graph.importTexture("cube", vk::importRested(cube, cubeDesc));
+  fromCube_->add(graph, cubeTexture, EnvironmentLayout::Equirect,
+                 graph.importTexture("back", vk::importRested(*backImage, backDesc)));
+  run(graph);
+  auto back = vk::readRgba16f(state(), *backImage, 0, 0);
+  ASSERT_TRUE(back.ok());
+
+  // Solid-angle-weighted mean (equirect rows weigh sin(theta)).
+  glm::dvec3 before(0.0), after(0.0);
+  double weight = 0.0;
+  for (uint32_t y = 0; y < kHeight; ++y) {
+    const double w = std::sin((y + 0.5) / kHeight * glm::pi<double>());
+    for (uint32_t x = 0; x < kWidth; ++x) {
+      before += w * glm::dvec3(source.at(x, y)[0], source.at(x, y)[1], source.at(x, y)[2]);
+      after += w * glm::dvec3(back->at(x, y)[0], back->at(x, y)[1], back->at(x, y)[2]);
+      weight += w;
+    }
+  }
+  before /= weight;
+  after /= weight;
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(after[c] / before[c], 1.0, 0.005)
+        << "channel " << c << ": " << after[c] << " vs " << before[c];
+  }
+  std::cout << "[ prism    ] mean radiance ratio " << after.x / before.x << " " << after.y / before.y << " "
+            << after.z / before.z << "\n";
+}
+
+}  // namespace
+}  // namespace prism
