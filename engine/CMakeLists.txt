@@ -23,6 +23,7 @@ add_library(prism
   src/graph/memory_placement.cpp
   src/image/atomic_write.cpp
   src/image/exr_cube.cpp
+  src/math/capture_camera.cpp
   src/math/cube_map.cpp
   src/math/environment_mapping.cpp
   src/image/image_io.cpp

@@ -127,3 +127,32 @@ TEST(SphereMap, ConventionAndRoundTrip) {
 
 }  // namespace
 }  // namespace prism::math
+
+#include "math/capture_camera.hpp"
+
+namespace prism::math {
+namespace {
+
+TEST(CaptureCamera, EachFaceShowsWhatTheCubeSamplesThere) {
+  const glm::vec3 probe(0.5f, 1.5f, -2.0f);
+  for (const glm::vec3& d : randomDirections(5000, 17)) {
+    const CubeCoord coord = cubeCoordFromDirection(d);
+    const glm::mat4 viewProjection = cubeFaceViewProjection(coord.face, probe, 0.1f, 100.0f);
+    const glm::vec4 clip = viewProjection * glm::vec4(probe + 3.0f * d, 1.0f);
+    ASSERT_GT(clip.w, 0.0f);
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    // Vulkan viewport: framebuffer x = (ndc.x + 1) / 2 * width, y = (ndc.y + 1) / 2 * height.
+    ASSERT_NEAR(0.5f * (ndc.x + 1.0f), coord.s, 1e-5f);
+    ASSERT_NEAR(0.5f * (ndc.y + 1.0f), coord.t, 1e-5f);
+    ASSERT_GT(ndc.z, 0.0f);
+    ASSERT_LT(ndc.z, 1.0f);
+  }
+  // Depth: near plane at 0, far plane at 1.
+  const glm::mat4 vp = cubeFaceViewProjection(CubeFace::PositiveZ, glm::vec3(0), 0.5f, 50.0f);
+  const glm::vec4 nearPoint = vp * glm::vec4(0, 0, 0.5f, 1), farPoint = vp * glm::vec4(0, 0, 50.0f, 1);
+  EXPECT_NEAR(nearPoint.z / nearPoint.w, 0.0f, 1e-6f);
+  EXPECT_NEAR(farPoint.z / farPoint.w, 1.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace prism::math
