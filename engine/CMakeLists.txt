@@ -28,11 +28,15 @@ add_library(prism
   src/math/environment_mapping.cpp
   src/image/image_io.cpp
   src/passes/cube_to_environment.cpp
+  src/passes/cubemap_capture.cpp
   src/passes/debug_triangle.cpp
   src/passes/environment_to_cube.cpp
   src/passes/fill_pattern.cpp
   src/passes/linear_sampler.cpp
-  src/passes/mipgen.cpp)
+  src/passes/mipgen.cpp
+  src/scene/default_scene.cpp
+  src/scene/gpu_scene.cpp
+  src/scene/mesh_builder.cpp)
 add_library(Prism::prism ALIAS prism)
 
 target_include_directories(prism

@@ -3,6 +3,11 @@ prism_add_shaders(
   TARGET prism_shaders
   INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/common"
   SOURCES
+    capture.frag
+    capture.vert
+    capture_sky.frag
+    capture_sky.vert
+    cube_probe.comp
     cube_to_environment.comp
     downsample.comp
     environment_to_cube.comp

@@ -11,6 +11,7 @@ list(GET PRISM_LAVAPIPE_ICD 0 PRISM_LAVAPIPE_ICD)
 
 add_library(prism_test_support STATIC
   support/gpu_fixture.cpp
+  support/cube_probe.cpp
   support/image_diff.cpp
   support/mock_graph_device.cpp)
 target_include_directories(prism_test_support PUBLIC support)
@@ -58,6 +59,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
 
 # Golden-image tests run on lavapipe too; `ctest -L 'gpu|golden'` runs every GPU test.
 prism_add_test(prism_golden_tests LABEL golden SOURCES
+  gpu/cubemap_capture_test.cpp
   gpu/triangle_test.cpp)
 
 if(PRISM_BUILD_BENCHMARKS)

@@ -101,7 +101,10 @@ Status FrameGraph::compile(const GraphDevice& device) {
   const std::vector<char> live = findLivePasses(graph);
   for (uint32_t p = 0; p < graph.passes.size(); ++p) {
     if (live[p]) {
-      plan.passes.push_back({p});
+      PassPlan pass;
+      pass.pass = p;
+      pass.viewMask = graph.passes[p].viewMask;
+      plan.passes.push_back(pass);
     } else {
       plan.culledPasses.push_back(p);
     }

@@ -293,6 +293,8 @@ Texture Builder::depthAttachment(Texture texture, DepthAttachment attachment, Su
 
 void Builder::sideEffect() { graph_.passes[pass_].sideEffect = true; }
 
+void Builder::multiview(uint32_t viewMask) { graph_.passes[pass_].viewMask = viewMask; }
+
 FrameGraph::FrameGraph() : state_(std::make_unique<GraphState>()) {}
 FrameGraph::~FrameGraph() = default;
 FrameGraph::FrameGraph(FrameGraph&&) noexcept = default;

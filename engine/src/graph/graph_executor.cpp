@@ -146,7 +146,9 @@ Status beginRendering(Context::State& state, const GraphState& graph, GraphResou
   }
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, extent};
+  // Ignored with multiview by the spec; lavapipe 22.3 still sizes its framebuffer by it.
   rendering.layerCount = layers;
+  rendering.viewMask = pass.viewMask;
   rendering.colorAttachmentCount = uint32_t(colors.size());
   rendering.pColorAttachments = colors.data();
   rendering.pDepthAttachment = hasDepth ? &depth : nullptr;

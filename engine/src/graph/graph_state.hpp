@@ -55,6 +55,7 @@ struct PassRecord {
   Queue queue = Queue::Graphics;
   std::unique_ptr<PassNodeBase> node;
   bool sideEffect = false;
+  uint32_t viewMask = 0;
   uint32_t firstAccess = 0;  // accesses of a pass are contiguous in GraphState::accesses
   uint32_t accessCount = 0;
   std::source_location declaredAt;

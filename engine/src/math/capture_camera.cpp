@@ -5,12 +5,18 @@ namespace prism::math {
 CubeFaceBasis cubeFaceBasis(CubeFace face) {
   // Read off directionFromCubeCoord: d = F + sc S + tc T on each face.
   switch (face) {
-    case CubeFace::PositiveX: return {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}};
-    case CubeFace::NegativeX: return {{-1, 0, 0}, {0, 0, 1}, {0, -1, 0}};
-    case CubeFace::PositiveY: return {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}};
-    case CubeFace::NegativeY: return {{0, -1, 0}, {1, 0, 0}, {0, 0, -1}};
-    case CubeFace::PositiveZ: return {{0, 0, 1}, {1, 0, 0}, {0, -1, 0}};
-    case CubeFace::NegativeZ: return {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}};
+    case CubeFace::PositiveX:
+      return {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}};
+    case CubeFace::NegativeX:
+      return {{-1, 0, 0}, {0, 0, 1}, {0, -1, 0}};
+    case CubeFace::PositiveY:
+      return {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}};
+    case CubeFace::NegativeY:
+      return {{0, -1, 0}, {1, 0, 0}, {0, 0, -1}};
+    case CubeFace::PositiveZ:
+      return {{0, 0, 1}, {1, 0, 0}, {0, -1, 0}};
+    case CubeFace::NegativeZ:
+      return {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}};
   }
   return {};
 }

@@ -35,12 +35,24 @@ glm::vec3 directionFromCubeCoord(const CubeCoord& coord) {
   const float tc = 2.0f * coord.t - 1.0f;
   glm::vec3 d;
   switch (coord.face) {
-    case CubeFace::PositiveX: d = {1.0f, -tc, -sc}; break;
-    case CubeFace::NegativeX: d = {-1.0f, -tc, sc}; break;
-    case CubeFace::PositiveY: d = {sc, 1.0f, tc}; break;
-    case CubeFace::NegativeY: d = {sc, -1.0f, -tc}; break;
-    case CubeFace::PositiveZ: d = {sc, -tc, 1.0f}; break;
-    case CubeFace::NegativeZ: d = {-sc, -tc, -1.0f}; break;
+    case CubeFace::PositiveX:
+      d = {1.0f, -tc, -sc};
+      break;
+    case CubeFace::NegativeX:
+      d = {-1.0f, -tc, sc};
+      break;
+    case CubeFace::PositiveY:
+      d = {sc, 1.0f, tc};
+      break;
+    case CubeFace::NegativeY:
+      d = {sc, -1.0f, -tc};
+      break;
+    case CubeFace::PositiveZ:
+      d = {sc, -tc, 1.0f};
+      break;
+    case CubeFace::NegativeZ:
+      d = {-sc, -tc, -1.0f};
+      break;
   }
   return glm::normalize(d);
 }

@@ -17,7 +17,7 @@ glm::vec2 equirectFromDirection(const glm::vec3& direction) {
 
 glm::vec3 directionFromEquirect(const glm::vec2& uv) {
   const float phi = (uv.x - 0.5f) * glm::two_pi<float>();  // longitude from -Z towards +X
-  const float theta = uv.y * glm::pi<float>();               // polar angle from +Y
+  const float theta = uv.y * glm::pi<float>();             // polar angle from +Y
   const float sinTheta = std::sin(theta);
   return {sinTheta * std::sin(phi), std::cos(theta), -sinTheta * std::cos(phi)};
 }

@@ -152,6 +152,30 @@ Status uploadImage(Context::State& state, const Image& image, uint32_t mip, uint
   });
 }
 
+Status uploadBuffer(Context::State& state, const Buffer& buffer, std::span<const std::byte> bytes) {
+  if (bytes.size() > buffer.size()) {
+    return Error{"uploadBuffer: " + std::to_string(bytes.size()) + " bytes into a buffer of " +
+                 std::to_string(buffer.size())};
+  }
+  if (bytes.empty()) return {};
+  PRISM_TRY_ASSIGN(Buffer staging, createBuffer(state, {bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload},
+                                                "prism.upload_staging"));
+  std::memcpy(staging.mapped(), bytes.data(), bytes.size());
+  return submitOneShot(state, "prism.upload_buffer", [&](VkCommandBuffer commands) {
+    const VkBufferCopy region{0, 0, bytes.size()};
+    state.vk.vkCmdCopyBuffer(commands, staging.get(), buffer.get(), 1, &region);
+    VkMemoryBarrier2 visible{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    visible.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    visible.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    visible.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    visible.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.memoryBarrierCount = 1;
+    dependency.pMemoryBarriers = &visible;
+    state.vk.vkCmdPipelineBarrier2(commands, &dependency);
+  });
+}
+
 Result<std::vector<std::byte>> readImage(Context::State& state, const Image& image, uint32_t mip,
                                          uint32_t layer, const ImageState& current) {
   PRISM_TRY_ASSIGN(const VkDeviceSize bytes, subresourceBytes(image, mip, layer));

@@ -42,6 +42,10 @@ void transferToHostBarrier(Context::State& state, VkCommandBuffer commands);
 Status uploadImage(Context::State& state, const Image& image, uint32_t mip, uint32_t layer,
                    std::span<const std::byte> texels, const ImageState& after);
 
+// Replaces the start of `buffer` with `bytes` through a staging copy; the copy is made
+// visible to every later command (headless contexts).
+Status uploadBuffer(Context::State& state, const Buffer& buffer, std::span<const std::byte> bytes);
+
 // Copies one mip of one layer out, tightly packed; the subresource goes back to `current`.
 Result<std::vector<std::byte>> readImage(Context::State& state, const Image& image, uint32_t mip,
                                          uint32_t layer, const ImageState& current);

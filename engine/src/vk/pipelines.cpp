@@ -126,6 +126,7 @@ Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout 
   rendering.colorAttachmentCount = uint32_t(desc.colorFormats.size());
   rendering.pColorAttachmentFormats = desc.colorFormats.data();
   rendering.depthAttachmentFormat = desc.depthFormat;
+  rendering.viewMask = desc.viewMask;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
   info.stageCount = 2;

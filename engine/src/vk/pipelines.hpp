@@ -38,6 +38,7 @@ struct GraphicsPipelineDesc {
   VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   bool depthTest = false;
   bool depthWrite = false;
+  uint32_t viewMask = 0;  // multiview: must match the rendering's
   std::vector<VkVertexInputBindingDescription> vertexBindings;
   std::vector<VkVertexInputAttributeDescription> vertexAttributes;
 };

@@ -16,7 +16,7 @@ inline constexpr ImageState kSampledRest{
     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 
 // An RGBA16F texture described by `desc` (format forced to RGBA16F), usable as sampled,
-// storage and transfer source/destination. `layers` (when given) fill mip 0 of layers
+// storage, colour attachment and transfer source/destination. `layers` (when given) fill mip 0 of layers
 // 0..n-1; every subresource ends in kSampledRest.
 Result<Image> createRgba16fTexture(Context::State& state, const graph::TextureDesc& desc,
                                    std::span<const ImageRgba32f> layers, std::string_view name);

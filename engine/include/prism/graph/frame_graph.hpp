@@ -106,6 +106,8 @@ class Builder {
 
   // The pass has effects outside the graph: never culled.
   void sideEffect();
+  // Renders with multiview: view i goes to layer i of each attachment (bits of viewMask).
+  void multiview(uint32_t viewMask);
 
  private:
   friend class FrameGraph;

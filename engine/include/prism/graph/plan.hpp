@@ -51,6 +51,7 @@ struct PassPlan {
   Span imageBarriers;             // recorded before the pass, in one vkCmdPipelineBarrier2
   Span bufferBarriers;
   Span attachments;  // non-empty: the graph begins dynamic rendering around it
+  uint32_t viewMask = 0;  // multiview rendering when non-zero
 };
 
 enum class ResourceKind { Transient, Imported, Persistent };

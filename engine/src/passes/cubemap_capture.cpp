@@ -1,0 +1,157 @@
+#include "passes/cubemap_capture.hpp"
+
+#include <glm/mat4x4.hpp>
+
+#include <string>
+
+#include "try.hpp"
+#include "vk/context_state.hpp"
+#include "vk/pipelines.hpp"
+#include "vk/push_descriptors.hpp"
+
+namespace prism::passes {
+namespace {
+
+// shaders/common/capture_push.glsl
+struct CapturePush {
+  glm::mat4 model;
+  glm::vec4 probeNear;
+  glm::vec4 skyColor;
+  float far;
+  uint32_t faceBase;
+  uint32_t material;
+  uint32_t skyMode;
+};
+static_assert(sizeof(CapturePush) == 112);
+
+constexpr uint32_t kAllFaces = 0x3F;
+constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+}  // namespace
+
+Result<CubemapCapture> CubemapCapture::create(Context::State& state) {
+  CubemapCapture pass;
+  pass.state_ = &state;
+  const VkDescriptorSetLayoutBinding bindings[] = {
+      {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+  PRISM_TRY_ASSIGN(pass.setLayout_,
+                   vk::createDescriptorSetLayout(state, bindings, "capture.set_layout", true));
+  const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
+  const VkPushConstantRange push{kPushStages, 0, sizeof(CapturePush)};
+  PRISM_TRY_ASSIGN(pass.pipelineLayout_,
+                   vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "capture.pipeline_layout"));
+  for (int multiview = 0; multiview < 2; ++multiview) {
+    vk::GraphicsPipelineDesc scene;
+    scene.vertexShader = "capture.vert";
+    scene.fragmentShader = "capture.frag";
+    scene.colorFormats = {kColorFormat};
+    scene.depthFormat = kDepthFormat;
+    scene.depthTest = scene.depthWrite = true;
+    scene.viewMask = multiview ? kAllFaces : 0;
+    scene.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    scene.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
+                              {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
+                              {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}};
+    const std::string suffix = multiview ? ".multiview" : ".per_face";
+    PRISM_TRY_ASSIGN(
+        pass.scenePipelines_[multiview],
+        vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), scene, "capture.scene" + suffix));
+    vk::GraphicsPipelineDesc sky;
+    sky.vertexShader = "capture_sky.vert";
+    sky.fragmentShader = "capture_sky.frag";
+    sky.colorFormats = {kColorFormat};
+    sky.depthFormat = kDepthFormat;
+    sky.viewMask = scene.viewMask;
+    PRISM_TRY_ASSIGN(
+        pass.skyPipelines_[multiview],
+        vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), sky, "capture.sky" + suffix));
+  }
+  return pass;
+}
+
+void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* scene,
+                            const CaptureSettings& settings, uint32_t faceBase, bool multiview) const {
+  const vk::Dispatch& vk = state_->vk;
+  CapturePush push{glm::mat4(1.0f),
+                   glm::vec4(settings.probe, settings.near),
+                   settings.skyColor,
+                   settings.far,
+                   faceBase,
+                   0,
+                   uint32_t(settings.sky)};
+  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipelines_[multiview].get());
+  vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kPushStages, 0, sizeof(push), &push);
+  vk.vkCmdDraw(commands, 3, 1, 0, 0);
+  if (scene == nullptr || scene->draws().empty()) return;
+
+  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelines_[multiview].get());
+  const VkBuffer vertices = scene->vertexBuffer();
+  const VkDeviceSize offset = 0;
+  vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
+  vk.vkCmdBindIndexBuffer(commands, scene->indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+  for (const scene::Draw& draw : scene->draws()) {
+    const scene::MaterialTextures& textures = scene->textures(draw.material);
+    vk::PushDescriptors()
+        .storageBuffer(0, scene->materialBuffer())
+        .sampledImage(1, textures.baseColor, textures.baseColorSampler)
+        .sampledImage(2, textures.emissive, textures.emissiveSampler)
+        .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
+    push.model = draw.world;
+    push.material = draw.material;
+    vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kPushStages, 0, sizeof(push), &push);
+    vk.vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+  }
+}
+
+graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const scene::GpuScene* scene,
+                                   const CaptureSettings& settings, graph::Texture cube) const {
+  struct Data {
+    graph::Texture cube, depth;
+  };
+  const uint32_t size = graph.textureDesc(cube).width;
+  auto viewportAndScissor = [this, size](VkCommandBuffer commands) {
+    const VkViewport viewport{0, 0, float(size), float(size), 0, 1};
+    const VkRect2D scissor{{0, 0}, {size, size}};
+    state_->vk.vkCmdSetViewport(commands, 0, 1, &viewport);
+    state_->vk.vkCmdSetScissor(commands, 0, 1, &scissor);
+  };
+  const graph::TextureDesc depthDesc{graph::TextureType::Array2D, kDepthFormat, size, size, 1, 1, 6};
+  const graph::ColorAttachment clear{graph::AttachmentLoad::Clear, {}};
+
+  if (settings.multiview) {
+    return graph
+        .addPass<Data>(
+            "capture.multiview", graph::Queue::Graphics,
+            [&](graph::Builder& b, Data& d) {
+              d.cube = b.colorAttachment(cube, clear, {0, 1, 0, 6});
+              d.depth = b.depthAttachment(b.create("capture.depth", depthDesc), {}, {0, 1, 0, 6});
+              b.multiview(kAllFaces);
+            },
+            [this, scene, settings, viewportAndScissor](const Data&, graph::PassContext& pass) {
+              viewportAndScissor(pass.commands());
+              record(pass.commands(), scene, settings, 0, true);
+            })
+        .cube;
+  }
+  graph::Texture depth;
+  for (uint32_t face = 0; face < 6; ++face) {
+    const Data& data = graph.addPass<Data>(
+        "capture.face" + std::to_string(face), graph::Queue::Graphics,
+        [&](graph::Builder& b, Data& d) {
+          d.cube = b.colorAttachment(cube, clear, graph::Subresource::mipLayer(0, face));
+          if (!depth.valid()) depth = b.create("capture.depth", depthDesc);
+          d.depth = b.depthAttachment(depth, {}, graph::Subresource::mipLayer(0, face));
+        },
+        [this, scene, settings, face, viewportAndScissor](const Data&, graph::PassContext& pass) {
+          viewportAndScissor(pass.commands());
+          record(pass.commands(), scene, settings, face, false);
+        });
+    cube = data.cube;
+    depth = data.depth;
+  }
+  return cube;
+}
+
+}  // namespace prism::passes

@@ -1,0 +1,55 @@
+// Six-view capture: renders a scene from a probe into mip 0 of an RGBA16F cube (with a
+// D32 depth cube of its own), 90-degree views per math/capture_camera.hpp, in six
+// per-face passes (or one multiview pass, see CaptureSettings::multiview). Sampling
+// the result with texture(samplerCube, d) returns what the scene shows in direction d.
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "prism/graph/frame_graph.hpp"
+#include "scene/gpu_scene.hpp"
+#include "vk/resources.hpp"
+
+namespace prism::passes {
+
+enum class CaptureSky : uint32_t {
+  Color = 0,      // skyColor behind the scene
+  Direction = 1,  // the view direction itself (orientation checks)
+};
+
+struct CaptureSettings {
+  glm::vec3 probe{0.0f};
+  float near = 0.05f;
+  float far = 100.0f;
+  // One multiview pass instead of six. Off by default: on lavapipe 22.3 (Mesa 22.3.6)
+  // multiview with dynamic rendering draws every view into layer 0 and clears only
+  // layer 0 (seen in this project's tests), so per-face capture is the checked path.
+  bool multiview = false;
+  CaptureSky sky = CaptureSky::Color;
+  glm::vec4 skyColor{0.0f, 0.0f, 0.0f, 1.0f};
+};
+
+class CubemapCapture {
+ public:
+  static constexpr VkFormat kColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+  static Result<CubemapCapture> create(Context::State& state);
+
+  // `scene` may be null (sky only). Returns the cube's new version.
+  graph::Texture add(graph::FrameGraph& graph, const scene::GpuScene* scene, const CaptureSettings& settings,
+                     graph::Texture cube) const;
+
+ private:
+  void record(VkCommandBuffer commands, const scene::GpuScene* scene, const CaptureSettings& settings,
+              uint32_t faceBase, bool multiview) const;
+
+  Context::State* state_ = nullptr;
+  vk::DescriptorSetLayout setLayout_;
+  vk::PipelineLayout pipelineLayout_;
+  vk::Pipeline scenePipelines_[2];  // [0] per face, [1] multiview
+  vk::Pipeline skyPipelines_[2];
+};
+
+}  // namespace prism::passes

@@ -1,0 +1,119 @@
+#include "scene/gpu_scene.hpp"
+
+#include <string>
+
+#include "try.hpp"
+#include "vk/commands.hpp"
+#include "vk/texture_io.hpp"
+
+namespace prism::scene {
+namespace {
+
+VkSamplerAddressMode addressMode(Wrap wrap) {
+  switch (wrap) {
+    case Wrap::ClampToEdge:
+      return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case Wrap::MirroredRepeat:
+      return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    default:
+      return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  }
+}
+
+VkFilter filter(Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+
+glm::vec4 offsetScale(const TextureRef& ref) { return {ref.offset, ref.scale}; }
+
+template <typename T>
+Result<vk::Buffer> uploadPool(Context::State& state, const std::vector<T>& items, VkBufferUsageFlags usage,
+                              std::string_view name) {
+  const VkDeviceSize bytes = std::max<VkDeviceSize>(sizeof(T), items.size() * sizeof(T));
+  PRISM_TRY_ASSIGN(vk::Buffer buffer,
+                   vk::createBuffer(state, {bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT}, name));
+  PRISM_TRY(vk::uploadBuffer(state, buffer, std::as_bytes(std::span(items))));
+  return buffer;
+}
+
+}  // namespace
+
+Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
+  GpuScene gpu;
+  PRISM_TRY_ASSIGN(gpu.vertices_,
+                   uploadPool(state, scene.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "scene.vertices"));
+  PRISM_TRY_ASSIGN(gpu.indices_,
+                   uploadPool(state, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "scene.indices"));
+
+  std::vector<GpuMaterial> materials;
+  for (const Material& m : scene.materials) {
+    materials.push_back({m.baseColor, glm::vec4(m.emissive, 1.0f),
+                         glm::vec4(m.metallic, m.roughness, m.checker ? 1.0f : 0.0f, 0.0f),
+                         offsetScale(m.baseColorTexture), offsetScale(m.emissiveTexture),
+                         glm::vec4(m.baseColorTexture.rotation, m.emissiveTexture.rotation, 0.0f, 0.0f)});
+  }
+  PRISM_TRY_ASSIGN(gpu.materials_,
+                   uploadPool(state, materials, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.materials"));
+
+  // Images: sRGB-encoded ones (used as colour) are decoded to linear at upload.
+  std::vector<bool> srgb(scene.images.size(), false);
+  for (const Texture& texture : scene.textures) {
+    if (texture.image < srgb.size() && texture.srgb) srgb[texture.image] = true;
+  }
+  std::vector<ImageRgba32f> images = scene.images;
+  images.push_back(ImageRgba32f::filled(1, 1, 1, 1, 1, 1));  // the default white texel
+  for (size_t i = 0; i < images.size(); ++i) {
+    ImageRgba32f& image = images[i];
+    if (i < srgb.size() && srgb[i]) {
+      for (size_t p = 0; p < image.pixels.size(); ++p) {
+        if (p % 4 != 3) image.pixels[p] = srgbToLinear(image.pixels[p]);
+      }
+    }
+    const graph::TextureDesc desc =
+        graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height);
+    const std::string name = "scene.image" + std::to_string(i);
+    PRISM_TRY_ASSIGN(vk::Image uploaded, vk::createRgba16fTexture(state, desc, {&image, 1}, name));
+    PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, uploaded, name + ".view"));
+    gpu.images_.push_back(std::move(uploaded));
+    gpu.views_.push_back(std::move(view));
+  }
+
+  std::vector<Texture> textures = scene.textures;
+  textures.push_back(Texture{uint32_t(images.size() - 1)});  // default: white, linear, repeat
+  for (size_t i = 0; i < textures.size(); ++i) {
+    const Texture& texture = textures[i];
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = filter(texture.magFilter);
+    info.minFilter = filter(texture.minFilter);
+    info.mipmapMode =
+        texture.mipFilter == Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST : VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.addressModeU = addressMode(texture.wrapU);
+    info.addressModeV = addressMode(texture.wrapV);
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    PRISM_TRY_ASSIGN(vk::Sampler sampler,
+                     vk::createSampler(state, info, "scene.sampler" + std::to_string(i)));
+    gpu.samplers_.push_back(std::move(sampler));
+  }
+
+  const auto defaultTexture = uint32_t(textures.size() - 1);
+  auto bind = [&](const TextureRef& ref, VkImageView& view, VkSampler& sampler) {
+    const uint32_t t = ref.texture >= 0 && uint32_t(ref.texture) < scene.textures.size()
+                           ? uint32_t(ref.texture)
+                           : defaultTexture;
+    view = gpu.views_[textures[t].image].get();
+    sampler = gpu.samplers_[t].get();
+  };
+  for (const Material& m : scene.materials) {
+    MaterialTextures bound{};
+    bind(m.baseColorTexture, bound.baseColor, bound.baseColorSampler);
+    bind(m.emissiveTexture, bound.emissive, bound.emissiveSampler);
+    gpu.materialTextures_.push_back(bound);
+  }
+
+  for (const Instance& instance : scene.instances) {
+    for (const Primitive& primitive : scene.meshes[instance.mesh].primitives) {
+      gpu.draws_.push_back({instance.world, primitive.firstIndex, primitive.indexCount, primitive.material});
+    }
+  }
+  return gpu;
+}
+
+}  // namespace prism::scene
