@@ -22,6 +22,7 @@ add_library(prism
   src/graph/frame_graph.cpp
   src/graph/memory_placement.cpp
   src/image/atomic_write.cpp
+  src/image/cube_faces.cpp
   src/image/exr_cube.cpp
   src/math/capture_camera.cpp
   src/math/cube_map.cpp

@@ -6,8 +6,10 @@
 
 #include <cmath>
 
+#include "cube_probe.hpp"
 #include "gpu_fixture.hpp"
 #include "math/cube_map.hpp"
+#include "image/cube_faces.hpp"
 #include "math/environment_mapping.hpp"
 #include "passes/cube_to_environment.hpp"
 #include "passes/environment_to_cube.hpp"
@@ -127,6 +129,11 @@ TEST_F(EnvironmentConversion, EquirectToCubeMatchesTheCpuMapping) {
       environmentImage(EnvironmentLayout::Equirect, 256, 128, [](const glm::vec3& d) { return d; });
   const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 32);
   expectDirectionsMatch(state(), cube, 32, -1.0f);
+  // And through texture(samplerCube, d) at random directions.
+  const auto directions = test::randomUnitDirections(1000, 5);
+  auto samples = test::sampleCube(state(), cube, directions);
+  ASSERT_TRUE(samples.ok()) << samples.error().message;
+  EXPECT_LT(test::worstDirectionError(directions, *samples), 2.0f / 32);
 }
 
 TEST_F(EnvironmentConversion, SphereMapToCubeMatchesTheCpuMapping) {
@@ -135,6 +142,37 @@ TEST_F(EnvironmentConversion, SphereMapToCubeMatchesTheCpuMapping) {
   const vk::Image cube = toCube(source, EnvironmentLayout::SphereMap, 32);
   // Behind the ball (towards -Z) the sphere map squeezes directions into its rim.
   expectDirectionsMatch(state(), cube, 32, -0.8f);
+  std::vector<glm::vec3> directions;
+  for (const glm::vec3& d : test::randomUnitDirections(1200, 6)) {
+    if (d.z >= -0.8f) directions.push_back(d);
+  }
+  auto samples = test::sampleCube(state(), cube, directions);
+  ASSERT_TRUE(samples.ok()) << samples.error().message;
+  EXPECT_LT(test::worstDirectionError(directions, *samples), 2.0f / 32);
+}
+
+TEST_F(EnvironmentConversion, SixFacesUploadAsTheCubeTheSamplerSees) {
+  constexpr uint32_t kSize = 16;
+  std::array<ImageRgba32f, 6> faces;
+  for (uint32_t face = 0; face < 6; ++face) {
+    faces[face] = ImageRgba32f::filled(kSize, kSize, 0, 0, 0, 1);
+    for (uint32_t y = 0; y < kSize; ++y) {
+      for (uint32_t x = 0; x < kSize; ++x) {
+        const glm::vec3 d = math::cubeTexelDirection(math::CubeFace(face), x, y, kSize);
+        float* p = faces[face].at(x, y);
+        p[0] = d.x, p[1] = d.y, p[2] = d.z;
+      }
+    }
+  }
+  auto cube = cubeFromFaces(faces, {"px", "nx", "py", "ny", "pz", "nz"});
+  ASSERT_TRUE(cube.ok()) << cube.error().message;
+  auto image = vk::createRgba16fTexture(state(), TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize),
+                                        cube->faces, "test.face_cube");
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  const auto directions = test::randomUnitDirections(1000, 8);
+  auto samples = test::sampleCube(state(), *image, directions);
+  ASSERT_TRUE(samples.ok()) << samples.error().message;
+  EXPECT_LT(test::worstDirectionError(directions, *samples), 2.0f / kSize);
 }
 
 TEST_F(EnvironmentConversion, CubeMipChainIsTheBoxFilter) {

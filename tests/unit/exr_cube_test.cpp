@@ -156,3 +156,39 @@ TEST_F(ExrCube, MismatchedFacesAreRefusedAndNothingIsWritten) {
 
 }  // namespace
 }  // namespace prism
+
+#include "image/cube_faces.hpp"
+
+namespace prism {
+namespace {
+
+TEST_F(ExrCube, SixFaceFilesMakeACubeWithSizesChecked) {
+  std::array<std::filesystem::path, 6> paths;
+  for (int face = 0; face < 6; ++face) {
+    paths[face] = dir_ / ("face" + std::to_string(face) + ".png");
+    ASSERT_TRUE(writePng(paths[face], ImageRgba32f::filled(8, 8, face / 5.0f, 0.5f, 0.25f)).ok());
+  }
+  auto cube = loadCubeFaces(paths);
+  ASSERT_TRUE(cube.ok()) << cube.error().message;
+  EXPECT_EQ(cube->size, 8u);
+  EXPECT_NEAR(linearToSrgb(cube->faces[5].at(3, 3)[0]), 1.0f, 1.0f / 255);
+
+  ASSERT_TRUE(writePng(paths[3], ImageRgba32f::filled(4, 4, 1, 1, 1)).ok());
+  cube = loadCubeFaces(paths);
+  ASSERT_FALSE(cube.ok());
+  EXPECT_NE(cube.error().message.find(paths[3].string() + " (-Y face): is 4x4"), std::string::npos)
+      << cube.error().message;
+
+  ASSERT_TRUE(writePng(paths[3], ImageRgba32f::filled(8, 4, 1, 1, 1)).ok());
+  cube = loadCubeFaces(paths);
+  ASSERT_FALSE(cube.ok());
+  EXPECT_NE(cube.error().message.find("must be square"), std::string::npos) << cube.error().message;
+
+  std::filesystem::remove(paths[4]);
+  cube = loadCubeFaces(paths);
+  ASSERT_FALSE(cube.ok());
+  EXPECT_NE(cube.error().message.find(paths[4].string()), std::string::npos) << cube.error().message;
+}
+
+}  // namespace
+}  // namespace prism
