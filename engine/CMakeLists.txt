@@ -36,6 +36,7 @@ add_library(prism
   src/passes/linear_sampler.cpp
   src/passes/mipgen.cpp
   src/scene/default_scene.cpp
+  src/scene/gltf_loader.cpp
   src/scene/gpu_scene.cpp
   src/scene/mesh_builder.cpp)
 add_library(Prism::prism ALIAS prism)
@@ -47,7 +48,7 @@ target_include_directories(prism
 target_compile_definitions(prism PRIVATE VK_NO_PROTOTYPES)
 target_link_libraries(prism
   PUBLIC Vulkan::Headers
-  PRIVATE Vulkan::Vulkan prism_shaders OpenImageIO::OpenImageIO OpenEXR::OpenEXR glm::glm)
+  PRIVATE Vulkan::Vulkan prism_shaders OpenImageIO::OpenImageIO OpenEXR::OpenEXR TinyGLTF::TinyGLTF glm::glm)
 prism_set_warnings(prism)
 
 # Prism's internals, for its own tests, benchmarks and samples only.

@@ -1,0 +1,440 @@
+#include "scene/gltf_loader.hpp"
+
+#include <tiny_gltf.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "try.hpp"
+
+namespace prism::scene {
+namespace {
+
+constexpr int kGlNearest = 9728, kGlLinear = 9729;
+constexpr int kGlNearestMipmapNearest = 9984, kGlLinearMipmapNearest = 9985;
+constexpr int kGlClampToEdge = 33071, kGlMirroredRepeat = 33648;
+
+class Loader {
+ public:
+  Loader(const std::filesystem::path& path, const tinygltf::Model& model) : path_(path.string()), model_(model) {}
+
+  Result<Scene> load();
+
+ private:
+  Error fail(const std::string& element, const std::string& problem) const {
+    return Error{path_ + ": " + element + ": " + problem};
+  }
+
+  // Reads accessor `index` as `components` floats per element (normalized integers allowed
+  // when `allowNormalized`), checking type and bounds.
+  Status readFloats(int index, int components, bool allowNormalized, const std::string& what,
+                    std::vector<float>& out) const;
+  Status readIndices(int index, const std::string& what, std::vector<uint32_t>& out) const;
+  Result<const uint8_t*> elementData(const tinygltf::Accessor& accessor, size_t elementSize,
+                                     const std::string& what) const;
+
+  Status loadImages();
+  Status loadTextures();
+  Status loadMaterials();
+  Status loadMeshes();
+  Status visit(int node, const glm::mat4& parent, int depth);
+  Result<TextureRef> textureRef(const tinygltf::TextureInfo& info, const std::string& what, bool srgb);
+  Result<TextureRef> textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
+                                const std::string& what, bool srgb);
+
+  std::string path_;
+  const tinygltf::Model& model_;
+  Scene scene_;
+  std::vector<int> meshOf_;  // glTF mesh -> scene mesh
+};
+
+std::string named(const std::string& kind, int index, const std::string& name) {
+  return kind + " " + std::to_string(index) + (name.empty() ? "" : " '" + name + "'");
+}
+
+Result<const uint8_t*> Loader::elementData(const tinygltf::Accessor& accessor, size_t elementSize,
+                                           const std::string& what) const {
+  if (accessor.sparse.isSparse) return fail(what, "sparse accessors are not supported");
+  if (accessor.bufferView < 0 || size_t(accessor.bufferView) >= model_.bufferViews.size()) {
+    return fail(what, "buffer view " + std::to_string(accessor.bufferView) + " does not exist");
+  }
+  const tinygltf::BufferView& view = model_.bufferViews[accessor.bufferView];
+  if (view.buffer < 0 || size_t(view.buffer) >= model_.buffers.size()) {
+    return fail(what, "buffer " + std::to_string(view.buffer) + " does not exist");
+  }
+  const tinygltf::Buffer& buffer = model_.buffers[view.buffer];
+  if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset) {
+    return fail(what, "buffer view " + std::to_string(accessor.bufferView) + " (bytes " +
+                          std::to_string(view.byteOffset) + "+" + std::to_string(view.byteLength) +
+                          ") runs past buffer " + std::to_string(view.buffer) + " of " +
+                          std::to_string(buffer.data.size()) + " bytes");
+  }
+  const size_t stride = view.byteStride != 0 ? view.byteStride : elementSize;
+  if (accessor.count == 0) return fail(what, "accessor has no elements");
+  const size_t end = accessor.byteOffset + stride * (accessor.count - 1) + elementSize;
+  if (stride < elementSize || end > view.byteLength) {
+    return fail(what, std::to_string(accessor.count) + " elements of " + std::to_string(elementSize) +
+                          " bytes (stride " + std::to_string(stride) + ") from offset " +
+                          std::to_string(accessor.byteOffset) + " need " + std::to_string(end) +
+                          " bytes, buffer view " + std::to_string(accessor.bufferView) + " has " +
+                          std::to_string(view.byteLength));
+  }
+  return buffer.data.data() + view.byteOffset + accessor.byteOffset;
+}
+
+Status Loader::readFloats(int index, int components, bool allowNormalized, const std::string& what,
+                          std::vector<float>& out) const {
+  if (index < 0 || size_t(index) >= model_.accessors.size()) {
+    return fail(what, "accessor " + std::to_string(index) + " does not exist");
+  }
+  const tinygltf::Accessor& accessor = model_.accessors[index];
+  const std::string label = "accessor " + std::to_string(index) + " (" + what + ")";
+  const int wantedType = components == 2 ? TINYGLTF_TYPE_VEC2 : components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4;
+  if (accessor.type != wantedType) return fail(label, "expected VEC" + std::to_string(components));
+  size_t componentSize = 4;
+  if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && allowNormalized && accessor.normalized) {
+    componentSize = 1;
+  } else if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && allowNormalized &&
+             accessor.normalized) {
+    componentSize = 2;
+  } else if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) {
+    return fail(label, "component type " + std::to_string(accessor.componentType) + " is not allowed (FLOAT" +
+                           std::string(allowNormalized ? " or normalized UNSIGNED_BYTE/SHORT" : "") + ")");
+  }
+  const size_t elementSize = componentSize * components;
+  PRISM_TRY_ASSIGN(const uint8_t* data, elementData(accessor, elementSize, label));
+  const tinygltf::BufferView& view = model_.bufferViews[accessor.bufferView];
+  const size_t stride = view.byteStride != 0 ? view.byteStride : elementSize;
+  out.resize(accessor.count * components);
+  for (size_t i = 0; i < accessor.count; ++i) {
+    const uint8_t* element = data + i * stride;
+    for (int c = 0; c < components; ++c) {
+      float value;
+      if (componentSize == 4) {
+        std::memcpy(&value, element + 4 * c, 4);
+      } else if (componentSize == 2) {
+        uint16_t raw;
+        std::memcpy(&raw, element + 2 * c, 2);
+        value = raw / 65535.0f;
+      } else {
+        value = element[c] / 255.0f;
+      }
+      out[i * components + c] = value;
+    }
+  }
+  return {};
+}
+
+Status Loader::readIndices(int index, const std::string& what, std::vector<uint32_t>& out) const {
+  if (index < 0 || size_t(index) >= model_.accessors.size()) {
+    return fail(what, "accessor " + std::to_string(index) + " does not exist");
+  }
+  const tinygltf::Accessor& accessor = model_.accessors[index];
+  const std::string label = "accessor " + std::to_string(index) + " (" + what + ")";
+  if (accessor.type != TINYGLTF_TYPE_SCALAR) return fail(label, "indices must be SCALAR");
+  size_t size = 0;
+  switch (accessor.componentType) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: size = 1; break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: size = 2; break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: size = 4; break;
+    default:
+      return fail(label, "component type " + std::to_string(accessor.componentType) +
+                             " is not an index type (UNSIGNED_BYTE/SHORT/INT)");
+  }
+  PRISM_TRY_ASSIGN(const uint8_t* data, elementData(accessor, size, label));
+  const tinygltf::BufferView& view = model_.bufferViews[accessor.bufferView];
+  const size_t stride = view.byteStride != 0 ? view.byteStride : size;
+  out.resize(accessor.count);
+  for (size_t i = 0; i < accessor.count; ++i) {
+    uint32_t value = 0;
+    std::memcpy(&value, data + i * stride, size);
+    out[i] = value;
+  }
+  return {};
+}
+
+Status Loader::loadImages() {
+  for (size_t i = 0; i < model_.images.size(); ++i) {
+    const tinygltf::Image& image = model_.images[i];
+    const std::string what = named("image", int(i), image.name.empty() ? image.uri : image.name);
+    if (image.width <= 0 || image.height <= 0 || image.image.empty()) return fail(what, "could not be decoded");
+    if (image.component < 1 || image.component > 4 || (image.bits != 8 && image.bits != 16)) {
+      return fail(what, "unsupported pixel layout");
+    }
+    const size_t pixels = size_t(image.width) * image.height;
+    const size_t bytesPerComponent = image.bits / 8;
+    if (image.image.size() < pixels * image.component * bytesPerComponent) return fail(what, "pixel data truncated");
+    ImageRgba32f out = ImageRgba32f::filled(uint32_t(image.width), uint32_t(image.height), 0, 0, 0, 1);
+    const float scale = image.bits == 8 ? 1.0f / 255.0f : 1.0f / 65535.0f;
+    for (size_t p = 0; p < pixels; ++p) {
+      for (int c = 0; c < image.component; ++c) {
+        const size_t at = (p * image.component + c) * bytesPerComponent;
+        uint32_t raw = image.image[at];
+        if (bytesPerComponent == 2) raw |= uint32_t(image.image[at + 1]) << 8;
+        out.pixels[p * 4 + c] = float(raw) * scale;
+      }
+      if (image.component == 1) out.pixels[p * 4 + 1] = out.pixels[p * 4 + 2] = out.pixels[p * 4];
+    }
+    scene_.images.push_back(std::move(out));
+  }
+  return {};
+}
+
+Status Loader::loadTextures() {
+  for (size_t i = 0; i < model_.textures.size(); ++i) {
+    const tinygltf::Texture& texture = model_.textures[i];
+    const std::string what = named("texture", int(i), texture.name);
+    if (texture.source < 0 || size_t(texture.source) >= model_.images.size()) {
+      return fail(what, "image " + std::to_string(texture.source) + " does not exist");
+    }
+    Texture out;
+    out.image = uint32_t(texture.source);
+    if (texture.sampler >= 0) {
+      if (size_t(texture.sampler) >= model_.samplers.size()) {
+        return fail(what, "sampler " + std::to_string(texture.sampler) + " does not exist");
+      }
+      const tinygltf::Sampler& sampler = model_.samplers[texture.sampler];
+      out.magFilter = sampler.magFilter == kGlNearest ? Filter::Nearest : Filter::Linear;
+      out.minFilter = (sampler.minFilter == kGlNearest || sampler.minFilter == kGlNearestMipmapNearest ||
+                       sampler.minFilter == 9986)
+                          ? Filter::Nearest
+                          : Filter::Linear;
+      out.mipFilter = (sampler.minFilter == kGlNearestMipmapNearest || sampler.minFilter == kGlLinearMipmapNearest)
+                          ? Filter::Nearest
+                          : Filter::Linear;
+      auto wrap = [](int mode) {
+        return mode == kGlClampToEdge ? Wrap::ClampToEdge : mode == kGlMirroredRepeat ? Wrap::MirroredRepeat : Wrap::Repeat;
+      };
+      out.wrapU = wrap(sampler.wrapS);
+      out.wrapV = wrap(sampler.wrapT);
+      (void)kGlLinear;
+    }
+    scene_.textures.push_back(out);
+  }
+  return {};
+}
+
+Result<TextureRef> Loader::textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
+                                      const std::string& what, bool srgb) {
+  TextureRef ref;
+  if (index < 0) return ref;
+  if (size_t(index) >= scene_.textures.size()) return fail(what, "texture " + std::to_string(index) + " does not exist");
+  if (texCoord != 0) return fail(what, "only TEXCOORD_0 is supported");
+  ref.texture = index;
+  if (srgb) scene_.textures[index].srgb = true;
+  if (const auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
+    const tinygltf::Value& transform = it->second;
+    auto vec2 = [&](const char* key, glm::vec2 fallback) {
+      if (!transform.Has(key)) return fallback;
+      const tinygltf::Value& v = transform.Get(key);
+      if (!v.IsArray() || v.ArrayLen() != 2) return fallback;
+      return glm::vec2(float(v.Get(0).GetNumberAsDouble()), float(v.Get(1).GetNumberAsDouble()));
+    };
+    ref.offset = vec2("offset", ref.offset);
+    ref.scale = vec2("scale", ref.scale);
+    if (transform.Has("rotation")) ref.rotation = float(transform.Get("rotation").GetNumberAsDouble());
+    if (transform.Has("texCoord") && transform.Get("texCoord").GetNumberAsInt() != 0) {
+      return fail(what, "KHR_texture_transform texCoord other than 0 is not supported");
+    }
+  }
+  return ref;
+}
+
+Result<TextureRef> Loader::textureRef(const tinygltf::TextureInfo& info, const std::string& what, bool srgb) {
+  return textureRef(info.index, info.texCoord, info.extensions, what, srgb);
+}
+
+Status Loader::loadMaterials() {
+  for (size_t i = 0; i < model_.materials.size(); ++i) {
+    const tinygltf::Material& source = model_.materials[i];
+    const std::string what = named("material", int(i), source.name);
+    Material material;
+    material.name = source.name;
+    const auto& pbr = source.pbrMetallicRoughness;
+    for (int c = 0; c < 4; ++c) material.baseColor[c] = float(pbr.baseColorFactor[c]);
+    material.metallic = float(pbr.metallicFactor);
+    material.roughness = float(pbr.roughnessFactor);
+    for (int c = 0; c < 3; ++c) material.emissive[c] = float(source.emissiveFactor[c]);
+    if (const auto it = source.extensions.find("KHR_materials_emissive_strength"); it != source.extensions.end() &&
+                                                                                 it->second.Has("emissiveStrength")) {
+      material.emissive *= float(it->second.Get("emissiveStrength").GetNumberAsDouble());
+    }
+    PRISM_TRY_ASSIGN(material.baseColorTexture, textureRef(pbr.baseColorTexture, what + " base colour", true));
+    PRISM_TRY_ASSIGN(material.metallicRoughnessTexture,
+                     textureRef(pbr.metallicRoughnessTexture, what + " metallic-roughness", false));
+    PRISM_TRY_ASSIGN(material.emissiveTexture, textureRef(source.emissiveTexture, what + " emissive", true));
+    PRISM_TRY_ASSIGN(material.normalTexture, textureRef(source.normalTexture.index, source.normalTexture.texCoord,
+                                                        source.normalTexture.extensions, what + " normal", false));
+    material.normalScale = float(source.normalTexture.scale);
+    PRISM_TRY_ASSIGN(material.occlusionTexture,
+                     textureRef(source.occlusionTexture.index, source.occlusionTexture.texCoord,
+                                source.occlusionTexture.extensions, what + " occlusion", false));
+    material.occlusionStrength = float(source.occlusionTexture.strength);
+    scene_.materials.push_back(material);
+  }
+  // Primitives without a material get glTF's default (white, metallic 1, roughness 1).
+  Material fallback;
+  fallback.name = "gltf.default";
+  scene_.materials.push_back(fallback);
+  return {};
+}
+
+Status Loader::loadMeshes() {
+  const auto defaultMaterial = uint32_t(scene_.materials.size() - 1);
+  for (size_t m = 0; m < model_.meshes.size(); ++m) {
+    const tinygltf::Mesh& source = model_.meshes[m];
+    Mesh mesh;
+    mesh.name = source.name;
+    for (size_t p = 0; p < source.primitives.size(); ++p) {
+      const tinygltf::Primitive& primitive = source.primitives[p];
+      const std::string where = "mesh " + std::to_string(m) + (source.name.empty() ? "" : " '" + source.name + "'") +
+                                " primitive " + std::to_string(p);
+      if (primitive.mode != -1 && primitive.mode != TINYGLTF_MODE_TRIANGLES) {
+        return fail(where, "mode " + std::to_string(primitive.mode) + " is not supported (triangles only)");
+      }
+      const auto position = primitive.attributes.find("POSITION");
+      if (position == primitive.attributes.end()) return fail(where, "has no POSITION");
+      std::vector<float> positions, normals, uvs;
+      PRISM_TRY(readFloats(position->second, 3, false, "POSITION of " + where, positions));
+      const size_t count = positions.size() / 3;
+      if (const auto it = primitive.attributes.find("NORMAL"); it != primitive.attributes.end()) {
+        PRISM_TRY(readFloats(it->second, 3, false, "NORMAL of " + where, normals));
+      }
+      if (const auto it = primitive.attributes.find("TEXCOORD_0"); it != primitive.attributes.end()) {
+        PRISM_TRY(readFloats(it->second, 2, true, "TEXCOORD_0 of " + where, uvs));
+      }
+      if ((!normals.empty() && normals.size() != positions.size()) || (!uvs.empty() && uvs.size() / 2 != count)) {
+        return fail(where, "attributes have different element counts");
+      }
+      std::vector<uint32_t> indices;
+      if (primitive.indices >= 0) {
+        PRISM_TRY(readIndices(primitive.indices, "indices of " + where, indices));
+      } else {
+        for (uint32_t i = 0; i < count; ++i) indices.push_back(i);
+      }
+      if (indices.size() % 3 != 0) return fail(where, std::to_string(indices.size()) + " indices are not whole triangles");
+      for (size_t i = 0; i < indices.size(); ++i) {
+        if (indices[i] >= count) {
+          return fail("accessor " + std::to_string(primitive.indices) + " (indices of " + where + ")",
+                      "index " + std::to_string(indices[i]) + " at " + std::to_string(i) + " is out of range (" +
+                          std::to_string(count) + " vertices)");
+        }
+      }
+      if (primitive.material >= int(model_.materials.size())) {
+        return fail(where, "material " + std::to_string(primitive.material) + " does not exist");
+      }
+      const auto base = uint32_t(scene_.vertices.size());
+      for (size_t v = 0; v < count; ++v) {
+        Vertex vertex{};
+        vertex.position = glm::make_vec3(&positions[3 * v]);
+        vertex.normal = normals.empty() ? glm::vec3(0, 0, 1) : glm::make_vec3(&normals[3 * v]);
+        vertex.uv = uvs.empty() ? glm::vec2(0) : glm::make_vec2(&uvs[2 * v]);
+        scene_.vertices.push_back(vertex);
+      }
+      mesh.primitives.push_back({uint32_t(scene_.indices.size()), uint32_t(indices.size()),
+                                 primitive.material >= 0 ? uint32_t(primitive.material) : defaultMaterial});
+      for (uint32_t index : indices) scene_.indices.push_back(base + index);
+    }
+    meshOf_.push_back(int(scene_.meshes.size()));
+    scene_.meshes.push_back(std::move(mesh));
+  }
+  return {};
+}
+
+Status Loader::visit(int index, const glm::mat4& parent, int depth) {
+  if (index < 0 || size_t(index) >= model_.nodes.size()) return fail("node " + std::to_string(index), "does not exist");
+  if (depth > 256) return fail("node " + std::to_string(index), "hierarchy deeper than 256 (a cycle?)");
+  const tinygltf::Node& node = model_.nodes[index];
+  glm::mat4 local(1.0f);
+  if (node.matrix.size() == 16) {
+    for (int i = 0; i < 16; ++i) glm::value_ptr(local)[i] = float(node.matrix[i]);
+  } else {
+    glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+    if (node.translation.size() == 3) {
+      t = glm::translate(t, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
+    }
+    if (node.rotation.size() == 4) {
+      r = glm::mat4_cast(glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
+                                   float(node.rotation[2])));
+    }
+    if (node.scale.size() == 3) s = glm::scale(s, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
+    local = t * r * s;
+  }
+  const glm::mat4 world = parent * local;
+  if (node.mesh >= 0) {
+    if (size_t(node.mesh) >= model_.meshes.size()) {
+      return fail(named("node", index, node.name), "mesh " + std::to_string(node.mesh) + " does not exist");
+    }
+    scene_.instances.push_back({uint32_t(meshOf_[node.mesh]), world});
+  }
+  if (node.camera >= 0) {
+    if (size_t(node.camera) >= model_.cameras.size()) {
+      return fail(named("node", index, node.name), "camera " + std::to_string(node.camera) + " does not exist");
+    }
+    const tinygltf::Camera& camera = model_.cameras[node.camera];
+    if (camera.type == "perspective") {
+      Camera out;
+      out.name = camera.name;
+      out.world = world;
+      out.yfov = float(camera.perspective.yfov);
+      out.aspect = float(camera.perspective.aspectRatio);
+      out.znear = float(camera.perspective.znear);
+      out.zfar = camera.perspective.zfar > 0 ? float(camera.perspective.zfar) : 1000.0f;
+      scene_.cameras.push_back(out);
+    }
+  }
+  for (int child : node.children) PRISM_TRY(visit(child, world, depth + 1));
+  return {};
+}
+
+Result<Scene> Loader::load() {
+  PRISM_TRY(loadImages());
+  PRISM_TRY(loadTextures());
+  PRISM_TRY(loadMaterials());
+  PRISM_TRY(loadMeshes());
+  const int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+  if (!model_.scenes.empty()) {
+    if (size_t(sceneIndex) >= model_.scenes.size()) return fail("scene " + std::to_string(sceneIndex), "does not exist");
+    for (int node : model_.scenes[sceneIndex].nodes) PRISM_TRY(visit(node, glm::mat4(1.0f), 0));
+  }
+  if (scene_.instances.empty()) return fail("scene", "has no mesh instances");
+  // Probe: the centre of the scene's bounds.
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (const Instance& instance : scene_.instances) {
+    for (const Primitive& primitive : scene_.meshes[instance.mesh].primitives) {
+      for (uint32_t i = 0; i < primitive.indexCount; ++i) {
+        const glm::vec3 p = glm::vec3(instance.world * glm::vec4(scene_.vertices[scene_.indices[primitive.firstIndex + i]].position, 1.0f));
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+  }
+  scene_.probe = 0.5f * (lo + hi);
+  return std::move(scene_);
+}
+
+}  // namespace
+
+Result<Scene> loadGltf(const std::filesystem::path& path) {
+  std::error_code exists;
+  if (!std::filesystem::is_regular_file(path, exists)) return Error{path.string() + ": no such file"};
+  tinygltf::TinyGLTF gltf;
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool binary = path.extension() == ".glb";
+  const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &error, &warning, path.string())
+                         : gltf.LoadASCIIFromFile(&model, &error, &warning, path.string());
+  if (!ok) {
+    while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
+    return Error{path.string() + ": " + (error.empty() ? std::string("not a readable glTF file") : error)};
+  }
+  return Loader(path, model).load();
+}
+
+}  // namespace prism::scene

@@ -1,0 +1,202 @@
+// glTF scenes: hierarchy, cameras, materials with textures, samplers and extensions;
+// GLB; and bad files, each an error naming the file and the element.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "image_diff.hpp"
+#include "scene/gltf_loader.hpp"
+
+namespace prism::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<uint8_t> quadBuffer(uint16_t lastIndex = 3) {
+  const float positions[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+  const float normals[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+  const float uvs[] = {0, 0, 1, 0, 1, 1, 0, 1};
+  const uint16_t indices[] = {0, 1, 2, 0, 2, lastIndex};
+  std::vector<uint8_t> bytes(140);
+  std::memcpy(bytes.data(), positions, 48);
+  std::memcpy(bytes.data() + 48, normals, 48);
+  std::memcpy(bytes.data() + 96, uvs, 32);
+  std::memcpy(bytes.data() + 128, indices, 12);
+  return bytes;
+}
+
+const char* kQuadJson = R"({
+ "asset": {"version": "2.0"},
+ "scene": 0, "scenes": [{"nodes": [0, 2]}],
+ "nodes": [{"name": "parent", "translation": [1, 2, 3], "children": [1]},
+           {"name": "child", "mesh": 0, "scale": [2, 2, 2]},
+           {"name": "eye", "camera": 0, "translation": [0, 0, 5]}],
+ "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "aspectRatio": 1.5, "znear": 0.1, "zfar": 50}}],
+ "meshes": [{"name": "quad", "primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+                                             "indices": 3, "material": 0}]}],
+ "materials": [{"name": "glowing",
+                "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.6, 0.7, 1], "metallicFactor": 0.25,
+                                         "roughnessFactor": 0.75,
+                                         "baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
+                                             {"offset": [0.5, 0.25], "scale": [2, 3], "rotation": 0.5}}}},
+                "emissiveFactor": [1, 0.5, 0.25],
+                "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}}],
+ "extensionsUsed": ["KHR_materials_emissive_strength", "KHR_texture_transform"],
+ "textures": [{"source": 0, "sampler": 0}],
+ "samplers": [{"magFilter": 9728, "minFilter": 9728, "wrapS": 33071, "wrapT": 33648}],
+ "images": [{"uri": "checker.png"}],
+ "buffers": [{"uri": "quad.bin", "byteLength": 140}],
+ "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 128}, {"buffer": 0, "byteOffset": 128, "byteLength": 12}],
+ "accessors": [
+  {"bufferView": 0, "byteOffset": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
+  {"bufferView": 0, "byteOffset": 48, "componentType": 5126, "count": 4, "type": "VEC3"},
+  {"bufferView": 0, "byteOffset": 96, "componentType": 5126, "count": 4, "type": "VEC2"},
+  {"bufferView": 1, "byteOffset": 0, "componentType": 5123, "count": 6, "type": "SCALAR"}]
+})";
+
+class Gltf : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(test::testOutputDir()) / "gltf" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    ImageRgba32f checker = ImageRgba32f::filled(2, 2, 1, 1, 1);
+    checker.at(1, 0)[0] = checker.at(0, 1)[0] = 0.0f;
+    ASSERT_TRUE(writePng(dir_ / "checker.png", checker).ok());
+    writeBinary(dir_ / "quad.bin", quadBuffer());
+  }
+
+  static void writeBinary(const fs::path& path, const std::vector<uint8_t>& bytes) {
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  }
+
+  fs::path write(const std::string& json, const std::string& name = "scene.gltf") {
+    const fs::path path = dir_ / name;
+    std::ofstream(path) << json;
+    return path;
+  }
+
+  // Replaces `from` (which must occur) by `to` in the quad scene.
+  fs::path variant(const std::string& from, const std::string& to) {
+    std::string json = kQuadJson;
+    const size_t at = json.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    json.replace(at, from.size(), to);
+    return write(json);
+  }
+
+  void expectError(const fs::path& path, std::initializer_list<std::string> parts) {
+    const auto scene = loadGltf(path);
+    ASSERT_FALSE(scene.ok()) << "loading should fail";
+    EXPECT_NE(scene.error().message.find(path.string()), std::string::npos) << scene.error().message;
+    for (const std::string& part : parts) {
+      EXPECT_NE(scene.error().message.find(part), std::string::npos) << "missing '" << part << "' in "
+                                                                     << scene.error().message;
+    }
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Gltf, LoadsHierarchyCamerasMaterialsTexturesAndExtensions) {
+  const auto scene = loadGltf(write(kQuadJson));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_EQ(scene->instances.size(), 1u);
+  ASSERT_EQ(scene->vertices.size(), 4u);
+  ASSERT_EQ(scene->indices.size(), 6u);
+  // parent translate (1,2,3) x child scale 2: vertex (1,1,0) lands at (3,4,3).
+  const glm::vec4 corner = scene->instances[0].world * glm::vec4(scene->vertices[2].position, 1.0f);
+  EXPECT_NEAR(corner.x, 3.0f, 1e-6f);
+  EXPECT_NEAR(corner.y, 4.0f, 1e-6f);
+  EXPECT_NEAR(corner.z, 3.0f, 1e-6f);
+  EXPECT_NEAR(scene->probe.x, 1.0f, 1e-6f);  // centre of the placed quad
+  EXPECT_NEAR(scene->probe.y, 2.0f, 1e-6f);
+
+  ASSERT_EQ(scene->cameras.size(), 1u);
+  EXPECT_FLOAT_EQ(scene->cameras[0].yfov, 0.7f);
+  EXPECT_FLOAT_EQ(scene->cameras[0].aspect, 1.5f);
+  EXPECT_FLOAT_EQ(scene->cameras[0].world[3][2], 5.0f);
+
+  const Material& material = scene->materials[scene->meshes[0].primitives[0].material];
+  EXPECT_EQ(material.name, "glowing");
+  EXPECT_FLOAT_EQ(material.baseColor.g, 0.6f);
+  EXPECT_FLOAT_EQ(material.metallic, 0.25f);
+  EXPECT_FLOAT_EQ(material.roughness, 0.75f);
+  EXPECT_FLOAT_EQ(material.emissive.r, 4.0f) << "emissiveFactor x KHR_materials_emissive_strength";
+  EXPECT_FLOAT_EQ(material.emissive.b, 1.0f);
+  EXPECT_EQ(material.baseColorTexture.texture, 0);
+  EXPECT_FLOAT_EQ(material.baseColorTexture.offset.x, 0.5f);
+  EXPECT_FLOAT_EQ(material.baseColorTexture.scale.y, 3.0f);
+  EXPECT_FLOAT_EQ(material.baseColorTexture.rotation, 0.5f);
+
+  ASSERT_EQ(scene->textures.size(), 1u);
+  EXPECT_TRUE(scene->textures[0].srgb) << "used as base colour";
+  EXPECT_EQ(scene->textures[0].magFilter, Filter::Nearest);
+  EXPECT_EQ(scene->textures[0].wrapU, Wrap::ClampToEdge);
+  EXPECT_EQ(scene->textures[0].wrapV, Wrap::MirroredRepeat);
+  ASSERT_EQ(scene->images.size(), 1u);
+  EXPECT_FLOAT_EQ(scene->images[0].at(1, 0)[0], 0.0f);
+  EXPECT_FLOAT_EQ(scene->images[0].at(0, 0)[0], 1.0f);
+}
+
+TEST_F(Gltf, LoadsGlb) {
+  // GLB: header, JSON chunk, BIN chunk (the buffer without a uri).
+  std::string json = kQuadJson;
+  const std::string uri = R"("uri": "quad.bin", )";
+  json.erase(json.find(uri), uri.size());
+  while (json.size() % 4 != 0) json += ' ';
+  const std::vector<uint8_t> bin = quadBuffer();
+  std::vector<uint8_t> glb;
+  auto put32 = [&](uint32_t value) {
+    for (int i = 0; i < 4; ++i) glb.push_back(uint8_t(value >> (8 * i)));
+  };
+  put32(0x46546C67);  // "glTF"
+  put32(2);
+  put32(uint32_t(12 + 8 + json.size() + 8 + bin.size()));
+  put32(uint32_t(json.size()));
+  put32(0x4E4F534A);  // "JSON"
+  glb.insert(glb.end(), json.begin(), json.end());
+  put32(uint32_t(bin.size()));
+  put32(0x004E4942);  // "BIN\0"
+  glb.insert(glb.end(), bin.begin(), bin.end());
+  writeBinary(dir_ / "scene.glb", glb);
+  const auto scene = loadGltf(dir_ / "scene.glb");
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->indices.size(), 6u);
+}
+
+TEST_F(Gltf, BadJsonIsAnError) {
+  std::string json = kQuadJson;
+  expectError(write(json.substr(0, json.size() / 2)), {});
+}
+
+TEST_F(Gltf, MissingBufferIsAnError) { expectError(variant("quad.bin", "missing.bin"), {"missing.bin"}); }
+
+TEST_F(Gltf, AccessorOutOfRangeIsAnError) {
+  expectError(variant(R"("count": 4, "type": "VEC3", "min")", R"("count": 40, "type": "VEC3", "min")"),
+              {"accessor 0", "POSITION of mesh 0 'quad' primitive 0", "buffer view 0 has 128"});
+}
+
+TEST_F(Gltf, IndexOutOfRangeIsAnError) {
+  writeBinary(dir_ / "quad.bin", quadBuffer(9));
+  expectError(write(kQuadJson), {"accessor 3", "index 9", "out of range (4 vertices)"});
+}
+
+TEST_F(Gltf, WrongComponentTypeIsAnError) {
+  expectError(variant(R"("byteOffset": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min")",
+                      R"("byteOffset": 0, "componentType": 5123, "count": 4, "type": "VEC3", "min")"),
+              {"accessor 0", "POSITION", "component type 5123"});
+}
+
+TEST_F(Gltf, MissingFileAndMissingTextureAreErrors) {
+  expectError(dir_ / "nothing.gltf", {"no such file"});
+  expectError(variant(R"("textures": [{"source": 0, "sampler": 0}])", R"("textures": [{"source": 7, "sampler": 0}])"),
+              {"texture 0", "image 7 does not exist"});
+}
+
+}  // namespace
+}  // namespace prism::scene
