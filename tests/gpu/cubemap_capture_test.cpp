@@ -87,3 +87,59 @@ TEST_F(CubemapCaptureTest, DefaultSceneFacesMatchGoldensAndTheirWalls) {
 
 }  // namespace
 }  // namespace prism
+
+#include <fstream>
+
+#include "scene/gltf_loader.hpp"
+
+namespace prism {
+namespace {
+
+TEST_F(CubemapCaptureTest, CapturesATexturedGltfScene) {
+  // An 8 m quad 2 m in front of the probe (towards -Z), textured red | green along +u.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(test::testOutputDir()) / "gltf_capture";
+  fs::create_directories(dir);
+  ImageRgba32f texture = ImageRgba32f::filled(2, 1, 1, 0, 0);
+  texture.at(1, 0)[0] = 0.0f;
+  texture.at(1, 0)[1] = 1.0f;
+  ASSERT_TRUE(writePng(dir / "halves.png", texture).ok());
+  const float positions[] = {-4, -4, -2, 4, -4, -2, 4, 4, -2, -4, 4, -2};
+  const float uvs[] = {0, 0, 1, 0, 1, 1, 0, 1};
+  const uint16_t indices[] = {0, 1, 2, 0, 2, 3};
+  std::ofstream bin(dir / "quad.bin", std::ios::binary);
+  bin.write(reinterpret_cast<const char*>(positions), sizeof(positions));
+  bin.write(reinterpret_cast<const char*>(uvs), sizeof(uvs));
+  bin.write(reinterpret_cast<const char*>(indices), sizeof(indices));
+  bin.close();
+  std::ofstream(dir / "quad.gltf")
+      << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": 0}]}],
+    "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+    "textures": [{"source": 0, "sampler": 0}], "samplers": [{"magFilter": 9728, "minFilter": 9728, "wrapS": 33071}],
+    "images": [{"uri": "halves.png"}], "buffers": [{"uri": "quad.bin", "byteLength": 92}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 80}, {"buffer": 0, "byteOffset": 80, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-4, -4, -2], "max": [4, 4, -2]},
+                  {"bufferView": 0, "byteOffset": 48, "componentType": 5126, "count": 4, "type": "VEC2"},
+                  {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}]})";
+  auto loaded = scene::loadGltf(dir / "quad.gltf");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto gpu = scene::GpuScene::upload(state(), *loaded);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  passes::CaptureSettings settings;
+  settings.probe = glm::vec3(0.0f);
+  const vk::Image cube = capture(&*gpu, settings, 32);
+  auto face = vk::readRgba16f(state(), cube, 0, 5);  // -Z: s grows towards -X
+  ASSERT_TRUE(face.ok());
+  const float* towardsPlusX = face->at(8, 16);    // u > 0.5 on the quad: green
+  const float* towardsMinusX = face->at(24, 16);  // u < 0.5: red
+  EXPECT_GT(towardsPlusX[1], 4.0f * towardsPlusX[0]) << towardsPlusX[0] << " " << towardsPlusX[1];
+  EXPECT_GT(towardsMinusX[0], 4.0f * towardsMinusX[1]) << towardsMinusX[0] << " " << towardsMinusX[1];
+  // The sky (black) shows in the opposite direction.
+  auto back = vk::readRgba16f(state(), cube, 0, 4);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->at(16, 16)[0], 0.0f);
+}
+
+}  // namespace
+}  // namespace prism

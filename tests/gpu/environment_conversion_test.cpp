@@ -8,8 +8,8 @@
 
 #include "cube_probe.hpp"
 #include "gpu_fixture.hpp"
-#include "math/cube_map.hpp"
 #include "image/cube_faces.hpp"
+#include "math/cube_map.hpp"
 #include "math/environment_mapping.hpp"
 #include "passes/cube_to_environment.hpp"
 #include "passes/environment_to_cube.hpp"

@@ -61,7 +61,8 @@ const char* kQuadJson = R"({
 class Gltf : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(test::testOutputDir()) / "gltf" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::path(test::testOutputDir()) / "gltf" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     ImageRgba32f checker = ImageRgba32f::filled(2, 2, 1, 1, 1);
@@ -71,7 +72,8 @@ class Gltf : public ::testing::Test {
   }
 
   static void writeBinary(const fs::path& path, const std::vector<uint8_t>& bytes) {
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
   }
 
   fs::path write(const std::string& json, const std::string& name = "scene.gltf") {
@@ -94,8 +96,8 @@ class Gltf : public ::testing::Test {
     ASSERT_FALSE(scene.ok()) << "loading should fail";
     EXPECT_NE(scene.error().message.find(path.string()), std::string::npos) << scene.error().message;
     for (const std::string& part : parts) {
-      EXPECT_NE(scene.error().message.find(part), std::string::npos) << "missing '" << part << "' in "
-                                                                     << scene.error().message;
+      EXPECT_NE(scene.error().message.find(part), std::string::npos)
+          << "missing '" << part << "' in " << scene.error().message;
     }
   }
 
@@ -194,8 +196,9 @@ TEST_F(Gltf, WrongComponentTypeIsAnError) {
 
 TEST_F(Gltf, MissingFileAndMissingTextureAreErrors) {
   expectError(dir_ / "nothing.gltf", {"no such file"});
-  expectError(variant(R"("textures": [{"source": 0, "sampler": 0}])", R"("textures": [{"source": 7, "sampler": 0}])"),
-              {"texture 0", "image 7 does not exist"});
+  expectError(
+      variant(R"("textures": [{"source": 0, "sampler": 0}])", R"("textures": [{"source": 7, "sampler": 0}])"),
+      {"texture 0", "image 7 does not exist"});
 }
 
 }  // namespace

@@ -6,7 +6,8 @@
 
 namespace prism {
 
-Result<CubeRgba32f> cubeFromFaces(std::array<ImageRgba32f, 6> faces, const std::array<std::string, 6>& names) {
+Result<CubeRgba32f> cubeFromFaces(std::array<ImageRgba32f, 6> faces,
+                                  const std::array<std::string, 6>& names) {
   static constexpr const char* kFaceNames[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
   CubeRgba32f cube;
   cube.size = faces[0].width;
@@ -18,8 +19,9 @@ Result<CubeRgba32f> cubeFromFaces(std::array<ImageRgba32f, 6> faces, const std::
                    std::to_string(image.height)};
     }
     if (image.width != cube.size) {
-      return Error{label + ": is " + std::to_string(image.width) + "x" + std::to_string(image.height) + ", but " +
-                   names[0] + " (+X face) is " + std::to_string(cube.size) + "x" + std::to_string(cube.size)};
+      return Error{label + ": is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                   ", but " + names[0] + " (+X face) is " + std::to_string(cube.size) + "x" +
+                   std::to_string(cube.size)};
     }
     cube.faces[face] = std::move(faces[face]);
   }

@@ -22,7 +22,8 @@ constexpr int kGlClampToEdge = 33071, kGlMirroredRepeat = 33648;
 
 class Loader {
  public:
-  Loader(const std::filesystem::path& path, const tinygltf::Model& model) : path_(path.string()), model_(model) {}
+  Loader(const std::filesystem::path& path, const tinygltf::Model& model)
+      : path_(path.string()), model_(model) {}
 
   Result<Scene> load();
 
@@ -95,10 +96,13 @@ Status Loader::readFloats(int index, int components, bool allowNormalized, const
   }
   const tinygltf::Accessor& accessor = model_.accessors[index];
   const std::string label = "accessor " + std::to_string(index) + " (" + what + ")";
-  const int wantedType = components == 2 ? TINYGLTF_TYPE_VEC2 : components == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4;
+  const int wantedType = components == 2   ? TINYGLTF_TYPE_VEC2
+                         : components == 3 ? TINYGLTF_TYPE_VEC3
+                                           : TINYGLTF_TYPE_VEC4;
   if (accessor.type != wantedType) return fail(label, "expected VEC" + std::to_string(components));
   size_t componentSize = 4;
-  if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && allowNormalized && accessor.normalized) {
+  if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && allowNormalized &&
+      accessor.normalized) {
     componentSize = 1;
   } else if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && allowNormalized &&
              accessor.normalized) {
@@ -140,9 +144,15 @@ Status Loader::readIndices(int index, const std::string& what, std::vector<uint3
   if (accessor.type != TINYGLTF_TYPE_SCALAR) return fail(label, "indices must be SCALAR");
   size_t size = 0;
   switch (accessor.componentType) {
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: size = 1; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: size = 2; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: size = 4; break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      size = 1;
+      break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      size = 2;
+      break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      size = 4;
+      break;
     default:
       return fail(label, "component type " + std::to_string(accessor.componentType) +
                              " is not an index type (UNSIGNED_BYTE/SHORT/INT)");
@@ -163,13 +173,15 @@ Status Loader::loadImages() {
   for (size_t i = 0; i < model_.images.size(); ++i) {
     const tinygltf::Image& image = model_.images[i];
     const std::string what = named("image", int(i), image.name.empty() ? image.uri : image.name);
-    if (image.width <= 0 || image.height <= 0 || image.image.empty()) return fail(what, "could not be decoded");
+    if (image.width <= 0 || image.height <= 0 || image.image.empty())
+      return fail(what, "could not be decoded");
     if (image.component < 1 || image.component > 4 || (image.bits != 8 && image.bits != 16)) {
       return fail(what, "unsupported pixel layout");
     }
     const size_t pixels = size_t(image.width) * image.height;
     const size_t bytesPerComponent = image.bits / 8;
-    if (image.image.size() < pixels * image.component * bytesPerComponent) return fail(what, "pixel data truncated");
+    if (image.image.size() < pixels * image.component * bytesPerComponent)
+      return fail(what, "pixel data truncated");
     ImageRgba32f out = ImageRgba32f::filled(uint32_t(image.width), uint32_t(image.height), 0, 0, 0, 1);
     const float scale = image.bits == 8 ? 1.0f / 255.0f : 1.0f / 65535.0f;
     for (size_t p = 0; p < pixels; ++p) {
@@ -205,11 +217,14 @@ Status Loader::loadTextures() {
                        sampler.minFilter == 9986)
                           ? Filter::Nearest
                           : Filter::Linear;
-      out.mipFilter = (sampler.minFilter == kGlNearestMipmapNearest || sampler.minFilter == kGlLinearMipmapNearest)
-                          ? Filter::Nearest
-                          : Filter::Linear;
+      out.mipFilter =
+          (sampler.minFilter == kGlNearestMipmapNearest || sampler.minFilter == kGlLinearMipmapNearest)
+              ? Filter::Nearest
+              : Filter::Linear;
       auto wrap = [](int mode) {
-        return mode == kGlClampToEdge ? Wrap::ClampToEdge : mode == kGlMirroredRepeat ? Wrap::MirroredRepeat : Wrap::Repeat;
+        return mode == kGlClampToEdge      ? Wrap::ClampToEdge
+               : mode == kGlMirroredRepeat ? Wrap::MirroredRepeat
+                                           : Wrap::Repeat;
       };
       out.wrapU = wrap(sampler.wrapS);
       out.wrapV = wrap(sampler.wrapT);
@@ -224,7 +239,8 @@ Result<TextureRef> Loader::textureRef(int index, int texCoord, const tinygltf::E
                                       const std::string& what, bool srgb) {
   TextureRef ref;
   if (index < 0) return ref;
-  if (size_t(index) >= scene_.textures.size()) return fail(what, "texture " + std::to_string(index) + " does not exist");
+  if (size_t(index) >= scene_.textures.size())
+    return fail(what, "texture " + std::to_string(index) + " does not exist");
   if (texCoord != 0) return fail(what, "only TEXCOORD_0 is supported");
   ref.texture = index;
   if (srgb) scene_.textures[index].srgb = true;
@@ -261,16 +277,18 @@ Status Loader::loadMaterials() {
     material.metallic = float(pbr.metallicFactor);
     material.roughness = float(pbr.roughnessFactor);
     for (int c = 0; c < 3; ++c) material.emissive[c] = float(source.emissiveFactor[c]);
-    if (const auto it = source.extensions.find("KHR_materials_emissive_strength"); it != source.extensions.end() &&
-                                                                                 it->second.Has("emissiveStrength")) {
+    if (const auto it = source.extensions.find("KHR_materials_emissive_strength");
+        it != source.extensions.end() && it->second.Has("emissiveStrength")) {
       material.emissive *= float(it->second.Get("emissiveStrength").GetNumberAsDouble());
     }
-    PRISM_TRY_ASSIGN(material.baseColorTexture, textureRef(pbr.baseColorTexture, what + " base colour", true));
+    PRISM_TRY_ASSIGN(material.baseColorTexture,
+                     textureRef(pbr.baseColorTexture, what + " base colour", true));
     PRISM_TRY_ASSIGN(material.metallicRoughnessTexture,
                      textureRef(pbr.metallicRoughnessTexture, what + " metallic-roughness", false));
     PRISM_TRY_ASSIGN(material.emissiveTexture, textureRef(source.emissiveTexture, what + " emissive", true));
-    PRISM_TRY_ASSIGN(material.normalTexture, textureRef(source.normalTexture.index, source.normalTexture.texCoord,
-                                                        source.normalTexture.extensions, what + " normal", false));
+    PRISM_TRY_ASSIGN(material.normalTexture,
+                     textureRef(source.normalTexture.index, source.normalTexture.texCoord,
+                                source.normalTexture.extensions, what + " normal", false));
     material.normalScale = float(source.normalTexture.scale);
     PRISM_TRY_ASSIGN(material.occlusionTexture,
                      textureRef(source.occlusionTexture.index, source.occlusionTexture.texCoord,
@@ -293,8 +311,9 @@ Status Loader::loadMeshes() {
     mesh.name = source.name;
     for (size_t p = 0; p < source.primitives.size(); ++p) {
       const tinygltf::Primitive& primitive = source.primitives[p];
-      const std::string where = "mesh " + std::to_string(m) + (source.name.empty() ? "" : " '" + source.name + "'") +
-                                " primitive " + std::to_string(p);
+      const std::string where = "mesh " + std::to_string(m) +
+                                (source.name.empty() ? "" : " '" + source.name + "'") + " primitive " +
+                                std::to_string(p);
       if (primitive.mode != -1 && primitive.mode != TINYGLTF_MODE_TRIANGLES) {
         return fail(where, "mode " + std::to_string(primitive.mode) + " is not supported (triangles only)");
       }
@@ -309,7 +328,8 @@ Status Loader::loadMeshes() {
       if (const auto it = primitive.attributes.find("TEXCOORD_0"); it != primitive.attributes.end()) {
         PRISM_TRY(readFloats(it->second, 2, true, "TEXCOORD_0 of " + where, uvs));
       }
-      if ((!normals.empty() && normals.size() != positions.size()) || (!uvs.empty() && uvs.size() / 2 != count)) {
+      if ((!normals.empty() && normals.size() != positions.size()) ||
+          (!uvs.empty() && uvs.size() / 2 != count)) {
         return fail(where, "attributes have different element counts");
       }
       std::vector<uint32_t> indices;
@@ -318,12 +338,13 @@ Status Loader::loadMeshes() {
       } else {
         for (uint32_t i = 0; i < count; ++i) indices.push_back(i);
       }
-      if (indices.size() % 3 != 0) return fail(where, std::to_string(indices.size()) + " indices are not whole triangles");
+      if (indices.size() % 3 != 0)
+        return fail(where, std::to_string(indices.size()) + " indices are not whole triangles");
       for (size_t i = 0; i < indices.size(); ++i) {
         if (indices[i] >= count) {
           return fail("accessor " + std::to_string(primitive.indices) + " (indices of " + where + ")",
-                      "index " + std::to_string(indices[i]) + " at " + std::to_string(i) + " is out of range (" +
-                          std::to_string(count) + " vertices)");
+                      "index " + std::to_string(indices[i]) + " at " + std::to_string(i) +
+                          " is out of range (" + std::to_string(count) + " vertices)");
         }
       }
       if (primitive.material >= int(model_.materials.size())) {
@@ -348,7 +369,8 @@ Status Loader::loadMeshes() {
 }
 
 Status Loader::visit(int index, const glm::mat4& parent, int depth) {
-  if (index < 0 || size_t(index) >= model_.nodes.size()) return fail("node " + std::to_string(index), "does not exist");
+  if (index < 0 || size_t(index) >= model_.nodes.size())
+    return fail("node " + std::to_string(index), "does not exist");
   if (depth > 256) return fail("node " + std::to_string(index), "hierarchy deeper than 256 (a cycle?)");
   const tinygltf::Node& node = model_.nodes[index];
   glm::mat4 local(1.0f);
@@ -375,7 +397,8 @@ Status Loader::visit(int index, const glm::mat4& parent, int depth) {
   }
   if (node.camera >= 0) {
     if (size_t(node.camera) >= model_.cameras.size()) {
-      return fail(named("node", index, node.name), "camera " + std::to_string(node.camera) + " does not exist");
+      return fail(named("node", index, node.name),
+                  "camera " + std::to_string(node.camera) + " does not exist");
     }
     const tinygltf::Camera& camera = model_.cameras[node.camera];
     if (camera.type == "perspective") {
@@ -400,7 +423,8 @@ Result<Scene> Loader::load() {
   PRISM_TRY(loadMeshes());
   const int sceneIndex = model_.defaultScene >= 0 ? model_.defaultScene : 0;
   if (!model_.scenes.empty()) {
-    if (size_t(sceneIndex) >= model_.scenes.size()) return fail("scene " + std::to_string(sceneIndex), "does not exist");
+    if (size_t(sceneIndex) >= model_.scenes.size())
+      return fail("scene " + std::to_string(sceneIndex), "does not exist");
     for (int node : model_.scenes[sceneIndex].nodes) PRISM_TRY(visit(node, glm::mat4(1.0f), 0));
   }
   if (scene_.instances.empty()) return fail("scene", "has no mesh instances");
@@ -409,7 +433,9 @@ Result<Scene> Loader::load() {
   for (const Instance& instance : scene_.instances) {
     for (const Primitive& primitive : scene_.meshes[instance.mesh].primitives) {
       for (uint32_t i = 0; i < primitive.indexCount; ++i) {
-        const glm::vec3 p = glm::vec3(instance.world * glm::vec4(scene_.vertices[scene_.indices[primitive.firstIndex + i]].position, 1.0f));
+        const glm::vec3 p =
+            glm::vec3(instance.world *
+                      glm::vec4(scene_.vertices[scene_.indices[primitive.firstIndex + i]].position, 1.0f));
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
       }
