@@ -5,8 +5,10 @@ prism_add_shaders(
   SOURCES
     capture.frag
     capture.vert
+    capture_layered.vert
     capture_sky.frag
     capture_sky.vert
+    capture_sky_layered.vert
     cube_probe.comp
     cube_to_environment.comp
     downsample.comp

@@ -42,10 +42,12 @@ TEST(DeviceRequirementsQuery, NamesVersionAndFeatures) {
   const DeviceRequirements requirements = Context::requirements();
   EXPECT_EQ(requirements.apiVersion, VK_API_VERSION_1_3);
   VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
   features.features.geometryShader = VK_TRUE;  // a host's own bit stays
-  DeviceRequirements::enableFeatures(features, v11, v13);
+  DeviceRequirements::enableFeatures(features, v11, v12, v13);
+  EXPECT_TRUE(v12.shaderOutputLayer);
   EXPECT_TRUE(v13.dynamicRendering);
   EXPECT_TRUE(v13.synchronization2);
   EXPECT_TRUE(v13.maintenance4);

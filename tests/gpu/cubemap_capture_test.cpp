@@ -1,7 +1,8 @@
 // Six-view capture on lavapipe with validation: orientation through texture(samplerCube,
 // d) at 1,000 random directions, goldens of the default scene's faces with an analytic
-// check of each face's wall colour. (Multiview capture is not checked here: lavapipe
-// 22.3 renders every view into layer 0, see passes/cubemap_capture.hpp.)
+// check of each face's wall colour, layered (one pass) == per-face. (Multiview capture
+// is not checked here: lavapipe 22.3 renders every view into layer 0, see
+// passes/cubemap_capture.hpp.)
 #include <glm/geometric.hpp>
 
 #include "cube_probe.hpp"
@@ -52,15 +53,35 @@ class CubemapCaptureTest : public test::GpuTest {
 
 TEST_F(CubemapCaptureTest, SamplingTheCaptureAtDReturnsDirectionD) {
   constexpr uint32_t kSize = 32;
+  for (const auto mode : {passes::CaptureMode::Layered, passes::CaptureMode::PerFace}) {
+    passes::CaptureSettings settings;
+    settings.sky = passes::CaptureSky::Direction;
+    settings.mode = mode;
+    const vk::Image cube = capture(nullptr, settings, kSize);
+    const auto directions = test::randomUnitDirections(1000, 21);
+    auto samples = test::sampleCube(state(), cube, directions);
+    ASSERT_TRUE(samples.ok()) << samples.error().message;
+    const float worst = test::worstDirectionError(directions, *samples);
+    EXPECT_LT(worst, 2.0f / kSize) << "mode " << uint32_t(mode) << ": worst error " << worst;
+    std::cout << "[ prism    ] mode " << uint32_t(mode) << " worst direction error " << worst / (2.0f / kSize)
+              << " texels\n";
+  }
+}
+
+TEST_F(CubemapCaptureTest, LayeredAndPerFaceAgreeOnTheDefaultScene) {
+  auto scene = scene::GpuScene::upload(state(), scene::defaultScene());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
   passes::CaptureSettings settings;
-  settings.sky = passes::CaptureSky::Direction;
-  const vk::Image cube = capture(nullptr, settings, kSize);
-  const auto directions = test::randomUnitDirections(1000, 21);
-  auto samples = test::sampleCube(state(), cube, directions);
-  ASSERT_TRUE(samples.ok()) << samples.error().message;
-  const float worst = test::worstDirectionError(directions, *samples);
-  EXPECT_LT(worst, 2.0f / kSize) << "worst error " << worst;
-  std::cout << "[ prism    ] worst direction error " << worst / (2.0f / kSize) << " texels\n";
+  settings.mode = passes::CaptureMode::Layered;
+  const vk::Image layered = capture(&*scene, settings, 64);
+  settings.mode = passes::CaptureMode::PerFace;
+  const vk::Image perFace = capture(&*scene, settings, 64);
+  for (uint32_t face = 0; face < 6; ++face) {
+    auto a = vk::readRgba16f(state(), layered, 0, face);
+    auto b = vk::readRgba16f(state(), perFace, 0, face);
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_EQ(a->pixels, b->pixels) << "face " << face;
+  }
 }
 
 TEST_F(CubemapCaptureTest, DefaultSceneFacesMatchGoldensAndTheirWalls) {

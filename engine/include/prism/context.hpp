@@ -23,7 +23,7 @@ struct DeviceRequirements {
   // Sets Prism's required feature bits in the host's feature structs (leaving the
   // host's own bits alone); chain them into VkDeviceCreateInfo as usual.
   static void enableFeatures(VkPhysicalDeviceFeatures2& features, VkPhysicalDeviceVulkan11Features& vulkan11,
-                             VkPhysicalDeviceVulkan13Features& vulkan13);
+                             VkPhysicalDeviceVulkan12Features& vulkan12, VkPhysicalDeviceVulkan13Features& vulkan13);
 };
 
 struct HeadlessContextOptions {

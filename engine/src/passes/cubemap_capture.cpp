@@ -42,38 +42,40 @@ Result<CubemapCapture> CubemapCapture::create(Context::State& state) {
   const VkPushConstantRange push{kPushStages, 0, sizeof(CapturePush)};
   PRISM_TRY_ASSIGN(pass.pipelineLayout_,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "capture.pipeline_layout"));
-  for (int multiview = 0; multiview < 2; ++multiview) {
+  const char* suffixes[3] = {".per_face", ".layered", ".multiview"};
+  for (int mode = 0; mode < 3; ++mode) {
+    const bool layered = CaptureMode(mode) == CaptureMode::Layered;
     vk::GraphicsPipelineDesc scene;
-    scene.vertexShader = "capture.vert";
+    scene.vertexShader = layered ? "capture_layered.vert" : "capture.vert";
     scene.fragmentShader = "capture.frag";
     scene.colorFormats = {kColorFormat};
     scene.depthFormat = kDepthFormat;
     scene.depthTest = scene.depthWrite = true;
-    scene.viewMask = multiview ? kAllFaces : 0;
+    scene.viewMask = CaptureMode(mode) == CaptureMode::Multiview ? kAllFaces : 0;
     scene.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     scene.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
                               {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
                               {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}};
-    const std::string suffix = multiview ? ".multiview" : ".per_face";
-    PRISM_TRY_ASSIGN(
-        pass.scenePipelines_[multiview],
-        vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), scene, "capture.scene" + suffix));
+    const std::string suffix = suffixes[mode];
+    PRISM_TRY_ASSIGN(pass.scenePipelines_[mode], vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(),
+                                                                            scene, "capture.scene" + suffix));
     vk::GraphicsPipelineDesc sky;
-    sky.vertexShader = "capture_sky.vert";
+    sky.vertexShader = layered ? "capture_sky_layered.vert" : "capture_sky.vert";
     sky.fragmentShader = "capture_sky.frag";
     sky.colorFormats = {kColorFormat};
     sky.depthFormat = kDepthFormat;
     sky.viewMask = scene.viewMask;
-    PRISM_TRY_ASSIGN(
-        pass.skyPipelines_[multiview],
-        vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), sky, "capture.sky" + suffix));
+    PRISM_TRY_ASSIGN(pass.skyPipelines_[mode], vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(),
+                                                                          sky, "capture.sky" + suffix));
   }
   return pass;
 }
 
 void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* scene,
-                            const CaptureSettings& settings, uint32_t faceBase, bool multiview) const {
+                            const CaptureSettings& settings, uint32_t faceBase) const {
   const vk::Dispatch& vk = state_->vk;
+  const auto mode = uint32_t(settings.mode);
+  const uint32_t instances = settings.mode == CaptureMode::Layered ? 6 : 1;  // one per face
   CapturePush push{glm::mat4(1.0f),
                    glm::vec4(settings.probe, settings.near),
                    settings.skyColor,
@@ -81,12 +83,12 @@ void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* sce
                    faceBase,
                    0,
                    uint32_t(settings.sky)};
-  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipelines_[multiview].get());
+  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipelines_[mode].get());
   vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kPushStages, 0, sizeof(push), &push);
-  vk.vkCmdDraw(commands, 3, 1, 0, 0);
+  vk.vkCmdDraw(commands, 3, instances, 0, 0);
   if (scene == nullptr || scene->draws().empty()) return;
 
-  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelines_[multiview].get());
+  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelines_[mode].get());
   const VkBuffer vertices = scene->vertexBuffer();
   const VkDeviceSize offset = 0;
   vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
@@ -101,7 +103,7 @@ void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* sce
     push.model = draw.world;
     push.material = draw.material;
     vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kPushStages, 0, sizeof(push), &push);
-    vk.vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+    vk.vkCmdDrawIndexed(commands, draw.indexCount, instances, draw.firstIndex, 0, 0);
   }
 }
 
@@ -120,18 +122,19 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const scene::GpuSce
   const graph::TextureDesc depthDesc{graph::TextureType::Array2D, kDepthFormat, size, size, 1, 1, 6};
   const graph::ColorAttachment clear{graph::AttachmentLoad::Clear, {}};
 
-  if (settings.multiview) {
+  if (settings.mode != CaptureMode::PerFace) {
+    const bool multiview = settings.mode == CaptureMode::Multiview;
     return graph
         .addPass<Data>(
-            "capture.multiview", graph::Queue::Graphics,
+            multiview ? "capture.multiview" : "capture.layered", graph::Queue::Graphics,
             [&](graph::Builder& b, Data& d) {
               d.cube = b.colorAttachment(cube, clear, {0, 1, 0, 6});
               d.depth = b.depthAttachment(b.create("capture.depth", depthDesc), {}, {0, 1, 0, 6});
-              b.multiview(kAllFaces);
+              if (multiview) b.multiview(kAllFaces);
             },
             [this, scene, settings, viewportAndScissor](const Data&, graph::PassContext& pass) {
               viewportAndScissor(pass.commands());
-              record(pass.commands(), scene, settings, 0, true);
+              record(pass.commands(), scene, settings, 0);
             })
         .cube;
   }
@@ -146,7 +149,7 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const scene::GpuSce
         },
         [this, scene, settings, face, viewportAndScissor](const Data&, graph::PassContext& pass) {
           viewportAndScissor(pass.commands());
-          record(pass.commands(), scene, settings, face, false);
+          record(pass.commands(), scene, settings, face);
         });
     cube = data.cube;
     depth = data.depth;

@@ -1,6 +1,6 @@
 // Six-view capture: renders a scene from a probe into mip 0 of an RGBA16F cube (with a
-// D32 depth cube of its own), 90-degree views per math/capture_camera.hpp, in six
-// per-face passes (or one multiview pass, see CaptureSettings::multiview). Sampling
+// D32 depth cube of its own), 90-degree views per math/capture_camera.hpp, in one
+// layered pass or six per-face passes (see CaptureMode). Sampling
 // the result with texture(samplerCube, d) returns what the scene shows in direction d.
 #pragma once
 
@@ -18,14 +18,21 @@ enum class CaptureSky : uint32_t {
   Direction = 1,  // the view direction itself (orientation checks)
 };
 
+enum class CaptureMode : uint32_t {
+  PerFace = 0,    // six passes, one face each
+  Layered = 1,    // one pass: six instances, instance i writes layer i (gl_Layer)
+  Multiview = 2,  // one pass with VK multiview (view i -> layer i)
+};
+
 struct CaptureSettings {
   glm::vec3 probe{0.0f};
   float near = 0.05f;
   float far = 100.0f;
-  // One multiview pass instead of six. Off by default: on lavapipe 22.3 (Mesa 22.3.6)
-  // multiview with dynamic rendering draws every view into layer 0 and clears only
-  // layer 0 (seen in this project's tests), so per-face capture is the checked path.
-  bool multiview = false;
+  // Layered and per-face give identical images (tested). Multiview is spec-correct but
+  // on lavapipe 22.3 (Mesa 22.3.6) with dynamic rendering it draws every view into
+  // layer 0 and clears only layer 0 (seen in this project's tests), so it is not the
+  // default and not what CI checks.
+  CaptureMode mode = CaptureMode::Layered;
   CaptureSky sky = CaptureSky::Color;
   glm::vec4 skyColor{0.0f, 0.0f, 0.0f, 1.0f};
 };
@@ -43,13 +50,13 @@ class CubemapCapture {
 
  private:
   void record(VkCommandBuffer commands, const scene::GpuScene* scene, const CaptureSettings& settings,
-              uint32_t faceBase, bool multiview) const;
+              uint32_t faceBase) const;
 
   Context::State* state_ = nullptr;
   vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout pipelineLayout_;
-  vk::Pipeline scenePipelines_[2];  // [0] per face, [1] multiview
-  vk::Pipeline skyPipelines_[2];
+  vk::Pipeline scenePipelines_[3];  // by CaptureMode
+  vk::Pipeline skyPipelines_[3];
 };
 
 }  // namespace prism::passes

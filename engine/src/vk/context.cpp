@@ -59,7 +59,8 @@ DeviceInfo describe(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice) {
 // Every feature Prism's passes use, checked against what the device offers.
 Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, const std::string& deviceName) {
   VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v13};
+  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
+  VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v12};
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v11};
   vk.vkGetPhysicalDeviceFeatures2(physicalDevice, &features);
   const std::pair<const char*, VkBool32> required[] = {
@@ -67,6 +68,7 @@ Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, co
       {"synchronization2", v13.synchronization2},
       {"maintenance4", v13.maintenance4},  // SPIR-V 1.6 compute shaders use LocalSizeId
       {"multiview", v11.multiview},
+      {"shaderOutputLayer", v12.shaderOutputLayer},  // single-pass layered cube capture
       {"samplerAnisotropy", features.features.samplerAnisotropy},
   };
   for (const auto& [name, supported] : required) {
@@ -128,9 +130,11 @@ Context::State::~State() {
 
 void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
                                         VkPhysicalDeviceVulkan11Features& vulkan11,
+                                        VkPhysicalDeviceVulkan12Features& vulkan12,
                                         VkPhysicalDeviceVulkan13Features& vulkan13) {
   features.features.samplerAnisotropy = VK_TRUE;
   vulkan11.multiview = VK_TRUE;
+  vulkan12.shaderOutputLayer = VK_TRUE;
   vulkan13.dynamicRendering = VK_TRUE;
   vulkan13.synchronization2 = VK_TRUE;
   vulkan13.maintenance4 = VK_TRUE;
@@ -228,9 +232,10 @@ Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
   VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v13};
+  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
+  VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v12};
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v11};
-  DeviceRequirements::enableFeatures(features, v11, v13);
+  DeviceRequirements::enableFeatures(features, v11, v12, v13);
   const DeviceRequirements requirements;
   VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
   deviceInfo.queueCreateInfoCount = 1;

@@ -1,0 +1,24 @@
+#version 460
+// Scene geometry into all six faces in one pass without multiview: drawn with six
+// instances, instance i goes to layer (face) i through gl_Layer (shaderOutputLayer).
+#extension GL_GOOGLE_include_directive : require
+#extension GL_ARB_shader_viewport_layer_array : require
+#include "capture_push.glsl"
+#include "capture_views.glsl"
+
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+layout(location = 0) out vec3 worldPosition;
+layout(location = 1) out vec3 worldNormal;
+layout(location = 2) out vec2 texCoord;
+
+void main() {
+  const uint face = push.faceBase + uint(gl_InstanceIndex);
+  const vec4 world = push.model * vec4(position, 1.0);
+  worldPosition = world.xyz;
+  worldNormal = mat3(push.model) * normal;
+  texCoord = uv;
+  gl_Position = captureClip(face, world.xyz, push.probeNear.xyz, push.probeNear.w, push.far);
+  gl_Layer = int(face);
+}
