@@ -175,6 +175,40 @@ TEST_F(EnvironmentConversion, SixFacesUploadAsTheCubeTheSamplerSees) {
   EXPECT_LT(test::worstDirectionError(directions, *samples), 2.0f / kSize);
 }
 
+TEST_F(EnvironmentConversion, CubeToSphereMapMatchesTheCpuMapping) {
+  const ImageRgba32f source =
+      environmentImage(EnvironmentLayout::Equirect, 256, 128, [](const glm::vec3& d) { return d; });
+  const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 32);
+  constexpr uint32_t kSize = 64;
+  const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 32, fullChain(32));
+  const TextureDesc sphereDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kSize, kSize);
+  auto sphereImage = vk::createRgba16fTexture(state(), sphereDesc, {}, "test.sphere");
+  ASSERT_TRUE(sphereImage.ok());
+  graph::FrameGraph graph;
+  fromCube_->add(graph, graph.importTexture("cube", vk::importRested(cube, cubeDesc)), EnvironmentLayout::SphereMap,
+                 graph.importTexture("sphere", vk::importRested(*sphereImage, sphereDesc)));
+  run(graph);
+  auto sphere = vk::readRgba16f(state(), *sphereImage, 0, 0);
+  ASSERT_TRUE(sphere.ok());
+  uint32_t inside = 0;
+  for (uint32_t y = 0; y < kSize; ++y) {
+    for (uint32_t x = 0; x < kSize; ++x) {
+      const glm::vec2 uv((x + 0.5f) / kSize, (y + 0.5f) / kSize);
+      const float* p = sphere->at(x, y);
+      if (glm::length(2.0f * uv - 1.0f) > 1.0f) {
+        ASSERT_EQ(p[3], 0.0f) << "outside the ball is transparent";
+        continue;
+      }
+      const glm::vec3 expected = math::directionFromSphereMap(uv);
+      if (expected.z < -0.8f) continue;  // the rim squeezes many directions into a pixel
+      ++inside;
+      const glm::vec3 got = glm::normalize(glm::vec3(p[0], p[1], p[2]));
+      ASSERT_LT(std::acos(std::clamp(glm::dot(got, expected), -1.0f, 1.0f)), 2.0f / 32) << x << "," << y;
+    }
+  }
+  EXPECT_GT(inside, 2000u);
+}
+
 TEST_F(EnvironmentConversion, CubeMipChainIsTheBoxFilter) {
   const ImageRgba32f source = environmentImage(EnvironmentLayout::Equirect, 128, 64, [](const glm::vec3& d) {
     return glm::vec3(1.0f + d.x, 2.0f + d.y * d.y, 0.5f + 0.5f * d.z);
