@@ -8,8 +8,8 @@ namespace prism::math {
 
 CubeCoord cubeCoordFromDirection(const glm::vec3& d) {
   const glm::vec3 a = glm::abs(d);
-  CubeFace face;
-  float sc, tc, ma;
+  CubeFace face = CubeFace::PositiveX;
+  float sc = 0.0f, tc = 0.0f, ma = 1.0f;
   // The spec's table: major axis, then (sc, tc) per face.
   if (a.x >= a.y && a.x >= a.z) {
     ma = a.x;
@@ -33,7 +33,7 @@ CubeCoord cubeCoordFromDirection(const glm::vec3& d) {
 glm::vec3 directionFromCubeCoord(const CubeCoord& coord) {
   const float sc = 2.0f * coord.s - 1.0f;
   const float tc = 2.0f * coord.t - 1.0f;
-  glm::vec3 d;
+  glm::vec3 d(0.0f);
   switch (coord.face) {
     case CubeFace::PositiveX:
       d = {1.0f, -tc, -sc};
