@@ -11,7 +11,6 @@
 #include "try.hpp"
 #include "vk/commands.hpp"
 #include "vk/compute_program.hpp"
-#include "vk/context_state.hpp"
 
 namespace prism::test {
 
@@ -59,15 +58,9 @@ Result<std::vector<glm::vec4>> sampleCube(Context::State& state, const vk::Image
                      .storageBuffer(2, output.get()),
                  &count);
     program.dispatch(commands, vk::groupsFor(count, 64), 1, 1);
-    VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    toHost.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-    toHost.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.memoryBarrierCount = 1;
-    dependency.pMemoryBarriers = &toHost;
-    state.vk.vkCmdPipelineBarrier2(commands, &dependency);
+    vk::memoryBarrier(state, commands, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
   }));
   std::vector<glm::vec4> samples(directions.size());
   std::memcpy(samples.data(), output.mapped(), bytes);

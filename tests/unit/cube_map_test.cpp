@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "cube_probe.hpp"
 #include "math/cube_map.hpp"
 #include "math/environment_mapping.hpp"
 
@@ -14,14 +15,7 @@ namespace prism::math {
 namespace {
 
 std::vector<glm::vec3> randomDirections(int count, uint32_t seed) {
-  std::mt19937 random(seed);
-  std::normal_distribution<float> normal;
-  std::vector<glm::vec3> directions;
-  while (int(directions.size()) < count) {
-    const glm::vec3 d(normal(random), normal(random), normal(random));
-    if (glm::length(d) > 1e-3f) directions.push_back(glm::normalize(d));
-  }
-  return directions;
+  return test::randomUnitDirections(count, seed);
 }
 
 TEST(CubeMap, LectureExampleFollowsTheVulkanSpec) {

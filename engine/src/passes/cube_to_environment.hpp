@@ -12,6 +12,7 @@ class CubeToEnvironment {
   static Result<CubeToEnvironment> create(Context::State& state);
 
   // Returns the target's new version.
+  // The pass object (and the scene) must outlive the graph's execution.
   graph::Texture add(graph::FrameGraph& graph, graph::Texture cube, EnvironmentLayout layout,
                      graph::Texture target) const;
 

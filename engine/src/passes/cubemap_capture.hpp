@@ -45,6 +45,7 @@ class CubemapCapture {
   static Result<CubemapCapture> create(Context::State& state);
 
   // `scene` may be null (sky only). Returns the cube's new version.
+  // The pass object (and the scene) must outlive the graph's execution.
   graph::Texture add(graph::FrameGraph& graph, const scene::GpuScene* scene, const CaptureSettings& settings,
                      graph::Texture cube) const;
 

@@ -15,6 +15,7 @@ class EnvironmentToCube {
   static Result<EnvironmentToCube> create(Context::State& state);
 
   // Returns the cube's new version.
+  // The pass object (and the scene) must outlive the graph's execution.
   graph::Texture add(graph::FrameGraph& graph, graph::Texture source, EnvironmentLayout layout,
                      graph::Texture cube) const;
 

@@ -13,6 +13,7 @@ class MipChain {
   static Result<MipChain> create(Context::State& state);
 
   // Fills mips 1 .. mipLevels-1 from mip 0; returns the texture's final version.
+  // The pass object (and the scene) must outlive the graph's execution.
   graph::Texture add(graph::FrameGraph& graph, graph::Texture texture) const;
 
  private:

@@ -119,16 +119,22 @@ void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image
   state.vk.vkCmdPipelineBarrier2(commands, &dependency);
 }
 
-void transferToHostBarrier(Context::State& state, VkCommandBuffer commands) {
-  VkMemoryBarrier2 toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  toHost.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  toHost.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  toHost.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  toHost.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+void memoryBarrier(Context::State& state, VkCommandBuffer commands, VkPipelineStageFlags2 srcStage,
+                   VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = srcStage;
+  barrier.srcAccessMask = srcAccess;
+  barrier.dstStageMask = dstStage;
+  barrier.dstAccessMask = dstAccess;
   VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dependency.memoryBarrierCount = 1;
-  dependency.pMemoryBarriers = &toHost;
+  dependency.pMemoryBarriers = &barrier;
   state.vk.vkCmdPipelineBarrier2(commands, &dependency);
+}
+
+void transferToHostBarrier(Context::State& state, VkCommandBuffer commands) {
+  memoryBarrier(state, commands, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
 Status uploadImage(Context::State& state, const Image& image, uint32_t mip, uint32_t layer,
@@ -158,21 +164,15 @@ Status uploadBuffer(Context::State& state, const Buffer& buffer, std::span<const
                  std::to_string(buffer.size())};
   }
   if (bytes.empty()) return {};
-  PRISM_TRY_ASSIGN(Buffer staging, createBuffer(state, {bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload},
-                                                "prism.upload_staging"));
+  PRISM_TRY_ASSIGN(Buffer staging,
+                   createBuffer(state, {bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload},
+                                "prism.upload_staging"));
   std::memcpy(staging.mapped(), bytes.data(), bytes.size());
   return submitOneShot(state, "prism.upload_buffer", [&](VkCommandBuffer commands) {
     const VkBufferCopy region{0, 0, bytes.size()};
     state.vk.vkCmdCopyBuffer(commands, staging.get(), buffer.get(), 1, &region);
-    VkMemoryBarrier2 visible{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    visible.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    visible.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    visible.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    visible.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
-    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.memoryBarrierCount = 1;
-    dependency.pMemoryBarriers = &visible;
-    state.vk.vkCmdPipelineBarrier2(commands, &dependency);
+    memoryBarrier(state, commands, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
   });
 }
 

@@ -35,6 +35,10 @@ VkImageMemoryBarrier2 makeImageBarrier(VkImage image, VkImageSubresourceRange ra
 void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image,
                   VkImageSubresourceRange range, const ImageState& from, const ImageState& to);
 
+// One global memory barrier.
+void memoryBarrier(Context::State& state, VkCommandBuffer commands, VkPipelineStageFlags2 srcStage,
+                   VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
 // Makes transfer writes visible to host reads after the submission's fence.
 void transferToHostBarrier(Context::State& state, VkCommandBuffer commands);
 
