@@ -26,6 +26,8 @@ add_library(prism
   src/image/exr_cube.cpp
   src/math/capture_camera.cpp
   src/math/cube_map.cpp
+  src/math/ggx.cpp
+  src/math/sh9.cpp
   src/math/environment_mapping.cpp
   src/image/image_io.cpp
   src/passes/cube_to_environment.cpp
