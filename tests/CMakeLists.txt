@@ -50,6 +50,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/shader_registry_test.cpp)
 
 prism_add_test(prism_gpu_tests LABEL gpu SOURCES
+  gpu/brdf_lut_test.cpp
   gpu/compute_pattern_test.cpp
   gpu/context_test.cpp
   gpu/environment_conversion_test.cpp

@@ -70,6 +70,7 @@ Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, co
       {"multiview", v11.multiview},
       {"shaderOutputLayer", v12.shaderOutputLayer},  // single-pass layered cube capture
       {"samplerAnisotropy", features.features.samplerAnisotropy},
+      {"shaderStorageImageExtendedFormats", features.features.shaderStorageImageExtendedFormats},  // rg16f
   };
   for (const auto& [name, supported] : required) {
     if (!supported) return Error{deviceName + ": missing device feature " + name};
@@ -133,6 +134,7 @@ void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
                                         VkPhysicalDeviceVulkan12Features& vulkan12,
                                         VkPhysicalDeviceVulkan13Features& vulkan13) {
   features.features.samplerAnisotropy = VK_TRUE;
+  features.features.shaderStorageImageExtendedFormats = VK_TRUE;
   vulkan11.multiview = VK_TRUE;
   vulkan12.shaderOutputLayer = VK_TRUE;
   vulkan13.dynamicRendering = VK_TRUE;
