@@ -16,6 +16,8 @@ prism_add_shaders(
     environment_to_cube.comp
     fill_pattern.comp
     fullscreen.vert
+    sh9_project.comp
+    sh9_reduce.comp
     test_downsample.comp
     test_gradient.comp
     test_show_mip.frag
