@@ -36,6 +36,7 @@ add_library(prism
   src/passes/debug_triangle.cpp
   src/passes/environment_to_cube.cpp
   src/passes/fill_pattern.cpp
+  src/passes/irradiance_cube.cpp
   src/passes/irradiance_sh.cpp
   src/passes/linear_sampler.cpp
   src/passes/mipgen.cpp

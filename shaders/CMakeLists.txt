@@ -16,6 +16,7 @@ prism_add_shaders(
     environment_to_cube.comp
     fill_pattern.comp
     fullscreen.vert
+    irradiance_cube.comp
     sh9_project.comp
     sh9_reduce.comp
     test_downsample.comp

@@ -56,6 +56,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/environment_conversion_test.cpp
   gpu/graph_execution_test.cpp
   gpu/host_context_test.cpp
+  gpu/irradiance_cube_test.cpp
   gpu/irradiance_sh_test.cpp
   gpu/memory_test.cpp
   gpu/transfer_test.cpp

@@ -47,3 +47,23 @@ glm::dvec3 shIrradiance(const Sh9& sh, const glm::dvec3& normal) {
 }
 
 }  // namespace prism::math
+
+namespace prism::math {
+
+glm::dvec3 cosineIrradiance(const CubeRgba32f& cube, const glm::dvec3& normal) {
+  const glm::dvec3 n = glm::normalize(normal);
+  glm::dvec3 sum(0.0);
+  for (uint32_t face = 0; face < 6; ++face) {
+    for (uint32_t y = 0; y < cube.size; ++y) {
+      for (uint32_t x = 0; x < cube.size; ++x) {
+        const double cosine = glm::dot(n, glm::dvec3(cubeTexelDirection(CubeFace(face), x, y, cube.size)));
+        if (cosine <= 0.0) continue;
+        const float* texel = cube.faces[face].at(x, y);
+        sum += glm::dvec3(texel[0], texel[1], texel[2]) * (cosine * cubeTexelSolidAngle(x, y, cube.size));
+      }
+    }
+  }
+  return sum;
+}
+
+}  // namespace prism::math

@@ -28,3 +28,10 @@ Sh9 projectCube(const CubeRgba32f& cube);
 glm::dvec3 shIrradiance(const Sh9& sh, const glm::dvec3& normal);
 
 }  // namespace prism::math
+
+namespace prism::math {
+
+// The reference irradiance: E(n) = sum over all texels of L max(0, n.d) solid angle.
+glm::dvec3 cosineIrradiance(const CubeRgba32f& cube, const glm::dvec3& normal);
+
+}  // namespace prism::math

@@ -1,0 +1,112 @@
+// The irradiance cube against the CPU cosine integral over the full-resolution source:
+// a smooth sky, a sky with a small very bright sun, and the white furnace.
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/packing.hpp>
+
+#include "gpu_fixture.hpp"
+#include "math/cube_map.hpp"
+#include "math/sh9.hpp"
+#include "passes/irradiance_cube.hpp"
+#include "passes/mipgen.hpp"
+#include "prism/graph/graph_resources.hpp"
+#include "vk/texture_io.hpp"
+
+namespace prism {
+namespace {
+
+using graph::TextureDesc;
+
+template <typename Radiance>
+CubeRgba32f halfCube(uint32_t size, Radiance radiance) {
+  CubeRgba32f cube;
+  cube.size = size;
+  for (uint32_t face = 0; face < 6; ++face) {
+    cube.faces[face] = ImageRgba32f::filled(size, size, 0, 0, 0, 1);
+    for (uint32_t y = 0; y < size; ++y) {
+      for (uint32_t x = 0; x < size; ++x) {
+        const glm::vec3 value = radiance(math::cubeTexelDirection(math::CubeFace(face), x, y, size));
+        float* p = cube.faces[face].at(x, y);
+        for (int c = 0; c < 3; ++c)
+          p[c] = glm::unpackHalf1x16(glm::packHalf1x16(value[c]));  // as the GPU sees it
+      }
+    }
+  }
+  return cube;
+}
+
+class IrradianceCubeTest : public test::GpuTest {
+ protected:
+  // Convolves `source` on the GPU into an irradiance cube of `size`; checks it against the
+  // CPU integral within `tolerance` (relative).
+  void expectMatchesReference(const CubeRgba32f& source, uint32_t size, double tolerance) {
+    auto mips = passes::MipChain::create(state());
+    auto convolve = passes::IrradianceCube::create(state());
+    ASSERT_TRUE(mips.ok() && convolve.ok());
+    uint32_t mipLevels = 1;
+    while ((source.size >> mipLevels) > 0) ++mipLevels;
+    const TextureDesc sourceDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, mipLevels);
+    const TextureDesc outputDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size);
+    auto sourceImage = vk::createRgba16fTexture(state(), sourceDesc, source.faces, "test.irradiance_source");
+    auto outputImage = vk::createRgba16fTexture(state(), outputDesc, {}, "test.irradiance");
+    ASSERT_TRUE(sourceImage.ok() && outputImage.ok());
+    graph::GraphResources resources(context());
+    graph::FrameGraph graph;
+    const graph::Texture chain =
+        mips->add(graph, graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc)));
+    convolve->add(graph, chain,
+                  graph.importTexture("irradiance", vk::importRested(*outputImage, outputDesc)));
+    const Status compiled = graph.compile(resources);
+    ASSERT_TRUE(compiled.ok()) << compiled.error().message;
+    Status executed;
+    ASSERT_TRUE(vk::submitOneShot(state(), "test.irradiance", [&](VkCommandBuffer cmd) {
+                  executed = graph.execute(resources, cmd);
+                }).ok());
+    ASSERT_TRUE(executed.ok()) << executed.error().message;
+
+    double worst = 0.0;
+    for (uint32_t face = 0; face < 6; ++face) {
+      auto result = vk::readRgba16f(state(), *outputImage, 0, face);
+      ASSERT_TRUE(result.ok());
+      for (uint32_t y = 0; y < size; ++y) {
+        for (uint32_t x = 0; x < size; ++x) {
+          const glm::dvec3 n(math::cubeTexelDirection(math::CubeFace(face), x, y, size));
+          const glm::dvec3 expected = math::cosineIrradiance(source, n);
+          for (int c = 0; c < 3; ++c) {
+            const double error = std::abs(result->at(x, y)[c] - expected[c]) / std::max(expected[c], 1e-3);
+            worst = std::max(worst, error);
+            ASSERT_LT(error, tolerance) << "face " << face << " texel " << x << "," << y << " channel " << c
+                                        << ": " << result->at(x, y)[c] << " vs " << expected[c];
+          }
+        }
+      }
+    }
+    std::cout << "[ prism    ] worst relative error " << worst << "\n";
+  }
+};
+
+TEST_F(IrradianceCubeTest, WhiteFurnaceIsPi) {
+  expectMatchesReference(halfCube(32, [](const glm::vec3&) { return glm::vec3(1.0f); }), 8, 0.001);
+}
+
+TEST_F(IrradianceCubeTest, SmoothSkyWithinOnePercent) {
+  expectMatchesReference(halfCube(64,
+                                  [](const glm::vec3& d) {
+                                    const float up = std::max(0.0f, d.y);
+                                    return glm::vec3(0.3f + 2.0f * up, 0.4f + 1.5f * up, 0.6f + up * up);
+                                  }),
+                         16, 0.01);
+}
+
+TEST_F(IrradianceCubeTest, SkyWithASmallBrightSunWithinOnePercent) {
+  const glm::vec3 sun = glm::normalize(glm::vec3(0.3f, 0.8f, -0.5f));
+  expectMatchesReference(halfCube(64,
+                                  [&](const glm::vec3& d) {
+                                    const float inSun = glm::dot(d, sun) > std::cos(0.06f) ? 2000.0f : 0.0f;
+                                    return glm::vec3(0.2f + inSun, 0.3f + 0.9f * inSun, 0.5f + 0.7f * inSun);
+                                  }),
+                         16, 0.01);
+}
+
+}  // namespace
+}  // namespace prism
