@@ -40,6 +40,7 @@ add_library(prism
   src/passes/irradiance_sh.cpp
   src/passes/linear_sampler.cpp
   src/passes/mipgen.cpp
+  src/passes/specular_prefilter.cpp
   src/scene/default_scene.cpp
   src/scene/gltf_loader.cpp
   src/scene/gpu_scene.cpp

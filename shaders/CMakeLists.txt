@@ -19,6 +19,7 @@ prism_add_shaders(
     irradiance_cube.comp
     sh9_project.comp
     sh9_reduce.comp
+    specular_prefilter.comp
     test_downsample.comp
     test_gradient.comp
     test_show_mip.frag

@@ -59,6 +59,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/irradiance_cube_test.cpp
   gpu/irradiance_sh_test.cpp
   gpu/memory_test.cpp
+  gpu/specular_prefilter_test.cpp
   gpu/transfer_test.cpp
   gpu/validation_fixture_test.cpp)
 

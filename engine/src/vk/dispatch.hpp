@@ -86,6 +86,7 @@ namespace prism::vk {
   X(vkCmdPipelineBarrier2)               \
   X(vkCmdCopyBuffer)                     \
   X(vkCmdCopyBufferToImage)              \
+  X(vkCmdCopyImage)                      \
   X(vkCmdCopyImageToBuffer)              \
   X(vkCmdBlitImage)                      \
   X(vkCmdClearColorImage)                \

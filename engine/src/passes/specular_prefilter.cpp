@@ -1,0 +1,85 @@
+#include "passes/specular_prefilter.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "math/ggx.hpp"
+#include "passes/linear_sampler.hpp"
+#include "try.hpp"
+#include "vk/context_state.hpp"
+
+namespace prism::passes {
+namespace {
+struct Push {
+  float roughness;
+  uint32_t samples;
+  uint32_t filtered;
+};
+}  // namespace
+
+Result<SpecularPrefilter> SpecularPrefilter::create(Context::State& state) {
+  SpecularPrefilter pass;
+  pass.state_ = &state;
+  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                       VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
+  PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "specular_prefilter.comp", bindings,
+                                                             sizeof(Push), "specular_prefilter"));
+  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "specular_prefilter.sampler"));
+  return pass;
+}
+
+graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture environment,
+                                      graph::Texture chain, uint32_t samples, bool filtered) const {
+  const graph::TextureDesc desc = graph.textureDesc(chain);
+  struct Copy {
+    graph::Texture environment, chain;
+  };
+  // Level 0: the unfiltered environment.
+  chain = graph
+              .addPass<Copy>(
+                  "specular.level0", graph::Queue::Compute,
+                  [&](graph::Builder& b, Copy& d) {
+                    d.environment =
+                        b.read(environment, graph::Access::TransferSrc, graph::Subresource::mip(0));
+                    d.chain = b.write(chain, graph::Access::TransferDst, graph::Subresource::mip(0));
+                  },
+                  [this, desc](const Copy& d, graph::PassContext& pass) {
+                    VkImageCopy region{};
+                    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
+                    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
+                    region.extent = {desc.width, desc.height, 1};
+                    state_->vk.vkCmdCopyImage(pass.commands(), pass.image(d.environment),
+                                              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pass.image(d.chain),
+                                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+                  })
+              .chain;
+  struct Level {
+    graph::Texture environment, chain;
+  };
+  for (uint32_t mip = 1; mip < desc.mipLevels; ++mip) {
+    const uint32_t size = std::max(1u, desc.width >> mip);
+    const Push push{math::roughnessForMip(mip, desc.mipLevels), samples, filtered ? 1u : 0u};
+    chain =
+        graph
+            .addPass<Level>(
+                "specular.level" + std::to_string(mip), graph::Queue::Compute,
+                [&](graph::Builder& b, Level& d) {
+                  d.environment = b.read(environment, graph::Access::SampledCompute);
+                  d.chain = b.write(chain, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
+                },
+                [this, mip, size, push](const Level& d, graph::PassContext& pass) {
+                  program_.bind(pass.commands(),
+                                vk::PushDescriptors()
+                                    .sampledImage(0, pass.view(d.environment, {}, VK_IMAGE_VIEW_TYPE_CUBE),
+                                                  sampler_.get())
+                                    .storageImage(1, pass.view(d.chain, graph::Subresource::mip(mip),
+                                                               VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                                &push);
+                  program_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+                })
+            .chain;
+  }
+  return chain;
+}
+
+}  // namespace prism::passes
