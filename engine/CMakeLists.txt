@@ -30,6 +30,7 @@ add_library(prism
   src/math/sh9.cpp
   src/math/environment_mapping.cpp
   src/image/image_io.cpp
+  src/image/ktx2.cpp
   src/passes/brdf_lut.cpp
   src/passes/cube_to_environment.cpp
   src/passes/cubemap_capture.cpp

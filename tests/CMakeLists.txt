@@ -43,6 +43,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/graph_errors_test.cpp
   unit/graph_memory_test.cpp
   unit/image_io_test.cpp
+  unit/ktx2_test.cpp
   unit/lighting_math_test.cpp
   unit/memory_type_test.cpp
   unit/range_allocator_test.cpp
