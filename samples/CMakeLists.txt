@@ -1,1 +1,2 @@
 add_subdirectory(prism-smoke)
+add_subdirectory(prism-bake)

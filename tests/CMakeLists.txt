@@ -51,6 +51,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/shader_registry_test.cpp)
 
 prism_add_test(prism_gpu_tests LABEL gpu SOURCES
+  gpu/bake_tool_test.cpp
   gpu/brdf_lut_test.cpp
   gpu/compute_pattern_test.cpp
   gpu/context_test.cpp
@@ -63,6 +64,12 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/specular_prefilter_test.cpp
   gpu/transfer_test.cpp
   gpu/validation_fixture_test.cpp)
+
+# The tool tests run the real prism-bake.
+if(TARGET prism-bake)
+  add_dependencies(prism_gpu_tests prism-bake)
+  target_compile_definitions(prism_gpu_tests PRIVATE PRISM_BAKE_PATH="$<TARGET_FILE:prism-bake>")
+endif()
 
 # Golden-image tests run on lavapipe too; `ctest -L 'gpu|golden'` runs every GPU test.
 prism_add_test(prism_golden_tests LABEL golden SOURCES

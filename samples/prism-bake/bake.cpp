@@ -1,0 +1,204 @@
+#include "bake.hpp"
+
+#include <glm/gtc/packing.hpp>
+
+#include <chrono>
+#include <cstring>
+
+#include "image/cube_faces.hpp"
+#include "passes/brdf_lut.hpp"
+#include "passes/cubemap_capture.hpp"
+#include "passes/environment_to_cube.hpp"
+#include "passes/irradiance_cube.hpp"
+#include "passes/irradiance_sh.hpp"
+#include "passes/mipgen.hpp"
+#include "passes/specular_prefilter.hpp"
+#include "prism/graph/graph_resources.hpp"
+#include "scene/default_scene.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/gpu_scene.hpp"
+#include "try.hpp"
+#include "vk/texture_io.hpp"
+
+namespace prism::bake {
+namespace {
+
+using graph::TextureDesc;
+using Clock = std::chrono::steady_clock;
+
+uint32_t fullChain(uint32_t size) {
+  uint32_t mips = 1;
+  while ((size >> mips) > 0) ++mips;
+  return mips;
+}
+
+class Stopwatch {
+ public:
+  explicit Stopwatch(std::vector<Timing>& timings) : timings_(timings) {}
+  void lap(const std::string& stage) {
+    const auto now = Clock::now();
+    timings_.push_back({stage, std::chrono::duration<double, std::milli>(now - last_).count()});
+    last_ = now;
+  }
+
+ private:
+  std::vector<Timing>& timings_;
+  Clock::time_point last_ = Clock::now();
+};
+
+Result<CubeRgba32f> readCube(Context::State& state, const vk::Image& image, uint32_t mip) {
+  CubeRgba32f cube;
+  cube.size = std::max(1u, image.desc().extent.width >> mip);
+  for (uint32_t face = 0; face < 6; ++face) {
+    PRISM_TRY_ASSIGN(cube.faces[face], vk::readRgba16f(state, image, mip, face));
+  }
+  return cube;
+}
+
+}  // namespace
+
+Result<Results> run(Context& context, const Settings& settings, void (*progress)(const std::string&)) {
+  Context::State& state = context.state();
+  Results results;
+  Stopwatch stopwatch(results.timings);
+
+  progress("creating pipelines");
+  PRISM_TRY_ASSIGN(const passes::MipChain mips, passes::MipChain::create(state));
+  PRISM_TRY_ASSIGN(const passes::EnvironmentToCube toCube, passes::EnvironmentToCube::create(state));
+  PRISM_TRY_ASSIGN(const passes::CubemapCapture capture, passes::CubemapCapture::create(state));
+  PRISM_TRY_ASSIGN(const passes::SpecularPrefilter specular, passes::SpecularPrefilter::create(state));
+  PRISM_TRY_ASSIGN(const passes::IrradianceCube irradiance, passes::IrradianceCube::create(state));
+  PRISM_TRY_ASSIGN(const passes::IrradianceSh sh, passes::IrradianceSh::create(state));
+  PRISM_TRY_ASSIGN(const passes::BrdfLut lut, passes::BrdfLut::create(state));
+  stopwatch.lap("pipelines");
+
+  progress("loading the source");
+  uint32_t size = settings.size;
+  std::optional<scene::GpuScene> gpuScene;
+  std::optional<vk::Image> sourceImage;
+  TextureDesc sourceDesc;
+  glm::vec3 probe(0.0f);
+  std::optional<CubeRgba32f> faces;
+  switch (settings.source) {
+    case Source::DefaultScene:
+    case Source::GltfScene: {
+      scene::Scene scene;
+      if (settings.source == Source::DefaultScene) {
+        scene = scene::defaultScene();
+      } else {
+        PRISM_TRY_ASSIGN(scene, scene::loadGltf(settings.input));
+      }
+      probe = settings.probe.value_or(scene.probe);
+      PRISM_TRY_ASSIGN(gpuScene, scene::GpuScene::upload(state, scene));
+      break;
+    }
+    case Source::Equirect:
+    case Source::SphereMap: {
+      PRISM_TRY_ASSIGN(const ImageRgba32f image, loadImage(settings.input));
+      sourceDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
+                                        fullChain(std::max(image.width, image.height)));
+      PRISM_TRY_ASSIGN(sourceImage, vk::createRgba16fTexture(state, sourceDesc, {&image, 1}, "bake.source"));
+      break;
+    }
+    case Source::Faces: {
+      PRISM_TRY_ASSIGN(faces, loadCubeFaces(settings.faces));
+      size = faces->size;
+      break;
+    }
+  }
+  stopwatch.lap("source");
+
+  const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size, fullChain(size));
+  const TextureDesc irradianceDesc =
+      TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, settings.irradianceSize);
+  const std::span<const ImageRgba32f> faceImages =
+      faces ? std::span<const ImageRgba32f>(faces->faces) : std::span<const ImageRgba32f>();
+  PRISM_TRY_ASSIGN(vk::Image environmentImage,
+                   vk::createRgba16fTexture(state, cubeDesc, faceImages, "bake.environment"));
+  PRISM_TRY_ASSIGN(vk::Image specularImage, vk::createRgba16fTexture(state, cubeDesc, {}, "bake.specular"));
+  PRISM_TRY_ASSIGN(vk::Image irradianceImage,
+                   vk::createRgba16fTexture(state, irradianceDesc, {}, "bake.irradiance"));
+  vk::ImageDesc lutDesc;
+  lutDesc.format = passes::BrdfLut::kFormat;
+  lutDesc.extent = {settings.lutSize, settings.lutSize, 1};
+  lutDesc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  PRISM_TRY_ASSIGN(vk::Image lutImage, vk::createImage(state, lutDesc, "bake.brdf_lut"));
+  PRISM_TRY_ASSIGN(vk::Buffer shBuffer,
+                   vk::createBuffer(state,
+                                    {passes::IrradianceSh::kCoefficientBytes,
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::Readback},
+                                    "bake.sh9"));
+  stopwatch.lap("allocation");
+
+  progress("recording the frame graph");
+  graph::GraphResources resources(context);
+  graph::FrameGraph graph;
+  graph::Texture environment =
+      graph.importTexture("environment", vk::importRested(environmentImage, cubeDesc));
+  if (gpuScene) {
+    passes::CaptureSettings captureSettings;
+    captureSettings.probe = probe;
+    environment = capture.add(graph, &*gpuScene, captureSettings, environment);
+  } else if (sourceImage) {
+    graph::Texture source =
+        mips.add(graph, graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc)));
+    environment = toCube.add(graph, source,
+                             settings.source == Source::Equirect ? passes::EnvironmentLayout::Equirect
+                                                                 : passes::EnvironmentLayout::SphereMap,
+                             environment);
+  }
+  environment = mips.add(graph, environment);
+  specular.add(graph, environment, graph.importTexture("specular", vk::importRested(specularImage, cubeDesc)),
+               settings.samples);
+  irradiance.add(graph, environment,
+                 graph.importTexture("irradiance", vk::importRested(irradianceImage, irradianceDesc)));
+  graph::ImportedBuffer shHost;
+  shHost.buffer = shBuffer.get();
+  shHost.desc = {passes::IrradianceSh::kCoefficientBytes};
+  shHost.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  shHost.hasExit = true;
+  shHost.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
+  sh.add(graph, environment, graph.importBuffer("sh9", shHost));
+  graph::ImportedTexture lutHost;
+  lutHost.image = lutImage.get();
+  lutHost.desc = TextureDesc::image2D(lutDesc.format, settings.lutSize, settings.lutSize);
+  lutHost.usage = lutDesc.usage;
+  lutHost.hasExit = true;  // from UNDEFINED to readable
+  lutHost.exit = {vk::kSampledRest.layout, vk::kSampledRest.stage, vk::kSampledRest.access};
+  lut.add(graph, graph.importTexture("brdf_lut", lutHost));
+  PRISM_TRY(graph.compile(resources));
+
+  progress("running " + std::to_string(graph.compiled().passes.size()) + " passes");
+  Status executed;
+  PRISM_TRY(vk::submitOneShot(
+      state, "prism-bake", [&](VkCommandBuffer commands) { executed = graph.execute(resources, commands); }));
+  PRISM_TRY(executed);
+  stopwatch.lap("gpu");
+
+  progress("reading results back");
+  PRISM_TRY_ASSIGN(results.environment, readCube(state, environmentImage, 0));
+  for (uint32_t level = 0; level < cubeDesc.mipLevels; ++level) {
+    PRISM_TRY_ASSIGN(CubeRgba32f cube, readCube(state, specularImage, level));
+    results.specular.push_back(std::move(cube));
+  }
+  PRISM_TRY_ASSIGN(results.irradiance, readCube(state, irradianceImage, 0));
+  float coefficients[36];
+  std::memcpy(coefficients, shBuffer.mapped(), sizeof(coefficients));
+  for (int i = 0; i < 9; ++i) {
+    results.sh.coefficients[i] = {coefficients[4 * i], coefficients[4 * i + 1], coefficients[4 * i + 2]};
+  }
+  PRISM_TRY_ASSIGN(const std::vector<std::byte> lutBytes,
+                   vk::readImage(state, lutImage, 0, 0, vk::kSampledRest));
+  results.brdfLut = ImageRgba32f::filled(settings.lutSize, settings.lutSize, 0, 0, 0, 1);
+  std::vector<uint16_t> halves(size_t(settings.lutSize) * settings.lutSize * 2);
+  std::memcpy(halves.data(), lutBytes.data(), halves.size() * 2);
+  for (size_t i = 0; i < halves.size() / 2; ++i) {
+    results.brdfLut.pixels[i * 4] = glm::unpackHalf1x16(halves[i * 2]);
+    results.brdfLut.pixels[i * 4 + 1] = glm::unpackHalf1x16(halves[i * 2 + 1]);
+  }
+  results.peakDeviceBytes = context.deviceBytesReserved();
+  stopwatch.lap("readback");
+  return results;
+}
+
+}  // namespace prism::bake

@@ -1,0 +1,50 @@
+// prism-bake's work: a source cube (scene capture or environment image) and everything
+// prefiltered from it, read back to the CPU.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "math/sh9.hpp"
+#include "prism/context.hpp"
+#include "prism/image.hpp"
+
+namespace prism::bake {
+
+enum class Source { DefaultScene, GltfScene, Equirect, SphereMap, Faces };
+
+struct Settings {
+  Source source = Source::DefaultScene;
+  std::filesystem::path input;                 // environment image or glTF file
+  std::array<std::filesystem::path, 6> faces;  // Source::Faces
+  std::optional<glm::vec3> probe;              // scenes: default is the scene's own probe
+  uint32_t size = 256;
+  uint32_t irradianceSize = 32;
+  uint32_t samples = 256;
+  uint32_t lutSize = 128;
+};
+
+struct Timing {
+  std::string stage;
+  double milliseconds;
+};
+
+struct Results {
+  CubeRgba32f environment;
+  std::vector<CubeRgba32f> specular;  // level 0 first
+  CubeRgba32f irradiance;
+  math::Sh9 sh;
+  ImageRgba32f brdfLut;  // (A, B, 0, 1)
+  std::vector<Timing> timings;
+  uint64_t peakDeviceBytes = 0;
+};
+
+// Runs the whole bake on `context` (headless). `progress` gets one line per stage.
+Result<Results> run(Context& context, const Settings& settings, void (*progress)(const std::string&));
+
+}  // namespace prism::bake

@@ -1,0 +1,234 @@
+// prism-bake: captures the built-in scene (or a glTF scene, or converts an environment
+// image) into a cube and bakes what a forward shader needs: the GGX specular chain, the
+// irradiance cube, SH9 coefficients and the BRDF LUT. Every output goes to a temporary
+// folder first and is moved into --out only when all of them were written.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "bake.hpp"
+#include "image/ktx2.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using prism::bake::Settings;
+using prism::bake::Source;
+
+constexpr const char* kUsage =
+    "usage: prism-bake [--env FILE --layout equirect|sphere] [--faces px,nx,py,ny,pz,nz]\n"
+    "                  [--scene default|FILE.gltf|FILE.glb] [--probe X,Y,Z] [--size N]\n"
+    "                  [--irradiance-size N] [--samples N] [--out DIR] [--device NAME] [--validation]\n"
+    "  With no source, bakes the built-in scene's probe. Writes into DIR (default: out):\n"
+    "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, sh9.json,\n"
+    "  brdf_lut.exr and bake.json. Exit code 0 only on success; on failure DIR is untouched.\n";
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "prism-bake: %s\n", message.c_str());
+  return 1;
+}
+
+prism::Result<uint32_t> number(const std::string& flag, const char* text, uint32_t low, uint32_t high) {
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  if (*end != '\0' || value < long(low) || value > long(high)) {
+    return prism::Error{flag + " " + text + ": expected a whole number from " + std::to_string(low) + " to " +
+                        std::to_string(high)};
+  }
+  return uint32_t(value);
+}
+
+struct Options {
+  Settings settings;
+  fs::path out = "out";
+  std::string device;
+  bool validation = false;
+};
+
+prism::Result<Options> parse(int argc, char** argv) {
+  Options options;
+  std::string layout = "equirect";
+  bool env = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    }
+    if (flag == "--validation") {
+      options.validation = true;
+      continue;
+    }
+    if (i + 1 >= argc) return prism::Error{flag + " needs a value (see --help)"};
+    const char* value = argv[++i];
+    if (flag == "--env") {
+      options.settings.input = value;
+      env = true;
+    } else if (flag == "--layout") {
+      layout = value;
+      if (layout != "equirect" && layout != "sphere" && layout != "faces") {
+        return prism::Error{"--layout " + layout + ": expected equirect, sphere or faces"};
+      }
+    } else if (flag == "--faces") {
+      std::stringstream list(value);
+      std::string item;
+      int count = 0;
+      while (std::getline(list, item, ',')) {
+        if (count < 6) options.settings.faces[count] = item;
+        ++count;
+      }
+      if (count != 6)
+        return prism::Error{"--faces: expected six comma-separated files, got " + std::to_string(count)};
+      options.settings.source = Source::Faces;
+    } else if (flag == "--scene") {
+      if (std::string(value) == "default") {
+        options.settings.source = Source::DefaultScene;
+      } else {
+        options.settings.source = Source::GltfScene;
+        options.settings.input = value;
+      }
+    } else if (flag == "--probe") {
+      glm::vec3 probe;
+      char extra;
+      if (std::sscanf(value, "%f,%f,%f%c", &probe.x, &probe.y, &probe.z, &extra) != 3) {
+        return prism::Error{std::string("--probe ") + value + ": expected X,Y,Z"};
+      }
+      options.settings.probe = probe;
+    } else if (flag == "--size") {
+      auto size = number(flag, value, 4, 4096);
+      if (!size) return size.error();
+      options.settings.size = *size;
+    } else if (flag == "--irradiance-size") {
+      auto size = number(flag, value, 1, 256);
+      if (!size) return size.error();
+      options.settings.irradianceSize = *size;
+    } else if (flag == "--samples") {
+      auto samples = number(flag, value, 1, 65536);
+      if (!samples) return samples.error();
+      options.settings.samples = *samples;
+    } else if (flag == "--out") {
+      options.out = value;
+    } else if (flag == "--device") {
+      options.device = value;
+    } else {
+      return prism::Error{"unknown argument '" + flag + "' (see --help)"};
+    }
+  }
+  if (env) {
+    if (options.settings.source == Source::Faces)
+      return prism::Error{"--env and --faces are two sources: pick one"};
+    if (layout == "faces") return prism::Error{"--layout faces takes its files from --faces"};
+    options.settings.source = layout == "sphere" ? Source::SphereMap : Source::Equirect;
+  }
+  return options;
+}
+
+std::string shJson(const prism::math::Sh9& sh) {
+  std::ostringstream json;
+  json << "{\n  \"basis\": \"real spherical harmonics, L_lm = integral of L Y_lm; order Y00, Y1-1, Y10, Y11, "
+          "Y2-2, Y2-1, Y20, Y21, Y22\",\n  \"coefficients\": [";
+  for (int i = 0; i < 9; ++i) {
+    const auto& c = sh.coefficients[i];
+    json << (i ? ", " : "") << "[" << c.x << ", " << c.y << ", " << c.z << "]";
+  }
+  json << "]\n}\n";
+  return json.str();
+}
+
+std::string bakeJson(const Options& options, const prism::bake::Results& results, const std::string& device) {
+  const Settings& s = options.settings;
+  const char* sources[] = {"default scene", "glTF scene", "equirect", "sphere map", "faces"};
+  std::ostringstream json;
+  json << "{\n  \"device\": \"" << device << "\",\n  \"settings\": {\"source\": \"" << sources[int(s.source)]
+       << "\", \"input\": \"" << s.input.string() << "\", \"size\": " << results.environment.size
+       << ", \"irradianceSize\": " << s.irradianceSize << ", \"samples\": " << s.samples
+       << ", \"specularLevels\": " << results.specular.size() << "},\n  \"timingsMs\": {";
+  for (size_t i = 0; i < results.timings.size(); ++i) {
+    json << (i ? ", " : "") << "\"" << results.timings[i].stage << "\": " << results.timings[i].milliseconds;
+  }
+  json << "},\n  \"peakDeviceBytes\": " << results.peakDeviceBytes << "\n}\n";
+  return json.str();
+}
+
+prism::Status writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.close();
+  if (!out) return prism::Error{path.string() + ": write failed"};
+  return {};
+}
+
+prism::Status writeAll(const fs::path& dir, const Options& options, const prism::bake::Results& results,
+                       const std::string& device) {
+  using prism::ExrPixelType;
+  if (auto s = prism::writeExrCube(dir / "environment.exr", results.environment, ExrPixelType::Half); !s)
+    return s;
+  if (auto s = prism::writeKtx2Cube(dir / "specular.ktx2", results.specular); !s) return s;
+  for (size_t level = 0; level < results.specular.size(); ++level) {
+    const fs::path path = dir / ("specular_mip" + std::to_string(level) + ".exr");
+    if (auto s = prism::writeExrCube(path, results.specular[level], ExrPixelType::Half); !s) return s;
+  }
+  if (auto s = prism::writeExrCube(dir / "irradiance.exr", results.irradiance, ExrPixelType::Half); !s)
+    return s;
+  if (auto s = writeText(dir / "sh9.json", shJson(results.sh)); !s) return s;
+  if (auto s = prism::writeExr(dir / "brdf_lut.exr", results.brdfLut, ExrPixelType::Half); !s) return s;
+  return writeText(dir / "bake.json", bakeJson(options, results, device));
+}
+
+void progress(const std::string& line) { std::fprintf(stderr, "prism-bake: %s\n", line.c_str()); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto start = std::chrono::steady_clock::now();
+  auto options = parse(argc, argv);
+  if (!options) return fail(options.error().message);
+
+  prism::HeadlessContextOptions contextOptions;
+  contextOptions.device = options->device;
+  contextOptions.validation = options->validation;
+  auto context = prism::Context::createHeadless(contextOptions);
+  if (!context) return fail(context.error().message);
+  const prism::DeviceInfo& device = context->deviceInfo();
+  progress("device " + device.name);
+  const double contextMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+  auto results = prism::bake::run(*context, options->settings, progress);
+  if (!results) return fail(results.error().message);
+  results->timings.insert(results->timings.begin(), {"context", contextMs});
+  const prism::ValidationReport report = context->validationReport();
+  for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());
+  if (report.errors + report.warnings > 0) return fail("validation reported problems; nothing written");
+
+  // Everything into a temporary folder beside DIR, then moved in: a failure leaves DIR as it was.
+  std::error_code error;
+  fs::create_directories(options->out, error);
+  if (error) return fail(options->out.string() + ": cannot create folder: " + error.message());
+  const fs::path staging = options->out / ".prism-bake-staging";
+  fs::remove_all(staging, error);
+  fs::create_directories(staging, error);
+  if (error) return fail(staging.string() + ": cannot create folder: " + error.message());
+  progress("writing " + options->out.string());
+  if (auto written = writeAll(staging, *options, *results, device.name); !written) {
+    fs::remove_all(staging, error);
+    return fail(written.error().message);
+  }
+  for (const auto& entry : fs::directory_iterator(staging)) {
+    fs::rename(entry.path(), options->out / entry.path().filename(), error);
+    if (error) {
+      fs::remove_all(staging, error);
+      return fail((options->out / entry.path().filename()).string() +
+                  ": cannot move into place: " + error.message());
+    }
+  }
+  fs::remove_all(staging, error);
+  const double totalMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  progress("done in " + std::to_string(int(totalMs)) + " ms");
+  return 0;
+}

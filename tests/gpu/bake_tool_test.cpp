@@ -1,0 +1,68 @@
+// prism-bake as a user runs it: outputs on success, a named error and an untouched
+// output folder on bad input.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "gpu_fixture.hpp"
+#include "image/ktx2.hpp"
+#include "image_diff.hpp"
+
+namespace prism {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int exitCode;
+  std::string output;
+};
+
+ToolRun bake(const std::string& arguments) {
+  test::pinLavapipeEnvironment();
+  const std::string command = std::string(PRISM_BAKE_PATH) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ToolRun run{-1, ""};
+  if (pipe == nullptr) return run;
+  char buffer[512];
+  while (fgets(buffer, sizeof(buffer), pipe) != nullptr) run.output += buffer;
+  const int status = pclose(pipe);
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+TEST(BakeTool, BakesTheDefaultSceneIntoEveryOutput) {
+  const fs::path out = fs::path(test::testOutputDir()) / "bake_default";
+  fs::remove_all(out);
+  const ToolRun run = bake("--size 16 --irradiance-size 4 --samples 16 --validation --out " + out.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  for (const char* name : {"environment.exr", "specular.ktx2", "specular_mip0.exr", "specular_mip4.exr",
+                           "irradiance.exr", "sh9.json", "brdf_lut.exr", "bake.json"}) {
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  }
+  const auto chain = loadKtx2Cube(out / "specular.ktx2");
+  ASSERT_TRUE(chain.ok()) << chain.error().message;
+  EXPECT_EQ(chain->size(), 5u) << "16, 8, 4, 2, 1";
+  EXPECT_FALSE(fs::exists(out / ".prism-bake-staging"));
+}
+
+TEST(BakeTool, BadInputNamesTheFileAndWritesNothing) {
+  const fs::path out = fs::path(test::testOutputDir()) / "bake_bad";
+  fs::remove_all(out);
+  ToolRun run = bake("--env /nonexistent/sky.hdr --out " + out.string());
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.output.find("/nonexistent/sky.hdr: no such file"), std::string::npos) << run.output;
+  EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << "no partial outputs";
+
+  run = bake("--size 3");
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.output.find("--size 3: expected a whole number from 4 to 4096"), std::string::npos)
+      << run.output;
+  run = bake("--faces a.png,b.png");
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.output.find("six comma-separated files"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace prism
