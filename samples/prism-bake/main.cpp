@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bake.hpp"
+#include "image/cube_faces.hpp"
 #include "image/ktx2.hpp"
 
 namespace {
@@ -25,7 +26,8 @@ constexpr const char* kUsage =
     "                  [--irradiance-size N] [--samples N] [--out DIR] [--device NAME] [--validation]\n"
     "  With no source, bakes the built-in scene's probe. Writes into DIR (default: out):\n"
     "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, sh9.json,\n"
-    "  brdf_lut.exr and bake.json. Exit code 0 only on success; on failure DIR is untouched.\n";
+    "  brdf_lut.exr, bake.json and tonemapped previews (preview_*.png). Exit code 0 only on\n"
+    "  success; on failure DIR is untouched.\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-bake: %s\n", message.c_str());
@@ -176,6 +178,17 @@ prism::Status writeAll(const fs::path& dir, const Options& options, const prism:
     return s;
   if (auto s = writeText(dir / "sh9.json", shJson(results.sh)); !s) return s;
   if (auto s = prism::writeExr(dir / "brdf_lut.exr", results.brdfLut, ExrPixelType::Half); !s) return s;
+  // Previews for people: tonemapped PNGs.
+  if (auto s = prism::writePng(dir / "preview_environment.png", prism::cubeCrossPreview(results.environment));
+      !s) {
+    return s;
+  }
+  if (auto s = prism::writePng(dir / "preview_specular.png", prism::levelStripPreview(results.specular)); !s)
+    return s;
+  if (auto s = prism::writePng(dir / "preview_irradiance.png", prism::cubeCrossPreview(results.irradiance));
+      !s) {
+    return s;
+  }
   return writeText(dir / "bake.json", bakeJson(options, results, device));
 }
 

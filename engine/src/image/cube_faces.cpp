@@ -38,4 +38,40 @@ Result<CubeRgba32f> loadCubeFaces(const std::array<std::filesystem::path, 6>& pa
   return cubeFromFaces(std::move(faces), names);
 }
 
+namespace {
+float tonemap(float value) { return value <= 0.0f ? 0.0f : value / (1.0f + value); }
+
+void blit(const ImageRgba32f& face, ImageRgba32f& target, uint32_t atX, uint32_t atY, uint32_t size) {
+  for (uint32_t y = 0; y < size; ++y) {
+    for (uint32_t x = 0; x < size; ++x) {
+      const float* source = face.at(x * face.width / size, y * face.height / size);
+      float* out = target.at(atX + x, atY + y);
+      for (int c = 0; c < 3; ++c) out[c] = tonemap(source[c]);
+      out[3] = 1.0f;
+    }
+  }
+}
+}  // namespace
+
+ImageRgba32f cubeCrossPreview(const CubeRgba32f& cube) {
+  const uint32_t n = cube.size;
+  ImageRgba32f cross = ImageRgba32f::filled(4 * n, 3 * n, 0, 0, 0, 0);
+  blit(cube.faces[2], cross, n, 0, n);      // +Y
+  blit(cube.faces[1], cross, 0, n, n);      // -X
+  blit(cube.faces[4], cross, n, n, n);      // +Z
+  blit(cube.faces[0], cross, 2 * n, n, n);  // +X
+  blit(cube.faces[5], cross, 3 * n, n, n);  // -Z
+  blit(cube.faces[3], cross, n, 2 * n, n);  // -Y
+  return cross;
+}
+
+ImageRgba32f levelStripPreview(const std::vector<CubeRgba32f>& levels) {
+  if (levels.empty()) return {};
+  const uint32_t n = levels[0].size;
+  ImageRgba32f strip = ImageRgba32f::filled(n * uint32_t(levels.size()), n, 0, 0, 0, 1);
+  for (size_t level = 0; level < levels.size(); ++level)
+    blit(levels[level].faces[4], strip, uint32_t(level) * n, 0, n);
+  return strip;
+}
+
 }  // namespace prism

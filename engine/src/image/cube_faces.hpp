@@ -3,6 +3,7 @@
 
 #include <array>
 #include <filesystem>
+#include <vector>
 
 #include "prism/image.hpp"
 
@@ -15,5 +16,13 @@ Result<CubeRgba32f> cubeFromFaces(std::array<ImageRgba32f, 6> faces, const std::
 
 // Loads six files (any format loadImage reads) as a cube.
 Result<CubeRgba32f> loadCubeFaces(const std::array<std::filesystem::path, 6>& paths);
+
+// A horizontal cross of the faces for looking at (4 x 3 faces: +Y above, -X +Z +X -Z
+// across, -Y below; seamless in Prism's orientation), Reinhard-tonemapped x / (1 + x).
+ImageRgba32f cubeCrossPreview(const CubeRgba32f& cube);
+
+// The +Z face of every level side by side, each scaled (nearest) to the first level's size,
+// tonemapped like cubeCrossPreview.
+ImageRgba32f levelStripPreview(const std::vector<CubeRgba32f>& levels);
 
 }  // namespace prism
