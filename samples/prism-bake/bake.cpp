@@ -132,6 +132,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
 
   progress("recording the frame graph");
   graph::GraphResources resources(context);
+  resources.enableTimestamps(true);
   graph::FrameGraph graph;
   graph::Texture environment =
       graph.importTexture("environment", vk::importRested(environmentImage, cubeDesc));
@@ -174,6 +175,9 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
       state, "prism-bake", [&](VkCommandBuffer commands) { executed = graph.execute(resources, commands); }));
   PRISM_TRY(executed);
   stopwatch.lap("gpu");
+  PRISM_TRY_ASSIGN(const std::vector<graph::PassTiming> passTimes, resources.passTimings());
+  for (const graph::PassTiming& timing : passTimes)
+    results.gpuPasses.push_back({timing.pass, timing.milliseconds});
 
   progress("reading results back");
   PRISM_TRY_ASSIGN(results.environment, readCube(state, environmentImage, 0));

@@ -152,6 +152,11 @@ std::string bakeJson(const Options& options, const prism::bake::Results& results
   for (size_t i = 0; i < results.timings.size(); ++i) {
     json << (i ? ", " : "") << "\"" << results.timings[i].stage << "\": " << results.timings[i].milliseconds;
   }
+  json << "},\n  \"gpuPassMs\": {";
+  for (size_t i = 0; i < results.gpuPasses.size(); ++i) {
+    json << (i ? ", " : "") << "\"" << results.gpuPasses[i].stage
+         << "\": " << results.gpuPasses[i].milliseconds;
+  }
   json << "},\n  \"peakDeviceBytes\": " << results.peakDeviceBytes << "\n}\n";
   return json.str();
 }

@@ -300,6 +300,22 @@ TEST_F(GraphExecution, MatchesTheCpuReference) {
   EXPECT_EQ(graph.compiled().passes.size(), kMips + 2);
 }
 
+TEST_F(GraphExecution, TimestampsGiveEveryPassAGpuTime) {
+  resources_->enableTimestamps(true);
+  FrameGraph graph;
+  ASSERT_EQ(runFrame(graph).size(), kShownSize * kShownSize);
+  auto timings = resources_->passTimings();
+  ASSERT_TRUE(timings.ok()) << timings.error().message;
+  ASSERT_EQ(timings->size(), graph.compiled().passes.size());
+  double total = 0.0;
+  for (size_t i = 0; i < timings->size(); ++i) {
+    EXPECT_EQ((*timings)[i].pass, graph.passName(graph.compiled().passes[i].pass));
+    EXPECT_GE((*timings)[i].milliseconds, 0.0);
+    total += (*timings)[i].milliseconds;
+  }
+  EXPECT_GT(total, 0.0);
+}
+
 TEST_F(GraphExecution, HundredFramesCreateNothingAfterTheFirst) {
   FrameGraph graph;
   const auto reference = referenceChain();

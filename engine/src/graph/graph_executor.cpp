@@ -165,17 +165,34 @@ Status FrameGraph::execute(GraphResources& resources, VkCommandBuffer commands) 
   Context::State& state = physical.state;
   PRISM_TRY(physical.prepare(graph));
 
+  const auto passCount = uint32_t(graph.compiled.passes.size());
+  physical.timedPasses.clear();
+  if (physical.timestamps && passCount > 0) {
+    PRISM_TRY(physical.prepareQueries(passCount));
+    state.vk.vkCmdResetQueryPool(commands, physical.queryPool.get(), 0, 2 * passCount);
+  }
+
   std::vector<VkImageMemoryBarrier2> imageBarriers;
   std::vector<VkBufferMemoryBarrier2> bufferBarriers;
   ExecutionContext context(graph, physical, commands);
-  for (const PassPlan& pass : graph.compiled.passes) {
+  for (uint32_t order = 0; order < passCount; ++order) {
+    const PassPlan& pass = graph.compiled.passes[order];
     const detail::PassRecord& record = graph.passes[pass.pass];
     vk::DebugLabel label(state, commands, record.name);
+    if (physical.timestamps) {
+      state.vk.vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, physical.queryPool.get(),
+                                    2 * order);
+      physical.timedPasses.push_back(record.name);
+    }
     recordBarriers(state, graph, physical, pass, commands, imageBarriers, bufferBarriers);
     const bool rendering = pass.attachments.count > 0;
     if (rendering) PRISM_TRY(beginRendering(state, graph, physical, pass, commands));
     record.node->execute(context);
     if (rendering) state.vk.vkCmdEndRendering(commands);
+    if (physical.timestamps) {
+      state.vk.vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, physical.queryPool.get(),
+                                    2 * order + 1);
+    }
     if (!context.firstError().empty()) {
       return Error{"pass '" + record.name + "': " + context.firstError()};
     }

@@ -24,6 +24,7 @@ GraphResources::GraphResources(Context& context) : impl_(std::make_unique<Impl>(
 GraphResources::~GraphResources() = default;
 
 GraphResources::Impl::~Impl() {
+  queryPool.reset();
   // Images and buffers before the heaps they are bound to.
   importedViews.clear();
   images.clear();
@@ -64,6 +65,41 @@ bool GraphResources::persistentExists(std::string_view name, const TextureDesc& 
 }
 
 const GraphResourceStats& GraphResources::stats() const { return impl_->stats; }
+
+void GraphResources::enableTimestamps(bool enabled) { impl_->timestamps = enabled; }
+
+Status GraphResources::Impl::prepareQueries(uint32_t passes) {
+  if (2 * passes <= queryCapacity) return {};
+  queryPool.reset();
+  VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  info.queryCount = 2 * passes;
+  VkQueryPool pool = VK_NULL_HANDLE;
+  PRISM_TRY(vk::check(state.vk.vkCreateQueryPool(state.device, &info, state.callbacks, &pool),
+                      "vkCreateQueryPool", "graph timestamps"));
+  vk::setName(state, pool, "graph.timestamps");
+  queryPool = vk::Owned<VkQueryPool>(state, pool);
+  queryCapacity = 2 * passes;
+  return {};
+}
+
+Result<std::vector<PassTiming>> GraphResources::passTimings() const {
+  const Impl& impl = *impl_;
+  if (!impl.timestamps || impl.timedPasses.empty())
+    return Error{"graph timestamps: none recorded (enableTimestamps)"};
+  std::vector<uint64_t> ticks(impl.timedPasses.size() * 2);
+  PRISM_TRY(vk::check(
+      impl.state.vk.vkGetQueryPoolResults(impl.state.device, impl.queryPool.get(), 0, uint32_t(ticks.size()),
+                                          ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
+                                          VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+      "vkGetQueryPoolResults", "graph timestamps"));
+  const double period = impl.state.properties.limits.timestampPeriod;  // nanoseconds per tick
+  std::vector<PassTiming> timings;
+  for (size_t i = 0; i < impl.timedPasses.size(); ++i) {
+    timings.push_back({impl.timedPasses[i], double(ticks[2 * i + 1] - ticks[2 * i]) * period * 1e-6});
+  }
+  return timings;
+}
 
 VkImage GraphResources::persistentImage(std::string_view name) const {
   const auto it = impl_->persistent.find(name);

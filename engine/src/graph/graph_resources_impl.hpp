@@ -69,6 +69,13 @@ struct GraphResources::Impl {
   std::map<std::string, PersistentEntry, std::less<>> persistent;
   std::vector<vk::ImageView> importedViews;  // per frame: host images may go away
 
+  // Timestamps: two queries per pass of the last execution.
+  bool timestamps = false;
+  vk::Owned<VkQueryPool> queryPool;
+  uint32_t queryCapacity = 0;
+  std::vector<std::string> timedPasses;
+  Status prepareQueries(uint32_t passes);
+
   // This frame's physical resources, per graph resource index.
   std::vector<VkImage> frameImages;
   std::vector<VkBuffer> frameBuffers;

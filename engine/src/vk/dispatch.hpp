@@ -83,6 +83,9 @@ namespace prism::vk {
   X(vkWaitForFences)                     \
   X(vkCreateQueryPool)                   \
   X(vkDestroyQueryPool)                  \
+  X(vkGetQueryPoolResults)               \
+  X(vkCmdResetQueryPool)                 \
+  X(vkCmdWriteTimestamp2)                \
   X(vkCmdPipelineBarrier2)               \
   X(vkCmdCopyBuffer)                     \
   X(vkCmdCopyBufferToImage)              \

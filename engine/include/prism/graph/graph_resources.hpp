@@ -7,11 +7,18 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
 
 namespace prism::graph {
+
+struct PassTiming {
+  std::string pass;
+  double milliseconds;  // GPU time between the pass's first and last command
+};
 
 struct GraphResourceStats {
   uint64_t imagesCreated = 0;
@@ -34,6 +41,11 @@ class GraphResources final : public GraphDevice {
 
   // Cumulative counts of the Vulkan objects these resources have created.
   const GraphResourceStats& stats() const;
+  // With timestamps on, every execute writes a GPU timestamp before and after each pass.
+  void enableTimestamps(bool enabled);
+  // The last execution's per-pass GPU times; call after its submission has finished.
+  Result<std::vector<PassTiming>> passTimings() const;
+
   // A persistent texture's image, or VK_NULL_HANDLE before its first frame.
   VkImage persistentImage(std::string_view name) const;
 

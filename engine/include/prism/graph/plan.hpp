@@ -50,7 +50,7 @@ struct PassPlan {
   uint32_t pass = kInvalidIndex;  // declaration index
   Span imageBarriers;             // recorded before the pass, in one vkCmdPipelineBarrier2
   Span bufferBarriers;
-  Span attachments;  // non-empty: the graph begins dynamic rendering around it
+  Span attachments;       // non-empty: the graph begins dynamic rendering around it
   uint32_t viewMask = 0;  // multiview rendering when non-zero
 };
 
