@@ -26,12 +26,6 @@ namespace {
 using graph::TextureDesc;
 using Clock = std::chrono::steady_clock;
 
-uint32_t fullChain(uint32_t size) {
-  uint32_t mips = 1;
-  while ((size >> mips) > 0) ++mips;
-  return mips;
-}
-
 class Stopwatch {
  public:
   explicit Stopwatch(std::vector<Timing>& timings) : timings_(timings) {}
@@ -96,7 +90,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
     case Source::SphereMap: {
       PRISM_TRY_ASSIGN(const ImageRgba32f image, loadImage(settings.input));
       sourceDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
-                                        fullChain(std::max(image.width, image.height)));
+                                        TextureDesc::fullMipCount(std::max(image.width, image.height)));
       PRISM_TRY_ASSIGN(sourceImage, vk::createRgba16fTexture(state, sourceDesc, {&image, 1}, "bake.source"));
       break;
     }
@@ -108,7 +102,8 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   }
   stopwatch.lap("source");
 
-  const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size, fullChain(size));
+  const TextureDesc cubeDesc =
+      TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size, TextureDesc::fullMipCount(size));
   const TextureDesc irradianceDesc =
       TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, settings.irradianceSize);
   const std::span<const ImageRgba32f> faceImages =

@@ -23,12 +23,6 @@ namespace {
 using graph::TextureDesc;
 using passes::EnvironmentLayout;
 
-uint32_t fullChain(uint32_t size) {
-  uint32_t mips = 1;
-  while ((size >> mips) > 0) ++mips;
-  return mips;
-}
-
 // An environment image whose texels hold f(direction at the texel centre).
 template <typename Radiance>
 ImageRgba32f environmentImage(EnvironmentLayout layout, uint32_t width, uint32_t height, Radiance radiance) {
@@ -81,8 +75,9 @@ class EnvironmentConversion : public test::GpuTest {
   vk::Image toCube(const ImageRgba32f& source, EnvironmentLayout layout, uint32_t size) {
     const TextureDesc sourceDesc =
         TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, source.width, source.height,
-                             fullChain(std::max(source.width, source.height)));
-    const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size, fullChain(size));
+                             TextureDesc::fullMipCount(std::max(source.width, source.height)));
+    const TextureDesc cubeDesc =
+        TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size, TextureDesc::fullMipCount(size));
     auto sourceImage = vk::createRgba16fTexture(state(), sourceDesc, {&source, 1}, "test.source");
     auto cubeImage = vk::createRgba16fTexture(state(), cubeDesc, {}, "test.cube");
     EXPECT_TRUE(sourceImage.ok() && cubeImage.ok());
@@ -180,12 +175,14 @@ TEST_F(EnvironmentConversion, CubeToSphereMapMatchesTheCpuMapping) {
       environmentImage(EnvironmentLayout::Equirect, 256, 128, [](const glm::vec3& d) { return d; });
   const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 32);
   constexpr uint32_t kSize = 64;
-  const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 32, fullChain(32));
+  const TextureDesc cubeDesc =
+      TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 32, TextureDesc::fullMipCount(32));
   const TextureDesc sphereDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kSize, kSize);
   auto sphereImage = vk::createRgba16fTexture(state(), sphereDesc, {}, "test.sphere");
   ASSERT_TRUE(sphereImage.ok());
   graph::FrameGraph graph;
-  fromCube_->add(graph, graph.importTexture("cube", vk::importRested(cube, cubeDesc)), EnvironmentLayout::SphereMap,
+  fromCube_->add(graph, graph.importTexture("cube", vk::importRested(cube, cubeDesc)),
+                 EnvironmentLayout::SphereMap,
                  graph.importTexture("sphere", vk::importRested(*sphereImage, sphereDesc)));
   run(graph);
   auto sphere = vk::readRgba16f(state(), *sphereImage, 0, 0);
@@ -243,7 +240,8 @@ TEST_F(EnvironmentConversion, EquirectRoundTripKeepsMeanRadiance) {
   const ImageRgba32f source = environmentImage(EnvironmentLayout::Equirect, kWidth, kHeight, sky);
   const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 64);
 
-  const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 64, fullChain(64));
+  const TextureDesc cubeDesc =
+      TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 64, TextureDesc::fullMipCount(64));
   const TextureDesc backDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kWidth, kHeight);
   auto backImage = vk::createRgba16fTexture(state(), backDesc, {}, "test.back");
   ASSERT_TRUE(backImage.ok());

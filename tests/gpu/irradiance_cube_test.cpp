@@ -10,30 +10,13 @@
 #include "passes/irradiance_cube.hpp"
 #include "passes/mipgen.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "test_cubes.hpp"
 #include "vk/texture_io.hpp"
 
 namespace prism {
 namespace {
 
 using graph::TextureDesc;
-
-template <typename Radiance>
-CubeRgba32f halfCube(uint32_t size, Radiance radiance) {
-  CubeRgba32f cube;
-  cube.size = size;
-  for (uint32_t face = 0; face < 6; ++face) {
-    cube.faces[face] = ImageRgba32f::filled(size, size, 0, 0, 0, 1);
-    for (uint32_t y = 0; y < size; ++y) {
-      for (uint32_t x = 0; x < size; ++x) {
-        const glm::vec3 value = radiance(math::cubeTexelDirection(math::CubeFace(face), x, y, size));
-        float* p = cube.faces[face].at(x, y);
-        for (int c = 0; c < 3; ++c)
-          p[c] = glm::unpackHalf1x16(glm::packHalf1x16(value[c]));  // as the GPU sees it
-      }
-    }
-  }
-  return cube;
-}
 
 class IrradianceCubeTest : public test::GpuTest {
  protected:
@@ -43,8 +26,7 @@ class IrradianceCubeTest : public test::GpuTest {
     auto mips = passes::MipChain::create(state());
     auto convolve = passes::IrradianceCube::create(state());
     ASSERT_TRUE(mips.ok() && convolve.ok());
-    uint32_t mipLevels = 1;
-    while ((source.size >> mipLevels) > 0) ++mipLevels;
+    const uint32_t mipLevels = TextureDesc::fullMipCount(source.size);
     const TextureDesc sourceDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, mipLevels);
     const TextureDesc outputDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size);
     auto sourceImage = vk::createRgba16fTexture(state(), sourceDesc, source.faces, "test.irradiance_source");
@@ -86,25 +68,31 @@ class IrradianceCubeTest : public test::GpuTest {
 };
 
 TEST_F(IrradianceCubeTest, WhiteFurnaceIsPi) {
-  expectMatchesReference(halfCube(32, [](const glm::vec3&) { return glm::vec3(1.0f); }), 8, 0.001);
+  expectMatchesReference(test::cubeFromDirections(
+                             32, [](const glm::vec3&) { return glm::vec3(1.0f); }, test::Precision::Half),
+                         8, 0.001);
 }
 
 TEST_F(IrradianceCubeTest, SmoothSkyWithinOnePercent) {
-  expectMatchesReference(halfCube(64,
-                                  [](const glm::vec3& d) {
-                                    const float up = std::max(0.0f, d.y);
-                                    return glm::vec3(0.3f + 2.0f * up, 0.4f + 1.5f * up, 0.6f + up * up);
-                                  }),
+  expectMatchesReference(test::cubeFromDirections(
+                             64,
+                             [](const glm::vec3& d) {
+                               const float up = std::max(0.0f, d.y);
+                               return glm::vec3(0.3f + 2.0f * up, 0.4f + 1.5f * up, 0.6f + up * up);
+                             },
+                             test::Precision::Half),
                          16, 0.01);
 }
 
 TEST_F(IrradianceCubeTest, SkyWithASmallBrightSunWithinOnePercent) {
   const glm::vec3 sun = glm::normalize(glm::vec3(0.3f, 0.8f, -0.5f));
-  expectMatchesReference(halfCube(64,
-                                  [&](const glm::vec3& d) {
-                                    const float inSun = glm::dot(d, sun) > std::cos(0.06f) ? 2000.0f : 0.0f;
-                                    return glm::vec3(0.2f + inSun, 0.3f + 0.9f * inSun, 0.5f + 0.7f * inSun);
-                                  }),
+  expectMatchesReference(test::cubeFromDirections(
+                             64,
+                             [&](const glm::vec3& d) {
+                               const float inSun = glm::dot(d, sun) > std::cos(0.06f) ? 2000.0f : 0.0f;
+                               return glm::vec3(0.2f + inSun, 0.3f + 0.9f * inSun, 0.5f + 0.7f * inSun);
+                             },
+                             test::Precision::Half),
                          16, 0.01);
 }
 

@@ -11,29 +11,13 @@
 #include "passes/mipgen.hpp"
 #include "passes/specular_prefilter.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "test_cubes.hpp"
 #include "vk/texture_io.hpp"
 
 namespace prism {
 namespace {
 
 using graph::TextureDesc;
-
-template <typename Radiance>
-CubeRgba32f halfCube(uint32_t size, Radiance radiance) {
-  CubeRgba32f cube;
-  cube.size = size;
-  for (uint32_t face = 0; face < 6; ++face) {
-    cube.faces[face] = ImageRgba32f::filled(size, size, 0, 0, 0, 1);
-    for (uint32_t y = 0; y < size; ++y) {
-      for (uint32_t x = 0; x < size; ++x) {
-        const glm::vec3 value = radiance(math::cubeTexelDirection(math::CubeFace(face), x, y, size));
-        float* p = cube.faces[face].at(x, y);
-        for (int c = 0; c < 3; ++c) p[c] = glm::unpackHalf1x16(glm::packHalf1x16(value[c]));
-      }
-    }
-  }
-  return cube;
-}
 
 // Brute force: the GGX-lobe-weighted mean of L(l) n.l over every source texel (N = V).
 glm::dvec3 referencePrefilter(const CubeRgba32f& source, const glm::dvec3& n, float roughness) {
@@ -65,8 +49,7 @@ class SpecularPrefilterTest : public test::GpuTest {
     auto mips = passes::MipChain::create(state());
     auto specular = passes::SpecularPrefilter::create(state());
     EXPECT_TRUE(mips.ok() && specular.ok());
-    uint32_t full = 1;
-    while ((source.size >> full) > 0) ++full;
+    const uint32_t full = TextureDesc::fullMipCount(source.size);
     const TextureDesc environmentDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, full);
     const TextureDesc chainDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, levels);
     auto environment = vk::createRgba16fTexture(state(), environmentDesc, source.faces, "test.environment");
@@ -90,7 +73,8 @@ class SpecularPrefilterTest : public test::GpuTest {
 };
 
 TEST_F(SpecularPrefilterTest, WhiteFurnaceAtEveryLevel) {
-  const CubeRgba32f source = halfCube(32, [](const glm::vec3&) { return glm::vec3(1.0f); });
+  const CubeRgba32f source = test::cubeFromDirections(
+      32, [](const glm::vec3&) { return glm::vec3(1.0f); }, test::Precision::Half);
   const vk::Image chain = prefilter(source, 6, passes::SpecularPrefilter::kDefaultSamples);
   for (uint32_t level = 0; level < 6; ++level) {
     for (uint32_t face = 0; face < 6; ++face) {
@@ -105,11 +89,14 @@ TEST_F(SpecularPrefilterTest, WhiteFurnaceAtEveryLevel) {
 
 CubeRgba32f skyWithSun() {
   const glm::vec3 sun = glm::normalize(glm::vec3(-0.4f, 0.7f, 0.5f));
-  return halfCube(32, [&](const glm::vec3& d) {
-    const float up = std::max(0.0f, d.y);
-    const float glow = std::pow(std::max(0.0f, glm::dot(d, sun)), 64.0f) * 50.0f;
-    return glm::vec3(0.2f + 1.5f * up + glow, 0.3f + up + 0.9f * glow, 0.5f + 0.8f * up + 0.7f * glow);
-  });
+  return test::cubeFromDirections(
+      32,
+      [&](const glm::vec3& d) {
+        const float up = std::max(0.0f, d.y);
+        const float glow = std::pow(std::max(0.0f, glm::dot(d, sun)), 64.0f) * 50.0f;
+        return glm::vec3(0.2f + 1.5f * up + glow, 0.3f + up + 0.9f * glow, 0.5f + 0.8f * up + 0.7f * glow);
+      },
+      test::Precision::Half);
 }
 
 // RMS relative error of levels 1.. of `chain` against the brute force at 200 random

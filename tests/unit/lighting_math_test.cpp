@@ -12,31 +12,15 @@
 #include "math/cube_map.hpp"
 #include "math/ggx.hpp"
 #include "math/sh9.hpp"
+#include "test_cubes.hpp"
 
 namespace prism::math {
 namespace {
 
 constexpr double kPi = glm::pi<double>();
 
-template <typename Radiance>
-CubeRgba32f cubeOf(uint32_t size, Radiance radiance) {
-  CubeRgba32f cube;
-  cube.size = size;
-  for (uint32_t face = 0; face < 6; ++face) {
-    cube.faces[face] = ImageRgba32f::filled(size, size, 0, 0, 0, 1);
-    for (uint32_t y = 0; y < size; ++y) {
-      for (uint32_t x = 0; x < size; ++x) {
-        const glm::vec3 value = radiance(cubeTexelDirection(CubeFace(face), x, y, size));
-        float* p = cube.faces[face].at(x, y);
-        p[0] = value.x, p[1] = value.y, p[2] = value.z;
-      }
-    }
-  }
-  return cube;
-}
-
 TEST(Sh9, ConstantEnvironmentIsAWhiteFurnace) {
-  const Sh9 sh = projectCube(cubeOf(32, [](const glm::vec3&) { return glm::vec3(1.0f); }));
+  const Sh9 sh = projectCube(test::cubeFromDirections(32, [](const glm::vec3&) { return glm::vec3(1.0f); }));
   EXPECT_NEAR(sh.coefficients[0].x, 2.0 * std::sqrt(kPi), 1e-4);  // integral of Y00
   for (int i = 1; i < 9; ++i) EXPECT_NEAR(sh.coefficients[i].x, 0.0, 1e-6) << i;
   for (const glm::vec3& n : test::randomUnitDirections(100, 3)) {
@@ -46,7 +30,7 @@ TEST(Sh9, ConstantEnvironmentIsAWhiteFurnace) {
 
 TEST(Sh9, LinearEnvironmentIsExactInBandOne) {
   // L(d) = d.z: only L10 = 0.488603 * 4pi/3; E(n) = 2pi/3 n.z exactly.
-  const Sh9 sh = projectCube(cubeOf(64, [](const glm::vec3& d) { return glm::vec3(d.z); }));
+  const Sh9 sh = projectCube(test::cubeFromDirections(64, [](const glm::vec3& d) { return glm::vec3(d.z); }));
   EXPECT_NEAR(sh.coefficients[2].x, 0.488603 * 4.0 * kPi / 3.0, 1e-3);
   for (int i : {0, 1, 3, 4, 5, 6, 7, 8}) EXPECT_NEAR(sh.coefficients[i].x, 0.0, 1e-5) << i;
   for (const glm::vec3& n : test::randomUnitDirections(100, 4)) {

@@ -12,6 +12,12 @@ TextureDesc TextureDesc::image2D(VkFormat format, uint32_t width, uint32_t heigh
   return {TextureType::Tex2D, format, width, height, 1, mips, 1};
 }
 
+uint32_t TextureDesc::fullMipCount(uint32_t largestExtent) {
+  uint32_t mips = 1;
+  while ((largestExtent >> mips) > 0) ++mips;
+  return mips;
+}
+
 TextureDesc TextureDesc::cube(VkFormat format, uint32_t size, uint32_t mips) {
   return {TextureType::Cube, format, size, size, 1, mips, 6};
 }
@@ -54,8 +60,7 @@ bool validTextureDesc(const TextureDesc& desc, std::string& why) {
   }
   const uint32_t largest =
       std::max({desc.width, desc.height, desc.type == TextureType::Tex3D ? desc.depth : 1u});
-  uint32_t fullChain = 1;
-  while ((largest >> fullChain) > 0) ++fullChain;
+  const uint32_t fullChain = TextureDesc::fullMipCount(largest);
   if (desc.mipLevels > fullChain) {
     why = std::to_string(desc.mipLevels) + " mips, but " + std::to_string(largest) + " texels allow " +
           std::to_string(fullChain);

@@ -37,6 +37,8 @@ struct TextureDesc {
   friend bool operator==(const TextureDesc&, const TextureDesc&) = default;
 
   static TextureDesc image2D(VkFormat format, uint32_t width, uint32_t height, uint32_t mips = 1);
+  // Mip levels of a full chain down to 1 texel for `largestExtent` (256 -> 9).
+  static uint32_t fullMipCount(uint32_t largestExtent);
   static TextureDesc cube(VkFormat format, uint32_t size, uint32_t mips = 1);
 };
 
