@@ -17,6 +17,7 @@ prism_add_shaders(
     fill_pattern.comp
     fullscreen.vert
     irradiance_cube.comp
+    irradiance_gather.comp
     sh9_project.comp
     sh9_reduce.comp
     specular_prefilter.comp

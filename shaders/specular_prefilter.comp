@@ -2,6 +2,9 @@
 // GGX-prefiltered radiance for one level of the specular chain (split sum, N = V = R),
 // by importance sampling with filtered importance sampling: each sample reads the
 // source mip whose texels match the sample's solid angle, so few samples stay smooth.
+//
+// With N = V every texel uses the same samples in its own tangent frame, so each work
+// group builds the sample table (direction, source lod) once in shared memory, in chunks.
 #extension GL_GOOGLE_include_directive : require
 #include "cube_map.glsl"
 #include "ggx.glsl"
@@ -15,33 +18,55 @@ layout(push_constant) uniform Push {
   uint filtered;  // 1: filtered importance sampling; 0: plain (always mip 0)
 } push;
 
+const uint kChunk = 256u;
+shared vec4 table[kChunk];  // tangent-space l (z = n.l, 0 when below the horizon), lod
+
+// Sample i of the level in tangent space (n = +z).
+vec4 tableEntry(uint i, float alpha, float texelSolidAngle, float maxLod) {
+  const vec3 h = importanceSampleGgx(hammersley(i, push.samples), alpha, vec3(0.0, 0.0, 1.0));
+  const vec3 l = vec3(2.0 * h.z * h.xy, 2.0 * h.z * h.z - 1.0);
+  if (l.z <= 0.0) return vec4(0.0);
+  float lod = 0.0;
+  if (push.filtered != 0u) {
+    // pdf(l) = D (n.h) / (4 v.h) = D / 4 with n = v.
+    const float pdf = ggxDistribution(h.z, alpha) * 0.25;
+    const float sampleSolidAngle = 1.0 / (float(push.samples) * pdf + 1e-6);
+    lod = clamp(0.5 * log2(sampleSolidAngle / texelSolidAngle) + 1.0, 0.0, maxLod);
+  }
+  return vec4(l, lod);
+}
+
 void main() {
   const uvec3 id = gl_GlobalInvocationID;
   const uint size = uint(imageSize(target).x);
-  if (id.x >= size || id.y >= size) return;
-  const vec3 n = cubeTexelDirection(id.z, id.xy, size);
+  const bool inside = id.x < size && id.y < size;
+  const vec3 n = cubeTexelDirection(id.z, min(id.xy, uvec2(size - 1u)), size);
+  const vec3 up = abs(n.z) < 0.999 ? vec3(0.0, 0.0, 1.0) : vec3(1.0, 0.0, 0.0);
+  const vec3 tangent = normalize(cross(up, n));
+  const vec3 bitangent = cross(n, tangent);
+
   const float alpha = max(push.roughness * push.roughness, 1e-4);
   const float sourceSize = float(textureSize(source, 0).x);
   const float texelSolidAngle = 4.0 * kGgxPi / (6.0 * sourceSize * sourceSize);
   // Stop at 8x8 faces: lower mips blur across face edges (lavapipe filters them per face).
-  const float maxLod = max(0.0, float(textureQueryLevels(source)) - 4.0);
+  const float maxLod = float(textureQueryLevels(source)) - 1.0;
+  const uint groupSize = gl_WorkGroupSize.x * gl_WorkGroupSize.y;
   vec3 sum = vec3(0.0);
   float weight = 0.0;
-  for (uint i = 0u; i < push.samples; ++i) {
-    const vec3 h = importanceSampleGgx(hammersley(i, push.samples), alpha, n);
-    const float noh = max(dot(n, h), 0.0);
-    const vec3 l = 2.0 * noh * h - n;
-    const float nol = dot(n, l);
-    if (nol <= 0.0) continue;
-    float lod = 0.0;
-    if (push.filtered != 0u) {
-      // pdf(l) = D (n.h) / (4 v.h) = D / 4 with n = v.
-      const float pdf = ggxDistribution(noh, alpha) * 0.25;
-      const float sampleSolidAngle = 1.0 / (float(push.samples) * pdf + 1e-6);
-      lod = clamp(0.5 * log2(sampleSolidAngle / texelSolidAngle) + 1.0, 0.0, maxLod);
+  for (uint base = 0u; base < push.samples; base += kChunk) {
+    const uint count = min(kChunk, push.samples - base);
+    for (uint i = gl_LocalInvocationIndex; i < count; i += groupSize) {
+      table[i] = tableEntry(base + i, alpha, texelSolidAngle, maxLod);
     }
-    sum += textureLod(source, l, lod).rgb * nol;
-    weight += nol;
+    barrier();
+    for (uint i = 0u; i < count; ++i) {
+      const vec4 entry = table[i];
+      if (entry.z <= 0.0) continue;
+      const vec3 l = tangent * entry.x + bitangent * entry.y + n * entry.z;
+      sum += textureLod(source, l, entry.w).rgb * entry.z;
+      weight += entry.z;
+    }
+    barrier();
   }
-  imageStore(target, ivec3(id), vec4(sum / max(weight, 1e-6), 1.0));
+  if (inside) imageStore(target, ivec3(id), vec4(sum / max(weight, 1e-6), 1.0));
 }

@@ -13,7 +13,8 @@ add_library(prism_test_support STATIC
   support/gpu_fixture.cpp
   support/cube_probe.cpp
   support/image_diff.cpp
-  support/mock_graph_device.cpp)
+  support/mock_graph_device.cpp
+  support/specular_study.cpp)
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -145,7 +145,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   }
   environment = mips.add(graph, environment);
   specular.add(graph, environment, graph.importTexture("specular", vk::importRested(specularImage, cubeDesc)),
-               settings.samples);
+               passes::SpecularSettings{settings.samples});
   irradiance.add(graph, environment,
                  graph.importTexture("irradiance", vk::importRested(irradianceImage, irradianceDesc)));
   graph::ImportedBuffer shHost;

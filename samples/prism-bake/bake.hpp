@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "math/sh9.hpp"
+#include "passes/specular_prefilter.hpp"
 #include "prism/context.hpp"
 #include "prism/image.hpp"
 
@@ -25,7 +26,7 @@ struct Settings {
   std::optional<glm::vec3> probe;              // scenes: default is the scene's own probe
   uint32_t size = 256;
   uint32_t irradianceSize = 32;
-  uint32_t samples = 256;
+  uint32_t samples = passes::SpecularSettings::kDefaultSamples;
   uint32_t lutSize = 128;
 };
 

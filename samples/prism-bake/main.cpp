@@ -232,7 +232,10 @@ int main(int argc, char** argv) {
   fs::create_directories(staging, error);
   if (error) return fail(staging.string() + ": cannot create folder: " + error.message());
   progress("writing " + options->out.string());
-  if (auto written = writeAll(staging, *options, *results, device.name); !written) {
+  const auto writeStart = std::chrono::steady_clock::now();
+  auto written = writeAll(staging, *options, *results, device.name);
+  std::fprintf(stderr, "WRITE %f\n", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count());
+  if (!written) {
     fs::remove_all(staging, error);
     return fail(written.error().message);
   }

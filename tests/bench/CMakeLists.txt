@@ -2,3 +2,7 @@
 add_executable(prism_graph_bench graph_compile_bench.cpp)
 target_link_libraries(prism_graph_bench PRIVATE prism_test_support benchmark::benchmark)
 prism_set_warnings(prism_graph_bench)
+
+add_executable(prism_specular_bench specular_bench.cpp)
+target_link_libraries(prism_specular_bench PRIVATE prism_test_support)
+prism_set_warnings(prism_specular_bench)

@@ -84,16 +84,40 @@ TEST_F(IrradianceCubeTest, SmoothSkyWithinOnePercent) {
                          16, 0.01);
 }
 
-TEST_F(IrradianceCubeTest, SkyWithASmallBrightSunWithinOnePercent) {
+CubeRgba32f skyWithSun(uint32_t size, float sunRadius) {
   const glm::vec3 sun = glm::normalize(glm::vec3(0.3f, 0.8f, -0.5f));
-  expectMatchesReference(test::cubeFromDirections(
-                             64,
-                             [&](const glm::vec3& d) {
-                               const float inSun = glm::dot(d, sun) > std::cos(0.06f) ? 2000.0f : 0.0f;
-                               return glm::vec3(0.2f + inSun, 0.3f + 0.9f * inSun, 0.5f + 0.7f * inSun);
-                             },
-                             test::Precision::Half),
-                         16, 0.01);
+  return test::cubeFromDirections(
+      size,
+      [&](const glm::vec3& d) {
+        const float inSun = glm::dot(d, sun) > std::cos(sunRadius) ? 2000.0f : 0.0f;
+        return glm::vec3(0.2f + inSun, 0.3f + 0.9f * inSun, 0.5f + 0.7f * inSun);
+      },
+      test::Precision::Half);
+}
+
+TEST_F(IrradianceCubeTest, SkyWithASmallBrightSunWithinOnePercent) {
+  expectMatchesReference(skyWithSun(64, 0.06f), 16, 0.01);
+}
+
+// A 128 source is read in 4x4-texel tiles; the sun (a few texels wide) straddles tiles
+// and, for some output texels, the horizon.
+TEST_F(IrradianceCubeTest, TiledSourceWithASmallBrightSunWithinOnePercent) {
+  expectMatchesReference(skyWithSun(128, 0.03f), 12, 0.01);
+}
+
+TEST(IrradianceCubeTiling, ReadsAMipOfAtMost128InAtMost32Tiles) {
+  using passes::IrradianceCube;
+  const IrradianceCube::Tiling big = IrradianceCube::tiling(1024, 11);
+  EXPECT_EQ(big.mip, 3u);
+  EXPECT_EQ(big.tileTexels, 4u);
+  EXPECT_EQ(big.grid, 32u);
+  const IrradianceCube::Tiling small = IrradianceCube::tiling(20, 5);
+  EXPECT_EQ(small.mip, 0u);
+  EXPECT_EQ(small.tileTexels, 1u);
+  EXPECT_EQ(small.grid, 20u);
+  const IrradianceCube::Tiling odd = IrradianceCube::tiling(100, 1);  // not a multiple of the grid
+  EXPECT_EQ(odd.tileTexels, 4u);
+  EXPECT_EQ(odd.grid, 25u);
 }
 
 }  // namespace

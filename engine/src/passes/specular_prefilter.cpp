@@ -28,8 +28,13 @@ Result<SpecularPrefilter> SpecularPrefilter::create(Context::State& state) {
   return pass;
 }
 
+uint32_t SpecularSettings::samplesFor(uint32_t mip) const {
+  if (samplesPerLevel.empty() || mip == 0) return samples;
+  return samplesPerLevel[std::min<size_t>(mip - 1, samplesPerLevel.size() - 1)];
+}
+
 graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture environment,
-                                      graph::Texture chain, uint32_t samples, bool filtered) const {
+                                      graph::Texture chain, const SpecularSettings& settings) const {
   const graph::TextureDesc desc = graph.textureDesc(chain);
   struct Copy {
     graph::Texture environment, chain;
@@ -58,7 +63,8 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
   };
   for (uint32_t mip = 1; mip < desc.mipLevels; ++mip) {
     const uint32_t size = std::max(1u, desc.width >> mip);
-    const Push push{math::roughnessForMip(mip, desc.mipLevels), samples, filtered ? 1u : 0u};
+    const Push push{math::roughnessForMip(mip, desc.mipLevels), std::max(1u, settings.samplesFor(mip)),
+                    settings.filtered ? 1u : 0u};
     chain =
         graph
             .addPass<Level>(

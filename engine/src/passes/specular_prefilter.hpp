@@ -3,23 +3,34 @@
 // math/ggx.hpp) with filtered importance sampling from the environment's mip chain.
 #pragma once
 
+#include <vector>
+
 #include "prism/graph/frame_graph.hpp"
 #include "vk/compute_program.hpp"
 
 namespace prism::passes {
 
+struct SpecularSettings {
+  static constexpr uint32_t kDefaultSamples = 256;
+  uint32_t samples = kDefaultSamples;  // GGX samples per texel, every level
+  // When not empty, level m >= 1 takes samplesPerLevel[m - 1] instead (the last entry
+  // repeats for the levels past the end).
+  std::vector<uint32_t> samplesPerLevel;
+  bool filtered = true;  // false: plain importance sampling from mip 0, for comparisons
+
+  uint32_t samplesFor(uint32_t mip) const;
+};
+
 class SpecularPrefilter {
  public:
-  static constexpr uint32_t kDefaultSamples = 256;
 
   static Result<SpecularPrefilter> create(Context::State& state);
 
   // `environment`: RGBA16F cube with a full mip chain; `chain`: RGBA16F cube of the same
-  // size (any mip count). `filtered = false` reads mip 0 only (plain importance sampling,
-  // for comparisons). Returns the chain's final version. The pass object must outlive
-  // the graph's execution.
+  // size (any mip count). Returns the chain's final version. The pass object must
+  // outlive the graph's execution.
   graph::Texture add(graph::FrameGraph& graph, graph::Texture environment, graph::Texture chain,
-                     uint32_t samples = kDefaultSamples, bool filtered = true) const;
+                     const SpecularSettings& settings = {}) const;
 
  private:
   Context::State* state_ = nullptr;
