@@ -24,6 +24,7 @@ add_library(prism
   src/image/atomic_write.cpp
   src/image/cube_faces.cpp
   src/image/exr_cube.cpp
+  src/image/exr_io.cpp
   src/math/capture_camera.cpp
   src/math/cube_map.cpp
   src/math/ggx.cpp
@@ -55,7 +56,7 @@ target_include_directories(prism
 target_compile_definitions(prism PRIVATE VK_NO_PROTOTYPES)
 target_link_libraries(prism
   PUBLIC Vulkan::Headers
-  PRIVATE Vulkan::Vulkan prism_shaders OpenImageIO::OpenImageIO OpenEXR::OpenEXR TinyGLTF::TinyGLTF glm::glm)
+  PRIVATE Vulkan::Vulkan prism_shaders PkgConfig::stb OpenEXR::OpenEXR TinyGLTF::TinyGLTF glm::glm)
 prism_set_warnings(prism)
 
 # Prism's internals, for its own tests, benchmarks and samples only.

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <OpenImageIO/imageio.h>
+
 #include "image_diff.hpp"
 #include "prism/image.hpp"
 
@@ -113,6 +115,61 @@ TEST_F(ImageIo, TruncatedExrIsAnErrorNamingThePath) {
     ASSERT_FALSE(loaded.ok()) << "kept " << keep << " of " << size << " bytes";
     EXPECT_NE(loaded.error().message.find(truncated.string()), std::string::npos) << loaded.error().message;
   }
+}
+
+// Files written by another tool (OpenImageIO) in the formats Prism reads with stb_image.
+void writeWithOiio(const fs::path& path, int width, int height, int channels, OIIO::TypeDesc format,
+                   const std::vector<float>& pixels) {
+  auto output = OIIO::ImageOutput::create(path.string());
+  ASSERT_TRUE(output) << path;
+  OIIO::ImageSpec spec(width, height, channels, format);
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  ASSERT_TRUE(output->open(path.string(), spec)) << output->geterror();
+  ASSERT_TRUE(output->write_image(OIIO::TypeDesc::FLOAT, pixels.data())) << output->geterror();
+  ASSERT_TRUE(output->close());
+}
+
+TEST_F(ImageIo, ReadsRadianceHdrAs8BitMantissaLinear) {
+  const fs::path path = dir_ / "sky.hdr";
+  const std::vector<float> rgb = {0.5f, 2.0f, 100.0f, 1e-2f, 3.0f, 40000.0f};
+  writeWithOiio(path, 2, 1, 3, OIIO::TypeDesc::FLOAT, rgb);
+  const auto loaded = loadImage(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  ASSERT_EQ(loaded->width, 2u);
+  for (int i = 0; i < 6; ++i) {
+    // RGBE keeps 8 mantissa bits relative to the pixel's largest component.
+    const float largest = i < 3 ? 100.0f : 40000.0f;
+    EXPECT_NEAR(loaded->pixels[(i / 3) * 4 + i % 3], rgb[i], largest / 128.0f) << i;
+  }
+  EXPECT_EQ(loaded->pixels[3], 1.0f);
+}
+
+TEST_F(ImageIo, ReadsSixteenBitGreyAlphaPngAndJpegAsLinear) {
+  const fs::path png = dir_ / "grey_alpha.png";
+  writeWithOiio(png, 2, 1, 2, OIIO::TypeDesc::UINT16, {0.5f, 0.25f, 1.0f, 1.0f});
+  const auto grey = loadImage(png);
+  ASSERT_TRUE(grey.ok()) << grey.error().message;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(grey->pixels[c], srgbToLinear(0.5f), 1e-4f);
+  EXPECT_NEAR(grey->pixels[3], 0.25f, 1e-4f);  // alpha stays linear
+  EXPECT_NEAR(grey->pixels[4], 1.0f, 1e-4f);
+
+  const fs::path jpeg = dir_ / "flat.jpg";
+  writeWithOiio(jpeg, 16, 16, 3, OIIO::TypeDesc::UINT8, std::vector<float>(16 * 16 * 3, 0.5f));
+  const auto flat = loadImage(jpeg);
+  ASSERT_TRUE(flat.ok()) << flat.error().message;
+  EXPECT_NEAR(flat->pixels[0], srgbToLinear(0.5f), 0.01f);
+  EXPECT_EQ(flat->pixels[3], 1.0f);
+}
+
+TEST_F(ImageIo, TruncatedPngIsAnErrorNamingThePath) {
+  const fs::path whole = dir_ / "whole.png";
+  ASSERT_TRUE(writePng(whole, hdrRamp(64, 64)).ok());
+  const fs::path truncated = dir_ / "truncated.png";
+  fs::copy_file(whole, truncated);
+  fs::resize_file(truncated, fs::file_size(whole) / 2);
+  const auto loaded = loadImage(truncated);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.error().message.find(truncated.string()), std::string::npos) << loaded.error().message;
 }
 
 TEST_F(ImageIo, TextFileNamedPngIsAnErrorNamingThePath) {

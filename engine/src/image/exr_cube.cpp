@@ -3,22 +3,13 @@
 // face runs mirrored relative to Vulkan's). Rather than hard-coding flips, each EXR
 // texel's direction comes from Imf::CubeMap::direction and is turned into Prism's
 // (face, s, t) with the spec's table, which makes the mapping an exact permutation.
-#include <ImfChannelList.h>
 #include <ImfEnvmap.h>
-#include <ImfEnvmapAttribute.h>
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfInputFile.h>
-#include <ImfOutputFile.h>
-#include <ImfStandardAttributes.h>
-#include <half.h>
 
 #include <cmath>
-#include <exception>
 #include <string>
 #include <vector>
 
-#include "image/atomic_write.hpp"
+#include "image/exr_io.hpp"
 #include "math/cube_map.hpp"
 #include "prism/image.hpp"
 #include "try.hpp"
@@ -96,17 +87,6 @@ Status checkCube(const std::filesystem::path& path, const CubeRgba32f& cube) {
   return {};
 }
 
-// RGBA slices over interleaved texels of type T (float, or half: OpenEXR converts on
-// read but not on write, so written data must already have the file's type).
-template <typename T>
-void insertSlices(Imf::FrameBuffer& frameBuffer, Imf::PixelType type, T* pixels, int width) {
-  const char* names[4] = {"R", "G", "B", "A"};
-  for (int c = 0; c < 4; ++c) {
-    frameBuffer.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(pixels + c), sizeof(T) * 4,
-                                            sizeof(T) * 4 * size_t(width), 1, 1, c == 3 ? 1.0 : 0.0));
-  }
-}
-
 }  // namespace
 
 Status writeExrCube(const std::filesystem::path& path, const CubeRgba32f& cube, ExrPixelType pixelType) {
@@ -118,67 +98,28 @@ Status writeExrCube(const std::filesystem::path& path, const CubeRgba32f& cube, 
     const float* texel = cube.faces[layout.face[i]].at(layout.x[i], layout.y[i]);
     std::copy(texel, texel + 4, &strip[i * 4]);
   }
-  return image::writeAtomically(path, [&](const std::filesystem::path& temporary) -> Status {
-    try {
-      Imf::Header header(size, 6 * size);
-      const Imf::PixelType type = pixelType == ExrPixelType::Half ? Imf::HALF : Imf::FLOAT;
-      for (const char* name : {"R", "G", "B", "A"}) header.channels().insert(name, Imf::Channel(type));
-      header.compression() = Imf::ZIP_COMPRESSION;
-      Imf::addEnvmap(header, Imf::ENVMAP_CUBE);
-      Imf::OutputFile file(temporary.string().c_str(), header);
-      Imf::FrameBuffer frameBuffer;
-      std::vector<half> halves;
-      if (type == Imf::HALF) {
-        halves.assign(strip.begin(), strip.end());
-        insertSlices(frameBuffer, Imf::HALF, halves.data(), size);
-      } else {
-        insertSlices(frameBuffer, Imf::FLOAT, strip.data(), size);
-      }
-      file.setFrameBuffer(frameBuffer);
-      file.writePixels(6 * size);
-    } catch (const std::exception& error) {
-      return fileError(path, std::string("cannot write cube map: ") + error.what());
-    }
-    return {};
-  });
+  return image::writeExrPixels(path, uint32_t(size), uint32_t(6 * size), strip.data(), pixelType, true);
 }
 
 Result<CubeRgba32f> loadExrCube(const std::filesystem::path& path) {
   std::error_code exists;
   if (!std::filesystem::is_regular_file(path, exists)) return fileError(path, "no such file");
-  try {
-    Imf::InputFile file(path.string().c_str());
-    const Imf::Header& header = file.header();
-    if (!Imf::hasEnvmap(header) || Imf::envmap(header) != Imf::ENVMAP_CUBE) {
-      return fileError(path, "not a cube environment map (no envmap attribute ENVMAP_CUBE)");
-    }
-    const Imath::Box2i window = header.dataWindow();
-    const int width = window.max.x - window.min.x + 1;
-    const int height = window.max.y - window.min.y + 1;
-    if (width <= 0 || uint32_t(width) > kMaxFaceSize || height != 6 * width) {
-      return fileError(path, "cube map data window is " + std::to_string(width) + "x" + std::to_string(height) +
-                                 ", expected N x 6N");
-    }
-    std::vector<float> strip(size_t(width) * height * 4);
-    Imf::FrameBuffer frameBuffer;
-    // Slices are addressed in data-window coordinates: shift the base to the window's origin.
-    float* origin = strip.data() - (ptrdiff_t(window.min.y) * width + window.min.x) * 4;
-    insertSlices(frameBuffer, Imf::FLOAT, origin, width);
-    file.setFrameBuffer(frameBuffer);
-    file.readPixels(window.min.y, window.max.y);
-
-    const StripLayout layout = layoutFor(width);
-    CubeRgba32f cube;
-    cube.size = uint32_t(width);
-    for (ImageRgba32f& face : cube.faces) face = ImageRgba32f::filled(cube.size, cube.size, 0, 0, 0, 1);
-    for (size_t i = 0; i < layout.face.size(); ++i) {
-      float* texel = cube.faces[layout.face[i]].at(layout.x[i], layout.y[i]);
-      std::copy(&strip[i * 4], &strip[i * 4] + 4, texel);
-    }
-    return cube;
-  } catch (const std::exception& error) {
-    return fileError(path, std::string("cannot read cube map: ") + error.what());
+  PRISM_TRY_ASSIGN(const image::ExrPixels strip, image::readExr(path, 6 * kMaxFaceSize));
+  if (!strip.cubeEnvmap) return fileError(path, "not a cube environment map (no envmap attribute ENVMAP_CUBE)");
+  const uint32_t width = strip.width;
+  if (width > kMaxFaceSize || strip.height != 6 * width) {
+    return fileError(path, "cube map data window is " + std::to_string(width) + "x" +
+                               std::to_string(strip.height) + ", expected N x 6N");
   }
+  const StripLayout layout = layoutFor(int(width));
+  CubeRgba32f cube;
+  cube.size = width;
+  for (ImageRgba32f& face : cube.faces) face = ImageRgba32f::filled(cube.size, cube.size, 0, 0, 0, 1);
+  for (size_t i = 0; i < layout.face.size(); ++i) {
+    float* texel = cube.faces[layout.face[i]].at(layout.x[i], layout.y[i]);
+    std::copy(&strip.rgba[i * 4], &strip.rgba[i * 4] + 4, texel);
+  }
+  return cube;
 }
 
 }  // namespace prism

@@ -1,11 +1,18 @@
-// Image files through OpenImageIO, as linear float RGBA.
-#include <OpenImageIO/imageio.h>
+// Image files as linear float RGBA: OpenEXR through OpenEXR, PNG, JPEG, Radiance HDR,
+// TGA and BMP through stb_image, PNG out through stb_image_write. (Not OpenImageIO:
+// Debian's build links ~260 libraries whose symbol binding adds ~0.2 s to the start of
+// every process that links it, a host engine's included.)
+#include <stb_image.h>
+#include <stb_image_write.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "image/atomic_write.hpp"
+#include "image/exr_io.hpp"
 #include "prism/image.hpp"
 #include "try.hpp"
 
@@ -18,11 +25,6 @@ Error fileError(const std::filesystem::path& path, const std::string& problem) {
   return Error{path.string() + ": " + problem};
 }
 
-std::string trimmed(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  return text.empty() ? "unknown error" : text;
-}
-
 Status checkWritable(const std::filesystem::path& path, const ImageRgba32f& image) {
   if (image.width == 0 || image.height == 0) return fileError(path, "cannot write an empty image");
   if (image.pixels.size() != size_t(image.width) * image.height * 4) {
@@ -33,21 +35,55 @@ Status checkWritable(const std::filesystem::path& path, const ImageRgba32f& imag
   return {};
 }
 
-// `pixels` are of `pixelType`; OIIO converts them to the file's spec.format.
-Status writeWithOiio(const std::filesystem::path& path, const char* format, const OIIO::ImageSpec& spec,
-                     OIIO::TypeDesc pixelType, const void* pixels) {
-  return image::writeAtomically(path, [&](const std::filesystem::path& temporary) -> Status {
-    auto output = OIIO::ImageOutput::create(format);
-    if (!output)
-      return fileError(path, "no " + std::string(format) + " writer: " + trimmed(OIIO::geterror()));
-    if (!output->open(temporary.string(), spec)) {
-      return fileError(path, "cannot open for writing: " + trimmed(output->geterror()));
+Result<std::vector<stbi_uc>> readBytes(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return fileError(path, "cannot open for reading");
+  std::vector<stbi_uc> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (file.bad()) return fileError(path, "read failed");
+  if (bytes.empty()) return fileError(path, "empty file");
+  return bytes;
+}
+
+// Decodes with stb_image: float for Radiance HDR (linear), 16 or 8 bits otherwise (sRGB
+// colour, linear alpha).
+Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std::vector<stbi_uc>& bytes) {
+  const int length = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
+  int width = 0, height = 0, channels = 0;
+  if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
+    return fileError(path, std::string("not a readable image (") + stbi_failure_reason() + ")");
+  }
+  if (width <= 0 || height <= 0 || uint32_t(width) > kMaxDimension || uint32_t(height) > kMaxDimension) {
+    return fileError(path, "unsupported size " + std::to_string(width) + "x" + std::to_string(height));
+  }
+  const bool hdr = stbi_is_hdr_from_memory(bytes.data(), length);
+  const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), length);
+  void* decoded = hdr       ? static_cast<void*>(stbi_loadf_from_memory(bytes.data(), length, &width, &height,
+                                                                         &channels, 0))
+                  : sixteen ? static_cast<void*>(stbi_load_16_from_memory(bytes.data(), length, &width,
+                                                                          &height, &channels, 0))
+                            : static_cast<void*>(stbi_load_from_memory(bytes.data(), length, &width, &height,
+                                                                       &channels, 0));
+  if (!decoded) return fileError(path, std::string("cannot decode pixels (") + stbi_failure_reason() + ")");
+  auto stored = [&](size_t index) -> float {
+    if (hdr) return static_cast<const float*>(decoded)[index];
+    if (sixteen) return static_cast<const stbi_us*>(decoded)[index] / 65535.0f;
+    return static_cast<const stbi_uc*>(decoded)[index] / 255.0f;
+  };
+  auto colour = [&](size_t index) { return hdr ? stored(index) : srgbToLinear(stored(index)); };
+  ImageRgba32f image{uint32_t(width), uint32_t(height), std::vector<float>(size_t(width) * height * 4)};
+  for (size_t pixel = 0; pixel < size_t(width) * height; ++pixel) {
+    const size_t source = pixel * channels;
+    float* target = &image.pixels[pixel * 4];
+    if (channels <= 2) {  // grey, grey + alpha
+      target[0] = target[1] = target[2] = colour(source);
+      target[3] = channels == 2 ? stored(source + 1) : 1.0f;
+    } else {
+      for (int c = 0; c < 3; ++c) target[c] = colour(source + c);
+      target[3] = channels >= 4 ? stored(source + 3) : 1.0f;  // alpha is never sRGB-encoded
     }
-    const bool written = output->write_image(pixelType, pixels);
-    const bool closed = output->close();
-    if (!written || !closed) return fileError(path, "write failed: " + trimmed(output->geterror()));
-    return {};
-  });
+  }
+  stbi_image_free(decoded);
+  return image;
 }
 
 }  // namespace
@@ -74,53 +110,17 @@ float linearToSrgb(float linear) {
 Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) return fileError(path, "no such file");
-  // Keep alpha as stored: OIIO would otherwise premultiply PNG colour on read.
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto input = OIIO::ImageInput::open(path.string(), &config);
-  if (!input) return fileError(path, "not a readable image: " + trimmed(OIIO::geterror()));
-
-  const OIIO::ImageSpec& spec = input->spec();
-  if (spec.width <= 0 || spec.height <= 0 || uint32_t(spec.width) > kMaxDimension ||
-      uint32_t(spec.height) > kMaxDimension || spec.depth > 1) {
-    return fileError(path, "unsupported size " + std::to_string(spec.width) + "x" +
-                               std::to_string(spec.height) + "x" + std::to_string(spec.depth));
+  if (image::isExrFile(path)) {
+    PRISM_TRY_ASSIGN(image::ExrPixels exr, image::readExr(path, kMaxDimension));
+    return ImageRgba32f{exr.width, exr.height, std::move(exr.rgba)};
   }
-  const int channels = spec.nchannels;
-  if (channels < 1) return fileError(path, "no channels");
-  const uint32_t width = uint32_t(spec.width);
-  const uint32_t height = uint32_t(spec.height);
-  std::vector<float> stored(size_t(width) * height * channels);
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, stored.data())) {
-    return fileError(path, "cannot read pixels: " + trimmed(input->geterror()));
-  }
-
-  // Integer formats (PNG, JPG) hold sRGB-encoded values unless they say otherwise.
-  const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
-  const bool srgb = !spec.format.is_floating_point() && colorSpace != "Linear" && colorSpace != "linear";
-  auto decode = [&](float value) { return srgb ? srgbToLinear(value) : value; };
-
-  ImageRgba32f image{width, height, std::vector<float>(size_t(width) * height * 4)};
-  for (size_t pixel = 0; pixel < size_t(width) * height; ++pixel) {
-    const float* source = &stored[pixel * channels];
-    float* target = &image.pixels[pixel * 4];
-    if (channels <= 2) {  // grey, grey + alpha
-      target[0] = target[1] = target[2] = decode(source[0]);
-      target[3] = channels == 2 ? source[1] : 1.0f;
-    } else {
-      for (int c = 0; c < 3; ++c) target[c] = decode(source[c]);
-      target[3] = channels >= 4 ? source[3] : 1.0f;  // alpha is never sRGB-encoded
-    }
-  }
-  return image;
+  PRISM_TRY_ASSIGN(const std::vector<stbi_uc> bytes, readBytes(path));
+  return decodeWithStb(path, bytes);
 }
 
 Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image, ExrPixelType pixelType) {
   PRISM_TRY(checkWritable(path, image));
-  OIIO::ImageSpec spec(int(image.width), int(image.height), 4,
-                       pixelType == ExrPixelType::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
-  spec.attribute("compression", "zip");
-  return writeWithOiio(path, "openexr", spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
+  return image::writeExrPixels(path, image.width, image.height, image.pixels.data(), pixelType, false);
 }
 
 Status writePng(const std::filesystem::path& path, const ImageRgba32f& image) {
@@ -128,13 +128,25 @@ Status writePng(const std::filesystem::path& path, const ImageRgba32f& image) {
   std::vector<uint8_t> encoded(image.pixels.size());
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     const float value = std::clamp(image.pixels[i], 0.0f, 1.0f);
-    const float stored = (i % 4 == 3) ? value : linearToSrgb(value);
+    const float stored = (i % 4 == 3) ? value : linearToSrgb(value);  // straight alpha
     encoded[i] = uint8_t(std::lround(stored * 255.0f));
   }
-  OIIO::ImageSpec spec(int(image.width), int(image.height), 4, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // colour is not premultiplied by alpha
-  return writeWithOiio(path, "png", spec, OIIO::TypeDesc::UINT8, encoded.data());
+  std::vector<char> file;
+  const auto append = [](void* context, void* data, int size) {
+    auto* bytes = static_cast<std::vector<char>*>(context);
+    bytes->insert(bytes->end(), static_cast<char*>(data), static_cast<char*>(data) + size);
+  };
+  if (!stbi_write_png_to_func(append, &file, int(image.width), int(image.height), 4, encoded.data(),
+                              int(image.width) * 4)) {
+    return fileError(path, "PNG encoding failed");
+  }
+  return image::writeAtomically(path, [&](const std::filesystem::path& temporary) -> Status {
+    std::ofstream out(temporary, std::ios::binary);
+    out.write(file.data(), std::streamsize(file.size()));
+    out.close();
+    if (!out) return fileError(path, "write failed");
+    return {};
+  });
 }
 
 }  // namespace prism

@@ -1,0 +1,114 @@
+#include "image/exr_io.hpp"
+
+#include <ImfChannelList.h>
+#include <ImfEnvmapAttribute.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfStandardAttributes.h>
+#include <ImfVersion.h>
+#include <half.h>
+
+#include <exception>
+#include <fstream>
+#include <string>
+
+#include "image/atomic_write.hpp"
+
+namespace prism::image {
+namespace {
+
+Error fileError(const std::filesystem::path& path, const std::string& problem) {
+  return Error{path.string() + ": " + problem};
+}
+
+// RGBA slices over interleaved texels of type T (float, or half: OpenEXR converts on
+// read but not on write, so written data must already have the file's type). `names`
+// lets a grey file's Y land in R.
+template <typename T>
+void insertSlices(Imf::FrameBuffer& frameBuffer, Imf::PixelType type, T* pixels, size_t width,
+                  const char* const (&names)[4]) {
+  for (int c = 0; c < 4; ++c) {
+    frameBuffer.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(pixels + c), sizeof(T) * 4,
+                                            sizeof(T) * 4 * width, 1, 1, c == 3 ? 1.0 : 0.0));
+  }
+}
+
+constexpr const char* kRgba[4] = {"R", "G", "B", "A"};
+
+}  // namespace
+
+bool isExrFile(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  char magic[4] = {};
+  return file.read(magic, 4) && Imf::isImfMagic(magic);
+}
+
+Result<ExrPixels> readExr(const std::filesystem::path& path, uint32_t maxDimension) {
+  try {
+    Imf::InputFile file(path.string().c_str());
+    const Imf::Header& header = file.header();
+    const Imath::Box2i window = header.dataWindow();
+    const int64_t width = int64_t(window.max.x) - window.min.x + 1;
+    const int64_t height = int64_t(window.max.y) - window.min.y + 1;
+    if (width <= 0 || height <= 0 || width > maxDimension || height > maxDimension) {
+      return fileError(path, "unsupported size " + std::to_string(width) + "x" + std::to_string(height));
+    }
+    const Imf::ChannelList& channels = header.channels();
+    const bool grey = !channels.findChannel("R") && channels.findChannel("Y");
+    if (!grey && !channels.findChannel("R") && !channels.findChannel("G") && !channels.findChannel("B")) {
+      return fileError(path, "no R, G, B or Y channel");
+    }
+    ExrPixels pixels;
+    pixels.width = uint32_t(width);
+    pixels.height = uint32_t(height);
+    pixels.cubeEnvmap = Imf::hasEnvmap(header) && Imf::envmap(header) == Imf::ENVMAP_CUBE;
+    pixels.rgba.resize(size_t(width) * size_t(height) * 4);
+    Imf::FrameBuffer frameBuffer;
+    // Slices are addressed in data-window coordinates: shift the base to the window's origin.
+    float* origin = pixels.rgba.data() - (ptrdiff_t(window.min.y) * width + window.min.x) * 4;
+    constexpr const char* kGrey[4] = {"Y", "", "", "A"};
+    insertSlices(frameBuffer, Imf::FLOAT, origin, size_t(width), grey ? kGrey : kRgba);
+    file.setFrameBuffer(frameBuffer);
+    file.readPixels(window.min.y, window.max.y);
+    if (grey) {
+      for (size_t i = 0; i < pixels.rgba.size(); i += 4) pixels.rgba[i + 1] = pixels.rgba[i + 2] = pixels.rgba[i];
+    }
+    return pixels;
+  } catch (const std::exception& error) {
+    return fileError(path, std::string("cannot read OpenEXR file: ") + error.what());
+  }
+}
+
+Status writeExrPixels(const std::filesystem::path& path, uint32_t width, uint32_t height, const float* rgba,
+                      ExrPixelType pixelType, bool cubeEnvmap) {
+  return writeAtomically(path, [&](const std::filesystem::path& temporary) -> Status {
+    try {
+      Imf::Header header(static_cast<int>(width), static_cast<int>(height));
+      const Imf::PixelType type = pixelType == ExrPixelType::Half ? Imf::HALF : Imf::FLOAT;
+      for (const char* name : kRgba) header.channels().insert(name, Imf::Channel(type));
+      header.compression() = Imf::ZIP_COMPRESSION;
+      if (cubeEnvmap) Imf::addEnvmap(header, Imf::ENVMAP_CUBE);
+      Imf::OutputFile file(temporary.string().c_str(), header);
+      Imf::FrameBuffer frameBuffer;
+      std::vector<half> halves;
+      std::vector<float> floats;
+      const size_t count = size_t(width) * height * 4;
+      if (type == Imf::HALF) {
+        halves.assign(rgba, rgba + count);
+        insertSlices(frameBuffer, Imf::HALF, halves.data(), width, kRgba);
+      } else {
+        floats.assign(rgba, rgba + count);  // Slice wants a mutable base
+        insertSlices(frameBuffer, Imf::FLOAT, floats.data(), width, kRgba);
+      }
+      file.setFrameBuffer(frameBuffer);
+      file.writePixels(int(height));
+    } catch (const std::exception& error) {
+      return fileError(path, std::string("cannot write OpenEXR file: ") + error.what());
+    }
+    return {};
+  });
+}
+
+}  // namespace prism::image
