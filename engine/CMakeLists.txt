@@ -36,6 +36,7 @@ add_library(prism
   src/passes/cube_to_environment.cpp
   src/passes/cubemap_capture.cpp
   src/passes/debug_triangle.cpp
+  src/passes/environment_tiles.cpp
   src/passes/environment_to_cube.cpp
   src/passes/fill_pattern.cpp
   src/passes/irradiance_cube.cpp

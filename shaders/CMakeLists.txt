@@ -13,14 +13,15 @@ prism_add_shaders(
     cube_probe.comp
     cube_to_environment.comp
     downsample.comp
+    environment_tiles.comp
     environment_to_cube.comp
     fill_pattern.comp
     fullscreen.vert
     irradiance_cube.comp
-    irradiance_gather.comp
     sh9_project.comp
     sh9_reduce.comp
     specular_prefilter.comp
+    specular_tiles.comp
     test_downsample.comp
     test_gradient.comp
     test_show_mip.frag

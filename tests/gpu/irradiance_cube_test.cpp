@@ -105,17 +105,17 @@ TEST_F(IrradianceCubeTest, TiledSourceWithASmallBrightSunWithinOnePercent) {
   expectMatchesReference(skyWithSun(128, 0.03f), 12, 0.01);
 }
 
-TEST(IrradianceCubeTiling, ReadsAMipOfAtMost128InAtMost32Tiles) {
-  using passes::IrradianceCube;
-  const IrradianceCube::Tiling big = IrradianceCube::tiling(1024, 11);
+TEST(EnvironmentTiling, ReadsAMipOfAtMost128InAtMost32Tiles) {
+  using passes::EnvironmentTiles;
+  const EnvironmentTiles::Tiling big = EnvironmentTiles::tiling(1024, 11);
   EXPECT_EQ(big.mip, 3u);
   EXPECT_EQ(big.tileTexels, 4u);
   EXPECT_EQ(big.grid, 32u);
-  const IrradianceCube::Tiling small = IrradianceCube::tiling(20, 5);
+  const EnvironmentTiles::Tiling small = EnvironmentTiles::tiling(20, 5);
   EXPECT_EQ(small.mip, 0u);
   EXPECT_EQ(small.tileTexels, 1u);
   EXPECT_EQ(small.grid, 20u);
-  const IrradianceCube::Tiling odd = IrradianceCube::tiling(100, 1);  // not a multiple of the grid
+  const EnvironmentTiles::Tiling odd = EnvironmentTiles::tiling(100, 1);  // not a multiple of the grid
   EXPECT_EQ(odd.tileTexels, 4u);
   EXPECT_EQ(odd.grid, 25u);
 }

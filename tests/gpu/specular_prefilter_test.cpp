@@ -11,7 +11,7 @@
 namespace prism {
 namespace {
 
-constexpr uint32_t kSize = 32, kLevels = 6;
+constexpr uint32_t kSize = 64, kLevels = 7;
 constexpr uint32_t kDefaultSamples = passes::SpecularSettings::kDefaultSamples;
 
 class SpecularPrefilterTest : public test::GpuTest {

@@ -1,8 +1,9 @@
 #version 460
-// Irradiance cube, step 1: sums each block x block tile of one source face into one
-// "light": its power P = sum L dOmega and its luminance-weighted mean direction m (not
+// Environment tiles: sums each block x block tile of one source face into one "light":
+// its power P = sum L dOmega, solid angle and luminance-weighted mean direction m (not
 // normalised). For a tile of one colour entirely above the horizon, sum L max(0, n.d)
-// dOmega = P (n.m) exactly, so the convolution can read tiles instead of texels.
+// dOmega = P (n.m) exactly, so wide kernels (cosine, rough GGX) can sum tiles instead
+// of texels.
 #extension GL_GOOGLE_include_directive : require
 #include "cube_map.glsl"
 #include "sh9.glsl"
@@ -10,7 +11,7 @@
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(set = 0, binding = 0) uniform sampler2DArray source;  // a view of the chosen mip, six layers
 layout(set = 0, binding = 1, std430) writeonly buffer Tiles {
-  vec4 tiles[];  // per tile: (m, spread), (P, 0)
+  vec4 tiles[];  // per tile: (m, spread), (P, solid angle)
 };
 layout(push_constant) uniform Push {
   uint tileTexels;  // texels per tile side
@@ -43,5 +44,5 @@ void main() {
   const float spread = sqrt(1.5 * max(0.0, 1.0 - dot(m, m)));
   const uint tile = (id.z * push.grid + id.y) * push.grid + id.x;
   tiles[2u * tile] = vec4(m, spread);
-  tiles[2u * tile + 1u] = vec4(power, 0.0);
+  tiles[2u * tile + 1u] = vec4(power, solidAngle);
 }
