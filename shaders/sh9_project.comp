@@ -1,6 +1,7 @@
 #version 460
-// SH9 projection, step 1: each 8x8 block of one face sums L Y_lm dOmega over its texels
-// in shared memory and writes one partial (9 RGB coefficients) for the block.
+// SH9 projection, step 1: each work group sums L Y_lm dOmega over a 32x32 block of one
+// face (each invocation a 4x4 patch, then a shared-memory tree) and writes one partial
+// (9 RGB coefficients) for the block. Few groups and barriers: lavapipe pays per barrier.
 #extension GL_GOOGLE_include_directive : require
 #include "cube_map.glsl"
 #include "sh9.glsl"
@@ -15,16 +16,20 @@ shared vec3 sums[64][9];
 
 void main() {
   const uint size = uint(textureSize(cube, 0).x);
-  const uvec3 id = gl_GlobalInvocationID;
   const uint local = gl_LocalInvocationIndex;
+  const uvec2 corner = gl_WorkGroupID.xy * 32u + gl_LocalInvocationID.xy * 4u;
+  const uint face = gl_WorkGroupID.z;
   float basis[9];
-  for (int i = 0; i < 9; ++i) sums[local][i] = vec3(0.0);
-  if (id.x < size && id.y < size) {
-    const vec3 d = cubeTexelDirection(id.z, id.xy, size);
-    shBasis(d, basis);
-    const vec3 radiance = texelFetch(cube, ivec3(id), 0).rgb * cubeTexelSolidAngle(id.xy, size);
-    for (int i = 0; i < 9; ++i) sums[local][i] = radiance * basis[i];
+  vec3 sum[9];
+  for (int i = 0; i < 9; ++i) sum[i] = vec3(0.0);
+  for (uint y = corner.y; y < min(size, corner.y + 4u); ++y) {
+    for (uint x = corner.x; x < min(size, corner.x + 4u); ++x) {
+      shBasis(cubeTexelDirection(face, uvec2(x, y), size), basis);
+      const vec3 radiance = texelFetch(cube, ivec3(x, y, face), 0).rgb * cubeTexelSolidAngle(uvec2(x, y), size);
+      for (int i = 0; i < 9; ++i) sum[i] += radiance * basis[i];
+    }
   }
+  for (int i = 0; i < 9; ++i) sums[local][i] = sum[i];
   barrier();
   for (uint stride = 32u; stride > 0u; stride >>= 1u) {
     if (local < stride) {

@@ -2,13 +2,17 @@
 // image) into a cube and bakes what a forward shader needs: the GGX specular chain, the
 // irradiance cube, SH9 coefficients and the BRDF LUT. Every output goes to a temporary
 // folder first and is moved into --out only when all of them were written.
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "bake.hpp"
 #include "image/cube_faces.hpp"
@@ -169,32 +173,44 @@ prism::Status writeText(const fs::path& path, const std::string& text) {
   return {};
 }
 
-prism::Status writeAll(const fs::path& dir, const Options& options, const prism::bake::Results& results,
-                       const std::string& device) {
+// Writes every output but bake.json, the files spread over the cores (EXR and PNG
+// compression is most of the time).
+prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& results) {
   using prism::ExrPixelType;
-  if (auto s = prism::writeExrCube(dir / "environment.exr", results.environment, ExrPixelType::Half); !s)
-    return s;
-  if (auto s = prism::writeKtx2Cube(dir / "specular.ktx2", results.specular); !s) return s;
+  std::vector<std::function<prism::Status()>> jobs = {
+      [&] { return prism::writeExrCube(dir / "environment.exr", results.environment, ExrPixelType::Half); },
+      [&] { return prism::writeKtx2Cube(dir / "specular.ktx2", results.specular); },
+      [&] { return prism::writeExrCube(dir / "irradiance.exr", results.irradiance, ExrPixelType::Half); },
+      [&] { return writeText(dir / "sh9.json", shJson(results.sh)); },
+      [&] { return prism::writeExr(dir / "brdf_lut.exr", results.brdfLut, ExrPixelType::Half); },
+      // Previews for people: tonemapped PNGs.
+      [&] {
+        return prism::writePng(dir / "preview_environment.png", prism::cubeCrossPreview(results.environment));
+      },
+      [&] { return prism::writePng(dir / "preview_specular.png", prism::levelStripPreview(results.specular)); },
+      [&] {
+        return prism::writePng(dir / "preview_irradiance.png", prism::cubeCrossPreview(results.irradiance));
+      },
+  };
   for (size_t level = 0; level < results.specular.size(); ++level) {
-    const fs::path path = dir / ("specular_mip" + std::to_string(level) + ".exr");
-    if (auto s = prism::writeExrCube(path, results.specular[level], ExrPixelType::Half); !s) return s;
+    jobs.push_back([&, level] {
+      return prism::writeExrCube(dir / ("specular_mip" + std::to_string(level) + ".exr"), results.specular[level],
+                                 ExrPixelType::Half);
+    });
   }
-  if (auto s = prism::writeExrCube(dir / "irradiance.exr", results.irradiance, ExrPixelType::Half); !s)
-    return s;
-  if (auto s = writeText(dir / "sh9.json", shJson(results.sh)); !s) return s;
-  if (auto s = prism::writeExr(dir / "brdf_lut.exr", results.brdfLut, ExrPixelType::Half); !s) return s;
-  // Previews for people: tonemapped PNGs.
-  if (auto s = prism::writePng(dir / "preview_environment.png", prism::cubeCrossPreview(results.environment));
-      !s) {
-    return s;
+  std::vector<prism::Status> statuses(jobs.size());
+  std::atomic<size_t> next = 0;
+  std::vector<std::thread> workers;
+  for (unsigned w = 0; w < std::max(2u, std::thread::hardware_concurrency()); ++w) {
+    workers.emplace_back([&] {
+      for (size_t job = next++; job < jobs.size(); job = next++) statuses[job] = jobs[job]();
+    });
   }
-  if (auto s = prism::writePng(dir / "preview_specular.png", prism::levelStripPreview(results.specular)); !s)
-    return s;
-  if (auto s = prism::writePng(dir / "preview_irradiance.png", prism::cubeCrossPreview(results.irradiance));
-      !s) {
-    return s;
+  for (std::thread& worker : workers) worker.join();
+  for (prism::Status& status : statuses) {
+    if (!status) return status;
   }
-  return writeText(dir / "bake.json", bakeJson(options, results, device));
+  return {};
 }
 
 void progress(const std::string& line) { std::fprintf(stderr, "prism-bake: %s\n", line.c_str()); }
@@ -233,8 +249,10 @@ int main(int argc, char** argv) {
   if (error) return fail(staging.string() + ": cannot create folder: " + error.message());
   progress("writing " + options->out.string());
   const auto writeStart = std::chrono::steady_clock::now();
-  auto written = writeAll(staging, *options, *results, device.name);
-  std::fprintf(stderr, "WRITE %f\n", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count());
+  auto written = writeOutputs(staging, *results);
+  results->timings.push_back(
+      {"write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count()});
+  if (written) written = writeText(staging / "bake.json", bakeJson(*options, *results, device.name));
   if (!written) {
     fs::remove_all(staging, error);
     return fail(written.error().message);

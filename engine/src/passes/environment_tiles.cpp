@@ -17,19 +17,19 @@ Result<EnvironmentTiles> EnvironmentTiles::create(Context::State& state) {
   return pass;
 }
 
-EnvironmentTiles::Tiling EnvironmentTiles::tiling(uint32_t sourceSize, uint32_t mipLevels) {
+EnvironmentTiles::Tiling EnvironmentTiles::tiling(uint32_t sourceSize, uint32_t mipLevels, uint32_t maxGrid) {
   Tiling t;
   while (t.mip + 1 < mipLevels && (sourceSize >> t.mip) > kMaxSourceSize) ++t.mip;
   const uint32_t size = std::max(1u, sourceSize >> t.mip);
-  t.tileTexels = (size + kGrid - 1) / kGrid;
+  t.tileTexels = (size + maxGrid - 1) / maxGrid;
   t.grid = (size + t.tileTexels - 1) / t.tileTexels;
   return t;
 }
 
-graph::Buffer EnvironmentTiles::add(graph::FrameGraph& graph, graph::Texture source,
-                                    const std::string& name) const {
+graph::Buffer EnvironmentTiles::add(graph::FrameGraph& graph, graph::Texture source, const std::string& name,
+                                    uint32_t maxGrid) const {
   const graph::TextureDesc sourceDesc = graph.textureDesc(source);
-  const Tiling t = tiling(sourceDesc.width, sourceDesc.mipLevels);
+  const Tiling t = tiling(sourceDesc.width, sourceDesc.mipLevels, maxGrid);
   struct Data {
     graph::Texture source;
     graph::Buffer tiles;

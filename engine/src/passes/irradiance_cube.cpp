@@ -16,8 +16,8 @@ Result<IrradianceCube> IrradianceCube::create(Context::State& state) {
 graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture source,
                                    graph::Texture irradiance) const {
   const graph::TextureDesc sourceDesc = graph.textureDesc(source);
-  const uint32_t tileCount = EnvironmentTiles::tiling(sourceDesc.width, sourceDesc.mipLevels).tileCount();
-  const graph::Buffer tiles = tiles_.add(graph, source, "irradiance_cube");
+  const uint32_t tileCount = EnvironmentTiles::tiling(sourceDesc.width, sourceDesc.mipLevels, kTileGrid).tileCount();
+  const graph::Buffer tiles = tiles_.add(graph, source, "irradiance_cube", kTileGrid);
   struct Convolve {
     graph::Buffer tiles;
     graph::Texture irradiance;

@@ -16,6 +16,9 @@ namespace prism::passes {
 class IrradianceCube {
  public:
   static constexpr uint32_t kDefaultSize = 32;
+  // Tiles per face side. 16 (5.6 degree tiles) would be 4x cheaper but misses 1% next
+  // to a small bright sun (the tests' 64 sun); 32 keeps it at 0.76%.
+  static constexpr uint32_t kTileGrid = 32;
 
   static Result<IrradianceCube> create(Context::State& state);
 

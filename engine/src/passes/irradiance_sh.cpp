@@ -22,7 +22,7 @@ Result<IrradianceSh> IrradianceSh::create(Context::State& state) {
 graph::Buffer IrradianceSh::add(graph::FrameGraph& graph, graph::Texture cube,
                                 graph::Buffer coefficients) const {
   const uint32_t size = graph.textureDesc(cube).width;
-  const uint32_t groups = vk::groupsFor(size, 8);
+  const uint32_t groups = vk::groupsFor(size, 32);  // 32x32 texels a group (sh9_project.comp)
   const uint32_t blocks = groups * groups * 6;
   struct Project {
     graph::Texture cube;
