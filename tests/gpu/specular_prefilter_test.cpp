@@ -69,3 +69,18 @@ TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral)
 
 }  // namespace
 }  // namespace prism
+
+namespace prism {
+namespace {
+
+TEST(SpecularSettings, PerLevelSampleCountsRepeatTheLastEntry) {
+  passes::SpecularSettings settings;
+  EXPECT_EQ(settings.samplesFor(3), passes::SpecularSettings::kDefaultSamples);
+  settings.samplesPerLevel = {64, 128};
+  EXPECT_EQ(settings.samplesFor(1), 64u);
+  EXPECT_EQ(settings.samplesFor(2), 128u);
+  EXPECT_EQ(settings.samplesFor(7), 128u);
+}
+
+}  // namespace
+}  // namespace prism
