@@ -5,6 +5,7 @@
 // (no noise, no aliasing, bright small lights land where they are).
 #extension GL_GOOGLE_include_directive : require
 #include "cube_map.glsl"
+#include "environment_tiles.glsl"
 #include "ggx.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
@@ -27,13 +28,9 @@ void main() {
   float weight = 0.0;
   for (uint i = 0u; i < push.tileCount; ++i) {
     const vec4 direction = tiles[2u * i];
-    const vec3 l = normalize(direction.xyz);
-    // n.l clamped at the horizon as in irradiance_cube.comp (uniform over [c - r, c + r]).
-    const float c = dot(n, direction.xyz);
-    const float r = max(direction.w, 1e-6);
-    const float t = max(c + r, 0.0);
-    const float nol = c >= r ? c : t * t / (4.0 * r);
+    const float nol = tileClampedCosine(n, direction);
     if (nol <= 0.0) continue;
+    const vec3 l = normalize(direction.xyz);
     const float w = ggxDistribution(max(dot(n, normalize(n + l)), 0.0), alpha) * nol;
     const vec4 tile = tiles[2u * i + 1u];
     sum += tile.rgb * w;

@@ -26,35 +26,37 @@ EnvironmentTiles::Tiling EnvironmentTiles::tiling(uint32_t sourceSize, uint32_t 
   return t;
 }
 
-graph::Buffer EnvironmentTiles::add(graph::FrameGraph& graph, graph::Texture source, const std::string& name,
-                                    uint32_t maxGrid) const {
+EnvironmentTiles::Tiles EnvironmentTiles::add(graph::FrameGraph& graph, graph::Texture source,
+                                              const std::string& name, uint32_t maxGrid) const {
   const graph::TextureDesc sourceDesc = graph.textureDesc(source);
   const Tiling t = tiling(sourceDesc.width, sourceDesc.mipLevels, maxGrid);
   struct Data {
     graph::Texture source;
     graph::Buffer tiles;
   };
-  return graph
-      .addPass<Data>(
-          name + ".tiles", graph::Queue::Compute,
-          [&](graph::Builder& b, Data& d) {
-            d.source = b.read(source, graph::Access::SampledCompute, graph::Subresource::mip(t.mip));
-            d.tiles = b.write(b.create(name + ".tiles", graph::BufferDesc{t.tileCount() * kTileBytes}),
-                              graph::Access::StorageBufferWriteCompute);
-          },
-          [this, t](const Data& d, graph::PassContext& pass) {
-            const uint32_t push[] = {t.tileTexels, t.grid};
-            program_.bind(pass.commands(),
-                          vk::PushDescriptors()
-                              .sampledImage(0,
-                                            pass.view(d.source, graph::Subresource::mip(t.mip),
-                                                      VK_IMAGE_VIEW_TYPE_2D_ARRAY),
-                                            sampler_.get())
-                              .storageBuffer(1, pass.buffer(d.tiles)),
-                          push);
-            program_.dispatch(pass.commands(), vk::groupsFor(t.grid, 8), vk::groupsFor(t.grid, 8), 6);
-          })
-      .tiles;
+  const graph::Buffer tiles =
+      graph
+          .addPass<Data>(
+              name + ".tiles", graph::Queue::Compute,
+              [&](graph::Builder& b, Data& d) {
+                d.source = b.read(source, graph::Access::SampledCompute, graph::Subresource::mip(t.mip));
+                d.tiles = b.write(b.create(name + ".tiles", graph::BufferDesc{t.tileCount() * kTileBytes}),
+                                  graph::Access::StorageBufferWriteCompute);
+              },
+              [this, t](const Data& d, graph::PassContext& pass) {
+                const uint32_t push[] = {t.tileTexels, t.grid};
+                program_.bind(pass.commands(),
+                              vk::PushDescriptors()
+                                  .sampledImage(0,
+                                                pass.view(d.source, graph::Subresource::mip(t.mip),
+                                                          VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                                                sampler_.get())
+                                  .storageBuffer(1, pass.buffer(d.tiles)),
+                              push);
+                program_.dispatch(pass.commands(), vk::groupsFor(t.grid, 8), vk::groupsFor(t.grid, 8), 6);
+              })
+          .tiles;
+  return {tiles, t.tileCount()};
 }
 
 }  // namespace prism::passes

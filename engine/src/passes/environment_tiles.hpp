@@ -30,8 +30,11 @@ class EnvironmentTiles {
 
   static Result<EnvironmentTiles> create(Context::State& state);
 
-  // A new transient buffer of tiling(..., maxGrid).tileCount() tiles of `source`.
-  graph::Buffer add(graph::FrameGraph& graph, graph::Texture source, const std::string& name,
+  struct Tiles {
+    graph::Buffer buffer;  // a new transient buffer of `count` tiles
+    uint32_t count = 0;
+  };
+  Tiles add(graph::FrameGraph& graph, graph::Texture source, const std::string& name,
                     uint32_t maxGrid = kDefaultGrid) const;
 
  private:

@@ -15,9 +15,8 @@ Result<IrradianceCube> IrradianceCube::create(Context::State& state) {
 
 graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture source,
                                    graph::Texture irradiance) const {
-  const graph::TextureDesc sourceDesc = graph.textureDesc(source);
-  const uint32_t tileCount = EnvironmentTiles::tiling(sourceDesc.width, sourceDesc.mipLevels, kTileGrid).tileCount();
-  const graph::Buffer tiles = tiles_.add(graph, source, "irradiance_cube", kTileGrid);
+  const EnvironmentTiles::Tiles tiles = tiles_.add(graph, source, "irradiance_cube", kTileGrid);
+  const uint32_t tileCount = tiles.count;
   struct Convolve {
     graph::Buffer tiles;
     graph::Texture irradiance;
@@ -27,18 +26,17 @@ graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture sour
       .addPass<Convolve>(
           "irradiance_cube.convolve", graph::Queue::Compute,
           [&](graph::Builder& b, Convolve& d) {
-            d.tiles = b.read(tiles, graph::Access::StorageBufferReadCompute);
+            d.tiles = b.read(tiles.buffer, graph::Access::StorageBufferReadCompute);
             d.irradiance =
                 b.write(irradiance, graph::Access::StorageWriteCompute, graph::Subresource::mip(0));
           },
           [this, size, tileCount](const Convolve& d, graph::PassContext& pass) {
-            convolve_.bind(
-                pass.commands(),
-                vk::PushDescriptors()
-                    .storageBuffer(0, pass.buffer(d.tiles))
-                    .storageImage(
-                        1, pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
-                &tileCount);
+            convolve_.bind(pass.commands(),
+                           vk::PushDescriptors()
+                               .storageBuffer(0, pass.buffer(d.tiles))
+                               .storageImage(1, pass.view(d.irradiance, graph::Subresource::mip(0),
+                                                          VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                           &tileCount);
             convolve_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
           })
       .irradiance;

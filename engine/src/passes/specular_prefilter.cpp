@@ -29,7 +29,8 @@ Result<SpecularPrefilter> SpecularPrefilter::create(Context::State& state) {
                                        VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
   PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "specular_prefilter.comp", bindings,
                                                              sizeof(Push), "specular_prefilter"));
-  const VkDescriptorType tileBindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
+  const VkDescriptorType tileBindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                           VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
   PRISM_TRY_ASSIGN(pass.tileProgram_, vk::ComputeProgram::create(state, "specular_tiles.comp", tileBindings,
                                                                  sizeof(TilePush), "specular_tiles"));
   PRISM_TRY_ASSIGN(pass.tiles_, EnvironmentTiles::create(state));
@@ -74,36 +75,33 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
     graph::Buffer tiles;
     graph::Texture chain;
   };
-  const graph::TextureDesc environmentDesc = graph.textureDesc(environment);
-  const uint32_t tileCount =
-      EnvironmentTiles::tiling(environmentDesc.width, environmentDesc.mipLevels).tileCount();
-  std::optional<graph::Buffer> tiles;  // made when the first rough level needs them
+  std::optional<EnvironmentTiles::Tiles> tiles;  // made when the first rough level needs them
   for (uint32_t mip = 1; mip < desc.mipLevels; ++mip) {
     const uint32_t size = std::max(1u, desc.width >> mip);
     const float roughness = math::roughnessForMip(mip, desc.mipLevels);
     const std::string name = "specular.level" + std::to_string(mip);
     if (settings.filtered && roughness >= settings.tileRoughness) {
       if (!tiles) tiles = tiles_.add(graph, environment, "specular");
-      const TilePush push{roughness, tileCount};
-      chain = graph
-                  .addPass<TileLevel>(
-                      name, graph::Queue::Compute,
-                      [&](graph::Builder& b, TileLevel& d) {
-                        d.tiles = b.read(*tiles, graph::Access::StorageBufferReadCompute);
-                        d.chain =
-                            b.write(chain, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
-                      },
-                      [this, mip, size, push](const TileLevel& d, graph::PassContext& pass) {
-                        tileProgram_.bind(pass.commands(),
-                                          vk::PushDescriptors()
-                                              .storageBuffer(0, pass.buffer(d.tiles))
-                                              .storageImage(1, pass.view(d.chain, graph::Subresource::mip(mip),
-                                                                         VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
-                                          &push);
-                        tileProgram_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8),
-                                              6);
-                      })
-                  .chain;
+      const TilePush push{roughness, tiles->count};
+      chain =
+          graph
+              .addPass<TileLevel>(
+                  name, graph::Queue::Compute,
+                  [&](graph::Builder& b, TileLevel& d) {
+                    d.tiles = b.read(tiles->buffer, graph::Access::StorageBufferReadCompute);
+                    d.chain =
+                        b.write(chain, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
+                  },
+                  [this, mip, size, push](const TileLevel& d, graph::PassContext& pass) {
+                    tileProgram_.bind(pass.commands(),
+                                      vk::PushDescriptors()
+                                          .storageBuffer(0, pass.buffer(d.tiles))
+                                          .storageImage(1, pass.view(d.chain, graph::Subresource::mip(mip),
+                                                                     VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                                      &push);
+                    tileProgram_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+                  })
+              .chain;
       continue;
     }
     const Push push{roughness, std::max(1u, settings.samplesFor(mip)), settings.filtered ? 1u : 0u};
