@@ -118,6 +118,10 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   lutDesc.extent = {settings.lutSize, settings.lutSize, 1};
   lutDesc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   PRISM_TRY_ASSIGN(vk::Image lutImage, vk::createImage(state, lutDesc, "bake.brdf_lut"));
+  vk::ImageDesc albedoDesc = lutDesc;
+  albedoDesc.format = passes::BrdfLut::kAverageFormat;
+  albedoDesc.extent = {settings.lutSize, 1, 1};
+  PRISM_TRY_ASSIGN(vk::Image albedoImage, vk::createImage(state, albedoDesc, "bake.brdf_lut.average_albedo"));
   PRISM_TRY_ASSIGN(vk::Buffer shBuffer,
                    vk::createBuffer(state,
                                     {passes::IrradianceSh::kCoefficientBytes,
@@ -161,7 +165,11 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   lutHost.usage = lutDesc.usage;
   lutHost.hasExit = true;  // from UNDEFINED to readable
   lutHost.exit = {vk::kSampledRest.layout, vk::kSampledRest.stage, vk::kSampledRest.access};
-  lut.add(graph, graph.importTexture("brdf_lut", lutHost));
+  graph::ImportedTexture albedoHost = lutHost;
+  albedoHost.image = albedoImage.get();
+  albedoHost.desc = TextureDesc::image2D(albedoDesc.format, settings.lutSize, 1);
+  lut.add(graph, graph.importTexture("brdf_lut", lutHost),
+          graph.importTexture("brdf_lut.average_albedo", albedoHost));
   PRISM_TRY(graph.compile(resources));
 
   progress("running " + std::to_string(graph.compiled().passes.size()) + " passes");
@@ -191,9 +199,14 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   results.brdfLut = ImageRgba32f::filled(settings.lutSize, settings.lutSize, 0, 0, 0, 1);
   std::vector<uint16_t> halves(size_t(settings.lutSize) * settings.lutSize * 2);
   std::memcpy(halves.data(), lutBytes.data(), halves.size() * 2);
+  PRISM_TRY_ASSIGN(const std::vector<std::byte> albedoBytes,
+                   vk::readImage(state, albedoImage, 0, 0, vk::kSampledRest));
+  std::vector<float> averageAlbedo(settings.lutSize);
+  std::memcpy(averageAlbedo.data(), albedoBytes.data(), averageAlbedo.size() * sizeof(float));
   for (size_t i = 0; i < halves.size() / 2; ++i) {
     results.brdfLut.pixels[i * 4] = glm::unpackHalf1x16(halves[i * 2]);
     results.brdfLut.pixels[i * 4 + 1] = glm::unpackHalf1x16(halves[i * 2 + 1]);
+    results.brdfLut.pixels[i * 4 + 2] = averageAlbedo[i / settings.lutSize];  // the row's E_avg
   }
   results.peakDeviceBytes = context.deviceBytesReserved();
   stopwatch.lap("readback");

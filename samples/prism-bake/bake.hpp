@@ -40,7 +40,7 @@ struct Results {
   std::vector<CubeRgba32f> specular;  // level 0 first
   CubeRgba32f irradiance;
   math::Sh9 sh;
-  ImageRgba32f brdfLut;           // (A, B, 0, 1)
+  ImageRgba32f brdfLut;           // (A, B, E_avg of the row's roughness, 1)
   std::vector<Timing> timings;    // CPU wall time per stage
   std::vector<Timing> gpuPasses;  // GPU time per frame graph pass (timestamp queries)
   uint64_t peakDeviceBytes = 0;

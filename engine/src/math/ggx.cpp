@@ -71,4 +71,14 @@ glm::vec2 integrateSpecularBrdf(float nov, float roughness, uint32_t samples) {
   return {float(a / samples), float(b / samples)};
 }
 
+float averageSpecularAlbedo(float roughness, uint32_t steps, uint32_t samples) {
+  double sum = 0.0;
+  for (uint32_t i = 0; i < steps; ++i) {
+    const float mu = (float(i) + 0.5f) / float(steps);
+    const glm::vec2 ab = integrateSpecularBrdf(mu, roughness, samples);
+    sum += double(ab.x + ab.y) * mu;
+  }
+  return float(2.0 * sum / steps);
+}
+
 }  // namespace prism::math

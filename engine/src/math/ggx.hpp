@@ -32,4 +32,8 @@ float smithGgxCorrelatedVisibility(float nov, float nol, float alpha);
 // constant-one F90 term B: integral of f_r cos = F0 A + B, by `samples` importance samples.
 glm::vec2 integrateSpecularBrdf(float nov, float roughness, uint32_t samples);
 
+// Average directional albedo for F0 = 1, E_avg = 2 integral of (A + B)(mu) mu dmu, by the
+// midpoint rule over `steps` values of mu (the LUT's texel centres) at `samples` each.
+float averageSpecularAlbedo(float roughness, uint32_t steps, uint32_t samples);
+
 }  // namespace prism::math
