@@ -45,6 +45,14 @@ TEST(BakeTool, BakesTheDefaultSceneIntoEveryOutput) {
   ASSERT_TRUE(chain.ok()) << chain.error().message;
   EXPECT_EQ(chain->size(), 5u) << "16, 8, 4, 2, 1";
   EXPECT_FALSE(fs::exists(out / ".prism-bake-staging"));
+  // brdf_lut.exr: (A, B) and, in blue, the row's average albedo, falling with roughness.
+  const auto lut = loadImage(out / "brdf_lut.exr");
+  ASSERT_TRUE(lut.ok()) << lut.error().message;
+  ASSERT_EQ(lut->width, 128u);
+  const auto averageAlbedo = [&](uint32_t x, uint32_t y) { return lut->at(x, y)[2]; };
+  EXPECT_EQ(averageAlbedo(0, 5), averageAlbedo(127, 5)) << "one value a row";
+  EXPECT_GT(averageAlbedo(0, 0), 0.99f);
+  EXPECT_LT(averageAlbedo(0, 127), 0.5f);
 }
 
 TEST(BakeTool, BadInputNamesTheFileAndWritesNothing) {
