@@ -17,7 +17,8 @@ if(NOT PRISM_SPIRV_VAL)
 endif()
 prism_require(glm libglm-dev CONFIG)
 prism_require(OpenEXR libopenexr-dev CONFIG)
-# stb_image / stb_image_write (PNG, JPEG, HDR) come as a library with a pkg-config file.
+prism_require(ZLIB zlib1g-dev)
+# stb_image (PNG, JPEG, HDR in) comes as a library with a pkg-config file.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(stb QUIET IMPORTED_TARGET stb)

@@ -32,6 +32,7 @@ add_library(prism
   src/math/environment_mapping.cpp
   src/image/image_io.cpp
   src/image/ktx2.cpp
+  src/image/png_encode.cpp
   src/passes/brdf_lut.cpp
   src/passes/cube_to_environment.cpp
   src/passes/cubemap_capture.cpp
@@ -57,7 +58,7 @@ target_include_directories(prism
 target_compile_definitions(prism PRIVATE VK_NO_PROTOTYPES)
 target_link_libraries(prism
   PUBLIC Vulkan::Headers
-  PRIVATE Vulkan::Vulkan prism_shaders PkgConfig::stb OpenEXR::OpenEXR TinyGLTF::TinyGLTF glm::glm)
+  PRIVATE Vulkan::Vulkan prism_shaders PkgConfig::stb OpenEXR::OpenEXR ZLIB::ZLIB TinyGLTF::TinyGLTF glm::glm)
 prism_set_warnings(prism)
 
 # Prism's internals, for its own tests, benchmarks and samples only.

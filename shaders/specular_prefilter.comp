@@ -1,7 +1,8 @@
 #version 460
 // GGX-prefiltered radiance for one level of the specular chain (split sum, N = V = R),
 // by importance sampling with filtered importance sampling: each sample reads the
-// source mip whose texels match the sample's solid angle, so few samples stay smooth.
+// source mip whose texels match the sample's solid angle, so few samples stay smooth
+// (the sampler picks the nearest mip: bilinear taps).
 //
 // With N = V every texel uses the same samples in its own tangent frame, so each work
 // group builds the sample table (direction, source lod) once in shared memory, in chunks.
@@ -16,6 +17,7 @@ layout(push_constant) uniform Push {
   float roughness;
   uint samples;
   uint filtered;  // 1: filtered importance sampling; 0: plain (always mip 0)
+  float lodBias;   // added to the lod that matches a sample's solid angle
 } push;
 
 const uint kChunk = 256u;
@@ -31,7 +33,7 @@ vec4 tableEntry(uint i, float alpha, float texelSolidAngle, float maxLod) {
     // pdf(l) = D (n.h) / (4 v.h) = D / 4 with n = v.
     const float pdf = ggxDistribution(h.z, alpha) * 0.25;
     const float sampleSolidAngle = 1.0 / (float(push.samples) * pdf + 1e-6);
-    lod = clamp(0.5 * log2(sampleSolidAngle / texelSolidAngle) + 1.0, 0.0, maxLod);
+    lod = clamp(0.5 * log2(sampleSolidAngle / texelSolidAngle) + push.lodBias, 0.0, maxLod);
   }
   return vec4(l, lod);
 }
@@ -48,7 +50,6 @@ void main() {
   const float alpha = max(push.roughness * push.roughness, 1e-4);
   const float sourceSize = float(textureSize(source, 0).x);
   const float texelSolidAngle = 4.0 * kGgxPi / (6.0 * sourceSize * sourceSize);
-  // Stop at 8x8 faces: lower mips blur across face edges (lavapipe filters them per face).
   const float maxLod = float(textureQueryLevels(source)) - 1.0;
   const uint groupSize = gl_WorkGroupSize.x * gl_WorkGroupSize.y;
   vec3 sum = vec3(0.0);

@@ -4,10 +4,13 @@
 
 #include <chrono>
 #include <cstring>
+#include <optional>
+#include <thread>
 
 #include "image/cube_faces.hpp"
 #include "passes/brdf_lut.hpp"
 #include "passes/cubemap_capture.hpp"
+#include "passes/environment_tiles.hpp"
 #include "passes/environment_to_cube.hpp"
 #include "passes/irradiance_cube.hpp"
 #include "passes/irradiance_sh.hpp"
@@ -57,13 +60,31 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   Stopwatch stopwatch(results.timings);
 
   progress("creating pipelines");
-  PRISM_TRY_ASSIGN(const passes::MipChain mips, passes::MipChain::create(state));
-  PRISM_TRY_ASSIGN(const passes::EnvironmentToCube toCube, passes::EnvironmentToCube::create(state));
-  PRISM_TRY_ASSIGN(const passes::CubemapCapture capture, passes::CubemapCapture::create(state));
-  PRISM_TRY_ASSIGN(const passes::SpecularPrefilter specular, passes::SpecularPrefilter::create(state));
-  PRISM_TRY_ASSIGN(const passes::IrradianceCube irradiance, passes::IrradianceCube::create(state));
-  PRISM_TRY_ASSIGN(const passes::IrradianceSh sh, passes::IrradianceSh::create(state));
-  PRISM_TRY_ASSIGN(const passes::BrdfLut lut, passes::BrdfLut::create(state));
+  // On two threads: a CPU device compiles every shader to machine code here. (Pipeline
+  // creation is thread-safe in Vulkan; these passes allocate no memory.)
+  std::optional<Result<passes::IrradianceCube>> irradianceCreated;
+  std::optional<Result<passes::IrradianceSh>> shCreated;
+  std::optional<Result<passes::BrdfLut>> lutCreated;
+  std::optional<Result<passes::EnvironmentTiles>> tilesCreated;
+  std::thread second([&] {
+    irradianceCreated = passes::IrradianceCube::create(state);
+    tilesCreated = passes::EnvironmentTiles::create(state);
+    shCreated = passes::IrradianceSh::create(state);
+    lutCreated = passes::BrdfLut::create(state);
+  });
+  auto mipsCreated = passes::MipChain::create(state);
+  auto toCubeCreated = passes::EnvironmentToCube::create(state);
+  auto captureCreated = passes::CubemapCapture::create(state);
+  auto specularCreated = passes::SpecularPrefilter::create(state);
+  second.join();
+  PRISM_TRY_ASSIGN(const passes::MipChain mips, std::move(mipsCreated));
+  PRISM_TRY_ASSIGN(const passes::EnvironmentToCube toCube, std::move(toCubeCreated));
+  PRISM_TRY_ASSIGN(const passes::CubemapCapture capture, std::move(captureCreated));
+  PRISM_TRY_ASSIGN(const passes::SpecularPrefilter specular, std::move(specularCreated));
+  PRISM_TRY_ASSIGN(const passes::IrradianceCube irradiance, std::move(*irradianceCreated));
+  PRISM_TRY_ASSIGN(const passes::IrradianceSh sh, std::move(*shCreated));
+  PRISM_TRY_ASSIGN(const passes::BrdfLut lut, std::move(*lutCreated));
+  PRISM_TRY_ASSIGN(const passes::EnvironmentTiles tileTree, std::move(*tilesCreated));
   stopwatch.lap("pipelines");
 
   progress("loading the source");
@@ -148,9 +169,12 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
                              environment);
   }
   environment = mips.add(graph, environment);
-  specular.add(graph, environment, graph.importTexture("specular", vk::importRested(specularImage, cubeDesc)),
+  // One tile tree for the irradiance cube and the rough specular levels.
+  const passes::EnvironmentTiles::Tiles tiles = tileTree.add(graph, environment, "environment");
+  specular.add(graph, environment, tiles,
+               graph.importTexture("specular", vk::importRested(specularImage, cubeDesc)),
                passes::SpecularSettings{settings.samples});
-  irradiance.add(graph, environment,
+  irradiance.add(graph, environment, tiles,
                  graph.importTexture("irradiance", vk::importRested(irradianceImage, irradianceDesc)));
   graph::ImportedBuffer shHost;
   shHost.buffer = shBuffer.get();

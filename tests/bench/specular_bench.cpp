@@ -1,7 +1,8 @@
-// Filtered importance sampling at a range of sample counts versus plain importance
-// sampling at 1,024 samples: GPU time per level (timestamp queries) and RMS relative
-// error against the brute-force integral, on the two environments of the specular
-// tests, at a bake-sized cube. Prints markdown tables for BENCHMARKS.md.
+// The specular chain's methods against plain importance sampling at 1,024 samples: GPU
+// time (timestamp queries) and RMS relative error per level against the brute-force
+// integral, on the environments of the specular tests and a stress case. "FIS, all
+// levels" samples every level; the defaults sample the smooth levels and sum the tile
+// tree at the rough ones. Prints markdown tables for BENCHMARKS.md.
 //
 // Usage: prism_specular_bench [size=128] [probes=200]
 #include <cstdio>
@@ -19,9 +20,23 @@ namespace {
 using namespace prism;
 
 struct Config {
-  uint32_t samples;
-  bool filtered;
+  std::string name;
+  passes::SpecularSettings settings;
 };
+
+passes::SpecularSettings sampled(uint32_t samples, bool filtered, float tileRoughness = 2.0f) {
+  passes::SpecularSettings settings;
+  settings.samples = samples;
+  settings.filtered = filtered;
+  settings.tileRoughness = tileRoughness;
+  return settings;
+}
+
+passes::SpecularSettings defaultsAt(uint32_t samples) {
+  passes::SpecularSettings settings;
+  settings.samples = samples;
+  return settings;
+}
 
 int run(uint32_t size, int probes) {
   auto context = Context::createHeadless();
@@ -30,8 +45,10 @@ int run(uint32_t size, int probes) {
     return 1;
   }
   const uint32_t levels = graph::TextureDesc::fullMipCount(size);
-  const std::vector<Config> configs = {{1024, false}, {16, true}, {32, true},  {64, true},
-                                       {128, true},   {256, true}, {1024, true}};
+  const std::vector<Config> configs = {
+      {"plain IS 1024, all levels", sampled(1024, false)}, {"FIS 256, all levels", sampled(256, true)},
+      {"FIS 1024, all levels", sampled(1024, true)},       {"defaults at 64 samples", defaultsAt(64)},
+      {"defaults at 128 samples", defaultsAt(128)},        {"defaults (FIS 256 + tiles)", {}}};
   struct Environment {
     const char* name;
     CubeRgba32f cube;
@@ -50,7 +67,7 @@ int run(uint32_t size, int probes) {
     for (uint32_t level = 1; level < levels; ++level) std::printf("---|");
     std::printf("\n");
     for (const Config& config : configs) {
-      auto chain = test::runSpecularChain(*context, environment.cube, levels, config.samples, config.filtered);
+      auto chain = test::runSpecularChain(*context, environment.cube, levels, config.settings);
       if (!chain.ok()) {
         std::fprintf(stderr, "prism_specular_bench: %s\n", chain.error().message.c_str());
         return 1;
@@ -60,7 +77,7 @@ int run(uint32_t size, int probes) {
         std::fprintf(stderr, "prism_specular_bench: %s\n", rms.error().message.c_str());
         return 1;
       }
-      std::printf("| %s %u | %.1f |", config.filtered ? "FIS" : "plain IS", config.samples, chain->totalGpuMs);
+      std::printf("| %s | %.1f |", config.name.c_str(), chain->totalGpuMs);
       for (uint32_t level = 1; level < levels; ++level) std::printf(" %.2f%% |", (*rms)[level] * 100.0);
       std::printf("\n");
       std::fflush(stdout);

@@ -25,7 +25,8 @@ class IrradianceCubeTest : public test::GpuTest {
   void expectMatchesReference(const CubeRgba32f& source, uint32_t size, double tolerance) {
     auto mips = passes::MipChain::create(state());
     auto convolve = passes::IrradianceCube::create(state());
-    ASSERT_TRUE(mips.ok() && convolve.ok());
+    auto tileTree = passes::EnvironmentTiles::create(state());
+    ASSERT_TRUE(mips.ok() && convolve.ok() && tileTree.ok());
     const uint32_t mipLevels = TextureDesc::fullMipCount(source.size);
     const TextureDesc sourceDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, mipLevels);
     const TextureDesc outputDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size);
@@ -36,7 +37,7 @@ class IrradianceCubeTest : public test::GpuTest {
     graph::FrameGraph graph;
     const graph::Texture chain =
         mips->add(graph, graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc)));
-    convolve->add(graph, chain,
+    convolve->add(graph, chain, tileTree->add(graph, chain, "test"),
                   graph.importTexture("irradiance", vk::importRested(*outputImage, outputDesc)));
     const Status compiled = graph.compile(resources);
     ASSERT_TRUE(compiled.ok()) << compiled.error().message;
@@ -99,25 +100,32 @@ TEST_F(IrradianceCubeTest, SkyWithASmallBrightSunWithinOnePercent) {
   expectMatchesReference(skyWithSun(64, 0.06f), 16, 0.01);
 }
 
-// A 128 source is read in 4x4-texel tiles; the sun (a few texels wide) straddles tiles
+// A 128 source: the sun (a few texels wide) straddles tiles
 // and, for some output texels, the horizon.
 TEST_F(IrradianceCubeTest, TiledSourceWithASmallBrightSunWithinOnePercent) {
   expectMatchesReference(skyWithSun(128, 0.03f), 12, 0.01);
 }
 
-TEST(EnvironmentTiling, ReadsAMipOfAtMost128InAtMost32Tiles) {
+TEST(EnvironmentTileTree, QuadtreeOverAMipOfAtMost256UpToFourRootsAFaceSide) {
   using passes::EnvironmentTiles;
-  const EnvironmentTiles::Tiling big = EnvironmentTiles::tiling(1024, 11);
-  EXPECT_EQ(big.mip, 3u);
-  EXPECT_EQ(big.tileTexels, 4u);
-  EXPECT_EQ(big.grid, 32u);
-  const EnvironmentTiles::Tiling small = EnvironmentTiles::tiling(20, 5);
-  EXPECT_EQ(small.mip, 0u);
-  EXPECT_EQ(small.tileTexels, 1u);
-  EXPECT_EQ(small.grid, 20u);
-  const EnvironmentTiles::Tiling odd = EnvironmentTiles::tiling(100, 1);  // not a multiple of the grid
-  EXPECT_EQ(odd.tileTexels, 4u);
-  EXPECT_EQ(odd.grid, 25u);
+  const EnvironmentTiles::Tree big = EnvironmentTiles::tree(1024, 11);
+  EXPECT_EQ(big.mip, 2u);
+  EXPECT_EQ(big.size, 256u);
+  EXPECT_EQ(big.levels, 6u);  // 128, 64, 32, 16, 8, 4 tiles a face side
+  EXPECT_EQ(big.grid(1), 128u);
+  EXPECT_EQ(big.grid(6), 4u);
+  EXPECT_EQ(big.tileCount(), 6u * (128 * 128 + 64 * 64 + 32 * 32 + 16 * 16 + 8 * 8 + 4 * 4));
+  const EnvironmentTiles::Tree odd = EnvironmentTiles::tree(100, 1);  // no mips, not a power of 2
+  EXPECT_EQ(odd.mip, 0u);
+  EXPECT_EQ(odd.levels, 5u);  // 50, 25, 13, 7, 4
+  EXPECT_EQ(odd.grid(4), 7u);
+  const EnvironmentTiles::Tree tiny = EnvironmentTiles::tree(3, 2);
+  EXPECT_EQ(tiny.levels, 1u);
+  EXPECT_EQ(tiny.grid(1), 2u);
+  // A 2^k-texel tile of a 256 face is about 1.41 * 2^k / 256 radians from centre to corner.
+  EXPECT_EQ(big.levelWithRadius(0.0f), 1u);
+  EXPECT_EQ(big.levelWithRadius(0.1f), 4u);  // 16 texels: 0.088
+  EXPECT_EQ(big.levelWithRadius(10.0f), 6u);
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // The GGX specular chain against a brute-force CPU integral over every source texel
 // (two environments: a sky with a small very bright sun and a high-frequency checker),
 // and the white furnace (every level of a constant environment is that constant).
+#include "passes/specular_prefilter.hpp"
 #include "gpu_fixture.hpp"
 #include "math/ggx.hpp"
-#include "passes/specular_prefilter.hpp"
 #include "specular_study.hpp"
 #include "test_cubes.hpp"
 #include "vk/texture_io.hpp"
@@ -17,8 +17,8 @@ constexpr uint32_t kDefaultSamples = passes::SpecularSettings::kDefaultSamples;
 class SpecularPrefilterTest : public test::GpuTest {
  protected:
   // Runs the chain and checks each level's RMS relative error against the brute force.
-  void expectLevelsMatch(const CubeRgba32f& source, uint32_t samples, bool filtered, double limit) {
-    auto run = test::runSpecularChain(context(), source, kLevels, samples, filtered);
+  void expectLevelsMatch(const CubeRgba32f& source, const passes::SpecularSettings& settings, double limit) {
+    auto run = test::runSpecularChain(context(), source, kLevels, settings);
     ASSERT_TRUE(run.ok()) << run.error().message;
     auto rms = test::levelErrors(state(), source, run->chain, kLevels);
     ASSERT_TRUE(rms.ok()) << rms.error().message;
@@ -33,7 +33,7 @@ class SpecularPrefilterTest : public test::GpuTest {
 TEST_F(SpecularPrefilterTest, WhiteFurnaceAtEveryLevel) {
   const CubeRgba32f source = test::cubeFromDirections(
       kSize, [](const glm::vec3&) { return glm::vec3(1.0f); }, test::Precision::Half);
-  auto run = test::runSpecularChain(context(), source, kLevels, kDefaultSamples, true);
+  auto run = test::runSpecularChain(context(), source, kLevels, {});
   ASSERT_TRUE(run.ok()) << run.error().message;
   for (uint32_t level = 0; level < kLevels; ++level) {
     for (uint32_t face = 0; face < 6; ++face) {
@@ -47,11 +47,11 @@ TEST_F(SpecularPrefilterTest, WhiteFurnaceAtEveryLevel) {
 }
 
 TEST_F(SpecularPrefilterTest, SkyWithABrightSunMatchesTheBruteForceIntegral) {
-  expectLevelsMatch(test::skyWithSun(kSize), kDefaultSamples, true, 0.02);
+  expectLevelsMatch(test::skyWithSun(kSize), {}, 0.02);
 }
 
 TEST_F(SpecularPrefilterTest, HighFrequencyCheckerMatchesTheBruteForceIntegral) {
-  expectLevelsMatch(test::highFrequencyChecker(kSize), kDefaultSamples, true, 0.02);
+  expectLevelsMatch(test::highFrequencyChecker(kSize), {}, 0.02);
 }
 
 TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral) {
@@ -64,7 +64,10 @@ TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral)
         return glm::vec3(0.2f + 1.5f * up, 0.3f + up, 0.5f + 0.8f * up * up);
       },
       test::Precision::Half);
-  expectLevelsMatch(sky, 4096, false, 0.01);
+  passes::SpecularSettings plain;
+  plain.samples = 4096;
+  plain.filtered = false;
+  expectLevelsMatch(sky, plain, 0.01);
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ CubeRgba32f skyWithSun(uint32_t size) {
         const float glow = std::pow(std::max(0.0f, toSun), 64.0f) * 50.0f;
         const float disc = toSun > std::cos(0.1f) ? 100.0f : 0.0f;
         const float sunlight = glow + disc;
-        return glm::vec3(0.2f + 1.5f * up + sunlight, 0.3f + up + 0.9f * sunlight, 0.5f + 0.8f * up + 0.7f * sunlight);
+        return glm::vec3(0.2f + 1.5f * up + sunlight, 0.3f + up + 0.9f * sunlight,
+                         0.5f + 0.8f * up + 0.7f * sunlight);
       },
       Precision::Half);
 }
@@ -80,10 +81,11 @@ glm::dvec3 referencePrefilter(const CubeRgba32f& source, const glm::dvec3& n, fl
 }
 
 Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source, uint32_t levels,
-                                     uint32_t samples, bool filtered) {
+                                     const passes::SpecularSettings& settings) {
   Context::State& state = context.state();
   PRISM_TRY_ASSIGN(const passes::MipChain mips, passes::MipChain::create(state));
   PRISM_TRY_ASSIGN(const passes::SpecularPrefilter specular, passes::SpecularPrefilter::create(state));
+  PRISM_TRY_ASSIGN(const passes::EnvironmentTiles tileTree, passes::EnvironmentTiles::create(state));
   const TextureDesc environmentDesc =
       TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, TextureDesc::fullMipCount(source.size));
   const TextureDesc chainDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, levels);
@@ -96,8 +98,8 @@ Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source
   graph::FrameGraph graph;
   const graph::Texture env =
       mips.add(graph, graph.importTexture("environment", vk::importRested(environment, environmentDesc)));
-  specular.add(graph, env, graph.importTexture("specular", vk::importRested(run.chain, chainDesc)),
-               passes::SpecularSettings{samples, {}, filtered});
+  specular.add(graph, env, tileTree.add(graph, env, "study"),
+               graph.importTexture("specular", vk::importRested(run.chain, chainDesc)), settings);
   PRISM_TRY(graph.compile(resources));
   Status executed;
   PRISM_TRY(vk::submitOneShot(state, "study.specular",
@@ -131,7 +133,8 @@ Result<std::vector<double>> levelErrors(Context::State& state, const CubeRgba32f
       double squared = 0.0;
     };
     std::vector<Probe> picked(probes);
-    for (Probe& p : picked) p = {uint32_t(random() % 6), uint32_t(random() % size), uint32_t(random() % size)};
+    for (Probe& p : picked)
+      p = {uint32_t(random() % 6), uint32_t(random() % size), uint32_t(random() % size)};
     const float roughness = math::roughnessForMip(level, levels);
     // The brute force is the slow part: split the probes over the cores.
     const unsigned workers = std::max(1u, std::thread::hardware_concurrency());

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "passes/specular_prefilter.hpp"
 #include "prism/context.hpp"
 #include "prism/image.hpp"
 #include "vk/resources.hpp"
@@ -25,14 +26,14 @@ CubeRgba32f highFrequencyChecker(uint32_t size);
 glm::dvec3 referencePrefilter(const CubeRgba32f& source, const glm::dvec3& n, float roughness);
 
 struct SpecularRun {
-  vk::Image chain;                   // RGBA16F cube, `levels` mips
-  std::vector<double> levelGpuMs;    // per level, from timestamp queries
-  double totalGpuMs = 0.0;           // all levels
+  vk::Image chain;                 // RGBA16F cube, `levels` mips
+  std::vector<double> levelGpuMs;  // per level, from timestamp queries
+  double totalGpuMs = 0.0;         // all levels
 };
 
 // Prefilters `source` (mip chain built on the GPU) into `levels` levels.
 Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source, uint32_t levels,
-                                     uint32_t samples, bool filtered);
+                                     const passes::SpecularSettings& settings);
 
 // RMS relative error (over RGB) of levels 1.. of `chain` at `probes` random texels per
 // level; entry 0 is unused.

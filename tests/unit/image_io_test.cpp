@@ -95,6 +95,35 @@ TEST_F(ImageIo, PngRoundTripWithinOneStep) {
   }
 }
 
+// Prism's PNG writer checked by another decoder (OpenImageIO, through libpng, which
+// verifies the chunk CRCs and the zlib stream): every 8-bit value, at an odd width.
+TEST_F(ImageIo, PngDecodesExactlyWithLibpng) {
+  constexpr uint32_t kWidth = 37, kHeight = 5;
+  ImageRgba32f original = ImageRgba32f::filled(kWidth, kHeight, 0, 0, 0, 1);
+  for (uint32_t i = 0; i < kWidth * kHeight * 4; ++i) original.pixels[i] = float((i * 37) % 256) / 255.0f;
+  const fs::path path = dir_ / "odd.png";
+  ASSERT_TRUE(writePng(path, original).ok());
+  auto input = OIIO::ImageInput::open(path.string());
+  ASSERT_TRUE(input) << OIIO::geterror();
+  const OIIO::ImageSpec& spec = input->spec();
+  ASSERT_EQ(spec.width, int(kWidth));
+  ASSERT_EQ(spec.height, int(kHeight));
+  ASSERT_EQ(spec.nchannels, 4);
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // straight alpha, as written
+  input->close();
+  input = OIIO::ImageInput::open(path.string(), &config);
+  ASSERT_TRUE(input);
+  std::vector<uint8_t> bytes(kWidth * kHeight * 4);
+  ASSERT_TRUE(input->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, bytes.data())) << input->geterror();
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    const bool alpha = i % 4 == 3;
+    const float value = original.pixels[i];
+    const int expected = int((alpha ? value : linearToSrgb(value)) * 255.0f + 0.5f);
+    ASSERT_EQ(int(bytes[i]), expected) << "byte " << i;
+  }
+}
+
 TEST_F(ImageIo, MissingFileNamesThePath) {
   const fs::path path = dir_ / "does_not_exist.exr";
   const auto loaded = loadImage(path);

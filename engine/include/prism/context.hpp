@@ -15,6 +15,8 @@
 namespace prism {
 
 // What a host must enable on its VkDevice before handing it to Prism.
+// Also required, and checked at context creation (they are properties, not features to
+// enable): subgroup vote and ballot operations in compute shaders.
 struct DeviceRequirements {
   uint32_t apiVersion = VK_API_VERSION_1_3;
   // Push descriptors: passes bind per dispatch and keep no descriptor pools.
@@ -23,7 +25,8 @@ struct DeviceRequirements {
   // Sets Prism's required feature bits in the host's feature structs (leaving the
   // host's own bits alone); chain them into VkDeviceCreateInfo as usual.
   static void enableFeatures(VkPhysicalDeviceFeatures2& features, VkPhysicalDeviceVulkan11Features& vulkan11,
-                             VkPhysicalDeviceVulkan12Features& vulkan12, VkPhysicalDeviceVulkan13Features& vulkan13);
+                             VkPhysicalDeviceVulkan12Features& vulkan12,
+                             VkPhysicalDeviceVulkan13Features& vulkan13);
 };
 
 struct HeadlessContextOptions {

@@ -73,7 +73,8 @@ Result<ExrPixels> readExr(const std::filesystem::path& path, uint32_t maxDimensi
     file.setFrameBuffer(frameBuffer);
     file.readPixels(window.min.y, window.max.y);
     if (grey) {
-      for (size_t i = 0; i < pixels.rgba.size(); i += 4) pixels.rgba[i + 1] = pixels.rgba[i + 2] = pixels.rgba[i];
+      for (size_t i = 0; i < pixels.rgba.size(); i += 4)
+        pixels.rgba[i + 1] = pixels.rgba[i + 2] = pixels.rgba[i];
     }
     return pixels;
   } catch (const std::exception& error) {
@@ -89,6 +90,7 @@ Status writeExrPixels(const std::filesystem::path& path, uint32_t width, uint32_
       const Imf::PixelType type = pixelType == ExrPixelType::Half ? Imf::HALF : Imf::FLOAT;
       for (const char* name : kRgba) header.channels().insert(name, Imf::Channel(type));
       header.compression() = Imf::ZIP_COMPRESSION;
+      header.zipCompressionLevel() = 1;  // a third faster to write than the default 4, files ~5-25% larger
       if (cubeEnvmap) Imf::addEnvmap(header, Imf::ENVMAP_CUBE);
       Imf::OutputFile file(temporary.string().c_str(), header);
       Imf::FrameBuffer frameBuffer;

@@ -1,11 +1,11 @@
 // Image files as linear float RGBA: OpenEXR through OpenEXR, PNG, JPEG, Radiance HDR,
-// TGA and BMP through stb_image, PNG out through stb_image_write. (Not OpenImageIO:
+// TGA and BMP in through stb_image, PNG out through zlib (png_encode). (Not OpenImageIO:
 // Debian's build links ~260 libraries whose symbol binding adds ~0.2 s to the start of
 // every process that links it, a host engine's included.)
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -13,6 +13,7 @@
 
 #include "image/atomic_write.hpp"
 #include "image/exr_io.hpp"
+#include "image/png_encode.hpp"
 #include "prism/image.hpp"
 #include "try.hpp"
 
@@ -57,12 +58,11 @@ Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std:
   }
   const bool hdr = stbi_is_hdr_from_memory(bytes.data(), length);
   const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), length);
-  void* decoded = hdr       ? static_cast<void*>(stbi_loadf_from_memory(bytes.data(), length, &width, &height,
-                                                                         &channels, 0))
-                  : sixteen ? static_cast<void*>(stbi_load_16_from_memory(bytes.data(), length, &width,
-                                                                          &height, &channels, 0))
-                            : static_cast<void*>(stbi_load_from_memory(bytes.data(), length, &width, &height,
-                                                                       &channels, 0));
+  void* decoded =
+      hdr ? static_cast<void*>(stbi_loadf_from_memory(bytes.data(), length, &width, &height, &channels, 0))
+      : sixteen
+          ? static_cast<void*>(stbi_load_16_from_memory(bytes.data(), length, &width, &height, &channels, 0))
+          : static_cast<void*>(stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 0));
   if (!decoded) return fileError(path, std::string("cannot decode pixels (") + stbi_failure_reason() + ")");
   auto stored = [&](size_t index) -> float {
     if (hdr) return static_cast<const float*>(decoded)[index];
@@ -125,24 +125,23 @@ Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image, Ex
 
 Status writePng(const std::filesystem::path& path, const ImageRgba32f& image) {
   PRISM_TRY(checkWritable(path, image));
+  // sRGB code i + 1 starts where linearToSrgb(v) * 255 reaches i + 0.5: a search over
+  // these 255 thresholds instead of a pow a sample.
+  std::array<float, 255> thresholds;
+  for (int i = 0; i < 255; ++i) thresholds[i] = srgbToLinear((float(i) + 0.5f) / 255.0f);
   std::vector<uint8_t> encoded(image.pixels.size());
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     const float value = std::clamp(image.pixels[i], 0.0f, 1.0f);
-    const float stored = (i % 4 == 3) ? value : linearToSrgb(value);  // straight alpha
-    encoded[i] = uint8_t(std::lround(stored * 255.0f));
+    encoded[i] =
+        i % 4 == 3
+            ? uint8_t(value * 255.0f + 0.5f)  // straight alpha
+            : uint8_t(std::upper_bound(thresholds.begin(), thresholds.end(), value) - thresholds.begin());
   }
-  std::vector<char> file;
-  const auto append = [](void* context, void* data, int size) {
-    auto* bytes = static_cast<std::vector<char>*>(context);
-    bytes->insert(bytes->end(), static_cast<char*>(data), static_cast<char*>(data) + size);
-  };
-  if (!stbi_write_png_to_func(append, &file, int(image.width), int(image.height), 4, encoded.data(),
-                              int(image.width) * 4)) {
-    return fileError(path, "PNG encoding failed");
-  }
+  auto file = image::encodePng(image.width, image.height, encoded);
+  if (!file) return fileError(path, file.error().message);
   return image::writeAtomically(path, [&](const std::filesystem::path& temporary) -> Status {
     std::ofstream out(temporary, std::ios::binary);
-    out.write(file.data(), std::streamsize(file.size()));
+    out.write(reinterpret_cast<const char*>(file->data()), std::streamsize(file->size()));
     out.close();
     if (!out) return fileError(path, "write failed");
     return {};

@@ -1,9 +1,17 @@
-// Environment tiles (frame graph pass "<name>.tiles"): cuts the first mip of a cube no
-// larger than kMaxSourceSize (the cube needs its mip chain) into at most grid x grid
-// tiles per face, each summed into one light with its exact power, solid angle and
-// luminance-weighted mean direction (shaders/environment_tiles.comp). Wide kernels
-// (the irradiance cosine, rough GGX lobes) then sum 6 grid^2 lights instead of every
-// texel, a cost that no longer grows with the source's resolution.
+// Environment tiles (frame graph passes "<name>.tiles.<level>"): a quadtree of tiles over
+// the texels of a cube's first mip no larger than kMaxLeafSize. A level-1 tile is 2x2
+// texels, a level-k tile 2x2 tiles of level k - 1, up to the roots: the first level with
+// at most 4x4 tiles a face. Each tile
+// stores, per colour channel, its power P = sum L dOmega and first moment
+// M = sum L d dOmega, plus its geometric moment G = sum d dOmega, solid angle and angular
+// radius
+// (shaders/environment_tiles.comp).
+//
+// Kernels over the sphere (the irradiance cosine, GGX lobes) sum the tiles of one level
+// (shaders/common/environment_tiles_sum.glsl): a tile wholly above the horizon is one
+// light (exact for the cosine: n.M per channel); tiles that need it (across the horizon,
+// bright, or large against a lobe) are opened, down to the texels themselves. The cost
+// follows the kernel's shape instead of the source's resolution.
 #pragma once
 
 #include <string>
@@ -15,27 +23,36 @@ namespace prism::passes {
 
 class EnvironmentTiles {
  public:
-  static constexpr uint32_t kMaxSourceSize = 128;
-  static constexpr uint32_t kDefaultGrid = 32;
-  static constexpr VkDeviceSize kTileBytes = 2 * 16;  // (m, spread), (P, solid angle)
+  static constexpr uint32_t kBranch = 2;         // a tile is kBranch x kBranch children
+  static constexpr uint32_t kMaxLevels = 12;     // shaders/common/environment_tiles.glsl
+  static constexpr uint32_t kMaxRootGrid = 4;    // roots per face side, at most
+  static constexpr uint32_t kMaxLeafSize = 256;  // the leaves: texels of the first mip this small
+  // Lights (P, solid angle), (luminance-weighted mean direction, radius) for every tile,
+  // then moments (M_r, G.x), (M_g, G.y), (M_b, G.z) for every tile.
+  static constexpr VkDeviceSize kTileBytes = 5 * 16;
 
-  // Which source mip is read and how it is cut into tiles.
-  struct Tiling {
-    uint32_t mip = 0;
-    uint32_t tileTexels = 1;  // per tile side
-    uint32_t grid = 1;        // tiles per face side
-    uint32_t tileCount() const { return 6 * grid * grid; }
+  // The tree's shape for a `size` x `size` face.
+  struct Tree {
+    uint32_t mip = 0;                     // the source mip the leaves are texels of
+    uint32_t size = 1;                    // its texels per face side
+    uint32_t levels = 1;                  // tile levels; the roots are level `levels`
+    uint32_t grid(uint32_t level) const;  // tiles per face side at `level` >= 1
+    uint32_t tileCount() const;           // all levels
+    // The coarsest level whose tiles' angular radius (at a face's centre) is at most
+    // `radians`; level 1 when none is.
+    uint32_t levelWithRadius(float radians) const;
   };
-  static Tiling tiling(uint32_t sourceSize, uint32_t mipLevels, uint32_t maxGrid = kDefaultGrid);
+  static Tree tree(uint32_t sourceSize, uint32_t mipLevels);
 
   static Result<EnvironmentTiles> create(Context::State& state);
 
   struct Tiles {
-    graph::Buffer buffer;  // a new transient buffer of `count` tiles
-    uint32_t count = 0;
+    graph::Buffer buffer;  // a new transient buffer, level 1 first
+    Tree tree;
   };
-  Tiles add(graph::FrameGraph& graph, graph::Texture source, const std::string& name,
-                    uint32_t maxGrid = kDefaultGrid) const;
+  // Builds the tree of `source` (a cube; its mip chain is used when mip 0 is larger than
+  // kMaxLeafSize).
+  Tiles add(graph::FrameGraph& graph, graph::Texture source, const std::string& name) const;
 
  private:
   vk::ComputeProgram program_;

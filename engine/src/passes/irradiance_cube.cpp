@@ -1,25 +1,34 @@
 #include "passes/irradiance_cube.hpp"
 
+#include "passes/linear_sampler.hpp"
 #include "try.hpp"
 
 namespace prism::passes {
+namespace {
+struct Push {
+  float horizonRadius;
+  uint32_t sourceSize;
+  uint32_t levels;
+};
+}  // namespace
 
 Result<IrradianceCube> IrradianceCube::create(Context::State& state) {
   IrradianceCube pass;
-  PRISM_TRY_ASSIGN(pass.tiles_, EnvironmentTiles::create(state));
-  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
+  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                       VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                       VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
   PRISM_TRY_ASSIGN(pass.convolve_, vk::ComputeProgram::create(state, "irradiance_cube.comp", bindings,
-                                                              sizeof(uint32_t), "irradiance_cube.convolve"));
+                                                              sizeof(Push), "irradiance_cube.convolve"));
+  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "irradiance_cube.sampler"));
   return pass;
 }
 
 graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture source,
-                                   graph::Texture irradiance) const {
-  const EnvironmentTiles::Tiles tiles = tiles_.add(graph, source, "irradiance_cube", kTileGrid);
-  const uint32_t tileCount = tiles.count;
+                                   const EnvironmentTiles::Tiles& tiles, graph::Texture irradiance) const {
+  const Push push{kHorizonRadius, tiles.tree.size, tiles.tree.levels};
   struct Convolve {
     graph::Buffer tiles;
-    graph::Texture irradiance;
+    graph::Texture source, irradiance;
   };
   const uint32_t size = graph.textureDesc(irradiance).width;
   return graph
@@ -27,16 +36,21 @@ graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture sour
           "irradiance_cube.convolve", graph::Queue::Compute,
           [&](graph::Builder& b, Convolve& d) {
             d.tiles = b.read(tiles.buffer, graph::Access::StorageBufferReadCompute);
+            d.source = b.read(source, graph::Access::SampledCompute, graph::Subresource::mip(tiles.tree.mip));
             d.irradiance =
                 b.write(irradiance, graph::Access::StorageWriteCompute, graph::Subresource::mip(0));
           },
-          [this, size, tileCount](const Convolve& d, graph::PassContext& pass) {
-            convolve_.bind(pass.commands(),
-                           vk::PushDescriptors()
-                               .storageBuffer(0, pass.buffer(d.tiles))
-                               .storageImage(1, pass.view(d.irradiance, graph::Subresource::mip(0),
-                                                          VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
-                           &tileCount);
+          [this, size, push, mip = tiles.tree.mip](const Convolve& d, graph::PassContext& pass) {
+            convolve_.bind(
+                pass.commands(),
+                vk::PushDescriptors()
+                    .storageBuffer(0, pass.buffer(d.tiles))
+                    .sampledImage(
+                        1, pass.view(d.source, graph::Subresource::mip(mip), VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                        sampler_.get())
+                    .storageImage(
+                        2, pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                &push);
             convolve_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
           })
       .irradiance;

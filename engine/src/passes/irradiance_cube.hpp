@@ -2,9 +2,10 @@
 // E(n) = integral of L(d) max(0, n.d) dOmega, stored per texel (RGBA16F, default 32 x
 // 32 per face); a white furnace (L = 1) gives pi.
 //
-// "irradiance_cube.tiles" sums the source into environment tiles (environment_tiles.hpp),
-// "irradiance_cube.convolve" sums those per output texel: exact for tiles of one colour
-// above the horizon, a spread-softened clamp for tiles across it.
+// "irradiance_cube.convolve" sums the roots of the source's tile tree
+// (environment_tiles.hpp) per output texel: exact (n.M per channel)
+// for roots above the horizon; roots across it are summed with a softened clamp, or
+// opened when larger than kHorizonRadius or bright (a sun).
 #pragma once
 
 #include "passes/environment_tiles.hpp"
@@ -16,19 +17,22 @@ namespace prism::passes {
 class IrradianceCube {
  public:
   static constexpr uint32_t kDefaultSize = 32;
-  // Tiles per face side. 16 (5.6 degree tiles) would be 4x cheaper but misses 1% next
-  // to a small bright sun (the tests' 64 sun); 32 keeps it at 0.76%.
-  static constexpr uint32_t kTileGrid = 32;
+  // Radians. The roots (4x4 a face, radius ~0.35) stay whole across the horizon unless
+  // bright: the test environments are within 0.4% of the brute force so.
+  static constexpr float kHorizonRadius = 0.4f;
 
   static Result<IrradianceCube> create(Context::State& state);
 
   // Writes mip 0 of `irradiance`; returns its new version. The pass object must outlive
   // the graph's execution.
-  graph::Texture add(graph::FrameGraph& graph, graph::Texture source, graph::Texture irradiance) const;
+  // `tiles`: the source's tile tree (EnvironmentTiles::add; one tree can serve several
+  // passes).
+  graph::Texture add(graph::FrameGraph& graph, graph::Texture source, const EnvironmentTiles::Tiles& tiles,
+                     graph::Texture irradiance) const;
 
  private:
-  EnvironmentTiles tiles_;
   vk::ComputeProgram convolve_;
+  vk::Sampler sampler_;
 };
 
 }  // namespace prism::passes

@@ -1,5 +1,5 @@
-// The trilinear samplers Prism's filtering passes share (clamped, or repeating in u for
-// equirect images whose left and right edges meet).
+// The linear samplers Prism's filtering passes share (clamped, or repeating in u for
+// equirect images whose left and right edges meet); trilinear unless told otherwise.
 #pragma once
 
 #include "prism/context.hpp"
@@ -7,6 +7,7 @@
 
 namespace prism::passes {
 
-Result<vk::Sampler> createLinearSampler(Context::State& state, bool repeatU, std::string_view name);
+Result<vk::Sampler> createLinearSampler(Context::State& state, bool repeatU, std::string_view name,
+                                        VkSamplerMipmapMode mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR);
 
 }  // namespace prism::passes

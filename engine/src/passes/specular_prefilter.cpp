@@ -1,7 +1,6 @@
 #include "passes/specular_prefilter.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <string>
 
 #include "math/ggx.hpp"
@@ -15,10 +14,12 @@ struct Push {
   float roughness;
   uint32_t samples;
   uint32_t filtered;
+  float lodBias;
 };
 struct TilePush {
   float roughness;
-  uint32_t tileCount;
+  uint32_t sourceSize;
+  uint32_t level;
 };
 }  // namespace
 
@@ -30,11 +31,14 @@ Result<SpecularPrefilter> SpecularPrefilter::create(Context::State& state) {
   PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "specular_prefilter.comp", bindings,
                                                              sizeof(Push), "specular_prefilter"));
   const VkDescriptorType tileBindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                            VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
   PRISM_TRY_ASSIGN(pass.tileProgram_, vk::ComputeProgram::create(state, "specular_tiles.comp", tileBindings,
                                                                  sizeof(TilePush), "specular_tiles"));
-  PRISM_TRY_ASSIGN(pass.tiles_, EnvironmentTiles::create(state));
-  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "specular_prefilter.sampler"));
+  // FIS reads the nearest mip (bilinear): trilinear doubles the taps for about the same
+  // error (the benchmark's level 1: 1.06% vs 1.31% with a bright sun, 28% slower).
+  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "specular_prefilter.sampler",
+                                                      VK_SAMPLER_MIPMAP_MODE_NEAREST));
   return pass;
 }
 
@@ -44,7 +48,8 @@ uint32_t SpecularSettings::samplesFor(uint32_t mip) const {
 }
 
 graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture environment,
-                                      graph::Texture chain, const SpecularSettings& settings) const {
+                                      const EnvironmentTiles::Tiles& tiles, graph::Texture chain,
+                                      const SpecularSettings& settings) const {
   const graph::TextureDesc desc = graph.textureDesc(chain);
   struct Copy {
     graph::Texture environment, chain;
@@ -73,38 +78,47 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
   };
   struct TileLevel {
     graph::Buffer tiles;
-    graph::Texture chain;
+    graph::Texture environment, chain;
   };
-  std::optional<EnvironmentTiles::Tiles> tiles;  // made when the first rough level needs them
   for (uint32_t mip = 1; mip < desc.mipLevels; ++mip) {
     const uint32_t size = std::max(1u, desc.width >> mip);
     const float roughness = math::roughnessForMip(mip, desc.mipLevels);
     const std::string name = "specular.level" + std::to_string(mip);
     if (settings.filtered && roughness >= settings.tileRoughness) {
-      if (!tiles) tiles = tiles_.add(graph, environment, "specular");
-      const TilePush push{roughness, tiles->count};
+      const TilePush push{
+          roughness, tiles.tree.size,
+          tiles.tree.levelWithRadius(std::min(settings.tileRadius * roughness * roughness, kMaxTileRadius))};
+      const uint32_t treeMip = tiles.tree.mip;
       chain =
           graph
               .addPass<TileLevel>(
                   name, graph::Queue::Compute,
                   [&](graph::Builder& b, TileLevel& d) {
-                    d.tiles = b.read(tiles->buffer, graph::Access::StorageBufferReadCompute);
+                    d.tiles = b.read(tiles.buffer, graph::Access::StorageBufferReadCompute);
+                    d.environment =
+                        b.read(environment, graph::Access::SampledCompute, graph::Subresource::mip(treeMip));
                     d.chain =
                         b.write(chain, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
                   },
-                  [this, mip, size, push](const TileLevel& d, graph::PassContext& pass) {
-                    tileProgram_.bind(pass.commands(),
-                                      vk::PushDescriptors()
-                                          .storageBuffer(0, pass.buffer(d.tiles))
-                                          .storageImage(1, pass.view(d.chain, graph::Subresource::mip(mip),
-                                                                     VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
-                                      &push);
+                  [this, mip, size, push, treeMip](const TileLevel& d, graph::PassContext& pass) {
+                    tileProgram_.bind(
+                        pass.commands(),
+                        vk::PushDescriptors()
+                            .storageBuffer(0, pass.buffer(d.tiles))
+                            .sampledImage(1,
+                                          pass.view(d.environment, graph::Subresource::mip(treeMip),
+                                                    VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                                          sampler_.get())
+                            .storageImage(2, pass.view(d.chain, graph::Subresource::mip(mip),
+                                                       VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                        &push);
                     tileProgram_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
                   })
               .chain;
       continue;
     }
-    const Push push{roughness, std::max(1u, settings.samplesFor(mip)), settings.filtered ? 1u : 0u};
+    const Push push{roughness, std::max(1u, settings.samplesFor(mip)), settings.filtered ? 1u : 0u,
+                    settings.lodBias};
     chain =
         graph
             .addPass<Level>(

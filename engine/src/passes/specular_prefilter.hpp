@@ -21,27 +21,39 @@ struct SpecularSettings {
   // repeats for the levels past the end).
   std::vector<uint32_t> samplesPerLevel;
   bool filtered = true;  // false: plain importance sampling from mip 0 at every level, for comparisons
+  // FIS reads mip 0.5 log2(sample solid angle / texel solid angle) + lodBias. The usual
+  // +1 over-blurs narrow lobes: at 0.5 the smooth levels are 20-50% closer to the brute
+  // force (BENCHMARKS.md).
+  float lodBias = 0.5f;
   float tileRoughness = 0.3f;  // levels this rough or rougher use the tile quadrature; > 1: never
+  // The tile quadrature sums the coarsest tiles no wider than tileRadius * alpha (and at
+  // most kMaxTileRadius): a quarter of the taps per step up. Smaller is more exact and
+  // slower; 0.7 keeps the tests' tile levels within 0.1-0.8% of the brute force.
+  float tileRadius = 0.7f;
 
   uint32_t samplesFor(uint32_t mip) const;
 };
 
 class SpecularPrefilter {
  public:
-
+  // Radians: larger tiles straddle the horizon too coarsely for the rough levels' wide
+  // cosine (1% and more at roughness 1). 0.1 is an 8x8-texel tile of a 128 face.
+  static constexpr float kMaxTileRadius = 0.1f;
   static Result<SpecularPrefilter> create(Context::State& state);
 
   // `environment`: RGBA16F cube with a full mip chain; `chain`: RGBA16F cube of the same
   // size (any mip count). Returns the chain's final version. The pass object must
   // outlive the graph's execution.
-  graph::Texture add(graph::FrameGraph& graph, graph::Texture environment, graph::Texture chain,
+  // `tiles`: the environment's tile tree (EnvironmentTiles::add; one tree can serve
+  // several passes), read by the rough levels.
+  graph::Texture add(graph::FrameGraph& graph, graph::Texture environment,
+                     const EnvironmentTiles::Tiles& tiles, graph::Texture chain,
                      const SpecularSettings& settings = {}) const;
 
  private:
   Context::State* state_ = nullptr;
   vk::ComputeProgram program_;
   vk::ComputeProgram tileProgram_;
-  EnvironmentTiles tiles_;
   vk::Sampler sampler_;
 };
 

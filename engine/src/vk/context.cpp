@@ -75,6 +75,16 @@ Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, co
   for (const auto& [name, supported] : required) {
     if (!supported) return Error{deviceName + ": missing device feature " + name};
   }
+  // The tile tree's walk (irradiance cube) votes and broadcasts across a subgroup.
+  VkPhysicalDeviceVulkan11Properties properties11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &properties11};
+  vk.vkGetPhysicalDeviceProperties2(physicalDevice, &properties);
+  const VkSubgroupFeatureFlags subgroupOperations =
+      VK_SUBGROUP_FEATURE_VOTE_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT;
+  if (!(properties11.subgroupSupportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+      (properties11.subgroupSupportedOperations & subgroupOperations) != subgroupOperations) {
+    return Error{deviceName + ": missing subgroup vote and ballot operations in compute shaders"};
+  }
   uint32_t count = 0;
   vk.vkEnumerateDeviceExtensionProperties(physicalDevice, nullptr, &count, nullptr);
   std::vector<VkExtensionProperties> extensions(count);
