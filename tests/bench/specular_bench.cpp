@@ -24,9 +24,10 @@ struct Config {
   passes::SpecularSettings settings;
 };
 
+// `samples` at every level; no tiles.
 passes::SpecularSettings sampled(uint32_t samples, bool filtered, float tileRoughness = 2.0f) {
   passes::SpecularSettings settings;
-  settings.samples = samples;
+  settings.samplesPerLevel = {samples};
   settings.filtered = filtered;
   settings.tileRoughness = tileRoughness;
   return settings;

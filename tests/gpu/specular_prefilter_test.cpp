@@ -65,7 +65,7 @@ TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral)
       },
       test::Precision::Half);
   passes::SpecularSettings plain;
-  plain.samples = 4096;
+  plain.samplesPerLevel = {4096};
   plain.filtered = false;
   expectLevelsMatch(sky, plain, 0.01);
 }
@@ -76,9 +76,11 @@ TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral)
 namespace prism {
 namespace {
 
-TEST(SpecularSettings, PerLevelSampleCountsRepeatTheLastEntry) {
+TEST(SpecularSettings, SamplesDoubleALevelUpTo4xOrFollowTheListGiven) {
   passes::SpecularSettings settings;
-  EXPECT_EQ(settings.samplesFor(3), passes::SpecularSettings::kDefaultSamples);
+  EXPECT_EQ(settings.samplesFor(1), passes::SpecularSettings::kDefaultSamples);
+  EXPECT_EQ(settings.samplesFor(2), 2 * passes::SpecularSettings::kDefaultSamples);  // doubles a level
+  EXPECT_EQ(settings.samplesFor(5), 4 * passes::SpecularSettings::kDefaultSamples);  // up to 4x
   settings.samplesPerLevel = {64, 128};
   EXPECT_EQ(settings.samplesFor(1), 64u);
   EXPECT_EQ(settings.samplesFor(2), 128u);

@@ -43,7 +43,8 @@ Result<SpecularPrefilter> SpecularPrefilter::create(Context::State& state) {
 }
 
 uint32_t SpecularSettings::samplesFor(uint32_t mip) const {
-  if (samplesPerLevel.empty() || mip == 0) return samples;
+  if (mip == 0) return samples;
+  if (samplesPerLevel.empty()) return samples << std::min(mip - 1, 2u);
   return samplesPerLevel[std::min<size_t>(mip - 1, samplesPerLevel.size() - 1)];
 }
 

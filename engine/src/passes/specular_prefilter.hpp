@@ -16,7 +16,9 @@ namespace prism::passes {
 
 struct SpecularSettings {
   static constexpr uint32_t kDefaultSamples = 256;
-  uint32_t samples = kDefaultSamples;  // GGX samples per texel, every level
+  // GGX samples per texel at level 1; each sampled level after it doubles them, up to 4x:
+  // FIS error grows with roughness at a fixed count, and each level has 4x fewer texels.
+  uint32_t samples = kDefaultSamples;
   // When not empty, level m >= 1 takes samplesPerLevel[m - 1] instead (the last entry
   // repeats for the levels past the end).
   std::vector<uint32_t> samplesPerLevel;
