@@ -31,7 +31,8 @@ constexpr const char* kUsage =
     "  With no source, bakes the built-in scene's probe. Writes into DIR (default: out):\n"
     "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, sh9.json,\n"
     "  brdf_lut.exr, bake.json and tonemapped previews (preview_*.png). Exit code 0 only on\n"
-    "  success; on failure DIR is untouched.\n";
+    "  success; on failure DIR is untouched. --samples: FIS samples at specular level 1\n"
+    "  (default 256; each sampled level doubles them, up to 4x; rough levels use no samples).\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-bake: %s\n", message.c_str());
