@@ -17,10 +17,11 @@ constexpr uint32_t kDefaultSamples = passes::SpecularSettings::kDefaultSamples;
 class SpecularPrefilterTest : public test::GpuTest {
  protected:
   // Runs the chain and checks each level's RMS relative error against the brute force.
-  void expectLevelsMatch(const CubeRgba32f& source, const passes::SpecularSettings& settings, double limit) {
+  void expectLevelsMatch(const CubeRgba32f& source, const passes::SpecularSettings& settings, double limit,
+                         test::Probes where = test::Probes::Anywhere) {
     auto run = test::runSpecularChain(context(), source, kLevels, settings);
     ASSERT_TRUE(run.ok()) << run.error().message;
-    auto rms = test::levelErrors(state(), source, run->chain, kLevels);
+    auto rms = test::levelErrors(state(), source, run->chain, kLevels, 200, where);
     ASSERT_TRUE(rms.ok()) << rms.error().message;
     for (uint32_t level = 1; level < kLevels; ++level) {
       std::cout << "[ prism    ] level " << level << " (roughness " << math::roughnessForMip(level, kLevels)
@@ -52,6 +53,12 @@ TEST_F(SpecularPrefilterTest, SkyWithABrightSunMatchesTheBruteForceIntegral) {
 
 TEST_F(SpecularPrefilterTest, HighFrequencyCheckerMatchesTheBruteForceIntegral) {
   expectLevelsMatch(test::highFrequencyChecker(kSize), {}, 0.02);
+}
+
+// No seams: the texels along the faces' edges (where lookups cross to the next face) are
+// as close to the brute force as anywhere.
+TEST_F(SpecularPrefilterTest, FaceEdgesMatchTheBruteForceIntegral) {
+  expectLevelsMatch(test::skyWithSun(kSize), {}, 0.02, test::Probes::FaceEdges);
 }
 
 TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral) {

@@ -119,7 +119,7 @@ Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source
 }
 
 Result<std::vector<double>> levelErrors(Context::State& state, const CubeRgba32f& source,
-                                        const vk::Image& chain, uint32_t levels, int probes) {
+                                        const vk::Image& chain, uint32_t levels, int probes, Probes where) {
   std::vector<double> rms(levels, 0.0);
   std::mt19937 random(5);
   for (uint32_t level = 1; level < levels; ++level) {
@@ -133,8 +133,13 @@ Result<std::vector<double>> levelErrors(Context::State& state, const CubeRgba32f
       double squared = 0.0;
     };
     std::vector<Probe> picked(probes);
-    for (Probe& p : picked)
+    for (Probe& p : picked) {
       p = {uint32_t(random() % 6), uint32_t(random() % size), uint32_t(random() % size)};
+      if (where == Probes::FaceEdges) {  // move it onto one of the four edges
+        const uint32_t edge = uint32_t(random() % 4);
+        (edge < 2 ? p.x : p.y) = edge % 2 == 0 ? 0 : size - 1;
+      }
+    }
     const float roughness = math::roughnessForMip(level, levels);
     // The brute force is the slow part: split the probes over the cores.
     const unsigned workers = std::max(1u, std::thread::hardware_concurrency());

@@ -35,9 +35,14 @@ struct SpecularRun {
 Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source, uint32_t levels,
                                      const passes::SpecularSettings& settings);
 
+// Where levelErrors looks: anywhere, or only on the texels along the faces' edges (where
+// a seam would show).
+enum class Probes { Anywhere, FaceEdges };
+
 // RMS relative error (over RGB) of levels 1.. of `chain` at `probes` random texels per
 // level; entry 0 is unused.
 Result<std::vector<double>> levelErrors(Context::State& state, const CubeRgba32f& source,
-                                        const vk::Image& chain, uint32_t levels, int probes = 200);
+                                        const vk::Image& chain, uint32_t levels, int probes = 200,
+                                        Probes where = Probes::Anywhere);
 
 }  // namespace prism::test
