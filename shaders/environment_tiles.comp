@@ -3,8 +3,8 @@
 // from its 2x2 children, texels of the source mip for level 1, tiles of the level below
 // otherwise.
 // Per channel, P = sum L dOmega and M = sum L d dOmega; G = sum d dOmega; the solid
-// angle; the luminance centroid. The angular radius is the largest angle from G's
-// direction to the corners.
+// angle; the luminance-weighted mean direction. The angular radius is the largest angle
+// from G's direction to the corners.
 #extension GL_GOOGLE_include_directive : require
 #include "cube_map.glsl"
 #include "environment_tiles.glsl"

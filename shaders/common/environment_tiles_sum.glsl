@@ -130,11 +130,10 @@ uint tileIndex(uint size, uint level, uint face, uint x, uint y) {
   return tileLevelStart(size, level) + (face * grid + y) * grid + x;
 }
 
-float tileLuminancePower(TileView v) { return dot(tiles[tileLight(v.index)].rgb, kTileLuminance); }
+float tileLuminancePower(uint tile) { return dot(tiles[tileLight(tile)].rgb, kTileLuminance); }
 
-// Adds a tile above or across the horizon. `clamped`: the exact integral of max(0, n.d)
-// over it when across (clampedTileCosine), or a negative value to use a soft clamp of
-// the geometric mean cosine instead (for tiles small against the horizon's curvature).
+// Adds a tile above or across the horizon; `clamped`: the integral of max(0, n.d) over
+// it when across (clampedTileCosine).
 void addTile(inout TileSum s, TileView v, float clamped) {
   const vec4 light = tiles[tileLight(v.index)];  // (P, solid angle)
   const vec3 mean = tiles[tileLight(v.index) + 1u].xyz;
@@ -155,7 +154,6 @@ void addTile(inout TileSum s, TileView v, float clamped) {
   const float geometricMean = v.geometricLength / solidAngle;
   const float uniformModel =
       softClamp(v.cosine * geometricMean, sqrt(2.0 * max(0.0, 1.0 - geometricMean * geometricMean)));
-  if (clamped < 0.0) clamped = solidAngle * uniformModel;
   const float spread = sqrt(2.0 * max(0.0, 1.0 - dot(mean, mean)));
   const vec3 mc = cosine / max(power, vec3(1e-30));
   const vec3 model = vec3(softClamp(mc.x, spread), softClamp(mc.y, spread), softClamp(mc.z, spread));
@@ -213,9 +211,7 @@ void sumTileTree(TileKernel k, uint size, uint levels, out vec3 sum, out float w
   const uint grid = tileGrid(size, levels);
   const uint start = tileLevelStart(size, levels);
   float totalPower = 0.0;
-  for (uint root = 0u; root < 6u * grid * grid; ++root) {
-    totalPower += dot(tiles[tileLight(start + root)].rgb, kTileLuminance);
-  }
+  for (uint root = 0u; root < 6u * grid * grid; ++root) totalPower += tileLuminancePower(start + root);
   const float brightRadiance = kTileBright * totalPower / (4.0 * kGgxPi);
   const uint base = gl_LocalInvocationIndex * kTileStackDepth;
   uint top = 0u;
@@ -228,7 +224,7 @@ void sumTileTree(TileKernel k, uint size, uint levels, out vec3 sum, out float w
       const TileView v = viewTile(k, s.count, tileIndex(size, level, face, x, y));
       if (subgroupAll(v.below)) continue;
       const bool open = v.across && (v.radius > k.horizonRadius ||
-                                     tileLuminancePower(v) > brightRadiance * v.geometricLength);
+                                     tileLuminancePower(v.index) > brightRadiance * v.geometricLength);
       if (!subgroupAny(open)) {
         if (!v.below) addTile(s, v, v.across ? clampedTileCosine(k.n, size, level, face, x, y) : 0.0);
       } else if (level == 1u) {

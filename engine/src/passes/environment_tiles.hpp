@@ -1,17 +1,16 @@
 // Environment tiles (frame graph passes "<name>.tiles.<level>"): a quadtree of tiles over
 // the texels of a cube's first mip no larger than kMaxLeafSize. A level-1 tile is 2x2
 // texels, a level-k tile 2x2 tiles of level k - 1, up to the roots: the first level with
-// at most 4x4 tiles a face. Each tile
-// stores, per colour channel, its power P = sum L dOmega and first moment
-// M = sum L d dOmega, plus its geometric moment G = sum d dOmega, solid angle and angular
-// radius
-// (shaders/environment_tiles.comp).
+// at most 4x4 tiles a face. Each tile stores its power P = sum L dOmega, solid angle,
+// luminance-weighted mean direction and angular radius (the tile as one light) and, per
+// colour channel, its first moment M = sum L d dOmega, with the geometric moment
+// G = sum d dOmega (shaders/environment_tiles.comp).
 //
-// Kernels over the sphere (the irradiance cosine, GGX lobes) sum the tiles of one level
-// (shaders/common/environment_tiles_sum.glsl): a tile wholly above the horizon is one
-// light (exact for the cosine: n.M per channel); tiles that need it (across the horizon,
-// bright, or large against a lobe) are opened, down to the texels themselves. The cost
-// follows the kernel's shape instead of the source's resolution.
+// Kernels over the sphere sum the tiles (shaders/common/environment_tiles_sum.glsl): a
+// rough GGX level every tile of one level small against its lobe; the irradiance cosine
+// the roots, exact above the horizon (n.M per channel), clipped across it, and opening
+// bright tiles across it down to the texels. The cost follows the kernel's width instead
+// of the source's resolution. One tree serves every pass that reads the same source.
 #pragma once
 
 #include <string>
