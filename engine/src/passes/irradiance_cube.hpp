@@ -3,9 +3,9 @@
 // 32 per face); a white furnace (L = 1) gives pi.
 //
 // "irradiance_cube.convolve" sums the roots of the source's tile tree
-// (environment_tiles.hpp) per output texel: exact (n.M per channel)
-// for roots above the horizon; roots across it are summed with a softened clamp, or
-// opened when larger than kHorizonRadius or bright (a sun).
+// (environment_tiles.hpp) per output texel: exact (n.M per channel) for roots above the
+// horizon; roots across it are clipped to it (exact for one radiance), or opened when
+// larger than kHorizonRadius or bright (a sun).
 #pragma once
 
 #include "passes/environment_tiles.hpp"
@@ -18,7 +18,7 @@ class IrradianceCube {
  public:
   static constexpr uint32_t kDefaultSize = 32;
   // Radians. The roots (4x4 a face, radius ~0.35) stay whole across the horizon unless
-  // bright: the test environments are within 0.4% of the brute force so.
+  // bright: the test environments are within 0.2% of the brute force so.
   static constexpr float kHorizonRadius = 0.4f;
 
   static Result<IrradianceCube> create(Context::State& state);

@@ -35,8 +35,8 @@ Result<SpecularPrefilter> SpecularPrefilter::create(Context::State& state) {
                                            VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
   PRISM_TRY_ASSIGN(pass.tileProgram_, vk::ComputeProgram::create(state, "specular_tiles.comp", tileBindings,
                                                                  sizeof(TilePush), "specular_tiles"));
-  // FIS reads the nearest mip (bilinear): trilinear doubles the taps for about the same
-  // error (the benchmark's level 1: 1.06% vs 1.31% with a bright sun, 28% slower).
+  // FIS reads the nearest mip (bilinear): trilinear doubles the taps for a little less
+  // error (the benchmark's level 1 with a bright sun: 1.06% instead of 1.31%, 28% slower).
   PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "specular_prefilter.sampler",
                                                       VK_SAMPLER_MIPMAP_MODE_NEAREST));
   return pass;
