@@ -1,8 +1,9 @@
 // The specular chain's methods against plain importance sampling at 1,024 samples: GPU
-// time (timestamp queries) and RMS relative error per level against the brute-force
-// integral, on the environments of the specular tests and a stress case. "FIS, all
-// levels" samples every level; the defaults sample the smooth levels and sum the tile
-// tree at the rough ones. Prints markdown tables for BENCHMARKS.md.
+// time (timestamp queries, whole chain and per level) and RMS relative error per level
+// against the brute-force integral, on the environments of the specular tests and a
+// stress case. "FIS, all levels" samples every level; the defaults sample the smooth
+// levels and sum the tile tree at the rough ones. Prints markdown tables for
+// BENCHMARKS.md.
 //
 // Usage: prism_specular_bench [size=128] [probes=200]
 #include <cstdio>
@@ -67,6 +68,7 @@ int run(uint32_t size, int probes) {
     std::printf("\n|---|---|");
     for (uint32_t level = 1; level < levels; ++level) std::printf("---|");
     std::printf("\n");
+    std::vector<std::vector<double>> levelMs;  // per config, for the second table
     for (const Config& config : configs) {
       auto chain = test::runSpecularChain(*context, environment.cube, levels, config.settings);
       if (!chain.ok()) {
@@ -82,6 +84,17 @@ int run(uint32_t size, int probes) {
       for (uint32_t level = 1; level < levels; ++level) std::printf(" %.2f%% |", (*rms)[level] * 100.0);
       std::printf("\n");
       std::fflush(stdout);
+      levelMs.push_back(chain->levelGpuMs);
+    }
+    std::printf("\nGPU ms per level:\n\n| method |");
+    for (uint32_t level = 1; level < levels; ++level) std::printf(" level %u |", level);
+    std::printf("\n|---|");
+    for (uint32_t level = 1; level < levels; ++level) std::printf("---|");
+    std::printf("\n");
+    for (size_t c = 0; c < configs.size(); ++c) {
+      std::printf("| %s |", configs[c].name.c_str());
+      for (uint32_t level = 1; level < levels; ++level) std::printf(" %.1f |", levelMs[c][level]);
+      std::printf("\n");
     }
     std::printf("\n");
   }
