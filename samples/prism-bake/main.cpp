@@ -4,6 +4,7 @@
 // folder first and is moved into --out only when all of them were written.
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -101,8 +102,9 @@ prism::Result<Options> parse(int argc, char** argv) {
     } else if (flag == "--probe") {
       glm::vec3 probe;
       char extra;
-      if (std::sscanf(value, "%f,%f,%f%c", &probe.x, &probe.y, &probe.z, &extra) != 3) {
-        return prism::Error{std::string("--probe ") + value + ": expected X,Y,Z"};
+      if (std::sscanf(value, "%f,%f,%f%c", &probe.x, &probe.y, &probe.z, &extra) != 3 ||
+          !std::isfinite(probe.x) || !std::isfinite(probe.y) || !std::isfinite(probe.z)) {
+        return prism::Error{std::string("--probe ") + value + ": expected three finite numbers X,Y,Z"};
       }
       options.settings.probe = probe;
     } else if (flag == "--size") {
@@ -188,15 +190,17 @@ prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& resu
       [&] {
         return prism::writePng(dir / "preview_environment.png", prism::cubeCrossPreview(results.environment));
       },
-      [&] { return prism::writePng(dir / "preview_specular.png", prism::levelStripPreview(results.specular)); },
+      [&] {
+        return prism::writePng(dir / "preview_specular.png", prism::levelStripPreview(results.specular));
+      },
       [&] {
         return prism::writePng(dir / "preview_irradiance.png", prism::cubeCrossPreview(results.irradiance));
       },
   };
   for (size_t level = 0; level < results.specular.size(); ++level) {
     jobs.push_back([&, level] {
-      return prism::writeExrCube(dir / ("specular_mip" + std::to_string(level) + ".exr"), results.specular[level],
-                                 ExrPixelType::Half);
+      return prism::writeExrCube(dir / ("specular_mip" + std::to_string(level) + ".exr"),
+                                 results.specular[level], ExrPixelType::Half);
     });
   }
   std::vector<prism::Status> statuses(jobs.size());
@@ -252,7 +256,8 @@ int main(int argc, char** argv) {
   const auto writeStart = std::chrono::steady_clock::now();
   auto written = writeOutputs(staging, *results);
   results->timings.push_back(
-      {"write", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count()});
+      {"write",
+       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count()});
   if (written) written = writeText(staging / "bake.json", bakeJson(*options, *results, device.name));
   if (!written) {
     fs::remove_all(staging, error);

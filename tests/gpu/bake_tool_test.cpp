@@ -70,6 +70,14 @@ TEST(BakeTool, BadInputNamesTheFileAndWritesNothing) {
   run = bake("--faces a.png,b.png");
   EXPECT_NE(run.exitCode, 0);
   EXPECT_NE(run.output.find("six comma-separated files"), std::string::npos) << run.output;
+  for (const char* probe : {"nan,0,0", "0,inf,0", "1,2"}) {
+    run = bake(std::string("--probe ") + probe + " --out " + out.string());
+    EXPECT_NE(run.exitCode, 0) << probe;
+    EXPECT_NE(run.output.find(std::string("--probe ") + probe + ": expected three finite numbers X,Y,Z"),
+              std::string::npos)
+        << run.output;
+    EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << "no partial outputs";
+  }
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 // passes/cubemap_capture.hpp.)
 #include <glm/geometric.hpp>
 
+#include <cmath>
+
 #include "cube_probe.hpp"
 #include "gpu_fixture.hpp"
 #include "image_diff.hpp"
@@ -50,6 +52,45 @@ class CubemapCaptureTest : public test::GpuTest {
   std::unique_ptr<passes::CubemapCapture> capture_;
   std::unique_ptr<graph::GraphResources> resources_;
 };
+
+TEST_F(CubemapCaptureTest, AbsurdSettingsFailTheCompileNamingThePass) {
+  const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 8);
+  auto cube = vk::createRgba16fTexture(state(), desc, {}, "test.unused_cube");
+  ASSERT_TRUE(cube.ok());
+  struct Case {
+    passes::CaptureMode mode;
+    glm::vec3 probe;
+    float near, far;
+    const char *pass, *problem;
+  };
+  const Case cases[] = {
+      {passes::CaptureMode::Layered,
+       {NAN, 0, 0},
+       0.05f,
+       100.0f,
+       "capture.layered",
+       "probe position is not finite"},
+      {passes::CaptureMode::PerFace, {0, INFINITY, 0}, 0.05f, 100.0f, "capture.face0", "not finite"},
+      {passes::CaptureMode::Layered, {0, 0, 0}, 0.0f, 100.0f, "capture.layered", "expected 0 < near < far"},
+      {passes::CaptureMode::Layered, {0, 0, 0}, 1.0f, 0.5f, "capture.layered", "expected 0 < near < far"},
+  };
+  for (const Case& c : cases) {
+    passes::CaptureSettings settings;
+    settings.mode = c.mode;
+    settings.probe = c.probe;
+    settings.near = c.near;
+    settings.far = c.far;
+    graph::FrameGraph graph;
+    capture_->add(graph, nullptr, settings, graph.importTexture("cube", vk::importRested(*cube, desc)));
+    const Status compiled = graph.compile(*resources_);
+    ASSERT_FALSE(compiled.ok()) << c.problem;
+    EXPECT_NE(compiled.error().message.find("1 frame graph error"), std::string::npos)
+        << compiled.error().message;  // once, not once per face
+    EXPECT_NE(compiled.error().message.find(std::string("pass '") + c.pass + "'"), std::string::npos)
+        << compiled.error().message;
+    EXPECT_NE(compiled.error().message.find(c.problem), std::string::npos) << compiled.error().message;
+  }
+}
 
 TEST_F(CubemapCaptureTest, SamplingTheCaptureAtDReturnsDirectionD) {
   constexpr uint32_t kSize = 32;

@@ -2,6 +2,9 @@
 // (two environments: a sky with a small very bright sun and a high-frequency checker),
 // and the white furnace (every level of a constant environment is that constant).
 #include "passes/specular_prefilter.hpp"
+
+#include <cmath>
+
 #include "gpu_fixture.hpp"
 #include "math/ggx.hpp"
 #include "specular_study.hpp"
@@ -77,11 +80,42 @@ TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral)
   expectLevelsMatch(sky, plain, 0.01);
 }
 
+TEST_F(SpecularPrefilterTest, BadSettingsFailTheCompileNamingThePass) {
+  passes::SpecularSettings settings;
+  settings.tileRadius = 0.0f;
+  auto run = test::runSpecularChain(
+      context(), test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(1.0f); }), 4, settings);
+  ASSERT_FALSE(run.ok());
+  EXPECT_NE(run.error().message.find("pass 'specular.level0'"), std::string::npos) << run.error().message;
+  EXPECT_NE(run.error().message.find("tileRadius must be finite and above 0"), std::string::npos)
+      << run.error().message;
+}
+
 }  // namespace
 }  // namespace prism
 
 namespace prism {
 namespace {
+
+TEST(SpecularSettings, ProblemNamesEachAbsurdSetting) {
+  EXPECT_EQ(passes::SpecularSettings{}.problem(), "");
+  const auto problemWith = [](auto change) {
+    passes::SpecularSettings settings;
+    change(settings);
+    return settings.problem();
+  };
+  EXPECT_NE(problemWith([](auto& s) { s.samples = 0; }).find("sample counts"), std::string::npos);
+  EXPECT_NE(problemWith([](auto& s) {
+              s.samplesPerLevel = {64, 0};
+            }).find("sample counts"),
+            std::string::npos);
+  EXPECT_NE(problemWith([](auto& s) { s.samples = passes::SpecularSettings::kMaxSamples + 1; }).find("65536"),
+            std::string::npos);
+  EXPECT_NE(problemWith([](auto& s) { s.lodBias = NAN; }).find("lodBias"), std::string::npos);
+  EXPECT_NE(problemWith([](auto& s) { s.tileRoughness = NAN; }).find("tileRoughness"), std::string::npos);
+  EXPECT_NE(problemWith([](auto& s) { s.tileRadius = INFINITY; }).find("tileRadius"), std::string::npos);
+  EXPECT_EQ(problemWith([](auto& s) { s.tileRoughness = 2.0f; }), "");  // > 1: no tile levels, allowed
+}
 
 TEST(SpecularSettings, SamplesDoubleALevelUpTo4xOrFollowTheListGiven) {
   passes::SpecularSettings settings;

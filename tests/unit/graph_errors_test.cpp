@@ -94,15 +94,16 @@ TEST(GraphErrors, SubresourceOutOfRange) {
 
 TEST(GraphErrors, AbsurdRangesDoNotWrapAround) {
   FrameGraph graph;
-  graph.addPass<Handles>("absurd", Queue::Compute,
-                         [&](Builder& b, Handles& h) {
-                           const auto desc = TextureDesc::cube(VK_FORMAT_R8G8B8A8_UNORM, 16, 2);
-                           (void)b.write(b.create("mips", desc), Access::StorageWriteCompute, {0xFFFFFFF0u, 0x20, 0, 6});
-                           h.texture = b.write(b.create("layers", desc), Access::StorageWriteCompute,
-                                               {0, 1, 1, 0xFFFFFFFFu - 1});
-                           b.sideEffect();
-                         },
-                         kNoExecute);
+  graph.addPass<Handles>(
+      "absurd", Queue::Compute,
+      [&](Builder& b, Handles& h) {
+        const auto desc = TextureDesc::cube(VK_FORMAT_R8G8B8A8_UNORM, 16, 2);
+        (void)b.write(b.create("mips", desc), Access::StorageWriteCompute, {0xFFFFFFF0u, 0x20, 0, 6});
+        h.texture =
+            b.write(b.create("layers", desc), Access::StorageWriteCompute, {0, 1, 1, 0xFFFFFFFFu - 1});
+        b.sideEffect();
+      },
+      kNoExecute);
   expectError(graph, {"2 frame graph errors", "resource 'mips'", "resource 'layers'", "out of range"});
 }
 
@@ -159,6 +160,19 @@ TEST(GraphErrors, EveryErrorIsReportedAtOnce) {
       },
       kNoExecute);
   expectError(graph, {"2 frame graph errors", "bad texture description", "invalid handle"});
+}
+
+TEST(GraphErrors, APassRefusesItsSettings) {
+  FrameGraph graph;
+  int line = 0;
+  graph.addPass<Handles>(
+      "capture", Queue::Graphics,
+      [&](Builder& b, Handles&) {
+        line = __LINE__ + 1;
+        b.fail("probe position is not finite");
+      },
+      kNoExecute);  // culled (no outputs), yet its error still fails the compile
+  expectError(graph, {"1 frame graph error", "pass 'capture'", here(line), "probe position is not finite"});
 }
 
 TEST(AccessTable, CoversEveryAccess) {

@@ -300,6 +300,10 @@ void Builder::sideEffect() { graph_.passes[pass_].sideEffect = true; }
 
 void Builder::multiview(uint32_t viewMask) { graph_.passes[pass_].viewMask = viewMask; }
 
+void Builder::fail(std::string_view problem, Location at) {
+  graph_.addError(graph_.passes[pass_].name, "", at, std::string(problem));
+}
+
 FrameGraph::FrameGraph() : state_(std::make_unique<GraphState>()) {}
 FrameGraph::~FrameGraph() = default;
 FrameGraph::FrameGraph(FrameGraph&&) noexcept = default;

@@ -18,6 +18,7 @@ BrdfLut::Textures BrdfLut::add(graph::FrameGraph& graph, graph::Texture lut, gra
   return graph.addPass<Textures>(
       "brdf_lut", graph::Queue::Compute,
       [&](graph::Builder& b, Textures& d) {
+        if (samples == 0) b.fail("samples must be at least 1");
         d.lut = b.write(lut, graph::Access::StorageWriteCompute, graph::Subresource::mip(0));
         d.averageAlbedo =
             b.write(averageAlbedo, graph::Access::StorageWriteCompute, graph::Subresource::mip(0));

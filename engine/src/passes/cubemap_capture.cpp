@@ -2,6 +2,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <cmath>
 #include <string>
 
 #include "try.hpp"
@@ -26,6 +27,18 @@ static_assert(sizeof(CapturePush) == 112);
 
 constexpr uint32_t kAllFaces = 0x3F;
 constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+// Why `settings` cannot be captured; empty when they can.
+std::string settingsProblem(const CaptureSettings& settings) {
+  const glm::vec3& p = settings.probe;
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    return "probe position is not finite";
+  if (!(settings.near > 0.0f) || !(settings.far > settings.near) || !std::isfinite(settings.far)) {
+    return "near " + std::to_string(settings.near) + " and far " + std::to_string(settings.far) +
+           ": expected 0 < near < far, both finite";
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -121,6 +134,7 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const scene::GpuSce
   };
   const graph::TextureDesc depthDesc{graph::TextureType::Array2D, kDepthFormat, size, size, 1, 1, 6};
   const graph::ColorAttachment clear{graph::AttachmentLoad::Clear, {}};
+  const std::string problem = settingsProblem(settings);
 
   if (settings.mode != CaptureMode::PerFace) {
     const bool multiview = settings.mode == CaptureMode::Multiview;
@@ -128,6 +142,7 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const scene::GpuSce
         .addPass<Data>(
             multiview ? "capture.multiview" : "capture.layered", graph::Queue::Graphics,
             [&](graph::Builder& b, Data& d) {
+              if (!problem.empty()) b.fail(problem);
               d.cube = b.colorAttachment(cube, clear, {0, 1, 0, 6});
               d.depth = b.depthAttachment(b.create("capture.depth", depthDesc), {}, {0, 1, 0, 6});
               if (multiview) b.multiview(kAllFaces);
@@ -143,6 +158,7 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const scene::GpuSce
     const Data& data = graph.addPass<Data>(
         "capture.face" + std::to_string(face), graph::Queue::Graphics,
         [&](graph::Builder& b, Data& d) {
+          if (face == 0 && !problem.empty()) b.fail(problem);
           d.cube = b.colorAttachment(cube, clear, graph::Subresource::mipLayer(0, face));
           if (!depth.valid()) depth = b.create("capture.depth", depthDesc);
           d.depth = b.depthAttachment(depth, {}, graph::Subresource::mipLayer(0, face));

@@ -1,6 +1,7 @@
 #include "passes/specular_prefilter.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "math/ggx.hpp"
@@ -48,6 +49,16 @@ uint32_t SpecularSettings::samplesFor(uint32_t mip) const {
   return samplesPerLevel[std::min<size_t>(mip - 1, samplesPerLevel.size() - 1)];
 }
 
+std::string SpecularSettings::problem() const {
+  const auto badCount = [](uint32_t count) { return count == 0 || count > kMaxSamples; };
+  if (badCount(samples) || std::any_of(samplesPerLevel.begin(), samplesPerLevel.end(), badCount))
+    return "sample counts must be from 1 to " + std::to_string(kMaxSamples);
+  if (!std::isfinite(lodBias)) return "lodBias is not finite";
+  if (std::isnan(tileRoughness)) return "tileRoughness is NaN";
+  if (!(tileRadius > 0.0f) || !std::isfinite(tileRadius)) return "tileRadius must be finite and above 0";
+  return {};
+}
+
 graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture environment,
                                       const EnvironmentTiles::Tiles& tiles, graph::Texture chain,
                                       const SpecularSettings& settings) const {
@@ -60,6 +71,7 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
               .addPass<Copy>(
                   "specular.level0", graph::Queue::Compute,
                   [&](graph::Builder& b, Copy& d) {
+                    if (const std::string problem = settings.problem(); !problem.empty()) b.fail(problem);
                     d.environment =
                         b.read(environment, graph::Access::TransferSrc, graph::Subresource::mip(0));
                     d.chain = b.write(chain, graph::Access::TransferDst, graph::Subresource::mip(0));
@@ -118,8 +130,7 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
               .chain;
       continue;
     }
-    const Push push{roughness, std::max(1u, settings.samplesFor(mip)), settings.filtered ? 1u : 0u,
-                    settings.lodBias};
+    const Push push{roughness, settings.samplesFor(mip), settings.filtered ? 1u : 0u, settings.lodBias};
     chain =
         graph
             .addPass<Level>(

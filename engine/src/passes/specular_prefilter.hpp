@@ -6,6 +6,7 @@
 // small bright lights and the mips FIS would need are too coarse to be faithful.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "passes/environment_tiles.hpp"
@@ -33,7 +34,13 @@ struct SpecularSettings {
   // slower; 0.7 keeps the tests' tile levels within 0.1-0.8% of the brute force.
   float tileRadius = 0.7f;
 
+  static constexpr uint32_t kMaxSamples = 65536;  // the most samples a setting may ask for
+
   uint32_t samplesFor(uint32_t mip) const;
+  // Why these settings cannot be used (a count of 0 or above kMaxSamples, a lod bias that
+  // is not finite, a tile radius <= 0...); empty when they can. add() fails the graph
+  // compile with it.
+  std::string problem() const;
 };
 
 class SpecularPrefilter {

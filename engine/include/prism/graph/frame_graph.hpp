@@ -108,6 +108,9 @@ class Builder {
   void sideEffect();
   // Renders with multiview: view i goes to layer i of each attachment (bits of viewMask).
   void multiview(uint32_t viewMask);
+  // The pass cannot be recorded as asked (bad settings, say): compile() fails with this
+  // problem, naming the pass and the line that called fail().
+  void fail(std::string_view problem, Location at = Location::current());
 
  private:
   friend class FrameGraph;
