@@ -94,6 +94,8 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   TextureDesc sourceDesc;
   glm::vec3 probe(0.0f);
   std::optional<CubeRgba32f> faces;
+  const auto imageLayout = settings.source == Source::Equirect ? passes::EnvironmentLayout::Equirect
+                                                               : passes::EnvironmentLayout::SphereMap;
   switch (settings.source) {
     case Source::DefaultScene:
     case Source::GltfScene: {
@@ -110,6 +112,9 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
     case Source::Equirect:
     case Source::SphereMap: {
       PRISM_TRY_ASSIGN(const ImageRgba32f image, loadImage(settings.input));
+      if (const std::string problem = passes::layoutProblem(imageLayout, image.width, image.height);
+          !problem.empty())
+        return Error{settings.input.string() + ": " + problem};
       sourceDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
                                         TextureDesc::fullMipCount(std::max(image.width, image.height)));
       PRISM_TRY_ASSIGN(sourceImage, vk::createRgba16fTexture(state, sourceDesc, {&image, 1}, "bake.source"));
@@ -163,10 +168,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   } else if (sourceImage) {
     graph::Texture source =
         mips.add(graph, graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc)));
-    environment = toCube.add(graph, source,
-                             settings.source == Source::Equirect ? passes::EnvironmentLayout::Equirect
-                                                                 : passes::EnvironmentLayout::SphereMap,
-                             environment);
+    environment = toCube.add(graph, source, imageLayout, environment);
   }
   environment = mips.add(graph, environment);
   // One tile tree for the irradiance cube and the rough specular levels.

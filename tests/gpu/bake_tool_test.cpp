@@ -8,6 +8,7 @@
 #include "gpu_fixture.hpp"
 #include "image/ktx2.hpp"
 #include "image_diff.hpp"
+#include "prism/image.hpp"
 
 namespace prism {
 namespace {
@@ -70,6 +71,14 @@ TEST(BakeTool, BadInputNamesTheFileAndWritesNothing) {
   run = bake("--faces a.png,b.png");
   EXPECT_NE(run.exitCode, 0);
   EXPECT_NE(run.output.find("six comma-separated files"), std::string::npos) << run.output;
+  const fs::path oblong = fs::path(test::testOutputDir()) / "bake_oblong_ball.png";
+  ASSERT_TRUE(writePng(oblong, ImageRgba32f::filled(16, 8, 1, 1, 1, 1)).ok());
+  run = bake("--env " + oblong.string() + " --layout sphere --out " + out.string());
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.output.find(oblong.string() + ": a sphere map must be square, this one is 16x8"),
+            std::string::npos)
+      << run.output;
+  EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << "no partial outputs";
   for (const char* probe : {"nan,0,0", "0,inf,0", "1,2"}) {
     run = bake(std::string("--probe ") + probe + " --out " + out.string());
     EXPECT_NE(run.exitCode, 0) << probe;

@@ -146,6 +146,25 @@ TEST_F(EnvironmentConversion, SphereMapToCubeMatchesTheCpuMapping) {
   EXPECT_LT(test::worstDirectionError(directions, *samples), 2.0f / 32);
 }
 
+TEST_F(EnvironmentConversion, ANonSquareSphereMapFailsTheCompile) {
+  const TextureDesc sourceDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 32, 16);
+  const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 8);
+  auto sourceImage = vk::createRgba16fTexture(state(), sourceDesc, {}, "test.source");
+  auto cubeImage = vk::createRgba16fTexture(state(), cubeDesc, {}, "test.cube");
+  ASSERT_TRUE(sourceImage.ok() && cubeImage.ok());
+  graph::FrameGraph graph;
+  toCube_->add(graph, graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc)),
+               EnvironmentLayout::SphereMap,
+               graph.importTexture("cube", vk::importRested(*cubeImage, cubeDesc)));
+  const Status compiled = graph.compile(*resources_);
+  ASSERT_FALSE(compiled.ok());
+  EXPECT_NE(compiled.error().message.find("pass 'environment_to_cube'"), std::string::npos)
+      << compiled.error().message;
+  EXPECT_NE(compiled.error().message.find("a sphere map must be square, this one is 32x16"),
+            std::string::npos)
+      << compiled.error().message;
+}
+
 TEST_F(EnvironmentConversion, SixFacesUploadAsTheCubeTheSamplerSees) {
   constexpr uint32_t kSize = 16;
   std::array<ImageRgba32f, 6> faces;

@@ -25,6 +25,8 @@ graph::Texture CubeToEnvironment::add(graph::FrameGraph& graph, graph::Texture c
       .addPass<Data>(
           "cube_to_environment", graph::Queue::Compute,
           [&](graph::Builder& b, Data& d) {
+            if (const std::string problem = layoutProblem(layout, desc.width, desc.height); !problem.empty())
+              b.fail(problem);
             d.cube = b.read(cube, graph::Access::SampledCompute);
             d.target = b.write(target, graph::Access::StorageWriteCompute, graph::Subresource::mip(0));
           },

@@ -5,6 +5,11 @@
 
 namespace prism::passes {
 
+std::string layoutProblem(EnvironmentLayout layout, uint32_t width, uint32_t height) {
+  if (layout != EnvironmentLayout::SphereMap || width == height) return {};
+  return "a sphere map must be square, this one is " + std::to_string(width) + "x" + std::to_string(height);
+}
+
 Result<EnvironmentToCube> EnvironmentToCube::create(Context::State& state) {
   EnvironmentToCube pass;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
@@ -22,11 +27,15 @@ graph::Texture EnvironmentToCube::add(graph::FrameGraph& graph, graph::Texture s
     graph::Texture source, cube;
   };
   const uint32_t size = graph.textureDesc(cube).width;
+  const graph::TextureDesc sourceDesc = graph.textureDesc(source);
   const VkSampler sampler = layout == EnvironmentLayout::Equirect ? repeatU_.get() : clamped_.get();
   return graph
       .addPass<Data>(
           "environment_to_cube", graph::Queue::Compute,
           [&](graph::Builder& b, Data& d) {
+            if (const std::string problem = layoutProblem(layout, sourceDesc.width, sourceDesc.height);
+                !problem.empty())
+              b.fail(problem);
             d.source = b.read(source, graph::Access::SampledCompute);
             d.cube = b.write(cube, graph::Access::StorageWriteCompute, graph::Subresource::mip(0));
           },

@@ -3,12 +3,18 @@
 // each cube texel's footprint; the cube (RGBA16F) gets mip 0 of all six faces.
 #pragma once
 
+#include <string>
+
 #include "prism/graph/frame_graph.hpp"
 #include "vk/compute_program.hpp"
 
 namespace prism::passes {
 
 enum class EnvironmentLayout : uint32_t { Equirect = 0, SphereMap = 1 };  // see math/environment_mapping.hpp
+
+// Why an image of `width` x `height` cannot hold `layout` (a sphere map must be square);
+// empty when it can. Equirect takes any size (2:1 keeps texels square).
+std::string layoutProblem(EnvironmentLayout layout, uint32_t width, uint32_t height);
 
 class EnvironmentToCube {
  public:
