@@ -147,5 +147,37 @@ TEST_F(Ktx2, BadFilesAreErrorsNamingThePath) {
   EXPECT_FALSE(fs::exists(dir_ / "wrong.ktx2"));
 }
 
+// Every shorter file is an error, and no corrupted header byte makes the reader crash or
+// read past the file (the asan preset checks the latter).
+TEST_F(Ktx2, EveryTruncationAndHeaderCorruptionIsHandled) {
+  const fs::path whole = dir_ / "whole.ktx2";
+  ASSERT_TRUE(writeKtx2Cube(whole, numberedChain(4, 3)).ok());
+  const Bytes original = readAll(whole);
+  const fs::path damaged = dir_ / "damaged.ktx2";
+  const auto write = [&](const std::vector<uint8_t>& bytes, size_t length) {
+    std::ofstream(damaged, std::ios::binary | std::ios::trunc)
+        .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(length));
+  };
+  for (size_t length = 0; length < original.data.size(); ++length) {
+    write(original.data, length);
+    auto loaded = loadKtx2Cube(damaged);
+    ASSERT_FALSE(loaded.ok()) << "a file cut to " << length << " bytes was accepted";
+    ASSERT_NE(loaded.error().message.find(damaged.string()), std::string::npos) << loaded.error().message;
+  }
+  // The header and level index: identifier, format, sizes, counts, offsets.
+  const size_t headerAndIndex = 80 + 3 * 24;
+  int refused = 0;
+  for (size_t at = 0; at < headerAndIndex; ++at) {
+    for (const uint8_t value : {uint8_t(0x00), uint8_t(0x7F), uint8_t(0xFF)}) {
+      std::vector<uint8_t> bytes = original.data;
+      if (bytes[at] == value) continue;
+      bytes[at] = value;
+      write(bytes, bytes.size());
+      refused += loadKtx2Cube(damaged).ok() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(refused, 100) << "most header corruptions must be refused";
+}
+
 }  // namespace
 }  // namespace prism
