@@ -33,6 +33,7 @@ add_library(prism
   src/image/image_io.cpp
   src/image/ktx2.cpp
   src/image/png_encode.cpp
+  src/image/radiance_hdr.cpp
   src/passes/brdf_lut.cpp
   src/passes/cube_to_environment.cpp
   src/passes/cubemap_capture.cpp

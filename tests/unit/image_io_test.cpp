@@ -201,6 +201,43 @@ TEST_F(ImageIo, TruncatedPngIsAnErrorNamingThePath) {
   EXPECT_NE(loaded.error().message.find(truncated.string()), std::string::npos) << loaded.error().message;
 }
 
+// Cut anywhere (a sample of lengths for each format), a file is an error naming it.
+TEST_F(ImageIo, EveryTruncationIsAnErrorNamingThePath) {
+  std::vector<float> rgb(16 * 16 * 3);
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = float(i % 37) * 0.5f + 0.1f;
+  const fs::path hdr = dir_ / "cut_source.hdr", png = dir_ / "cut_source.png", exr = dir_ / "cut_source.exr",
+                 jpeg = dir_ / "cut_source.jpg";
+  writeWithOiio(hdr, 16, 16, 3, OIIO::TypeDesc::FLOAT, rgb);
+  for (float& v : rgb) v = std::min(v / 20.0f, 1.0f);
+  writeWithOiio(jpeg, 16, 16, 3, OIIO::TypeDesc::UINT8, rgb);
+  ASSERT_TRUE(writePng(png, hdrRamp(16, 16)).ok());
+  ASSERT_TRUE(writeExr(exr, hdrRamp(16, 16)).ok());
+  for (const fs::path& whole : {hdr, png, exr, jpeg}) {
+    ASSERT_TRUE(loadImage(whole).ok()) << whole;
+    const auto size = fs::file_size(whole);
+    const fs::path cut = dir_ / ("cut" + whole.extension().string());
+    for (uintmax_t length = 0; length < size; length += std::max<uintmax_t>(1, size / 150)) {
+      fs::copy_file(whole, cut, fs::copy_options::overwrite_existing);
+      fs::resize_file(cut, length);
+      const auto loaded = loadImage(cut);
+      ASSERT_FALSE(loaded.ok()) << cut << " cut to " << length << " of " << size << " bytes was accepted";
+      EXPECT_NE(loaded.error().message.find(cut.string()), std::string::npos) << loaded.error().message;
+    }
+  }
+}
+
+TEST_F(ImageIo, OtherFormatsAreRefusedNamingWhatIsRead) {
+  const fs::path bmp = dir_ / "sky.bmp";
+  writeWithOiio(bmp, 4, 4, 3, OIIO::TypeDesc::UINT8, std::vector<float>(4 * 4 * 3, 0.5f));
+  const auto loaded = loadImage(bmp);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(
+      loaded.error().message.find(bmp.string() + ": not a readable image (Prism reads OpenEXR, Radiance "
+                                                 "HDR, PNG and JPEG)"),
+      std::string::npos)
+      << loaded.error().message;
+}
+
 TEST_F(ImageIo, TextFileNamedPngIsAnErrorNamingThePath) {
   const fs::path path = dir_ / "notes.png";
   std::ofstream(path) << "this is not a PNG file\n";

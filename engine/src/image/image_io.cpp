@@ -1,5 +1,6 @@
-// Image files as linear float RGBA: OpenEXR through OpenEXR, PNG, JPEG, Radiance HDR,
-// TGA and BMP in through stb_image, PNG out through zlib (png_encode). (Not OpenImageIO:
+// Image files as linear float RGBA: OpenEXR through OpenEXR, Radiance HDR through
+// radiance_hdr, PNG and JPEG in through stb_image, PNG out through zlib (png_encode).
+// (Not OpenImageIO:
 // Debian's build links ~260 libraries whose symbol binding adds ~0.2 s to the start of
 // every process that links it, a host engine's included.)
 #include <stb_image.h>
@@ -14,6 +15,7 @@
 #include "image/atomic_write.hpp"
 #include "image/exr_io.hpp"
 #include "image/png_encode.hpp"
+#include "image/radiance_hdr.hpp"
 #include "prism/image.hpp"
 #include "try.hpp"
 
@@ -45,9 +47,35 @@ Result<std::vector<stbi_uc>> readBytes(const std::filesystem::path& path) {
   return bytes;
 }
 
-// Decodes with stb_image: float for Radiance HDR (linear), 16 or 8 bits otherwise (sRGB
-// colour, linear alpha).
+bool startsWith(const std::vector<stbi_uc>& bytes, std::initializer_list<stbi_uc> prefix) {
+  return bytes.size() >= prefix.size() && std::equal(prefix.begin(), prefix.end(), bytes.begin());
+}
+
+// Why a PNG or JPEG file is cut short, or empty: stb_image decodes what is there and
+// fills the rest, so the end of the file is checked first.
+std::string truncation(const std::vector<stbi_uc>& bytes, bool png) {
+  if (png) {
+    static constexpr stbi_uc kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    const bool ends = bytes.size() >= 8 + sizeof(kIend) &&
+                      std::equal(std::begin(kIend), std::end(kIend), bytes.end() - sizeof(kIend));
+    return ends ? "" : "truncated PNG: it does not end with an IEND chunk";
+  }
+  // The last start of scan (0xFFDA; entropy-coded data escapes 0xFF) needs an end of
+  // image (0xFFD9) after it.
+  const stbi_uc sos[2] = {0xFF, 0xDA}, eoi[2] = {0xFF, 0xD9};
+  const auto scan = std::find_end(bytes.begin(), bytes.end(), std::begin(sos), std::end(sos));
+  if (scan == bytes.end()) return "truncated JPEG: no image data";
+  const bool ends = std::search(scan, bytes.end(), std::begin(eoi), std::end(eoi)) != bytes.end();
+  return ends ? "" : "truncated JPEG: no end-of-image marker after the image data";
+}
+
+// Decodes PNG or JPEG with stb_image: 16 or 8 bits (sRGB colour, linear alpha).
 Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std::vector<stbi_uc>& bytes) {
+  const bool png = startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});
+  if (!png && !startsWith(bytes, {0xFF, 0xD8, 0xFF})) {
+    return fileError(path, "not a readable image (Prism reads OpenEXR, Radiance HDR, PNG and JPEG)");
+  }
+  if (const std::string cut = truncation(bytes, png); !cut.empty()) return fileError(path, cut);
   const int length = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
@@ -56,20 +84,17 @@ Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std:
   if (width <= 0 || height <= 0 || uint32_t(width) > kMaxDimension || uint32_t(height) > kMaxDimension) {
     return fileError(path, "unsupported size " + std::to_string(width) + "x" + std::to_string(height));
   }
-  const bool hdr = stbi_is_hdr_from_memory(bytes.data(), length);
   const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), length);
   void* decoded =
-      hdr ? static_cast<void*>(stbi_loadf_from_memory(bytes.data(), length, &width, &height, &channels, 0))
-      : sixteen
+      sixteen
           ? static_cast<void*>(stbi_load_16_from_memory(bytes.data(), length, &width, &height, &channels, 0))
           : static_cast<void*>(stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 0));
   if (!decoded) return fileError(path, std::string("cannot decode pixels (") + stbi_failure_reason() + ")");
   auto stored = [&](size_t index) -> float {
-    if (hdr) return static_cast<const float*>(decoded)[index];
     if (sixteen) return static_cast<const stbi_us*>(decoded)[index] / 65535.0f;
     return static_cast<const stbi_uc*>(decoded)[index] / 255.0f;
   };
-  auto colour = [&](size_t index) { return hdr ? stored(index) : srgbToLinear(stored(index)); };
+  auto colour = [&](size_t index) { return srgbToLinear(stored(index)); };
   ImageRgba32f image{uint32_t(width), uint32_t(height), std::vector<float>(size_t(width) * height * 4)};
   for (size_t pixel = 0; pixel < size_t(width) * height; ++pixel) {
     const size_t source = pixel * channels;
@@ -115,6 +140,11 @@ Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
     return ImageRgba32f{exr.width, exr.height, std::move(exr.rgba)};
   }
   PRISM_TRY_ASSIGN(const std::vector<stbi_uc> bytes, readBytes(path));
+  if (image::looksLikeRadianceHdr(bytes)) {
+    auto decoded = image::decodeRadianceHdr(bytes, kMaxDimension);
+    if (!decoded) return fileError(path, decoded.error().message);
+    return decoded;
+  }
   return decodeWithStb(path, bytes);
 }
 
