@@ -173,6 +173,40 @@ TEST_F(ImageIo, ReadsRadianceHdrAs8BitMantissaLinear) {
   EXPECT_EQ(loaded->pixels[3], 1.0f);
 }
 
+TEST_F(ImageIo, ReadsRunLengthRadianceHdrAndRefusesCorruptRuns) {
+  const fs::path path = dir_ / "wide.hdr";  // 8 pixels and wider: run-length scanlines
+  std::vector<float> rgb(40 * 3 * 3);
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = i % 7 == 0 ? 5.0f : float(i % 11) * 0.3f + 0.01f;
+  writeWithOiio(path, 40, 3, 3, OIIO::TypeDesc::FLOAT, rgb);
+  const auto loaded = loadImage(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  ASSERT_EQ(loaded->width, 40u);
+  ASSERT_EQ(loaded->height, 3u);
+  for (size_t pixel = 0; pixel < 40 * 3; ++pixel) {
+    const float largest = std::max({rgb[pixel * 3], rgb[pixel * 3 + 1], rgb[pixel * 3 + 2]});
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(loaded->pixels[pixel * 4 + c], rgb[pixel * 3 + c], largest / 128.0f) << pixel;
+    }
+  }
+
+  // One 8-pixel scanline whose red channel starts with a run of 0 and one that runs past
+  // the scanline's end.
+  for (const uint8_t badCount : {uint8_t(0), uint8_t(128 + 9)}) {
+    const fs::path corrupt = dir_ / "corrupt.hdr";
+    std::ofstream file(corrupt, std::ios::binary);
+    file << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 8\n";
+    const uint8_t scanline[] = {2, 2, 0, 8, badCount, 1};
+    file.write(reinterpret_cast<const char*>(scanline), sizeof(scanline));
+    file.close();
+    const auto refused = loadImage(corrupt);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(
+        refused.error().message.find(corrupt.string() + ": corrupt Radiance HDR run in scanline 1 of 1"),
+        std::string::npos)
+        << refused.error().message;
+  }
+}
+
 TEST_F(ImageIo, ReadsSixteenBitGreyAlphaPngAndJpegAsLinear) {
   const fs::path png = dir_ / "grey_alpha.png";
   writeWithOiio(png, 2, 1, 2, OIIO::TypeDesc::UINT16, {0.5f, 0.25f, 1.0f, 1.0f});
