@@ -1,8 +1,7 @@
 // Image files as linear float RGBA: OpenEXR through OpenEXR, Radiance HDR through
 // radiance_hdr, PNG and JPEG in through stb_image, PNG out through zlib (png_encode).
-// (Not OpenImageIO:
-// Debian's build links ~260 libraries whose symbol binding adds ~0.2 s to the start of
-// every process that links it, a host engine's included.)
+// (Not OpenImageIO: Debian's build links ~260 libraries whose symbol binding adds ~0.2 s
+// to the start of every process that links it, a host engine's included.)
 #include <stb_image.h>
 
 #include <algorithm>

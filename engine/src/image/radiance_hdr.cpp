@@ -43,20 +43,24 @@ void rgbeToLinear(const uint8_t* rgbe, float* rgba) {
   rgba[3] = 1.0f;
 }
 
-// One channel of a new-style run-length scanline into every 4th byte of `scanline`.
-bool decodeRunLengthChannel(Reader& in, uint8_t* scanline, uint32_t width, bool& truncated) {
+enum class Decoded { Ok, Truncated, Corrupt };
+
+// One channel of a new-style run-length scanline into every 4th byte of `scanline`:
+// a count byte above 128 repeats the next byte (count - 128) times, else `count` bytes
+// follow as they are.
+Decoded decodeRunLengthChannel(Reader& in, uint8_t* scanline, uint32_t width) {
   uint32_t x = 0;
   while (x < width) {
-    if (in.left() == 0) return !(truncated = true);
+    if (in.left() == 0) return Decoded::Truncated;
     uint32_t count = in.bytes[in.at++];
     const bool run = count > 128;
     if (run) count -= 128;
-    if (count == 0 || count > width - x) return false;  // corrupt: a run of nothing, or past the end
-    if (in.left() < (run ? 1 : count)) return !(truncated = true);
+    if (count == 0 || count > width - x) return Decoded::Corrupt;  // a run of nothing, or past the end
+    if (in.left() < (run ? 1 : count)) return Decoded::Truncated;
     for (uint32_t i = 0; i < count; ++i, ++x) scanline[x * 4] = run ? in.bytes[in.at] : in.bytes[in.at + i];
     in.at += run ? 1 : count;
   }
-  return true;
+  return Decoded::Ok;
 }
 
 }  // namespace
@@ -111,11 +115,9 @@ Result<ImageRgba32f> decodeRadianceHdr(std::span<const uint8_t> bytes, uint32_t 
       }
       in.at += 4;
       for (int channel = 0; channel < 4; ++channel) {
-        bool truncated = false;
-        if (!decodeRunLengthChannel(in, scanline.data() + channel, width, truncated)) {
-          return scanlineError(y,
-                               truncated ? "truncated Radiance HDR: data ends" : "corrupt Radiance HDR run");
-        }
+        const Decoded decoded = decodeRunLengthChannel(in, scanline.data() + channel, width);
+        if (decoded == Decoded::Truncated) return scanlineError(y, "truncated Radiance HDR: data ends");
+        if (decoded == Decoded::Corrupt) return scanlineError(y, "corrupt Radiance HDR run");
       }
     } else {
       if (in.left() < scanline.size()) return scanlineError(y, "truncated Radiance HDR: data ends");

@@ -17,8 +17,9 @@ namespace prism::image {
 // True when `bytes` start like a Radiance HDR file.
 bool looksLikeRadianceHdr(std::span<const uint8_t> bytes);
 
-// Linear RGB (alpha 1). Errors say what is wrong ("scanline 3 of 16 ends early"); the
-// caller adds the path. Sizes above maxDimension are refused as corrupt.
+// Linear RGB (alpha 1). Errors say what is wrong and where ("truncated Radiance HDR:
+// data ends in scanline 3 of 16"); the caller adds the path. Sizes above maxDimension
+// are refused as corrupt.
 Result<ImageRgba32f> decodeRadianceHdr(std::span<const uint8_t> bytes, uint32_t maxDimension);
 
 }  // namespace prism::image
