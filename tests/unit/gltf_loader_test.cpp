@@ -145,8 +145,8 @@ TEST_F(Gltf, LoadsHierarchyCamerasMaterialsTexturesAndExtensions) {
   EXPECT_FLOAT_EQ(scene->images[0].at(0, 0)[0], 1.0f);
 }
 
-TEST_F(Gltf, LoadsGlb) {
-  // GLB: header, JSON chunk, BIN chunk (the buffer without a uri).
+// The quad as GLB: header, JSON chunk, BIN chunk (the buffer without a uri).
+std::vector<uint8_t> quadGlb() {
   std::string json = kQuadJson;
   const std::string uri = R"("uri": "quad.bin", )";
   json.erase(json.find(uri), uri.size());
@@ -165,10 +165,39 @@ TEST_F(Gltf, LoadsGlb) {
   put32(uint32_t(bin.size()));
   put32(0x004E4942);  // "BIN\0"
   glb.insert(glb.end(), bin.begin(), bin.end());
-  writeBinary(dir_ / "scene.glb", glb);
+  return glb;
+}
+
+TEST_F(Gltf, LoadsGlb) {
+  writeBinary(dir_ / "scene.glb", quadGlb());
   const auto scene = loadGltf(dir_ / "scene.glb");
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   EXPECT_EQ(scene->indices.size(), 6u);
+}
+
+// Cut anywhere, a GLB is an error naming it; a corrupted header or chunk length never
+// crashes the loader or reads past the file (the asan preset checks the latter).
+TEST_F(Gltf, EveryTruncatedGlbIsAnErrorAndNoCorruptionCrashes) {
+  const std::vector<uint8_t> glb = quadGlb();
+  const fs::path cut = dir_ / "cut.glb";
+  for (size_t length = 0; length < glb.size(); ++length) {
+    writeBinary(cut, std::vector<uint8_t>(glb.begin(), glb.begin() + std::ptrdiff_t(length)));
+    const auto scene = loadGltf(cut);
+    ASSERT_FALSE(scene.ok()) << "a GLB cut to " << length << " of " << glb.size() << " bytes was accepted";
+    EXPECT_NE(scene.error().message.find(cut.string()), std::string::npos) << scene.error().message;
+  }
+  // Header (magic, version, length) and the JSON chunk's length and type.
+  int refused = 0;
+  for (size_t at = 0; at < 20; ++at) {
+    for (const uint8_t value : {uint8_t(0x00), uint8_t(0x7F), uint8_t(0xFF)}) {
+      std::vector<uint8_t> bytes = glb;
+      if (bytes[at] == value) continue;
+      bytes[at] = value;
+      writeBinary(cut, bytes);
+      refused += loadGltf(cut).ok() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(refused, 30) << "most header corruptions must be refused";
 }
 
 TEST_F(Gltf, BadJsonIsAnError) {
