@@ -17,6 +17,7 @@ add_library(prism
   src/graph/barrier_planner.cpp
   src/graph/compile.cpp
   src/graph/dot_export.cpp
+  src/graph/execute_one_shot.cpp
   src/graph/graph_executor.cpp
   src/graph/graph_resources.cpp
   src/graph/frame_graph.cpp

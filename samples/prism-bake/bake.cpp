@@ -7,6 +7,7 @@
 #include <optional>
 #include <thread>
 
+#include "graph/execute_one_shot.hpp"
 #include "image/cube_faces.hpp"
 #include "passes/brdf_lut.hpp"
 #include "passes/cubemap_capture.hpp"
@@ -199,10 +200,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   PRISM_TRY(graph.compile(resources));
 
   progress("running " + std::to_string(graph.compiled().passes.size()) + " passes");
-  Status executed;
-  PRISM_TRY(vk::submitOneShot(
-      state, "prism-bake", [&](VkCommandBuffer commands) { executed = graph.execute(resources, commands); }));
-  PRISM_TRY(executed);
+  PRISM_TRY(graph::executeOneShot(state, graph, resources, "prism-bake"));
   stopwatch.lap("gpu");
   PRISM_TRY_ASSIGN(const std::vector<graph::PassTiming> passTimes, resources.passTimings());
   for (const graph::PassTiming& timing : passTimes)

@@ -227,10 +227,8 @@ int main(int argc, char** argv) {
   auto options = parse(argc, argv);
   if (!options) return fail(options.error().message);
 
-  prism::HeadlessContextOptions contextOptions;
-  contextOptions.device = options->device;
-  contextOptions.validation = options->validation;
-  auto context = prism::Context::createHeadless(contextOptions);
+  auto context =
+      prism::Context::createHeadless({.validation = options->validation, .device = options->device});
   if (!context) return fail(context.error().message);
   const prism::DeviceInfo& device = context->deviceInfo();
   progress("device " + device.name);

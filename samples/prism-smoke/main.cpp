@@ -68,10 +68,8 @@ int main(int argc, char** argv) {
   const auto options = parse(argc, argv);
   if (!options) return fail(options.error().message + "\n" + kUsage);
 
-  prism::HeadlessContextOptions contextOptions;
-  contextOptions.device = options->device;
-  contextOptions.validation = options->validation;
-  auto context = prism::Context::createHeadless(contextOptions);
+  auto context =
+      prism::Context::createHeadless({.validation = options->validation, .device = options->device});
   if (!context) return fail(context.error().message);
   const prism::DeviceInfo& device = context->deviceInfo();
   std::fprintf(stderr, "prism-smoke: device %s (%s %s)\n", device.name.c_str(), device.driverName.c_str(),

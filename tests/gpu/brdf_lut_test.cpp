@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "gpu_fixture.hpp"
+#include "graph/execute_one_shot.hpp"
 #include "math/ggx.hpp"
 #include "passes/brdf_lut.hpp"
 #include "prism/graph/graph_resources.hpp"
@@ -48,10 +49,7 @@ class BrdfLutTest : public test::GpuTest {
     pass->add(graph, graph.importTexture("lut", imported), graph.importTexture("albedo", importedAlbedo),
               samples);
     EXPECT_TRUE(graph.compile(resources).ok());
-    Status executed;
-    EXPECT_TRUE(vk::submitOneShot(state(), "test.brdf_lut", [&](VkCommandBuffer cmd) {
-                  executed = graph.execute(resources, cmd);
-                }).ok());
+    const Status executed = graph::executeOneShot(state(), graph, resources, "test.brdf_lut");
     EXPECT_TRUE(executed.ok()) << executed.error().message;
 
     Baked baked;

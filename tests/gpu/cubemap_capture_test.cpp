@@ -9,6 +9,7 @@
 
 #include "cube_probe.hpp"
 #include "gpu_fixture.hpp"
+#include "graph/execute_one_shot.hpp"
 #include "image_diff.hpp"
 #include "passes/cubemap_capture.hpp"
 #include "prism/graph/graph_resources.hpp"
@@ -41,10 +42,7 @@ class CubemapCaptureTest : public test::GpuTest {
     capture_->add(graph, scene, settings, graph.importTexture("cube", vk::importRested(*cube, desc)));
     const Status compiled = graph.compile(*resources_);
     EXPECT_TRUE(compiled.ok()) << compiled.error().message;
-    Status executed;
-    EXPECT_TRUE(vk::submitOneShot(state(), "test.capture", [&](VkCommandBuffer cmd) {
-                  executed = graph.execute(*resources_, cmd);
-                }).ok());
+    const Status executed = graph::executeOneShot(state(), graph, *resources_, "test.capture");
     EXPECT_TRUE(executed.ok()) << executed.error().message;
     return std::move(cube).value();
   }

@@ -8,6 +8,7 @@
 
 #include "cube_probe.hpp"
 #include "gpu_fixture.hpp"
+#include "graph/execute_one_shot.hpp"
 #include "image/cube_faces.hpp"
 #include "math/cube_map.hpp"
 #include "math/environment_mapping.hpp"
@@ -64,10 +65,7 @@ class EnvironmentConversion : public test::GpuTest {
   void run(graph::FrameGraph& graph) {
     const Status compiled = graph.compile(*resources_);
     ASSERT_TRUE(compiled.ok()) << compiled.error().message;
-    Status executed;
-    ASSERT_TRUE(vk::submitOneShot(state(), "test.environment", [&](VkCommandBuffer cmd) {
-                  executed = graph.execute(*resources_, cmd);
-                }).ok());
+    const Status executed = graph::executeOneShot(state(), graph, *resources_, "test.environment");
     ASSERT_TRUE(executed.ok()) << executed.error().message;
   }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gpu_fixture.hpp"
+#include "graph/execute_one_shot.hpp"
 #include "passes/fill_pattern.hpp"
 #include "prism/graph/frame_graph.hpp"
 #include "prism/graph/graph_resources.hpp"
@@ -357,10 +358,7 @@ TEST_F(GraphExecution, PersistentTextureKeepsItsContentAcrossFrames) {
   };
   auto run = [&](FrameGraph& graph) {
     ASSERT_TRUE(graph.compile(*resources_).ok());
-    Status executed;
-    ASSERT_TRUE(vk::submitOneShot(state(), "test.frame", [&](VkCommandBuffer cmd) {
-                  executed = graph.execute(*resources_, cmd);
-                }).ok());
+    const Status executed = executeOneShot(state(), graph, *resources_, "test.frame");
     ASSERT_TRUE(executed.ok()) << executed.error().message;
   };
 

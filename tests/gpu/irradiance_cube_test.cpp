@@ -5,6 +5,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include "gpu_fixture.hpp"
+#include "graph/execute_one_shot.hpp"
 #include "math/cube_map.hpp"
 #include "math/sh9.hpp"
 #include "passes/irradiance_cube.hpp"
@@ -41,10 +42,7 @@ class IrradianceCubeTest : public test::GpuTest {
                   graph.importTexture("irradiance", vk::importRested(*outputImage, outputDesc)));
     const Status compiled = graph.compile(resources);
     ASSERT_TRUE(compiled.ok()) << compiled.error().message;
-    Status executed;
-    ASSERT_TRUE(vk::submitOneShot(state(), "test.irradiance", [&](VkCommandBuffer cmd) {
-                  executed = graph.execute(resources, cmd);
-                }).ok());
+    const Status executed = graph::executeOneShot(state(), graph, resources, "test.irradiance");
     ASSERT_TRUE(executed.ok()) << executed.error().message;
 
     double worst = 0.0;

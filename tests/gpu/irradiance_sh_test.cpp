@@ -6,6 +6,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include "gpu_fixture.hpp"
+#include "graph/execute_one_shot.hpp"
 #include "math/sh9.hpp"
 #include "passes/irradiance_sh.hpp"
 #include "prism/graph/graph_resources.hpp"
@@ -39,10 +40,7 @@ class IrradianceShTest : public test::GpuTest {
               graph.importBuffer("sh", host));
     const Status compiled = graph.compile(resources);
     EXPECT_TRUE(compiled.ok()) << compiled.error().message;
-    Status executed;
-    EXPECT_TRUE(vk::submitOneShot(state(), "test.sh9", [&](VkCommandBuffer cmd) {
-                  executed = graph.execute(resources, cmd);
-                }).ok());
+    const Status executed = graph::executeOneShot(state(), graph, resources, "test.sh9");
     EXPECT_TRUE(executed.ok()) << executed.error().message;
     float raw[36];
     std::memcpy(raw, readback->mapped(), sizeof(raw));

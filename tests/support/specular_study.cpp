@@ -6,6 +6,7 @@
 #include <random>
 #include <thread>
 
+#include "graph/execute_one_shot.hpp"
 #include "math/cube_map.hpp"
 #include "math/ggx.hpp"
 #include "passes/mipgen.hpp"
@@ -19,32 +20,34 @@ namespace prism::test {
 
 using graph::TextureDesc;
 
-CubeRgba32f skyWithSun(uint32_t size) {
+namespace {
+
+// A sky brightening towards +Y, plus `sunlight(cos(d, sun))` in a warm tint.
+template <typename Sunlight>
+CubeRgba32f skyWith(uint32_t size, Sunlight sunlight) {
   const glm::vec3 sun = glm::normalize(glm::vec3(-0.4f, 0.7f, 0.5f));
   return cubeFromDirections(
       size,
       [&](const glm::vec3& d) {
         const float up = std::max(0.0f, d.y);
-        const float toSun = glm::dot(d, sun);
-        const float glow = std::pow(std::max(0.0f, toSun), 64.0f) * 50.0f;
-        const float disc = toSun > std::cos(0.1f) ? 100.0f : 0.0f;
-        const float sunlight = glow + disc;
-        return glm::vec3(0.2f + 1.5f * up + sunlight, 0.3f + up + 0.9f * sunlight,
-                         0.5f + 0.8f * up + 0.7f * sunlight);
+        const float s = sunlight(glm::dot(d, sun));
+        return glm::vec3(0.2f + 1.5f * up + s, 0.3f + up + 0.9f * s, 0.5f + 0.8f * up + 0.7f * s);
       },
       Precision::Half);
 }
 
+}  // namespace
+
+CubeRgba32f skyWithSun(uint32_t size) {
+  return skyWith(size, [](float toSun) {
+    const float glow = std::pow(std::max(0.0f, toSun), 64.0f) * 50.0f;
+    const float disc = toSun > std::cos(0.1f) ? 100.0f : 0.0f;
+    return glow + disc;
+  });
+}
+
 CubeRgba32f skyWithTinySun(uint32_t size) {
-  const glm::vec3 sun = glm::normalize(glm::vec3(-0.4f, 0.7f, 0.5f));
-  return cubeFromDirections(
-      size,
-      [&](const glm::vec3& d) {
-        const float up = std::max(0.0f, d.y);
-        const float inSun = glm::dot(d, sun) > std::cos(0.05f) ? 2000.0f : 0.0f;
-        return glm::vec3(0.2f + 1.5f * up + inSun, 0.3f + up + 0.9f * inSun, 0.5f + 0.8f * up + 0.7f * inSun);
-      },
-      Precision::Half);
+  return skyWith(size, [](float toSun) { return toSun > std::cos(0.05f) ? 2000.0f : 0.0f; });
 }
 
 CubeRgba32f highFrequencyChecker(uint32_t size) {
@@ -101,10 +104,7 @@ Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source
   specular.add(graph, env, tileTree.add(graph, env, "study"),
                graph.importTexture("specular", vk::importRested(run.chain, chainDesc)), settings);
   PRISM_TRY(graph.compile(resources));
-  Status executed;
-  PRISM_TRY(vk::submitOneShot(state, "study.specular",
-                              [&](VkCommandBuffer cmd) { executed = graph.execute(resources, cmd); }));
-  PRISM_TRY(executed);
+  PRISM_TRY(graph::executeOneShot(state, graph, resources, "study.specular"));
   PRISM_TRY_ASSIGN(const std::vector<graph::PassTiming> timings, resources.passTimings());
   run.levelGpuMs.assign(levels, 0.0);
   for (const graph::PassTiming& timing : timings) {
