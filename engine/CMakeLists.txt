@@ -22,6 +22,7 @@ add_library(prism
   src/graph/graph_resources.cpp
   src/graph/frame_graph.cpp
   src/graph/memory_placement.cpp
+  src/ibl/probe_passes.cpp
   src/image/atomic_write.cpp
   src/image/cube_faces.cpp
   src/image/exr_cube.cpp
@@ -29,8 +30,11 @@ add_library(prism
   src/math/capture_camera.cpp
   src/math/cube_map.cpp
   src/math/ggx.cpp
+  src/math/optics.cpp
   src/math/sh9.cpp
   src/math/environment_mapping.cpp
+  src/math/tonemap.cpp
+  src/math/view_camera.cpp
   src/image/image_io.cpp
   src/image/ktx2.cpp
   src/image/png_encode.cpp
@@ -42,11 +46,14 @@ add_library(prism
   src/passes/environment_tiles.cpp
   src/passes/environment_to_cube.cpp
   src/passes/fill_pattern.cpp
+  src/passes/forward.cpp
   src/passes/irradiance_cube.cpp
   src/passes/irradiance_sh.cpp
   src/passes/linear_sampler.cpp
   src/passes/mipgen.cpp
+  src/passes/skybox.cpp
   src/passes/specular_prefilter.cpp
+  src/passes/tonemap.cpp
   src/scene/default_scene.cpp
   src/scene/gltf_loader.cpp
   src/scene/gpu_scene.cpp

@@ -16,14 +16,19 @@ prism_add_shaders(
     environment_tiles.comp
     environment_to_cube.comp
     fill_pattern.comp
+    forward.frag
+    forward.vert
     fullscreen.vert
     irradiance_cube.comp
     sh9_project.comp
     sh9_reduce.comp
+    skybox.frag
+    skybox.vert
     specular_prefilter.comp
     specular_tiles.comp
     test_downsample.comp
     test_gradient.comp
     test_show_mip.frag
+    tonemap.frag
     triangle.vert
     triangle.frag)

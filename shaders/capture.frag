@@ -4,15 +4,8 @@
 // environment only needs plausible radiance.
 #extension GL_GOOGLE_include_directive : require
 #include "capture_push.glsl"
+#include "material.glsl"
 
-struct Material {
-  vec4 baseColor;
-  vec4 emissive;       // rgb already x emissive strength
-  vec4 params;         // metallic, roughness, checker (0/1), unused
-  vec4 baseTransform;  // KHR_texture_transform: offset.xy, scale.xy
-  vec4 emissiveTransform;
-  vec4 rotations;      // base colour rotation, emissive rotation
-};
 layout(set = 0, binding = 0, std430) readonly buffer Materials {
   Material materials[];
 };
@@ -24,14 +17,9 @@ layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec2 texCoord;
 layout(location = 0) out vec4 color;
 
-vec2 transformed(vec2 uv, vec4 offsetScale, float rotation) {
-  const float c = cos(rotation), s = sin(rotation);
-  return mat2(c, -s, s, c) * (uv * offsetScale.zw) + offsetScale.xy;
-}
-
 void main() {
   const Material m = materials[push.material];
-  vec3 base = m.baseColor.rgb * texture(baseColorTexture, transformed(texCoord, m.baseTransform, m.rotations.x)).rgb;
+  vec3 base = m.baseColor.rgb * texture(baseColorTexture, transformedUv(texCoord, m.baseTransform, m.rotations.x)).rgb;
   if (m.params.z > 0.5) {
     const ivec2 cell = ivec2(floor(worldPosition.xz * 2.0));
     base *= ((cell.x + cell.y) & 1) == 0 ? 1.0 : 0.3;
@@ -39,6 +27,6 @@ void main() {
   const vec3 n = normalize(worldNormal);
   const vec3 toLight = normalize(vec3(0.0, 2.9, 0.0) - worldPosition);
   const float diffuse = abs(dot(n, toLight));  // two-sided: capture does not cull
-  const vec3 emissive = m.emissive.rgb * texture(emissiveTexture, transformed(texCoord, m.emissiveTransform, m.rotations.y)).rgb;
+  const vec3 emissive = m.emissive.rgb * texture(emissiveTexture, transformedUv(texCoord, m.emissiveTransform, m.rotations.y)).rgb;
   color = vec4(base * (0.25 + 0.9 * diffuse) + emissive, 1.0);
 }

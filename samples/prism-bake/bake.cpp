@@ -5,18 +5,12 @@
 #include <chrono>
 #include <cstring>
 #include <optional>
-#include <thread>
 
 #include "graph/execute_one_shot.hpp"
 #include "image/cube_faces.hpp"
-#include "passes/brdf_lut.hpp"
+#include "ibl/probe_passes.hpp"
 #include "passes/cubemap_capture.hpp"
-#include "passes/environment_tiles.hpp"
 #include "passes/environment_to_cube.hpp"
-#include "passes/irradiance_cube.hpp"
-#include "passes/irradiance_sh.hpp"
-#include "passes/mipgen.hpp"
-#include "passes/specular_prefilter.hpp"
 #include "prism/graph/graph_resources.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/gltf_loader.hpp"
@@ -61,31 +55,11 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   Stopwatch stopwatch(results.timings);
 
   progress("creating pipelines");
-  // On two threads: a CPU device compiles every shader to machine code here. (Pipeline
-  // creation is thread-safe in Vulkan; these passes allocate no memory.)
-  std::optional<Result<passes::IrradianceCube>> irradianceCreated;
-  std::optional<Result<passes::IrradianceSh>> shCreated;
-  std::optional<Result<passes::BrdfLut>> lutCreated;
-  std::optional<Result<passes::EnvironmentTiles>> tilesCreated;
-  std::thread second([&] {
-    irradianceCreated = passes::IrradianceCube::create(state);
-    tilesCreated = passes::EnvironmentTiles::create(state);
-    shCreated = passes::IrradianceSh::create(state);
-    lutCreated = passes::BrdfLut::create(state);
-  });
-  auto mipsCreated = passes::MipChain::create(state);
-  auto toCubeCreated = passes::EnvironmentToCube::create(state);
   auto captureCreated = passes::CubemapCapture::create(state);
-  auto specularCreated = passes::SpecularPrefilter::create(state);
-  second.join();
-  PRISM_TRY_ASSIGN(const passes::MipChain mips, std::move(mipsCreated));
-  PRISM_TRY_ASSIGN(const passes::EnvironmentToCube toCube, std::move(toCubeCreated));
+  PRISM_TRY_ASSIGN(const ibl::ProbePasses probePasses, ibl::ProbePasses::create(state));
+  PRISM_TRY_ASSIGN(const passes::MipChain mips, passes::MipChain::create(state));
+  PRISM_TRY_ASSIGN(const passes::EnvironmentToCube toCube, passes::EnvironmentToCube::create(state));
   PRISM_TRY_ASSIGN(const passes::CubemapCapture capture, std::move(captureCreated));
-  PRISM_TRY_ASSIGN(const passes::SpecularPrefilter specular, std::move(specularCreated));
-  PRISM_TRY_ASSIGN(const passes::IrradianceCube irradiance, std::move(*irradianceCreated));
-  PRISM_TRY_ASSIGN(const passes::IrradianceSh sh, std::move(*shCreated));
-  PRISM_TRY_ASSIGN(const passes::BrdfLut lut, std::move(*lutCreated));
-  PRISM_TRY_ASSIGN(const passes::EnvironmentTiles tileTree, std::move(*tilesCreated));
   stopwatch.lap("pipelines");
 
   progress("loading the source");
@@ -171,21 +145,16 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
         mips.add(graph, graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc)));
     environment = toCube.add(graph, source, imageLayout, environment);
   }
-  environment = mips.add(graph, environment);
-  // One tile tree for the irradiance cube and the rough specular levels.
-  const passes::EnvironmentTiles::Tiles tiles = tileTree.add(graph, environment, "environment");
-  specular.add(graph, environment, tiles,
-               graph.importTexture("specular", vk::importRested(specularImage, cubeDesc)),
-               passes::SpecularSettings{settings.samples});
-  irradiance.add(graph, environment, tiles,
-                 graph.importTexture("irradiance", vk::importRested(irradianceImage, irradianceDesc)));
+  ibl::ProbeTargets targets;
+  targets.specular = graph.importTexture("specular", vk::importRested(specularImage, cubeDesc));
+  targets.irradiance = graph.importTexture("irradiance", vk::importRested(irradianceImage, irradianceDesc));
   graph::ImportedBuffer shHost;
   shHost.buffer = shBuffer.get();
   shHost.desc = {passes::IrradianceSh::kCoefficientBytes};
   shHost.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   shHost.hasExit = true;
   shHost.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-  sh.add(graph, environment, graph.importBuffer("sh9", shHost));
+  targets.sh = graph.importBuffer("sh9", shHost);
   graph::ImportedTexture lutHost;
   lutHost.image = lutImage.get();
   lutHost.desc = TextureDesc::image2D(lutDesc.format, settings.lutSize, settings.lutSize);
@@ -195,8 +164,13 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   graph::ImportedTexture albedoHost = lutHost;
   albedoHost.image = albedoImage.get();
   albedoHost.desc = TextureDesc::image2D(albedoDesc.format, settings.lutSize, 1);
-  lut.add(graph, graph.importTexture("brdf_lut", lutHost),
-          graph.importTexture("brdf_lut.average_albedo", albedoHost));
+  targets.brdfLut = graph.importTexture("brdf_lut", lutHost);
+  targets.averageAlbedo = graph.importTexture("brdf_lut.average_albedo", albedoHost);
+  ibl::ProbeSettings probeSettings;
+  probeSettings.specular.samples = settings.samples;
+  probeSettings.irradianceSize = settings.irradianceSize;
+  probeSettings.lutSize = settings.lutSize;
+  probePasses.add(graph, environment, probeSettings, targets);
   PRISM_TRY(graph.compile(resources));
 
   progress("running " + std::to_string(graph.compiled().passes.size()) + " passes");

@@ -198,22 +198,26 @@ using detail::AttachmentKind;
 using detail::GraphState;
 using detail::ResourceRecord;
 
-Texture Builder::create(std::string_view name, const TextureDesc& desc, Location at) {
+namespace detail {
+
+Texture createTexture(GraphState& graph, std::string_view owner, std::string_view name, const TextureDesc& desc,
+                      const std::source_location& at) {
   std::string why;
-  if (!detail::validTextureDesc(desc, why)) {
-    graph_.addError(graph_.passes[pass_].name, name, at, "bad texture description: " + why);
+  if (!validTextureDesc(desc, why)) {
+    graph.addError(owner, name, at, "bad texture description: " + why);
     return {};
   }
   ResourceRecord record;
   record.name = name;
   record.textureDesc = desc;
   record.declaredAt = at;
-  return {graph_.resources[graph_.addResource(std::move(record))].latestNode};
+  return {graph.resources[graph.addResource(std::move(record))].latestNode};
 }
 
-Buffer Builder::create(std::string_view name, const BufferDesc& desc, Location at) {
+Buffer createBuffer(GraphState& graph, std::string_view owner, std::string_view name, const BufferDesc& desc,
+                    const std::source_location& at) {
   if (desc.size == 0) {
-    graph_.addError(graph_.passes[pass_].name, name, at, "bad buffer description: size is 0");
+    graph.addError(owner, name, at, "bad buffer description: size is 0");
     return {};
   }
   ResourceRecord record;
@@ -221,7 +225,25 @@ Buffer Builder::create(std::string_view name, const BufferDesc& desc, Location a
   record.texture = false;
   record.bufferDesc = desc;
   record.declaredAt = at;
-  return {graph_.resources[graph_.addResource(std::move(record))].latestNode};
+  return {graph.resources[graph.addResource(std::move(record))].latestNode};
+}
+
+}  // namespace detail
+
+Texture Builder::create(std::string_view name, const TextureDesc& desc, Location at) {
+  return detail::createTexture(graph_, graph_.passes[pass_].name, name, desc, at);
+}
+
+Buffer Builder::create(std::string_view name, const BufferDesc& desc, Location at) {
+  return detail::createBuffer(graph_, graph_.passes[pass_].name, name, desc, at);
+}
+
+Texture FrameGraph::create(std::string_view name, const TextureDesc& desc, std::source_location at) {
+  return detail::createTexture(*state_, "", name, desc, at);
+}
+
+Buffer FrameGraph::create(std::string_view name, const BufferDesc& desc, std::source_location at) {
+  return detail::createBuffer(*state_, "", name, desc, at);
 }
 
 Texture Builder::persistent(std::string_view name, const TextureDesc& desc, Location at) {

@@ -1,5 +1,9 @@
 #include "scene/gpu_scene.hpp"
 
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "try.hpp"
@@ -24,6 +28,32 @@ VkFilter filter(Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK
 
 glm::vec4 offsetScale(const TextureRef& ref) { return {ref.offset, ref.scale}; }
 
+GpuMaterial gpuMaterial(const Material& m) {
+  const ClassicTerms& c = m.classic;
+  return {m.baseColor,
+          glm::vec4(m.emissive, m.occlusionStrength),
+          glm::vec4(m.metallic, m.roughness, m.checker ? 1.0f : 0.0f, float(m.model)),
+          offsetScale(m.baseColorTexture),
+          offsetScale(m.emissiveTexture),
+          offsetScale(m.metallicRoughnessTexture),
+          offsetScale(m.occlusionTexture),
+          glm::vec4(m.baseColorTexture.rotation, m.emissiveTexture.rotation, m.metallicRoughnessTexture.rotation,
+                    m.occlusionTexture.rotation),
+          glm::vec4(m.transmission, m.ior, m.thickness, m.dispersion),
+          glm::vec4(m.attenuationColor, m.attenuationDistance),
+          glm::vec4(c.ambient, c.diffuse, c.specular, c.shininess),
+          glm::vec4(c.reflection, c.transmission, c.whiteMix, m.doubleSided ? 1.0f : 0.0f)};
+}
+
+// KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
+// cosine of the angle to the axis.
+GpuLight gpuLight(const Light& light) {
+  const float cosOuter = std::cos(light.outerConeAngle);
+  const float scale = 1.0f / std::max(1e-4f, std::cos(light.innerConeAngle) - cosOuter);
+  return {glm::vec4(light.position, float(light.type)), glm::vec4(glm::normalize(light.direction), light.range),
+          glm::vec4(light.color * light.intensity, 0.0f), glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f)};
+}
+
 template <typename T>
 Result<vk::Buffer> uploadPool(Context::State& state, const std::vector<T>& items, VkBufferUsageFlags usage,
                               std::string_view name) {
@@ -44,14 +74,14 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
                    uploadPool(state, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "scene.indices"));
 
   std::vector<GpuMaterial> materials;
-  for (const Material& m : scene.materials) {
-    materials.push_back({m.baseColor, glm::vec4(m.emissive, 1.0f),
-                         glm::vec4(m.metallic, m.roughness, m.checker ? 1.0f : 0.0f, 0.0f),
-                         offsetScale(m.baseColorTexture), offsetScale(m.emissiveTexture),
-                         glm::vec4(m.baseColorTexture.rotation, m.emissiveTexture.rotation, 0.0f, 0.0f)});
-  }
+  for (const Material& m : scene.materials) materials.push_back(gpuMaterial(m));
   PRISM_TRY_ASSIGN(gpu.materials_,
                    uploadPool(state, materials, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.materials"));
+  std::vector<GpuLight> lights;
+  for (const Light& light : scene.lights) lights.push_back(gpuLight(light));
+  gpu.lightCount_ = uint32_t(lights.size());
+  if (lights.empty()) lights.push_back({});
+  PRISM_TRY_ASSIGN(gpu.lights_, uploadPool(state, lights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.lights"));
 
   // Images: sRGB-encoded ones (used as colour) are decoded to linear at upload.
   std::vector<bool> srgb(scene.images.size(), false);
@@ -105,7 +135,10 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     MaterialTextures bound{};
     bind(m.baseColorTexture, bound.baseColor, bound.baseColorSampler);
     bind(m.emissiveTexture, bound.emissive, bound.emissiveSampler);
+    bind(m.metallicRoughnessTexture, bound.metallicRoughness, bound.metallicRoughnessSampler);
+    bind(m.occlusionTexture, bound.occlusion, bound.occlusionSampler);
     gpu.materialTextures_.push_back(bound);
+    gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided});
   }
 
   for (const Instance& instance : scene.instances) {
@@ -113,6 +146,12 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
       gpu.draws_.push_back({instance.world, primitive.firstIndex, primitive.indexCount, primitive.material});
     }
   }
+  std::vector<GpuDrawTransform> transforms;
+  for (const Draw& draw : gpu.draws_) {
+    transforms.push_back({draw.world, glm::mat4(glm::transpose(glm::inverse(glm::mat3(draw.world))))});
+  }
+  PRISM_TRY_ASSIGN(gpu.drawTransforms_, uploadPool(state, transforms, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                   "scene.draw_transforms"));
   return gpu;
 }
 

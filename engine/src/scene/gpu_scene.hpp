@@ -1,5 +1,6 @@
 // A Scene on the device: vertex/index pools, a material buffer, textures and samplers,
-// and the draw list (one entry per primitive instance). Uploaded once, headless.
+// the draw list (one entry per primitive instance, also as a buffer of world and normal
+// matrices) and the punctual lights. Uploaded once, headless.
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -12,16 +13,22 @@
 
 namespace prism::scene {
 
-// The std430 layout of shaders/capture.frag's Material.
+// The std430 layout of shaders/common/material.glsl's Material.
 struct GpuMaterial {
   glm::vec4 baseColor;
-  glm::vec4 emissive;
-  glm::vec4 params;  // metallic, roughness, checker, 0
+  glm::vec4 emissive;  // w: occlusion strength
+  glm::vec4 params;    // metallic, roughness, checker, shading model
   glm::vec4 baseTransform;
   glm::vec4 emissiveTransform;
+  glm::vec4 metalRoughTransform;
+  glm::vec4 occlusionTransform;
   glm::vec4 rotations;
+  glm::vec4 transmission;  // transmission, ior, thickness, dispersion
+  glm::vec4 attenuation;   // colour, distance
+  glm::vec4 classic0;      // ambient, diffuse, specular, shininess
+  glm::vec4 classic1;      // reflection, transmission, white mix, double-sided
 };
-static_assert(sizeof(GpuMaterial) == 96);
+static_assert(sizeof(GpuMaterial) == 192);
 
 struct Draw {
   glm::mat4 world;
@@ -30,12 +37,37 @@ struct Draw {
   uint32_t material;
 };
 
+// The std430 layout of shaders/forward.vert's DrawTransform: one per Draw.
+struct GpuDrawTransform {
+  glm::mat4 world;
+  glm::mat4 normal;  // inverse transpose of world's 3x3, in a mat4 for alignment
+};
+
+// The std430 layout of shaders/common/lights.glsl's Light.
+struct GpuLight {
+  glm::vec4 positionType;    // xyz position, w type (0 directional, 1 point, 2 spot)
+  glm::vec4 directionRange;  // xyz where it shines, w range (0: unlimited)
+  glm::vec4 color;           // rgb colour x intensity
+  glm::vec4 cone;            // spot: angle scale and offset (KHR_lights_punctual), 0, 0
+};
+
 // What a material's textures bind to (a white texel where it has none).
 struct MaterialTextures {
   VkImageView baseColor;
   VkSampler baseColorSampler;
   VkImageView emissive;
   VkSampler emissiveSampler;
+  VkImageView metallicRoughness;
+  VkSampler metallicRoughnessSampler;
+  VkImageView occlusion;
+  VkSampler occlusionSampler;
+};
+
+// What draw recording needs to know of a material on the CPU (pipeline and cull mode).
+struct MaterialInfo {
+  ShadingModel model = ShadingModel::MetalRough;
+  bool transmissive = false;
+  bool doubleSided = false;
 };
 
 class GpuScene {
@@ -45,16 +77,23 @@ class GpuScene {
   VkBuffer vertexBuffer() const { return vertices_.get(); }
   VkBuffer indexBuffer() const { return indices_.get(); }
   VkBuffer materialBuffer() const { return materials_.get(); }
+  VkBuffer drawTransformBuffer() const { return drawTransforms_.get(); }
+  // Always at least one element; lightCount() says how many are real.
+  VkBuffer lightBuffer() const { return lights_.get(); }
+  uint32_t lightCount() const { return lightCount_; }
   const std::vector<Draw>& draws() const { return draws_; }
   const MaterialTextures& textures(uint32_t material) const { return materialTextures_[material]; }
+  const MaterialInfo& info(uint32_t material) const { return materialInfo_[material]; }
 
  private:
-  vk::Buffer vertices_, indices_, materials_;
+  vk::Buffer vertices_, indices_, materials_, drawTransforms_, lights_;
+  uint32_t lightCount_ = 0;
   std::vector<vk::Image> images_;
   std::vector<vk::ImageView> views_;
   std::vector<vk::Sampler> samplers_;  // one per scene texture, then the default
   std::vector<Draw> draws_;
   std::vector<MaterialTextures> materialTextures_;
+  std::vector<MaterialInfo> materialInfo_;
 };
 
 }  // namespace prism::scene

@@ -1,5 +1,6 @@
 // A scene as Prism renders it: one vertex/index pool, meshes of primitives, instances
-// with world matrices, glTF-style metal/rough materials, textures, cameras and a probe.
+// with world matrices, glTF-style metal/rough materials, textures, cameras, punctual
+// lights and a probe.
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -29,8 +30,26 @@ struct TextureRef {
   float rotation = 0.0f;
 };
 
+enum class ShadingModel : uint8_t {
+  MetalRough,  // glTF core PBR (with transmission, volume, IOR and dispersion)
+  Classic,     // the textbook local model: ambient + Phong diffuse/specular + reflected + transmitted
+};
+
+// The classic model's coefficients: I = ambient kA base E/pi + sum over lights of
+// (kD base max(N.L, 0) + kS max(R.L, 0)^shininess) + kR env(reflect) + kT env(refract).
+struct ClassicTerms {
+  float ambient = 0.1f;
+  float diffuse = 0.6f;
+  float specular = 0.3f;
+  float shininess = 32.0f;
+  float reflection = 0.0f;
+  float transmission = 0.0f;
+  float whiteMix = 0.0f;  // the refracted colour mixed this much with white
+};
+
 struct Material {
   std::string name;
+  ShadingModel model = ShadingModel::MetalRough;
   glm::vec4 baseColor{1.0f};
   float metallic = 1.0f;
   float roughness = 1.0f;
@@ -38,6 +57,15 @@ struct Material {
   float normalScale = 1.0f;
   float occlusionStrength = 1.0f;
   bool checker = false;  // procedural checker (world xz), for the default scene's floor
+  bool doubleSided = false;
+  // KHR_materials_ior, _transmission, _volume and _dispersion.
+  float ior = 1.5f;
+  float transmission = 0.0f;
+  float thickness = 0.0f;  // 0: thin-walled; else the object is solid, modelled as a sphere this wide
+  glm::vec3 attenuationColor{1.0f};
+  float attenuationDistance = 0.0f;  // 0: no absorption (glTF's +infinity)
+  float dispersion = 0.0f;           // 20 / Abbe number
+  ClassicTerms classic;
   TextureRef baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
 };
 
@@ -76,6 +104,22 @@ struct Camera {
   float zfar = 100.0f;
 };
 
+// KHR_lights_punctual, in world space. Intensity: candela for point and spot lights, lux
+// for directional ones.
+enum class LightType : uint8_t { Directional, Point, Spot };
+
+struct Light {
+  std::string name;
+  LightType type = LightType::Point;
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;
+  glm::vec3 position{0.0f};
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};  // where the light shines (directional, spot)
+  float range = 0.0f;                      // 0: unlimited
+  float innerConeAngle = 0.0f;
+  float outerConeAngle = 0.7853982f;
+};
+
 struct Scene {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;  // absolute into vertices
@@ -85,6 +129,7 @@ struct Scene {
   std::vector<ImageRgba32f> images;  // as stored: sRGB-encoded colour is decoded at upload
   std::vector<Texture> textures;
   std::vector<Camera> cameras;
+  std::vector<Light> lights;
   glm::vec3 probe{0.0f};
 };
 

@@ -88,6 +88,7 @@ namespace prism::vk {
   X(vkCmdWriteTimestamp2)                \
   X(vkCmdPipelineBarrier2)               \
   X(vkCmdCopyBuffer)                     \
+  X(vkCmdUpdateBuffer)                   \
   X(vkCmdCopyBufferToImage)              \
   X(vkCmdCopyImage)                      \
   X(vkCmdCopyImageToBuffer)              \
@@ -103,6 +104,7 @@ namespace prism::vk {
   X(vkCmdBeginRendering)                 \
   X(vkCmdEndRendering)                   \
   X(vkCmdSetViewport)                    \
+  X(vkCmdSetCullMode)                    \
   X(vkCmdSetScissor)                     \
   X(vkCmdDraw)                           \
   X(vkCmdDrawIndexed)                    \

@@ -27,7 +27,8 @@ Result<PipelineLayout> createPipelineLayout(Context::State& state,
 Result<Pipeline> createComputePipeline(Context::State& state, VkPipelineLayout layout,
                                        std::string_view shaderName, std::string_view name);
 
-// A pipeline for dynamic rendering: viewport and scissor are dynamic state.
+// A pipeline for dynamic rendering: viewport and scissor are dynamic state (and the cull
+// mode, when dynamicCullMode).
 struct GraphicsPipelineDesc {
   std::string_view vertexShader;
   std::string_view fragmentShader;
@@ -38,7 +39,10 @@ struct GraphicsPipelineDesc {
   VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   bool depthTest = false;
   bool depthWrite = false;
-  uint32_t viewMask = 0;  // multiview: must match the rendering's
+  bool dynamicCullMode = false;  // vkCmdSetCullMode (core in 1.3) picks it per draw
+  uint32_t viewMask = 0;         // multiview: must match the rendering's
+  // The fragment shader's specialization constants: constant_id i takes value i.
+  std::vector<uint32_t> fragmentConstants;
   std::vector<VkVertexInputBindingDescription> vertexBindings;
   std::vector<VkVertexInputAttributeDescription> vertexAttributes;
 };

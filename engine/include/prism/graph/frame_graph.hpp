@@ -148,6 +148,12 @@ class FrameGraph {
                         std::source_location at = std::source_location::current());
   Buffer importBuffer(std::string_view name, const ImportedBuffer& buffer,
                       std::source_location at = std::source_location::current());
+  // A transient resource outside any pass (as Builder::create), for code that hands a
+  // target to the pass that writes it.
+  Texture create(std::string_view name, const TextureDesc& desc,
+                 std::source_location at = std::source_location::current());
+  Buffer create(std::string_view name, const BufferDesc& desc,
+                std::source_location at = std::source_location::current());
 
   // Validates, culls, places memory and plans barriers. Every declaration error found
   // is in the message, each naming pass, resource and source location.

@@ -1,0 +1,32 @@
+#include "math/view_camera.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace prism::math {
+namespace {
+
+glm::mat4 vulkanPerspective(float yfov, float aspect, float near, float far) {
+  glm::mat4 projection = glm::perspectiveRH_ZO(yfov, aspect, near, far);
+  projection[1][1] = -projection[1][1];  // Vulkan's clip y runs down the image
+  return projection;
+}
+
+}  // namespace
+
+ViewCamera lookAtCamera(const glm::vec3& eye, const glm::vec3& target, float yfov, float aspect, float near,
+                        float far, const glm::vec3& up) {
+  glm::vec3 upHint = up;
+  const glm::vec3 forward = glm::normalize(target - eye);
+  if (std::abs(glm::dot(forward, glm::normalize(up))) > 0.999f) upHint = {0.0f, 0.0f, -1.0f};  // looking along up
+  return {eye, glm::lookAtRH(eye, target, upHint), vulkanPerspective(yfov, aspect, near, far)};
+}
+
+ViewCamera sceneCamera(const scene::Camera& camera, float aspect) {
+  const float a = camera.aspect > 0.0f ? camera.aspect : aspect;
+  return {glm::vec3(camera.world[3]), glm::inverse(camera.world),
+          vulkanPerspective(camera.yfov, a, camera.znear, camera.zfar)};
+}
+
+}  // namespace prism::math

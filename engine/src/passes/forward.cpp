@@ -1,0 +1,183 @@
+#include "passes/forward.hpp"
+
+#include <string>
+
+#include "passes/linear_sampler.hpp"
+#include "try.hpp"
+#include "vk/context_state.hpp"
+#include "vk/pipelines.hpp"
+#include "vk/push_descriptors.hpp"
+
+namespace prism::passes {
+namespace {
+
+// shaders/common/forward_frame.glsl's Frame (std430).
+struct FrameConstants {
+  glm::mat4 viewProjection;
+  glm::vec4 eye;  // w: the specular chain's last mip
+  glm::vec4 boxMin;
+  glm::vec4 boxMax;
+  glm::vec4 probe;
+  uint32_t options[4];  // diffuse source, multi-scatter, light count, 0
+};
+static_assert(sizeof(FrameConstants) == 144);
+
+struct ForwardPush {
+  uint32_t draw;
+  uint32_t material;
+};
+
+constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
+}  // namespace
+
+ForwardPass::Variant ForwardPass::variantOf(const scene::MaterialInfo& material) {
+  if (material.model == scene::ShadingModel::Classic) return kClassic;
+  return material.transmissive ? kTransmissive : kMetalRough;
+}
+
+Result<ForwardPass> ForwardPass::create(Context::State& state) {
+  ForwardPass pass;
+  pass.state_ = &state;
+  constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+  const VkDescriptorSetLayoutBinding bindings[] = {
+      {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kGraphicsStages, nullptr},  // frame
+      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},  // draw transforms
+      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},                    // materials
+      {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},                    // lights
+      {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},                    // SH9
+      {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // specular chain
+      {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // irradiance cube
+      {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // BRDF LUT
+      {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // base colour
+      {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // metallic-roughness
+      {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // occlusion
+      {11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};          // emissive
+  PRISM_TRY_ASSIGN(pass.setLayout_, vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
+  const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
+  const VkPushConstantRange push{kGraphicsStages, 0, sizeof(ForwardPush)};
+  PRISM_TRY_ASSIGN(pass.pipelineLayout_,
+                   vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "forward.pipeline_layout"));
+  const char* names[kVariantCount] = {"forward.metal_rough", "forward.transmissive", "forward.classic"};
+  for (uint32_t variant = 0; variant < kVariantCount; ++variant) {
+    vk::GraphicsPipelineDesc desc;
+    desc.vertexShader = "forward.vert";
+    desc.fragmentShader = "forward.frag";
+    desc.fragmentConstants = {variant};
+    desc.colorFormats = {kColorFormat};
+    desc.depthFormat = kDepthFormat;
+    desc.depthTest = desc.depthWrite = true;
+    desc.dynamicCullMode = true;
+    desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
+                             {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
+                             {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}};
+    PRISM_TRY_ASSIGN(pass.pipelines_[variant],
+                     vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, names[variant]));
+  }
+  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "forward.sampler"));
+  return pass;
+}
+
+ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::GpuScene& scene,
+                                      const ProbeLighting& lighting, const ForwardSettings& settings,
+                                      uint32_t width, uint32_t height) const {
+  FrameConstants constants{};
+  constants.viewProjection = settings.camera.viewProjection();
+  const uint32_t specularMips = graph.textureDesc(lighting.specular).mipLevels;
+  constants.eye = glm::vec4(settings.camera.eye, float(specularMips - 1));
+  constants.boxMin = glm::vec4(settings.boxMin, settings.boxProjection ? 1.0f : 0.0f);
+  constants.boxMax = glm::vec4(settings.boxMax, 0.0f);
+  constants.probe = glm::vec4(settings.probe, 0.0f);
+  constants.options[0] = uint32_t(settings.diffuse);
+  constants.options[1] = settings.multiScatter ? 1 : 0;
+  constants.options[2] = scene.lightCount();
+
+  struct FrameData {
+    graph::Buffer frame;
+  };
+  const graph::Buffer frame =
+      graph
+          .addPass<FrameData>(
+              "forward.frame", graph::Queue::Graphics,
+              [&](graph::Builder& b, FrameData& d) {
+                d.frame = b.write(b.create("forward.frame", graph::BufferDesc{sizeof(FrameConstants)}),
+                                  graph::Access::TransferDst);
+              },
+              [this, constants](const FrameData& d, graph::PassContext& pass) {
+                state_->vk.vkCmdUpdateBuffer(pass.commands(), pass.buffer(d.frame), 0, sizeof(constants),
+                                             &constants);
+              })
+          .frame;
+
+  struct Data {
+    graph::Buffer frame, sh;
+    graph::Texture specular, irradiance, brdfLut, color, depth;
+  };
+  const Data& data = graph.addPass<Data>(
+      "forward", graph::Queue::Graphics,
+      [&](graph::Builder& b, Data& d) {
+        if (width == 0 || height == 0 || width > 16384 || height > 16384)
+          b.fail("target " + std::to_string(width) + "x" + std::to_string(height) + ": expected 1 to 16384 a side");
+        d.frame = b.read(frame, graph::Access::StorageBufferReadGraphics);
+        d.sh = b.read(lighting.sh, graph::Access::StorageBufferReadGraphics);
+        d.specular = b.read(lighting.specular, graph::Access::SampledFragment);
+        d.irradiance = b.read(lighting.irradiance, graph::Access::SampledFragment, graph::Subresource::mip(0));
+        d.brdfLut = b.read(lighting.brdfLut, graph::Access::SampledFragment, graph::Subresource::mip(0));
+        const VkClearColorValue clear{{settings.clearColor.r, settings.clearColor.g, settings.clearColor.b,
+                                       settings.clearColor.a}};
+        d.color = b.colorAttachment(
+            b.create("forward.color", graph::TextureDesc::image2D(kColorFormat, width, height)),
+            {graph::AttachmentLoad::Clear, clear});
+        d.depth = b.depthAttachment(
+            b.create("forward.depth", graph::TextureDesc::image2D(kDepthFormat, width, height)));
+      },
+      [this, &scene, width, height](const Data& d, graph::PassContext& pass) {
+        const vk::Dispatch& vk = state_->vk;
+        const VkCommandBuffer commands = pass.commands();
+        const VkViewport viewport{0, 0, float(width), float(height), 0, 1};
+        const VkRect2D scissor{{0, 0}, {width, height}};
+        vk.vkCmdSetViewport(commands, 0, 1, &viewport);
+        vk.vkCmdSetScissor(commands, 0, 1, &scissor);
+        const VkBuffer vertices = scene.vertexBuffer();
+        const VkDeviceSize offset = 0;
+        vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
+        vk.vkCmdBindIndexBuffer(commands, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+        const VkSampler sampler = sampler_.get();
+        const VkImageView specular = pass.view(d.specular, {}, VK_IMAGE_VIEW_TYPE_CUBE);
+        const VkImageView irradiance =
+            pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE);
+        const VkImageView lut = pass.view(d.brdfLut, graph::Subresource::mip(0));
+        Variant bound = kVariantCount;
+        for (uint32_t i = 0; i < scene.draws().size(); ++i) {
+          const scene::Draw& draw = scene.draws()[i];
+          const scene::MaterialInfo& info = scene.info(draw.material);
+          if (const Variant variant = variantOf(info); variant != bound) {
+            vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[variant].get());
+            bound = variant;
+          }
+          vk.vkCmdSetCullMode(commands, info.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+          const scene::MaterialTextures& textures = scene.textures(draw.material);
+          vk::PushDescriptors()
+              .storageBuffer(0, pass.buffer(d.frame))
+              .storageBuffer(1, scene.drawTransformBuffer())
+              .storageBuffer(2, scene.materialBuffer())
+              .storageBuffer(3, scene.lightBuffer())
+              .storageBuffer(4, pass.buffer(d.sh))
+              .sampledImage(5, specular, sampler)
+              .sampledImage(6, irradiance, sampler)
+              .sampledImage(7, lut, sampler)
+              .sampledImage(8, textures.baseColor, textures.baseColorSampler)
+              .sampledImage(9, textures.metallicRoughness, textures.metallicRoughnessSampler)
+              .sampledImage(10, textures.occlusion, textures.occlusionSampler)
+              .sampledImage(11, textures.emissive, textures.emissiveSampler)
+              .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
+          const ForwardPush push{i, draw.material};
+          vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kGraphicsStages, 0, sizeof(push), &push);
+          vk.vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+        }
+      });
+  return {data.color, data.depth};
+}
+
+}  // namespace prism::passes

@@ -1,0 +1,67 @@
+// The forward material pass (frame graph passes "forward.frame" and "forward"): draws a
+// GpuScene from a camera into an RGBA16F radiance target with a D32 depth target, lit by a
+// baked probe (the specular chain, SH9 or the irradiance cube, the BRDF LUT) and the
+// scene's punctual lights. One pipeline per material variant (metal/rough, transmissive,
+// classic), all made at create(); drawing creates none.
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "math/view_camera.hpp"
+#include "prism/graph/frame_graph.hpp"
+#include "scene/gpu_scene.hpp"
+#include "vk/resources.hpp"
+
+namespace prism::passes {
+
+enum class DiffuseSource : uint32_t { Sh9 = 0, IrradianceCube = 1 };
+
+// The probe as the forward pass reads it. Both diffuse sources must be given; the one
+// ForwardSettings::diffuse names is used.
+struct ProbeLighting {
+  graph::Texture specular;    // RGBA16F cube, level m prefiltered for roughness m / (levels - 1)
+  graph::Texture irradiance;  // RGBA16F cube: E(n)
+  graph::Buffer sh;           // 9 vec4: SH9 radiance coefficients (math/sh9.hpp order)
+  graph::Texture brdfLut;     // RG16F split-sum (A, B)
+};
+
+struct ForwardSettings {
+  math::ViewCamera camera;
+  DiffuseSource diffuse = DiffuseSource::Sh9;
+  bool multiScatter = true;  // compensate the energy single-scattering GGX loses at high roughness
+  // Box-projected (parallax-corrected) lookups for a probe captured at `probe` inside the
+  // box [boxMin, boxMax] (a room, say).
+  bool boxProjection = false;
+  glm::vec3 boxMin{-1.0f}, boxMax{1.0f}, probe{0.0f};
+  glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
+};
+
+class ForwardPass {
+ public:
+  static constexpr VkFormat kColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+  static Result<ForwardPass> create(Context::State& state);
+
+  struct Targets {
+    graph::Texture color;  // linear radiance
+    graph::Texture depth;  // 0 near .. 1 far, cleared to 1
+  };
+  // Creates and draws both targets at width x height. The pass object and the scene must
+  // outlive the graph's execution.
+  Targets add(graph::FrameGraph& graph, const scene::GpuScene& scene, const ProbeLighting& lighting,
+              const ForwardSettings& settings, uint32_t width, uint32_t height) const;
+
+ private:
+  enum Variant : uint32_t { kMetalRough = 0, kTransmissive = 1, kClassic = 2, kVariantCount = 3 };
+  static Variant variantOf(const scene::MaterialInfo& material);
+
+  Context::State* state_ = nullptr;
+  vk::DescriptorSetLayout setLayout_;
+  vk::PipelineLayout pipelineLayout_;
+  vk::Pipeline pipelines_[kVariantCount];
+  vk::Sampler sampler_;
+};
+
+}  // namespace prism::passes

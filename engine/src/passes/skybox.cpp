@@ -1,0 +1,77 @@
+#include "passes/skybox.hpp"
+
+#include <cmath>
+
+#include "passes/forward.hpp"
+#include "passes/linear_sampler.hpp"
+#include "try.hpp"
+#include "vk/context_state.hpp"
+#include "vk/pipelines.hpp"
+#include "vk/push_descriptors.hpp"
+
+namespace prism::passes {
+namespace {
+
+struct SkyboxPush {
+  glm::mat4 inverseViewProjection;
+  glm::vec4 eyeLod;
+};
+
+}  // namespace
+
+Result<Skybox> Skybox::create(Context::State& state) {
+  Skybox pass;
+  pass.state_ = &state;
+  const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                             VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  PRISM_TRY_ASSIGN(pass.setLayout_, vk::createDescriptorSetLayout(state, {&binding, 1}, "skybox.set_layout", true));
+  const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
+  const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(SkyboxPush)};
+  PRISM_TRY_ASSIGN(pass.pipelineLayout_,
+                   vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "skybox.pipeline_layout"));
+  vk::GraphicsPipelineDesc desc;
+  desc.vertexShader = "skybox.vert";
+  desc.fragmentShader = "skybox.frag";
+  desc.colorFormats = {ForwardPass::kColorFormat};
+  desc.depthFormat = ForwardPass::kDepthFormat;
+  desc.depthTest = true;  // LESS_OR_EQUAL against the cleared 1.0
+  PRISM_TRY_ASSIGN(pass.pipeline_, vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "skybox"));
+  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "skybox.sampler"));
+  return pass;
+}
+
+Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph::Texture color,
+                            graph::Texture depth, const SkyboxSettings& settings) const {
+  struct Data {
+    graph::Texture cube, color, depth;
+  };
+  const SkyboxPush push{glm::inverse(settings.camera.viewProjection()),
+                        glm::vec4(settings.camera.eye, settings.lod)};
+  const graph::TextureDesc target = graph.textureDesc(color);
+  const Data& data = graph.addPass<Data>(
+      "skybox", graph::Queue::Graphics,
+      [&](graph::Builder& b, Data& d) {
+        if (!(settings.lod >= 0.0f) || !std::isfinite(settings.lod)) b.fail("lod must be finite and >= 0");
+        d.cube = b.read(cube, graph::Access::SampledFragment);
+        d.color = b.colorAttachment(color);
+        d.depth = b.depthAttachment(depth, {graph::AttachmentLoad::Preserve});
+      },
+      [this, push, target](const Data& d, graph::PassContext& pass) {
+        const vk::Dispatch& vk = state_->vk;
+        const VkCommandBuffer commands = pass.commands();
+        const VkViewport viewport{0, 0, float(target.width), float(target.height), 0, 1};
+        const VkRect2D scissor{{0, 0}, {target.width, target.height}};
+        vk.vkCmdSetViewport(commands, 0, 1, &viewport);
+        vk.vkCmdSetScissor(commands, 0, 1, &scissor);
+        vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+        vk::PushDescriptors()
+            .sampledImage(0, pass.view(d.cube, {}, VK_IMAGE_VIEW_TYPE_CUBE), sampler_.get())
+            .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
+        vk.vkCmdPushConstants(commands, pipelineLayout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
+                              &push);
+        vk.vkCmdDraw(commands, 3, 1, 0, 0);
+      });
+  return {data.color, data.depth};
+}
+
+}  // namespace prism::passes

@@ -1,0 +1,37 @@
+// The environment as background (frame graph pass "skybox"): after the forward pass, a
+// far-plane triangle depth-tested against its depth fills every pixel no geometry covered
+// with the cube seen along the pixel's view ray.
+#pragma once
+
+#include "math/view_camera.hpp"
+#include "prism/graph/frame_graph.hpp"
+#include "vk/resources.hpp"
+
+namespace prism::passes {
+
+struct SkyboxSettings {
+  math::ViewCamera camera;
+  float lod = 0.0f;  // > 0 blurs: mip `lod` of the cube (of the specular chain: roughness lod / last mip)
+};
+
+class Skybox {
+ public:
+  static Result<Skybox> create(Context::State& state);
+
+  // Draws into `color` (RGBA16F) where `depth` (D32) is still at the far plane; returns
+  // their new versions. The pass object must outlive the graph's execution.
+  struct Targets {
+    graph::Texture color, depth;
+  };
+  Targets add(graph::FrameGraph& graph, graph::Texture cube, graph::Texture color, graph::Texture depth,
+              const SkyboxSettings& settings) const;
+
+ private:
+  Context::State* state_ = nullptr;
+  vk::DescriptorSetLayout setLayout_;
+  vk::PipelineLayout pipelineLayout_;
+  vk::Pipeline pipeline_;
+  vk::Sampler sampler_;
+};
+
+}  // namespace prism::passes

@@ -1,0 +1,20 @@
+// What the forward pipelines share (passes/forward.cpp): the per-frame constants
+// written by "forward.frame" and the per-draw push constants.
+#ifndef PRISM_FORWARD_FRAME_GLSL
+#define PRISM_FORWARD_FRAME_GLSL
+
+layout(set = 0, binding = 0, std430) readonly buffer Frame {
+  mat4 viewProjection;
+  vec4 eye;      // xyz camera position, w the specular chain's last mip
+  vec4 boxMin;   // box-projected lookups: xyz, w 1 when on
+  vec4 boxMax;
+  vec4 probe;    // xyz where the probe was captured
+  uvec4 options; // x diffuse source (0 SH9, 1 irradiance cube), y multi-scatter (0/1), z light count
+} frame;
+
+layout(push_constant) uniform ForwardPush {
+  uint draw;
+  uint material;
+} push;
+
+#endif

@@ -1,0 +1,26 @@
+// The scene's materials as GpuScene uploads them (engine/src/scene/gpu_scene.hpp,
+// GpuMaterial), shared by the capture and forward shaders.
+#ifndef PRISM_MATERIAL_GLSL
+#define PRISM_MATERIAL_GLSL
+
+struct Material {
+  vec4 baseColor;
+  vec4 emissive;           // rgb already x emissive strength, w occlusion strength
+  vec4 params;             // metallic, roughness, checker (0/1), shading model (0 metal/rough, 1 classic)
+  vec4 baseTransform;      // KHR_texture_transform: offset.xy, scale.xy
+  vec4 emissiveTransform;
+  vec4 metalRoughTransform;
+  vec4 occlusionTransform;
+  vec4 rotations;          // base colour, emissive, metal/rough, occlusion
+  vec4 transmission;       // transmission, ior, thickness (0 thin-walled), dispersion
+  vec4 attenuation;        // rgb colour, w distance (0: none)
+  vec4 classic0;           // ambient, diffuse, specular, shininess
+  vec4 classic1;           // reflection, transmission, white mix, double-sided (0/1)
+};
+
+vec2 transformedUv(vec2 uv, vec4 offsetScale, float rotation) {
+  const float c = cos(rotation), s = sin(rotation);
+  return mat2(c, -s, s, c) * (uv * offsetScale.zw) + offsetScale.xy;
+}
+
+#endif

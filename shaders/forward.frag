@@ -1,0 +1,216 @@
+#version 460
+// Forward shading of one material variant (kVariant, a specialization constant):
+//   0 metal/rough: glTF PBR lit by the probe (split-sum specular with multi-scatter
+//     compensation, SH9 or irradiance-cube diffuse) and by punctual lights;
+//   1 transmissive: the same, with Fresnel-weighted refraction (KHR_materials_transmission,
+//     _volume, _ior, _dispersion);
+//   2 classic: I = I_amb + I_diff + I_spec + I_refl + I_tran (ShadingModel::Classic).
+#extension GL_GOOGLE_include_directive : require
+#include "forward_frame.glsl"
+#include "ggx.glsl"
+#include "lights.glsl"
+#include "material.glsl"
+#include "optics.glsl"
+
+layout(constant_id = 0) const uint kVariant = 0;
+const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
+const float kPi = 3.14159265358979;
+
+layout(set = 0, binding = 2, std430) readonly buffer Materials {
+  Material materials[];
+};
+layout(set = 0, binding = 3, std430) readonly buffer Lights {
+  Light lights[];
+};
+layout(set = 0, binding = 4, std430) readonly buffer ShCoefficients {
+  vec4 sh[9];
+};
+layout(set = 0, binding = 5) uniform samplerCube specularCube;
+layout(set = 0, binding = 6) uniform samplerCube irradianceCube;
+layout(set = 0, binding = 7) uniform sampler2D brdfLut;
+layout(set = 0, binding = 8) uniform sampler2D baseColorTexture;
+layout(set = 0, binding = 9) uniform sampler2D metallicRoughnessTexture;
+layout(set = 0, binding = 10) uniform sampler2D occlusionTexture;
+layout(set = 0, binding = 11) uniform sampler2D emissiveTexture;
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 texCoord;
+layout(location = 0) out vec4 color;
+
+// The probe's direction for a lookup from `position`: the direction itself, or with a
+// box, where the ray hits the box as seen from the probe (parallax correction).
+vec3 probeDirection(vec3 direction, vec3 position) {
+  if (frame.boxMin.w < 0.5) return direction;
+  const vec3 toMax = (frame.boxMax.xyz - position) / direction;
+  const vec3 toMin = (frame.boxMin.xyz - position) / direction;
+  const vec3 far = max(toMax, toMin);
+  const float t = min(min(far.x, far.y), far.z);
+  return position + direction * t - frame.probe.xyz;
+}
+
+// Prefiltered radiance: the chain's mip for `roughness` is roughness x last mip
+// (math/ggx.hpp mipForRoughness).
+vec3 prefiltered(vec3 direction, vec3 position, float roughness) {
+  return textureLod(specularCube, probeDirection(direction, position), roughness * frame.eye.w).rgb;
+}
+
+// Irradiance E(n); a white furnace (L = 1) gives pi.
+vec3 irradiance(vec3 n) {
+  if (frame.options.x == 1u) return textureLod(irradianceCube, n, 0.0).rgb;
+  const float a0 = kPi, a1 = 2.0 * kPi / 3.0, a2 = kPi / 4.0;
+  vec3 e = a0 * 0.282095 * sh[0].rgb;
+  e += a1 * 0.488603 * (n.y * sh[1].rgb + n.z * sh[2].rgb + n.x * sh[3].rgb);
+  e += a2 * (1.092548 * (n.x * n.y * sh[4].rgb + n.y * n.z * sh[5].rgb + n.x * n.z * sh[7].rgb) +
+             0.315392 * (3.0 * n.z * n.z - 1.0) * sh[6].rgb + 0.546274 * (n.x * n.x - n.y * n.y) * sh[8].rgb);
+  return max(e, vec3(0.0));
+}
+
+// The environment seen through a refracting object along `inside` (already through the
+// first interface at `position` with normal n): thin-walled objects hand the view
+// direction on; solid ones are modelled as a sphere `thickness` wide touching the surface
+// there, refracting again where the ray leaves it. Returns the exit direction, and the exit point and path length inside.
+vec3 exitDirection(vec3 inside, vec3 position, vec3 n, float ior, float thickness, out vec3 exitPoint,
+                   out float pathLength) {
+  const float radius = 0.5 * thickness;
+  const vec3 centre = position - n * radius;
+  pathLength = 2.0 * radius * max(dot(inside, -n), 0.0);
+  exitPoint = position + inside * pathLength;
+  const vec3 exitNormal = normalize(exitPoint - centre);
+  const vec3 leaving = refract(inside, -exitNormal, ior);
+  return dot(leaving, leaving) > 0.0 ? leaving : reflect(inside, -exitNormal);  // total internal reflection
+}
+
+// Radiance transmitted to the eye through the surface, per channel (dispersion) when the
+// channels' IORs differ. `eta`: n(view side) / n(other side).
+vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness) {
+  const vec3 iors = dispersionIors(m.transmission.y, m.transmission.w);
+  const float thickness = m.transmission.z;
+  const vec3 sigma = m.attenuation.w > 0.0 ? -log(max(m.attenuation.rgb, vec3(1e-4))) / m.attenuation.w : vec3(0.0);
+  const int channels = m.transmission.w > 0.0 ? 3 : 1;
+  vec3 result = vec3(0.0);
+  for (int c = 0; c < channels; ++c) {
+    const float ior = iors[channels == 3 ? c : 1];
+    vec3 direction = -v, position = worldPosition;
+    float pathLength = 0.0;
+    if (thickness > 0.0 || !entering) {
+      const vec3 inside = refract(-v, n, entering ? 1.0 / ior : ior);
+      if (dot(inside, inside) == 0.0) {
+        direction = reflect(-v, n);  // total internal reflection
+      } else if (entering) {
+        direction = exitDirection(inside, worldPosition, n, ior, thickness, position, pathLength);
+      } else {
+        direction = inside;
+      }
+    }
+    const vec3 radiance = prefiltered(direction, position, roughness) * exp(-sigma * pathLength);
+    if (channels == 3) {
+      result[c] = radiance[c];
+    } else {
+      result = radiance;
+    }
+  }
+  return result;
+}
+
+// The split-sum share of the environment a lobe with this f0 reflects: f0 A + B from the
+// LUT, and with multi-scatter compensation f0 (1 / (A + B) - 1) of it more (the energy a
+// white lobe loses to single scattering, tinted by f0), so a white metal reflects all.
+vec3 reflectedShare(vec3 f0, vec2 ab) {
+  const vec3 single = f0 * ab.x + ab.y;
+  if (frame.options.y == 0u) return single;
+  return single * (1.0 + f0 * (1.0 / max(ab.x + ab.y, 1e-4) - 1.0));
+}
+
+vec3 punctualPbr(vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness) {
+  const float alpha = max(roughness * roughness, 1e-3);
+  const float nov = max(dot(n, v), 1e-4);
+  vec3 sum = vec3(0.0);
+  for (uint i = 0u; i < frame.options.z; ++i) {
+    vec3 l;
+    const vec3 incoming = lightIncoming(lights[i], worldPosition, l);
+    const float nol = dot(n, l);
+    if (nol <= 0.0) continue;
+    const vec3 h = normalize(l + v);
+    const float voh = max(dot(v, h), 0.0);
+    const vec3 f = f0 + (1.0 - f0) * pow(1.0 - voh, 5.0);
+    const vec3 specular = ggxDistribution(max(dot(n, h), 0.0), alpha) *
+                          smithGgxCorrelatedVisibility(nov, nol, alpha) * f;
+    sum += (diffuseColor * (1.0 - f) / kPi + specular) * incoming * nol;
+  }
+  return sum;
+}
+
+vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
+  const vec4 k = m.classic0;  // ambient, diffuse, specular, shininess
+  vec3 result = k.x * base * irradiance(n) / kPi;
+  for (uint i = 0u; i < frame.options.z; ++i) {
+    vec3 l;
+    const vec3 incoming = lightIncoming(lights[i], worldPosition, l);
+    const float nol = max(dot(n, l), 0.0);
+    const float rov = max(dot(reflect(-l, n), v), 0.0);
+    result += (k.y * base * nol + k.z * (nol > 0.0 ? pow(rov, k.w) : 0.0)) * incoming;
+  }
+  const vec3 mirror = prefiltered(reflect(-v, n), worldPosition, 0.0);
+  float reflection = m.classic1.x, transmission = m.classic1.y;
+  vec3 refracted = vec3(0.0);
+  if (transmission > 0.0) {
+    const float ior = m.transmission.y;
+    const vec3 t = refract(-v, n, entering ? 1.0 / ior : ior);
+    if (dot(t, t) == 0.0) {
+      reflection += transmission;  // total internal reflection: the transmitted share reflects
+      transmission = 0.0;
+    } else {
+      refracted = mix(prefiltered(t, worldPosition, 0.0), vec3(1.0), m.classic1.z);
+    }
+  }
+  return result + reflection * mirror + transmission * refracted;
+}
+
+void main() {
+  const Material m = materials[push.material];
+  const bool entering = gl_FrontFacing;
+  vec3 n = normalize(worldNormal);
+  if (!entering) n = -n;
+  const vec3 v = normalize(frame.eye.xyz - worldPosition);
+
+  vec3 base = m.baseColor.rgb * texture(baseColorTexture, transformedUv(texCoord, m.baseTransform, m.rotations.x)).rgb;
+  if (m.params.z > 0.5) {
+    const ivec2 cell = ivec2(floor(worldPosition.xz * 2.0));
+    base *= ((cell.x + cell.y) & 1) == 0 ? 1.0 : 0.3;
+  }
+  const vec3 emissive = m.emissive.rgb * texture(emissiveTexture, transformedUv(texCoord, m.emissiveTransform, m.rotations.y)).rgb;
+  if (kVariant == kClassic) {
+    color = vec4(classicShading(m, base, n, v, entering) + emissive, 1.0);
+    return;
+  }
+
+  const vec4 metalRough = texture(metallicRoughnessTexture, transformedUv(texCoord, m.metalRoughTransform, m.rotations.z));
+  const float metallic = clamp(m.params.x * metalRough.b, 0.0, 1.0);
+  const float roughness = clamp(m.params.y * metalRough.g, 0.0, 1.0);
+  const float occlusion = 1.0 + m.emissive.w * (texture(occlusionTexture, transformedUv(texCoord, m.occlusionTransform, m.rotations.w)).r - 1.0);
+
+  const float ior = m.transmission.y;
+  const float nov = max(dot(n, v), 1e-4);
+  const vec2 ab = texture(brdfLut, vec2(nov, roughness)).rg;
+  const float dielectricF0 = pow((ior - 1.0) / (ior + 1.0), 2.0);
+  const vec3 r = reflect(-v, n);
+  const vec3 specularLight = prefiltered(r, worldPosition, roughness);
+  const vec3 diffuseLight = base * irradiance(n) / kPi;
+
+  const vec3 metal = reflectedShare(base, ab) * specularLight;
+  vec3 dielectric;
+  if (kVariant == kTransmissive && m.transmission.x > 0.0) {
+    // Exact Fresnel for the smooth interface; what it does not reflect is refracted
+    // (transmission) or diffused (the rest).
+    const float fresnel = fresnelDielectric(nov, entering ? 1.0 / ior : ior);
+    const vec3 through = base * transmitted(m, v, n, entering, roughness);
+    dielectric = fresnel * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, m.transmission.x);
+  } else {
+    const float share = reflectedShare(vec3(dielectricF0), ab).x;
+    dielectric = share * specularLight + (1.0 - share) * diffuseLight;  // what the lobe does not reflect diffuses
+  }
+  vec3 lit = mix(dielectric, metal, metallic) * occlusion;
+  lit += punctualPbr(n, v, base * (1.0 - metallic), mix(vec3(dielectricF0), base, metallic), roughness);
+  color = vec4(lit + emissive, 1.0);
+}

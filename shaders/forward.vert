@@ -1,0 +1,29 @@
+#version 460
+// Scene geometry for the forward pass: world position and normal (through the draw's
+// inverse-transpose matrix, so non-uniform scale keeps normals right) and uv.
+#extension GL_GOOGLE_include_directive : require
+#include "forward_frame.glsl"
+
+struct DrawTransform {
+  mat4 world;
+  mat4 normal;
+};
+layout(set = 0, binding = 1, std430) readonly buffer DrawTransforms {
+  DrawTransform transforms[];
+};
+
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+layout(location = 0) out vec3 worldPosition;
+layout(location = 1) out vec3 worldNormal;
+layout(location = 2) out vec2 texCoord;
+
+void main() {
+  const DrawTransform transform = transforms[push.draw];
+  const vec4 world = transform.world * vec4(position, 1.0);
+  worldPosition = world.xyz;
+  worldNormal = mat3(transform.normal) * normal;
+  texCoord = uv;
+  gl_Position = frame.viewProjection * world;
+}

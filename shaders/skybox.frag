@@ -1,0 +1,17 @@
+#version 460
+// The environment cube behind the scene: the view ray through each pixel, looked up at
+// `lod` (0 sharp; higher mips of the specular chain blur it).
+layout(push_constant) uniform SkyboxPush {
+  mat4 inverseViewProjection;
+  vec4 eyeLod;  // xyz camera position, w lod
+} push;
+layout(set = 0, binding = 0) uniform samplerCube environment;
+
+layout(location = 0) in vec2 ndc;
+layout(location = 0) out vec4 color;
+
+void main() {
+  const vec4 far = push.inverseViewProjection * vec4(ndc, 1.0, 1.0);
+  const vec3 direction = far.xyz / far.w - push.eyeLod.xyz;
+  color = vec4(textureLod(environment, direction, push.eyeLod.w).rgb, 1.0);
+}
