@@ -54,10 +54,12 @@ add_library(prism
   src/passes/skybox.cpp
   src/passes/specular_prefilter.cpp
   src/passes/tonemap.cpp
+  src/render/offline_frame.cpp
   src/scene/default_scene.cpp
   src/scene/gltf_loader.cpp
   src/scene/gpu_scene.cpp
-  src/scene/mesh_builder.cpp)
+  src/scene/mesh_builder.cpp
+  src/scene/showcase_scene.cpp)
 add_library(Prism::prism ALIAS prism)
 
 target_include_directories(prism

@@ -1,2 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(prism-smoke)
 add_subdirectory(prism-bake)
+add_subdirectory(prism-render)

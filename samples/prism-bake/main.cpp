@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bake.hpp"
+#include "cli_args.hpp"
 #include "image/cube_faces.hpp"
 #include "image/ktx2.hpp"
 
@@ -38,16 +39,6 @@ constexpr const char* kUsage =
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-bake: %s\n", message.c_str());
   return 1;
-}
-
-prism::Result<uint32_t> number(const std::string& flag, const char* text, uint32_t low, uint32_t high) {
-  char* end = nullptr;
-  const long value = std::strtol(text, &end, 10);
-  if (*end != '\0' || value < long(low) || value > long(high)) {
-    return prism::Error{flag + " " + text + ": expected a whole number from " + std::to_string(low) + " to " +
-                        std::to_string(high)};
-  }
-  return uint32_t(value);
 }
 
 struct Options {
@@ -100,23 +91,19 @@ prism::Result<Options> parse(int argc, char** argv) {
         options.settings.input = value;
       }
     } else if (flag == "--probe") {
-      glm::vec3 probe;
-      char extra;
-      if (std::sscanf(value, "%f,%f,%f%c", &probe.x, &probe.y, &probe.z, &extra) != 3 ||
-          !std::isfinite(probe.x) || !std::isfinite(probe.y) || !std::isfinite(probe.z)) {
-        return prism::Error{std::string("--probe ") + value + ": expected three finite numbers X,Y,Z"};
-      }
-      options.settings.probe = probe;
+      auto probe = prism::cli::vector3(flag, value);
+      if (!probe) return probe.error();
+      options.settings.probe = *probe;
     } else if (flag == "--size") {
-      auto size = number(flag, value, 4, 4096);
+      auto size = prism::cli::wholeNumber(flag, value, 4, 4096);
       if (!size) return size.error();
       options.settings.size = *size;
     } else if (flag == "--irradiance-size") {
-      auto size = number(flag, value, 1, 256);
+      auto size = prism::cli::wholeNumber(flag, value, 1, 256);
       if (!size) return size.error();
       options.settings.irradianceSize = *size;
     } else if (flag == "--samples") {
-      auto samples = number(flag, value, 1, 65536);
+      auto samples = prism::cli::wholeNumber(flag, value, 1, 65536);
       if (!samples) return samples.error();
       options.settings.samples = *samples;
     } else if (flag == "--out") {

@@ -1,0 +1,126 @@
+#include "render/offline_frame.hpp"
+
+#include <glm/gtc/packing.hpp>
+
+#include <cstring>
+#include <optional>
+
+#include "graph/execute_one_shot.hpp"
+#include "try.hpp"
+#include "vk/texture_io.hpp"
+
+namespace prism::render {
+namespace {
+
+using graph::TextureDesc;
+
+// The frame's output: 8-bit sRGB or RGBA16F, readable once the graph is done.
+Result<vk::Image> createOutput(Context::State& state, const FrameSettings& settings) {
+  if (settings.linearOutput) {
+    return vk::createRgba16fTexture(
+        state, TextureDesc::image2D(passes::TonemapPass::kLinearFormat, settings.width, settings.height), {},
+        "frame.output");
+  }
+  vk::ImageDesc desc;
+  desc.format = passes::TonemapPass::kDisplayFormat;
+  desc.extent = {settings.width, settings.height, 1};
+  desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  return vk::createImage(state, desc, "frame.output");
+}
+
+Result<ImageRgba32f> readOutput(Context::State& state, const vk::Image& output, const FrameSettings& settings) {
+  if (settings.linearOutput) return vk::readRgba16f(state, output, 0, 0);
+  PRISM_TRY_ASSIGN(const std::vector<std::byte> bytes, vk::readImage(state, output, 0, 0, vk::kSampledRest));
+  ImageRgba32f image = ImageRgba32f::filled(settings.width, settings.height, 0, 0, 0, 1);
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    const float encoded = float(uint8_t(bytes[i])) / 255.0f;
+    image.pixels[i] = i % 4 == 3 ? encoded : srgbToLinear(encoded);
+  }
+  return image;
+}
+
+}  // namespace
+
+Result<OfflineRenderer> OfflineRenderer::create(Context::State& state) {
+  OfflineRenderer renderer;
+  PRISM_TRY_ASSIGN(renderer.probe_, ibl::ProbePasses::create(state));
+  PRISM_TRY_ASSIGN(renderer.capture_, passes::CubemapCapture::create(state));
+  PRISM_TRY_ASSIGN(renderer.toCube_, passes::EnvironmentToCube::create(state));
+  PRISM_TRY_ASSIGN(renderer.mips_, passes::MipChain::create(state));
+  PRISM_TRY_ASSIGN(renderer.forward_, passes::ForwardPass::create(state));
+  PRISM_TRY_ASSIGN(renderer.skybox_, passes::Skybox::create(state));
+  PRISM_TRY_ASSIGN(renderer.tonemap_, passes::TonemapPass::create(state));
+  return renderer;
+}
+
+Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& scene,
+                                      const EnvironmentSource& environment, const FrameSettings& settings) const {
+  Context::State& state = context.state();
+  graph::FrameGraph graph;
+  std::optional<vk::Image> uploaded;  // outlive the graph's execution
+  graph::Texture cube;
+  switch (environment.kind) {
+    case EnvironmentSource::Kind::Cube: {
+      if (environment.cube == nullptr || environment.cube->size == 0) return Error{"frame: no environment cube"};
+      const TextureDesc desc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.cube->size,
+                                                 TextureDesc::fullMipCount(environment.cube->size));
+      PRISM_TRY_ASSIGN(uploaded, vk::createRgba16fTexture(state, desc, environment.cube->faces, "frame.environment"));
+      cube = graph.importTexture("environment", vk::importRested(*uploaded, desc));
+      break;
+    }
+    case EnvironmentSource::Kind::Image: {
+      if (environment.image == nullptr) return Error{"frame: no environment image"};
+      const ImageRgba32f& image = *environment.image;
+      if (const std::string problem = passes::layoutProblem(environment.layout, image.width, image.height);
+          !problem.empty())
+        return Error{"frame: environment image: " + problem};
+      const TextureDesc desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
+                                                    TextureDesc::fullMipCount(std::max(image.width, image.height)));
+      PRISM_TRY_ASSIGN(uploaded, vk::createRgba16fTexture(state, desc, {&image, 1}, "frame.environment_image"));
+      const graph::Texture source = mips_.add(graph, graph.importTexture("environment_image", vk::importRested(*uploaded, desc)));
+      cube = toCube_.add(graph, source, environment.layout,
+                         graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
+                                                                       TextureDesc::fullMipCount(environment.size))));
+      break;
+    }
+    case EnvironmentSource::Kind::Capture: {
+      passes::CaptureSettings capture;
+      capture.probe = environment.probe;
+      cube = capture_.add(graph, environment.captureScene, capture,
+                          graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
+                                                                        TextureDesc::fullMipCount(environment.size))));
+      break;
+    }
+  }
+  const ibl::ProbeResults probe = probe_.add(graph, cube, settings.probe);
+
+  const passes::ForwardPass::Targets drawn =
+      forward_.add(graph, scene, probe.lighting, settings.forward, settings.width, settings.height);
+  const passes::Skybox::Targets sky =
+      skybox_.add(graph, probe.environment, drawn.color, drawn.depth, {settings.forward.camera, settings.skyboxLod});
+  PRISM_TRY_ASSIGN(const vk::Image output, createOutput(state, settings));
+  graph::ImportedTexture outputImport;
+  outputImport.image = output.get();
+  outputImport.desc = TextureDesc::image2D(output.desc().format, settings.width, settings.height);
+  outputImport.usage = output.desc().usage;
+  if (settings.linearOutput) {
+    outputImport = vk::importRested(output, outputImport.desc);
+  } else {
+    outputImport.hasExit = true;  // from UNDEFINED to readable
+    outputImport.exit = {vk::kSampledRest.layout, vk::kSampledRest.stage, vk::kSampledRest.access};
+  }
+  tonemap_.add(graph, sky.color, graph.importTexture("output", outputImport), settings.tonemap);
+
+  graph::GraphResources resources(context);
+  resources.enableTimestamps(true);
+  PRISM_TRY(graph.compile(resources));
+  PRISM_TRY(graph::executeOneShot(state, graph, resources, "frame"));
+  Frame frame;
+  PRISM_TRY_ASSIGN(frame.passTimes, resources.passTimings());
+  frame.peakTransientBytes = graph.compiled().peakTransientBytes;
+  frame.unaliasedTransientBytes = graph.compiled().unaliasedTransientBytes;
+  PRISM_TRY_ASSIGN(frame.image, readOutput(state, output, settings));
+  return frame;
+}
+
+}  // namespace prism::render

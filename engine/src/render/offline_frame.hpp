@@ -1,0 +1,66 @@
+// One frame rendered headless, start to finish in one frame graph: the environment
+// (a CPU cube, an equirect or sphere-map image, or a capture of the scene), everything
+// prefiltered from it (ibl::ProbePasses), the forward pass, the skybox and the tonemap,
+// read back to the CPU. What prism-render and the forward-pass tests run.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ibl/probe_passes.hpp"
+#include "passes/cubemap_capture.hpp"
+#include "passes/environment_to_cube.hpp"
+#include "passes/forward.hpp"
+#include "passes/skybox.hpp"
+#include "passes/tonemap.hpp"
+#include "prism/graph/graph_resources.hpp"
+#include "prism/image.hpp"
+
+namespace prism::render {
+
+struct EnvironmentSource {
+  enum class Kind { Cube, Image, Capture };
+  Kind kind = Kind::Cube;
+  const CubeRgba32f* cube = nullptr;    // Kind::Cube: faces in Prism's convention
+  const ImageRgba32f* image = nullptr;  // Kind::Image
+  passes::EnvironmentLayout layout = passes::EnvironmentLayout::Equirect;
+  const scene::GpuScene* captureScene = nullptr;  // Kind::Capture: what the probe sees
+  glm::vec3 probe{0.0f};
+  uint32_t size = 256;  // the cube's size for Image and Capture
+};
+
+struct FrameSettings {
+  uint32_t width = 1280, height = 720;
+  passes::ForwardSettings forward;  // its camera is the frame's
+  float skyboxLod = 0.0f;
+  passes::TonemapSettings tonemap;
+  bool linearOutput = false;  // RGBA16F radiance x exposure (use Tonemap::None) instead of 8-bit sRGB
+  ibl::ProbeSettings probe;
+};
+
+struct Frame {
+  ImageRgba32f image;  // linear: display values after the tonemap, or radiance when linearOutput
+  std::vector<graph::PassTiming> passTimes;
+  VkDeviceSize peakTransientBytes = 0;       // with the graph's memory aliasing
+  VkDeviceSize unaliasedTransientBytes = 0;  // what the same transients need without it
+};
+
+class OfflineRenderer {
+ public:
+  static Result<OfflineRenderer> create(Context::State& state);
+
+  Result<Frame> render(Context& context, const scene::GpuScene& scene, const EnvironmentSource& environment,
+                       const FrameSettings& settings) const;
+
+ private:
+  ibl::ProbePasses probe_;
+  passes::CubemapCapture capture_;
+  passes::EnvironmentToCube toCube_;
+  passes::MipChain mips_;
+  passes::ForwardPass forward_;
+  passes::Skybox skybox_;
+  passes::TonemapPass tonemap_;
+};
+
+}  // namespace prism::render

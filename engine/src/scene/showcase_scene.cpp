@@ -1,0 +1,70 @@
+#include "scene/showcase_scene.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <string>
+
+#include "math/optics.hpp"
+#include "scene/mesh_builder.hpp"
+
+namespace prism::scene {
+namespace {
+
+constexpr float kRadius = 0.4f;
+constexpr float kSpacing = 1.0f;
+
+Material metalRough(const std::string& name, const glm::vec3& color, float metallic, float roughness) {
+  Material m;
+  m.name = name;
+  m.baseColor = glm::vec4(color, 1.0f);
+  m.metallic = metallic;
+  m.roughness = roughness;
+  return m;
+}
+
+Material transparent(const std::string& name, float ior, float dispersion = 0.0f) {
+  Material m = metalRough(name, glm::vec3(1.0f), 0.0f, 0.0f);
+  m.transmission = 1.0f;
+  m.ior = ior;
+  m.thickness = 2.0f * kRadius;  // solid: the sphere's own diameter
+  m.dispersion = dispersion;
+  return m;
+}
+
+}  // namespace
+
+Scene showcaseScene() {
+  Scene scene;
+  std::vector<Material> row[3];
+  for (int i = 0; i < 5; ++i) {
+    const float roughness = float(i) / 4.0f;
+    const std::string suffix = "_r" + std::to_string(i * 25);
+    row[0].push_back(metalRough("gold" + suffix, {1.0f, 0.78f, 0.34f}, 1.0f, roughness));
+    row[1].push_back(metalRough("red_plastic" + suffix, {0.8f, 0.08f, 0.05f}, 0.0f, roughness));
+  }
+  row[2] = {metalRough("mirror", glm::vec3(1.0f), 1.0f, 0.0f), transparent("glass", math::ior::kGlass),
+            transparent("water", math::ior::kWater), transparent("diamond", math::ior::kDiamond),
+            transparent("dispersive_glass", 1.7f, 6.0f)};
+
+  MeshBuilder spheres(scene);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 5; ++c) {
+      scene.materials.push_back(row[r][c]);
+      const glm::vec3 centre((float(c) - 2.0f) * kSpacing, (1.0f - float(r)) * kSpacing, 0.0f);
+      spheres.sphere(centre, kRadius, 32, 64, uint32_t(scene.materials.size() - 1));
+    }
+  }
+  spheres.finish("spheres");
+
+  Camera camera;
+  camera.name = "showcase";
+  camera.world = glm::inverse(glm::lookAtRH(glm::vec3(0.0f, 0.0f, 5.2f), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
+  camera.yfov = glm::radians(40.0f);
+  camera.znear = 0.1f;
+  camera.zfar = 50.0f;
+  scene.cameras.push_back(camera);
+  scene.probe = glm::vec3(0.0f, 0.0f, 2.0f);
+  return scene;
+}
+
+}  // namespace prism::scene

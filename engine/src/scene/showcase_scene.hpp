@@ -1,0 +1,14 @@
+// The showcase: three rows of five spheres in front of a camera named "showcase", for the
+// forward pass to show what the probe lighting does. Top: gold metal at roughness 0, 0.25,
+// 0.5, 0.75, 1; middle: red dielectric at the same roughness; bottom: a mirror, glass
+// (IOR 1.5), water (1.33), diamond (2.42) and a dispersive glass, all solid transmissive
+// spheres except the mirror. No room, no lights: it is lit by whatever probe it is given.
+#pragma once
+
+#include "scene/scene.hpp"
+
+namespace prism::scene {
+
+Scene showcaseScene();
+
+}  // namespace prism::scene

@@ -1,0 +1,262 @@
+// prism-render: one frame of a scene lit by a probe, headless: the probe from an
+// environment image, from a capture of the scene itself, or (by default) from the built-in
+// room; then the forward pass, the skybox and the tonemap, written to an EXR or PNG file.
+// With --tonemap none and an .exr output the file holds linear radiance x exposure.
+#include <glm/trigonometric.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "cli_args.hpp"
+#include "math/tonemap.hpp"
+#include "render/offline_frame.hpp"
+#include "scene/default_scene.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/showcase_scene.hpp"
+#include "try.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace prism;
+
+constexpr const char* kUsage =
+    "usage: prism-render [--scene default|FILE.gltf|FILE.glb]\n"
+    "                    [--env FILE [--layout equirect|sphere] | --probe-from-scene X,Y,Z]\n"
+    "                    [--camera NAME | --look-from X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
+    "                    [--size WxH] [--exposure EV] [--tonemap none|aces|reinhard|neutral]\n"
+    "                    [--diffuse sh9|cube] [--cube-size N] [--skybox-lod L] [--no-multiscatter]\n"
+    "                    [--box MINX,MINY,MINZ MAXX,MAXY,MAXZ] [--device NAME] [--validation]\n"
+    "                    --out FILE.exr|FILE.png\n"
+    "  --scene default is the showcase (spheres: gold and red plastic over roughness, mirror,\n"
+    "  glass, water, diamond, dispersive glass). Without --env or --probe-from-scene the probe\n"
+    "  is the built-in room's, captured at its centre. The camera is the scene's first (or\n"
+    "  --camera NAME), else one looking at the scene's centre. Defaults: 1280x720, 0 EV, aces,\n"
+    "  sh9, cube 256. --box: parallax-correct the probe lookups for a probe inside that box.\n"
+    "  Exit code 0 only on success; on failure no output file is left.\n";
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "prism-render: %s\n", message.c_str());
+  return 1;
+}
+
+struct Options {
+  std::string scene = "default";
+  std::optional<fs::path> env;
+  passes::EnvironmentLayout layout = passes::EnvironmentLayout::Equirect;
+  std::optional<glm::vec3> probeFromScene;
+  std::string camera;
+  std::optional<glm::vec3> lookFrom, lookAt;
+  float fovDegrees = 45.0f;
+  uint32_t width = 1280, height = 720;
+  uint32_t cubeSize = 256;
+  render::FrameSettings frame;
+  fs::path out;
+  std::string device;
+  bool validation = false;
+};
+
+Result<Options> parse(int argc, char** argv) {
+  Options o;
+  o.frame.tonemap.mapping = math::Tonemap::Aces;
+  bool fovGiven = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    }
+    if (flag == "--validation") {
+      o.validation = true;
+      continue;
+    }
+    if (flag == "--no-multiscatter") {
+      o.frame.forward.multiScatter = false;
+      continue;
+    }
+    if (i + 1 >= argc) return Error{flag + " needs a value (see --help)"};
+    const char* value = argv[++i];
+    if (flag == "--scene") {
+      o.scene = value;
+    } else if (flag == "--env") {
+      o.env = fs::path(value);
+    } else if (flag == "--layout") {
+      const std::string layout = value;
+      if (layout != "equirect" && layout != "sphere") return Error{"--layout " + layout + ": expected equirect or sphere"};
+      o.layout = layout == "sphere" ? passes::EnvironmentLayout::SphereMap : passes::EnvironmentLayout::Equirect;
+    } else if (flag == "--probe-from-scene") {
+      PRISM_TRY_ASSIGN(o.probeFromScene, cli::vector3(flag, value));
+    } else if (flag == "--camera") {
+      o.camera = value;
+    } else if (flag == "--look-from") {
+      PRISM_TRY_ASSIGN(o.lookFrom, cli::vector3(flag, value));
+    } else if (flag == "--look-at") {
+      PRISM_TRY_ASSIGN(o.lookAt, cli::vector3(flag, value));
+    } else if (flag == "--fov") {
+      PRISM_TRY_ASSIGN(o.fovDegrees, cli::number(flag, value, 1.0f, 170.0f));
+      fovGiven = true;
+    } else if (flag == "--size") {
+      unsigned w = 0, h = 0;
+      char extra;
+      if (std::sscanf(value, "%ux%u%c", &w, &h, &extra) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
+        return Error{std::string("--size ") + value + ": expected WxH, 1 to 16384 a side"};
+      o.width = w;
+      o.height = h;
+    } else if (flag == "--exposure") {
+      PRISM_TRY_ASSIGN(o.frame.tonemap.exposure, cli::number(flag, value, -64.0f, 64.0f));
+    } else if (flag == "--tonemap") {
+      const auto mapping = math::tonemapFromName(value);
+      if (!mapping) return Error{std::string("--tonemap ") + value + ": expected none, aces, reinhard or neutral"};
+      o.frame.tonemap.mapping = *mapping;
+    } else if (flag == "--diffuse") {
+      const std::string diffuse = value;
+      if (diffuse != "sh9" && diffuse != "cube") return Error{"--diffuse " + diffuse + ": expected sh9 or cube"};
+      o.frame.forward.diffuse = diffuse == "cube" ? passes::DiffuseSource::IrradianceCube : passes::DiffuseSource::Sh9;
+    } else if (flag == "--cube-size") {
+      PRISM_TRY_ASSIGN(o.cubeSize, cli::wholeNumber(flag, value, 4, 4096));
+    } else if (flag == "--skybox-lod") {
+      PRISM_TRY_ASSIGN(o.frame.skyboxLod, cli::number(flag, value, 0.0f, 16.0f));
+    } else if (flag == "--box") {
+      if (i + 1 >= argc) return Error{"--box needs two corners MIN MAX (see --help)"};
+      PRISM_TRY_ASSIGN(o.frame.forward.boxMin, cli::vector3(flag, value));
+      PRISM_TRY_ASSIGN(o.frame.forward.boxMax, cli::vector3(flag, argv[++i]));
+      if (!glm::all(glm::lessThan(o.frame.forward.boxMin, o.frame.forward.boxMax)))
+        return Error{"--box: the first corner must be below the second on every axis"};
+      o.frame.forward.boxProjection = true;
+    } else if (flag == "--out") {
+      o.out = value;
+    } else if (flag == "--device") {
+      o.device = value;
+    } else {
+      return Error{"unknown argument '" + flag + "' (see --help)"};
+    }
+  }
+  if (o.out.empty()) return Error{"--out FILE.exr|FILE.png is required (see --help)"};
+  const std::string extension = o.out.extension().string();
+  if (extension != ".exr" && extension != ".png")
+    return Error{"--out " + o.out.string() + ": expected a .exr or .png file"};
+  if (o.env && o.probeFromScene) return Error{"--env and --probe-from-scene are two probes: pick one"};
+  if (o.lookFrom.has_value() != o.lookAt.has_value()) return Error{"--look-from and --look-at go together"};
+  if (!o.camera.empty() && o.lookFrom) return Error{"--camera and --look-from are two cameras: pick one"};
+  if (fovGiven && !o.lookFrom) return Error{"--fov goes with --look-from and --look-at"};
+  if (o.lookFrom && glm::all(glm::equal(*o.lookFrom, *o.lookAt)))
+    return Error{"--look-from and --look-at are the same point"};
+  if (o.frame.tonemap.mapping == math::Tonemap::None && extension == ".png")
+    return Error{"--tonemap none writes linear radiance: use an .exr output"};
+  o.frame.width = o.width;
+  o.frame.height = o.height;
+  o.frame.linearOutput = o.frame.tonemap.mapping == math::Tonemap::None;
+  return o;
+}
+
+// The scene's bounds, for a default camera.
+void bounds(const scene::Scene& scene, glm::vec3& lo, glm::vec3& hi) {
+  lo = glm::vec3(1e30f);
+  hi = glm::vec3(-1e30f);
+  for (const scene::Instance& instance : scene.instances) {
+    for (const scene::Primitive& primitive : scene.meshes[instance.mesh].primitives) {
+      for (uint32_t i = 0; i < primitive.indexCount; ++i) {
+        const glm::vec3 p = glm::vec3(
+            instance.world * glm::vec4(scene.vertices[scene.indices[primitive.firstIndex + i]].position, 1.0f));
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+  }
+}
+
+Result<math::ViewCamera> chooseCamera(const Options& o, const scene::Scene& scene) {
+  const float aspect = float(o.width) / float(o.height);
+  if (o.lookFrom) {
+    const float distance = glm::length(*o.lookAt - *o.lookFrom);
+    return math::lookAtCamera(*o.lookFrom, *o.lookAt, glm::radians(o.fovDegrees), aspect,
+                              std::max(1e-3f, distance * 1e-3f), distance * 100.0f);
+  }
+  if (!o.camera.empty()) {
+    for (const scene::Camera& camera : scene.cameras) {
+      if (camera.name == o.camera) return math::sceneCamera(camera, aspect);
+    }
+    std::string names;
+    for (const scene::Camera& camera : scene.cameras) names += (names.empty() ? "" : ", ") + camera.name;
+    return Error{"--camera " + o.camera + ": the scene has no such camera (" +
+                 (names.empty() ? std::string("it has none") : "it has " + names) + ")"};
+  }
+  if (!scene.cameras.empty()) return math::sceneCamera(scene.cameras.front(), aspect);
+  glm::vec3 lo, hi;
+  bounds(scene, lo, hi);
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  const float radius = std::max(1e-3f, 0.5f * glm::length(hi - lo));
+  const float fov = glm::radians(45.0f);
+  const float distance = radius / std::sin(0.5f * fov) * 1.1f;
+  return math::lookAtCamera(centre + glm::vec3(0.0f, 0.3f, 1.0f) * (distance / std::sqrt(1.09f)), centre, fov,
+                            aspect, distance * 0.01f, distance * 10.0f);
+}
+
+Status run(Options& o) {
+  scene::Scene scene;
+  if (o.scene == "default") {
+    scene = scene::showcaseScene();
+  } else {
+    PRISM_TRY_ASSIGN(scene, scene::loadGltf(o.scene));
+  }
+  PRISM_TRY_ASSIGN(o.frame.forward.camera, chooseCamera(o, scene));
+  o.frame.forward.probe = o.probeFromScene.value_or(scene.probe);
+
+  PRISM_TRY_ASSIGN(Context context, Context::createHeadless({.validation = o.validation, .device = o.device}));
+  std::fprintf(stderr, "prism-render: device %s\n", context.deviceInfo().name.c_str());
+  Context::State& state = context.state();
+  PRISM_TRY_ASSIGN(const render::OfflineRenderer renderer, render::OfflineRenderer::create(state));
+  PRISM_TRY_ASSIGN(const scene::GpuScene gpuScene, scene::GpuScene::upload(state, scene));
+
+  render::EnvironmentSource environment;
+  environment.size = o.cubeSize;
+  std::optional<ImageRgba32f> image;
+  std::optional<scene::GpuScene> room;
+  if (o.env) {
+    PRISM_TRY_ASSIGN(image, loadImage(*o.env));
+    if (const std::string problem = passes::layoutProblem(o.layout, image->width, image->height); !problem.empty())
+      return Error{o.env->string() + ": " + problem};
+    environment.kind = render::EnvironmentSource::Kind::Image;
+    environment.image = &*image;
+    environment.layout = o.layout;
+  } else if (o.probeFromScene) {
+    environment.kind = render::EnvironmentSource::Kind::Capture;
+    environment.captureScene = &gpuScene;
+    environment.probe = *o.probeFromScene;
+  } else {
+    const scene::Scene defaultRoom = scene::defaultScene();
+    PRISM_TRY_ASSIGN(room, scene::GpuScene::upload(state, defaultRoom));
+    environment.kind = render::EnvironmentSource::Kind::Capture;
+    environment.captureScene = &*room;
+    environment.probe = defaultRoom.probe;
+  }
+
+  PRISM_TRY_ASSIGN(const render::Frame frame, renderer.render(context, gpuScene, environment, o.frame));
+  const ValidationReport report = context.validationReport();
+  for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());
+  if (report.errors + report.warnings > 0) return Error{"validation reported problems; nothing written"};
+  double total = 0.0;
+  for (const graph::PassTiming& pass : frame.passTimes) total += pass.milliseconds;
+  std::fprintf(stderr, "prism-render: %zu passes, %.1f ms on the device; transient memory %.1f MiB (%.1f MiB unaliased)\n",
+               frame.passTimes.size(), total, double(frame.peakTransientBytes) / (1 << 20),
+               double(frame.unaliasedTransientBytes) / (1 << 20));
+  if (o.out.extension() == ".png") return writePng(o.out, frame.image);
+  return writeExr(o.out, frame.image, ExrPixelType::Float);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto start = std::chrono::steady_clock::now();
+  auto options = parse(argc, argv);
+  if (!options) return fail(options.error().message);
+  if (const Status status = run(*options); !status) return fail(status.error().message);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "prism-render: wrote %s in %.0f ms\n", options->out.string().c_str(), ms);
+  return 0;
+}
