@@ -12,6 +12,7 @@ list(GET PRISM_LAVAPIPE_ICD 0 PRISM_LAVAPIPE_ICD)
 add_library(prism_test_support STATIC
   support/gpu_fixture.cpp
   support/cube_probe.cpp
+  support/forward_scenes.cpp
   support/image_diff.cpp
   support/mock_graph_device.cpp
   support/specular_study.cpp)
@@ -57,6 +58,8 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/compute_pattern_test.cpp
   gpu/context_test.cpp
   gpu/environment_conversion_test.cpp
+  gpu/forward_test.cpp
+  gpu/refraction_test.cpp
   gpu/graph_execution_test.cpp
   gpu/host_context_test.cpp
   gpu/irradiance_cube_test.cpp
@@ -75,6 +78,7 @@ endif()
 # Golden-image tests run on lavapipe too; `ctest -L 'gpu|golden'` runs every GPU test.
 prism_add_test(prism_golden_tests LABEL golden SOURCES
   gpu/cubemap_capture_test.cpp
+  gpu/forward_golden_test.cpp
   gpu/triangle_test.cpp)
 
 if(PRISM_BUILD_BENCHMARKS)

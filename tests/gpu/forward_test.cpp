@@ -1,0 +1,208 @@
+// The forward pass against CPU references and analytic cases: a mirror sphere matches
+// R = 2(N.V)N - V looked up bilinearly on the CPU, the skybox matches the view ray's
+// lookup, white spheres in a white furnace match the environment, and the two diffuse
+// sources match the cosine-convolved environment.
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "forward_scenes.hpp"
+#include "gpu_fixture.hpp"
+#include "math/optics.hpp"
+#include "math/sh9.hpp"
+#include "scene/mesh_builder.hpp"
+#include "test_cubes.hpp"
+
+namespace prism {
+namespace {
+
+class ForwardTest : public test::ForwardRenderTest {};
+
+// Smooth, every channel different: a lookup in the wrong direction shows.
+glm::vec3 skyRadiance(const glm::vec3& d) {
+  return glm::vec3(0.6f + 0.4f * d.x, 0.5f + 0.45f * d.y, 0.55f + 0.3f * d.z + 0.1f * d.x * d.y);
+}
+
+scene::Scene oneSphere(const scene::Material& material, uint32_t rings = 64) {
+  scene::Scene scene;
+  scene.materials.push_back(material);
+  scene::MeshBuilder builder(scene);
+  builder.sphere(glm::vec3(0.0f), 1.0f, rings, 2 * rings, 0);
+  builder.finish("sphere");
+  return scene;
+}
+
+scene::Material whiteMaterial(float metallic, float roughness) {
+  scene::Material m;
+  m.baseColor = glm::vec4(1.0f);
+  m.metallic = metallic;
+  m.roughness = roughness;
+  return m;
+}
+
+// Where the ray from the eye first meets the unit sphere at the origin, if it does.
+std::optional<glm::vec3> hitUnitSphere(const glm::vec3& eye, const glm::vec3& ray) {
+  const float b = glm::dot(eye, ray);
+  const float c = glm::dot(eye, eye) - 1.0f;
+  const float disc = b * b - c;
+  if (disc < 0.0f) return std::nullopt;
+  return eye + ray * (-b - std::sqrt(disc));
+}
+
+TEST_F(ForwardTest, MirrorSphereMatchesTheCpuReflectionAndTheSkyboxItsViewRays) {
+  constexpr uint32_t kSize = 96;
+  const CubeRgba32f environment = test::cubeFromDirections(64, skyRadiance, test::Precision::Half);
+  const math::ViewCamera camera = math::lookAtCamera({0.3f, 0.4f, 3.2f}, glm::vec3(0.0f), 0.75f, 1.0f, 0.1f, 20.0f);
+  auto frame = renderLinear(oneSphere(whiteMaterial(1.0f, 0.0f)), environment, camera, kSize, kSize);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+
+  double sphereSquares = 0.0, skySquares = 0.0, sphereMax = 0.0, skyMax = 0.0;
+  uint32_t spherePixels = 0, skyPixels = 0;
+  for (uint32_t y = 0; y < kSize; ++y) {
+    for (uint32_t x = 0; x < kSize; ++x) {
+      const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+      const float* p = frame->image.at(x, y);
+      const glm::vec3 actual(p[0], p[1], p[2]);
+      const auto hit = hitUnitSphere(camera.eye, ray);
+      if (hit && glm::dot(*hit, -ray) > 0.25f) {  // away from the silhouette, where facets differ
+        const glm::vec3 expected = test::sampleCube(environment, math::reflectDirection(ray, *hit));
+        const double error = glm::length(actual - expected);
+        sphereSquares += error * error;
+        sphereMax = std::max(sphereMax, error);
+        ++spherePixels;
+      } else if (!hit) {
+        const double error = glm::length(actual - test::sampleCube(environment, ray));
+        skySquares += error * error;
+        skyMax = std::max(skyMax, error);
+        ++skyPixels;
+      }
+    }
+  }
+  ASSERT_GT(spherePixels, 2000u);
+  ASSERT_GT(skyPixels, 2000u);
+  EXPECT_LT(std::sqrt(sphereSquares / spherePixels), 0.004) << "RMS over " << spherePixels << " mirror pixels";
+  EXPECT_LT(sphereMax, 0.02);
+  EXPECT_LT(std::sqrt(skySquares / skyPixels), 0.002) << "RMS over " << skyPixels << " sky pixels";
+  EXPECT_LT(skyMax, 0.01);
+}
+
+// Mean radiance of the pixels within 70% of the sphere's image radius.
+struct SphereStats {
+  double mean = 0.0, max = 0.0;
+};
+SphereStats sphereStats(const ImageRgba32f& image, const math::ViewCamera& camera, const glm::vec3& centre,
+                        float radius) {
+  const glm::vec2 c = test::projectToPixel(camera, centre, image.width, image.height);
+  const glm::vec2 edge = test::projectToPixel(camera, centre + glm::vec3(radius, 0, 0), image.width, image.height);
+  const float r = 0.7f * glm::length(edge - c);
+  SphereStats stats;
+  uint32_t count = 0;
+  for (uint32_t y = 0; y < image.height; ++y) {
+    for (uint32_t x = 0; x < image.width; ++x) {
+      if (glm::length(glm::vec2(x + 0.5f, y + 0.5f) - c) > r) continue;
+      for (int ch = 0; ch < 3; ++ch) {
+        stats.mean += image.at(x, y)[ch];
+        stats.max = std::max(stats.max, double(image.at(x, y)[ch]));
+      }
+      ++count;
+    }
+  }
+  stats.mean /= 3.0 * std::max(1u, count);
+  return stats;
+}
+
+TEST_F(ForwardTest, WhiteFurnaceSpheresMatchTheEnvironment) {
+  // Top row metals, bottom row dielectrics, roughness 0 .. 1 left to right.
+  scene::Scene scene;
+  scene::MeshBuilder builder(scene);
+  std::vector<std::pair<glm::vec3, bool>> spheres;  // centre, metal
+  for (int row = 0; row < 2; ++row) {
+    for (int i = 0; i < 5; ++i) {
+      scene.materials.push_back(whiteMaterial(row == 0 ? 1.0f : 0.0f, float(i) / 4.0f));
+      const glm::vec3 centre((float(i) - 2.0f) * 1.1f, row == 0 ? 0.6f : -0.6f, 0.0f);
+      builder.sphere(centre, 0.5f, 24, 48, uint32_t(scene.materials.size() - 1));
+      spheres.push_back({centre, row == 0});
+    }
+  }
+  builder.finish("spheres");
+  const CubeRgba32f white = test::cubeFromDirections(32, [](const glm::vec3&) { return glm::vec3(1.0f); });
+  const math::ViewCamera camera = math::lookAtCamera({0, 0, 7}, glm::vec3(0.0f), 0.6f, 2.0f, 0.1f, 20.0f);
+  for (const bool multiScatter : {true, false}) {
+    passes::ForwardSettings settings;
+    settings.multiScatter = multiScatter;
+    auto frame = renderLinear(scene, white, camera, 200, 100, settings);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    for (size_t s = 0; s < spheres.size(); ++s) {
+      const SphereStats stats = sphereStats(frame->image, camera, spheres[s].first, 0.5f);
+      const std::string what = std::string(spheres[s].second ? "metal" : "dielectric") + " at roughness " +
+                               std::to_string(float(s % 5) / 4.0f) + (multiScatter ? "" : " (single scattering)");
+      EXPECT_LE(stats.max, 1.003) << what;  // no brighter than the furnace (half precision)
+      if (multiScatter && spheres[s].second) {
+        EXPECT_NEAR(stats.mean, 1.0, 0.03) << what;
+      }
+      if (!multiScatter && spheres[s].second && s % 5 == 4) {
+        EXPECT_LT(stats.mean, 0.9) << what << " loses energy";
+      }
+    }
+  }
+}
+
+TEST_F(ForwardTest, DiffuseSourcesMatchTheCosineConvolvedEnvironment) {
+  // The classic model with only its ambient term: I = base E(n) / pi.
+  scene::Material material;
+  material.model = scene::ShadingModel::Classic;
+  material.classic = {.ambient = 1.0f, .diffuse = 0.0f, .specular = 0.0f};
+  const CubeRgba32f environment = test::cubeFromDirections(32, skyRadiance, test::Precision::Half);
+  const math::ViewCamera camera = math::lookAtCamera({0.0f, 1.5f, 2.8f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+  constexpr uint32_t kSize = 48;
+  for (const auto source : {passes::DiffuseSource::Sh9, passes::DiffuseSource::IrradianceCube}) {
+    passes::ForwardSettings settings;
+    settings.diffuse = source;
+    auto frame = renderLinear(oneSphere(material, 32), environment, camera, kSize, kSize, settings);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    double worst = 0.0;
+    uint32_t checked = 0;
+    for (uint32_t y = 0; y < kSize; y += 3) {
+      for (uint32_t x = 0; x < kSize; x += 3) {
+        const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+        const auto hit = hitUnitSphere(camera.eye, ray);
+        if (!hit || glm::dot(*hit, -ray) < 0.3f) continue;
+        const glm::dvec3 expected = math::cosineIrradiance(environment, glm::dvec3(*hit)) / 3.14159265358979;
+        const float* p = frame->image.at(x, y);
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(p[c] - expected[c]) / expected[c]);
+        ++checked;
+      }
+    }
+    ASSERT_GT(checked, 50u);
+    // SH9 is exact for this smooth, low-order sky up to its band-3 residue.
+    EXPECT_LT(worst, 0.01) << (source == passes::DiffuseSource::Sh9 ? "SH9" : "irradiance cube");
+  }
+}
+
+TEST_F(ForwardTest, DirectionalLightGivesLambertOnTheClassicDiffuseTerm) {
+  scene::Scene scene;
+  scene::Material material;
+  material.model = scene::ShadingModel::Classic;
+  material.baseColor = glm::vec4(0.5f, 0.25f, 1.0f, 1.0f);
+  material.classic = {.ambient = 0.0f, .diffuse = 1.0f, .specular = 0.0f};
+  scene.materials.push_back(material);
+  scene::MeshBuilder builder(scene);
+  builder.quad({-2, 0, 2}, {4, 0, 0}, {0, 0, -4}, 0);  // facing +Y
+  builder.finish("floor");
+  scene::Light sun;
+  sun.type = scene::LightType::Directional;
+  sun.direction = glm::normalize(glm::vec3(1.0f, -2.0f, 0.5f));
+  sun.intensity = 3.0f;
+  scene.lights.push_back(sun);
+  const CubeRgba32f black = test::cubeFromDirections(16, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  const math::ViewCamera camera = math::lookAtCamera({0, 3, 0.01f}, glm::vec3(0.0f), 0.5f, 1.0f, 0.1f, 20.0f);
+  auto frame = renderLinear(scene, black, camera, 17, 17);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  const float cosine = -sun.direction.y;
+  const float* p = frame->image.at(8, 8);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], material.baseColor[c] * 3.0f * cosine, 2e-3f) << "channel " << c;
+}
+
+}  // namespace
+}  // namespace prism
