@@ -48,6 +48,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/ktx2_test.cpp
   unit/lighting_math_test.cpp
   unit/memory_type_test.cpp
+  unit/optics_test.cpp
   unit/range_allocator_test.cpp
   unit/result_test.cpp
   unit/shader_registry_test.cpp)
@@ -66,6 +67,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/irradiance_sh_test.cpp
   gpu/memory_test.cpp
   gpu/specular_prefilter_test.cpp
+  gpu/tonemap_test.cpp
   gpu/transfer_test.cpp
   gpu/validation_fixture_test.cpp)
 

@@ -16,8 +16,8 @@ vec3 tonemapAces(vec3 c) {
 
 vec3 tonemapReinhard(vec3 c) { return c / (1.0 + c); }
 
-// Khronos PBR Neutral: colours below 0.76 pass unchanged (but for a small toe), brighter
-// ones compress towards white keeping their hue.
+// Khronos PBR Neutral: colours with a peak below 0.76 only lose a small toe offset (0.04
+// at most), brighter ones compress towards white keeping their hue.
 vec3 tonemapNeutral(vec3 c) {
   const float start = 0.8 - 0.04, desaturation = 0.15;
   const float x = min(c.r, min(c.g, c.b));

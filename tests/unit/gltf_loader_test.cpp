@@ -200,6 +200,71 @@ TEST_F(Gltf, EveryTruncatedGlbIsAnErrorAndNoCorruptionCrashes) {
   EXPECT_GT(refused, 30) << "most header corruptions must be refused";
 }
 
+// The quad with a transmissive, dispersive material and a spot light on a rotated node.
+std::string opticsJson() {
+  std::string json = kQuadJson;
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = json.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    json.replace(at, from.size(), to);
+  };
+  replace(R"("extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}})",
+          R"("doubleSided": true, "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4},
+              "KHR_materials_ior": {"ior": 1.33}, "KHR_materials_transmission": {"transmissionFactor": 0.9},
+              "KHR_materials_volume": {"thicknessFactor": 0.5, "attenuationDistance": 2,
+                                       "attenuationColor": [0.9, 0.8, 0.7]},
+              "KHR_materials_dispersion": {"dispersion": 0.25}})");
+  replace(R"("scenes": [{"nodes": [0, 2]}])", R"("scenes": [{"nodes": [0, 2, 3]}])");
+  replace(R"({"name": "eye", "camera": 0, "translation": [0, 0, 5]}])",
+          R"({"name": "eye", "camera": 0, "translation": [0, 0, 5]},
+           {"name": "lamp", "translation": [0, 3, 0], "rotation": [-0.7071068, 0, 0, 0.7071068],
+            "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+ "extensions": {"KHR_lights_punctual": {"lights": [{"name": "spot", "type": "spot", "color": [1, 0.5, 0.25],
+     "intensity": 20, "range": 10, "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.5}}]}})");
+  return json;
+}
+
+TEST_F(Gltf, LoadsTransmissionVolumeIorDispersionAndPunctualLights) {
+  const auto scene = loadGltf(write(opticsJson()));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const Material& m = scene->materials[0];
+  EXPECT_TRUE(m.doubleSided);
+  EXPECT_FLOAT_EQ(m.ior, 1.33f);
+  EXPECT_FLOAT_EQ(m.transmission, 0.9f);
+  EXPECT_FLOAT_EQ(m.thickness, 0.5f);
+  EXPECT_FLOAT_EQ(m.attenuationDistance, 2.0f);
+  EXPECT_FLOAT_EQ(m.attenuationColor.b, 0.7f);
+  EXPECT_FLOAT_EQ(m.dispersion, 0.25f);
+  ASSERT_EQ(scene->lights.size(), 1u);
+  const Light& light = scene->lights[0];
+  EXPECT_EQ(light.type, LightType::Spot);
+  EXPECT_FLOAT_EQ(light.intensity, 20.0f);
+  EXPECT_FLOAT_EQ(light.color.g, 0.5f);
+  EXPECT_FLOAT_EQ(light.range, 10.0f);
+  EXPECT_FLOAT_EQ(light.outerConeAngle, 0.5f);
+  EXPECT_NEAR(light.position.y, 3.0f, 1e-6f);
+  EXPECT_NEAR(light.direction.y, -1.0f, 1e-5f) << "local -Z turned down by the node's rotation";
+}
+
+TEST_F(Gltf, BadOpticsAndLightsAreErrors) {
+  auto variantOf = [&](const std::string& from, const std::string& to) {
+    std::string json = opticsJson();
+    const size_t at = json.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    json.replace(at, from.size(), to);
+    return write(json);
+  };
+  expectError(variantOf(R"("ior": 1.33)", R"("ior": 0.5)"), {"material 0 'glowing'", "KHR_materials_ior", "ior"});
+  expectError(variantOf(R"("transmissionFactor": 0.9)", R"("transmissionFactor": "lots")"),
+              {"KHR_materials_transmission", "transmissionFactor"});
+  expectError(variantOf(R"("attenuationColor": [0.9, 0.8, 0.7])", R"("attenuationColor": [0.9, 0.8])"),
+              {"KHR_materials_volume", "attenuationColor"});
+  expectError(variantOf(R"({"light": 0})", R"({"light": 4})"), {"node 3 'lamp'", "light 4 does not exist"});
+  expectError(variantOf(R"("type": "spot")", R"("type": "area")"), {"light 0 'spot'", "area"});
+  expectError(variantOf(R"("intensity": 20)", R"("intensity": -1)"), {"light 0 'spot'", "intensity"});
+  expectError(variantOf(R"("innerConeAngle": 0.2)", R"("innerConeAngle": 0.7)"), {"light 0 'spot'", "cone"});
+}
+
 TEST_F(Gltf, BadJsonIsAnError) {
   std::string json = kQuadJson;
   expectError(write(json.substr(0, json.size() / 2)), {});

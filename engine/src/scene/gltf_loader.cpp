@@ -7,6 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -44,6 +45,9 @@ class Loader {
   Status loadTextures();
   Status loadMaterials();
   Status loadMeshes();
+  Status readMaterialExtensions(const tinygltf::ExtensionMap& extensions, const std::string& what,
+                                Material& material) const;
+  Status addLight(int index, const glm::mat4& world, const std::string& node);
   Status visit(int node, const glm::mat4& parent, int depth);
   Result<TextureRef> textureRef(const tinygltf::TextureInfo& info, const std::string& what, bool srgb);
   Result<TextureRef> textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
@@ -235,6 +239,25 @@ Status Loader::loadTextures() {
   return {};
 }
 
+// A number member of an extension object, `fallback` when absent; an error when it is not
+// a finite number within [low, high].
+Result<float> extensionNumber(const tinygltf::Value& object, const char* key, float fallback, float low, float high,
+                              const std::string& what) {
+  if (!object.Has(key)) return fallback;
+  const tinygltf::Value& v = object.Get(key);
+  const double value = v.IsNumber() ? v.GetNumberAsDouble() : std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(value) || value < low || value > high) {
+    return Error{what + ": " + key + " must be a number from " + std::to_string(low) + " to " +
+                 std::to_string(high)};
+  }
+  return float(value);
+}
+
+const tinygltf::Value* findExtension(const tinygltf::ExtensionMap& extensions, const char* name) {
+  const auto it = extensions.find(name);
+  return it != extensions.end() && it->second.IsObject() ? &it->second : nullptr;
+}
+
 Result<TextureRef> Loader::textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                                       const std::string& what, bool srgb) {
   TextureRef ref;
@@ -294,12 +317,91 @@ Status Loader::loadMaterials() {
                      textureRef(source.occlusionTexture.index, source.occlusionTexture.texCoord,
                                 source.occlusionTexture.extensions, what + " occlusion", false));
     material.occlusionStrength = float(source.occlusionTexture.strength);
+    material.doubleSided = source.doubleSided;
+    PRISM_TRY(readMaterialExtensions(source.extensions, what, material));
     scene_.materials.push_back(material);
   }
   // Primitives without a material get glTF's default (white, metallic 1, roughness 1).
   Material fallback;
   fallback.name = "gltf.default";
   scene_.materials.push_back(fallback);
+  return {};
+}
+
+// KHR_materials_ior, _transmission, _volume and _dispersion (factors; their textures are
+// not read).
+Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, const std::string& what,
+                                      Material& material) const {
+  const std::string where = path_ + ": " + what;
+  constexpr float kHuge = 1e30f;
+  if (const tinygltf::Value* ior = findExtension(extensions, "KHR_materials_ior")) {
+    PRISM_TRY_ASSIGN(material.ior, extensionNumber(*ior, "ior", 1.5f, 1.0f, 10.0f, where + " KHR_materials_ior"));
+  }
+  if (const tinygltf::Value* transmission = findExtension(extensions, "KHR_materials_transmission")) {
+    PRISM_TRY_ASSIGN(material.transmission, extensionNumber(*transmission, "transmissionFactor", 0.0f, 0.0f, 1.0f,
+                                                            where + " KHR_materials_transmission"));
+  }
+  if (const tinygltf::Value* volume = findExtension(extensions, "KHR_materials_volume")) {
+    const std::string context = where + " KHR_materials_volume";
+    PRISM_TRY_ASSIGN(material.thickness, extensionNumber(*volume, "thicknessFactor", 0.0f, 0.0f, kHuge, context));
+    PRISM_TRY_ASSIGN(const float distance,
+                     extensionNumber(*volume, "attenuationDistance", 0.0f, 0.0f, kHuge, context));
+    material.attenuationDistance = distance;  // absent: +infinity, stored as 0 (no absorption)
+    if (volume->Has("attenuationColor")) {
+      const tinygltf::Value& color = volume->Get("attenuationColor");
+      if (!color.IsArray() || color.ArrayLen() != 3) return Error{context + ": attenuationColor must be 3 numbers"};
+      for (int c = 0; c < 3; ++c) {
+        const double value = color.Get(c).GetNumberAsDouble();
+        if (!color.Get(c).IsNumber() || !(value >= 0.0 && value <= 1.0))
+          return Error{context + ": attenuationColor components must be numbers from 0 to 1"};
+        material.attenuationColor[c] = float(value);
+      }
+    }
+  }
+  if (const tinygltf::Value* dispersion = findExtension(extensions, "KHR_materials_dispersion")) {
+    PRISM_TRY_ASSIGN(material.dispersion, extensionNumber(*dispersion, "dispersion", 0.0f, 0.0f, 100.0f,
+                                                          where + " KHR_materials_dispersion"));
+  }
+  return {};
+}
+
+// KHR_lights_punctual: the light shines down the node's local -Z from its origin.
+Status Loader::addLight(int index, const glm::mat4& world, const std::string& node) {
+  if (index < 0 || size_t(index) >= model_.lights.size())
+    return fail(node, "KHR_lights_punctual light " + std::to_string(index) + " does not exist");
+  const tinygltf::Light& source = model_.lights[index];
+  const std::string what = named("light", index, source.name);
+  Light light;
+  light.name = source.name;
+  if (source.type == "directional") {
+    light.type = LightType::Directional;
+  } else if (source.type == "point") {
+    light.type = LightType::Point;
+  } else if (source.type == "spot") {
+    light.type = LightType::Spot;
+  } else {
+    return fail(what, "type '" + source.type + "': expected directional, point or spot");
+  }
+  if (!source.color.empty()) {
+    if (source.color.size() != 3) return fail(what, "color must be 3 numbers");
+    for (int c = 0; c < 3; ++c) light.color[c] = float(source.color[c]);
+  }
+  light.intensity = float(source.intensity);
+  light.range = float(source.range);
+  light.innerConeAngle = float(source.spot.innerConeAngle);
+  light.outerConeAngle = float(source.spot.outerConeAngle);
+  if (!std::isfinite(light.intensity) || light.intensity < 0.0f) return fail(what, "intensity must be >= 0");
+  if (!std::isfinite(light.range) || light.range < 0.0f) return fail(what, "range must be >= 0");
+  if (!glm::all(glm::greaterThanEqual(light.color, glm::vec3(0.0f))) || !std::isfinite(light.color.r + light.color.g + light.color.b))
+    return fail(what, "color components must be >= 0");
+  if (light.type == LightType::Spot &&
+      !(light.innerConeAngle >= 0.0f && light.innerConeAngle < light.outerConeAngle &&
+        light.outerConeAngle <= 1.5707964f)) {
+    return fail(what, "spot cone angles must satisfy 0 <= inner < outer <= pi/2");
+  }
+  light.position = glm::vec3(world[3]);
+  light.direction = glm::normalize(glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f));
+  scene_.lights.push_back(light);
   return {};
 }
 
@@ -411,6 +513,11 @@ Status Loader::visit(int index, const glm::mat4& parent, int depth) {
       out.zfar = camera.perspective.zfar > 0 ? float(camera.perspective.zfar) : 1000.0f;
       scene_.cameras.push_back(out);
     }
+  }
+  if (const tinygltf::Value* punctual = findExtension(node.extensions, "KHR_lights_punctual")) {
+    if (!punctual->Has("light") || !punctual->Get("light").IsInt())
+      return fail(named("node", index, node.name), "KHR_lights_punctual needs a light index");
+    PRISM_TRY(addLight(punctual->Get("light").GetNumberAsInt(), world, named("node", index, node.name)));
   }
   for (int child : node.children) PRISM_TRY(visit(child, world, depth + 1));
   return {};

@@ -1,0 +1,117 @@
+// The tonemap pass against its CPU references (math/tonemap.hpp): every operator over a
+// ramp of radiance from 0 to ~60, at two exposures, into 8-bit sRGB (within one step)
+// and, with no operator, into RGBA16F (radiance x 2^EV within half precision).
+#include <glm/gtc/packing.hpp>
+
+#include <cmath>
+#include <cstring>
+
+#include "gpu_fixture.hpp"
+#include "graph/execute_one_shot.hpp"
+#include "passes/tonemap.hpp"
+#include "prism/graph/graph_resources.hpp"
+#include "vk/texture_io.hpp"
+
+namespace prism {
+namespace {
+
+class TonemapTest : public test::GpuTest {};
+
+constexpr uint32_t kWidth = 64, kHeight = 4;
+
+ImageRgba32f ramp() {
+  ImageRgba32f image = ImageRgba32f::filled(kWidth, kHeight, 0, 0, 0, 1);
+  for (uint32_t y = 0; y < kHeight; ++y) {
+    for (uint32_t x = 0; x < kWidth; ++x) {
+      const float t = float(x) / float(kWidth - 1);
+      float* p = image.at(x, y);
+      p[0] = 60.0f * t * t * t;
+      p[1] = 0.5f * p[0] * float(y + 1) / kHeight;
+      p[2] = 4.0f * t;
+    }
+  }
+  return image;
+}
+
+TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
+  auto pass = passes::TonemapPass::create(state());
+  ASSERT_TRUE(pass.ok()) << pass.error().message;
+  const ImageRgba32f input = ramp();
+  const auto inputDesc = graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kWidth, kHeight);
+  auto source = vk::createRgba16fTexture(state(), inputDesc, {&input, 1}, "test.hdr");
+  ASSERT_TRUE(source.ok());
+
+  for (const math::Tonemap mapping :
+       {math::Tonemap::None, math::Tonemap::Aces, math::Tonemap::Reinhard, math::Tonemap::Neutral}) {
+    for (const float exposure : {0.0f, -2.5f}) {
+      const bool linear = mapping == math::Tonemap::None;
+      vk::ImageDesc desc;
+      desc.format = linear ? passes::TonemapPass::kLinearFormat : passes::TonemapPass::kDisplayFormat;
+      desc.extent = {kWidth, kHeight, 1};
+      desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+      auto output = vk::createImage(state(), desc, "test.output");
+      ASSERT_TRUE(output.ok());
+      graph::ImportedTexture imported;
+      imported.image = output->get();
+      imported.desc = graph::TextureDesc::image2D(desc.format, kWidth, kHeight);
+      imported.usage = desc.usage;
+      imported.hasExit = true;
+      imported.exit = {vk::kSampledRest.layout, vk::kSampledRest.stage, vk::kSampledRest.access};
+
+      graph::GraphResources resources(context());
+      graph::FrameGraph graph;
+      pass->add(graph, graph.importTexture("hdr", vk::importRested(*source, inputDesc)),
+                graph.importTexture("output", imported), {exposure, mapping});
+      ASSERT_TRUE(graph.compile(resources).ok());
+      ASSERT_TRUE(graph::executeOneShot(state(), graph, resources, "tonemap test").ok());
+      auto bytes = vk::readImage(state(), *output, 0, 0, vk::kSampledRest);
+      ASSERT_TRUE(bytes.ok());
+
+      float worst = 0.0f;
+      for (uint32_t i = 0; i < kWidth * kHeight; ++i) {
+        const float* in = &input.pixels[i * 4];
+        const glm::vec3 half(glm::unpackHalf1x16(glm::packHalf1x16(in[0])), glm::unpackHalf1x16(glm::packHalf1x16(in[1])),
+                             glm::unpackHalf1x16(glm::packHalf1x16(in[2])));
+        const glm::vec3 expected = math::tonemap(mapping, half * std::exp2(exposure));
+        for (int c = 0; c < 3; ++c) {
+          float actual;
+          float error;
+          if (linear) {
+            uint16_t h;
+            std::memcpy(&h, bytes->data() + (i * 4 + c) * 2, 2);
+            actual = glm::unpackHalf1x16(h);
+            error = std::abs(actual - expected[c]) / std::max(1.0f, expected[c]);
+          } else {
+            actual = float(uint8_t((*bytes)[i * 4 + c])) / 255.0f;
+            error = std::abs(actual - linearToSrgb(expected[c])) * 255.0f;  // in 8-bit steps
+          }
+          worst = std::max(worst, error);
+        }
+      }
+      if (linear) {
+        EXPECT_LT(worst, 1e-3f) << "relative error, exposure " << exposure;
+      } else {
+        EXPECT_LE(worst, 1.01f) << "8-bit steps, operator " << int(mapping) << ", exposure " << exposure;
+      }
+    }
+  }
+}
+
+TEST_F(TonemapTest, AbsurdExposureFailsTheCompileNamingThePass) {
+  auto pass = passes::TonemapPass::create(state());
+  ASSERT_TRUE(pass.ok());
+  graph::FrameGraph graph;
+  const graph::Texture hdr = graph.create("hdr", graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8));
+  const graph::Texture out = graph.create("out", graph::TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 4));
+  pass->add(graph, hdr, out, {std::nanf(""), math::Tonemap::Aces});
+  graph::GraphResources resources(context());
+  const Status compiled = graph.compile(resources);
+  ASSERT_FALSE(compiled.ok());
+  EXPECT_NE(compiled.error().message.find("pass 'tonemap'"), std::string::npos) << compiled.error().message;
+  EXPECT_NE(compiled.error().message.find("exposure"), std::string::npos) << compiled.error().message;
+  EXPECT_NE(compiled.error().message.find("output format"), std::string::npos) << compiled.error().message;
+  EXPECT_NE(compiled.error().message.find("size"), std::string::npos) << compiled.error().message;
+}
+
+}  // namespace
+}  // namespace prism
