@@ -15,7 +15,8 @@ add_library(prism_test_support STATIC
   support/forward_scenes.cpp
   support/image_diff.cpp
   support/mock_graph_device.cpp
-  support/specular_study.cpp)
+  support/specular_study.cpp
+  support/tool_run.cpp)
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -63,6 +64,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/refraction_test.cpp
   gpu/graph_execution_test.cpp
   gpu/host_context_test.cpp
+  gpu/render_tool_test.cpp
   gpu/irradiance_cube_test.cpp
   gpu/irradiance_sh_test.cpp
   gpu/memory_test.cpp
@@ -71,10 +73,11 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/transfer_test.cpp
   gpu/validation_fixture_test.cpp)
 
-# The tool tests run the real prism-bake.
-if(TARGET prism-bake)
-  add_dependencies(prism_gpu_tests prism-bake)
-  target_compile_definitions(prism_gpu_tests PRIVATE PRISM_BAKE_PATH="$<TARGET_FILE:prism-bake>")
+# The tool tests run the real prism-bake and prism-render.
+if(TARGET prism-bake AND TARGET prism-render)
+  add_dependencies(prism_gpu_tests prism-bake prism-render)
+  target_compile_definitions(prism_gpu_tests PRIVATE PRISM_BAKE_PATH="$<TARGET_FILE:prism-bake>"
+                                                     PRISM_RENDER_PATH="$<TARGET_FILE:prism-render>")
 endif()
 
 # Golden-image tests run on lavapipe too; `ctest -L 'gpu|golden'` runs every GPU test.

@@ -9,34 +9,19 @@
 #include "image/ktx2.hpp"
 #include "image_diff.hpp"
 #include "prism/image.hpp"
+#include "tool_run.hpp"
 
 namespace prism {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ToolRun {
-  int exitCode;
-  std::string output;
-};
-
-ToolRun bake(const std::string& arguments) {
-  test::pinLavapipeEnvironment();
-  const std::string command = std::string(PRISM_BAKE_PATH) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ToolRun run{-1, ""};
-  if (pipe == nullptr) return run;
-  char buffer[512];
-  while (fgets(buffer, sizeof(buffer), pipe) != nullptr) run.output += buffer;
-  const int status = pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+test::ToolRun bake(const std::string& arguments) { return test::runTool(PRISM_BAKE_PATH, arguments); }
 
 TEST(BakeTool, BakesTheDefaultSceneIntoEveryOutput) {
   const fs::path out = fs::path(test::testOutputDir()) / "bake_default";
   fs::remove_all(out);
-  const ToolRun run = bake("--size 16 --irradiance-size 4 --samples 16 --validation --out " + out.string());
+  const test::ToolRun run = bake("--size 16 --irradiance-size 4 --samples 16 --validation --out " + out.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   for (const char* name : {"environment.exr", "specular.ktx2", "specular_mip0.exr", "specular_mip4.exr",
                            "irradiance.exr", "sh9.json", "brdf_lut.exr", "bake.json"}) {
@@ -59,7 +44,7 @@ TEST(BakeTool, BakesTheDefaultSceneIntoEveryOutput) {
 TEST(BakeTool, BadInputNamesTheFileAndWritesNothing) {
   const fs::path out = fs::path(test::testOutputDir()) / "bake_bad";
   fs::remove_all(out);
-  ToolRun run = bake("--env /nonexistent/sky.hdr --out " + out.string());
+  test::ToolRun run = bake("--env /nonexistent/sky.hdr --out " + out.string());
   EXPECT_NE(run.exitCode, 0);
   EXPECT_NE(run.output.find("/nonexistent/sky.hdr: no such file"), std::string::npos) << run.output;
   EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << "no partial outputs";

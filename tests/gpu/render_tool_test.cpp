@@ -1,0 +1,94 @@
+// prism-render as a user runs it: a PNG of the showcase, linear radiance in an EXR with
+// --tonemap none, an equirect environment; and on bad input a named error, a non-zero
+// exit and no output file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "image_diff.hpp"
+#include "prism/image.hpp"
+#include "tool_run.hpp"
+
+namespace prism {
+namespace {
+
+namespace fs = std::filesystem;
+
+test::ToolRun render(const std::string& arguments) { return test::runTool(PRISM_RENDER_PATH, arguments); }
+
+fs::path outputPath(const std::string& name) {
+  const fs::path dir = fs::path(test::testOutputDir()) / "render_tool";
+  fs::create_directories(dir);
+  fs::remove(dir / name);
+  return dir / name;
+}
+
+TEST(RenderTool, RendersTheShowcaseToPngAndLinearExr) {
+  const fs::path png = outputPath("showcase.png");
+  test::ToolRun run = render("--size 64x36 --cube-size 16 --validation --out " + png.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  auto image = loadImage(png);
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  EXPECT_EQ(image->width, 64u);
+  EXPECT_EQ(image->height, 36u);
+
+  const fs::path exr = outputPath("showcase.exr");
+  run = render("--size 48x32 --cube-size 16 --tonemap none --exposure 1 --validation --out " + exr.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  image = loadImage(exr);
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  float brightest = 0.0f;
+  for (size_t i = 0; i < image->pixels.size(); ++i) {
+    if (i % 4 != 3) brightest = std::max(brightest, image->pixels[i]);
+  }
+  EXPECT_GT(brightest, 1.0f) << "linear radiance x 2^EV is not clamped to the display range";
+}
+
+TEST(RenderTool, RendersWithAnEquirectEnvironmentAndALookAtCamera) {
+  const fs::path sky = outputPath("sky.exr");
+  ImageRgba32f equirect = ImageRgba32f::filled(32, 16, 0.2f, 0.3f, 0.5f);
+  for (uint32_t x = 0; x < 32; ++x) equirect.at(x, 2)[0] = 4.0f;
+  ASSERT_TRUE(writeExr(sky, equirect).ok());
+  const fs::path out = outputPath("equirect.png");
+  const test::ToolRun run = render("--env " + sky.string() + " --look-from 0,1,6 --look-at 0,0,0 --fov 50 " +
+                                   "--size 40x30 --cube-size 16 --diffuse cube --tonemap reinhard --validation --out " +
+                                   out.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(out));
+}
+
+TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
+  const fs::path out = outputPath("bad.png");
+  struct Case {
+    std::string arguments, message;
+  };
+  const Case cases[] = {
+      {"--env /nonexistent/sky.hdr", "/nonexistent/sky.hdr: no such file"},
+      {"--scene /nonexistent/scene.gltf", "/nonexistent/scene.gltf: no such file"},
+      {"--size 0x5", "--size 0x5: expected WxH"},
+      {"--tonemap filmic", "--tonemap filmic: expected none, aces, reinhard or neutral"},
+      {"--tonemap none", "--tonemap none writes linear radiance: use an .exr output"},
+      {"--camera nope", "--camera nope: the scene has no such camera (it has showcase)"},
+      {"--look-from 0,0,1", "--look-from and --look-at go together"},
+      {"--look-from 0,0,nan --look-at 0,0,0", "--look-from 0,0,nan: expected three finite numbers"},
+      {"--exposure 1000", "--exposure 1000: expected a number from"},
+      {"--box 1,1,1 0,0,0", "--box: the first corner must be below the second"},
+      {"--diffuse fuzzy", "--diffuse fuzzy: expected sh9 or cube"},
+      {"--frobnicate 1", "unknown argument '--frobnicate'"},
+  };
+  for (const Case& c : cases) {
+    const test::ToolRun run = render(c.arguments + " --size 16x16 --cube-size 8 --out " + out.string());
+    EXPECT_NE(run.exitCode, 0) << c.arguments;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << c.arguments << " printed: " << run.output;
+    EXPECT_FALSE(fs::exists(out)) << c.arguments << " left an output file";
+  }
+  const test::ToolRun jpeg = render("--out " + outputPath("frame.jpg").string());
+  EXPECT_NE(jpeg.exitCode, 0);
+  EXPECT_NE(jpeg.output.find("expected a .exr or .png file"), std::string::npos) << jpeg.output;
+  const test::ToolRun missing = render("--size 16x16");
+  EXPECT_NE(missing.exitCode, 0);
+  EXPECT_NE(missing.output.find("--out FILE.exr|FILE.png is required"), std::string::npos) << missing.output;
+}
+
+}  // namespace
+}  // namespace prism
