@@ -6,8 +6,8 @@
 #include "capture_push.glsl"
 #include "material.glsl"
 
-layout(set = 0, binding = 0, std430) readonly buffer Materials {
-  Material materials[];
+layout(set = 0, binding = 0, std140) uniform MaterialBlock {
+  Material material;
 };
 layout(set = 0, binding = 1) uniform sampler2D baseColorTexture;
 layout(set = 0, binding = 2) uniform sampler2D emissiveTexture;
@@ -18,7 +18,7 @@ layout(location = 2) in vec2 texCoord;
 layout(location = 0) out vec4 color;
 
 void main() {
-  const Material m = materials[push.material];
+  const Material m = material;
   vec3 base = m.baseColor.rgb * texture(baseColorTexture, transformedUv(texCoord, m.baseTransform, m.rotations.x)).rgb;
   if (m.params.z > 0.5) {
     const ivec2 cell = ivec2(floor(worldPosition.xz * 2.0));

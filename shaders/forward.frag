@@ -16,13 +16,13 @@ layout(constant_id = 0) const uint kVariant = 0;
 const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
 const float kPi = 3.14159265358979;
 
-layout(set = 0, binding = 2, std430) readonly buffer Materials {
-  Material materials[];
+layout(set = 0, binding = 2, std140) uniform MaterialBlock {
+  Material material;  // this draw's
 };
 layout(set = 0, binding = 3, std430) readonly buffer Lights {
   Light lights[];
 };
-layout(set = 0, binding = 4, std430) readonly buffer ShCoefficients {
+layout(set = 0, binding = 4, std140) uniform ShCoefficients {
   vec4 sh[9];
 };
 layout(set = 0, binding = 5) uniform samplerCube specularCube;
@@ -168,32 +168,44 @@ vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
 }
 
 void main() {
-  const Material m = materials[push.material];
+  const Material m = material;
   const bool entering = gl_FrontFacing;
   vec3 n = normalize(worldNormal);
   if (!entering) n = -n;
   const vec3 v = normalize(frame.eye.xyz - worldPosition);
 
-  vec3 base = m.baseColor.rgb * texture(baseColorTexture, transformedUv(texCoord, m.baseTransform, m.rotations.x)).rgb;
+  vec3 base = m.baseColor.rgb;
+  if (hasTexture(m, kHasBaseColor))
+    base *= texture(baseColorTexture, transformedUv(texCoord, m.baseTransform, m.rotations.x)).rgb;
   if (m.params.z > 0.5) {
     const ivec2 cell = ivec2(floor(worldPosition.xz * 2.0));
     base *= ((cell.x + cell.y) & 1) == 0 ? 1.0 : 0.3;
   }
-  const vec3 emissive = m.emissive.rgb * texture(emissiveTexture, transformedUv(texCoord, m.emissiveTransform, m.rotations.y)).rgb;
+  vec3 emissive = m.emissive.rgb;
+  if (hasTexture(m, kHasEmissive))
+    emissive *= texture(emissiveTexture, transformedUv(texCoord, m.emissiveTransform, m.rotations.y)).rgb;
   if (kVariant == kClassic) {
     color = vec4(classicShading(m, base, n, v, entering) + emissive, 1.0);
     return;
   }
 
-  const vec4 metalRough = texture(metallicRoughnessTexture, transformedUv(texCoord, m.metalRoughTransform, m.rotations.z));
-  const float metallic = clamp(m.params.x * metalRough.b, 0.0, 1.0);
-  const float roughness = clamp(m.params.y * metalRough.g, 0.0, 1.0);
-  const float occlusion = 1.0 + m.emissive.w * (texture(occlusionTexture, transformedUv(texCoord, m.occlusionTransform, m.rotations.w)).r - 1.0);
+  float metallic = m.params.x, roughness = m.params.y, occlusion = 1.0;
+  if (hasTexture(m, kHasMetallicRoughness)) {
+    const vec4 texel = texture(metallicRoughnessTexture, transformedUv(texCoord, m.metalRoughTransform, m.rotations.z));
+    metallic *= texel.b;
+    roughness *= texel.g;
+  }
+  metallic = clamp(metallic, 0.0, 1.0);
+  roughness = clamp(roughness, 0.0, 1.0);
+  if (hasTexture(m, kHasOcclusion)) {
+    const float texel = texture(occlusionTexture, transformedUv(texCoord, m.occlusionTransform, m.rotations.w)).r;
+    occlusion = 1.0 + m.emissive.w * (texel - 1.0);
+  }
 
   const float ior = m.transmission.y;
   const float nov = max(dot(n, v), 1e-4);
   const vec2 ab = texture(brdfLut, vec2(nov, roughness)).rg;
-  const float dielectricF0 = pow((ior - 1.0) / (ior + 1.0), 2.0);
+  const float dielectricF0 = ((ior - 1.0) / (ior + 1.0)) * ((ior - 1.0) / (ior + 1.0));
   const vec3 r = reflect(-v, n);
   const vec3 specularLight = prefiltered(r, worldPosition, roughness);
   const vec3 diffuseLight = base * irradiance(n) / kPi;

@@ -3,7 +3,7 @@
 #ifndef PRISM_FORWARD_FRAME_GLSL
 #define PRISM_FORWARD_FRAME_GLSL
 
-layout(set = 0, binding = 0, std430) readonly buffer Frame {
+layout(set = 0, binding = 0, std140) uniform Frame {
   mat4 viewProjection;
   vec4 eye;      // xyz camera position, w the specular chain's last mip
   vec4 boxMin;   // box-projected lookups: xyz, w 1 when on
@@ -13,8 +13,7 @@ layout(set = 0, binding = 0, std430) readonly buffer Frame {
 } frame;
 
 layout(push_constant) uniform ForwardPush {
-  uint draw;
-  uint material;
+  uint draw;  // index into the scene's draw transforms
 } push;
 
 #endif

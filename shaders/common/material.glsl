@@ -15,8 +15,13 @@ struct Material {
   vec4 transmission;       // transmission, ior, thickness (0 thin-walled), dispersion
   vec4 attenuation;        // rgb colour, w distance (0: none)
   vec4 classic0;           // ambient, diffuse, specular, shininess
-  vec4 classic1;           // reflection, transmission, white mix, double-sided (0/1)
+  vec4 classic1;           // reflection, transmission, white mix, which textures are bound (kHas* bits)
 };
+
+// Bits of classic1.w: a material samples only the textures it has.
+const uint kHasBaseColor = 1u, kHasMetallicRoughness = 2u, kHasOcclusion = 4u, kHasEmissive = 8u;
+
+bool hasTexture(Material m, uint bit) { return (uint(m.classic1.w) & bit) != 0u; }
 
 vec2 transformedUv(vec2 uv, vec4 offsetScale, float rotation) {
   const float c = cos(rotation), s = sin(rotation);

@@ -6,3 +6,7 @@ prism_set_warnings(prism_graph_bench)
 add_executable(prism_specular_bench specular_bench.cpp)
 target_link_libraries(prism_specular_bench PRIVATE prism_test_support)
 prism_set_warnings(prism_specular_bench)
+
+add_executable(prism_forward_bench forward_bench.cpp)
+target_link_libraries(prism_forward_bench PRIVATE prism_test_support)
+prism_set_warnings(prism_forward_bench)

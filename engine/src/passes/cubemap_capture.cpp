@@ -46,7 +46,7 @@ Result<CubemapCapture> CubemapCapture::create(Context::State& state) {
   CubemapCapture pass;
   pass.state_ = &state;
   const VkDescriptorSetLayoutBinding bindings[] = {
-      {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
   PRISM_TRY_ASSIGN(pass.setLayout_,
@@ -109,7 +109,7 @@ void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* sce
   for (const scene::Draw& draw : scene->draws()) {
     const scene::MaterialTextures& textures = scene->textures(draw.material);
     vk::PushDescriptors()
-        .storageBuffer(0, scene->materialBuffer())
+        .uniformBuffer(0, scene->materialBuffer(), draw.material * scene->materialStride(), sizeof(scene::GpuMaterial))
         .sampledImage(1, textures.baseColor, textures.baseColorSampler)
         .sampledImage(2, textures.emissive, textures.emissiveSampler)
         .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "passes/irradiance_sh.hpp"
 #include "passes/linear_sampler.hpp"
 #include "try.hpp"
 #include "vk/context_state.hpp"
@@ -24,7 +25,6 @@ static_assert(sizeof(FrameConstants) == 144);
 
 struct ForwardPush {
   uint32_t draw;
-  uint32_t material;
 };
 
 constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -41,11 +41,11 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
   pass.state_ = &state;
   constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
   const VkDescriptorSetLayoutBinding bindings[] = {
-      {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kGraphicsStages, nullptr},  // frame
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kGraphicsStages, nullptr},  // frame
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},  // draw transforms
-      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},                    // materials
+      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, fragment, nullptr},                    // this draw's material
       {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},                    // lights
-      {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},                    // SH9
+      {4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, fragment, nullptr},                    // SH9
       {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // specular chain
       {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // irradiance cube
       {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // BRDF LUT
@@ -119,16 +119,16 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
       [&](graph::Builder& b, Data& d) {
         if (width == 0 || height == 0 || width > 16384 || height > 16384)
           b.fail("target " + std::to_string(width) + "x" + std::to_string(height) + ": expected 1 to 16384 a side");
-        d.frame = b.read(frame, graph::Access::StorageBufferReadGraphics);
-        d.sh = b.read(lighting.sh, graph::Access::StorageBufferReadGraphics);
+        d.frame = b.read(frame, graph::Access::UniformGraphics);
+        d.sh = b.read(lighting.sh, graph::Access::UniformGraphics);
         d.specular = b.read(lighting.specular, graph::Access::SampledFragment);
         d.irradiance = b.read(lighting.irradiance, graph::Access::SampledFragment, graph::Subresource::mip(0));
         d.brdfLut = b.read(lighting.brdfLut, graph::Access::SampledFragment, graph::Subresource::mip(0));
-        const VkClearColorValue clear{{settings.clearColor.r, settings.clearColor.g, settings.clearColor.b,
-                                       settings.clearColor.a}};
-        d.color = b.colorAttachment(
-            b.create("forward.color", graph::TextureDesc::image2D(kColorFormat, width, height)),
-            {graph::AttachmentLoad::Clear, clear});
+        const glm::vec4 c = settings.clearColor.value_or(glm::vec4(0.0f));
+        const graph::ColorAttachment target{
+            settings.clearColor ? graph::AttachmentLoad::Clear : graph::AttachmentLoad::Discard, {{c.r, c.g, c.b, c.a}}};
+        d.color =
+            b.colorAttachment(b.create("forward.color", graph::TextureDesc::image2D(kColorFormat, width, height)), target);
         d.depth = b.depthAttachment(
             b.create("forward.depth", graph::TextureDesc::image2D(kDepthFormat, width, height)));
       },
@@ -159,11 +159,12 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
           vk.vkCmdSetCullMode(commands, info.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
           const scene::MaterialTextures& textures = scene.textures(draw.material);
           vk::PushDescriptors()
-              .storageBuffer(0, pass.buffer(d.frame))
+              .uniformBuffer(0, pass.buffer(d.frame))
               .storageBuffer(1, scene.drawTransformBuffer())
-              .storageBuffer(2, scene.materialBuffer())
+              .uniformBuffer(2, scene.materialBuffer(), draw.material * scene.materialStride(),
+                             sizeof(scene::GpuMaterial))
               .storageBuffer(3, scene.lightBuffer())
-              .storageBuffer(4, pass.buffer(d.sh))
+              .uniformBuffer(4, pass.buffer(d.sh), 0, passes::IrradianceSh::kCoefficientBytes)
               .sampledImage(5, specular, sampler)
               .sampledImage(6, irradiance, sampler)
               .sampledImage(7, lut, sampler)
@@ -172,7 +173,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
               .sampledImage(10, textures.occlusion, textures.occlusionSampler)
               .sampledImage(11, textures.emissive, textures.emissiveSampler)
               .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
-          const ForwardPush push{i, draw.material};
+          const ForwardPush push{i};
           vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kGraphicsStages, 0, sizeof(push), &push);
           vk.vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
         }

@@ -8,6 +8,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <optional>
+
 #include "math/view_camera.hpp"
 #include "prism/graph/frame_graph.hpp"
 #include "scene/gpu_scene.hpp"
@@ -22,7 +24,7 @@ enum class DiffuseSource : uint32_t { Sh9 = 0, IrradianceCube = 1 };
 struct ProbeLighting {
   graph::Texture specular;    // RGBA16F cube, level m prefiltered for roughness m / (levels - 1)
   graph::Texture irradiance;  // RGBA16F cube: E(n)
-  graph::Buffer sh;           // 9 vec4: SH9 radiance coefficients (math/sh9.hpp order)
+  graph::Buffer sh;           // 9 vec4: SH9 radiance coefficients (math/sh9.hpp order), read as a uniform buffer
   graph::Texture brdfLut;     // RG16F split-sum (A, B)
 };
 
@@ -34,7 +36,9 @@ struct ForwardSettings {
   // box [boxMin, boxMax] (a room, say).
   bool boxProjection = false;
   glm::vec3 boxMin{-1.0f}, boxMax{1.0f}, probe{0.0f};
-  glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
+  // The colour target starts as this; none when a skybox (or anything else) will cover
+  // every pixel the scene leaves.
+  std::optional<glm::vec4> clearColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
 };
 
 class ForwardPass {

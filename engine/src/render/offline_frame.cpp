@@ -94,8 +94,10 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
   }
   const ibl::ProbeResults probe = probe_.add(graph, cube, settings.probe);
 
+  passes::ForwardSettings forward = settings.forward;
+  forward.clearColor.reset();  // the skybox fills every pixel the scene leaves
   const passes::ForwardPass::Targets drawn =
-      forward_.add(graph, scene, probe.lighting, settings.forward, settings.width, settings.height);
+      forward_.add(graph, scene, probe.lighting, forward, settings.width, settings.height);
   const passes::Skybox::Targets sky =
       skybox_.add(graph, probe.environment, drawn.color, drawn.depth, {settings.forward.camera, settings.skyboxLod});
   PRISM_TRY_ASSIGN(const vk::Image output, createOutput(state, settings));

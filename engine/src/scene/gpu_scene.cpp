@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "try.hpp"
+#include "vk/context_state.hpp"
 #include "vk/commands.hpp"
 #include "vk/texture_io.hpp"
 
@@ -28,6 +30,12 @@ VkFilter filter(Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK
 
 glm::vec4 offsetScale(const TextureRef& ref) { return {ref.offset, ref.scale}; }
 
+// shaders/common/material.glsl's kHas* bits.
+uint32_t textureBits(const Material& m) {
+  return (m.baseColorTexture.texture >= 0 ? 1u : 0u) | (m.metallicRoughnessTexture.texture >= 0 ? 2u : 0u) |
+         (m.occlusionTexture.texture >= 0 ? 4u : 0u) | (m.emissiveTexture.texture >= 0 ? 8u : 0u);
+}
+
 GpuMaterial gpuMaterial(const Material& m) {
   const ClassicTerms& c = m.classic;
   return {m.baseColor,
@@ -42,7 +50,7 @@ GpuMaterial gpuMaterial(const Material& m) {
           glm::vec4(m.transmission, m.ior, m.thickness, m.dispersion),
           glm::vec4(m.attenuationColor, m.attenuationDistance),
           glm::vec4(c.ambient, c.diffuse, c.specular, c.shininess),
-          glm::vec4(c.reflection, c.transmission, c.whiteMix, m.doubleSided ? 1.0f : 0.0f)};
+          glm::vec4(c.reflection, c.transmission, c.whiteMix, float(textureBits(m)))};
 }
 
 // KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
@@ -73,10 +81,15 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
   PRISM_TRY_ASSIGN(gpu.indices_,
                    uploadPool(state, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "scene.indices"));
 
-  std::vector<GpuMaterial> materials;
-  for (const Material& m : scene.materials) materials.push_back(gpuMaterial(m));
+  const VkDeviceSize alignment = std::max<VkDeviceSize>(1, state.properties.limits.minUniformBufferOffsetAlignment);
+  gpu.materialStride_ = (sizeof(GpuMaterial) + alignment - 1) / alignment * alignment;
+  std::vector<std::byte> materials(std::max<size_t>(1, scene.materials.size()) * gpu.materialStride_);
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    const GpuMaterial material = gpuMaterial(scene.materials[i]);
+    std::memcpy(materials.data() + i * gpu.materialStride_, &material, sizeof(material));
+  }
   PRISM_TRY_ASSIGN(gpu.materials_,
-                   uploadPool(state, materials, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.materials"));
+                   uploadPool(state, materials, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "scene.materials"));
   std::vector<GpuLight> lights;
   for (const Light& light : scene.lights) lights.push_back(gpuLight(light));
   gpu.lightCount_ = uint32_t(lights.size());

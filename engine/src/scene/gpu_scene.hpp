@@ -26,7 +26,7 @@ struct GpuMaterial {
   glm::vec4 transmission;  // transmission, ior, thickness, dispersion
   glm::vec4 attenuation;   // colour, distance
   glm::vec4 classic0;      // ambient, diffuse, specular, shininess
-  glm::vec4 classic1;      // reflection, transmission, white mix, double-sided
+  glm::vec4 classic1;      // reflection, transmission, white mix, texture bits (material.glsl kHas*)
 };
 static_assert(sizeof(GpuMaterial) == 192);
 
@@ -76,7 +76,10 @@ class GpuScene {
 
   VkBuffer vertexBuffer() const { return vertices_.get(); }
   VkBuffer indexBuffer() const { return indices_.get(); }
+  // One GpuMaterial every materialStride() bytes (the device's uniform offset alignment):
+  // shaders bind one material's range as a uniform block per draw.
   VkBuffer materialBuffer() const { return materials_.get(); }
+  VkDeviceSize materialStride() const { return materialStride_; }
   VkBuffer drawTransformBuffer() const { return drawTransforms_.get(); }
   // Always at least one element; lightCount() says how many are real.
   VkBuffer lightBuffer() const { return lights_.get(); }
@@ -88,6 +91,7 @@ class GpuScene {
  private:
   vk::Buffer vertices_, indices_, materials_, drawTransforms_, lights_;
   uint32_t lightCount_ = 0;
+  VkDeviceSize materialStride_ = sizeof(GpuMaterial);
   std::vector<vk::Image> images_;
   std::vector<vk::ImageView> views_;
   std::vector<vk::Sampler> samplers_;  // one per scene texture, then the default

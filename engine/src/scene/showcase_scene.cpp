@@ -51,7 +51,7 @@ Scene showcaseScene() {
     for (int c = 0; c < 5; ++c) {
       scene.materials.push_back(row[r][c]);
       const glm::vec3 centre((float(c) - 2.0f) * kSpacing, (1.0f - float(r)) * kSpacing, 0.0f);
-      spheres.sphere(centre, kRadius, 32, 64, uint32_t(scene.materials.size() - 1));
+      spheres.sphere(centre, kRadius, 14, 28, uint32_t(scene.materials.size() - 1));
     }
   }
   spheres.finish("spheres");

@@ -37,6 +37,13 @@ PushDescriptors& PushDescriptors::storageBuffer(uint32_t binding, VkBuffer buffe
   return *this;
 }
 
+PushDescriptors& PushDescriptors::uniformBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                                VkDeviceSize size) {
+  add(binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
+  buffers_[count_ - 1] = {buffer, offset, size};
+  return *this;
+}
+
 void PushDescriptors::push(Context::State& state, VkCommandBuffer commands, VkPipelineBindPoint bindPoint,
                            VkPipelineLayout layout, uint32_t set) const {
   state.vk.vkCmdPushDescriptorSetKHR(commands, bindPoint, layout, set, count_, writes_.data());

@@ -18,6 +18,8 @@ class PushDescriptors {
   PushDescriptors& storageImage(uint32_t binding, VkImageView view);
   PushDescriptors& sampledImage(uint32_t binding, VkImageView view, VkSampler sampler);
   PushDescriptors& storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size = VK_WHOLE_SIZE);
+  PushDescriptors& uniformBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset = 0,
+                                 VkDeviceSize size = VK_WHOLE_SIZE);
 
   // Pushes everything added to set `set` of `layout`.
   void push(Context::State& state, VkCommandBuffer commands, VkPipelineBindPoint bindPoint,

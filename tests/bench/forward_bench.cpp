@@ -1,0 +1,112 @@
+// The showcase frame as prism-render draws it (room probe captured at 256, the whole
+// capture -> prefilter -> forward -> skybox -> tonemap graph): GPU time per pass
+// (timestamp queries, median of the runs), the forward pass against a fullscreen pass
+// that samples the cube once per pixel (the skybox over an empty scene, same size, same
+// run), and the graph's transient memory with and without aliasing. Prints markdown for
+// BENCHMARKS.md.
+//
+// Usage: prism_forward_bench [WIDTHxHEIGHT=1280x720] [runs=5]
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "render/offline_frame.hpp"
+#include "scene/default_scene.hpp"
+#include "scene/gpu_scene.hpp"
+#include "scene/showcase_scene.hpp"
+
+namespace {
+
+using namespace prism;
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "prism_forward_bench: %s\n", message.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  unsigned width = 1280, height = 720;
+  if (argc > 1 && std::sscanf(argv[1], "%ux%u", &width, &height) != 2) return fail("expected WIDTHxHEIGHT");
+  const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  auto context = Context::createHeadless();
+  if (!context.ok()) return fail(context.error().message);
+  Context::State& state = context->state();
+  auto renderer = render::OfflineRenderer::create(state);
+  if (!renderer.ok()) return fail(renderer.error().message);
+  const scene::Scene showcase = scene::showcaseScene(), room = scene::defaultScene();
+  scene::Scene empty = showcase, opaque = showcase;
+  empty.instances.clear();
+  for (scene::Material& m : opaque.materials) m.transmission = 0.0f;  // the bottom row as plain dielectrics
+  auto showcaseGpu = scene::GpuScene::upload(state, showcase);
+  auto emptyGpu = scene::GpuScene::upload(state, empty);
+  auto opaqueGpu = scene::GpuScene::upload(state, opaque);
+  auto roomGpu = scene::GpuScene::upload(state, room);
+  if (!showcaseGpu.ok() || !emptyGpu.ok() || !opaqueGpu.ok() || !roomGpu.ok()) return fail("scene upload failed");
+
+  render::EnvironmentSource source;
+  source.kind = render::EnvironmentSource::Kind::Capture;
+  source.captureScene = &*roomGpu;
+  source.probe = room.probe;
+  source.size = 256;
+  render::FrameSettings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.forward.camera = math::sceneCamera(showcase.cameras.front(), float(width) / float(height));
+
+  std::map<std::string, std::vector<double>> passTimes;  // showcase frame
+  std::vector<double> fullscreenSample;                  // the skybox over the empty scene
+  std::vector<double> emptyForward;                      // the forward pass with nothing to draw: its clears
+  std::vector<double> opaqueForward;                     // the forward pass with no transmission
+  std::vector<std::string> order;
+  VkDeviceSize peak = 0, unaliased = 0;
+  for (int run = 0; run < runs + 1; ++run) {  // the first run warms up
+    auto frame = renderer->render(*context, *showcaseGpu, source, settings);
+    auto reference = renderer->render(*context, *emptyGpu, source, settings);
+    auto opaqueFrame = renderer->render(*context, *opaqueGpu, source, settings);
+    if (!opaqueFrame.ok()) return fail(opaqueFrame.error().message);
+    if (!frame.ok()) return fail(frame.error().message);
+    if (!reference.ok()) return fail(reference.error().message);
+    if (run == 0) {
+      for (const graph::PassTiming& pass : frame->passTimes) order.push_back(pass.pass);
+      peak = frame->peakTransientBytes;
+      unaliased = frame->unaliasedTransientBytes;
+      continue;
+    }
+    for (const graph::PassTiming& pass : frame->passTimes) passTimes[pass.pass].push_back(pass.milliseconds);
+    for (const graph::PassTiming& pass : reference->passTimes) {
+      if (pass.pass == "skybox") fullscreenSample.push_back(pass.milliseconds);
+      if (pass.pass == "forward") emptyForward.push_back(pass.milliseconds);
+    }
+    for (const graph::PassTiming& pass : opaqueFrame->passTimes) {
+      if (pass.pass == "forward") opaqueForward.push_back(pass.milliseconds);
+    }
+  }
+  std::printf("Showcase frame, %ux%u, %s, median of %d runs\n\n", width, height, context->deviceInfo().name.c_str(),
+              runs);
+  std::printf("| pass | GPU ms |\n| --- | --- |\n");
+  double total = 0.0;
+  for (const std::string& pass : order) {
+    const double ms = median(passTimes[pass]);
+    total += ms;
+    std::printf("| %s | %.2f |\n", pass.c_str(), ms);
+  }
+  std::printf("| **all %zu passes** | **%.1f** |\n\n", order.size(), total);
+  const double forward = median(passTimes["forward"]), reference = median(fullscreenSample);
+  std::printf("forward %.2f ms; fullscreen pass sampling the cube once a pixel (skybox, empty scene) %.2f ms; "
+              "ratio %.2f\n",
+              forward, reference, forward / reference);
+  std::printf("forward with nothing to draw (its depth clear): %.2f ms; with the bottom row opaque: %.2f ms\n",
+              median(emptyForward), median(opaqueForward));
+  std::printf("transient memory: %.1f MiB with aliasing, %.1f MiB without (%.0f%%)\n", double(peak) / (1 << 20),
+              double(unaliased) / (1 << 20), 100.0 * double(peak) / double(unaliased));
+  return 0;
+}
