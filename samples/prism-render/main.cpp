@@ -30,14 +30,15 @@ constexpr const char* kUsage =
     "                    [--env FILE [--layout equirect|sphere] | --probe-from-scene X,Y,Z]\n"
     "                    [--camera NAME | --look-from X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
     "                    [--size WxH] [--exposure EV] [--tonemap none|aces|reinhard|neutral]\n"
-    "                    [--diffuse sh9|cube] [--cube-size N] [--skybox-lod L] [--no-multiscatter]\n"
+    "                    [--diffuse sh9|cube] [--cube-size N] [--skybox-lod L] [--msaa 1|4]\n"
+    "                    [--no-multiscatter]\n"
     "                    [--box MINX,MINY,MINZ MAXX,MAXY,MAXZ] [--device NAME] [--validation]\n"
     "                    --out FILE.exr|FILE.png\n"
     "  --scene default is the showcase (spheres: gold and red plastic over roughness, mirror,\n"
     "  glass, water, diamond, dispersive glass). Without --env or --probe-from-scene the probe\n"
     "  is the built-in room's, captured at its centre. The camera is the scene's first (or\n"
     "  --camera NAME), else one looking at the scene's centre. Defaults: 1280x720, 0 EV, aces,\n"
-    "  sh9, cube 256. --box: parallax-correct the probe lookups for a probe inside that box.\n"
+    "  sh9, cube 256, no MSAA. --box: parallax-correct the probe lookups for a probe inside that box.\n"
     "  Exit code 0 only on success; on failure no output file is left.\n";
 
 int fail(const std::string& message) {
@@ -119,6 +120,10 @@ Result<Options> parse(int argc, char** argv) {
       o.frame.forward.diffuse = diffuse == "cube" ? passes::DiffuseSource::IrradianceCube : passes::DiffuseSource::Sh9;
     } else if (flag == "--cube-size") {
       PRISM_TRY_ASSIGN(o.cubeSize, cli::wholeNumber(flag, value, 4, 4096));
+    } else if (flag == "--msaa") {
+      const std::string samples = value;
+      if (samples != "1" && samples != "4") return Error{"--msaa " + samples + ": expected 1 or 4"};
+      o.frame.forward.samples = samples == "4" ? 4 : 1;
     } else if (flag == "--skybox-lod") {
       PRISM_TRY_ASSIGN(o.frame.skyboxLod, cli::number(flag, value, 0.0f, 16.0f));
     } else if (flag == "--box") {

@@ -87,6 +87,40 @@ TEST_F(ForwardTest, MirrorSphereMatchesTheCpuReflectionAndTheSkyboxItsViewRays) 
   EXPECT_LT(skyMax, 0.01);
 }
 
+TEST_F(ForwardTest, FourTimesMsaaSmoothsTheSilhouetteAndLeavesTheInteriorAlone) {
+  constexpr uint32_t kSize = 64;
+  const CubeRgba32f environment = test::cubeFromDirections(32, skyRadiance, test::Precision::Half);
+  const math::ViewCamera camera = math::lookAtCamera({0.0f, 0.0f, 3.0f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+  scene::Material black = whiteMaterial(0.0f, 1.0f);
+  black.model = scene::ShadingModel::Classic;  // no ambient term: the sphere is exactly black
+  black.classic = {.ambient = 0.0f, .diffuse = 0.0f, .specular = 0.0f};
+  const scene::Scene sphere = oneSphere(black, 32);
+  passes::ForwardSettings msaa;
+  msaa.samples = passes::ForwardPass::kMsaaSamples;
+  auto single = renderLinear(sphere, environment, camera, kSize, kSize);
+  auto multi = renderLinear(sphere, environment, camera, kSize, kSize, msaa);
+  ASSERT_TRUE(single.ok()) << single.error().message;
+  ASSERT_TRUE(multi.ok()) << multi.error().message;
+  uint32_t partial = 0, interiorDifferent = 0;
+  for (uint32_t y = 0; y < kSize; ++y) {
+    for (uint32_t x = 0; x < kSize; ++x) {
+      const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+      const glm::vec3 sky = test::sampleCube(environment, ray);
+      const float g = multi->image.at(x, y)[1];
+      // How far the ray passes inside (> 0) or outside the sphere; 0.07 is about a pixel here.
+      const float b = glm::dot(camera.eye, ray), c = glm::dot(camera.eye, camera.eye) - 1.0f;
+      const float margin = b * b - c;  // > 0: the ray hits
+      if (std::abs(margin) < 0.15f) {  // within about two pixels of the silhouette
+        if (g > 0.05f * sky.y && g < 0.95f * sky.y) ++partial;  // between black sphere and sky
+      } else if (std::abs(g - single->image.at(x, y)[1]) > 2e-3f) {
+        ++interiorDifferent;
+      }
+    }
+  }
+  EXPECT_GT(partial, 40u) << "silhouette pixels that mix sphere and sky";
+  EXPECT_EQ(interiorDifferent, 0u) << "pixels away from the silhouette that MSAA changed";
+}
+
 // Mean radiance of the pixels within 70% of the sphere's image radius.
 struct SphereStats {
   double mean = 0.0, max = 0.0;

@@ -266,6 +266,7 @@ Status Planner::planPass(uint32_t order) {
     attachment.resource = access.resource;
     attachment.range = access.range;
     attachment.depth = access.attachment == AttachmentKind::Depth;
+    attachment.resolveSource = access.resolveSource;
     attachment.clear = access.clear;
     attachment.load = access.load == AttachmentLoad::Clear                 ? VK_ATTACHMENT_LOAD_OP_CLEAR
                       : access.load == AttachmentLoad::Preserve && defined ? VK_ATTACHMENT_LOAD_OP_LOAD

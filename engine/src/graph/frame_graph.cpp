@@ -18,6 +18,12 @@ uint32_t TextureDesc::fullMipCount(uint32_t largestExtent) {
   return mips;
 }
 
+TextureDesc TextureDesc::multisampled2D(VkFormat format, uint32_t width, uint32_t height, uint32_t samples) {
+  TextureDesc desc = image2D(format, width, height);
+  desc.samples = samples;
+  return desc;
+}
+
 TextureDesc TextureDesc::cube(VkFormat format, uint32_t size, uint32_t mips) {
   return {TextureType::Cube, format, size, size, 1, mips, 6};
 }
@@ -72,6 +78,14 @@ bool validTextureDesc(const TextureDesc& desc, std::string& why) {
   }
   if (desc.type == TextureType::Tex3D && desc.layers != 1) {
     why = "a 3D texture has one layer";
+    return false;
+  }
+  if (desc.samples == 0 || desc.samples > 64 || (desc.samples & (desc.samples - 1)) != 0) {
+    why = std::to_string(desc.samples) + " samples: expected a power of two from 1 to 64";
+    return false;
+  }
+  if (desc.samples > 1 && (desc.type != TextureType::Tex2D || desc.mipLevels != 1 || desc.layers != 1)) {
+    why = "a multisampled texture is 2D with one mip and one layer";
     return false;
   }
   return true;
@@ -301,6 +315,17 @@ Texture Builder::attachment(Texture texture, bool depth, AttachmentLoad load, Vk
     graph_.addError(graph_.passes[pass_].name, graph_.resources[record.resource].name, at,
                     "an attachment is one mip");
   }
+  const uint32_t samples = graph_.resources[record.resource].textureDesc.samples;
+  for (uint32_t a = graph_.passes[pass_].firstAccess; a + 1 < graph_.accesses.size(); ++a) {
+    const detail::AccessRecord& other = graph_.accesses[a];
+    if ((other.attachment == AttachmentKind::Color || other.attachment == AttachmentKind::Depth) &&
+        graph_.resources[other.resource].textureDesc.samples != samples) {
+      graph_.addError(graph_.passes[pass_].name, graph_.resources[record.resource].name, at,
+                      std::to_string(samples) + " samples, but attachment '" + graph_.resources[other.resource].name +
+                          "' has " + std::to_string(graph_.resources[other.resource].textureDesc.samples));
+      break;
+    }
+  }
   return {node};
 }
 
@@ -309,6 +334,34 @@ Texture Builder::colorAttachment(Texture texture, ColorAttachment attachment, Su
   VkClearValue clear{};
   clear.color = attachment.clear;
   return this->attachment(texture, false, attachment.load, clear, range, at);
+}
+
+Texture Builder::resolveAttachment(Texture multisampled, Texture target, Location at) {
+  const std::string& passName = graph_.passes[pass_].name;
+  uint32_t source = kInvalidIndex;
+  for (uint32_t a = graph_.passes[pass_].firstAccess; a < graph_.accesses.size(); ++a) {
+    const detail::AccessRecord& access = graph_.accesses[a];
+    if (access.attachment == AttachmentKind::Color && access.output == multisampled.node) source = access.resource;
+  }
+  if (source == kInvalidIndex) {
+    graph_.addError(passName, "", at, "resolve source is not a colour attachment of this pass (declare it first)");
+    return {};
+  }
+  const uint32_t node = detail::declareAccess(graph_, pass_, target.node, true, Access::ColorAttachmentWrite,
+                                              Subresource::mip(0), AttachmentKind::Resolve, at);
+  if (node == kInvalidIndex) return {};
+  detail::AccessRecord& record = graph_.accesses.back();
+  record.resolveSource = source;
+  record.load = AttachmentLoad::Discard;
+  const TextureDesc& from = graph_.resources[source].textureDesc;
+  const TextureDesc& to = graph_.resources[record.resource].textureDesc;
+  if (from.samples < 2 || to.samples != 1 || from.format != to.format || from.width != to.width ||
+      from.height != to.height) {
+    graph_.addError(passName, graph_.resources[record.resource].name, at,
+                    "a resolve goes from a multisampled attachment to a single-sampled texture of the same "
+                    "format and size");
+  }
+  return {node};
 }
 
 Texture Builder::depthAttachment(Texture texture, DepthAttachment attachment, Subresource range,

@@ -116,6 +116,8 @@ Status beginRendering(Context::State& state, const GraphState& graph, GraphResou
                       const PassPlan& pass, VkCommandBuffer commands) {
   const CompiledGraph& plan = graph.compiled;
   std::vector<VkRenderingAttachmentInfo> colors;
+  std::vector<uint32_t> colorResources;
+  std::vector<std::pair<uint32_t, VkImageView>> resolves;  // multisampled resource, target view
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   bool hasDepth = false;
   VkExtent2D extent{~0u, ~0u};
@@ -137,11 +139,23 @@ Status beginRendering(Context::State& state, const GraphState& graph, GraphResou
     extent.width = std::min(extent.width, std::max(1u, desc.width >> a.range.baseMip));
     extent.height = std::min(extent.height, std::max(1u, desc.height >> a.range.baseMip));
     layers = a.range.layerCount;
-    if (a.depth) {
+    if (a.resolveSource != kInvalidIndex) {
+      resolves.push_back({a.resolveSource, view});
+    } else if (a.depth) {
       depth = info;
       hasDepth = true;
     } else {
       colors.push_back(info);
+      colorResources.push_back(a.resource);
+    }
+  }
+  // Resolve targets attach to their multisampled colour attachment (which is declared first).
+  for (const auto& [source, view] : resolves) {
+    for (size_t c = 0; c < colors.size(); ++c) {
+      if (colorResources[c] != source) continue;
+      colors[c].resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+      colors[c].resolveImageView = view;
+      colors[c].resolveImageLayout = accessInfo(Access::ColorAttachmentWrite).layout;
     }
   }
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};

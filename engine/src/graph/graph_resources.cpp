@@ -17,6 +17,7 @@ vk::ImageDesc toImageDesc(const TextureDesc& desc, VkImageUsageFlags usage) {
   image.arrayLayers = desc.layers;
   image.usage = usage;
   image.flags = desc.type == TextureType::Cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
+  image.samples = VkSampleCountFlagBits(desc.samples);
   return image;
 }
 

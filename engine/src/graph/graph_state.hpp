@@ -36,7 +36,7 @@ struct VersionNode {
   uint32_t writer = kInvalidIndex;  // pass that produced it
 };
 
-enum class AttachmentKind : uint8_t { None, Color, Depth };
+enum class AttachmentKind : uint8_t { None, Color, Depth, Resolve };
 
 struct AccessRecord {
   uint32_t resource = kInvalidIndex;
@@ -47,6 +47,7 @@ struct AccessRecord {
   AttachmentKind attachment = AttachmentKind::None;
   AttachmentLoad load = AttachmentLoad::Preserve;
   VkClearValue clear{};
+  uint32_t resolveSource = kInvalidIndex;  // Resolve: the multisampled colour attachment's resource
   std::source_location at;
 };
 

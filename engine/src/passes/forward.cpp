@@ -59,8 +59,10 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
   PRISM_TRY_ASSIGN(pass.pipelineLayout_,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "forward.pipeline_layout"));
   const char* names[kVariantCount] = {"forward.metal_rough", "forward.transmissive", "forward.classic"};
+  for (uint32_t msaa = 0; msaa < 2; ++msaa) {
   for (uint32_t variant = 0; variant < kVariantCount; ++variant) {
     vk::GraphicsPipelineDesc desc;
+    desc.samples = msaa ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
     desc.vertexShader = "forward.vert";
     desc.fragmentShader = "forward.frag";
     desc.fragmentConstants = {variant};
@@ -72,8 +74,10 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
     desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
                              {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
                              {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}};
-    PRISM_TRY_ASSIGN(pass.pipelines_[variant],
-                     vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, names[variant]));
+    PRISM_TRY_ASSIGN(pass.pipelines_[msaa][variant],
+                     vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc,
+                                                std::string(names[variant]) + (msaa ? ".msaa4" : "")));
+  }
   }
   PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "forward.sampler"));
   return pass;
@@ -119,6 +123,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
       [&](graph::Builder& b, Data& d) {
         if (width == 0 || height == 0 || width > 16384 || height > 16384)
           b.fail("target " + std::to_string(width) + "x" + std::to_string(height) + ": expected 1 to 16384 a side");
+        if (settings.samples != 1 && settings.samples != kMsaaSamples)
+          b.fail(std::to_string(settings.samples) + " samples: expected 1 or " + std::to_string(kMsaaSamples));
         d.frame = b.read(frame, graph::Access::UniformGraphics);
         d.sh = b.read(lighting.sh, graph::Access::UniformGraphics);
         d.specular = b.read(lighting.specular, graph::Access::SampledFragment);
@@ -127,12 +133,15 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
         const glm::vec4 c = settings.clearColor.value_or(glm::vec4(0.0f));
         const graph::ColorAttachment target{
             settings.clearColor ? graph::AttachmentLoad::Clear : graph::AttachmentLoad::Discard, {{c.r, c.g, c.b, c.a}}};
-        d.color =
-            b.colorAttachment(b.create("forward.color", graph::TextureDesc::image2D(kColorFormat, width, height)), target);
+        const uint32_t samples = settings.samples == kMsaaSamples ? kMsaaSamples : 1;
+        d.color = b.colorAttachment(
+            b.create("forward.color", graph::TextureDesc::multisampled2D(kColorFormat, width, height, samples)),
+            target);
         d.depth = b.depthAttachment(
-            b.create("forward.depth", graph::TextureDesc::image2D(kDepthFormat, width, height)));
+            b.create("forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples)));
       },
-      [this, &scene, width, height](const Data& d, graph::PassContext& pass) {
+      [this, &scene, width, height, msaa = settings.samples == kMsaaSamples](const Data& d,
+                                                                              graph::PassContext& pass) {
         const vk::Dispatch& vk = state_->vk;
         const VkCommandBuffer commands = pass.commands();
         const VkViewport viewport{0, 0, float(width), float(height), 0, 1};
@@ -153,7 +162,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
           const scene::Draw& draw = scene.draws()[i];
           const scene::MaterialInfo& info = scene.info(draw.material);
           if (const Variant variant = variantOf(info); variant != bound) {
-            vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[variant].get());
+            vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[msaa][variant].get());
             bound = variant;
           }
           vk.vkCmdSetCullMode(commands, info.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);

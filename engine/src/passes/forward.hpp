@@ -32,6 +32,7 @@ struct ForwardSettings {
   math::ViewCamera camera;
   DiffuseSource diffuse = DiffuseSource::Sh9;
   bool multiScatter = true;  // compensate the energy single-scattering GGX loses at high roughness
+  uint32_t samples = 1;      // 1, or kMsaaSamples: multisampled targets (resolve them with Skybox)
   // Box-projected (parallax-corrected) lookups for a probe captured at `probe` inside the
   // box [boxMin, boxMax] (a room, say).
   bool boxProjection = false;
@@ -45,11 +46,12 @@ class ForwardPass {
  public:
   static constexpr VkFormat kColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+  static constexpr uint32_t kMsaaSamples = 4;
 
   static Result<ForwardPass> create(Context::State& state);
 
   struct Targets {
-    graph::Texture color;  // linear radiance
+    graph::Texture color;  // linear radiance (multisampled with ForwardSettings::samples > 1)
     graph::Texture depth;  // 0 near .. 1 far, cleared to 1
   };
   // Creates and draws both targets at width x height. The pass object and the scene must
@@ -64,7 +66,7 @@ class ForwardPass {
   Context::State* state_ = nullptr;
   vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout pipelineLayout_;
-  vk::Pipeline pipelines_[kVariantCount];
+  vk::Pipeline pipelines_[2][kVariantCount];  // single-sampled, kMsaaSamples
   vk::Sampler sampler_;
 };
 

@@ -35,7 +35,10 @@ Result<Skybox> Skybox::create(Context::State& state) {
   desc.colorFormats = {ForwardPass::kColorFormat};
   desc.depthFormat = ForwardPass::kDepthFormat;
   desc.depthTest = true;  // LESS_OR_EQUAL against the cleared 1.0
-  PRISM_TRY_ASSIGN(pass.pipeline_, vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "skybox"));
+  PRISM_TRY_ASSIGN(pass.pipelines_[0], vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "skybox"));
+  desc.samples = VkSampleCountFlagBits(ForwardPass::kMsaaSamples);
+  PRISM_TRY_ASSIGN(pass.pipelines_[1],
+                   vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "skybox.msaa4"));
   PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "skybox.sampler"));
   return pass;
 }
@@ -43,7 +46,7 @@ Result<Skybox> Skybox::create(Context::State& state) {
 Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph::Texture color,
                             graph::Texture depth, const SkyboxSettings& settings) const {
   struct Data {
-    graph::Texture cube, color, depth;
+    graph::Texture cube, color, depth, resolved;
   };
   const SkyboxPush push{glm::inverse(settings.camera.viewProjection()),
                         glm::vec4(settings.camera.eye, settings.lod)};
@@ -52,9 +55,15 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
       "skybox", graph::Queue::Graphics,
       [&](graph::Builder& b, Data& d) {
         if (!(settings.lod >= 0.0f) || !std::isfinite(settings.lod)) b.fail("lod must be finite and >= 0");
+        if (target.samples != 1 && target.samples != ForwardPass::kMsaaSamples)
+          b.fail(std::to_string(target.samples) + " samples: expected 1 or " + std::to_string(ForwardPass::kMsaaSamples));
         d.cube = b.read(cube, graph::Access::SampledFragment);
         d.color = b.colorAttachment(color);
         d.depth = b.depthAttachment(depth, {graph::AttachmentLoad::Preserve});
+        if (target.samples > 1) {
+          d.resolved = b.resolveAttachment(
+              d.color, b.create("skybox.resolved", graph::TextureDesc::image2D(target.format, target.width, target.height)));
+        }
       },
       [this, push, target](const Data& d, graph::PassContext& pass) {
         const vk::Dispatch& vk = state_->vk;
@@ -63,7 +72,7 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
         const VkRect2D scissor{{0, 0}, {target.width, target.height}};
         vk.vkCmdSetViewport(commands, 0, 1, &viewport);
         vk.vkCmdSetScissor(commands, 0, 1, &scissor);
-        vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+        vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[target.samples > 1 ? 1 : 0].get());
         vk::PushDescriptors()
             .sampledImage(0, pass.view(d.cube, {}, VK_IMAGE_VIEW_TYPE_CUBE), sampler_.get())
             .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
@@ -71,7 +80,7 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
                               &push);
         vk.vkCmdDraw(commands, 3, 1, 0, 0);
       });
-  return {data.color, data.depth};
+  return {data.resolved.valid() ? data.resolved : data.color, data.depth};
 }
 
 }  // namespace prism::passes

@@ -19,7 +19,9 @@ class Skybox {
   static Result<Skybox> create(Context::State& state);
 
   // Draws into `color` (RGBA16F) where `depth` (D32) is still at the far plane; returns
-  // their new versions. The pass object must outlive the graph's execution.
+  // their new versions. Multisampled targets (the forward pass's with MSAA) are resolved:
+  // `color` is then a new single-sampled texture. The pass object must outlive the
+  // graph's execution.
   struct Targets {
     graph::Texture color, depth;
   };
@@ -30,7 +32,7 @@ class Skybox {
   Context::State* state_ = nullptr;
   vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout pipelineLayout_;
-  vk::Pipeline pipeline_;
+  vk::Pipeline pipelines_[2];  // single-sampled, ForwardPass::kMsaaSamples
   vk::Sampler sampler_;
 };
 

@@ -74,7 +74,7 @@ VkImageCreateInfo imageCreateInfo(const ImageDesc& desc) {
   info.extent = desc.extent;
   info.mipLevels = desc.mipLevels;
   info.arrayLayers = desc.arrayLayers;
-  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.samples = desc.samples;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = desc.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;

@@ -97,6 +97,7 @@ struct ImageDesc {
   uint32_t arrayLayers = 1;
   VkImageUsageFlags usage = 0;
   VkImageCreateFlags flags = 0;  // VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT for cubes
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 };
 
 class Image {

@@ -104,6 +104,10 @@ class Builder {
                                         Subresource range = Subresource::mip(0),
                                         Location at = Location::current());
 
+  // At the end of the pass the multisampled colour attachment `multisampled` (declared
+  // first, in this pass) is averaged into `target` (single-sampled, same format and size).
+  [[nodiscard]] Texture resolveAttachment(Texture multisampled, Texture target, Location at = Location::current());
+
   // The pass has effects outside the graph: never culled.
   void sideEffect();
   // Renders with multiview: view i goes to layer i of each attachment (bits of viewMask).

@@ -35,6 +35,7 @@ struct AttachmentPlan {
   uint32_t resource = kInvalidIndex;
   Subresource range;  // resolved: one mip, a layer range
   bool depth = false;
+  uint32_t resolveSource = kInvalidIndex;  // a resolve target: the multisampled attachment's resource
   VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   VkAttachmentStoreOp store = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   VkClearValue clear{};

@@ -33,10 +33,12 @@ struct TextureDesc {
   uint32_t height = 1;
   uint32_t depth = 1;  // Tex3D only
   uint32_t mipLevels = 1;
-  uint32_t layers = 1;  // Cube: 6 (faces +X,-X,+Y,-Y,+Z,-Z)
+  uint32_t layers = 1;   // Cube: 6 (faces +X,-X,+Y,-Y,+Z,-Z)
+  uint32_t samples = 1;  // > 1: a multisampled Tex2D attachment of one mip and layer
   friend bool operator==(const TextureDesc&, const TextureDesc&) = default;
 
   static TextureDesc image2D(VkFormat format, uint32_t width, uint32_t height, uint32_t mips = 1);
+  static TextureDesc multisampled2D(VkFormat format, uint32_t width, uint32_t height, uint32_t samples);
   // Mip levels of a full chain down to 1 texel for `largestExtent` (256 -> 9).
   static uint32_t fullMipCount(uint32_t largestExtent);
   static TextureDesc cube(VkFormat format, uint32_t size, uint32_t mips = 1);
