@@ -20,6 +20,7 @@ add_library(prism_test_support STATIC
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  PRISM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   PRISM_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
   PRISM_LAVAPIPE_ICD="${PRISM_LAVAPIPE_ICD}"
   PRISM_XDG_RUNTIME_DIR="${CMAKE_BINARY_DIR}/xdg-runtime")

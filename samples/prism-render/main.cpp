@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 using namespace prism;
 
 constexpr const char* kUsage =
-    "usage: prism-render [--scene default|FILE.gltf|FILE.glb]\n"
+    "usage: prism-render [--scene default|classic|FILE.gltf|FILE.glb]\n"
     "                    [--env FILE [--layout equirect|sphere] | --probe-from-scene X,Y,Z]\n"
     "                    [--camera NAME | --look-from X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
     "                    [--size WxH] [--exposure EV] [--tonemap none|aces|reinhard|neutral]\n"
@@ -35,7 +35,8 @@ constexpr const char* kUsage =
     "                    [--box MINX,MINY,MINZ MAXX,MAXY,MAXZ] [--device NAME] [--validation]\n"
     "                    --out FILE.exr|FILE.png\n"
     "  --scene default is the showcase (spheres: gold and red plastic over roughness, mirror,\n"
-    "  glass, water, diamond, dispersive glass). Without --env or --probe-from-scene the probe\n"
+    "  glass, water, diamond, dispersive glass); classic is the textbook local model (Phong,\n"
+    "  reflection, refraction, refraction mixed with white). Without --env or --probe-from-scene the probe\n"
     "  is the built-in room's, captured at its centre. The camera is the scene's first (or\n"
     "  --camera NAME), else one looking at the scene's centre. Defaults: 1280x720, 0 EV, aces,\n"
     "  sh9, cube 256, no MSAA. --box: parallax-correct the probe lookups for a probe inside that box.\n"
@@ -206,6 +207,8 @@ Status run(Options& o) {
   scene::Scene scene;
   if (o.scene == "default") {
     scene = scene::showcaseScene();
+  } else if (o.scene == "classic") {
+    scene = scene::classicScene();
   } else {
     PRISM_TRY_ASSIGN(scene, scene::loadGltf(o.scene));
   }

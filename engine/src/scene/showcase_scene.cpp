@@ -67,4 +67,42 @@ Scene showcaseScene() {
   return scene;
 }
 
+Scene classicScene() {
+  Scene scene;
+  auto classic = [&](const std::string& name, const glm::vec3& color, ClassicTerms terms) {
+    Material m;
+    m.name = name;
+    m.model = ShadingModel::Classic;
+    m.baseColor = glm::vec4(color, 1.0f);
+    m.ior = math::ior::kGlass;
+    m.classic = terms;
+    scene.materials.push_back(m);
+    return uint32_t(scene.materials.size() - 1);
+  };
+  const glm::vec3 orange(0.9f, 0.45f, 0.1f), white(1.0f);
+  const uint32_t materials[5] = {
+      classic("phong", orange, {.ambient = 0.2f, .diffuse = 0.7f, .specular = 0.5f, .shininess = 40.0f}),
+      classic("reflect", white, {.ambient = 0.0f, .diffuse = 0.0f, .specular = 0.0f, .reflection = 1.0f}),
+      classic("refract", white, {.ambient = 0.0f, .diffuse = 0.0f, .specular = 0.0f, .transmission = 1.0f}),
+      classic("refract_white_mix", white,
+              {.ambient = 0.0f, .diffuse = 0.0f, .specular = 0.0f, .transmission = 1.0f, .whiteMix = 0.5f}),
+      classic("phong_reflect_refract", orange,
+              {.ambient = 0.05f, .diffuse = 0.2f, .specular = 0.5f, .shininess = 60.0f, .reflection = 0.3f,
+               .transmission = 0.7f})};
+  MeshBuilder spheres(scene);
+  for (int c = 0; c < 5; ++c)
+    spheres.sphere({(float(c) - 2.0f) * kSpacing, 0.0f, 0.0f}, kRadius, 14, 28, materials[c]);
+  spheres.finish("spheres");
+
+  Light light;
+  light.name = "key";
+  light.type = LightType::Point;
+  light.position = {-2.0f, 2.5f, 3.0f};
+  light.intensity = 20.0f;
+  scene.lights.push_back(light);
+  scene.cameras = showcaseScene().cameras;
+  scene.probe = glm::vec3(0.0f, 0.0f, 2.0f);
+  return scene;
+}
+
 }  // namespace prism::scene

@@ -11,4 +11,10 @@ namespace prism::scene {
 
 Scene showcaseScene();
 
+// The textbook local model (ShadingModel::Classic) in five spheres under one point light,
+// left to right: Phong only (ambient + diffuse + specular), a mirror (reflection only),
+// refraction only (IOR 1.5, one interface), refraction mixed half with white, and Phong
+// plus 30% reflection and 70% refraction. Same camera name and framing as the showcase.
+Scene classicScene();
+
 }  // namespace prism::scene
