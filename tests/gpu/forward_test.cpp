@@ -121,6 +121,184 @@ TEST_F(ForwardTest, FourTimesMsaaSmoothsTheSilhouetteAndLeavesTheInteriorAlone) 
   EXPECT_EQ(interiorDifferent, 0u) << "pixels away from the silhouette that MSAA changed";
 }
 
+// Where the ray from `eye` first meets the sphere (centre, radius), if it does.
+std::optional<glm::vec3> hitSphere(const glm::vec3& eye, const glm::vec3& ray, const glm::vec3& centre, float radius) {
+  const auto hit = hitUnitSphere((eye - centre) / radius, ray);
+  if (!hit) return std::nullopt;
+  return centre + radius * *hit;
+}
+
+// Compares every pixel whose ray meets the sphere away from its silhouette with
+// `expected(hit point, ray)`; returns {RMS, max} of the colour difference and the count.
+struct Agreement {
+  double rms = 0.0, max = 0.0;
+  uint32_t pixels = 0;
+};
+template <typename Expected>
+Agreement compareSphere(const ImageRgba32f& image, const math::ViewCamera& camera, const glm::vec3& centre,
+                        float radius, Expected expected) {
+  Agreement a;
+  double squares = 0.0;
+  for (uint32_t y = 0; y < image.height; ++y) {
+    for (uint32_t x = 0; x < image.width; ++x) {
+      const glm::vec3 ray = test::pixelRay(camera, x, y, image.width, image.height);
+      const auto hit = hitSphere(camera.eye, ray, centre, radius);
+      if (!hit || glm::dot(glm::normalize(*hit - centre), -ray) < 0.3f) continue;
+      const float* p = image.at(x, y);
+      const double error = glm::length(glm::vec3(p[0], p[1], p[2]) - expected(*hit, ray));
+      squares += error * error;
+      a.max = std::max(a.max, error);
+      ++a.pixels;
+    }
+  }
+  a.rms = std::sqrt(squares / std::max(1u, a.pixels));
+  return a;
+}
+
+TEST_F(ForwardTest, BoxProjectedMirrorMatchesTheCpuParallaxCorrection) {
+  // A mirror sphere away from the probe, in a room-sized box: the lookup is the direction
+  // from the probe to where the reflected ray leaves the box.
+  const glm::vec3 centre(1.2f, -0.4f, 0.3f), probe(0.0f), boxMin(-3.0f), boxMax(3.0f, 2.0f, 3.0f);
+  scene::Scene scene;
+  scene.materials.push_back(whiteMaterial(1.0f, 0.0f));
+  scene::MeshBuilder builder(scene);
+  builder.sphere(centre, 0.6f, 48, 96, 0);
+  builder.finish("sphere");
+  const CubeRgba32f environment = test::cubeFromDirections(64, skyRadiance, test::Precision::Half);
+  const math::ViewCamera camera = math::lookAtCamera({1.0f, 0.2f, 2.6f}, centre, 0.7f, 1.0f, 0.1f, 20.0f);
+  passes::ForwardSettings settings;
+  settings.boxProjection = true;
+  settings.boxMin = boxMin;
+  settings.boxMax = boxMax;
+  settings.probe = probe;
+  auto frame = renderLinear(scene, environment, camera, 80, 80, settings);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  const Agreement agreement = compareSphere(frame->image, camera, centre, 0.6f, [&](const glm::vec3& p, const glm::vec3& ray) {
+    const glm::vec3 r = math::reflectDirection(ray, glm::normalize(p - centre));
+    const glm::vec3 far = glm::max((boxMax - p) / r, (boxMin - p) / r);
+    const float t = std::min({far.x, far.y, far.z});
+    return test::sampleCube(environment, p + t * r - probe);
+  });
+  ASSERT_GT(agreement.pixels, 1500u);
+  EXPECT_LT(agreement.rms, 0.004);
+  EXPECT_LT(agreement.max, 0.02);
+}
+
+TEST_F(ForwardTest, SolidDispersiveGlassSphereMatchesTheCpuTwoInterfaceReference) {
+  // Fresnel-weighted reflection plus, per channel, the ray refracted in at its own IOR,
+  // through the sphere (absorbed on the way) and refracted out: exact for a sphere whose
+  // thickness is its diameter.
+  scene::Material glass = whiteMaterial(0.0f, 0.0f);
+  glass.transmission = 1.0f;
+  glass.ior = 1.5f;
+  glass.dispersion = 3.0f;
+  glass.thickness = 2.0f;
+  glass.attenuationColor = {0.8f, 0.9f, 0.6f};
+  glass.attenuationDistance = 1.5f;
+  auto encoded = [](const glm::vec3& d) { return 0.5f + 0.5f * d; };  // every direction its own colour
+  const CubeRgba32f environment = test::cubeFromDirections(64, encoded, test::Precision::Half);
+  const math::ViewCamera camera = math::lookAtCamera({0.4f, 0.5f, 3.0f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+  auto frame = renderLinear(oneSphere(glass), environment, camera, 72, 72);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  const glm::vec3 iors = math::dispersionIors(glass.ior, glass.dispersion);
+  const glm::vec3 sigma = -glm::log(glass.attenuationColor) / glass.attenuationDistance;
+  const Agreement agreement = compareSphere(frame->image, camera, glm::vec3(0.0f), 1.0f, [&](const glm::vec3& p, const glm::vec3& ray) {
+    const glm::vec3 n = glm::normalize(p);
+    const float fresnel = math::fresnelDielectric(glm::dot(n, -ray), 1.0f / glass.ior);
+    glm::vec3 through;
+    for (int c = 0; c < 3; ++c) {
+      const glm::vec3 inside = *math::refractDirection(ray, n, 1.0f / iors[c]);
+      const float length = 2.0f * glm::dot(inside, -n);  // the chord of the unit sphere
+      const glm::vec3 exitNormal = glm::normalize(p + inside * length);
+      const auto out = math::refractDirection(inside, -exitNormal, iors[c]);
+      through[c] = test::sampleCube(environment, *out)[c] * std::exp(-sigma[c] * length);
+    }
+    const glm::vec3 reflected = test::sampleCube(environment, math::reflectDirection(ray, n));
+    return fresnel * reflected + (1.0f - fresnel) * through;
+  });
+  ASSERT_GT(agreement.pixels, 1000u);
+  EXPECT_LT(agreement.rms, 0.002);  // measured 0.00025; without dispersion it would be 0.0067
+  EXPECT_LT(agreement.max, 0.015);
+}
+
+TEST_F(ForwardTest, EmissiveAddsAndOcclusionScalesTheProbeLight) {
+  // A rough white dielectric quad in a white furnace reflects 1; an occlusion texel of
+  // 0.25 at strength 0.8 scales that to 1 + 0.8 (0.25 - 1) = 0.4, and emissive adds on top.
+  scene::Scene scene;
+  scene::Material m = whiteMaterial(0.0f, 1.0f);
+  m.emissive = {0.5f, 0.25f, 0.125f};
+  m.occlusionStrength = 0.8f;
+  m.occlusionTexture.texture = 0;
+  scene.images.push_back(ImageRgba32f::filled(1, 1, 0.25f, 0.25f, 0.25f, 1.0f));
+  scene.textures.push_back(scene::Texture{0});
+  scene.materials.push_back(m);
+  scene::MeshBuilder builder(scene);
+  builder.quad({-2, -2, 0}, {4, 0, 0}, {0, 4, 0}, 0);  // facing +Z, the camera
+  builder.finish("panel");
+  const CubeRgba32f white = test::cubeFromDirections(16, [](const glm::vec3&) { return glm::vec3(1.0f); });
+  const math::ViewCamera camera = math::lookAtCamera({0, 0, 3}, glm::vec3(0.0f), 0.5f, 1.0f, 0.1f, 20.0f);
+  auto frame = renderLinear(scene, white, camera, 17, 17);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  const float* p = frame->image.at(8, 8);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], 0.4f + m.emissive[c], 3e-3f) << "channel " << c;
+}
+
+TEST_F(ForwardTest, PointAndSpotLightsFallOffAsTheInverseSquareAndTheCone) {
+  // Classic diffuse only: I = kD base max(N.L, 0) intensity attenuation.
+  scene::Scene scene;
+  scene::Material material;
+  material.model = scene::ShadingModel::Classic;
+  material.baseColor = glm::vec4(1.0f);
+  material.classic = {.ambient = 0.0f, .diffuse = 1.0f, .specular = 0.0f};
+  scene.materials.push_back(material);
+  scene::MeshBuilder builder(scene);
+  builder.quad({-4, 0, 4}, {8, 0, 0}, {0, 0, -8}, 0);
+  builder.finish("floor");
+  const CubeRgba32f black = test::cubeFromDirections(16, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  const math::ViewCamera camera = math::lookAtCamera({0, 5, 0.01f}, glm::vec3(0.0f), 1.2f, 1.0f, 0.1f, 20.0f);
+  constexpr uint32_t kSize = 33;
+  auto floorPoint = [&](uint32_t x, uint32_t y) {  // where pixel (x, y) sees the floor
+    const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+    return camera.eye + ray * (-camera.eye.y / ray.y);
+  };
+
+  scene::Light point;
+  point.type = scene::LightType::Point;
+  point.position = {0.0f, 2.0f, 0.0f};
+  point.intensity = 8.0f;
+  scene.lights = {point};
+  auto frame = renderLinear(scene, black, camera, kSize, kSize);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  for (const auto& [x, y] : {std::pair{16u, 16u}, std::pair{4u, 20u}, std::pair{28u, 9u}}) {
+    const glm::vec3 offset = point.position - floorPoint(x, y);
+    const float expected = point.intensity * (offset.y / glm::length(offset)) / glm::dot(offset, offset);
+    EXPECT_NEAR(frame->image.at(x, y)[0], expected, 2e-3f * expected + 1e-4f) << "point light at pixel " << x << "," << y;
+  }
+
+  scene::Light spot = point;
+  spot.type = scene::LightType::Spot;
+  spot.direction = {0.0f, -1.0f, 0.0f};
+  spot.innerConeAngle = 0.3f;
+  spot.outerConeAngle = 0.6f;
+  scene.lights = {spot};
+  frame = renderLinear(scene, black, camera, kSize, kSize);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  const float inside = frame->image.at(16, 16)[0];
+  EXPECT_NEAR(inside, spot.intensity / 4.0f, 2e-3f) << "on the axis, inside the inner cone";
+  for (uint32_t x = 0; x < kSize; ++x) {
+    const glm::vec3 offset = spot.position - floorPoint(x, 16);
+    const float angle = std::acos(offset.y / glm::length(offset));
+    const float value = frame->image.at(x, 16)[0];
+    if (angle > spot.outerConeAngle + 0.02f) {
+      EXPECT_EQ(value, 0.0f) << "outside the outer cone at x " << x;
+    }
+    if (angle < spot.innerConeAngle - 0.02f) {
+      const float expected = spot.intensity * (offset.y / glm::length(offset)) / glm::dot(offset, offset);
+      EXPECT_NEAR(value, expected, 2e-3f * expected + 1e-4f) << "inside the inner cone at x " << x;
+    }
+  }
+}
+
 // Mean radiance of the pixels within 70% of the sphere's image radius.
 struct SphereStats {
   double mean = 0.0, max = 0.0;
