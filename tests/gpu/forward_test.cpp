@@ -325,29 +325,35 @@ SphereStats sphereStats(const ImageRgba32f& image, const math::ViewCamera& camer
 }
 
 TEST_F(ForwardTest, WhiteFurnaceSpheresMatchTheEnvironment) {
-  // Top row metals, bottom row dielectrics, roughness 0 .. 1 left to right.
+  // Rows: metals, dielectrics, solid transmissive dielectrics; roughness 0 .. 1 left to right.
   scene::Scene scene;
   scene::MeshBuilder builder(scene);
   std::vector<std::pair<glm::vec3, bool>> spheres;  // centre, metal
-  for (int row = 0; row < 2; ++row) {
+  for (int row = 0; row < 3; ++row) {
     for (int i = 0; i < 5; ++i) {
-      scene.materials.push_back(whiteMaterial(row == 0 ? 1.0f : 0.0f, float(i) / 4.0f));
-      const glm::vec3 centre((float(i) - 2.0f) * 1.1f, row == 0 ? 0.6f : -0.6f, 0.0f);
+      scene::Material material = whiteMaterial(row == 0 ? 1.0f : 0.0f, float(i) / 4.0f);
+      if (row == 2) {
+        material.transmission = 1.0f;
+        material.thickness = 1.0f;
+      }
+      scene.materials.push_back(material);
+      const glm::vec3 centre((float(i) - 2.0f) * 1.1f, 1.1f - 1.1f * float(row), 0.0f);
       builder.sphere(centre, 0.5f, 24, 48, uint32_t(scene.materials.size() - 1));
       spheres.push_back({centre, row == 0});
     }
   }
   builder.finish("spheres");
   const CubeRgba32f white = test::cubeFromDirections(32, [](const glm::vec3&) { return glm::vec3(1.0f); });
-  const math::ViewCamera camera = math::lookAtCamera({0, 0, 7}, glm::vec3(0.0f), 0.6f, 2.0f, 0.1f, 20.0f);
+  const math::ViewCamera camera = math::lookAtCamera({0, 0, 8}, glm::vec3(0.0f), 0.6f, 1.6f, 0.1f, 20.0f);
   for (const bool multiScatter : {true, false}) {
     passes::ForwardSettings settings;
     settings.multiScatter = multiScatter;
-    auto frame = renderLinear(scene, white, camera, 200, 100, settings);
+    auto frame = renderLinear(scene, white, camera, 192, 120, settings);
     ASSERT_TRUE(frame.ok()) << frame.error().message;
     for (size_t s = 0; s < spheres.size(); ++s) {
       const SphereStats stats = sphereStats(frame->image, camera, spheres[s].first, 0.5f);
-      const std::string what = std::string(spheres[s].second ? "metal" : "dielectric") + " at roughness " +
+      const char* kinds[] = {"metal", "dielectric", "transmissive dielectric"};
+      const std::string what = std::string(kinds[s / 5]) + " at roughness " +
                                std::to_string(float(s % 5) / 4.0f) + (multiScatter ? "" : " (single scattering)");
       EXPECT_LE(stats.max, 1.003) << what;  // no brighter than the furnace (half precision)
       if (multiScatter && spheres[s].second) {
