@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   std::vector<double> fullscreenSample;                  // the skybox over the empty scene
   std::vector<double> emptyForward;                      // the forward pass with nothing to draw: its clears
   std::vector<double> opaqueForward;                     // the forward pass with no transmission
+  std::vector<double> msaaForward, msaaSkybox;           // the showcase at 4x MSAA
   std::vector<std::string> order;
   VkDeviceSize peak = 0, unaliased = 0;
   for (int run = 0; run < runs + 1; ++run) {  // the first run warms up
@@ -73,6 +74,10 @@ int main(int argc, char** argv) {
     auto reference = renderer->render(*context, *emptyGpu, source, settings);
     auto opaqueFrame = renderer->render(*context, *opaqueGpu, source, settings);
     if (!opaqueFrame.ok()) return fail(opaqueFrame.error().message);
+    render::FrameSettings msaa = settings;
+    msaa.forward.samples = passes::ForwardPass::kMsaaSamples;
+    auto msaaFrame = renderer->render(*context, *showcaseGpu, source, msaa);
+    if (!msaaFrame.ok()) return fail(msaaFrame.error().message);
     if (!frame.ok()) return fail(frame.error().message);
     if (!reference.ok()) return fail(reference.error().message);
     if (run == 0) {
@@ -88,6 +93,10 @@ int main(int argc, char** argv) {
     }
     for (const graph::PassTiming& pass : opaqueFrame->passTimes) {
       if (pass.pass == "forward") opaqueForward.push_back(pass.milliseconds);
+    }
+    for (const graph::PassTiming& pass : msaaFrame->passTimes) {
+      if (pass.pass == "forward") msaaForward.push_back(pass.milliseconds);
+      if (pass.pass == "skybox") msaaSkybox.push_back(pass.milliseconds);
     }
   }
   std::printf("Showcase frame, %ux%u, %s, median of %d runs\n\n", width, height, context->deviceInfo().name.c_str(),
@@ -106,6 +115,8 @@ int main(int argc, char** argv) {
               forward, reference, forward / reference);
   std::printf("forward with nothing to draw (its depth clear): %.2f ms; with the bottom row opaque: %.2f ms\n",
               median(emptyForward), median(opaqueForward));
+  std::printf("4x MSAA: forward %.2f ms, skybox with the resolve %.2f ms\n", median(msaaForward),
+              median(msaaSkybox));
   std::printf("transient memory: %.1f MiB with aliasing, %.1f MiB without (%.0f%%)\n", double(peak) / (1 << 20),
               double(unaliased) / (1 << 20), 100.0 * double(peak) / double(unaliased));
   return 0;

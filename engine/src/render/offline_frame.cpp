@@ -98,8 +98,11 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
   forward.clearColor.reset();  // the skybox fills every pixel the scene leaves
   const passes::ForwardPass::Targets drawn =
       forward_.add(graph, scene, probe.lighting, forward, settings.width, settings.height);
-  const passes::Skybox::Targets sky =
-      skybox_.add(graph, probe.environment, drawn.color, drawn.depth, {settings.forward.camera, settings.skyboxLod});
+  // The sky from the specular chain: level 0 is the environment, higher levels blur it
+  // (lod = roughness x last level), and the environment's own memory is free once the
+  // chain is built.
+  const passes::Skybox::Targets sky = skybox_.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
+                                                  {settings.forward.camera, settings.skyboxLod});
   PRISM_TRY_ASSIGN(const vk::Image output, createOutput(state, settings));
   graph::ImportedTexture outputImport;
   outputImport.image = output.get();
