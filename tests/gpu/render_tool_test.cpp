@@ -57,6 +57,19 @@ TEST(RenderTool, RendersWithAnEquirectEnvironmentAndALookAtCamera) {
   EXPECT_TRUE(fs::exists(out));
 }
 
+TEST(RenderTool, RendersAGltfSceneFromItsCameraAndTheClassicSceneLitByItself) {
+  const fs::path gltf = outputPath("gltf.png");
+  test::ToolRun run = render(std::string("--scene ") + PRISM_TEST_DATA_DIR + "/materials_scene.gltf --camera view " +
+                             "--size 48x27 --cube-size 16 --msaa 4 --validation --out " + gltf.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(gltf));
+  const fs::path classic = outputPath("classic.png");
+  run = render("--scene classic --probe-from-scene 0,0,3 --size 48x16 --cube-size 16 --validation --out " +
+               classic.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(classic));
+}
+
 TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
   const fs::path out = outputPath("bad.png");
   struct Case {
@@ -74,6 +87,8 @@ TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
       {"--exposure 1000", "--exposure 1000: expected a number from"},
       {"--box 1,1,1 0,0,0", "--box: the first corner must be below the second"},
       {"--diffuse fuzzy", "--diffuse fuzzy: expected sh9 or cube"},
+      {"--msaa 8", "--msaa 8: expected 1 or 4"},
+      {"--env /nonexistent/sky.hdr --probe-from-scene 0,0,0", "--env and --probe-from-scene are two probes"},
       {"--frobnicate 1", "unknown argument '--frobnicate'"},
   };
   for (const Case& c : cases) {
