@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "graph/execute_one_shot.hpp"
-#include "image/cube_faces.hpp"
 #include "ibl/probe_passes.hpp"
+#include "image/cube_faces.hpp"
 #include "passes/cubemap_capture.hpp"
 #include "passes/environment_to_cube.hpp"
 #include "prism/graph/graph_resources.hpp"

@@ -89,8 +89,10 @@ Result<Options> parse(int argc, char** argv) {
       o.env = fs::path(value);
     } else if (flag == "--layout") {
       const std::string layout = value;
-      if (layout != "equirect" && layout != "sphere") return Error{"--layout " + layout + ": expected equirect or sphere"};
-      o.layout = layout == "sphere" ? passes::EnvironmentLayout::SphereMap : passes::EnvironmentLayout::Equirect;
+      if (layout != "equirect" && layout != "sphere")
+        return Error{"--layout " + layout + ": expected equirect or sphere"};
+      o.layout =
+          layout == "sphere" ? passes::EnvironmentLayout::SphereMap : passes::EnvironmentLayout::Equirect;
     } else if (flag == "--probe-from-scene") {
       PRISM_TRY_ASSIGN(o.probeFromScene, cli::vector3(flag, value));
     } else if (flag == "--camera") {
@@ -113,12 +115,15 @@ Result<Options> parse(int argc, char** argv) {
       PRISM_TRY_ASSIGN(o.frame.tonemap.exposure, cli::number(flag, value, -64.0f, 64.0f));
     } else if (flag == "--tonemap") {
       const auto mapping = math::tonemapFromName(value);
-      if (!mapping) return Error{std::string("--tonemap ") + value + ": expected none, aces, reinhard or neutral"};
+      if (!mapping)
+        return Error{std::string("--tonemap ") + value + ": expected none, aces, reinhard or neutral"};
       o.frame.tonemap.mapping = *mapping;
     } else if (flag == "--diffuse") {
       const std::string diffuse = value;
-      if (diffuse != "sh9" && diffuse != "cube") return Error{"--diffuse " + diffuse + ": expected sh9 or cube"};
-      o.frame.forward.diffuse = diffuse == "cube" ? passes::DiffuseSource::IrradianceCube : passes::DiffuseSource::Sh9;
+      if (diffuse != "sh9" && diffuse != "cube")
+        return Error{"--diffuse " + diffuse + ": expected sh9 or cube"};
+      o.frame.forward.diffuse =
+          diffuse == "cube" ? passes::DiffuseSource::IrradianceCube : passes::DiffuseSource::Sh9;
     } else if (flag == "--cube-size") {
       PRISM_TRY_ASSIGN(o.cubeSize, cli::wholeNumber(flag, value, 4, 4096));
     } else if (flag == "--msaa") {
@@ -167,8 +172,9 @@ void bounds(const scene::Scene& scene, glm::vec3& lo, glm::vec3& hi) {
   for (const scene::Instance& instance : scene.instances) {
     for (const scene::Primitive& primitive : scene.meshes[instance.mesh].primitives) {
       for (uint32_t i = 0; i < primitive.indexCount; ++i) {
-        const glm::vec3 p = glm::vec3(
-            instance.world * glm::vec4(scene.vertices[scene.indices[primitive.firstIndex + i]].position, 1.0f));
+        const glm::vec3 p =
+            glm::vec3(instance.world *
+                      glm::vec4(scene.vertices[scene.indices[primitive.firstIndex + i]].position, 1.0f));
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
       }
@@ -215,7 +221,8 @@ Status run(Options& o) {
   PRISM_TRY_ASSIGN(o.frame.forward.camera, chooseCamera(o, scene));
   o.frame.forward.probe = o.probeFromScene.value_or(scene.probe);
 
-  PRISM_TRY_ASSIGN(Context context, Context::createHeadless({.validation = o.validation, .device = o.device}));
+  PRISM_TRY_ASSIGN(Context context,
+                   Context::createHeadless({.validation = o.validation, .device = o.device}));
   std::fprintf(stderr, "prism-render: device %s\n", context.deviceInfo().name.c_str());
   Context::State& state = context.state();
   PRISM_TRY_ASSIGN(const render::OfflineRenderer renderer, render::OfflineRenderer::create(state));
@@ -227,7 +234,8 @@ Status run(Options& o) {
   std::optional<scene::GpuScene> room;
   if (o.env) {
     PRISM_TRY_ASSIGN(image, loadImage(*o.env));
-    if (const std::string problem = passes::layoutProblem(o.layout, image->width, image->height); !problem.empty())
+    if (const std::string problem = passes::layoutProblem(o.layout, image->width, image->height);
+        !problem.empty())
       return Error{o.env->string() + ": " + problem};
     environment.kind = render::EnvironmentSource::Kind::Image;
     environment.image = &*image;
@@ -250,9 +258,11 @@ Status run(Options& o) {
   if (report.errors + report.warnings > 0) return Error{"validation reported problems; nothing written"};
   double total = 0.0;
   for (const graph::PassTiming& pass : frame.passTimes) total += pass.milliseconds;
-  std::fprintf(stderr, "prism-render: %zu passes, %.1f ms on the device; transient memory %.1f MiB (%.1f MiB unaliased)\n",
-               frame.passTimes.size(), total, double(frame.peakTransientBytes) / (1 << 20),
-               double(frame.unaliasedTransientBytes) / (1 << 20));
+  std::fprintf(
+      stderr,
+      "prism-render: %zu passes, %.1f ms on the device; transient memory %.1f MiB (%.1f MiB unaliased)\n",
+      frame.passTimes.size(), total, double(frame.peakTransientBytes) / (1 << 20),
+      double(frame.unaliasedTransientBytes) / (1 << 20));
   if (o.out.extension() == ".png") return writePng(o.out, frame.image);
   return writeExr(o.out, frame.image, ExrPixelType::Float);
 }
@@ -264,7 +274,8 @@ int main(int argc, char** argv) {
   auto options = parse(argc, argv);
   if (!options) return fail(options.error().message);
   if (const Status status = run(*options); !status) return fail(status.error().message);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "prism-render: wrote %s in %.0f ms\n", options->out.string().c_str(), ms);
   return 0;
 }

@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
   auto emptyGpu = scene::GpuScene::upload(state, empty);
   auto opaqueGpu = scene::GpuScene::upload(state, opaque);
   auto roomGpu = scene::GpuScene::upload(state, room);
-  if (!showcaseGpu.ok() || !emptyGpu.ok() || !opaqueGpu.ok() || !roomGpu.ok()) return fail("scene upload failed");
+  if (!showcaseGpu.ok() || !emptyGpu.ok() || !opaqueGpu.ok() || !roomGpu.ok())
+    return fail("scene upload failed");
 
   render::EnvironmentSource source;
   source.kind = render::EnvironmentSource::Kind::Capture;
@@ -99,8 +100,8 @@ int main(int argc, char** argv) {
       if (pass.pass == "skybox") msaaSkybox.push_back(pass.milliseconds);
     }
   }
-  std::printf("Showcase frame, %ux%u, %s, median of %d runs\n\n", width, height, context->deviceInfo().name.c_str(),
-              runs);
+  std::printf("Showcase frame, %ux%u, %s, median of %d runs\n\n", width, height,
+              context->deviceInfo().name.c_str(), runs);
   std::printf("| pass | GPU ms |\n| --- | --- |\n");
   double total = 0.0;
   for (const std::string& pass : order) {
@@ -110,14 +111,17 @@ int main(int argc, char** argv) {
   }
   std::printf("| **all %zu passes** | **%.1f** |\n\n", order.size(), total);
   const double forward = median(passTimes["forward"]), reference = median(fullscreenSample);
-  std::printf("forward %.2f ms; fullscreen pass sampling the cube once a pixel (skybox, empty scene) %.2f ms; "
-              "ratio %.2f\n",
-              forward, reference, forward / reference);
-  std::printf("forward with nothing to draw (its depth clear): %.2f ms; with the bottom row opaque: %.2f ms\n",
-              median(emptyForward), median(opaqueForward));
+  std::printf(
+      "forward %.2f ms; fullscreen pass sampling the cube once a pixel (skybox, empty scene) %.2f ms; "
+      "ratio %.2f\n",
+      forward, reference, forward / reference);
+  std::printf(
+      "forward with nothing to draw (its depth clear): %.2f ms; with the bottom row opaque: %.2f ms\n",
+      median(emptyForward), median(opaqueForward));
   std::printf("4x MSAA: forward %.2f ms, skybox with the resolve %.2f ms\n", median(msaaForward),
               median(msaaSkybox));
-  std::printf("transient memory: %.1f MiB with aliasing, %.1f MiB without (%.0f%%)\n", double(peak) / (1 << 20),
-              double(unaliased) / (1 << 20), 100.0 * double(peak) / double(unaliased));
+  std::printf("transient memory: %.1f MiB with aliasing, %.1f MiB without (%.0f%%)\n",
+              double(peak) / (1 << 20), double(unaliased) / (1 << 20),
+              100.0 * double(peak) / double(unaliased));
   return 0;
 }

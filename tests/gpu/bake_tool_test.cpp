@@ -21,7 +21,8 @@ test::ToolRun bake(const std::string& arguments) { return test::runTool(PRISM_BA
 TEST(BakeTool, BakesTheDefaultSceneIntoEveryOutput) {
   const fs::path out = fs::path(test::testOutputDir()) / "bake_default";
   fs::remove_all(out);
-  const test::ToolRun run = bake("--size 16 --irradiance-size 4 --samples 16 --validation --out " + out.string());
+  const test::ToolRun run =
+      bake("--size 16 --irradiance-size 4 --samples 16 --validation --out " + out.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   for (const char* name : {"environment.exr", "specular.ktx2", "specular_mip0.exr", "specular_mip4.exr",
                            "irradiance.exr", "sh9.json", "brdf_lut.exr", "bake.json"}) {

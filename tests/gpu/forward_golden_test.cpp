@@ -43,7 +43,9 @@ TEST_F(ForwardGolden, ShowcaseInTheRoomMatchesGolden) {
   expectGolden(scene::showcaseScene(), 320, 180, "forward_showcase");
 }
 
-TEST_F(ForwardGolden, ClassicModelMatchesGolden) { expectGolden(scene::classicScene(), 320, 120, "forward_classic"); }
+TEST_F(ForwardGolden, ClassicModelMatchesGolden) {
+  expectGolden(scene::classicScene(), 320, 120, "forward_classic");
+}
 
 TEST_F(ForwardGolden, GltfSceneMatchesGolden) {
   auto scene = scene::loadGltf(PRISM_TEST_DATA_DIR "/materials_scene.gltf");

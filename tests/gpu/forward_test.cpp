@@ -53,7 +53,8 @@ std::optional<glm::vec3> hitUnitSphere(const glm::vec3& eye, const glm::vec3& ra
 TEST_F(ForwardTest, MirrorSphereMatchesTheCpuReflectionAndTheSkyboxItsViewRays) {
   constexpr uint32_t kSize = 96;
   const CubeRgba32f environment = test::cubeFromDirections(64, skyRadiance, test::Precision::Half);
-  const math::ViewCamera camera = math::lookAtCamera({0.3f, 0.4f, 3.2f}, glm::vec3(0.0f), 0.75f, 1.0f, 0.1f, 20.0f);
+  const math::ViewCamera camera =
+      math::lookAtCamera({0.3f, 0.4f, 3.2f}, glm::vec3(0.0f), 0.75f, 1.0f, 0.1f, 20.0f);
   auto frame = renderLinear(oneSphere(whiteMaterial(1.0f, 0.0f)), environment, camera, kSize, kSize);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
 
@@ -81,7 +82,8 @@ TEST_F(ForwardTest, MirrorSphereMatchesTheCpuReflectionAndTheSkyboxItsViewRays) 
   }
   ASSERT_GT(spherePixels, 2000u);
   ASSERT_GT(skyPixels, 2000u);
-  EXPECT_LT(std::sqrt(sphereSquares / spherePixels), 0.004) << "RMS over " << spherePixels << " mirror pixels";
+  EXPECT_LT(std::sqrt(sphereSquares / spherePixels), 0.004)
+      << "RMS over " << spherePixels << " mirror pixels";
   EXPECT_LT(sphereMax, 0.02);
   EXPECT_LT(std::sqrt(skySquares / skyPixels), 0.002) << "RMS over " << skyPixels << " sky pixels";
   EXPECT_LT(skyMax, 0.01);
@@ -90,7 +92,8 @@ TEST_F(ForwardTest, MirrorSphereMatchesTheCpuReflectionAndTheSkyboxItsViewRays) 
 TEST_F(ForwardTest, FourTimesMsaaSmoothsTheSilhouetteAndLeavesTheInteriorAlone) {
   constexpr uint32_t kSize = 64;
   const CubeRgba32f environment = test::cubeFromDirections(32, skyRadiance, test::Precision::Half);
-  const math::ViewCamera camera = math::lookAtCamera({0.0f, 0.0f, 3.0f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+  const math::ViewCamera camera =
+      math::lookAtCamera({0.0f, 0.0f, 3.0f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
   scene::Material black = whiteMaterial(0.0f, 1.0f);
   black.model = scene::ShadingModel::Classic;  // no ambient term: the sphere is exactly black
   black.classic = {.ambient = 0.0f, .diffuse = 0.0f, .specular = 0.0f};
@@ -109,8 +112,8 @@ TEST_F(ForwardTest, FourTimesMsaaSmoothsTheSilhouetteAndLeavesTheInteriorAlone) 
       const float g = multi->image.at(x, y)[1];
       // How far the ray passes inside (> 0) or outside the sphere; 0.07 is about a pixel here.
       const float b = glm::dot(camera.eye, ray), c = glm::dot(camera.eye, camera.eye) - 1.0f;
-      const float margin = b * b - c;  // > 0: the ray hits
-      if (std::abs(margin) < 0.15f) {  // within about two pixels of the silhouette
+      const float margin = b * b - c;                           // > 0: the ray hits
+      if (std::abs(margin) < 0.15f) {                           // within about two pixels of the silhouette
         if (g > 0.05f * sky.y && g < 0.95f * sky.y) ++partial;  // between black sphere and sky
       } else if (std::abs(g - single->image.at(x, y)[1]) > 2e-3f) {
         ++interiorDifferent;
@@ -122,7 +125,8 @@ TEST_F(ForwardTest, FourTimesMsaaSmoothsTheSilhouetteAndLeavesTheInteriorAlone) 
 }
 
 // Where the ray from `eye` first meets the sphere (centre, radius), if it does.
-std::optional<glm::vec3> hitSphere(const glm::vec3& eye, const glm::vec3& ray, const glm::vec3& centre, float radius) {
+std::optional<glm::vec3> hitSphere(const glm::vec3& eye, const glm::vec3& ray, const glm::vec3& centre,
+                                   float radius) {
   const auto hit = hitUnitSphere((eye - centre) / radius, ray);
   if (!hit) return std::nullopt;
   return centre + radius * *hit;
@@ -173,12 +177,13 @@ TEST_F(ForwardTest, BoxProjectedMirrorMatchesTheCpuParallaxCorrection) {
   settings.probe = probe;
   auto frame = renderLinear(scene, environment, camera, 80, 80, settings);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
-  const Agreement agreement = compareSphere(frame->image, camera, centre, 0.6f, [&](const glm::vec3& p, const glm::vec3& ray) {
-    const glm::vec3 r = math::reflectDirection(ray, glm::normalize(p - centre));
-    const glm::vec3 far = glm::max((boxMax - p) / r, (boxMin - p) / r);
-    const float t = std::min({far.x, far.y, far.z});
-    return test::sampleCube(environment, p + t * r - probe);
-  });
+  const Agreement agreement =
+      compareSphere(frame->image, camera, centre, 0.6f, [&](const glm::vec3& p, const glm::vec3& ray) {
+        const glm::vec3 r = math::reflectDirection(ray, glm::normalize(p - centre));
+        const glm::vec3 far = glm::max((boxMax - p) / r, (boxMin - p) / r);
+        const float t = std::min({far.x, far.y, far.z});
+        return test::sampleCube(environment, p + t * r - probe);
+      });
   ASSERT_GT(agreement.pixels, 1500u);
   EXPECT_LT(agreement.rms, 0.004);
   EXPECT_LT(agreement.max, 0.02);
@@ -197,25 +202,27 @@ TEST_F(ForwardTest, SolidDispersiveGlassSphereMatchesTheCpuTwoInterfaceReference
   glass.attenuationDistance = 1.5f;
   auto encoded = [](const glm::vec3& d) { return 0.5f + 0.5f * d; };  // every direction its own colour
   const CubeRgba32f environment = test::cubeFromDirections(64, encoded, test::Precision::Half);
-  const math::ViewCamera camera = math::lookAtCamera({0.4f, 0.5f, 3.0f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+  const math::ViewCamera camera =
+      math::lookAtCamera({0.4f, 0.5f, 3.0f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
   auto frame = renderLinear(oneSphere(glass), environment, camera, 72, 72);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
   const glm::vec3 iors = math::dispersionIors(glass.ior, glass.dispersion);
   const glm::vec3 sigma = -glm::log(glass.attenuationColor) / glass.attenuationDistance;
-  const Agreement agreement = compareSphere(frame->image, camera, glm::vec3(0.0f), 1.0f, [&](const glm::vec3& p, const glm::vec3& ray) {
-    const glm::vec3 n = glm::normalize(p);
-    const float fresnel = math::fresnelDielectric(glm::dot(n, -ray), 1.0f / glass.ior);
-    glm::vec3 through;
-    for (int c = 0; c < 3; ++c) {
-      const glm::vec3 inside = *math::refractDirection(ray, n, 1.0f / iors[c]);
-      const float length = 2.0f * glm::dot(inside, -n);  // the chord of the unit sphere
-      const glm::vec3 exitNormal = glm::normalize(p + inside * length);
-      const auto out = math::refractDirection(inside, -exitNormal, iors[c]);
-      through[c] = test::sampleCube(environment, *out)[c] * std::exp(-sigma[c] * length);
-    }
-    const glm::vec3 reflected = test::sampleCube(environment, math::reflectDirection(ray, n));
-    return fresnel * reflected + (1.0f - fresnel) * through;
-  });
+  const Agreement agreement = compareSphere(
+      frame->image, camera, glm::vec3(0.0f), 1.0f, [&](const glm::vec3& p, const glm::vec3& ray) {
+        const glm::vec3 n = glm::normalize(p);
+        const float fresnel = math::fresnelDielectric(glm::dot(n, -ray), 1.0f / glass.ior);
+        glm::vec3 through;
+        for (int c = 0; c < 3; ++c) {
+          const glm::vec3 inside = *math::refractDirection(ray, n, 1.0f / iors[c]);
+          const float length = 2.0f * glm::dot(inside, -n);  // the chord of the unit sphere
+          const glm::vec3 exitNormal = glm::normalize(p + inside * length);
+          const auto out = math::refractDirection(inside, -exitNormal, iors[c]);
+          through[c] = test::sampleCube(environment, *out)[c] * std::exp(-sigma[c] * length);
+        }
+        const glm::vec3 reflected = test::sampleCube(environment, math::reflectDirection(ray, n));
+        return fresnel * reflected + (1.0f - fresnel) * through;
+      });
   ASSERT_GT(agreement.pixels, 1000u);
   EXPECT_LT(agreement.rms, 0.002);  // measured 0.00025; without dispersion it would be 0.0067
   EXPECT_LT(agreement.max, 0.015);
@@ -272,7 +279,8 @@ TEST_F(ForwardTest, PointAndSpotLightsFallOffAsTheInverseSquareAndTheCone) {
   for (const auto& [x, y] : {std::pair{16u, 16u}, std::pair{4u, 20u}, std::pair{28u, 9u}}) {
     const glm::vec3 offset = point.position - floorPoint(x, y);
     const float expected = point.intensity * (offset.y / glm::length(offset)) / glm::dot(offset, offset);
-    EXPECT_NEAR(frame->image.at(x, y)[0], expected, 2e-3f * expected + 1e-4f) << "point light at pixel " << x << "," << y;
+    EXPECT_NEAR(frame->image.at(x, y)[0], expected, 2e-3f * expected + 1e-4f)
+        << "point light at pixel " << x << "," << y;
   }
 
   scene::Light spot = point;
@@ -306,7 +314,8 @@ struct SphereStats {
 SphereStats sphereStats(const ImageRgba32f& image, const math::ViewCamera& camera, const glm::vec3& centre,
                         float radius) {
   const glm::vec2 c = test::projectToPixel(camera, centre, image.width, image.height);
-  const glm::vec2 edge = test::projectToPixel(camera, centre + glm::vec3(radius, 0, 0), image.width, image.height);
+  const glm::vec2 edge =
+      test::projectToPixel(camera, centre + glm::vec3(radius, 0, 0), image.width, image.height);
   const float r = 0.7f * glm::length(edge - c);
   SphereStats stats;
   uint32_t count = 0;
@@ -354,7 +363,8 @@ TEST_F(ForwardTest, WhiteFurnaceSpheresMatchTheEnvironment) {
       const SphereStats stats = sphereStats(frame->image, camera, spheres[s].first, 0.5f);
       const char* kinds[] = {"metal", "dielectric", "transmissive dielectric"};
       const std::string what = std::string(kinds[s / 5]) + " at roughness " +
-                               std::to_string(float(s % 5) / 4.0f) + (multiScatter ? "" : " (single scattering)");
+                               std::to_string(float(s % 5) / 4.0f) +
+                               (multiScatter ? "" : " (single scattering)");
       EXPECT_LE(stats.max, 1.003) << what;  // no brighter than the furnace (half precision)
       if (multiScatter && spheres[s].second) {
         EXPECT_NEAR(stats.mean, 1.0, 0.03) << what;
@@ -372,7 +382,8 @@ TEST_F(ForwardTest, DiffuseSourcesMatchTheCosineConvolvedEnvironment) {
   material.model = scene::ShadingModel::Classic;
   material.classic = {.ambient = 1.0f, .diffuse = 0.0f, .specular = 0.0f};
   const CubeRgba32f environment = test::cubeFromDirections(32, skyRadiance, test::Precision::Half);
-  const math::ViewCamera camera = math::lookAtCamera({0.0f, 1.5f, 2.8f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+  const math::ViewCamera camera =
+      math::lookAtCamera({0.0f, 1.5f, 2.8f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
   constexpr uint32_t kSize = 48;
   for (const auto source : {passes::DiffuseSource::Sh9, passes::DiffuseSource::IrradianceCube}) {
     passes::ForwardSettings settings;
@@ -419,7 +430,8 @@ TEST_F(ForwardTest, DirectionalLightGivesLambertOnTheClassicDiffuseTerm) {
   ASSERT_TRUE(frame.ok()) << frame.error().message;
   const float cosine = -sun.direction.y;
   const float* p = frame->image.at(8, 8);
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], material.baseColor[c] * 3.0f * cosine, 2e-3f) << "channel " << c;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(p[c], material.baseColor[c] * 3.0f * cosine, 2e-3f) << "channel " << c;
 }
 
 }  // namespace

@@ -16,7 +16,6 @@
 namespace prism {
 namespace {
 
-
 constexpr uint32_t kSize = 33;  // odd: the centre pixel's ray goes through the look-at point
 constexpr float kDegrees = 3.14159265f / 180.0f;
 
@@ -53,8 +52,8 @@ class RefractionTest : public test::ForwardRenderTest {
 
 Looked RefractionTest::lookAt(const scene::Material& material, float incidence, float side) {
   // Offset into positive radiance (the prefilter chain's tiles weigh by luminance).
-  static const CubeRgba32f directions =
-      test::cubeFromDirections(32, [](const glm::vec3& d) { return 0.5f + 0.5f * d; }, test::Precision::Float);
+  static const CubeRgba32f directions = test::cubeFromDirections(
+      32, [](const glm::vec3& d) { return 0.5f + 0.5f * d; }, test::Precision::Float);
   const glm::vec3 eye = 3.0f * glm::vec3(0.0f, side * std::cos(incidence), std::sin(incidence));
   const math::ViewCamera camera = math::lookAtCamera(eye, glm::vec3(0.0f), 0.2f, 1.0f, 0.1f, 20.0f);
   auto frame = renderLinear(surface(material), directions, camera, kSize, kSize);

@@ -50,17 +50,18 @@ TEST(RenderTool, RendersWithAnEquirectEnvironmentAndALookAtCamera) {
   for (uint32_t x = 0; x < 32; ++x) equirect.at(x, 2)[0] = 4.0f;
   ASSERT_TRUE(writeExr(sky, equirect).ok());
   const fs::path out = outputPath("equirect.png");
-  const test::ToolRun run = render("--env " + sky.string() + " --look-from 0,1,6 --look-at 0,0,0 --fov 50 " +
-                                   "--size 40x30 --cube-size 16 --diffuse cube --tonemap reinhard --validation --out " +
-                                   out.string());
+  const test::ToolRun run = render(
+      "--env " + sky.string() + " --look-from 0,1,6 --look-at 0,0,0 --fov 50 " +
+      "--size 40x30 --cube-size 16 --diffuse cube --tonemap reinhard --validation --out " + out.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_TRUE(fs::exists(out));
 }
 
 TEST(RenderTool, RendersAGltfSceneFromItsCameraAndTheClassicSceneLitByItself) {
   const fs::path gltf = outputPath("gltf.png");
-  test::ToolRun run = render(std::string("--scene ") + PRISM_TEST_DATA_DIR + "/materials_scene.gltf --camera view " +
-                             "--size 48x27 --cube-size 16 --msaa 4 --validation --out " + gltf.string());
+  test::ToolRun run =
+      render(std::string("--scene ") + PRISM_TEST_DATA_DIR + "/materials_scene.gltf --camera view " +
+             "--size 48x27 --cube-size 16 --msaa 4 --validation --out " + gltf.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_TRUE(fs::exists(gltf));
   const fs::path classic = outputPath("classic.png");

@@ -48,7 +48,8 @@ TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
       vk::ImageDesc desc;
       desc.format = linear ? passes::TonemapPass::kLinearFormat : passes::TonemapPass::kDisplayFormat;
       desc.extent = {kWidth, kHeight, 1};
-      desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+      desc.usage =
+          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
       auto output = vk::createImage(state(), desc, "test.output");
       ASSERT_TRUE(output.ok());
       graph::ImportedTexture imported;
@@ -70,7 +71,8 @@ TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
       float worst = 0.0f;
       for (uint32_t i = 0; i < kWidth * kHeight; ++i) {
         const float* in = &input.pixels[i * 4];
-        const glm::vec3 half(glm::unpackHalf1x16(glm::packHalf1x16(in[0])), glm::unpackHalf1x16(glm::packHalf1x16(in[1])),
+        const glm::vec3 half(glm::unpackHalf1x16(glm::packHalf1x16(in[0])),
+                             glm::unpackHalf1x16(glm::packHalf1x16(in[1])),
                              glm::unpackHalf1x16(glm::packHalf1x16(in[2])));
         const glm::vec3 expected = math::tonemap(mapping, half * std::exp2(exposure));
         for (int c = 0; c < 3; ++c) {
@@ -101,7 +103,8 @@ TEST_F(TonemapTest, AbsurdExposureFailsTheCompileNamingThePass) {
   auto pass = passes::TonemapPass::create(state());
   ASSERT_TRUE(pass.ok());
   graph::FrameGraph graph;
-  const graph::Texture hdr = graph.create("hdr", graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8));
+  const graph::Texture hdr =
+      graph.create("hdr", graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8));
   const graph::Texture out = graph.create("out", graph::TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 4));
   pass->add(graph, hdr, out, {std::nanf(""), math::Tonemap::Aces});
   graph::GraphResources resources(context());

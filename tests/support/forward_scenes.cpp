@@ -28,8 +28,10 @@ const render::OfflineRenderer& ForwardRenderTest::renderer() {
   return *renderer_;
 }
 
-Result<render::Frame> ForwardRenderTest::renderLinear(const scene::Scene& scene, const CubeRgba32f& environment,
-                                                      const math::ViewCamera& camera, uint32_t width, uint32_t height,
+Result<render::Frame> ForwardRenderTest::renderLinear(const scene::Scene& scene,
+                                                      const CubeRgba32f& environment,
+                                                      const math::ViewCamera& camera, uint32_t width,
+                                                      uint32_t height,
                                                       const passes::ForwardSettings& settings) {
   const render::OfflineRenderer& frameRenderer = renderer();
   PRISM_TRY_ASSIGN(const scene::GpuScene gpu, scene::GpuScene::upload(state(), scene));
@@ -46,7 +48,8 @@ Result<render::Frame> ForwardRenderTest::renderLinear(const scene::Scene& scene,
 }
 
 glm::vec3 pixelRay(const math::ViewCamera& camera, uint32_t x, uint32_t y, uint32_t width, uint32_t height) {
-  const glm::vec2 ndc((float(x) + 0.5f) / float(width) * 2.0f - 1.0f, (float(y) + 0.5f) / float(height) * 2.0f - 1.0f);
+  const glm::vec2 ndc((float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
+                      (float(y) + 0.5f) / float(height) * 2.0f - 1.0f);
   const glm::vec4 far = glm::inverse(camera.viewProjection()) * glm::vec4(ndc, 1.0f, 1.0f);
   return glm::normalize(glm::vec3(far) / far.w - camera.eye);
 }
@@ -67,7 +70,8 @@ glm::vec3 sampleCube(const CubeRgba32f& cube, const glm::vec3& direction) {
          fy * ((1 - fx) * texel(x0, y0 + 1) + fx * texel(x0 + 1, y0 + 1));
 }
 
-glm::vec2 projectToPixel(const math::ViewCamera& camera, const glm::vec3& point, uint32_t width, uint32_t height) {
+glm::vec2 projectToPixel(const math::ViewCamera& camera, const glm::vec3& point, uint32_t width,
+                         uint32_t height) {
   const glm::vec4 clip = camera.viewProjection() * glm::vec4(point, 1.0f);
   const glm::vec2 ndc = glm::vec2(clip) / clip.w;
   return {(ndc.x + 1.0f) * 0.5f * float(width), (ndc.y + 1.0f) * 0.5f * float(height)};

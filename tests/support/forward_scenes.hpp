@@ -40,6 +40,7 @@ glm::vec3 pixelRay(const math::ViewCamera& camera, uint32_t x, uint32_t y, uint3
 glm::vec3 sampleCube(const CubeRgba32f& cube, const glm::vec3& direction);
 
 // Where a world point lands in the image, in pixels.
-glm::vec2 projectToPixel(const math::ViewCamera& camera, const glm::vec3& point, uint32_t width, uint32_t height);
+glm::vec2 projectToPixel(const math::ViewCamera& camera, const glm::vec3& point, uint32_t width,
+                         uint32_t height);
 
 }  // namespace prism::test

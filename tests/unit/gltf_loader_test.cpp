@@ -254,7 +254,8 @@ TEST_F(Gltf, BadOpticsAndLightsAreErrors) {
     json.replace(at, from.size(), to);
     return write(json);
   };
-  expectError(variantOf(R"("ior": 1.33)", R"("ior": 0.5)"), {"material 0 'glowing'", "KHR_materials_ior", "ior"});
+  expectError(variantOf(R"("ior": 1.33)", R"("ior": 0.5)"),
+              {"material 0 'glowing'", "KHR_materials_ior", "ior"});
   expectError(variantOf(R"("transmissionFactor": 0.9)", R"("transmissionFactor": "lots")"),
               {"KHR_materials_transmission", "transmissionFactor"});
   expectError(variantOf(R"("attenuationColor": [0.9, 0.8, 0.7])", R"("attenuationColor": [0.9, 0.8])"),

@@ -213,20 +213,24 @@ TEST(GraphErrors, MultisampleMisuse) {
   graph.addPass<Targets>(
       "draw", Queue::Graphics,
       [&](Builder& b, Targets& t) {
-        t.color = b.colorAttachment(b.create("msaa_color", TextureDesc::multisampled2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8, 4)));
+        t.color = b.colorAttachment(
+            b.create("msaa_color", TextureDesc::multisampled2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8, 4)));
         mixedLine = __LINE__ + 1;
         t.depth = b.depthAttachment(b.create("depth", TextureDesc::image2D(VK_FORMAT_D32_SFLOAT, 8, 8)));
         const Texture loose = b.create("loose", TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8));
         notAttachmentLine = __LINE__ + 1;
-        (void)b.resolveAttachment(loose, b.create("target_a", TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8)));
+        (void)b.resolveAttachment(
+            loose, b.create("target_a", TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8)));
         wrongTargetLine = __LINE__ + 1;
-        t.resolved = b.resolveAttachment(t.color, b.create("target_b", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8)));
+        t.resolved = b.resolveAttachment(
+            t.color, b.create("target_b", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8)));
         b.sideEffect();
       },
       [](const Targets&, PassContext&) {});
-  expectError(graph, {"pass 'draw'", "resource 'depth'", here(mixedLine), "1 samples, but attachment 'msaa_color' has 4",
-                      here(notAttachmentLine), "resolve source is not a colour attachment of this pass",
-                      "resource 'target_b'", here(wrongTargetLine), "same format and size"});
+  expectError(graph, {"pass 'draw'", "resource 'depth'", here(mixedLine),
+                      "1 samples, but attachment 'msaa_color' has 4", here(notAttachmentLine),
+                      "resolve source is not a colour attachment of this pass", "resource 'target_b'",
+                      here(wrongTargetLine), "same format and size"});
 }
 
 TEST(GraphErrors, MultisampledCubeIsABadDescription) {
@@ -237,8 +241,8 @@ TEST(GraphErrors, MultisampledCubeIsABadDescription) {
   TextureDesc three = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8);
   three.samples = 3;
   graph.create("three", three);
-  expectError(graph, {"resource 'cube'", "multisampled texture is 2D with one mip and one layer", "resource 'three'",
-                      "3 samples: expected a power of two"});
+  expectError(graph, {"resource 'cube'", "multisampled texture is 2D with one mip and one layer",
+                      "resource 'three'", "3 samples: expected a power of two"});
 }
 
 }  // namespace

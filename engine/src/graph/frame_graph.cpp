@@ -214,8 +214,8 @@ using detail::ResourceRecord;
 
 namespace detail {
 
-Texture createTexture(GraphState& graph, std::string_view owner, std::string_view name, const TextureDesc& desc,
-                      const std::source_location& at) {
+Texture createTexture(GraphState& graph, std::string_view owner, std::string_view name,
+                      const TextureDesc& desc, const std::source_location& at) {
   std::string why;
   if (!validTextureDesc(desc, why)) {
     graph.addError(owner, name, at, "bad texture description: " + why);
@@ -321,8 +321,9 @@ Texture Builder::attachment(Texture texture, bool depth, AttachmentLoad load, Vk
     if ((other.attachment == AttachmentKind::Color || other.attachment == AttachmentKind::Depth) &&
         graph_.resources[other.resource].textureDesc.samples != samples) {
       graph_.addError(graph_.passes[pass_].name, graph_.resources[record.resource].name, at,
-                      std::to_string(samples) + " samples, but attachment '" + graph_.resources[other.resource].name +
-                          "' has " + std::to_string(graph_.resources[other.resource].textureDesc.samples));
+                      std::to_string(samples) + " samples, but attachment '" +
+                          graph_.resources[other.resource].name + "' has " +
+                          std::to_string(graph_.resources[other.resource].textureDesc.samples));
       break;
     }
   }
@@ -341,10 +342,12 @@ Texture Builder::resolveAttachment(Texture multisampled, Texture target, Locatio
   uint32_t source = kInvalidIndex;
   for (uint32_t a = graph_.passes[pass_].firstAccess; a < graph_.accesses.size(); ++a) {
     const detail::AccessRecord& access = graph_.accesses[a];
-    if (access.attachment == AttachmentKind::Color && access.output == multisampled.node) source = access.resource;
+    if (access.attachment == AttachmentKind::Color && access.output == multisampled.node)
+      source = access.resource;
   }
   if (source == kInvalidIndex) {
-    graph_.addError(passName, "", at, "resolve source is not a colour attachment of this pass (declare it first)");
+    graph_.addError(passName, "", at,
+                    "resolve source is not a colour attachment of this pass (declare it first)");
     return {};
   }
   const uint32_t node = detail::declareAccess(graph_, pass_, target.node, true, Access::ColorAttachmentWrite,

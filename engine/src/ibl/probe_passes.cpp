@@ -32,26 +32,29 @@ Result<ProbePasses> ProbePasses::create(Context::State& state) {
   return passes;
 }
 
-ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environment, const ProbeSettings& settings,
-                              ProbeTargets targets) const {
+ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environment,
+                              const ProbeSettings& settings, ProbeTargets targets) const {
   using graph::TextureDesc;
   const TextureDesc environmentDesc = graph.textureDesc(environment);
   if (!targets.specular.valid()) {
-    targets.specular = graph.create("probe.specular", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT,
-                                                                        environmentDesc.width, environmentDesc.mipLevels));
+    targets.specular = graph.create(
+        "probe.specular",
+        TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environmentDesc.width, environmentDesc.mipLevels));
   }
   if (!targets.irradiance.valid()) {
-    targets.irradiance =
-        graph.create("probe.irradiance", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, settings.irradianceSize));
+    targets.irradiance = graph.create(
+        "probe.irradiance", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, settings.irradianceSize));
   }
-  if (!targets.sh.valid()) targets.sh = graph.create("probe.sh9", graph::BufferDesc{passes::IrradianceSh::kCoefficientBytes});
+  if (!targets.sh.valid())
+    targets.sh = graph.create("probe.sh9", graph::BufferDesc{passes::IrradianceSh::kCoefficientBytes});
   if (!targets.brdfLut.valid()) {
     targets.brdfLut = graph.create(
         "probe.brdf_lut", TextureDesc::image2D(passes::BrdfLut::kFormat, settings.lutSize, settings.lutSize));
   }
   if (!targets.averageAlbedo.valid()) {
-    targets.averageAlbedo = graph.create("probe.brdf_lut.average_albedo",
-                                         TextureDesc::image2D(passes::BrdfLut::kAverageFormat, settings.lutSize, 1));
+    targets.averageAlbedo =
+        graph.create("probe.brdf_lut.average_albedo",
+                     TextureDesc::image2D(passes::BrdfLut::kAverageFormat, settings.lutSize, 1));
   }
 
   ProbeResults results;

@@ -10,11 +10,13 @@ namespace {
 
 glm::vec3 aces(const glm::vec3& c) {
   // Column-major, as shaders/common/tonemap.glsl.
-  const glm::mat3 toRrt(0.59719f, 0.07600f, 0.02840f, 0.35458f, 0.90834f, 0.13383f, 0.04823f, 0.01566f, 0.83777f);
-  const glm::mat3 fromOdt(1.60475f, -0.10208f, -0.00327f, -0.53108f, 1.10813f, -0.07276f, -0.07367f, -0.00605f,
-                          1.07602f);
+  const glm::mat3 toRrt(0.59719f, 0.07600f, 0.02840f, 0.35458f, 0.90834f, 0.13383f, 0.04823f, 0.01566f,
+                        0.83777f);
+  const glm::mat3 fromOdt(1.60475f, -0.10208f, -0.00327f, -0.53108f, 1.10813f, -0.07276f, -0.07367f,
+                          -0.00605f, 1.07602f);
   const glm::vec3 v = toRrt * c;
-  const glm::vec3 fitted = (v * (v + 0.0245786f) - 0.000090537f) / (v * (0.983729f * v + 0.4329510f) + 0.238081f);
+  const glm::vec3 fitted =
+      (v * (v + 0.0245786f) - 0.000090537f) / (v * (0.983729f * v + 0.4329510f) + 0.238081f);
   return glm::clamp(fromOdt * fitted, 0.0f, 1.0f);
 }
 

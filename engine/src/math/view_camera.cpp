@@ -19,7 +19,8 @@ ViewCamera lookAtCamera(const glm::vec3& eye, const glm::vec3& target, float yfo
                         float far, const glm::vec3& up) {
   glm::vec3 upHint = up;
   const glm::vec3 forward = glm::normalize(target - eye);
-  if (std::abs(glm::dot(forward, glm::normalize(up))) > 0.999f) upHint = {0.0f, 0.0f, -1.0f};  // looking along up
+  if (std::abs(glm::dot(forward, glm::normalize(up))) > 0.999f)
+    upHint = {0.0f, 0.0f, -1.0f};  // looking along up
   return {eye, glm::lookAtRH(eye, target, upHint), vulkanPerspective(yfov, aspect, near, far)};
 }
 

@@ -109,7 +109,8 @@ void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* sce
   for (const scene::Draw& draw : scene->draws()) {
     const scene::MaterialTextures& textures = scene->textures(draw.material);
     vk::PushDescriptors()
-        .uniformBuffer(0, scene->materialBuffer(), draw.material * scene->materialStride(), sizeof(scene::GpuMaterial))
+        .uniformBuffer(0, scene->materialBuffer(), draw.material * scene->materialStride(),
+                       sizeof(scene::GpuMaterial))
         .sampledImage(1, textures.baseColor, textures.baseColorSampler)
         .sampledImage(2, textures.emissive, textures.emissiveSampler)
         .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());

@@ -41,7 +41,7 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
   pass.state_ = &state;
   constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
   const VkDescriptorSetLayoutBinding bindings[] = {
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kGraphicsStages, nullptr},  // frame
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kGraphicsStages, nullptr},             // frame
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},  // draw transforms
       {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, fragment, nullptr},                    // this draw's material
       {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},                    // lights
@@ -53,31 +53,32 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
       {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // metallic-roughness
       {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // occlusion
       {11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};          // emissive
-  PRISM_TRY_ASSIGN(pass.setLayout_, vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
+  PRISM_TRY_ASSIGN(pass.setLayout_,
+                   vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
   const VkPushConstantRange push{kGraphicsStages, 0, sizeof(ForwardPush)};
   PRISM_TRY_ASSIGN(pass.pipelineLayout_,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "forward.pipeline_layout"));
   const char* names[kVariantCount] = {"forward.metal_rough", "forward.transmissive", "forward.classic"};
   for (uint32_t msaa = 0; msaa < 2; ++msaa) {
-  for (uint32_t variant = 0; variant < kVariantCount; ++variant) {
-    vk::GraphicsPipelineDesc desc;
-    desc.samples = msaa ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
-    desc.vertexShader = "forward.vert";
-    desc.fragmentShader = "forward.frag";
-    desc.fragmentConstants = {variant};
-    desc.colorFormats = {kColorFormat};
-    desc.depthFormat = kDepthFormat;
-    desc.depthTest = desc.depthWrite = true;
-    desc.dynamicCullMode = true;
-    desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
-                             {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
-                             {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}};
-    PRISM_TRY_ASSIGN(pass.pipelines_[msaa][variant],
-                     vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc,
-                                                std::string(names[variant]) + (msaa ? ".msaa4" : "")));
-  }
+    for (uint32_t variant = 0; variant < kVariantCount; ++variant) {
+      vk::GraphicsPipelineDesc desc;
+      desc.samples = msaa ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
+      desc.vertexShader = "forward.vert";
+      desc.fragmentShader = "forward.frag";
+      desc.fragmentConstants = {variant};
+      desc.colorFormats = {kColorFormat};
+      desc.depthFormat = kDepthFormat;
+      desc.depthTest = desc.depthWrite = true;
+      desc.dynamicCullMode = true;
+      desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+      desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
+                               {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
+                               {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}};
+      PRISM_TRY_ASSIGN(pass.pipelines_[msaa][variant],
+                       vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc,
+                                                  std::string(names[variant]) + (msaa ? ".msaa4" : "")));
+    }
   }
   PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "forward.sampler"));
   return pass;
@@ -122,26 +123,30 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
       "forward", graph::Queue::Graphics,
       [&](graph::Builder& b, Data& d) {
         if (width == 0 || height == 0 || width > 16384 || height > 16384)
-          b.fail("target " + std::to_string(width) + "x" + std::to_string(height) + ": expected 1 to 16384 a side");
+          b.fail("target " + std::to_string(width) + "x" + std::to_string(height) +
+                 ": expected 1 to 16384 a side");
         if (settings.samples != 1 && settings.samples != kMsaaSamples)
-          b.fail(std::to_string(settings.samples) + " samples: expected 1 or " + std::to_string(kMsaaSamples));
+          b.fail(std::to_string(settings.samples) + " samples: expected 1 or " +
+                 std::to_string(kMsaaSamples));
         d.frame = b.read(frame, graph::Access::UniformGraphics);
         d.sh = b.read(lighting.sh, graph::Access::UniformGraphics);
         d.specular = b.read(lighting.specular, graph::Access::SampledFragment);
-        d.irradiance = b.read(lighting.irradiance, graph::Access::SampledFragment, graph::Subresource::mip(0));
+        d.irradiance =
+            b.read(lighting.irradiance, graph::Access::SampledFragment, graph::Subresource::mip(0));
         d.brdfLut = b.read(lighting.brdfLut, graph::Access::SampledFragment, graph::Subresource::mip(0));
         const glm::vec4 c = settings.clearColor.value_or(glm::vec4(0.0f));
         const graph::ColorAttachment target{
-            settings.clearColor ? graph::AttachmentLoad::Clear : graph::AttachmentLoad::Discard, {{c.r, c.g, c.b, c.a}}};
+            settings.clearColor ? graph::AttachmentLoad::Clear : graph::AttachmentLoad::Discard,
+            {{c.r, c.g, c.b, c.a}}};
         const uint32_t samples = settings.samples == kMsaaSamples ? kMsaaSamples : 1;
-        d.color = b.colorAttachment(
-            b.create("forward.color", graph::TextureDesc::multisampled2D(kColorFormat, width, height, samples)),
-            target);
-        d.depth = b.depthAttachment(
-            b.create("forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples)));
+        d.color = b.colorAttachment(b.create("forward.color", graph::TextureDesc::multisampled2D(
+                                                                  kColorFormat, width, height, samples)),
+                                    target);
+        d.depth = b.depthAttachment(b.create(
+            "forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples)));
       },
       [this, &scene, width, height, msaa = settings.samples == kMsaaSamples](const Data& d,
-                                                                              graph::PassContext& pass) {
+                                                                             graph::PassContext& pass) {
         const vk::Dispatch& vk = state_->vk;
         const VkCommandBuffer commands = pass.commands();
         const VkViewport viewport{0, 0, float(width), float(height), 0, 1};

@@ -24,7 +24,8 @@ Result<Skybox> Skybox::create(Context::State& state) {
   pass.state_ = &state;
   const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                              VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  PRISM_TRY_ASSIGN(pass.setLayout_, vk::createDescriptorSetLayout(state, {&binding, 1}, "skybox.set_layout", true));
+  PRISM_TRY_ASSIGN(pass.setLayout_,
+                   vk::createDescriptorSetLayout(state, {&binding, 1}, "skybox.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
   const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(SkyboxPush)};
   PRISM_TRY_ASSIGN(pass.pipelineLayout_,
@@ -35,7 +36,8 @@ Result<Skybox> Skybox::create(Context::State& state) {
   desc.colorFormats = {ForwardPass::kColorFormat};
   desc.depthFormat = ForwardPass::kDepthFormat;
   desc.depthTest = true;  // LESS_OR_EQUAL against the cleared 1.0
-  PRISM_TRY_ASSIGN(pass.pipelines_[0], vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "skybox"));
+  PRISM_TRY_ASSIGN(pass.pipelines_[0],
+                   vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "skybox"));
   desc.samples = VkSampleCountFlagBits(ForwardPass::kMsaaSamples);
   PRISM_TRY_ASSIGN(pass.pipelines_[1],
                    vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "skybox.msaa4"));
@@ -56,13 +58,15 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
       [&](graph::Builder& b, Data& d) {
         if (!(settings.lod >= 0.0f) || !std::isfinite(settings.lod)) b.fail("lod must be finite and >= 0");
         if (target.samples != 1 && target.samples != ForwardPass::kMsaaSamples)
-          b.fail(std::to_string(target.samples) + " samples: expected 1 or " + std::to_string(ForwardPass::kMsaaSamples));
+          b.fail(std::to_string(target.samples) + " samples: expected 1 or " +
+                 std::to_string(ForwardPass::kMsaaSamples));
         d.cube = b.read(cube, graph::Access::SampledFragment);
         d.color = b.colorAttachment(color);
         d.depth = b.depthAttachment(depth, {graph::AttachmentLoad::Preserve});
         if (target.samples > 1) {
           d.resolved = b.resolveAttachment(
-              d.color, b.create("skybox.resolved", graph::TextureDesc::image2D(target.format, target.width, target.height)));
+              d.color, b.create("skybox.resolved",
+                                graph::TextureDesc::image2D(target.format, target.width, target.height)));
         }
       },
       [this, push, target](const Data& d, graph::PassContext& pass) {
@@ -72,7 +76,8 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
         const VkRect2D scissor{{0, 0}, {target.width, target.height}};
         vk.vkCmdSetViewport(commands, 0, 1, &viewport);
         vk.vkCmdSetScissor(commands, 0, 1, &scissor);
-        vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[target.samples > 1 ? 1 : 0].get());
+        vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                             pipelines_[target.samples > 1 ? 1 : 0].get());
         vk::PushDescriptors()
             .sampledImage(0, pass.view(d.cube, {}, VK_IMAGE_VIEW_TYPE_CUBE), sampler_.get())
             .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());

@@ -37,7 +37,8 @@ Result<TonemapPass> TonemapPass::create(Context::State& state) {
   PRISM_TRY_ASSIGN(pass.display_,
                    vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "tonemap.display"));
   desc.colorFormats = {kLinearFormat};
-  PRISM_TRY_ASSIGN(pass.linear_, vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "tonemap.linear"));
+  PRISM_TRY_ASSIGN(pass.linear_,
+                   vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "tonemap.linear"));
   PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "tonemap.sampler"));
   return pass;
 }
@@ -56,9 +57,11 @@ graph::Texture TonemapPass::add(graph::FrameGraph& graph, graph::Texture hdr, gr
           [&](graph::Builder& b, Data& d) {
             if (out.format != kDisplayFormat && out.format != kLinearFormat)
               b.fail("output format " + std::to_string(out.format) + ": expected R8G8B8A8_SRGB or RGBA16F");
-            if (in.width != out.width || in.height != out.height) b.fail("output size differs from the input's");
+            if (in.width != out.width || in.height != out.height)
+              b.fail("output size differs from the input's");
             if (!std::isfinite(settings.exposure) || std::abs(settings.exposure) > 64.0f)
-              b.fail("exposure " + std::to_string(settings.exposure) + " EV: expected a finite value within +-64");
+              b.fail("exposure " + std::to_string(settings.exposure) +
+                     " EV: expected a finite value within +-64");
             d.hdr = b.read(hdr, graph::Access::SampledFragment, graph::Subresource::mip(0));
             d.output = b.colorAttachment(output, {graph::AttachmentLoad::Discard, {}});
           },
@@ -73,8 +76,8 @@ graph::Texture TonemapPass::add(graph::FrameGraph& graph, graph::Texture hdr, gr
             vk::PushDescriptors()
                 .sampledImage(0, pass.view(d.hdr, graph::Subresource::mip(0)), sampler_.get())
                 .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
-            vk.vkCmdPushConstants(commands, pipelineLayout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
-                                  &push);
+            vk.vkCmdPushConstants(commands, pipelineLayout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                  sizeof(push), &push);
             vk.vkCmdDraw(commands, 3, 1, 0, 0);
           })
       .output;

@@ -24,11 +24,13 @@ Result<vk::Image> createOutput(Context::State& state, const FrameSettings& setti
   vk::ImageDesc desc;
   desc.format = passes::TonemapPass::kDisplayFormat;
   desc.extent = {settings.width, settings.height, 1};
-  desc.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  desc.usage =
+      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   return vk::createImage(state, desc, "frame.output");
 }
 
-Result<ImageRgba32f> readOutput(Context::State& state, const vk::Image& output, const FrameSettings& settings) {
+Result<ImageRgba32f> readOutput(Context::State& state, const vk::Image& output,
+                                const FrameSettings& settings) {
   if (settings.linearOutput) return vk::readRgba16f(state, output, 0, 0);
   PRISM_TRY_ASSIGN(const std::vector<std::byte> bytes, vk::readImage(state, output, 0, 0, vk::kSampledRest));
   ImageRgba32f image = ImageRgba32f::filled(settings.width, settings.height, 0, 0, 0, 1);
@@ -54,17 +56,20 @@ Result<OfflineRenderer> OfflineRenderer::create(Context::State& state) {
 }
 
 Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& scene,
-                                      const EnvironmentSource& environment, const FrameSettings& settings) const {
+                                      const EnvironmentSource& environment,
+                                      const FrameSettings& settings) const {
   Context::State& state = context.state();
   graph::FrameGraph graph;
   std::optional<vk::Image> uploaded;  // outlive the graph's execution
   graph::Texture cube;
   switch (environment.kind) {
     case EnvironmentSource::Kind::Cube: {
-      if (environment.cube == nullptr || environment.cube->size == 0) return Error{"frame: no environment cube"};
+      if (environment.cube == nullptr || environment.cube->size == 0)
+        return Error{"frame: no environment cube"};
       const TextureDesc desc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.cube->size,
                                                  TextureDesc::fullMipCount(environment.cube->size));
-      PRISM_TRY_ASSIGN(uploaded, vk::createRgba16fTexture(state, desc, environment.cube->faces, "frame.environment"));
+      PRISM_TRY_ASSIGN(uploaded,
+                       vk::createRgba16fTexture(state, desc, environment.cube->faces, "frame.environment"));
       cube = graph.importTexture("environment", vk::importRested(*uploaded, desc));
       break;
     }
@@ -74,21 +79,26 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
       if (const std::string problem = passes::layoutProblem(environment.layout, image.width, image.height);
           !problem.empty())
         return Error{"frame: environment image: " + problem};
-      const TextureDesc desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
-                                                    TextureDesc::fullMipCount(std::max(image.width, image.height)));
-      PRISM_TRY_ASSIGN(uploaded, vk::createRgba16fTexture(state, desc, {&image, 1}, "frame.environment_image"));
-      const graph::Texture source = mips_.add(graph, graph.importTexture("environment_image", vk::importRested(*uploaded, desc)));
-      cube = toCube_.add(graph, source, environment.layout,
-                         graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
-                                                                       TextureDesc::fullMipCount(environment.size))));
+      const TextureDesc desc =
+          TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
+                               TextureDesc::fullMipCount(std::max(image.width, image.height)));
+      PRISM_TRY_ASSIGN(uploaded,
+                       vk::createRgba16fTexture(state, desc, {&image, 1}, "frame.environment_image"));
+      const graph::Texture source =
+          mips_.add(graph, graph.importTexture("environment_image", vk::importRested(*uploaded, desc)));
+      cube = toCube_.add(
+          graph, source, environment.layout,
+          graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
+                                                        TextureDesc::fullMipCount(environment.size))));
       break;
     }
     case EnvironmentSource::Kind::Capture: {
       passes::CaptureSettings capture;
       capture.probe = environment.probe;
-      cube = capture_.add(graph, environment.captureScene, capture,
-                          graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
-                                                                        TextureDesc::fullMipCount(environment.size))));
+      cube = capture_.add(
+          graph, environment.captureScene, capture,
+          graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
+                                                        TextureDesc::fullMipCount(environment.size))));
       break;
     }
   }

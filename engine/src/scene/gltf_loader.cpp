@@ -241,8 +241,8 @@ Status Loader::loadTextures() {
 
 // A number member of an extension object, `fallback` when absent; an error when it is not
 // a finite number within [low, high].
-Result<float> extensionNumber(const tinygltf::Value& object, const char* key, float fallback, float low, float high,
-                              const std::string& what) {
+Result<float> extensionNumber(const tinygltf::Value& object, const char* key, float fallback, float low,
+                              float high, const std::string& what) {
   if (!object.Has(key)) return fallback;
   const tinygltf::Value& v = object.Get(key);
   const double value = v.IsNumber() ? v.GetNumberAsDouble() : std::numeric_limits<double>::quiet_NaN();
@@ -335,21 +335,24 @@ Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, 
   const std::string where = path_ + ": " + what;
   constexpr float kHuge = 1e30f;
   if (const tinygltf::Value* ior = findExtension(extensions, "KHR_materials_ior")) {
-    PRISM_TRY_ASSIGN(material.ior, extensionNumber(*ior, "ior", 1.5f, 1.0f, 10.0f, where + " KHR_materials_ior"));
+    PRISM_TRY_ASSIGN(material.ior,
+                     extensionNumber(*ior, "ior", 1.5f, 1.0f, 10.0f, where + " KHR_materials_ior"));
   }
   if (const tinygltf::Value* transmission = findExtension(extensions, "KHR_materials_transmission")) {
-    PRISM_TRY_ASSIGN(material.transmission, extensionNumber(*transmission, "transmissionFactor", 0.0f, 0.0f, 1.0f,
-                                                            where + " KHR_materials_transmission"));
+    PRISM_TRY_ASSIGN(material.transmission, extensionNumber(*transmission, "transmissionFactor", 0.0f, 0.0f,
+                                                            1.0f, where + " KHR_materials_transmission"));
   }
   if (const tinygltf::Value* volume = findExtension(extensions, "KHR_materials_volume")) {
     const std::string context = where + " KHR_materials_volume";
-    PRISM_TRY_ASSIGN(material.thickness, extensionNumber(*volume, "thicknessFactor", 0.0f, 0.0f, kHuge, context));
+    PRISM_TRY_ASSIGN(material.thickness,
+                     extensionNumber(*volume, "thicknessFactor", 0.0f, 0.0f, kHuge, context));
     PRISM_TRY_ASSIGN(const float distance,
                      extensionNumber(*volume, "attenuationDistance", 0.0f, 0.0f, kHuge, context));
     material.attenuationDistance = distance;  // absent: +infinity, stored as 0 (no absorption)
     if (volume->Has("attenuationColor")) {
       const tinygltf::Value& color = volume->Get("attenuationColor");
-      if (!color.IsArray() || color.ArrayLen() != 3) return Error{context + ": attenuationColor must be 3 numbers"};
+      if (!color.IsArray() || color.ArrayLen() != 3)
+        return Error{context + ": attenuationColor must be 3 numbers"};
       for (int c = 0; c < 3; ++c) {
         const double value = color.Get(c).GetNumberAsDouble();
         if (!color.Get(c).IsNumber() || !(value >= 0.0 && value <= 1.0))
@@ -392,7 +395,8 @@ Status Loader::addLight(int index, const glm::mat4& world, const std::string& no
   light.outerConeAngle = float(source.spot.outerConeAngle);
   if (!std::isfinite(light.intensity) || light.intensity < 0.0f) return fail(what, "intensity must be >= 0");
   if (!std::isfinite(light.range) || light.range < 0.0f) return fail(what, "range must be >= 0");
-  if (!glm::all(glm::greaterThanEqual(light.color, glm::vec3(0.0f))) || !std::isfinite(light.color.r + light.color.g + light.color.b))
+  if (!glm::all(glm::greaterThanEqual(light.color, glm::vec3(0.0f))) ||
+      !std::isfinite(light.color.r + light.color.g + light.color.b))
     return fail(what, "color components must be >= 0");
   if (light.type == LightType::Spot &&
       !(light.innerConeAngle >= 0.0f && light.innerConeAngle < light.outerConeAngle &&

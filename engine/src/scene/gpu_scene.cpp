@@ -8,8 +8,8 @@
 #include <string>
 
 #include "try.hpp"
-#include "vk/context_state.hpp"
 #include "vk/commands.hpp"
+#include "vk/context_state.hpp"
 #include "vk/texture_io.hpp"
 
 namespace prism::scene {
@@ -45,8 +45,8 @@ GpuMaterial gpuMaterial(const Material& m) {
           offsetScale(m.emissiveTexture),
           offsetScale(m.metallicRoughnessTexture),
           offsetScale(m.occlusionTexture),
-          glm::vec4(m.baseColorTexture.rotation, m.emissiveTexture.rotation, m.metallicRoughnessTexture.rotation,
-                    m.occlusionTexture.rotation),
+          glm::vec4(m.baseColorTexture.rotation, m.emissiveTexture.rotation,
+                    m.metallicRoughnessTexture.rotation, m.occlusionTexture.rotation),
           glm::vec4(m.transmission, m.ior, m.thickness, m.dispersion),
           glm::vec4(m.attenuationColor, m.attenuationDistance),
           glm::vec4(c.ambient, c.diffuse, c.specular, c.shininess),
@@ -58,7 +58,8 @@ GpuMaterial gpuMaterial(const Material& m) {
 GpuLight gpuLight(const Light& light) {
   const float cosOuter = std::cos(light.outerConeAngle);
   const float scale = 1.0f / std::max(1e-4f, std::cos(light.innerConeAngle) - cosOuter);
-  return {glm::vec4(light.position, float(light.type)), glm::vec4(glm::normalize(light.direction), light.range),
+  return {glm::vec4(light.position, float(light.type)),
+          glm::vec4(glm::normalize(light.direction), light.range),
           glm::vec4(light.color * light.intensity, 0.0f), glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f)};
 }
 
@@ -81,7 +82,8 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
   PRISM_TRY_ASSIGN(gpu.indices_,
                    uploadPool(state, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "scene.indices"));
 
-  const VkDeviceSize alignment = std::max<VkDeviceSize>(1, state.properties.limits.minUniformBufferOffsetAlignment);
+  const VkDeviceSize alignment =
+      std::max<VkDeviceSize>(1, state.properties.limits.minUniformBufferOffsetAlignment);
   gpu.materialStride_ = (sizeof(GpuMaterial) + alignment - 1) / alignment * alignment;
   std::vector<std::byte> materials(std::max<size_t>(1, scene.materials.size()) * gpu.materialStride_);
   for (size_t i = 0; i < scene.materials.size(); ++i) {
@@ -94,7 +96,8 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
   for (const Light& light : scene.lights) lights.push_back(gpuLight(light));
   gpu.lightCount_ = uint32_t(lights.size());
   if (lights.empty()) lights.push_back({});
-  PRISM_TRY_ASSIGN(gpu.lights_, uploadPool(state, lights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.lights"));
+  PRISM_TRY_ASSIGN(gpu.lights_,
+                   uploadPool(state, lights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.lights"));
 
   // Images: sRGB-encoded ones (used as colour) are decoded to linear at upload.
   std::vector<bool> srgb(scene.images.size(), false);

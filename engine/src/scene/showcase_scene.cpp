@@ -58,7 +58,8 @@ Scene showcaseScene() {
 
   Camera camera;
   camera.name = "showcase";
-  camera.world = glm::inverse(glm::lookAtRH(glm::vec3(0.0f, 0.0f, 5.2f), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
+  camera.world =
+      glm::inverse(glm::lookAtRH(glm::vec3(0.0f, 0.0f, 5.2f), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
   camera.yfov = glm::radians(40.0f);
   camera.znear = 0.1f;
   camera.zfar = 50.0f;
@@ -87,7 +88,11 @@ Scene classicScene() {
       classic("refract_white_mix", white,
               {.ambient = 0.0f, .diffuse = 0.0f, .specular = 0.0f, .transmission = 1.0f, .whiteMix = 0.5f}),
       classic("phong_reflect_refract", orange,
-              {.ambient = 0.05f, .diffuse = 0.2f, .specular = 0.5f, .shininess = 60.0f, .reflection = 0.3f,
+              {.ambient = 0.05f,
+               .diffuse = 0.2f,
+               .specular = 0.5f,
+               .shininess = 60.0f,
+               .reflection = 0.3f,
                .transmission = 0.7f})};
   MeshBuilder spheres(scene);
   for (int c = 0; c < 5; ++c)

@@ -106,7 +106,8 @@ class Builder {
 
   // At the end of the pass the multisampled colour attachment `multisampled` (declared
   // first, in this pass) is averaged into `target` (single-sampled, same format and size).
-  [[nodiscard]] Texture resolveAttachment(Texture multisampled, Texture target, Location at = Location::current());
+  [[nodiscard]] Texture resolveAttachment(Texture multisampled, Texture target,
+                                          Location at = Location::current());
 
   // The pass has effects outside the graph: never culled.
   void sideEffect();
