@@ -55,6 +55,7 @@ add_library(prism
   src/passes/specular_prefilter.cpp
   src/passes/tonemap.cpp
   src/render/offline_frame.cpp
+  src/scene/bounds.cpp
   src/scene/default_scene.cpp
   src/scene/gltf_loader.cpp
   src/scene/gpu_scene.cpp

@@ -66,10 +66,9 @@ vec3 irradiance(vec3 n) {
   return max(e, vec3(0.0));
 }
 
-// The environment seen through a refracting object along `inside` (already through the
-// first interface at `position` with normal n): thin-walled objects hand the view
-// direction on; solid ones are modelled as a sphere `thickness` wide touching the surface
-// there, refracting again where the ray leaves it. Returns the exit direction, and the exit point and path length inside.
+// Where a ray refracted in at `position` (normal n) along `inside` leaves a solid object,
+// modelled as a sphere `thickness` wide touching the surface there: the exit direction
+// (refracted again, or internally reflected), the exit point and the path length inside.
 vec3 exitDirection(vec3 inside, vec3 position, vec3 n, float ior, float thickness, out vec3 exitPoint,
                    out float pathLength) {
   const float radius = 0.5 * thickness;
@@ -81,8 +80,10 @@ vec3 exitDirection(vec3 inside, vec3 position, vec3 n, float ior, float thicknes
   return dot(leaving, leaving) > 0.0 ? leaving : reflect(inside, -exitNormal);  // total internal reflection
 }
 
-// Radiance transmitted to the eye through the surface, per channel (dispersion) when the
-// channels' IORs differ. `eta`: n(view side) / n(other side).
+// Radiance transmitted to the eye through the surface: thin-walled (thickness 0) objects
+// pass the view ray straight on, solid ones refract it in and out (exitDirection), with
+// Beer-Lambert absorption over the path. With dispersion each channel takes its own IOR.
+// Seen from inside (a back face), one interface refracts it out, or reflects it back.
 vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness) {
   const vec3 iors = dispersionIors(m.transmission.y, m.transmission.w);
   const float thickness = m.transmission.z;

@@ -15,6 +15,7 @@
 #include "cli_args.hpp"
 #include "math/tonemap.hpp"
 #include "render/offline_frame.hpp"
+#include "scene/bounds.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/showcase_scene.hpp"
@@ -36,11 +37,12 @@ constexpr const char* kUsage =
     "                    --out FILE.exr|FILE.png\n"
     "  --scene default is the showcase (spheres: gold and red plastic over roughness, mirror,\n"
     "  glass, water, diamond, dispersive glass); classic is the textbook local model (Phong,\n"
-    "  reflection, refraction, refraction mixed with white). Without --env or --probe-from-scene the probe\n"
-    "  is the built-in room's, captured at its centre. The camera is the scene's first (or\n"
-    "  --camera NAME), else one looking at the scene's centre. Defaults: 1280x720, 0 EV, aces,\n"
-    "  sh9, cube 256, no MSAA. --box: parallax-correct the probe lookups for a probe inside that box.\n"
-    "  Exit code 0 only on success; on failure no output file is left.\n";
+    "  reflection, refraction, refraction mixed with white). Without --env or\n"
+    "  --probe-from-scene the probe is the built-in room's, captured at its centre. The camera\n"
+    "  is the scene's first (or --camera NAME), else one looking at the scene's centre.\n"
+    "  Defaults: 1280x720, 0 EV, aces, sh9, cube 256, no MSAA. --box: parallax-correct the\n"
+    "  probe lookups for a probe inside that box. Exit code 0 only on success; on failure no\n"
+    "  output file is left.\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-render: %s\n", message.c_str());
@@ -165,23 +167,6 @@ Result<Options> parse(int argc, char** argv) {
   return o;
 }
 
-// The scene's bounds, for a default camera.
-void bounds(const scene::Scene& scene, glm::vec3& lo, glm::vec3& hi) {
-  lo = glm::vec3(1e30f);
-  hi = glm::vec3(-1e30f);
-  for (const scene::Instance& instance : scene.instances) {
-    for (const scene::Primitive& primitive : scene.meshes[instance.mesh].primitives) {
-      for (uint32_t i = 0; i < primitive.indexCount; ++i) {
-        const glm::vec3 p =
-            glm::vec3(instance.world *
-                      glm::vec4(scene.vertices[scene.indices[primitive.firstIndex + i]].position, 1.0f));
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
-    }
-  }
-}
-
 Result<math::ViewCamera> chooseCamera(const Options& o, const scene::Scene& scene) {
   const float aspect = float(o.width) / float(o.height);
   if (o.lookFrom) {
@@ -199,10 +184,9 @@ Result<math::ViewCamera> chooseCamera(const Options& o, const scene::Scene& scen
                  (names.empty() ? std::string("it has none") : "it has " + names) + ")"};
   }
   if (!scene.cameras.empty()) return math::sceneCamera(scene.cameras.front(), aspect);
-  glm::vec3 lo, hi;
-  bounds(scene, lo, hi);
-  const glm::vec3 centre = 0.5f * (lo + hi);
-  const float radius = std::max(1e-3f, 0.5f * glm::length(hi - lo));
+  const scene::Bounds bounds = scene::worldBounds(scene);
+  const glm::vec3 centre = bounds.centre();
+  const float radius = std::max(1e-3f, 0.5f * glm::length(bounds.hi - bounds.lo));
   const float fov = glm::radians(45.0f);
   const float distance = radius / std::sin(0.5f * fov) * 1.1f;
   return math::lookAtCamera(centre + glm::vec3(0.0f, 0.3f, 1.0f) * (distance / std::sqrt(1.09f)), centre, fov,

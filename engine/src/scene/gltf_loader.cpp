@@ -12,6 +12,7 @@
 #include <limits>
 #include <string>
 
+#include "scene/bounds.hpp"
 #include "try.hpp"
 
 namespace prism::scene {
@@ -539,20 +540,7 @@ Result<Scene> Loader::load() {
     for (int node : model_.scenes[sceneIndex].nodes) PRISM_TRY(visit(node, glm::mat4(1.0f), 0));
   }
   if (scene_.instances.empty()) return fail("scene", "has no mesh instances");
-  // Probe: the centre of the scene's bounds.
-  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  for (const Instance& instance : scene_.instances) {
-    for (const Primitive& primitive : scene_.meshes[instance.mesh].primitives) {
-      for (uint32_t i = 0; i < primitive.indexCount; ++i) {
-        const glm::vec3 p =
-            glm::vec3(instance.world *
-                      glm::vec4(scene_.vertices[scene_.indices[primitive.firstIndex + i]].position, 1.0f));
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
-    }
-  }
-  scene_.probe = 0.5f * (lo + hi);
+  scene_.probe = worldBounds(scene_).centre();  // the probe: the centre of the scene's bounds
   return std::move(scene_);
 }
 
