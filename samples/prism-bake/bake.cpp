@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstring>
 #include <optional>
+#include <thread>
 
 #include "graph/execute_one_shot.hpp"
 #include "ibl/probe_passes.hpp"
@@ -55,11 +56,22 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   Stopwatch stopwatch(results.timings);
 
   progress("creating pipelines");
-  auto captureCreated = passes::CubemapCapture::create(state);
-  PRISM_TRY_ASSIGN(const ibl::ProbePasses probePasses, ibl::ProbePasses::create(state));
-  PRISM_TRY_ASSIGN(const passes::MipChain mips, passes::MipChain::create(state));
-  PRISM_TRY_ASSIGN(const passes::EnvironmentToCube toCube, passes::EnvironmentToCube::create(state));
-  PRISM_TRY_ASSIGN(const passes::CubemapCapture capture, std::move(captureCreated));
+  // The source passes on a thread of their own while ProbePasses makes its two: a CPU
+  // device compiles every shader here. (Pipeline creation is thread-safe in Vulkan.)
+  std::optional<Result<passes::CubemapCapture>> captureCreated;
+  std::optional<Result<passes::MipChain>> mipsCreated;
+  std::optional<Result<passes::EnvironmentToCube>> toCubeCreated;
+  std::thread sources([&] {
+    captureCreated = passes::CubemapCapture::create(state);
+    mipsCreated = passes::MipChain::create(state);
+    toCubeCreated = passes::EnvironmentToCube::create(state);
+  });
+  auto probeCreated = ibl::ProbePasses::create(state);
+  sources.join();
+  PRISM_TRY_ASSIGN(const ibl::ProbePasses probePasses, std::move(probeCreated));
+  PRISM_TRY_ASSIGN(const passes::MipChain mips, std::move(*mipsCreated));
+  PRISM_TRY_ASSIGN(const passes::EnvironmentToCube toCube, std::move(*toCubeCreated));
+  PRISM_TRY_ASSIGN(const passes::CubemapCapture capture, std::move(*captureCreated));
   stopwatch.lap("pipelines");
 
   progress("loading the source");
