@@ -66,9 +66,10 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
     mipsCreated = passes::MipChain::create(state);
     toCubeCreated = passes::EnvironmentToCube::create(state);
   });
-  auto probeCreated = ibl::ProbePasses::create(state);
+  Result<ibl::ProbePasses> probeCreated = ibl::ProbePasses::create(state);
   sources.join();
-  PRISM_TRY_ASSIGN(const ibl::ProbePasses probePasses, std::move(probeCreated));
+  if (!probeCreated.ok()) return probeCreated.error();
+  const ibl::ProbePasses probePasses = std::move(*probeCreated);
   PRISM_TRY_ASSIGN(const passes::MipChain mips, std::move(*mipsCreated));
   PRISM_TRY_ASSIGN(const passes::EnvironmentToCube toCube, std::move(*toCubeCreated));
   PRISM_TRY_ASSIGN(const passes::CubemapCapture capture, std::move(*captureCreated));
