@@ -37,6 +37,7 @@ add_library(prism
   src/math/view_camera.cpp
   src/image/image_io.cpp
   src/image/ktx2.cpp
+  src/image/normal_from_height.cpp
   src/image/png_encode.cpp
   src/image/radiance_hdr.cpp
   src/passes/brdf_lut.cpp
@@ -60,7 +61,8 @@ add_library(prism
   src/scene/gltf_loader.cpp
   src/scene/gpu_scene.cpp
   src/scene/mesh_builder.cpp
-  src/scene/showcase_scene.cpp)
+  src/scene/showcase_scene.cpp
+  src/scene/tangents.cpp)
 add_library(Prism::prism ALIAS prism)
 
 target_include_directories(prism

@@ -32,10 +32,13 @@ layout(set = 0, binding = 8) uniform sampler2D baseColorTexture;
 layout(set = 0, binding = 9) uniform sampler2D metallicRoughnessTexture;
 layout(set = 0, binding = 10) uniform sampler2D occlusionTexture;
 layout(set = 0, binding = 11) uniform sampler2D emissiveTexture;
+layout(set = 0, binding = 12) uniform sampler2D normalTexture;
+layout(set = 0, binding = 13) uniform sampler2D heightTexture;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec2 texCoord;
+layout(location = 3) in vec4 worldTangent;
 layout(location = 0) out vec4 color;
 
 // The probe's direction for a lookup from `position`: the direction itself, or with a
@@ -168,10 +171,36 @@ vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
   return result + reflection * mirror + transmission * refracted;
 }
 
+// The shading normal: the interpolated one, tilted by the normal map (tangent space,
+// x along +u, y along the bitangent w (N x T), scaled by normalScale) or by the height
+// map's gradient (bump mapping): tangent-space (-s dh/du, -s dh/dv, 1), s = bumpScale.
+vec3 shadingNormal(Material m) {
+  const vec3 geometric = normalize(worldNormal);
+  const bool normalMap = hasTexture(m, kHasNormal), bumpMap = hasTexture(m, kHasHeight);
+  if (!normalMap && !bumpMap) return geometric;
+  const vec3 t = normalize(worldTangent.xyz - geometric * dot(geometric, worldTangent.xyz));
+  const vec3 b = worldTangent.w * cross(geometric, t);
+  vec3 local;
+  if (normalMap) {
+    local = texture(normalTexture, transformedUv(texCoord, m.normalTransform, m.detail.z)).xyz * 2.0 - 1.0;
+    local.xy *= m.detail.x;
+  } else {
+    // Central differences one texel apart; the texture transform's scale carries into d/du.
+    const vec2 uv = transformedUv(texCoord, m.heightTransform, m.detail.w);
+    const vec2 texel = 1.0 / vec2(textureSize(heightTexture, 0));
+    const float dhdu = (texture(heightTexture, uv + vec2(texel.x, 0)).r - texture(heightTexture, uv - vec2(texel.x, 0)).r) /
+                       (2.0 * texel.x) * m.heightTransform.z;
+    const float dhdv = (texture(heightTexture, uv + vec2(0, texel.y)).r - texture(heightTexture, uv - vec2(0, texel.y)).r) /
+                       (2.0 * texel.y) * m.heightTransform.w;
+    local = vec3(-m.detail.y * dhdu, -m.detail.y * dhdv, 1.0);
+  }
+  return normalize(mat3(t, b, geometric) * local);
+}
+
 void main() {
   const Material m = material;
   const bool entering = gl_FrontFacing;
-  vec3 n = normalize(worldNormal);
+  vec3 n = shadingNormal(m);
   if (!entering) n = -n;
   const vec3 v = normalize(frame.eye.xyz - worldPosition);
 

@@ -1,6 +1,6 @@
 #version 460
-// Scene geometry for the forward pass: world position and normal (through the draw's
-// inverse-transpose matrix, so non-uniform scale keeps normals right) and uv.
+// Scene geometry for the forward pass: world position, normal (through the draw's
+// inverse-transpose matrix, so non-uniform scale keeps normals right), tangent and uv.
 #extension GL_GOOGLE_include_directive : require
 #include "forward_frame.glsl"
 
@@ -15,9 +15,11 @@ layout(set = 0, binding = 1, std430) readonly buffer DrawTransforms {
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 tangent;
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 layout(location = 2) out vec2 texCoord;
+layout(location = 3) out vec4 worldTangent;  // w: the bitangent's sign, flipped by mirroring draws
 
 void main() {
   const DrawTransform transform = transforms[push.draw];
@@ -25,5 +27,6 @@ void main() {
   worldPosition = world.xyz;
   worldNormal = mat3(transform.normal) * normal;
   texCoord = uv;
+  worldTangent = vec4(mat3(transform.world) * tangent.xyz, tangent.w * transform.normal[3][3]);
   gl_Position = frame.viewProjection * world;
 }

@@ -53,7 +53,8 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/optics_test.cpp
   unit/range_allocator_test.cpp
   unit/result_test.cpp
-  unit/shader_registry_test.cpp)
+  unit/shader_registry_test.cpp
+  unit/tangents_test.cpp)
 
 prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/bake_tool_test.cpp

@@ -16,10 +16,14 @@ struct Material {
   vec4 attenuation;        // rgb colour, w distance (0: none)
   vec4 classic0;           // ambient, diffuse, specular, shininess
   vec4 classic1;           // reflection, transmission, white mix, which textures are bound (kHas* bits)
+  vec4 normalTransform;
+  vec4 heightTransform;
+  vec4 detail;             // normal scale, bump scale, normal rotation, height rotation
 };
 
 // Bits of classic1.w: a material samples only the textures it has.
 const uint kHasBaseColor = 1u, kHasMetallicRoughness = 2u, kHasOcclusion = 4u, kHasEmissive = 8u;
+const uint kHasNormal = 16u, kHasHeight = 32u;
 
 bool hasTexture(Material m, uint bit) { return (uint(m.classic1.w) & bit) != 0u; }
 

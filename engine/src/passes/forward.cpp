@@ -52,7 +52,9 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
       {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // base colour
       {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // metallic-roughness
       {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // occlusion
-      {11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};          // emissive
+      {11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // emissive
+      {12, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // normal map
+      {13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};          // height (bump) map
   PRISM_TRY_ASSIGN(pass.setLayout_,
                    vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
@@ -74,7 +76,8 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
       desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
       desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
                                {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
-                               {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}};
+                               {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)},
+                               {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)}};
       PRISM_TRY_ASSIGN(pass.pipelines_[msaa][variant],
                        vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc,
                                                   std::string(names[variant]) + (msaa ? ".msaa4" : "")));
@@ -186,6 +189,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
               .sampledImage(9, textures.metallicRoughness, textures.metallicRoughnessSampler)
               .sampledImage(10, textures.occlusion, textures.occlusionSampler)
               .sampledImage(11, textures.emissive, textures.emissiveSampler)
+              .sampledImage(12, textures.normal, textures.normalSampler)
+              .sampledImage(13, textures.height, textures.heightSampler)
               .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
           const ForwardPush push{i};
           vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kGraphicsStages, 0, sizeof(push), &push);

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "scene/bounds.hpp"
+#include "scene/tangents.hpp"
 #include "try.hpp"
 
 namespace prism::scene {
@@ -435,8 +436,12 @@ Status Loader::loadMeshes() {
       if (const auto it = primitive.attributes.find("TEXCOORD_0"); it != primitive.attributes.end()) {
         PRISM_TRY(readFloats(it->second, 2, true, "TEXCOORD_0 of " + where, uvs));
       }
+      std::vector<float> tangents;
+      if (const auto it = primitive.attributes.find("TANGENT"); it != primitive.attributes.end()) {
+        PRISM_TRY(readFloats(it->second, 4, false, "TANGENT of " + where, tangents));
+      }
       if ((!normals.empty() && normals.size() != positions.size()) ||
-          (!uvs.empty() && uvs.size() / 2 != count)) {
+          (!uvs.empty() && uvs.size() / 2 != count) || (!tangents.empty() && tangents.size() / 4 != count)) {
         return fail(where, "attributes have different element counts");
       }
       std::vector<uint32_t> indices;
@@ -463,7 +468,14 @@ Status Loader::loadMeshes() {
         vertex.position = glm::make_vec3(&positions[3 * v]);
         vertex.normal = normals.empty() ? glm::vec3(0, 0, 1) : glm::make_vec3(&normals[3 * v]);
         vertex.uv = uvs.empty() ? glm::vec2(0) : glm::make_vec2(&uvs[2 * v]);
+        if (!tangents.empty()) {
+          vertex.tangent = glm::make_vec4(&tangents[4 * v]);
+          vertex.tangent.w = vertex.tangent.w < 0.0f ? -1.0f : 1.0f;
+        }
         scene_.vertices.push_back(vertex);
+      }
+      if (tangents.empty()) {  // glTF: MikkTSpace tangents from positions, normals and uvs
+        generateTangents(std::span(scene_.vertices).subspan(base), indices);
       }
       mesh.primitives.push_back({uint32_t(scene_.indices.size()), uint32_t(indices.size()),
                                  primitive.material >= 0 ? uint32_t(primitive.material) : defaultMaterial});

@@ -33,7 +33,8 @@ glm::vec4 offsetScale(const TextureRef& ref) { return {ref.offset, ref.scale}; }
 // shaders/common/material.glsl's kHas* bits.
 uint32_t textureBits(const Material& m) {
   return (m.baseColorTexture.texture >= 0 ? 1u : 0u) | (m.metallicRoughnessTexture.texture >= 0 ? 2u : 0u) |
-         (m.occlusionTexture.texture >= 0 ? 4u : 0u) | (m.emissiveTexture.texture >= 0 ? 8u : 0u);
+         (m.occlusionTexture.texture >= 0 ? 4u : 0u) | (m.emissiveTexture.texture >= 0 ? 8u : 0u) |
+         (m.normalTexture.texture >= 0 ? 16u : 0u) | (m.heightTexture.texture >= 0 ? 32u : 0u);
 }
 
 GpuMaterial gpuMaterial(const Material& m) {
@@ -50,7 +51,10 @@ GpuMaterial gpuMaterial(const Material& m) {
           glm::vec4(m.transmission, m.ior, m.thickness, m.dispersion),
           glm::vec4(m.attenuationColor, m.attenuationDistance),
           glm::vec4(c.ambient, c.diffuse, c.specular, c.shininess),
-          glm::vec4(c.reflection, c.transmission, c.whiteMix, float(textureBits(m)))};
+          glm::vec4(c.reflection, c.transmission, c.whiteMix, float(textureBits(m))),
+          offsetScale(m.normalTexture),
+          offsetScale(m.heightTexture),
+          glm::vec4(m.normalScale, m.bumpScale, m.normalTexture.rotation, m.heightTexture.rotation)};
 }
 
 // KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
@@ -153,6 +157,8 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     bind(m.emissiveTexture, bound.emissive, bound.emissiveSampler);
     bind(m.metallicRoughnessTexture, bound.metallicRoughness, bound.metallicRoughnessSampler);
     bind(m.occlusionTexture, bound.occlusion, bound.occlusionSampler);
+    bind(m.normalTexture, bound.normal, bound.normalSampler);
+    bind(m.heightTexture, bound.height, bound.heightSampler);
     gpu.materialTextures_.push_back(bound);
     gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided});
   }
@@ -164,7 +170,9 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
   }
   std::vector<GpuDrawTransform> transforms;
   for (const Draw& draw : gpu.draws_) {
-    transforms.push_back({draw.world, glm::mat4(glm::transpose(glm::inverse(glm::mat3(draw.world))))});
+    glm::mat4 normal(glm::transpose(glm::inverse(glm::mat3(draw.world))));
+    normal[3][3] = glm::determinant(glm::mat3(draw.world)) < 0.0f ? -1.0f : 1.0f;  // mirrored: flip w
+    transforms.push_back({draw.world, normal});
   }
   PRISM_TRY_ASSIGN(gpu.drawTransforms_, uploadPool(state, transforms, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                    "scene.draw_transforms"));

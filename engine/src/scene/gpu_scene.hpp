@@ -27,8 +27,11 @@ struct GpuMaterial {
   glm::vec4 attenuation;   // colour, distance
   glm::vec4 classic0;      // ambient, diffuse, specular, shininess
   glm::vec4 classic1;      // reflection, transmission, white mix, texture bits (material.glsl kHas*)
+  glm::vec4 normalTransform;
+  glm::vec4 heightTransform;
+  glm::vec4 detail;  // normal scale, bump scale, normal rotation, height rotation
 };
-static_assert(sizeof(GpuMaterial) == 192);
+static_assert(sizeof(GpuMaterial) == 240);
 
 struct Draw {
   glm::mat4 world;
@@ -40,7 +43,7 @@ struct Draw {
 // The std430 layout of shaders/forward.vert's DrawTransform: one per Draw.
 struct GpuDrawTransform {
   glm::mat4 world;
-  glm::mat4 normal;  // inverse transpose of world's 3x3, in a mat4 for alignment
+  glm::mat4 normal;  // inverse transpose of world's 3x3, in a mat4 for alignment; [3][3]: sign of det
 };
 
 // The std430 layout of shaders/common/lights.glsl's Light.
@@ -61,6 +64,10 @@ struct MaterialTextures {
   VkSampler metallicRoughnessSampler;
   VkImageView occlusion;
   VkSampler occlusionSampler;
+  VkImageView normal;
+  VkSampler normalSampler;
+  VkImageView height;
+  VkSampler heightSampler;
 };
 
 // What draw recording needs to know of a material on the CPU (pipeline and cull mode).

@@ -1,5 +1,7 @@
 #include "scene/mesh_builder.hpp"
 
+#include "scene/tangents.hpp"
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
@@ -63,6 +65,7 @@ uint32_t MeshBuilder::finish(const std::string& name, const glm::mat4& world) {
   Mesh mesh;
   mesh.name = name;
   for (auto& [material, indices] : pending_) {
+    generateTangents(scene_.vertices, indices);
     mesh.primitives.push_back({uint32_t(scene_.indices.size()), uint32_t(indices.size()), material});
     scene_.indices.insert(scene_.indices.end(), indices.begin(), indices.end());
   }

@@ -20,6 +20,7 @@ struct Vertex {
   glm::vec3 position;
   glm::vec3 normal;
   glm::vec2 uv;
+  glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz along +u, w: bitangent = w (normal x tangent)
 };
 
 // A texture use: which image and sampler, and its KHR_texture_transform.
@@ -67,6 +68,11 @@ struct Material {
   float dispersion = 0.0f;           // 20 / Abbe number
   ClassicTerms classic;
   TextureRef baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
+  // Bump mapping (Blinn): the shading normal tilts with the height map's gradient, as if
+  // the surface rose bumpScale x height (red channel) along its normal, per uv unit. A
+  // normal texture, when there is one, wins.
+  TextureRef heightTexture;
+  float bumpScale = 0.0f;
 };
 
 enum class Filter : uint8_t { Nearest, Linear };
