@@ -71,6 +71,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/irradiance_sh_test.cpp
   gpu/memory_test.cpp
   gpu/specular_prefilter_test.cpp
+  gpu/surface_detail_test.cpp
   gpu/tonemap_test.cpp
   gpu/transfer_test.cpp
   gpu/validation_fixture_test.cpp)
