@@ -17,7 +17,10 @@ prism_add_shaders(
     environment_to_cube.comp
     fill_pattern.comp
     forward.frag
+    forward.tesc
+    forward.tese
     forward.vert
+    forward_displaced.vert
     fullscreen.vert
     irradiance_cube.comp
     sh9_project.comp

@@ -20,6 +20,7 @@ layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 layout(location = 2) out vec2 texCoord;
 layout(location = 3) out vec4 worldTangent;  // w: the bitangent's sign, flipped by mirroring draws
+layout(location = 4) out vec3 basePosition;  // before any displacement: here the same
 
 void main() {
   const DrawTransform transform = transforms[push.draw];
@@ -27,6 +28,7 @@ void main() {
   worldPosition = world.xyz;
   worldNormal = mat3(transform.normal) * normal;
   texCoord = uv;
+  basePosition = world.xyz;
   worldTangent = vec4(mat3(transform.world) * tangent.xyz, tangent.w * transform.normal[3][3]);
   gl_Position = frame.viewProjection * world;
 }

@@ -61,6 +61,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/brdf_lut_test.cpp
   gpu/compute_pattern_test.cpp
   gpu/context_test.cpp
+  gpu/displacement_test.cpp
   gpu/environment_conversion_test.cpp
   gpu/forward_test.cpp
   gpu/refraction_test.cpp

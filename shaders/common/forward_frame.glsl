@@ -10,6 +10,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 boxMax;
   vec4 probe;    // xyz where the probe was captured
   uvec4 options; // x diffuse source (0 SH9, 1 irradiance cube), y multi-scatter (0/1), z light count
+  vec4 viewport; // xy the target's size in pixels
 } frame;
 
 layout(push_constant) uniform ForwardPush {

@@ -10,8 +10,11 @@ namespace {
 
 constexpr VkPipelineStageFlags2 kFragmentTests =
     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+// Every graphics shader stage a buffer read may come from (displacement reads the frame
+// constants in the tessellation stages).
 constexpr VkPipelineStageFlags2 kGraphicsShaders =
-    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_TESSELLATION_CONTROL_SHADER_BIT |
+    VK_PIPELINE_STAGE_2_TESSELLATION_EVALUATION_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
 
 constexpr AccessInfo image(const char* name, VkPipelineStageFlags2 stage, VkAccessFlags2 access,
                            VkImageLayout layout, bool writes, VkImageUsageFlags usage,

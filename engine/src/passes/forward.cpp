@@ -20,20 +20,56 @@ struct FrameConstants {
   glm::vec4 boxMax;
   glm::vec4 probe;
   uint32_t options[4];  // diffuse source, multi-scatter, light count, 0
+  glm::vec4 viewport;   // width, height, 0, 0
 };
-static_assert(sizeof(FrameConstants) == 144);
+static_assert(sizeof(FrameConstants) == 160);
 
 struct ForwardPush {
   uint32_t draw;
 };
 
-constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_ALL_GRAPHICS;  // tessellation reads them too
 
 }  // namespace
 
-ForwardPass::Variant ForwardPass::variantOf(const scene::MaterialInfo& material) {
-  if (material.model == scene::ShadingModel::Classic) return kClassic;
-  return material.transmissive ? kTransmissive : kMetalRough;
+uint32_t ForwardPass::variantOf(const scene::MaterialInfo& material, bool multisampled) {
+  const Shading shading = material.model == scene::ShadingModel::Classic ? kClassic
+                          : material.transmissive                          ? kTransmissive
+                                                                           : kMetalRough;
+  return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4;
+}
+
+Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
+  if (const auto found = pipelines_.find(variant); found != pipelines_.end()) return found->second.get();
+  const uint32_t shading = variant & 3;
+  const auto displacement = scene::Displacement((variant >> 2) & 3);
+  const bool multisampled = (variant >> 4) & 1;
+  vk::GraphicsPipelineDesc desc;
+  desc.vertexShader = displacement == scene::Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
+  if (displacement == scene::Displacement::Tessellation) {
+    desc.tessControlShader = "forward.tesc";
+    desc.tessEvaluationShader = "forward.tese";
+  }
+  desc.fragmentShader = "forward.frag";
+  desc.fragmentConstants = {shading};
+  desc.samples = multisampled ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
+  desc.colorFormats = {kColorFormat};
+  desc.depthFormat = kDepthFormat;
+  desc.depthTest = desc.depthWrite = true;
+  desc.dynamicCullMode = true;
+  desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
+                           {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
+                           {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)},
+                           {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)}};
+  const char* shadings[] = {"metal_rough", "transmissive", "classic"};
+  const char* displacements[] = {"", ".vertex_displaced", ".tessellated"};
+  const std::string name = std::string("forward.") + shadings[shading] + displacements[uint32_t(displacement)] +
+                           (multisampled ? ".msaa4" : "");
+  PRISM_TRY_ASSIGN(vk::Pipeline created, vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));
+  const VkPipeline handle = created.get();
+  pipelines_.emplace(variant, std::move(created));
+  return handle;
 }
 
 Result<ForwardPass> ForwardPass::create(Context::State& state) {
@@ -43,7 +79,7 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
   const VkDescriptorSetLayoutBinding bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kGraphicsStages, nullptr},             // frame
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},  // draw transforms
-      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, fragment, nullptr},                    // this draw's material
+      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_ALL_GRAPHICS, nullptr},  // this draw's material
       {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},                    // lights
       {4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, fragment, nullptr},                    // SH9
       {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // specular chain
@@ -54,35 +90,13 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
       {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // occlusion
       {11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // emissive
       {12, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // normal map
-      {13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};          // height (bump) map
+      {13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_ALL_GRAPHICS, nullptr}};  // height map
   PRISM_TRY_ASSIGN(pass.setLayout_,
                    vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
   const VkPushConstantRange push{kGraphicsStages, 0, sizeof(ForwardPush)};
   PRISM_TRY_ASSIGN(pass.pipelineLayout_,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "forward.pipeline_layout"));
-  const char* names[kVariantCount] = {"forward.metal_rough", "forward.transmissive", "forward.classic"};
-  for (uint32_t msaa = 0; msaa < 2; ++msaa) {
-    for (uint32_t variant = 0; variant < kVariantCount; ++variant) {
-      vk::GraphicsPipelineDesc desc;
-      desc.samples = msaa ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
-      desc.vertexShader = "forward.vert";
-      desc.fragmentShader = "forward.frag";
-      desc.fragmentConstants = {variant};
-      desc.colorFormats = {kColorFormat};
-      desc.depthFormat = kDepthFormat;
-      desc.depthTest = desc.depthWrite = true;
-      desc.dynamicCullMode = true;
-      desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-      desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
-                               {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
-                               {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)},
-                               {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)}};
-      PRISM_TRY_ASSIGN(pass.pipelines_[msaa][variant],
-                       vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc,
-                                                  std::string(names[variant]) + (msaa ? ".msaa4" : "")));
-    }
-  }
   PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "forward.sampler"));
   return pass;
 }
@@ -100,6 +114,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
   constants.options[0] = uint32_t(settings.diffuse);
   constants.options[1] = settings.multiScatter ? 1 : 0;
   constants.options[2] = scene.lightCount();
+  constants.viewport = glm::vec4(float(width), float(height), 0.0f, 0.0f);
 
   struct FrameData {
     graph::Buffer frame;
@@ -131,6 +146,10 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
         if (settings.samples != 1 && settings.samples != kMsaaSamples)
           b.fail(std::to_string(settings.samples) + " samples: expected 1 or " +
                  std::to_string(kMsaaSamples));
+        for (const scene::Draw& draw : scene.draws()) {
+          if (auto made = pipeline(variantOf(scene.info(draw.material), settings.samples == kMsaaSamples)); !made)
+            b.fail(made.error().message);
+        }
         d.frame = b.read(frame, graph::Access::UniformGraphics);
         d.sh = b.read(lighting.sh, graph::Access::UniformGraphics);
         d.specular = b.read(lighting.specular, graph::Access::SampledFragment);
@@ -148,8 +167,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
         d.depth = b.depthAttachment(b.create(
             "forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples)));
       },
-      [this, &scene, width, height, msaa = settings.samples == kMsaaSamples](const Data& d,
-                                                                             graph::PassContext& pass) {
+      [this, &scene, width, height, multisampled = settings.samples == kMsaaSamples](const Data& d,
+                                                                                     graph::PassContext& pass) {
         const vk::Dispatch& vk = state_->vk;
         const VkCommandBuffer commands = pass.commands();
         const VkViewport viewport{0, 0, float(width), float(height), 0, 1};
@@ -165,12 +184,12 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
         const VkImageView irradiance =
             pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE);
         const VkImageView lut = pass.view(d.brdfLut, graph::Subresource::mip(0));
-        Variant bound = kVariantCount;
+        uint32_t bound = ~0u;
         for (uint32_t i = 0; i < scene.draws().size(); ++i) {
           const scene::Draw& draw = scene.draws()[i];
           const scene::MaterialInfo& info = scene.info(draw.material);
-          if (const Variant variant = variantOf(info); variant != bound) {
-            vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[msaa][variant].get());
+          if (const uint32_t variant = variantOf(info, multisampled); variant != bound) {
+            vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.at(variant).get());
             bound = variant;
           }
           vk.vkCmdSetCullMode(commands, info.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);

@@ -1,13 +1,15 @@
 // The forward material pass (frame graph passes "forward.frame" and "forward"): draws a
 // GpuScene from a camera into an RGBA16F radiance target with a D32 depth target, lit by a
 // baked probe (the specular chain, SH9 or the irradiance cube, the BRDF LUT) and the
-// scene's punctual lights. One pipeline per material variant (metal/rough, transmissive,
-// classic), all made at create(); drawing creates none.
+// scene's punctual lights. One pipeline per material variant (metal/rough, transmissive or
+// classic shading; plain, vertex-displaced or tessellated geometry; 1 or 4 samples), made
+// the first time add() meets it and kept: steady-state frames create none.
 #pragma once
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <map>
 #include <optional>
 
 #include "math/view_camera.hpp"
@@ -60,13 +62,16 @@ class ForwardPass {
               const ForwardSettings& settings, uint32_t width, uint32_t height) const;
 
  private:
-  enum Variant : uint32_t { kMetalRough = 0, kTransmissive = 1, kClassic = 2, kVariantCount = 3 };
-  static Variant variantOf(const scene::MaterialInfo& material);
+  enum Shading : uint32_t { kMetalRough = 0, kTransmissive = 1, kClassic = 2 };
+  // shading | displacement << 2 | multisampled << 4
+  static uint32_t variantOf(const scene::MaterialInfo& material, bool multisampled);
+  // The pipeline of `variant`, made now if this is its first use.
+  Result<VkPipeline> pipeline(uint32_t variant) const;
 
   Context::State* state_ = nullptr;
   vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout pipelineLayout_;
-  vk::Pipeline pipelines_[2][kVariantCount];  // single-sampled, kMsaaSamples
+  mutable std::map<uint32_t, vk::Pipeline> pipelines_;  // externally synchronized, as the Context
   vk::Sampler sampler_;
 };
 

@@ -54,7 +54,8 @@ GpuMaterial gpuMaterial(const Material& m) {
           glm::vec4(c.reflection, c.transmission, c.whiteMix, float(textureBits(m))),
           offsetScale(m.normalTexture),
           offsetScale(m.heightTexture),
-          glm::vec4(m.normalScale, m.bumpScale, m.normalTexture.rotation, m.heightTexture.rotation)};
+          glm::vec4(m.normalScale, m.bumpScale, m.normalTexture.rotation, m.heightTexture.rotation),
+          glm::vec4(m.displacementScale, m.displacementBias, m.displacementEdgePixels, float(m.displacement))};
 }
 
 // KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
@@ -160,7 +161,7 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     bind(m.normalTexture, bound.normal, bound.normalSampler);
     bind(m.heightTexture, bound.height, bound.heightSampler);
     gpu.materialTextures_.push_back(bound);
-    gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided});
+    gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement});
   }
 
   for (const Instance& instance : scene.instances) {

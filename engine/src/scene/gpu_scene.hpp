@@ -29,9 +29,10 @@ struct GpuMaterial {
   glm::vec4 classic1;      // reflection, transmission, white mix, texture bits (material.glsl kHas*)
   glm::vec4 normalTransform;
   glm::vec4 heightTransform;
-  glm::vec4 detail;  // normal scale, bump scale, normal rotation, height rotation
+  glm::vec4 detail;        // normal scale, bump scale, normal rotation, height rotation
+  glm::vec4 displacement;  // scale, bias, target edge pixels, mode (Displacement)
 };
-static_assert(sizeof(GpuMaterial) == 240);
+static_assert(sizeof(GpuMaterial) == 256);
 
 struct Draw {
   glm::mat4 world;
@@ -75,6 +76,7 @@ struct MaterialInfo {
   ShadingModel model = ShadingModel::MetalRough;
   bool transmissive = false;
   bool doubleSided = false;
+  Displacement displacement = Displacement::None;
 };
 
 class GpuScene {

@@ -48,6 +48,13 @@ struct ClassicTerms {
   float whiteMix = 0.0f;  // the refracted colour mixed this much with white
 };
 
+// How the height map moves geometry (not just the shading normal).
+enum class Displacement : uint8_t {
+  None,
+  Tessellation,  // tessellation shaders subdivide to ~displacementEdgePixels and displace
+  Vertex,        // the vertex shader displaces the mesh's own vertices (pre-tessellated meshes)
+};
+
 struct Material {
   std::string name;
   ShadingModel model = ShadingModel::MetalRough;
@@ -73,6 +80,12 @@ struct Material {
   // normal texture, when there is one, wins.
   TextureRef heightTexture;
   float bumpScale = 0.0f;
+  // Displacement: position += normal (displacementScale x height + displacementBias), in
+  // world units; the shading normal follows the displaced surface.
+  Displacement displacement = Displacement::None;
+  float displacementScale = 0.0f;
+  float displacementBias = 0.0f;
+  float displacementEdgePixels = 8.0f;  // tessellation: target edge length on screen
 };
 
 enum class Filter : uint8_t { Nearest, Linear };

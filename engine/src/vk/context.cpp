@@ -70,6 +70,7 @@ Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, co
       {"multiview", v11.multiview},
       {"shaderOutputLayer", v12.shaderOutputLayer},  // single-pass layered cube capture
       {"samplerAnisotropy", features.features.samplerAnisotropy},
+      {"tessellationShader", features.features.tessellationShader},  // displacement mapping
       {"shaderStorageImageExtendedFormats", features.features.shaderStorageImageExtendedFormats},  // rg16f
   };
   for (const auto& [name, supported] : required) {
@@ -145,6 +146,7 @@ void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
                                         VkPhysicalDeviceVulkan13Features& vulkan13) {
   features.features.samplerAnisotropy = VK_TRUE;
   features.features.shaderStorageImageExtendedFormats = VK_TRUE;
+  features.features.tessellationShader = VK_TRUE;
   vulkan11.multiview = VK_TRUE;
   vulkan12.shaderOutputLayer = VK_TRUE;
   vulkan13.dynamicRendering = VK_TRUE;

@@ -76,16 +76,27 @@ Result<Pipeline> createComputePipeline(Context::State& state, VkPipelineLayout l
 
 Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout layout,
                                         const GraphicsPipelineDesc& desc, std::string_view name) {
+  const bool tessellated = !desc.tessControlShader.empty();
   PRISM_TRY_ASSIGN(const ShaderModule vertex, createShaderModule(state, desc.vertexShader));
   PRISM_TRY_ASSIGN(const ShaderModule fragment, createShaderModule(state, desc.fragmentShader));
-  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vertex.get();
-  stages[0].pName = "main";
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = fragment.get();
-  stages[1].pName = "main";
+  ShaderModule control, evaluation;
+  if (tessellated) {
+    PRISM_TRY_ASSIGN(control, createShaderModule(state, desc.tessControlShader));
+    PRISM_TRY_ASSIGN(evaluation, createShaderModule(state, desc.tessEvaluationShader));
+  }
+  VkPipelineShaderStageCreateInfo stages[4] = {};
+  const std::pair<VkShaderStageFlagBits, VkShaderModule> modules[4] = {
+      {VK_SHADER_STAGE_VERTEX_BIT, vertex.get()},
+      {VK_SHADER_STAGE_FRAGMENT_BIT, fragment.get()},
+      {VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, control.get()},
+      {VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, evaluation.get()}};
+  const uint32_t stageCount = tessellated ? 4 : 2;
+  for (uint32_t i = 0; i < stageCount; ++i) {
+    stages[i] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    stages[i].stage = modules[i].first;
+    stages[i].module = modules[i].second;
+    stages[i].pName = "main";
+  }
   std::vector<VkSpecializationMapEntry> entries;
   for (uint32_t i = 0; i < desc.fragmentConstants.size(); ++i)
     entries.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
@@ -101,7 +112,9 @@ Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout 
   vertexInput.pVertexAttributeDescriptions = desc.vertexAttributes.data();
   VkPipelineInputAssemblyStateCreateInfo inputAssembly{
       VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  inputAssembly.topology = desc.topology;
+  inputAssembly.topology = tessellated ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : desc.topology;
+  VkPipelineTessellationStateCreateInfo tessellation{VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO};
+  tessellation.patchControlPoints = 3;
   VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   viewport.viewportCount = 1;
   viewport.scissorCount = 1;
@@ -137,7 +150,8 @@ Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout 
   rendering.viewMask = desc.viewMask;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = 2;
+  info.stageCount = stageCount;
+  if (tessellated) info.pTessellationState = &tessellation;
   info.pStages = stages;
   info.pVertexInputState = &vertexInput;
   info.pInputAssemblyState = &inputAssembly;

@@ -32,6 +32,9 @@ Result<Pipeline> createComputePipeline(Context::State& state, VkPipelineLayout l
 struct GraphicsPipelineDesc {
   std::string_view vertexShader;
   std::string_view fragmentShader;
+  // Both or neither: tessellation of 3-point patches (topology becomes PATCH_LIST).
+  std::string_view tessControlShader;
+  std::string_view tessEvaluationShader;
   std::vector<VkFormat> colorFormats;
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;

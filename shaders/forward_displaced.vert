@@ -1,0 +1,39 @@
+#version 460
+// forward.vert for pre-tessellated meshes: each vertex moves along its normal by the
+// height map (common/forward_displacement.glsl).
+#extension GL_GOOGLE_include_directive : require
+#include "forward_frame.glsl"
+#include "material.glsl"
+#include "forward_displacement.glsl"
+
+struct DrawTransform {
+  mat4 world;
+  mat4 normal;
+};
+layout(set = 0, binding = 1, std430) readonly buffer DrawTransforms {
+  DrawTransform transforms[];
+};
+layout(set = 0, binding = 2, std140) uniform MaterialBlock {
+  Material material;
+};
+layout(set = 0, binding = 13) uniform sampler2D heightTexture;
+
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+layout(location = 3) in vec4 tangent;
+layout(location = 0) out vec3 worldPosition;
+layout(location = 1) out vec3 worldNormal;
+layout(location = 2) out vec2 texCoord;
+layout(location = 3) out vec4 worldTangent;
+layout(location = 4) out vec3 basePosition;
+
+void main() {
+  const DrawTransform transform = transforms[push.draw];
+  basePosition = (transform.world * vec4(position, 1.0)).xyz;
+  worldNormal = mat3(transform.normal) * normal;
+  texCoord = uv;
+  worldTangent = vec4(mat3(transform.world) * tangent.xyz, tangent.w * transform.normal[3][3]);
+  worldPosition = displaced(material, heightTexture, basePosition, worldNormal, uv);
+  gl_Position = frame.viewProjection * vec4(worldPosition, 1.0);
+}
