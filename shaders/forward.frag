@@ -39,7 +39,7 @@ layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec2 texCoord;
 layout(location = 3) in vec4 worldTangent;
-layout(location = 4) in vec3 basePosition;  // the surface before displacement
+layout(location = 4) flat in vec2 displacedSlope;  // displacement: scale / world length of a uv unit along T, B
 layout(location = 0) out vec4 color;
 
 // The probe's direction for a lookup from `position`: the direction itself, or with a
@@ -172,11 +172,15 @@ vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
   return result + reflection * mirror + transmission * refracted;
 }
 
-// The shading normal: the interpolated one, tilted by the normal map (tangent space,
+// The shading normal: the interpolated one (for vertex displacement the facets'), tilted by the normal map (tangent space,
 // x along +u, y along the bitangent w (N x T), scaled by normalScale) or by the height
 // map's gradient (bump mapping): tangent-space (-s dh/du, -s dh/dv, 1), s = bumpScale.
 vec3 shadingNormal(Material m) {
   const vec3 geometric = normalize(worldNormal);
+  if (m.displacement.w > 1.5) {  // vertex displacement: the displaced mesh's facets
+    const vec3 facet = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
+    return dot(facet, geometric) < 0.0 ? -facet : facet;
+  }
   const bool normalMap = hasTexture(m, kHasNormal), bumpMap = hasTexture(m, kHasHeight);  // height: bump or displaced
   if (!normalMap && !bumpMap) return geometric;
   const vec3 t = normalize(worldTangent.xyz - geometric * dot(geometric, worldTangent.xyz));
@@ -195,15 +199,8 @@ vec3 shadingNormal(Material m) {
                        (2.0 * texel.y) * m.heightTransform.w;
     // Bump: bumpScale height units per uv unit. Displacement moved the surface by
     // scale x height world units along N: divided by the world length of a uv unit along
-    // T and B (from the undisplaced surface's screen derivatives), the same tilt.
-    vec2 slope = vec2(m.detail.y);
-    if (m.displacement.w > 0.5) {
-      const vec3 dp1 = dFdx(basePosition), dp2 = dFdy(basePosition);
-      const vec2 du1 = dFdx(texCoord), du2 = dFdy(texCoord);
-      const float det = du1.x * du2.y - du2.x * du1.y;
-      const vec3 pu = (dp1 * du2.y - dp2 * du1.y) / det, pv = (dp2 * du1.x - dp1 * du2.x) / det;
-      slope = abs(det) > 1e-20 ? m.displacement.x / max(vec2(length(pu), length(pv)), vec2(1e-12)) : vec2(0.0);
-    }
+    // T and B (the displacing stage's displacedSlope), the same tilt.
+    const vec2 slope = m.displacement.w > 0.5 ? displacedSlope : vec2(m.detail.y);
     local = vec3(-slope.x * dhdu, -slope.y * dhdv, 1.0);
   }
   return normalize(mat3(t, b, geometric) * local);

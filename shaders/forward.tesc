@@ -15,7 +15,6 @@ layout(location = 0) in vec3 inPosition[];
 layout(location = 1) in vec3 inNormal[];
 layout(location = 2) in vec2 inUv[];
 layout(location = 3) in vec4 inTangent[];
-layout(location = 4) in vec3 inBase[];
 layout(location = 0) out vec3 outPosition[];
 layout(location = 1) out vec3 outNormal[];
 layout(location = 2) out vec2 outUv[];

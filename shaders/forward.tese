@@ -21,11 +21,12 @@ layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 layout(location = 2) out vec2 texCoord;
 layout(location = 3) out vec4 worldTangent;
-layout(location = 4) out vec3 basePosition;
+layout(location = 4) flat out vec2 displacedSlope;
 
 void main() {
   const vec3 w = gl_TessCoord;
-  basePosition = w.x * inPosition[0] + w.y * inPosition[1] + w.z * inPosition[2];
+  const vec3 basePosition = w.x * inPosition[0] + w.y * inPosition[1] + w.z * inPosition[2];
+  displacedSlope = displacementSlope(material, inPosition[0], inPosition[1], inPosition[2], inUv[0], inUv[1], inUv[2]);
   worldNormal = normalize(w.x * inNormal[0] + w.y * inNormal[1] + w.z * inNormal[2]);
   texCoord = w.x * inUv[0] + w.y * inUv[1] + w.z * inUv[2];
   worldTangent = vec4(w.x * inTangent[0].xyz + w.y * inTangent[1].xyz + w.z * inTangent[2].xyz, inTangent[0].w);

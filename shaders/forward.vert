@@ -20,7 +20,7 @@ layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 layout(location = 2) out vec2 texCoord;
 layout(location = 3) out vec4 worldTangent;  // w: the bitangent's sign, flipped by mirroring draws
-layout(location = 4) out vec3 basePosition;  // before any displacement: here the same
+layout(location = 4) flat out vec2 displacedSlope;  // displacement's normal tilt per height gradient: none here
 
 void main() {
   const DrawTransform transform = transforms[push.draw];
@@ -28,7 +28,7 @@ void main() {
   worldPosition = world.xyz;
   worldNormal = mat3(transform.normal) * normal;
   texCoord = uv;
-  basePosition = world.xyz;
+  displacedSlope = vec2(0.0);
   worldTangent = vec4(mat3(transform.world) * tangent.xyz, tangent.w * transform.normal[3][3]);
   gl_Position = frame.viewProjection * world;
 }

@@ -1,6 +1,7 @@
 #version 460
 // forward.vert for pre-tessellated meshes: each vertex moves along its normal by the
-// height map (common/forward_displacement.glsl).
+// height map (common/forward_displacement.glsl); the fragment shader shades the displaced
+// facets' own normals.
 #extension GL_GOOGLE_include_directive : require
 #include "forward_frame.glsl"
 #include "material.glsl"
@@ -26,11 +27,12 @@ layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 layout(location = 2) out vec2 texCoord;
 layout(location = 3) out vec4 worldTangent;
-layout(location = 4) out vec3 basePosition;
+layout(location = 4) flat out vec2 displacedSlope;  // unused: the fragment shader takes the facets' normals
 
 void main() {
   const DrawTransform transform = transforms[push.draw];
-  basePosition = (transform.world * vec4(position, 1.0)).xyz;
+  const vec3 basePosition = (transform.world * vec4(position, 1.0)).xyz;
+  displacedSlope = vec2(0.0);
   worldNormal = mat3(transform.normal) * normal;
   texCoord = uv;
   worldTangent = vec4(mat3(transform.world) * tangent.xyz, tangent.w * transform.normal[3][3]);

@@ -7,6 +7,7 @@
 //
 // Usage: prism_forward_bench [WIDTHxHEIGHT=1280x720] [runs=5]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -46,9 +47,24 @@ int main(int argc, char** argv) {
   scene::Scene empty = showcase, opaque = showcase;
   empty.instances.clear();
   for (scene::Material& m : opaque.materials) m.transmission = 0.0f;  // the bottom row as plain dielectrics
+  // The same scene with every sphere displaced through tessellation by a rippled height map.
+  scene::Scene displaced = showcase;
+  ImageRgba32f ripples = ImageRgba32f::filled(64, 64, 0, 0, 0, 1);
+  for (uint32_t y = 0; y < 64; ++y) {
+    for (uint32_t x = 0; x < 64; ++x) ripples.at(x, y)[0] = 0.5f + 0.5f * std::sin(0.8f * float(x)) * std::sin(0.4f * float(y));
+  }
+  displaced.images.push_back(ripples);
+  displaced.textures.push_back(scene::Texture{0});
+  for (scene::Material& m : displaced.materials) {
+    m.displacement = scene::Displacement::Tessellation;
+    m.displacementScale = 0.03f;
+    m.heightTexture.texture = 0;
+  }
   auto showcaseGpu = scene::GpuScene::upload(state, showcase);
   auto emptyGpu = scene::GpuScene::upload(state, empty);
   auto opaqueGpu = scene::GpuScene::upload(state, opaque);
+  auto displacedGpu = scene::GpuScene::upload(state, displaced);
+  if (!displacedGpu.ok()) return fail(displacedGpu.error().message);
   auto roomGpu = scene::GpuScene::upload(state, room);
   if (!showcaseGpu.ok() || !emptyGpu.ok() || !opaqueGpu.ok() || !roomGpu.ok())
     return fail("scene upload failed");
@@ -68,6 +84,7 @@ int main(int argc, char** argv) {
   std::vector<double> emptyForward;                      // the forward pass with nothing to draw: its clears
   std::vector<double> opaqueForward;                     // the forward pass with no transmission
   std::vector<double> msaaForward, msaaSkybox;           // the showcase at 4x MSAA
+  std::vector<double> tessellatedForward;                // every sphere tessellated and displaced
   std::vector<std::string> order;
   VkDeviceSize peak = 0, unaliased = 0;
   for (int run = 0; run < runs + 1; ++run) {  // the first run warms up
@@ -79,6 +96,8 @@ int main(int argc, char** argv) {
     msaa.forward.samples = passes::ForwardPass::kMsaaSamples;
     auto msaaFrame = renderer->render(*context, *showcaseGpu, source, msaa);
     if (!msaaFrame.ok()) return fail(msaaFrame.error().message);
+    auto displacedFrame = renderer->render(*context, *displacedGpu, source, settings);
+    if (!displacedFrame.ok()) return fail(displacedFrame.error().message);
     if (!frame.ok()) return fail(frame.error().message);
     if (!reference.ok()) return fail(reference.error().message);
     if (run == 0) {
@@ -94,6 +113,9 @@ int main(int argc, char** argv) {
     }
     for (const graph::PassTiming& pass : opaqueFrame->passTimes) {
       if (pass.pass == "forward") opaqueForward.push_back(pass.milliseconds);
+    }
+    for (const graph::PassTiming& pass : displacedFrame->passTimes) {
+      if (pass.pass == "forward") tessellatedForward.push_back(pass.milliseconds);
     }
     for (const graph::PassTiming& pass : msaaFrame->passTimes) {
       if (pass.pass == "forward") msaaForward.push_back(pass.milliseconds);
@@ -120,6 +142,8 @@ int main(int argc, char** argv) {
       median(emptyForward), median(opaqueForward));
   std::printf("4x MSAA: forward %.2f ms, skybox with the resolve %.2f ms\n", median(msaaForward),
               median(msaaSkybox));
+  std::printf("tessellated displacement (every sphere, 8-px edges): forward %.2f ms, %.2fx the plain forward pass\n",
+              median(tessellatedForward), median(tessellatedForward) / forward);
   std::printf("transient memory: %.1f MiB with aliasing, %.1f MiB without (%.0f%%)\n",
               double(peak) / (1 << 20), double(unaliased) / (1 << 20),
               100.0 * double(peak) / double(unaliased));
