@@ -13,6 +13,10 @@
 #include "optics.glsl"
 
 layout(constant_id = 0) const uint kVariant = 0;
+// What tilts the shading normal: 0 nothing, 1 a normal or height map (bump, or the
+// tessellated displacement's), 2 vertex displacement (the displaced facets). A constant,
+// so materials without detail pay nothing for it.
+layout(constant_id = 1) const uint kNormalDetail = 0;
 const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
 const float kPi = 3.14159265358979;
 
@@ -177,7 +181,8 @@ vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
 // map's gradient (bump mapping): tangent-space (-s dh/du, -s dh/dv, 1), s = bumpScale.
 vec3 shadingNormal(Material m) {
   const vec3 geometric = normalize(worldNormal);
-  if (m.displacement.w > 1.5) {  // vertex displacement: the displaced mesh's facets
+  if (kNormalDetail == 0u) return geometric;
+  if (kNormalDetail == 2u) {  // vertex displacement: the displaced mesh's facets
     const vec3 facet = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
     return dot(facet, geometric) < 0.0 ? -facet : facet;
   }

@@ -36,7 +36,11 @@ uint32_t ForwardPass::variantOf(const scene::MaterialInfo& material, bool multis
   const Shading shading = material.model == scene::ShadingModel::Classic ? kClassic
                           : material.transmissive                          ? kTransmissive
                                                                            : kMetalRough;
-  return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4;
+  // shaders/forward.frag's kNormalDetail: none, tangent-space tilt, or the displaced facets.
+  const uint32_t detail = material.displacement == scene::Displacement::Vertex ? 2u
+                          : material.surfaceDetail                            ? 1u
+                                                                              : 0u;
+  return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 | detail << 5;
 }
 
 Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
@@ -44,6 +48,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const uint32_t shading = variant & 3;
   const auto displacement = scene::Displacement((variant >> 2) & 3);
   const bool multisampled = (variant >> 4) & 1;
+  const uint32_t detail = (variant >> 5) & 3;
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = displacement == scene::Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
   if (displacement == scene::Displacement::Tessellation) {
@@ -51,7 +56,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
     desc.tessEvaluationShader = "forward.tese";
   }
   desc.fragmentShader = "forward.frag";
-  desc.fragmentConstants = {shading};
+  desc.fragmentConstants = {shading, detail};
   desc.samples = multisampled ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
   desc.colorFormats = {kColorFormat};
   desc.depthFormat = kDepthFormat;
@@ -63,9 +68,10 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
                            {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)},
                            {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)}};
   const char* shadings[] = {"metal_rough", "transmissive", "classic"};
-  const char* displacements[] = {"", ".vertex_displaced", ".tessellated"};
+  const char* displacements[] = {"", ".tessellated", ".vertex_displaced"};
+  const char* details[] = {"", ".normal_detail", ".facets"};
   const std::string name = std::string("forward.") + shadings[shading] + displacements[uint32_t(displacement)] +
-                           (multisampled ? ".msaa4" : "");
+                           details[detail] + (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created, vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));
   const VkPipeline handle = created.get();
   pipelines_.emplace(variant, std::move(created));

@@ -161,7 +161,8 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     bind(m.normalTexture, bound.normal, bound.normalSampler);
     bind(m.heightTexture, bound.height, bound.heightSampler);
     gpu.materialTextures_.push_back(bound);
-    gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement});
+    gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement,
+                                 m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0});
   }
 
   for (const Instance& instance : scene.instances) {

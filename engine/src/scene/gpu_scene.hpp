@@ -77,6 +77,7 @@ struct MaterialInfo {
   bool transmissive = false;
   bool doubleSided = false;
   Displacement displacement = Displacement::None;
+  bool surfaceDetail = false;  // a normal or height texture tilts the shading normal
 };
 
 class GpuScene {
