@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 using namespace prism;
 
 constexpr const char* kUsage =
-    "usage: prism-render [--scene default|classic|FILE.gltf|FILE.glb]\n"
+    "usage: prism-render [--scene default|classic|detail|FILE.gltf|FILE.glb]\n"
     "                    [--env FILE [--layout equirect|sphere] | --probe-from-scene X,Y,Z]\n"
     "                    [--camera NAME | --look-from X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
     "                    [--size WxH] [--exposure EV] [--tonemap none|aces|reinhard|neutral]\n"
@@ -37,7 +37,8 @@ constexpr const char* kUsage =
     "                    --out FILE.exr|FILE.png\n"
     "  --scene default is the showcase (spheres: gold and red plastic over roughness, mirror,\n"
     "  glass, water, diamond, dispersive glass); classic is the textbook local model (Phong,\n"
-    "  reflection, refraction, refraction mixed with white). Without --env or\n"
+    "  reflection, refraction, refraction mixed with white); detail shows bump, normal map,\n"
+    "  tessellated and vertex displacement from one height map. Without --env or\n"
     "  --probe-from-scene the probe is the built-in room's, captured at its centre. The camera\n"
     "  is the scene's first (or --camera NAME), else one looking at the scene's centre.\n"
     "  Defaults: 1280x720, 0 EV, aces, sh9, cube 256, no MSAA. --box: parallax-correct the\n"
@@ -199,6 +200,8 @@ Status run(Options& o) {
     scene = scene::showcaseScene();
   } else if (o.scene == "classic") {
     scene = scene::classicScene();
+  } else if (o.scene == "detail") {
+    scene = scene::surfaceDetailScene();
   } else {
     PRISM_TRY_ASSIGN(scene, scene::loadGltf(o.scene));
   }

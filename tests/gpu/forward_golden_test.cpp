@@ -47,6 +47,10 @@ TEST_F(ForwardGolden, ClassicModelMatchesGolden) {
   expectGolden(scene::classicScene(), 320, 120, "forward_classic");
 }
 
+TEST_F(ForwardGolden, SurfaceDetailMatchesGolden) {
+  expectGolden(scene::surfaceDetailScene(), 320, 120, "forward_surface_detail");
+}
+
 TEST_F(ForwardGolden, GltfSceneMatchesGolden) {
   auto scene = scene::loadGltf(PRISM_TEST_DATA_DIR "/materials_scene.gltf");
   ASSERT_TRUE(scene.ok()) << scene.error().message;

@@ -2,8 +2,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
+#include "image/normal_from_height.hpp"
 #include "math/optics.hpp"
 #include "scene/mesh_builder.hpp"
 
@@ -99,6 +102,57 @@ Scene classicScene() {
     spheres.sphere({(float(c) - 2.0f) * kSpacing, 0.0f, 0.0f}, kRadius, 14, 28, materials[c]);
   spheres.finish("spheres");
 
+  Light light;
+  light.name = "key";
+  light.type = LightType::Point;
+  light.position = {-2.0f, 2.5f, 3.0f};
+  light.intensity = 20.0f;
+  scene.lights.push_back(light);
+  scene.cameras = showcaseScene().cameras;
+  scene.probe = glm::vec3(0.0f, 0.0f, 2.0f);
+  return scene;
+}
+
+Scene surfaceDetailScene() {
+  Scene scene;
+  // Raised square tiles with soft bevels: 8 x 4 over the sphere's uv (u wraps around).
+  constexpr uint32_t kSize = 128;
+  ImageRgba32f height = ImageRgba32f::filled(kSize, kSize, 0, 0, 0, 1);
+  for (uint32_t y = 0; y < kSize; ++y) {
+    for (uint32_t x = 0; x < kSize; ++x) {
+      const float u = std::fmod(float(x) / kSize * 8.0f, 1.0f), v = std::fmod(float(y) / kSize * 4.0f, 1.0f);
+      const float edge = std::min({u, 1.0f - u, v, 1.0f - v});
+      height.at(x, y)[0] = std::clamp(edge * 8.0f, 0.0f, 1.0f);
+    }
+  }
+  scene.images = {height, normalMapFromHeight(height, 0.02f)};
+  scene.textures = {Texture{0}, Texture{1}};
+  auto plastic = [&](const std::string& name) {
+    Material m;
+    m.name = name;
+    m.baseColor = glm::vec4(0.8f, 0.1f, 0.06f, 1.0f);
+    m.metallic = 0.0f;
+    m.roughness = 0.35f;
+    return m;
+  };
+  Material bump = plastic("bump"), normal = plastic("normal_map"), tessellated = plastic("tessellated"),
+           vertex = plastic("vertex_displaced");
+  bump.heightTexture.texture = 0;
+  bump.bumpScale = 0.02f;
+  normal.normalTexture.texture = 1;
+  for (Material* displaced : {&tessellated, &vertex}) {
+    displaced->heightTexture.texture = 0;
+    displaced->displacementScale = 0.04f;
+  }
+  tessellated.displacement = Displacement::Tessellation;
+  vertex.displacement = Displacement::Vertex;
+  scene.materials = {bump, normal, tessellated, vertex};
+  MeshBuilder spheres(scene);
+  for (uint32_t c = 0; c < 4; ++c) {
+    const uint32_t rings = c == 3 ? 96 : 14;  // the vertex path needs its own dense mesh
+    spheres.sphere({(float(c) - 1.5f) * kSpacing, 0.0f, 0.0f}, kRadius, rings, 2 * rings, c);
+  }
+  spheres.finish("spheres");
   Light light;
   light.name = "key";
   light.type = LightType::Point;

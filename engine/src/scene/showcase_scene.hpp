@@ -17,4 +17,9 @@ Scene showcaseScene();
 // plus 30% reflection and 70% refraction. Same camera name and framing as the showcase.
 Scene classicScene();
 
+// Surface detail from one height map (raised tiles), left to right: bump mapping, the
+// normal map derived from it (normalMapFromHeight), tessellated displacement and vertex
+// displacement of a dense sphere, in red plastic under a point light.
+Scene surfaceDetailScene();
+
 }  // namespace prism::scene
