@@ -21,6 +21,7 @@ prism_add_shaders(
     forward.tese
     forward.vert
     forward_displaced.vert
+    forward_parallax.frag
     fullscreen.vert
     irradiance_cube.comp
     sh9_project.comp

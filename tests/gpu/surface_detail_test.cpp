@@ -1,7 +1,8 @@
 // Surface detail in the forward pass: a height map bump-mapped in the shader shades like
 // the normal map Prism derives from it on the CPU; a constant normal-map texel tilts the
 // Lambert term exactly as T x + B y + N z says, with the bitangent sign and normalScale
-// respected. Lit by one directional light through the classic model's diffuse term only.
+// respected; parallax occlusion and relief mapping match the tessellation-displaced
+// height field. Lit by one directional light through the classic model's diffuse term only.
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
@@ -103,6 +104,80 @@ TEST_F(SurfaceDetailTest, NormalMapTexelTiltsTheNormalInTheTangentFrame) {
         << "local (" << c.local.x << ", " << c.local.y << ", " << c.local.z << "), scale " << c.scale
         << ", sign " << c.sign;
   }
+}
+
+TEST_F(SurfaceDetailTest, ParallaxOcclusionAndReliefMatchTheTessellatedHeightField) {
+  // One height field, D = 0.1 below a 2 x 2 panel (height 1 on the panel): tessellated and
+  // displaced by D (height - 1) as the reference, then found along the view ray.
+  constexpr float kDepth = 0.1f;
+  ImageRgba32f height = ImageRgba32f::filled(64, 64, 0, 0, 0, 1);
+  for (uint32_t y = 0; y < 64; ++y) {
+    for (uint32_t x = 0; x < 64; ++x) {
+      height.at(x, y)[0] = 0.5f + 0.5f * std::sin(glm::two_pi<float>() * 2.0f * (x + 0.5f) / 64.0f) *
+                                      std::sin(glm::two_pi<float>() * 2.0f * (y + 0.5f) / 64.0f);
+    }
+  }
+  auto scene = [&](scene::Parallax parallax, scene::Displacement displacement) {
+    scene::Scene result;
+    scene::Material m;
+    m.model = scene::ShadingModel::Classic;
+    m.classic = {.ambient = 0.0f, .diffuse = 1.0f, .specular = 0.0f};
+    m.heightTexture.texture = 0;
+    m.parallax = parallax;
+    m.displacement = displacement;
+    m.displacementScale = kDepth;
+    m.displacementBias = displacement == scene::Displacement::None ? 0.0f : -kDepth;
+    m.displacementEdgePixels = 2.0f;
+    m.bumpScale = kDepth / 2.0f;  // the same tilt per uv unit (the panel is 2 wide) for plain bump
+    result.images.push_back(height);
+    result.textures.push_back(scene::Texture{0});
+    result.materials.push_back(m);
+    scene::MeshBuilder builder(result);
+    builder.quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0);
+    builder.finish("panel");
+    scene::Light sun;
+    sun.type = scene::LightType::Directional;
+    sun.direction = -kToLight;
+    result.lights.push_back(sun);
+    return result;
+  };
+  static const CubeRgba32f black = test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  const glm::vec3 eye = 2.6f * glm::vec3(0.0f, std::sin(0.6f), std::cos(0.6f));  // 34 degrees off the normal
+  const math::ViewCamera camera = math::lookAtCamera(eye, glm::vec3(0.0f), 0.9f, 1.0f, 0.1f, 20.0f);
+  auto draw = [&](scene::Parallax p, scene::Displacement d) {
+    return renderLinear(scene(p, d), black, camera, kSize, kSize);
+  };
+  auto reference = draw(scene::Parallax::None, scene::Displacement::Tessellation);
+  ASSERT_TRUE(reference.ok()) << reference.error().message;
+  // The interior: pixels whose ray meets the panel well inside its edges.
+  auto meanDifference = [&](const ImageRgba32f& image) {
+    double sum = 0.0;
+    uint32_t count = 0;
+    for (uint32_t y = 0; y < kSize; ++y) {
+      for (uint32_t x = 0; x < kSize; ++x) {
+        const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+        const glm::vec3 hit = camera.eye + ray * (-camera.eye.z / ray.z);
+        if (std::abs(hit.x) > 0.7f || std::abs(hit.y) > 0.7f) continue;
+        sum += std::abs(image.at(x, y)[0] - reference->image.at(x, y)[0]);
+        ++count;
+      }
+    }
+    EXPECT_GT(count, 800u);
+    return sum / std::max(1u, count);
+  };
+  auto bump = draw(scene::Parallax::None, scene::Displacement::None);
+  auto occlusion = draw(scene::Parallax::Occlusion, scene::Displacement::None);
+  auto relief = draw(scene::Parallax::Relief, scene::Displacement::None);
+  auto offset = draw(scene::Parallax::Offset, scene::Displacement::None);
+  ASSERT_TRUE(bump.ok() && occlusion.ok() && relief.ok() && offset.ok());
+  const double bumpError = meanDifference(bump->image), occlusionError = meanDifference(occlusion->image),
+               reliefError = meanDifference(relief->image), offsetError = meanDifference(offset->image);
+  // Measured: occlusion and relief 0.00017, offset 0.0029, bump (no shift) 0.0145, on a
+  // Lambert term of about 0.9.
+  EXPECT_LT(occlusionError, 0.002) << "parallax occlusion mapping";
+  EXPECT_LT(reliefError, 0.002) << "relief mapping";
+  EXPECT_LT(offsetError, bumpError) << "one parallax step already moves towards the reference";
+  EXPECT_GT(bumpError, 0.005) << "without a shift the comparison must see the difference";
 }
 
 }  // namespace

@@ -37,9 +37,11 @@ uint32_t ForwardPass::variantOf(const scene::MaterialInfo& material, bool multis
                           : material.transmissive                          ? kTransmissive
                                                                            : kMetalRough;
   // shaders/forward.frag's kNormalDetail: none, tangent-space tilt, or the displaced facets.
-  const uint32_t detail = material.displacement == scene::Displacement::Vertex ? 2u
-                          : material.surfaceDetail                            ? 1u
-                                                                              : 0u;
+  uint32_t detail = material.displacement == scene::Displacement::Vertex ? 2u
+                    : material.surfaceDetail                            ? 1u
+                                                                        : 0u;
+  if (material.parallax != scene::Parallax::None && material.displacement == scene::Displacement::None)
+    detail = 2u + uint32_t(material.parallax);  // 3 offset, 4 occlusion, 5 relief
   return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 | detail << 5;
 }
 
@@ -48,14 +50,14 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const uint32_t shading = variant & 3;
   const auto displacement = scene::Displacement((variant >> 2) & 3);
   const bool multisampled = (variant >> 4) & 1;
-  const uint32_t detail = (variant >> 5) & 3;
+  const uint32_t detail = (variant >> 5) & 7;
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = displacement == scene::Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
   if (displacement == scene::Displacement::Tessellation) {
     desc.tessControlShader = "forward.tesc";
     desc.tessEvaluationShader = "forward.tese";
   }
-  desc.fragmentShader = "forward.frag";
+  desc.fragmentShader = detail >= 3 ? "forward_parallax.frag" : "forward.frag";
   desc.fragmentConstants = {shading, detail};
   desc.samples = multisampled ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
   desc.colorFormats = {kColorFormat};
@@ -69,7 +71,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
                            {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)}};
   const char* shadings[] = {"metal_rough", "transmissive", "classic"};
   const char* displacements[] = {"", ".tessellated", ".vertex_displaced"};
-  const char* details[] = {"", ".normal_detail", ".facets"};
+  const char* details[] = {"", ".normal_detail", ".facets", ".parallax", ".parallax_occlusion", ".relief"};
   const std::string name = std::string("forward.") + shadings[shading] + displacements[uint32_t(displacement)] +
                            details[detail] + (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created, vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));

@@ -162,7 +162,8 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     bind(m.heightTexture, bound.height, bound.heightSampler);
     gpu.materialTextures_.push_back(bound);
     gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement,
-                                 m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0});
+                                 m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0,
+                                 m.heightTexture.texture >= 0 ? m.parallax : Parallax::None});
   }
 
   for (const Instance& instance : scene.instances) {

@@ -78,6 +78,7 @@ struct MaterialInfo {
   bool doubleSided = false;
   Displacement displacement = Displacement::None;
   bool surfaceDetail = false;  // a normal or height texture tilts the shading normal
+  Parallax parallax = Parallax::None;
 };
 
 class GpuScene {

@@ -48,6 +48,15 @@ struct ClassicTerms {
   float whiteMix = 0.0f;  // the refracted colour mixed this much with white
 };
 
+// Parallax mapping: the height map as a relief hanging displacementScale (world units)
+// below the polygon, found along the view ray in the fragment shader.
+enum class Parallax : uint8_t {
+  None,
+  Offset,     // one step (with offset limiting)
+  Occlusion,  // ray march in layers, linear refinement between the last two
+  Relief,     // ray march, then binary search
+};
+
 // How the height map moves geometry (not just the shading normal).
 enum class Displacement : uint8_t {
   None,
@@ -86,6 +95,7 @@ struct Material {
   float displacementScale = 0.0f;
   float displacementBias = 0.0f;
   float displacementEdgePixels = 8.0f;  // tessellation: target edge length on screen
+  Parallax parallax = Parallax::None;   // needs heightTexture; depth is displacementScale
 };
 
 enum class Filter : uint8_t { Nearest, Linear };

@@ -136,21 +136,23 @@ Scene surfaceDetailScene() {
     return m;
   };
   Material bump = plastic("bump"), normal = plastic("normal_map"), tessellated = plastic("tessellated"),
-           vertex = plastic("vertex_displaced");
+           vertex = plastic("vertex_displaced"), occlusion = plastic("parallax_occlusion"), relief = plastic("relief");
   bump.heightTexture.texture = 0;
   bump.bumpScale = 0.02f;
   normal.normalTexture.texture = 1;
-  for (Material* displaced : {&tessellated, &vertex}) {
+  for (Material* displaced : {&tessellated, &vertex, &occlusion, &relief}) {
     displaced->heightTexture.texture = 0;
     displaced->displacementScale = 0.04f;
   }
   tessellated.displacement = Displacement::Tessellation;
   vertex.displacement = Displacement::Vertex;
-  scene.materials = {bump, normal, tessellated, vertex};
+  occlusion.parallax = Parallax::Occlusion;
+  relief.parallax = Parallax::Relief;
+  scene.materials = {bump, normal, tessellated, vertex, occlusion, relief};
   MeshBuilder spheres(scene);
-  for (uint32_t c = 0; c < 4; ++c) {
+  for (uint32_t c = 0; c < 6; ++c) {
     const uint32_t rings = c == 3 ? 96 : 14;  // the vertex path needs its own dense mesh
-    spheres.sphere({(float(c) - 1.5f) * kSpacing, 0.0f, 0.0f}, kRadius, rings, 2 * rings, c);
+    spheres.sphere({(float(c) - 2.5f) * kSpacing, 0.0f, 0.0f}, kRadius, rings, 2 * rings, c);
   }
   spheres.finish("spheres");
   Light light;

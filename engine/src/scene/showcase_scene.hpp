@@ -18,8 +18,9 @@ Scene showcaseScene();
 Scene classicScene();
 
 // Surface detail from one height map (raised tiles), left to right: bump mapping, the
-// normal map derived from it (normalMapFromHeight), tessellated displacement and vertex
-// displacement of a dense sphere, in red plastic under a point light.
+// normal map derived from it (normalMapFromHeight), tessellated displacement, vertex
+// displacement of a dense sphere, parallax occlusion and relief mapping, in red plastic
+// under a point light.
 Scene surfaceDetailScene();
 
 }  // namespace prism::scene

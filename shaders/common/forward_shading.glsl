@@ -1,0 +1,347 @@
+// The forward pass's fragment shading (see forward.frag and forward_parallax.frag, which
+// include it), one material variant per pipeline:
+//   0 metal/rough: glTF PBR lit by the probe (split-sum specular with multi-scatter
+//     compensation, SH9 or irradiance-cube diffuse) and by punctual lights;
+//   1 transmissive: the same, with Fresnel-weighted refraction (KHR_materials_transmission,
+//     _volume, _ior, _dispersion);
+//   2 classic: I = I_amb + I_diff + I_spec + I_refl + I_tran (ShadingModel::Classic).
+// PRISM_PARALLAX: the parallax variants, which move the uv along the view ray and (POM,
+// relief) write the depth of the point they hit.
+#include "forward_frame.glsl"
+#include "ggx.glsl"
+#include "lights.glsl"
+#include "material.glsl"
+#include "optics.glsl"
+
+layout(constant_id = 0) const uint kVariant = 0;
+// What tilts the shading normal: 0 nothing, 1 a normal or height map (bump, or the
+// tessellated displacement's), 2 vertex displacement (the displaced facets), 3-5 parallax
+// offset, parallax occlusion and relief mapping. A constant, so materials without detail
+// pay nothing for it.
+layout(constant_id = 1) const uint kNormalDetail = 0;
+const uint kParallaxOffset = 3u, kParallaxOcclusion = 4u, kRelief = 5u;  // forward_parallax.frag only
+const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
+const float kPi = 3.14159265358979;
+
+layout(set = 0, binding = 2, std140) uniform MaterialBlock {
+  Material material;  // this draw's
+};
+layout(set = 0, binding = 3, std430) readonly buffer Lights {
+  Light lights[];
+};
+layout(set = 0, binding = 4, std140) uniform ShCoefficients {
+  vec4 sh[9];
+};
+layout(set = 0, binding = 5) uniform samplerCube specularCube;
+layout(set = 0, binding = 6) uniform samplerCube irradianceCube;
+layout(set = 0, binding = 7) uniform sampler2D brdfLut;
+layout(set = 0, binding = 8) uniform sampler2D baseColorTexture;
+layout(set = 0, binding = 9) uniform sampler2D metallicRoughnessTexture;
+layout(set = 0, binding = 10) uniform sampler2D occlusionTexture;
+layout(set = 0, binding = 11) uniform sampler2D emissiveTexture;
+layout(set = 0, binding = 12) uniform sampler2D normalTexture;
+layout(set = 0, binding = 13) uniform sampler2D heightTexture;
+
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+layout(location = 2) in vec2 texCoord;
+layout(location = 3) in vec4 worldTangent;
+layout(location = 4) flat in vec2 displacedSlope;  // displacement: scale / world length of a uv unit along T, B
+layout(location = 0) out vec4 color;
+
+// The probe's direction for a lookup from `position`: the direction itself, or with a
+// box, where the ray hits the box as seen from the probe (parallax correction).
+vec3 probeDirection(vec3 direction, vec3 position) {
+  if (frame.boxMin.w < 0.5) return direction;
+  const vec3 toMax = (frame.boxMax.xyz - position) / direction;
+  const vec3 toMin = (frame.boxMin.xyz - position) / direction;
+  const vec3 far = max(toMax, toMin);
+  const float t = min(min(far.x, far.y), far.z);
+  return position + direction * t - frame.probe.xyz;
+}
+
+// Prefiltered radiance: the chain's mip for `roughness` is roughness x last mip
+// (math/ggx.hpp mipForRoughness).
+vec3 prefiltered(vec3 direction, vec3 position, float roughness) {
+  return textureLod(specularCube, probeDirection(direction, position), roughness * frame.eye.w).rgb;
+}
+
+// Irradiance E(n); a white furnace (L = 1) gives pi.
+vec3 irradiance(vec3 n) {
+  if (frame.options.x == 1u) return textureLod(irradianceCube, n, 0.0).rgb;
+  const float a0 = kPi, a1 = 2.0 * kPi / 3.0, a2 = kPi / 4.0;
+  vec3 e = a0 * 0.282095 * sh[0].rgb;
+  e += a1 * 0.488603 * (n.y * sh[1].rgb + n.z * sh[2].rgb + n.x * sh[3].rgb);
+  e += a2 * (1.092548 * (n.x * n.y * sh[4].rgb + n.y * n.z * sh[5].rgb + n.x * n.z * sh[7].rgb) +
+             0.315392 * (3.0 * n.z * n.z - 1.0) * sh[6].rgb + 0.546274 * (n.x * n.x - n.y * n.y) * sh[8].rgb);
+  return max(e, vec3(0.0));
+}
+
+// Where a ray refracted in at `position` (normal n) along `inside` leaves a solid object,
+// modelled as a sphere `thickness` wide touching the surface there: the exit direction
+// (refracted again, or internally reflected), the exit point and the path length inside.
+vec3 exitDirection(vec3 inside, vec3 position, vec3 n, float ior, float thickness, out vec3 exitPoint,
+                   out float pathLength) {
+  const float radius = 0.5 * thickness;
+  const vec3 centre = position - n * radius;
+  pathLength = 2.0 * radius * max(dot(inside, -n), 0.0);
+  exitPoint = position + inside * pathLength;
+  const vec3 exitNormal = normalize(exitPoint - centre);
+  const vec3 leaving = refract(inside, -exitNormal, ior);
+  return dot(leaving, leaving) > 0.0 ? leaving : reflect(inside, -exitNormal);  // total internal reflection
+}
+
+// Radiance transmitted to the eye through the surface: thin-walled (thickness 0) objects
+// pass the view ray straight on, solid ones refract it in and out (exitDirection), with
+// Beer-Lambert absorption over the path. With dispersion each channel takes its own IOR.
+// Seen from inside (a back face), one interface refracts it out, or reflects it back.
+vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness) {
+  const vec3 iors = dispersionIors(m.transmission.y, m.transmission.w);
+  const float thickness = m.transmission.z;
+  const vec3 sigma = m.attenuation.w > 0.0 ? -log(max(m.attenuation.rgb, vec3(1e-4))) / m.attenuation.w : vec3(0.0);
+  const int channels = m.transmission.w > 0.0 ? 3 : 1;
+  vec3 result = vec3(0.0);
+  for (int c = 0; c < channels; ++c) {
+    const float ior = iors[channels == 3 ? c : 1];
+    vec3 direction = -v, position = worldPosition;
+    float pathLength = 0.0;
+    if (thickness > 0.0 || !entering) {
+      const vec3 inside = refract(-v, n, entering ? 1.0 / ior : ior);
+      if (dot(inside, inside) == 0.0) {
+        direction = reflect(-v, n);  // total internal reflection
+      } else if (entering) {
+        direction = exitDirection(inside, worldPosition, n, ior, thickness, position, pathLength);
+      } else {
+        direction = inside;
+      }
+    }
+    const vec3 radiance = prefiltered(direction, position, roughness) * exp(-sigma * pathLength);
+    if (channels == 3) {
+      result[c] = radiance[c];
+    } else {
+      result = radiance;
+    }
+  }
+  return result;
+}
+
+// The split-sum share of the environment a lobe with this f0 reflects: f0 A + B from the
+// LUT, and with multi-scatter compensation f0 (1 / (A + B) - 1) of it more (the energy a
+// white lobe loses to single scattering, tinted by f0), so a white metal reflects all.
+vec3 reflectedShare(vec3 f0, vec2 ab) {
+  const vec3 single = f0 * ab.x + ab.y;
+  if (frame.options.y == 0u) return single;
+  return single * (1.0 + f0 * (1.0 / max(ab.x + ab.y, 1e-4) - 1.0));
+}
+
+vec3 punctualPbr(vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness) {
+  const float alpha = max(roughness * roughness, 1e-3);
+  const float nov = max(dot(n, v), 1e-4);
+  vec3 sum = vec3(0.0);
+  for (uint i = 0u; i < frame.options.z; ++i) {
+    vec3 l;
+    const vec3 incoming = lightIncoming(lights[i], worldPosition, l);
+    const float nol = dot(n, l);
+    if (nol <= 0.0) continue;
+    const vec3 h = normalize(l + v);
+    const float voh = max(dot(v, h), 0.0);
+    const vec3 f = f0 + (1.0 - f0) * pow(1.0 - voh, 5.0);
+    const vec3 specular = ggxDistribution(max(dot(n, h), 0.0), alpha) *
+                          smithGgxCorrelatedVisibility(nov, nol, alpha) * f;
+    sum += (diffuseColor * (1.0 - f) / kPi + specular) * incoming * nol;
+  }
+  return sum;
+}
+
+vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
+  const vec4 k = m.classic0;  // ambient, diffuse, specular, shininess
+  vec3 result = k.x * base * irradiance(n) / kPi;
+  for (uint i = 0u; i < frame.options.z; ++i) {
+    vec3 l;
+    const vec3 incoming = lightIncoming(lights[i], worldPosition, l);
+    const float nol = max(dot(n, l), 0.0);
+    const float rov = max(dot(reflect(-l, n), v), 0.0);
+    result += (k.y * base * nol + k.z * (nol > 0.0 ? pow(rov, k.w) : 0.0)) * incoming;
+  }
+  const vec3 mirror = prefiltered(reflect(-v, n), worldPosition, 0.0);
+  float reflection = m.classic1.x, transmission = m.classic1.y;
+  vec3 refracted = vec3(0.0);
+  if (transmission > 0.0) {
+    const float ior = m.transmission.y;
+    const vec3 t = refract(-v, n, entering ? 1.0 / ior : ior);
+    if (dot(t, t) == 0.0) {
+      reflection += transmission;  // total internal reflection: the transmitted share reflects
+      transmission = 0.0;
+    } else {
+      refracted = mix(prefiltered(t, worldPosition, 0.0), vec3(1.0), m.classic1.z);
+    }
+  }
+  return result + reflection * mirror + transmission * refracted;
+}
+
+// Where the material's textures are read: texCoord, or where parallax mapping's view ray
+// meets the height field.
+vec2 shadingUv;
+// The world length of one uv unit along T and B (parallax: depth in world units to uv).
+vec2 uvWorldLength;
+
+#ifdef PRISM_PARALLAX
+float heightAt(Material m, vec2 uv) {
+  return textureLod(heightTexture, transformedUv(uv, m.heightTransform, m.detail.w), 0.0).r;
+}
+
+// The height field hangs below the polygon: height 1 on it, height 0 at depth D =
+// displacementScale (world units). Marching along -v from the polygon, depth d reaches uv
+// texCoord - offset d with offset = (v.t / |dP/du|, v.b / |dP/dv|) / v.n; the hit is where
+// d = (1 - h(uv)) D. Returns d.
+float parallaxDepth(Material m, vec3 v, vec3 t, vec3 b, vec3 n) {
+  const float depth = m.displacement.x, vn = max(dot(v, n), 0.05);
+  const vec2 offset = vec2(dot(v, t), dot(v, b)) / uvWorldLength / vn;
+  if (kNormalDetail == kParallaxOffset) {
+    // One step, with offset limiting (no division by v.n): stays sane at grazing angles.
+    return (1.0 - heightAt(m, texCoord)) * depth;
+  }
+  const float layers = mix(32.0, 8.0, vn), step = depth / layers;
+  float d = 0.0, previous = 0.0;
+  float gap = -(1.0 - heightAt(m, texCoord)) * depth, previousGap = gap;  // d - field depth
+  for (int i = 0; i < 64 && gap < 0.0; ++i) {
+    previous = d;
+    previousGap = gap;
+    d += step;
+    gap = d - (1.0 - heightAt(m, texCoord - offset * d)) * depth;
+  }
+  if (kNormalDetail == kRelief) {  // binary search between the last two layers
+    float lo = previous, hi = d;
+    for (int i = 0; i < 8; ++i) {
+      const float mid = 0.5 * (lo + hi);
+      if (mid - (1.0 - heightAt(m, texCoord - offset * mid)) * depth < 0.0) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    return 0.5 * (lo + hi);
+  }
+  // Occlusion mapping: where the straight line between the last two samples crosses.
+  return previous + (d - previous) * previousGap / min(previousGap - gap, -1e-12);
+}
+#endif
+
+// The shading normal: the interpolated one (for vertex displacement the facets'), tilted by the normal map (tangent space,
+// x along +u, y along the bitangent w (N x T), scaled by normalScale) or by the height
+// map's gradient (bump mapping): tangent-space (-s dh/du, -s dh/dv, 1), s = bumpScale.
+vec3 shadingNormal(Material m) {
+  const vec3 geometric = normalize(worldNormal);
+  if (kNormalDetail == 0u) return geometric;
+  if (kNormalDetail == 2u) {  // vertex displacement: the displaced mesh's facets
+    const vec3 facet = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
+    return dot(facet, geometric) < 0.0 ? -facet : facet;
+  }
+  const bool normalMap = hasTexture(m, kHasNormal), bumpMap = hasTexture(m, kHasHeight);  // height: bump or displaced
+  if (!normalMap && !bumpMap) return geometric;
+  const vec3 t = normalize(worldTangent.xyz - geometric * dot(geometric, worldTangent.xyz));
+  const vec3 b = worldTangent.w * cross(geometric, t);
+  vec3 local;
+  if (normalMap) {
+    local = texture(normalTexture, transformedUv(shadingUv, m.normalTransform, m.detail.z)).xyz * 2.0 - 1.0;
+    local.xy *= m.detail.x;
+  } else {
+    // Central differences one texel apart; the texture transform's scale carries into d/du.
+    const vec2 uv = transformedUv(shadingUv, m.heightTransform, m.detail.w);
+    const vec2 texel = 1.0 / vec2(textureSize(heightTexture, 0));
+    const float dhdu = (texture(heightTexture, uv + vec2(texel.x, 0)).r - texture(heightTexture, uv - vec2(texel.x, 0)).r) /
+                       (2.0 * texel.x) * m.heightTransform.z;
+    const float dhdv = (texture(heightTexture, uv + vec2(0, texel.y)).r - texture(heightTexture, uv - vec2(0, texel.y)).r) /
+                       (2.0 * texel.y) * m.heightTransform.w;
+    // Bump: bumpScale height units per uv unit. Displacement moved the surface by
+    // scale x height world units along N: divided by the world length of a uv unit along
+    // T and B (the displacing stage's displacedSlope), the same tilt.
+    vec2 slope = m.displacement.w > 0.5 ? displacedSlope : vec2(m.detail.y);
+#ifdef PRISM_PARALLAX
+    slope = m.displacement.x / uvWorldLength;
+#endif
+    local = vec3(-slope.x * dhdu, -slope.y * dhdv, 1.0);
+  }
+  return normalize(mat3(t, b, geometric) * local);
+}
+
+void main() {
+  const Material m = material;
+  const bool entering = gl_FrontFacing;
+  shadingUv = texCoord;
+#ifdef PRISM_PARALLAX
+  {
+    const vec3 dp1 = dFdx(worldPosition), dp2 = dFdy(worldPosition);
+    const vec2 du1 = dFdx(texCoord), du2 = dFdy(texCoord);
+    const float det = du1.x * du2.y - du2.x * du1.y;
+    const vec3 pu = (dp1 * du2.y - dp2 * du1.y) / det, pv = (dp2 * du1.x - dp1 * du2.x) / det;
+    uvWorldLength = abs(det) > 1e-20 ? max(vec2(length(pu), length(pv)), vec2(1e-12)) : vec2(1.0);
+  }
+  {
+    const vec3 g = normalize(worldNormal), v0 = normalize(frame.eye.xyz - worldPosition);
+    const vec3 t = normalize(worldTangent.xyz - g * dot(g, worldTangent.xyz));
+    const vec3 b = worldTangent.w * cross(g, t);
+    const float vn = max(dot(v0, g), 0.05);
+    const float d = parallaxDepth(m, v0, t, b, g);
+    shadingUv = texCoord - vec2(dot(v0, t), dot(v0, b)) / uvWorldLength / (kNormalDetail == kParallaxOffset ? 1.0 : vn) * d;
+    const vec3 hit = worldPosition - v0 * (d / vn);
+    const vec4 clip = frame.viewProjection * vec4(hit, 1.0);
+    gl_FragDepth = kNormalDetail == kParallaxOffset ? gl_FragCoord.z : clip.z / clip.w;
+  }
+#endif
+  vec3 n = shadingNormal(m);
+  if (!entering) n = -n;
+  const vec3 v = normalize(frame.eye.xyz - worldPosition);
+
+  vec3 base = m.baseColor.rgb;
+  if (hasTexture(m, kHasBaseColor))
+    base *= texture(baseColorTexture, transformedUv(shadingUv, m.baseTransform, m.rotations.x)).rgb;
+  if (m.params.z > 0.5) {
+    const ivec2 cell = ivec2(floor(worldPosition.xz * 2.0));
+    base *= ((cell.x + cell.y) & 1) == 0 ? 1.0 : 0.3;
+  }
+  vec3 emissive = m.emissive.rgb;
+  if (hasTexture(m, kHasEmissive))
+    emissive *= texture(emissiveTexture, transformedUv(shadingUv, m.emissiveTransform, m.rotations.y)).rgb;
+  if (kVariant == kClassic) {
+    color = vec4(classicShading(m, base, n, v, entering) + emissive, 1.0);
+    return;
+  }
+
+  float metallic = m.params.x, roughness = m.params.y, occlusion = 1.0;
+  if (hasTexture(m, kHasMetallicRoughness)) {
+    const vec4 texel = texture(metallicRoughnessTexture, transformedUv(shadingUv, m.metalRoughTransform, m.rotations.z));
+    metallic *= texel.b;
+    roughness *= texel.g;
+  }
+  metallic = clamp(metallic, 0.0, 1.0);
+  roughness = clamp(roughness, 0.0, 1.0);
+  if (hasTexture(m, kHasOcclusion)) {
+    const float texel = texture(occlusionTexture, transformedUv(shadingUv, m.occlusionTransform, m.rotations.w)).r;
+    occlusion = 1.0 + m.emissive.w * (texel - 1.0);
+  }
+
+  const float ior = m.transmission.y;
+  const float nov = max(dot(n, v), 1e-4);
+  const vec2 ab = texture(brdfLut, vec2(nov, roughness)).rg;
+  const float dielectricF0 = ((ior - 1.0) / (ior + 1.0)) * ((ior - 1.0) / (ior + 1.0));
+  const vec3 r = reflect(-v, n);
+  const vec3 specularLight = prefiltered(r, worldPosition, roughness);
+  const vec3 diffuseLight = base * irradiance(n) / kPi;
+
+  const vec3 metal = reflectedShare(base, ab) * specularLight;
+  vec3 dielectric;
+  if (kVariant == kTransmissive && m.transmission.x > 0.0) {
+    // Exact Fresnel for the smooth interface; what it does not reflect is refracted
+    // (transmission) or diffused (the rest).
+    const float fresnel = fresnelDielectric(nov, entering ? 1.0 / ior : ior);
+    const vec3 through = base * transmitted(m, v, n, entering, roughness);
+    dielectric = fresnel * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, m.transmission.x);
+  } else {
+    const float share = reflectedShare(vec3(dielectricF0), ab).x;
+    dielectric = share * specularLight + (1.0 - share) * diffuseLight;  // what the lobe does not reflect diffuses
+  }
+  vec3 lit = mix(dielectric, metal, metallic) * occlusion;
+  lit += punctualPbr(n, v, base * (1.0 - metallic), mix(vec3(dielectricF0), base, metallic), roughness);
+  color = vec4(lit + emissive, 1.0);
+}
