@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   scene::Scene displaced = showcase;
   ImageRgba32f ripples = ImageRgba32f::filled(64, 64, 0, 0, 0, 1);
   for (uint32_t y = 0; y < 64; ++y) {
-    for (uint32_t x = 0; x < 64; ++x) ripples.at(x, y)[0] = 0.5f + 0.5f * std::sin(0.8f * float(x)) * std::sin(0.4f * float(y));
+    for (uint32_t x = 0; x < 64; ++x)
+      ripples.at(x, y)[0] = 0.5f + 0.5f * std::sin(0.8f * float(x)) * std::sin(0.4f * float(y));
   }
   displaced.images.push_back(ripples);
   displaced.textures.push_back(scene::Texture{0});
@@ -142,8 +143,9 @@ int main(int argc, char** argv) {
       median(emptyForward), median(opaqueForward));
   std::printf("4x MSAA: forward %.2f ms, skybox with the resolve %.2f ms\n", median(msaaForward),
               median(msaaSkybox));
-  std::printf("tessellated displacement (every sphere, 8-px edges): forward %.2f ms, %.2fx the plain forward pass\n",
-              median(tessellatedForward), median(tessellatedForward) / forward);
+  std::printf(
+      "tessellated displacement (every sphere, 8-px edges): forward %.2f ms, %.2fx the plain forward pass\n",
+      median(tessellatedForward), median(tessellatedForward) / forward);
   std::printf("transient memory: %.1f MiB with aliasing, %.1f MiB without (%.0f%%)\n",
               double(peak) / (1 << 20), double(unaliased) / (1 << 20),
               100.0 * double(peak) / double(unaliased));

@@ -28,7 +28,8 @@ class DisplacementTest : public test::ForwardRenderTest {
   }
 
   Result<render::Frame> render(const scene::Scene& scene, const math::ViewCamera& camera) {
-    static const CubeRgba32f black = test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+    static const CubeRgba32f black =
+        test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
     return renderLinear(scene, black, camera, kSize, kSize);
   }
 
@@ -106,14 +107,16 @@ TEST_F(DisplacementTest, CubeWithSharedCornersHasNoCracks) {
   scene.materials.push_back(m);
   for (int i = 0; i < 8; ++i) {
     const glm::vec3 p(i & 1 ? 0.7f : -0.7f, i & 2 ? 0.7f : -0.7f, i & 4 ? 0.7f : -0.7f);
-    scene.vertices.push_back({p, glm::normalize(p), {0.5f + 0.35f * (p.x + p.z), 0.5f + 0.35f * (p.y + p.z)}});
+    scene.vertices.push_back(
+        {p, glm::normalize(p), {0.5f + 0.35f * (p.x + p.z), 0.5f + 0.35f * (p.y + p.z)}});
   }
   // Counter-clockwise seen from outside.
   scene.indices = {1, 3, 7, 1, 7, 5, 0, 4, 6, 0, 6, 2, 2, 6, 7, 2, 7, 3,
                    0, 1, 5, 0, 5, 4, 4, 5, 7, 4, 7, 6, 0, 2, 3, 0, 3, 1};
   scene.meshes.push_back({"cube", {{0, uint32_t(scene.indices.size()), 0}}});
   scene.instances.push_back({0, glm::mat4(1.0f)});
-  const math::ViewCamera camera = math::lookAtCamera({2.2f, 1.6f, 3.0f}, glm::vec3(0.0f), 0.7f, 1.0f, 0.1f, 20.0f);
+  const math::ViewCamera camera =
+      math::lookAtCamera({2.2f, 1.6f, 3.0f}, glm::vec3(0.0f), 0.7f, 1.0f, 0.1f, 20.0f);
   auto frame = render(scene, camera);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
   // Every pixel whose ray meets the undisplaced cube (slab test) must be covered: the

@@ -22,7 +22,8 @@ class SurfaceDetailTest : public test::ForwardRenderTest {
   const glm::vec3 kToLight = glm::normalize(glm::vec3(0.5f, 0.3f, 1.0f));
 
   // A 4 x 4 quad facing +Z (tangent +X, bitangent +Y), diffuse only, one texture.
-  static scene::Scene panel(const ImageRgba32f& texture, bool heightMap, float scale, float tangentSign = 1.0f) {
+  static scene::Scene panel(const ImageRgba32f& texture, bool heightMap, float scale,
+                            float tangentSign = 1.0f) {
     scene::Scene scene;
     scene::Material m;
     m.model = scene::ShadingModel::Classic;
@@ -45,7 +46,8 @@ class SurfaceDetailTest : public test::ForwardRenderTest {
     sun.type = scene::LightType::Directional;
     sun.direction = -kToLight;
     scene.lights.push_back(sun);
-    static const CubeRgba32f black = test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+    static const CubeRgba32f black =
+        test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
     const math::ViewCamera camera = math::lookAtCamera({0, 0, 4}, glm::vec3(0.0f), 0.9f, 1.0f, 0.1f, 20.0f);
     return renderLinear(scene, black, camera, kSize, kSize);
   }
@@ -84,7 +86,9 @@ TEST_F(SurfaceDetailTest, BumpMappingShadesLikeTheNormalMapDerivedFromItsHeights
 }
 
 TEST_F(SurfaceDetailTest, NormalMapTexelTiltsTheNormalInTheTangentFrame) {
-  auto encoded = [](const glm::vec3& n) { return ImageRgba32f::filled(1, 1, 0.5f * n.x + 0.5f, 0.5f * n.y + 0.5f, 0.5f * n.z + 0.5f); };
+  auto encoded = [](const glm::vec3& n) {
+    return ImageRgba32f::filled(1, 1, 0.5f * n.x + 0.5f, 0.5f * n.y + 0.5f, 0.5f * n.z + 0.5f);
+  };
   struct Case {
     glm::vec3 local;
     float scale, sign;
@@ -100,7 +104,8 @@ TEST_F(SurfaceDetailTest, NormalMapTexelTiltsTheNormalInTheTangentFrame) {
     auto frame = render(panel(encoded(c.local), false, c.scale, c.sign));
     ASSERT_TRUE(frame.ok()) << frame.error().message;
     // Half-float texels hold the encoding to about 1e-3.
-    EXPECT_NEAR(frame->image.at(32, 32)[0], std::max(0.0f, glm::dot(glm::normalize(c.world), kToLight)), 3e-3f)
+    EXPECT_NEAR(frame->image.at(32, 32)[0], std::max(0.0f, glm::dot(glm::normalize(c.world), kToLight)),
+                3e-3f)
         << "local (" << c.local.x << ", " << c.local.y << ", " << c.local.z << "), scale " << c.scale
         << ", sign " << c.sign;
   }
@@ -141,7 +146,8 @@ TEST_F(SurfaceDetailTest, ParallaxOcclusionAndReliefMatchTheTessellatedHeightFie
     result.lights.push_back(sun);
     return result;
   };
-  static const CubeRgba32f black = test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  static const CubeRgba32f black =
+      test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
   const glm::vec3 eye = 2.6f * glm::vec3(0.0f, std::sin(0.6f), std::cos(0.6f));  // 34 degrees off the normal
   const math::ViewCamera camera = math::lookAtCamera(eye, glm::vec3(0.0f), 0.9f, 1.0f, 0.1f, 20.0f);
   auto draw = [&](scene::Parallax p, scene::Displacement d) {

@@ -44,9 +44,8 @@ TEST(Tangents, GeneratedMatchAnalyticOnAUvSphereAwayFromThePoles) {
 }
 
 TEST(Tangents, MirroredUvsGiveANegativeBitangentSign) {
-  std::vector<Vertex> vertices = {{{0, 0, 0}, {0, 0, 1}, {0, 0}},
-                                  {{1, 0, 0}, {0, 0, 1}, {1, 0}},
-                                  {{0, 1, 0}, {0, 0, 1}, {0, 1}}};
+  std::vector<Vertex> vertices = {
+      {{0, 0, 0}, {0, 0, 1}, {0, 0}}, {{1, 0, 0}, {0, 0, 1}, {1, 0}}, {{0, 1, 0}, {0, 0, 1}, {0, 1}}};
   const std::vector<uint32_t> triangle = {0, 1, 2};
   generateTangents(vertices, triangle);
   EXPECT_EQ(vertices[0].tangent, glm::vec4(1, 0, 0, 1));

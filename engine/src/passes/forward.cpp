@@ -34,12 +34,12 @@ constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_ALL_GRAPHICS;  //
 
 uint32_t ForwardPass::variantOf(const scene::MaterialInfo& material, bool multisampled) {
   const Shading shading = material.model == scene::ShadingModel::Classic ? kClassic
-                          : material.transmissive                          ? kTransmissive
-                                                                           : kMetalRough;
+                          : material.transmissive                        ? kTransmissive
+                                                                         : kMetalRough;
   // shaders/forward.frag's kNormalDetail: none, tangent-space tilt, or the displaced facets.
   uint32_t detail = material.displacement == scene::Displacement::Vertex ? 2u
-                    : material.surfaceDetail                            ? 1u
-                                                                        : 0u;
+                    : material.surfaceDetail                             ? 1u
+                                                                         : 0u;
   if (material.parallax != scene::Parallax::None && material.displacement == scene::Displacement::None)
     detail = 2u + uint32_t(material.parallax);  // 3 offset, 4 occlusion, 5 relief
   return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 | detail << 5;
@@ -72,9 +72,11 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const char* shadings[] = {"metal_rough", "transmissive", "classic"};
   const char* displacements[] = {"", ".tessellated", ".vertex_displaced"};
   const char* details[] = {"", ".normal_detail", ".facets", ".parallax", ".parallax_occlusion", ".relief"};
-  const std::string name = std::string("forward.") + shadings[shading] + displacements[uint32_t(displacement)] +
-                           details[detail] + (multisampled ? ".msaa4" : "");
-  PRISM_TRY_ASSIGN(vk::Pipeline created, vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));
+  const std::string name = std::string("forward.") + shadings[shading] +
+                           displacements[uint32_t(displacement)] + details[detail] +
+                           (multisampled ? ".msaa4" : "");
+  PRISM_TRY_ASSIGN(vk::Pipeline created,
+                   vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));
   const VkPipeline handle = created.get();
   pipelines_.emplace(variant, std::move(created));
   return handle;
@@ -87,18 +89,20 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
   const VkDescriptorSetLayoutBinding bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kGraphicsStages, nullptr},             // frame
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, nullptr},  // draw transforms
-      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_ALL_GRAPHICS, nullptr},  // this draw's material
-      {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},                    // lights
-      {4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, fragment, nullptr},                    // SH9
-      {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // specular chain
-      {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // irradiance cube
-      {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // BRDF LUT
-      {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // base colour
-      {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},            // metallic-roughness
-      {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // occlusion
-      {11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // emissive
-      {12, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},           // normal map
-      {13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_ALL_GRAPHICS, nullptr}};  // height map
+      {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_ALL_GRAPHICS,
+       nullptr},                                                              // this draw's material
+      {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr},           // lights
+      {4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, fragment, nullptr},           // SH9
+      {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // specular chain
+      {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // irradiance cube
+      {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // BRDF LUT
+      {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // base colour
+      {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // metallic-roughness
+      {10, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},  // occlusion
+      {11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},  // emissive
+      {12, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},  // normal map
+      {13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_ALL_GRAPHICS,
+       nullptr}};  // height map
   PRISM_TRY_ASSIGN(pass.setLayout_,
                    vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
@@ -155,7 +159,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
           b.fail(std::to_string(settings.samples) + " samples: expected 1 or " +
                  std::to_string(kMsaaSamples));
         for (const scene::Draw& draw : scene.draws()) {
-          if (auto made = pipeline(variantOf(scene.info(draw.material), settings.samples == kMsaaSamples)); !made)
+          if (auto made = pipeline(variantOf(scene.info(draw.material), settings.samples == kMsaaSamples));
+              !made)
             b.fail(made.error().message);
         }
         d.frame = b.read(frame, graph::Access::UniformGraphics);
@@ -175,8 +180,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
         d.depth = b.depthAttachment(b.create(
             "forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples)));
       },
-      [this, &scene, width, height, multisampled = settings.samples == kMsaaSamples](const Data& d,
-                                                                                     graph::PassContext& pass) {
+      [this, &scene, width, height, multisampled = settings.samples == kMsaaSamples](
+          const Data& d, graph::PassContext& pass) {
         const vk::Dispatch& vk = state_->vk;
         const VkCommandBuffer commands = pass.commands();
         const VkViewport viewport{0, 0, float(width), float(height), 0, 1};

@@ -136,7 +136,8 @@ Scene surfaceDetailScene() {
     return m;
   };
   Material bump = plastic("bump"), normal = plastic("normal_map"), tessellated = plastic("tessellated"),
-           vertex = plastic("vertex_displaced"), occlusion = plastic("parallax_occlusion"), relief = plastic("relief");
+           vertex = plastic("vertex_displaced"), occlusion = plastic("parallax_occlusion"),
+           relief = plastic("relief");
   bump.heightTexture.texture = 0;
   bump.bumpScale = 0.02f;
   normal.normalTexture.texture = 1;

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace prism::scene {
@@ -26,8 +26,8 @@ glm::vec3 projectOnPlane(const glm::vec3& v, const glm::vec3& n) { return v - n 
 // direction and handedness) share their sums, so a seam vertex sees the triangles on
 // both sides as an inner vertex does: on a UV sphere, one-sided sums would lean half a
 // segment towards their chords (3.75 degrees at 48 segments).
-void weldSeams(std::span<const Vertex> vertices, const std::vector<bool>& used, std::vector<glm::vec3>& tangents,
-               std::vector<glm::vec3>& bitangents) {
+void weldSeams(std::span<const Vertex> vertices, const std::vector<bool>& used,
+               std::vector<glm::vec3>& tangents, std::vector<glm::vec3>& bitangents) {
   std::vector<uint32_t> order;
   for (uint32_t i = 0; i < vertices.size(); ++i) {
     if (used[i]) order.push_back(i);
@@ -74,7 +74,8 @@ void weldSeams(std::span<const Vertex> vertices, const std::vector<bool>& used, 
 }  // namespace
 
 void generateTangents(std::span<Vertex> vertices, std::span<const uint32_t> indices) {
-  std::vector<glm::vec3> tangents(vertices.size(), glm::vec3(0.0f)), bitangents(vertices.size(), glm::vec3(0.0f));
+  std::vector<glm::vec3> tangents(vertices.size(), glm::vec3(0.0f)),
+      bitangents(vertices.size(), glm::vec3(0.0f));
   std::vector<bool> used(vertices.size(), false);
   for (size_t t = 0; t + 2 < indices.size(); t += 3) {
     const uint32_t corner[3] = {indices[t], indices[t + 1], indices[t + 2]};
