@@ -34,6 +34,18 @@ Material transparent(const std::string& name, float ior, float dispersion = 0.0f
   return m;
 }
 
+// The row scenes' point light above left of the camera, and the showcase's camera and probe.
+void addKeyLightAndCamera(Scene& scene) {
+  Light light;
+  light.name = "key";
+  light.type = LightType::Point;
+  light.position = {-2.0f, 2.5f, 3.0f};
+  light.intensity = 20.0f;
+  scene.lights.push_back(light);
+  scene.cameras = showcaseScene().cameras;
+  scene.probe = glm::vec3(0.0f, 0.0f, 2.0f);
+}
+
 }  // namespace
 
 Scene showcaseScene() {
@@ -102,14 +114,7 @@ Scene classicScene() {
     spheres.sphere({(float(c) - 2.0f) * kSpacing, 0.0f, 0.0f}, kRadius, 14, 28, materials[c]);
   spheres.finish("spheres");
 
-  Light light;
-  light.name = "key";
-  light.type = LightType::Point;
-  light.position = {-2.0f, 2.5f, 3.0f};
-  light.intensity = 20.0f;
-  scene.lights.push_back(light);
-  scene.cameras = showcaseScene().cameras;
-  scene.probe = glm::vec3(0.0f, 0.0f, 2.0f);
+  addKeyLightAndCamera(scene);
   return scene;
 }
 
@@ -156,14 +161,7 @@ Scene surfaceDetailScene() {
     spheres.sphere({(float(c) - 2.5f) * kSpacing, 0.0f, 0.0f}, kRadius, rings, 2 * rings, c);
   }
   spheres.finish("spheres");
-  Light light;
-  light.name = "key";
-  light.type = LightType::Point;
-  light.position = {-2.0f, 2.5f, 3.0f};
-  light.intensity = 20.0f;
-  scene.lights.push_back(light);
-  scene.cameras = showcaseScene().cameras;
-  scene.probe = glm::vec3(0.0f, 0.0f, 2.0f);
+  addKeyLightAndCamera(scene);
   return scene;
 }
 
