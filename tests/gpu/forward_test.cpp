@@ -89,6 +89,26 @@ TEST_F(ForwardTest, MirrorSphereMatchesTheCpuReflectionAndTheSkyboxItsViewRays) 
   EXPECT_LT(skyMax, 0.01);
 }
 
+TEST_F(ForwardTest, PipelinesAreMadeOnFirstUseAndNeverAgain) {
+  // Opaque, transmissive and classic materials: three variants, made by the first frame.
+  scene::Scene scene;
+  scene.materials = {whiteMaterial(1.0f, 0.5f), whiteMaterial(0.0f, 0.0f), whiteMaterial(0.0f, 1.0f)};
+  scene.materials[1].transmission = 1.0f;
+  scene.materials[2].model = scene::ShadingModel::Classic;
+  scene::MeshBuilder builder(scene);
+  for (uint32_t i = 0; i < 3; ++i) builder.sphere({float(i) - 1.0f, 0, 0}, 0.4f, 8, 16, i);
+  builder.finish("spheres");
+  const CubeRgba32f white = test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(1.0f); });
+  const math::ViewCamera camera = math::lookAtCamera({0, 0, 4}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+  const size_t before = renderer().forwardPass().pipelineCount();
+  ASSERT_TRUE(renderLinear(scene, white, camera, 16, 16).ok());
+  const size_t afterFirst = renderer().forwardPass().pipelineCount();
+  ASSERT_TRUE(renderLinear(scene, white, camera, 16, 16).ok());
+  EXPECT_LE(afterFirst - before, 3u);
+  EXPECT_GE(afterFirst, 3u);
+  EXPECT_EQ(renderer().forwardPass().pipelineCount(), afterFirst) << "the second frame made pipelines";
+}
+
 TEST_F(ForwardTest, FourTimesMsaaSmoothsTheSilhouetteAndLeavesTheInteriorAlone) {
   constexpr uint32_t kSize = 64;
   const CubeRgba32f environment = test::cubeFromDirections(32, skyRadiance, test::Precision::Half);

@@ -51,6 +51,8 @@ class ForwardPass {
   static constexpr uint32_t kMsaaSamples = 4;
 
   static Result<ForwardPass> create(Context::State& state);
+  // How many variant pipelines have been made so far (tests: a second frame makes none).
+  size_t pipelineCount() const { return pipelines_.size(); }
 
   struct Targets {
     graph::Texture color;  // linear radiance (multisampled with ForwardSettings::samples > 1)

@@ -52,6 +52,7 @@ class OfflineRenderer {
 
   Result<Frame> render(Context& context, const scene::GpuScene& scene, const EnvironmentSource& environment,
                        const FrameSettings& settings) const;
+  const passes::ForwardPass& forwardPass() const { return forward_; }
 
  private:
   ibl::ProbePasses probe_;
