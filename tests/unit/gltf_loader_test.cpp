@@ -266,6 +266,31 @@ TEST_F(Gltf, BadOpticsAndLightsAreErrors) {
   expectError(variantOf(R"("innerConeAngle": 0.2)", R"("innerConeAngle": 0.7)"), {"light 0 'spot'", "cone"});
 }
 
+TEST_F(Gltf, ReadsPrismMaterialsDisplacement) {
+  auto withDetail = [&](const std::string& detail) {
+    std::string json = kQuadJson;
+    const std::string from = R"("extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}})";
+    json.replace(json.find(from), from.size(),
+                 R"("extensions": {"PRISM_materials_displacement": )" + detail + "}");
+    return write(json);
+  };
+  auto scene = loadGltf(
+      withDetail(R"({"heightTexture": {"index": 0}, "scale": 0.1, "bias": -0.05, "technique": "relief"})"));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->materials[0].heightTexture.texture, 0);
+  EXPECT_EQ(scene->materials[0].parallax, Parallax::Relief);
+  EXPECT_FLOAT_EQ(scene->materials[0].displacementScale, 0.1f);
+  EXPECT_FLOAT_EQ(scene->materials[0].displacementBias, -0.05f);
+  scene = loadGltf(withDetail(R"({"heightTexture": {"index": 0}, "scale": 0.02})"));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->materials[0].displacement, Displacement::Tessellation) << "the default technique";
+  expectError(withDetail(R"({"heightTexture": {"index": 3}})"),
+              {"PRISM_materials_displacement", "heightTexture 3 does not exist"});
+  expectError(withDetail(R"({"scale": 1})"), {"PRISM_materials_displacement", "heightTexture must be"});
+  expectError(withDetail(R"({"heightTexture": {"index": 0}, "technique": "wobble"})"),
+              {"technique 'wobble'"});
+}
+
 TEST_F(Gltf, BadJsonIsAnError) {
   std::string json = kQuadJson;
   expectError(write(json.substr(0, json.size() / 2)), {});

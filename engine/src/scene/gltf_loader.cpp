@@ -50,6 +50,8 @@ class Loader {
   Status readMaterialExtensions(const tinygltf::ExtensionMap& extensions, const std::string& what,
                                 Material& material) const;
   Status addLight(int index, const glm::mat4& world, const std::string& node);
+  Status readDisplacement(const tinygltf::Value& extension, const std::string& context,
+                          Material& material) const;
   Status visit(int node, const glm::mat4& parent, int depth);
   Result<TextureRef> textureRef(const tinygltf::TextureInfo& info, const std::string& what, bool srgb);
   Result<TextureRef> textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
@@ -363,9 +365,53 @@ Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, 
       }
     }
   }
+  if (const tinygltf::Value* detail = findExtension(extensions, "PRISM_materials_displacement")) {
+    PRISM_TRY(readDisplacement(*detail, where + " PRISM_materials_displacement", material));
+  }
   if (const tinygltf::Value* dispersion = findExtension(extensions, "KHR_materials_dispersion")) {
     PRISM_TRY_ASSIGN(material.dispersion, extensionNumber(*dispersion, "dispersion", 0.0f, 0.0f, 100.0f,
                                                           where + " KHR_materials_dispersion"));
+  }
+  return {};
+}
+
+// PRISM_materials_displacement (Prism's own; no displacement extension is ratified):
+//   {"heightTexture": {"index": N}, "scale": 0.05, "bias": 0, "edgePixels": 8,
+//    "technique": "bump" | "tessellation" | "vertex" | "parallax" | "parallaxOcclusion" | "relief"}
+// The height is the texture's red channel. scale and bias are world units (bump: height
+// units per uv unit); the default technique is tessellation.
+Status Loader::readDisplacement(const tinygltf::Value& extension, const std::string& context,
+                                Material& material) const {
+  if (!extension.Has("heightTexture") || !extension.Get("heightTexture").IsObject() ||
+      !extension.Get("heightTexture").Has("index") || !extension.Get("heightTexture").Get("index").IsInt())
+    return Error{context + ": heightTexture must be a texture reference {\"index\": N}"};
+  const int index = extension.Get("heightTexture").Get("index").GetNumberAsInt();
+  if (index < 0 || size_t(index) >= scene_.textures.size())
+    return Error{context + ": heightTexture " + std::to_string(index) + " does not exist"};
+  material.heightTexture.texture = index;
+  PRISM_TRY_ASSIGN(const float scale, extensionNumber(extension, "scale", 0.05f, -1e6f, 1e6f, context));
+  PRISM_TRY_ASSIGN(material.displacementBias, extensionNumber(extension, "bias", 0.0f, -1e6f, 1e6f, context));
+  PRISM_TRY_ASSIGN(material.displacementEdgePixels,
+                   extensionNumber(extension, "edgePixels", 8.0f, 1.0f, 1024.0f, context));
+  const std::string technique = extension.Has("technique") && extension.Get("technique").IsString()
+                                    ? extension.Get("technique").Get<std::string>()
+                                    : "tessellation";
+  material.displacementScale = scale;
+  if (technique == "bump") {
+    material.bumpScale = scale;
+  } else if (technique == "tessellation") {
+    material.displacement = Displacement::Tessellation;
+  } else if (technique == "vertex") {
+    material.displacement = Displacement::Vertex;
+  } else if (technique == "parallax") {
+    material.parallax = Parallax::Offset;
+  } else if (technique == "parallaxOcclusion") {
+    material.parallax = Parallax::Occlusion;
+  } else if (technique == "relief") {
+    material.parallax = Parallax::Relief;
+  } else {
+    return Error{context + ": technique '" + technique +
+                 "': expected bump, tessellation, vertex, parallax, parallaxOcclusion or relief"};
   }
   return {};
 }
