@@ -20,6 +20,9 @@ layout(constant_id = 0) const uint kVariant = 0;
 // pay nothing for it.
 layout(constant_id = 1) const uint kNormalDetail = 0;
 const uint kParallaxOffset = 3u, kParallaxOcclusion = 4u, kRelief = 5u;  // forward_parallax.frag only
+// alphaMode: 0 opaque (alpha written as 1), 1 MASK cut out below the cutoff, 2 MASK as alpha
+// to coverage (under MSAA: the pipeline turns the alpha written into sample coverage).
+layout(constant_id = 2) const uint kAlphaMask = 0;
 const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
 const float kPi = 3.14159265358979;
 
@@ -294,8 +297,17 @@ void main() {
   const vec3 v = normalize(frame.eye.xyz - worldPosition);
 
   vec3 base = m.baseColor.rgb;
-  if (hasTexture(m, kHasBaseColor))
-    base *= texture(baseColorTexture, transformedUv(shadingUv, m.baseTransform, m.rotations.x)).rgb;
+  float alpha = m.baseColor.a;
+  if (hasTexture(m, kHasBaseColor)) {
+    const vec4 texel = texture(baseColorTexture, transformedUv(shadingUv, m.baseTransform, m.rotations.x));
+    base *= texel.rgb;
+    alpha *= texel.a;
+  }
+  float coverage = 1.0;  // what the colour's alpha carries
+  if (kAlphaMask == 1u && alpha < m.alpha.x) discard;
+  if (kAlphaMask == 2u) {  // a sharp but antialiased edge at the cutoff: coverage 0..1 over about a pixel
+    coverage = clamp((alpha - m.alpha.x) / max(fwidth(alpha), 1e-4) + 0.5, 0.0, 1.0);
+  }
   if (m.params.z > 0.5) {
     const ivec2 cell = ivec2(floor(worldPosition.xz * 2.0));
     base *= ((cell.x + cell.y) & 1) == 0 ? 1.0 : 0.3;
@@ -304,7 +316,7 @@ void main() {
   if (hasTexture(m, kHasEmissive))
     emissive *= texture(emissiveTexture, transformedUv(shadingUv, m.emissiveTransform, m.rotations.y)).rgb;
   if (kVariant == kClassic) {
-    color = vec4(classicShading(m, base, n, v, entering) + emissive, 1.0);
+    color = vec4(classicShading(m, base, n, v, entering) + emissive, coverage);
     return;
   }
 
@@ -343,5 +355,5 @@ void main() {
   }
   vec3 lit = mix(dielectric, metal, metallic) * occlusion;
   lit += punctualPbr(n, v, base * (1.0 - metallic), mix(vec3(dielectricF0), base, metallic), roughness);
-  color = vec4(lit + emissive, 1.0);
+  color = vec4(lit + emissive, coverage);
 }

@@ -20,6 +20,7 @@ struct Material {
   vec4 heightTransform;
   vec4 detail;             // normal scale, bump scale, normal rotation, height rotation
   vec4 displacement;       // scale, bias, target edge pixels, mode (0 none, 1 tessellation, 2 vertex)
+  vec4 alpha;              // alpha cutoff (alphaMode MASK)
 };
 
 // Bits of classic1.w: a material samples only the textures it has.

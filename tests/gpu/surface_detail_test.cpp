@@ -186,5 +186,55 @@ TEST_F(SurfaceDetailTest, ParallaxOcclusionAndReliefMatchTheTessellatedHeightFie
   EXPECT_GT(bumpError, 0.005) << "without a shift the comparison must see the difference";
 }
 
+TEST_F(SurfaceDetailTest, AlphaMaskCoverageIsExactForAKnownMask) {
+  // A 4 x 4 checker of alpha 0.2 / 0.9 (nearest filtering), cutoff 0.5, on a quad that fills
+  // the view exactly: 16 x 16 pixels a texel, texel edges on pixel edges, so exactly half
+  // of the 64 x 64 pixels are cut out. Under 4x MSAA with alpha to coverage the same.
+  ImageRgba32f mask = ImageRgba32f::filled(4, 4, 1, 1, 1, 1);
+  for (uint32_t y = 0; y < 4; ++y) {
+    for (uint32_t x = 0; x < 4; ++x) mask.at(x, y)[3] = (x + y) % 2 == 0 ? 0.9f : 0.2f;
+  }
+  scene::Scene scene;
+  scene::Material m;
+  m.model = scene::ShadingModel::Classic;
+  m.classic = {.ambient = 0.0f, .diffuse = 0.0f, .specular = 0.0f};
+  m.emissive = glm::vec3(1.0f);
+  m.alphaMode = scene::AlphaMode::Mask;
+  m.baseColorTexture.texture = 0;
+  scene.images.push_back(mask);
+  scene.textures.push_back(
+      scene::Texture{0, scene::Filter::Nearest, scene::Filter::Nearest, scene::Filter::Nearest});
+  scene.materials.push_back(m);
+  constexpr float kFov = 0.8f, kDistance = 3.0f;
+  const float half = kDistance * std::tan(0.5f * kFov);
+  scene::MeshBuilder builder(scene);
+  builder.quad({-half, -half, 0}, {2 * half, 0, 0}, {0, 2 * half, 0}, 0);
+  builder.finish("mask");
+  static const CubeRgba32f black =
+      test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  const math::ViewCamera camera =
+      math::lookAtCamera({0, 0, kDistance}, glm::vec3(0.0f), kFov, 1.0f, 0.1f, 20.0f);
+  for (const uint32_t samples : {1u, passes::ForwardPass::kMsaaSamples}) {
+    passes::ForwardSettings settings;
+    settings.samples = samples;
+    auto frame = renderLinear(scene, black, camera, kSize, kSize, settings);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    uint32_t kept = 0, partial = 0, wrong = 0;
+    for (uint32_t y = 0; y < kSize; ++y) {
+      for (uint32_t x = 0; x < kSize; ++x) {
+        const float value = frame->image.at(x, y)[0];
+        // Texel (x / 16, 3 - y / 16): the quad's v runs up the world, image rows down.
+        const bool opaque = ((x / 16) + (3 - y / 16)) % 2 == 0;
+        kept += value > 0.99f ? 1 : 0;
+        partial += value > 0.01f && value <= 0.99f ? 1 : 0;
+        wrong += (value > 0.5f) != opaque ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(kept, kSize * kSize / 2) << samples << " samples";
+    EXPECT_EQ(partial, 0u) << samples << " samples: texel edges fall on pixel edges";
+    EXPECT_EQ(wrong, 0u) << samples << " samples";
+  }
+}
+
 }  // namespace
 }  // namespace prism

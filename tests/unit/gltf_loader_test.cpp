@@ -291,6 +291,16 @@ TEST_F(Gltf, ReadsPrismMaterialsDisplacement) {
               {"technique 'wobble'"});
 }
 
+TEST_F(Gltf, ReadsAlphaModeMaskAndRefusesUnknownModes) {
+  auto scene = loadGltf(
+      variant(R"("name": "glowing",)", R"("name": "glowing", "alphaMode": "MASK", "alphaCutoff": 0.3,)"));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->materials[0].alphaMode, AlphaMode::Mask);
+  EXPECT_FLOAT_EQ(scene->materials[0].alphaCutoff, 0.3f);
+  expectError(variant(R"("name": "glowing",)", R"("name": "glowing", "alphaMode": "FOGGY",)"),
+              {"material 0 'glowing'", "alphaMode 'FOGGY'"});
+}
+
 TEST_F(Gltf, BadJsonIsAnError) {
   std::string json = kQuadJson;
   expectError(write(json.substr(0, json.size() / 2)), {});

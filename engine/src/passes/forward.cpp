@@ -42,7 +42,9 @@ uint32_t ForwardPass::variantOf(const scene::MaterialInfo& material, bool multis
                                                                          : 0u;
   if (material.parallax != scene::Parallax::None && material.displacement == scene::Displacement::None)
     detail = 2u + uint32_t(material.parallax);  // 3 offset, 4 occlusion, 5 relief
-  return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 | detail << 5;
+  const uint32_t alpha = material.alphaMode != scene::AlphaMode::Mask ? 0u : multisampled ? 2u : 1u;
+  return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 | detail << 5 |
+         alpha << 8;
 }
 
 Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
@@ -51,6 +53,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const auto displacement = scene::Displacement((variant >> 2) & 3);
   const bool multisampled = (variant >> 4) & 1;
   const uint32_t detail = (variant >> 5) & 7;
+  const uint32_t alpha = (variant >> 8) & 3;
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = displacement == scene::Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
   if (displacement == scene::Displacement::Tessellation) {
@@ -58,7 +61,8 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
     desc.tessEvaluationShader = "forward.tese";
   }
   desc.fragmentShader = detail >= 3 ? "forward_parallax.frag" : "forward.frag";
-  desc.fragmentConstants = {shading, detail};
+  desc.fragmentConstants = {shading, detail, alpha};
+  desc.alphaToCoverage = alpha == 2;
   desc.samples = multisampled ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
   desc.colorFormats = {kColorFormat};
   desc.depthFormat = kDepthFormat;
@@ -74,6 +78,9 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const char* details[] = {"", ".normal_detail", ".facets", ".parallax", ".parallax_occlusion", ".relief"};
   const std::string name = std::string("forward.") + shadings[shading] +
                            displacements[uint32_t(displacement)] + details[detail] +
+                           (alpha == 1   ? ".alpha_mask"
+                            : alpha == 2 ? ".alpha_to_coverage"
+                                         : "") +
                            (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
                    vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));

@@ -65,7 +65,7 @@ class ForwardPass {
 
  private:
   enum Shading : uint32_t { kMetalRough = 0, kTransmissive = 1, kClassic = 2 };
-  // shading | displacement << 2 | multisampled << 4 | normal detail << 5
+  // shading | displacement << 2 | multisampled << 4 | normal detail << 5 | alpha mode << 8
   static uint32_t variantOf(const scene::MaterialInfo& material, bool multisampled);
   // The pipeline of `variant`, made now if this is its first use.
   Result<VkPipeline> pipeline(uint32_t variant) const;

@@ -322,6 +322,12 @@ Status Loader::loadMaterials() {
                                 source.occlusionTexture.extensions, what + " occlusion", false));
     material.occlusionStrength = float(source.occlusionTexture.strength);
     material.doubleSided = source.doubleSided;
+    if (source.alphaMode == "MASK") {
+      material.alphaMode = AlphaMode::Mask;
+      material.alphaCutoff = float(source.alphaCutoff);
+    } else if (source.alphaMode != "OPAQUE" && source.alphaMode != "BLEND" && !source.alphaMode.empty()) {
+      return fail(what, "alphaMode '" + source.alphaMode + "': expected OPAQUE, MASK or BLEND");
+    }
     PRISM_TRY(readMaterialExtensions(source.extensions, what, material));
     scene_.materials.push_back(material);
   }

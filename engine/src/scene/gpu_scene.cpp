@@ -39,24 +39,24 @@ uint32_t textureBits(const Material& m) {
 
 GpuMaterial gpuMaterial(const Material& m) {
   const ClassicTerms& c = m.classic;
-  return {
-      m.baseColor,
-      glm::vec4(m.emissive, m.occlusionStrength),
-      glm::vec4(m.metallic, m.roughness, m.checker ? 1.0f : 0.0f, float(m.model)),
-      offsetScale(m.baseColorTexture),
-      offsetScale(m.emissiveTexture),
-      offsetScale(m.metallicRoughnessTexture),
-      offsetScale(m.occlusionTexture),
-      glm::vec4(m.baseColorTexture.rotation, m.emissiveTexture.rotation, m.metallicRoughnessTexture.rotation,
-                m.occlusionTexture.rotation),
-      glm::vec4(m.transmission, m.ior, m.thickness, m.dispersion),
-      glm::vec4(m.attenuationColor, m.attenuationDistance),
-      glm::vec4(c.ambient, c.diffuse, c.specular, c.shininess),
-      glm::vec4(c.reflection, c.transmission, c.whiteMix, float(textureBits(m))),
-      offsetScale(m.normalTexture),
-      offsetScale(m.heightTexture),
-      glm::vec4(m.normalScale, m.bumpScale, m.normalTexture.rotation, m.heightTexture.rotation),
-      glm::vec4(m.displacementScale, m.displacementBias, m.displacementEdgePixels, float(m.displacement))};
+  return {m.baseColor,
+          glm::vec4(m.emissive, m.occlusionStrength),
+          glm::vec4(m.metallic, m.roughness, m.checker ? 1.0f : 0.0f, float(m.model)),
+          offsetScale(m.baseColorTexture),
+          offsetScale(m.emissiveTexture),
+          offsetScale(m.metallicRoughnessTexture),
+          offsetScale(m.occlusionTexture),
+          glm::vec4(m.baseColorTexture.rotation, m.emissiveTexture.rotation,
+                    m.metallicRoughnessTexture.rotation, m.occlusionTexture.rotation),
+          glm::vec4(m.transmission, m.ior, m.thickness, m.dispersion),
+          glm::vec4(m.attenuationColor, m.attenuationDistance),
+          glm::vec4(c.ambient, c.diffuse, c.specular, c.shininess),
+          glm::vec4(c.reflection, c.transmission, c.whiteMix, float(textureBits(m))),
+          offsetScale(m.normalTexture),
+          offsetScale(m.heightTexture),
+          glm::vec4(m.normalScale, m.bumpScale, m.normalTexture.rotation, m.heightTexture.rotation),
+          glm::vec4(m.displacementScale, m.displacementBias, m.displacementEdgePixels, float(m.displacement)),
+          glm::vec4(m.alphaCutoff, 0.0f, 0.0f, 0.0f)};
 }
 
 // KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
@@ -164,7 +164,7 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     gpu.materialTextures_.push_back(bound);
     gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement,
                                  m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0,
-                                 m.heightTexture.texture >= 0 ? m.parallax : Parallax::None});
+                                 m.heightTexture.texture >= 0 ? m.parallax : Parallax::None, m.alphaMode});
   }
 
   for (const Instance& instance : scene.instances) {

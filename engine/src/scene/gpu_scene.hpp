@@ -31,8 +31,9 @@ struct GpuMaterial {
   glm::vec4 heightTransform;
   glm::vec4 detail;        // normal scale, bump scale, normal rotation, height rotation
   glm::vec4 displacement;  // scale, bias, target edge pixels, mode (Displacement)
+  glm::vec4 alpha;         // cutoff, 0, 0, 0
 };
-static_assert(sizeof(GpuMaterial) == 256);
+static_assert(sizeof(GpuMaterial) == 272);
 
 struct Draw {
   glm::mat4 world;
@@ -79,6 +80,7 @@ struct MaterialInfo {
   Displacement displacement = Displacement::None;
   bool surfaceDetail = false;  // a normal or height texture tilts the shading normal
   Parallax parallax = Parallax::None;
+  AlphaMode alphaMode = AlphaMode::Opaque;
 };
 
 class GpuScene {

@@ -64,6 +64,10 @@ enum class Displacement : uint8_t {
   Vertex,        // the vertex shader displaces the mesh's own vertices (pre-tessellated meshes)
 };
 
+// glTF alphaMode: MASK cuts out where base-colour alpha < alphaCutoff (alpha to coverage
+// under MSAA).
+enum class AlphaMode : uint8_t { Opaque, Mask };
+
 struct Material {
   std::string name;
   ShadingModel model = ShadingModel::MetalRough;
@@ -75,6 +79,8 @@ struct Material {
   float occlusionStrength = 1.0f;
   bool checker = false;  // procedural checker (world xz), for the default scene's floor
   bool doubleSided = false;
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;
   // KHR_materials_ior, _transmission, _volume and _dispersion.
   float ior = 1.5f;
   float transmission = 0.0f;

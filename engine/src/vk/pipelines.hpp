@@ -43,6 +43,7 @@ struct GraphicsPipelineDesc {
   bool depthTest = false;
   bool depthWrite = false;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the attachments'
+  bool alphaToCoverage = false;                           // the first output's alpha becomes sample coverage
   bool dynamicCullMode = false;                           // vkCmdSetCullMode (core in 1.3) picks it per draw
   uint32_t viewMask = 0;                                  // multiview: must match the rendering's
   // The fragment shader's specialization constants: constant_id i takes value i.
