@@ -44,6 +44,7 @@ layout(set = 0, binding = 10) uniform sampler2D occlusionTexture;
 layout(set = 0, binding = 11) uniform sampler2D emissiveTexture;
 layout(set = 0, binding = 12) uniform sampler2D normalTexture;
 layout(set = 0, binding = 13) uniform sampler2D heightTexture;
+layout(set = 0, binding = 14) uniform sampler2D specularTexture;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -51,6 +52,11 @@ layout(location = 2) in vec2 texCoord;
 layout(location = 3) in vec4 worldTangent;
 layout(location = 4) flat in vec2 displacedSlope;  // displacement: scale / world length of a uv unit along T, B
 layout(location = 0) out vec4 color;
+
+// Where the material's textures are read: texCoord, or where parallax mapping's view ray
+// meets the height field.
+vec2 shadingUv;
+
 
 // The probe's direction for a lookup from `position`: the direction itself, or with a
 // box, where the ray hits the box as seen from the probe (parallax correction).
@@ -137,7 +143,16 @@ vec3 reflectedShare(vec3 f0, vec2 ab) {
   return single * (1.0 + f0 * (1.0 / max(ab.x + ab.y, 1e-4) - 1.0));
 }
 
-vec3 punctualPbr(vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness) {
+// The specular map's greyscale multiplier (KHR_materials_specular: factor x texture alpha).
+float specularWeight(Material m) {
+  float weight = m.alpha.y;
+  if (hasTexture(m, kHasSpecular))
+    weight *= texture(specularTexture, transformedUv(shadingUv, m.specularTransform, m.alpha.z)).a;
+  return weight;
+}
+
+// `dielectricWeight` scales the Fresnel term of the dielectric part (the specular map).
+vec3 punctualPbr(vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness, float metallic, float dielectricWeight) {
   const float alpha = max(roughness * roughness, 1e-3);
   const float nov = max(dot(n, v), 1e-4);
   vec3 sum = vec3(0.0);
@@ -148,7 +163,7 @@ vec3 punctualPbr(vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness) {
     if (nol <= 0.0) continue;
     const vec3 h = normalize(l + v);
     const float voh = max(dot(v, h), 0.0);
-    const vec3 f = f0 + (1.0 - f0) * pow(1.0 - voh, 5.0);
+    const vec3 f = (f0 + (1.0 - f0) * pow(1.0 - voh, 5.0)) * mix(dielectricWeight, 1.0, metallic);
     const vec3 specular = ggxDistribution(max(dot(n, h), 0.0), alpha) *
                           smithGgxCorrelatedVisibility(nov, nol, alpha) * f;
     sum += (diffuseColor * (1.0 - f) / kPi + specular) * incoming * nol;
@@ -158,13 +173,14 @@ vec3 punctualPbr(vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness) {
 
 vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
   const vec4 k = m.classic0;  // ambient, diffuse, specular, shininess
+  const float specular = specularWeight(m);
   vec3 result = k.x * base * irradiance(n) / kPi;
   for (uint i = 0u; i < frame.options.z; ++i) {
     vec3 l;
     const vec3 incoming = lightIncoming(lights[i], worldPosition, l);
     const float nol = max(dot(n, l), 0.0);
     const float rov = max(dot(reflect(-l, n), v), 0.0);
-    result += (k.y * base * nol + k.z * (nol > 0.0 ? pow(rov, k.w) : 0.0)) * incoming;
+    result += (k.y * base * nol + k.z * specular * (nol > 0.0 ? pow(rov, k.w) : 0.0)) * incoming;
   }
   const vec3 mirror = prefiltered(reflect(-v, n), worldPosition, 0.0);
   float reflection = m.classic1.x, transmission = m.classic1.y;
@@ -182,9 +198,6 @@ vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
   return result + reflection * mirror + transmission * refracted;
 }
 
-// Where the material's textures are read: texCoord, or where parallax mapping's view ray
-// meets the height field.
-vec2 shadingUv;
 // The world length of one uv unit along T and B (parallax: depth in world units to uv).
 vec2 uvWorldLength;
 
@@ -342,18 +355,20 @@ void main() {
   const vec3 diffuseLight = base * irradiance(n) / kPi;
 
   const vec3 metal = reflectedShare(base, ab) * specularLight;
+  const float dielectricWeight = specularWeight(m);  // the specular map
   vec3 dielectric;
   if (kVariant == kTransmissive && m.transmission.x > 0.0) {
     // Exact Fresnel for the smooth interface; what it does not reflect is refracted
     // (transmission) or diffused (the rest).
-    const float fresnel = fresnelDielectric(nov, entering ? 1.0 / ior : ior);
+    const float fresnel = fresnelDielectric(nov, entering ? 1.0 / ior : ior) * dielectricWeight;
     const vec3 through = base * transmitted(m, v, n, entering, roughness);
     dielectric = fresnel * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, m.transmission.x);
   } else {
-    const float share = reflectedShare(vec3(dielectricF0), ab).x;
+    const float share = reflectedShare(vec3(dielectricF0), ab).x * dielectricWeight;
     dielectric = share * specularLight + (1.0 - share) * diffuseLight;  // what the lobe does not reflect diffuses
   }
   vec3 lit = mix(dielectric, metal, metallic) * occlusion;
-  lit += punctualPbr(n, v, base * (1.0 - metallic), mix(vec3(dielectricF0), base, metallic), roughness);
+  lit += punctualPbr(n, v, base * (1.0 - metallic), mix(vec3(dielectricF0), base, metallic), roughness, metallic,
+                     dielectricWeight);
   color = vec4(lit + emissive, coverage);
 }

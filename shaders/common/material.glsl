@@ -20,12 +20,13 @@ struct Material {
   vec4 heightTransform;
   vec4 detail;             // normal scale, bump scale, normal rotation, height rotation
   vec4 displacement;       // scale, bias, target edge pixels, mode (0 none, 1 tessellation, 2 vertex)
-  vec4 alpha;              // alpha cutoff (alphaMode MASK)
+  vec4 alpha;              // alpha cutoff (alphaMode MASK), specular factor, specular map rotation
+  vec4 specularTransform;
 };
 
 // Bits of classic1.w: a material samples only the textures it has.
 const uint kHasBaseColor = 1u, kHasMetallicRoughness = 2u, kHasOcclusion = 4u, kHasEmissive = 8u;
-const uint kHasNormal = 16u, kHasHeight = 32u;
+const uint kHasNormal = 16u, kHasHeight = 32u, kHasSpecular = 64u;
 
 bool hasTexture(Material m, uint bit) { return (uint(m.classic1.w) & bit) != 0u; }
 

@@ -236,5 +236,48 @@ TEST_F(SurfaceDetailTest, AlphaMaskCoverageIsExactForAKnownMask) {
   }
 }
 
+TEST_F(SurfaceDetailTest, SpecularMapScalesTheSpecularTerm) {
+  // Light and view both along the panel's normal: the Phong term is kS x map x intensity;
+  // a metal/rough dielectric with no specular keeps exactly its Lambert term.
+  auto panelWith = [&](const scene::Material& material) {
+    scene::Scene scene;
+    scene.images.push_back(ImageRgba32f::filled(1, 1, 1, 1, 1, 0.25f));
+    scene.textures.push_back(scene::Texture{0});
+    scene.materials.push_back(material);
+    scene::MeshBuilder builder(scene);
+    builder.quad({-2, -2, 0}, {4, 0, 0}, {0, 4, 0}, 0);
+    builder.finish("panel");
+    scene::Light sun;
+    sun.type = scene::LightType::Directional;
+    sun.direction = {0.0f, 0.0f, -1.0f};
+    sun.intensity = 2.0f;
+    scene.lights.push_back(sun);
+    return scene;
+  };
+  static const CubeRgba32f black =
+      test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  const math::ViewCamera camera = math::lookAtCamera({0, 0, 3}, glm::vec3(0.0f), 0.5f, 1.0f, 0.1f, 20.0f);
+  scene::Material phong;
+  phong.model = scene::ShadingModel::Classic;
+  phong.classic = {.ambient = 0.0f, .diffuse = 0.0f, .specular = 1.0f, .shininess = 32.0f};
+  phong.specularFactor = 0.8f;
+  phong.specularTexture.texture = 0;  // alpha 0.25
+  auto frame = renderLinear(panelWith(phong), black, camera, 17, 17);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  EXPECT_NEAR(frame->image.at(8, 8)[0], 0.8f * 0.25f * 2.0f, 2e-3f) << "kS x factor x map alpha x intensity";
+
+  scene::Material dielectric;
+  dielectric.metallic = 0.0f;
+  dielectric.roughness = 0.5f;
+  dielectric.specularFactor = 0.0f;
+  frame = renderLinear(panelWith(dielectric), black, camera, 17, 17);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  EXPECT_NEAR(frame->image.at(8, 8)[0], 2.0f / 3.14159265f, 2e-3f) << "base / pi x E x N.L, no specular lobe";
+  dielectric.specularFactor = 1.0f;
+  frame = renderLinear(panelWith(dielectric), black, camera, 17, 17);
+  ASSERT_TRUE(frame.ok()) << frame.error().message;
+  EXPECT_GT(frame->image.at(8, 8)[0], 2.0f / 3.14159265f + 0.01f) << "with the lobe, the highlight adds";
+}
+
 }  // namespace
 }  // namespace prism

@@ -301,6 +301,16 @@ TEST_F(Gltf, ReadsAlphaModeMaskAndRefusesUnknownModes) {
               {"material 0 'glowing'", "alphaMode 'FOGGY'"});
 }
 
+TEST_F(Gltf, ReadsKhrMaterialsSpecularFactor) {
+  const std::string from = R"("extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}})";
+  auto scene =
+      loadGltf(variant(from, R"("extensions": {"KHR_materials_specular": {"specularFactor": 0.3}})"));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_FLOAT_EQ(scene->materials[0].specularFactor, 0.3f);
+  expectError(variant(from, R"("extensions": {"KHR_materials_specular": {"specularFactor": 2}})"),
+              {"KHR_materials_specular", "specularFactor"});
+}
+
 TEST_F(Gltf, BadJsonIsAnError) {
   std::string json = kQuadJson;
   expectError(write(json.substr(0, json.size() / 2)), {});

@@ -109,7 +109,8 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
       {11, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},  // emissive
       {12, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},  // normal map
       {13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_ALL_GRAPHICS,
-       nullptr}};  // height map
+       nullptr},                                                               // height map
+      {14, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};  // specular map
   PRISM_TRY_ASSIGN(pass.setLayout_,
                    vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
@@ -230,6 +231,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
               .sampledImage(11, textures.emissive, textures.emissiveSampler)
               .sampledImage(12, textures.normal, textures.normalSampler)
               .sampledImage(13, textures.height, textures.heightSampler)
+              .sampledImage(14, textures.specular, textures.specularSampler)
               .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
           const ForwardPush push{i};
           vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kGraphicsStages, 0, sizeof(push), &push);

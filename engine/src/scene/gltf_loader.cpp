@@ -371,6 +371,10 @@ Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, 
       }
     }
   }
+  if (const tinygltf::Value* specular = findExtension(extensions, "KHR_materials_specular")) {
+    PRISM_TRY_ASSIGN(material.specularFactor, extensionNumber(*specular, "specularFactor", 1.0f, 0.0f, 1.0f,
+                                                              where + " KHR_materials_specular"));
+  }
   if (const tinygltf::Value* detail = findExtension(extensions, "PRISM_materials_displacement")) {
     PRISM_TRY(readDisplacement(*detail, where + " PRISM_materials_displacement", material));
   }

@@ -34,7 +34,8 @@ glm::vec4 offsetScale(const TextureRef& ref) { return {ref.offset, ref.scale}; }
 uint32_t textureBits(const Material& m) {
   return (m.baseColorTexture.texture >= 0 ? 1u : 0u) | (m.metallicRoughnessTexture.texture >= 0 ? 2u : 0u) |
          (m.occlusionTexture.texture >= 0 ? 4u : 0u) | (m.emissiveTexture.texture >= 0 ? 8u : 0u) |
-         (m.normalTexture.texture >= 0 ? 16u : 0u) | (m.heightTexture.texture >= 0 ? 32u : 0u);
+         (m.normalTexture.texture >= 0 ? 16u : 0u) | (m.heightTexture.texture >= 0 ? 32u : 0u) |
+         (m.specularTexture.texture >= 0 ? 64u : 0u);
 }
 
 GpuMaterial gpuMaterial(const Material& m) {
@@ -56,7 +57,8 @@ GpuMaterial gpuMaterial(const Material& m) {
           offsetScale(m.heightTexture),
           glm::vec4(m.normalScale, m.bumpScale, m.normalTexture.rotation, m.heightTexture.rotation),
           glm::vec4(m.displacementScale, m.displacementBias, m.displacementEdgePixels, float(m.displacement)),
-          glm::vec4(m.alphaCutoff, 0.0f, 0.0f, 0.0f)};
+          glm::vec4(m.alphaCutoff, m.specularFactor, m.specularTexture.rotation, 0.0f),
+          offsetScale(m.specularTexture)};
 }
 
 // KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
@@ -161,6 +163,7 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     bind(m.occlusionTexture, bound.occlusion, bound.occlusionSampler);
     bind(m.normalTexture, bound.normal, bound.normalSampler);
     bind(m.heightTexture, bound.height, bound.heightSampler);
+    bind(m.specularTexture, bound.specular, bound.specularSampler);
     gpu.materialTextures_.push_back(bound);
     gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement,
                                  m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0,

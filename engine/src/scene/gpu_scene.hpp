@@ -31,9 +31,10 @@ struct GpuMaterial {
   glm::vec4 heightTransform;
   glm::vec4 detail;        // normal scale, bump scale, normal rotation, height rotation
   glm::vec4 displacement;  // scale, bias, target edge pixels, mode (Displacement)
-  glm::vec4 alpha;         // cutoff, 0, 0, 0
+  glm::vec4 alpha;         // cutoff, specular factor, 0, 0
+  glm::vec4 specularTransform;
 };
-static_assert(sizeof(GpuMaterial) == 272);
+static_assert(sizeof(GpuMaterial) == 288);
 
 struct Draw {
   glm::mat4 world;
@@ -70,6 +71,8 @@ struct MaterialTextures {
   VkSampler normalSampler;
   VkImageView height;
   VkSampler heightSampler;
+  VkImageView specular;
+  VkSampler specularSampler;
 };
 
 // What draw recording needs to know of a material on the CPU (pipeline and cull mode).

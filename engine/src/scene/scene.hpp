@@ -81,6 +81,10 @@ struct Material {
   bool doubleSided = false;
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;
+  // Specular map (KHR_materials_specular's specularFactor x specularTexture alpha): a
+  // greyscale multiplier on the specular term (the dielectric lobe; the classic kS).
+  float specularFactor = 1.0f;
+  TextureRef specularTexture;
   // KHR_materials_ior, _transmission, _volume and _dispersion.
   float ior = 1.5f;
   float transmission = 0.0f;
