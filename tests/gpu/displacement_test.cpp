@@ -28,8 +28,7 @@ class DisplacementTest : public test::ForwardRenderTest {
   }
 
   Result<render::Frame> render(const scene::Scene& scene, const math::ViewCamera& camera) {
-    static const CubeRgba32f black =
-        test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+    static const CubeRgba32f black = test::uniformCube(8, glm::vec3(0.0f));
     return renderLinear(scene, black, camera, kSize, kSize);
   }
 

@@ -98,7 +98,7 @@ TEST_F(ForwardTest, PipelinesAreMadeOnFirstUseAndNeverAgain) {
   scene::MeshBuilder builder(scene);
   for (uint32_t i = 0; i < 3; ++i) builder.sphere({float(i) - 1.0f, 0, 0}, 0.4f, 8, 16, i);
   builder.finish("spheres");
-  const CubeRgba32f white = test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(1.0f); });
+  const CubeRgba32f white = test::uniformCube(8, glm::vec3(1.0f));
   const math::ViewCamera camera = math::lookAtCamera({0, 0, 4}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
   const size_t before = renderer().forwardPass().pipelineCount();
   ASSERT_TRUE(renderLinear(scene, white, camera, 16, 16).ok());
@@ -262,7 +262,7 @@ TEST_F(ForwardTest, EmissiveAddsAndOcclusionScalesTheProbeLight) {
   scene::MeshBuilder builder(scene);
   builder.quad({-2, -2, 0}, {4, 0, 0}, {0, 4, 0}, 0);  // facing +Z, the camera
   builder.finish("panel");
-  const CubeRgba32f white = test::cubeFromDirections(16, [](const glm::vec3&) { return glm::vec3(1.0f); });
+  const CubeRgba32f white = test::uniformCube(16, glm::vec3(1.0f));
   const math::ViewCamera camera = math::lookAtCamera({0, 0, 3}, glm::vec3(0.0f), 0.5f, 1.0f, 0.1f, 20.0f);
   auto frame = renderLinear(scene, white, camera, 17, 17);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
@@ -281,7 +281,7 @@ TEST_F(ForwardTest, PointAndSpotLightsFallOffAsTheInverseSquareAndTheCone) {
   scene::MeshBuilder builder(scene);
   builder.quad({-4, 0, 4}, {8, 0, 0}, {0, 0, -8}, 0);
   builder.finish("floor");
-  const CubeRgba32f black = test::cubeFromDirections(16, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  const CubeRgba32f black = test::uniformCube(16, glm::vec3(0.0f));
   const math::ViewCamera camera = math::lookAtCamera({0, 5, 0.01f}, glm::vec3(0.0f), 1.2f, 1.0f, 0.1f, 20.0f);
   constexpr uint32_t kSize = 33;
   auto floorPoint = [&](uint32_t x, uint32_t y) {  // where pixel (x, y) sees the floor
@@ -372,7 +372,7 @@ TEST_F(ForwardTest, WhiteFurnaceSpheresMatchTheEnvironment) {
     }
   }
   builder.finish("spheres");
-  const CubeRgba32f white = test::cubeFromDirections(32, [](const glm::vec3&) { return glm::vec3(1.0f); });
+  const CubeRgba32f white = test::uniformCube(32, glm::vec3(1.0f));
   const math::ViewCamera camera = math::lookAtCamera({0, 0, 8}, glm::vec3(0.0f), 0.6f, 1.6f, 0.1f, 20.0f);
   for (const bool multiScatter : {true, false}) {
     passes::ForwardSettings settings;
@@ -444,7 +444,7 @@ TEST_F(ForwardTest, DirectionalLightGivesLambertOnTheClassicDiffuseTerm) {
   sun.direction = glm::normalize(glm::vec3(1.0f, -2.0f, 0.5f));
   sun.intensity = 3.0f;
   scene.lights.push_back(sun);
-  const CubeRgba32f black = test::cubeFromDirections(16, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  const CubeRgba32f black = test::uniformCube(16, glm::vec3(0.0f));
   const math::ViewCamera camera = math::lookAtCamera({0, 3, 0.01f}, glm::vec3(0.0f), 0.5f, 1.0f, 0.1f, 20.0f);
   auto frame = renderLinear(scene, black, camera, 17, 17);
   ASSERT_TRUE(frame.ok()) << frame.error().message;

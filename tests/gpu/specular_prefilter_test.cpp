@@ -83,8 +83,7 @@ TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral)
 TEST_F(SpecularPrefilterTest, BadSettingsFailTheCompileNamingThePass) {
   passes::SpecularSettings settings;
   settings.tileRadius = 0.0f;
-  auto run = test::runSpecularChain(
-      context(), test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(1.0f); }), 4, settings);
+  auto run = test::runSpecularChain(context(), test::uniformCube(8, glm::vec3(1.0f)), 4, settings);
   ASSERT_FALSE(run.ok());
   EXPECT_NE(run.error().message.find("pass 'specular.level0'"), std::string::npos) << run.error().message;
   EXPECT_NE(run.error().message.find("tileRadius must be finite and above 0"), std::string::npos)

@@ -42,12 +42,8 @@ class SurfaceDetailTest : public test::ForwardRenderTest {
 
   Result<render::Frame> render(const scene::Scene& lit) {
     scene::Scene scene = lit;
-    scene::Light sun;
-    sun.type = scene::LightType::Directional;
-    sun.direction = -kToLight;
-    scene.lights.push_back(sun);
-    static const CubeRgba32f black =
-        test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+    scene.lights.push_back(test::directionalLight(-kToLight));
+    static const CubeRgba32f black = test::uniformCube(8, glm::vec3(0.0f));
     const math::ViewCamera camera = math::lookAtCamera({0, 0, 4}, glm::vec3(0.0f), 0.9f, 1.0f, 0.1f, 20.0f);
     return renderLinear(scene, black, camera, kSize, kSize);
   }
@@ -140,14 +136,10 @@ TEST_F(SurfaceDetailTest, ParallaxOcclusionAndReliefMatchTheTessellatedHeightFie
     scene::MeshBuilder builder(result);
     builder.quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0);
     builder.finish("panel");
-    scene::Light sun;
-    sun.type = scene::LightType::Directional;
-    sun.direction = -kToLight;
-    result.lights.push_back(sun);
+    result.lights.push_back(test::directionalLight(-kToLight));
     return result;
   };
-  static const CubeRgba32f black =
-      test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  static const CubeRgba32f black = test::uniformCube(8, glm::vec3(0.0f));
   const glm::vec3 eye = 2.6f * glm::vec3(0.0f, std::sin(0.6f), std::cos(0.6f));  // 34 degrees off the normal
   const math::ViewCamera camera = math::lookAtCamera(eye, glm::vec3(0.0f), 0.9f, 1.0f, 0.1f, 20.0f);
   auto draw = [&](scene::Parallax p, scene::Displacement d) {
@@ -210,8 +202,7 @@ TEST_F(SurfaceDetailTest, AlphaMaskCoverageIsExactForAKnownMask) {
   scene::MeshBuilder builder(scene);
   builder.quad({-half, -half, 0}, {2 * half, 0, 0}, {0, 2 * half, 0}, 0);
   builder.finish("mask");
-  static const CubeRgba32f black =
-      test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  static const CubeRgba32f black = test::uniformCube(8, glm::vec3(0.0f));
   const math::ViewCamera camera =
       math::lookAtCamera({0, 0, kDistance}, glm::vec3(0.0f), kFov, 1.0f, 0.1f, 20.0f);
   for (const uint32_t samples : {1u, passes::ForwardPass::kMsaaSamples}) {
@@ -247,15 +238,10 @@ TEST_F(SurfaceDetailTest, SpecularMapScalesTheSpecularTerm) {
     scene::MeshBuilder builder(scene);
     builder.quad({-2, -2, 0}, {4, 0, 0}, {0, 4, 0}, 0);
     builder.finish("panel");
-    scene::Light sun;
-    sun.type = scene::LightType::Directional;
-    sun.direction = {0.0f, 0.0f, -1.0f};
-    sun.intensity = 2.0f;
-    scene.lights.push_back(sun);
+    scene.lights.push_back(test::directionalLight(glm::vec3(0.0f, 0.0f, -1.0f), 2.0f));
     return scene;
   };
-  static const CubeRgba32f black =
-      test::cubeFromDirections(8, [](const glm::vec3&) { return glm::vec3(0.0f); });
+  static const CubeRgba32f black = test::uniformCube(8, glm::vec3(0.0f));
   const math::ViewCamera camera = math::lookAtCamera({0, 0, 3}, glm::vec3(0.0f), 0.5f, 1.0f, 0.1f, 20.0f);
   scene::Material phong;
   phong.model = scene::ShadingModel::Classic;

@@ -47,6 +47,14 @@ Result<render::Frame> ForwardRenderTest::renderLinear(const scene::Scene& scene,
   return frameRenderer.render(context(), gpu, source, frame);
 }
 
+scene::Light directionalLight(const glm::vec3& direction, float intensity) {
+  scene::Light light;
+  light.type = scene::LightType::Directional;
+  light.direction = glm::normalize(direction);
+  light.intensity = intensity;
+  return light;
+}
+
 glm::vec3 pixelRay(const math::ViewCamera& camera, uint32_t x, uint32_t y, uint32_t width, uint32_t height) {
   const glm::vec2 ndc((float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
                       (float(y) + 0.5f) / float(height) * 2.0f - 1.0f);

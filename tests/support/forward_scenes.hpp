@@ -33,6 +33,9 @@ class ForwardRenderTest : public GpuTest {
   static std::unique_ptr<render::OfflineRenderer> renderer_;
 };
 
+// A directional light shining along `direction` (normalized here).
+scene::Light directionalLight(const glm::vec3& direction, float intensity = 1.0f);
+
 // The world-space direction of the ray through the centre of pixel (x, y).
 glm::vec3 pixelRay(const math::ViewCamera& camera, uint32_t x, uint32_t y, uint32_t width, uint32_t height);
 

@@ -30,4 +30,9 @@ CubeRgba32f cubeFromDirections(uint32_t size, Radiance radiance, Precision preci
   return cube;
 }
 
+// A cube of one radiance everywhere (a black or a white furnace environment).
+inline CubeRgba32f uniformCube(uint32_t size, const glm::vec3& radiance) {
+  return cubeFromDirections(size, [&](const glm::vec3&) { return radiance; });
+}
+
 }  // namespace prism::test
