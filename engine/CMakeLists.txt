@@ -31,6 +31,7 @@ add_library(prism
   src/math/cube_map.cpp
   src/math/ggx.cpp
   src/math/optics.cpp
+  src/math/procedural.cpp
   src/math/sh9.cpp
   src/math/environment_mapping.cpp
   src/math/tonemap.cpp

@@ -15,10 +15,14 @@ layout(location = 0) in vec3 inPosition[];
 layout(location = 1) in vec3 inNormal[];
 layout(location = 2) in vec2 inUv[];
 layout(location = 3) in vec4 inTangent[];
+layout(location = 5) in vec3 inObjectPosition[];
+layout(location = 6) in vec2 inUv1[];
 layout(location = 0) out vec3 outPosition[];
 layout(location = 1) out vec3 outNormal[];
 layout(location = 2) out vec2 outUv[];
 layout(location = 3) out vec4 outTangent[];
+layout(location = 5) out vec3 outObjectPosition[];
+layout(location = 6) out vec2 outUv1[];
 
 vec2 toPixels(vec3 p) {
   const vec4 clip = frame.viewProjection * vec4(p, 1.0);
@@ -34,6 +38,8 @@ void main() {
   outNormal[gl_InvocationID] = inNormal[gl_InvocationID];
   outUv[gl_InvocationID] = inUv[gl_InvocationID];
   outTangent[gl_InvocationID] = inTangent[gl_InvocationID];
+  outObjectPosition[gl_InvocationID] = inObjectPosition[gl_InvocationID];
+  outUv1[gl_InvocationID] = inUv1[gl_InvocationID];
   if (gl_InvocationID == 0) {
     // Outer level i is the edge opposite vertex i.
     gl_TessLevelOuter[0] = edgeFactor(inPosition[1], inPosition[2]);

@@ -23,9 +23,12 @@ layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
 layout(location = 3) in vec4 tangent;
+layout(location = 4) in vec2 uv1;
 layout(location = 0) out vec3 worldPosition;
 layout(location = 1) out vec3 worldNormal;
 layout(location = 2) out vec2 texCoord;
+layout(location = 5) out vec3 objectPosition;  // procedural and volume textures
+layout(location = 6) out vec2 texCoord1;       // light maps
 layout(location = 3) out vec4 worldTangent;
 layout(location = 4) flat out vec2 displacedSlope;  // unused: the fragment shader takes the facets' normals
 
@@ -35,6 +38,8 @@ void main() {
   displacedSlope = vec2(0.0);
   worldNormal = mat3(transform.normal) * normal;
   texCoord = uv;
+  texCoord1 = uv1;
+  objectPosition = position;
   worldTangent = vec4(mat3(transform.world) * tangent.xyz, tangent.w * transform.normal[3][3]);
   worldPosition = displaced(material, heightTexture, basePosition, worldNormal, uv);
   gl_Position = frame.viewProjection * vec4(worldPosition, 1.0);

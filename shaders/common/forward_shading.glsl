@@ -10,6 +10,7 @@
 #include "forward_frame.glsl"
 #include "ggx.glsl"
 #include "lights.glsl"
+#define PRISM_SURFACE_PATTERNS
 #include "material.glsl"
 #include "optics.glsl"
 
@@ -21,7 +22,8 @@ layout(constant_id = 0) const uint kVariant = 0;
 layout(constant_id = 1) const uint kNormalDetail = 0;
 const uint kParallaxOffset = 3u, kParallaxOcclusion = 4u, kRelief = 5u;  // forward_parallax.frag only
 // alphaMode: 0 opaque (alpha written as 1), 1 MASK cut out below the cutoff, 2 MASK as alpha
-// to coverage (under MSAA: the pipeline turns the alpha written into sample coverage).
+// to coverage (under MSAA: the pipeline turns the alpha written into sample coverage),
+// 3 BLEND (alpha written for the pipeline's over blend).
 layout(constant_id = 2) const uint kAlphaMask = 0;
 const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
 const float kPi = 3.14159265358979;
@@ -45,17 +47,31 @@ layout(set = 0, binding = 11) uniform sampler2D emissiveTexture;
 layout(set = 0, binding = 12) uniform sampler2D normalTexture;
 layout(set = 0, binding = 13) uniform sampler2D heightTexture;
 layout(set = 0, binding = 14) uniform sampler2D specularTexture;
+layout(set = 0, binding = 15) uniform sampler2D lightMapTexture;
+layout(set = 0, binding = 16) uniform sampler3D volumeTexture;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
 layout(location = 2) in vec2 texCoord;
 layout(location = 3) in vec4 worldTangent;
 layout(location = 4) flat in vec2 displacedSlope;  // displacement: scale / world length of a uv unit along T, B
+layout(location = 5) in vec3 objectPosition;
+layout(location = 6) in vec2 texCoord1;
 layout(location = 0) out vec4 color;
 
 // Where the material's textures are read: texCoord, or where parallax mapping's view ray
 // meets the height field.
 vec2 shadingUv;
+
+// The light map's multiplier on diffuse lighting (1 without one).
+vec3 lightMapFactor(Material m) {
+  if (!hasTexture(m, kHasLightMap)) return vec3(1.0);
+  return m.lightMap.rgb * texture(lightMapTexture, transformedUv(texCoord1, m.lightMapTransform, m.lightMap.w)).rgb;
+}
+
+// Parallax self-shadowing: how much of a punctual light toward `l` reaches the hit point
+// (1 without parallax or with self-shadowing off).
+float heightFieldShadow(Material m, vec3 l);
 
 
 // The probe's direction for a lookup from `position`: the direction itself, or with a
@@ -152,13 +168,14 @@ float specularWeight(Material m) {
 }
 
 // `dielectricWeight` scales the Fresnel term of the dielectric part (the specular map).
-vec3 punctualPbr(vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness, float metallic, float dielectricWeight) {
+vec3 punctualPbr(Material m, vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness, float metallic,
+                 float dielectricWeight) {
   const float alpha = max(roughness * roughness, 1e-3);
   const float nov = max(dot(n, v), 1e-4);
   vec3 sum = vec3(0.0);
   for (uint i = 0u; i < frame.options.z; ++i) {
     vec3 l;
-    const vec3 incoming = lightIncoming(lights[i], worldPosition, l);
+    const vec3 incoming = lightIncoming(lights[i], worldPosition, l) * heightFieldShadow(m, l);
     const float nol = dot(n, l);
     if (nol <= 0.0) continue;
     const vec3 h = normalize(l + v);
@@ -174,13 +191,14 @@ vec3 punctualPbr(vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness, fl
 vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
   const vec4 k = m.classic0;  // ambient, diffuse, specular, shininess
   const float specular = specularWeight(m);
-  vec3 result = k.x * base * irradiance(n) / kPi;
+  const vec3 diffuseColor = base * lightMapFactor(m);
+  vec3 result = k.x * diffuseColor * irradiance(n) / kPi;
   for (uint i = 0u; i < frame.options.z; ++i) {
     vec3 l;
-    const vec3 incoming = lightIncoming(lights[i], worldPosition, l);
+    const vec3 incoming = lightIncoming(lights[i], worldPosition, l) * heightFieldShadow(m, l);
     const float nol = max(dot(n, l), 0.0);
     const float rov = max(dot(reflect(-l, n), v), 0.0);
-    result += (k.y * base * nol + k.z * specular * (nol > 0.0 ? pow(rov, k.w) : 0.0)) * incoming;
+    result += (k.y * diffuseColor * nol + k.z * specular * (nol > 0.0 ? pow(rov, k.w) : 0.0)) * incoming;
   }
   const vec3 mirror = prefiltered(reflect(-v, n), worldPosition, 0.0);
   float reflection = m.classic1.x, transmission = m.classic1.y;
@@ -241,6 +259,29 @@ float parallaxDepth(Material m, vec3 v, vec3 t, vec3 b, vec3 n) {
   // Occlusion mapping: where the straight line between the last two samples crosses.
   return previous + (d - previous) * previousGap / min(previousGap - gap, -1e-12);
 }
+
+// The hit point (shadingUv at parallaxHitDepth) and the tangent frame it was found in.
+float parallaxHitDepth = 0.0;
+vec3 parallaxT, parallaxB, parallaxN;
+
+// March from the hit toward the light, rising to the polygon: blocked where the field
+// stands above the ray (past a small bias against self-intersection).
+float heightFieldShadow(Material m, vec3 l) {
+  if (m.volumeOffset.w < 0.5 || kNormalDetail == kParallaxOffset) return 1.0;
+  const float ln = dot(l, parallaxN);
+  if (ln <= 0.0) return 0.0;
+  const float depth = m.displacement.x;
+  const vec2 offset = vec2(dot(l, parallaxT), dot(l, parallaxB)) / uvWorldLength / ln;  // uv per unit of rise
+  const int kSteps = 24;
+  for (int i = 1; i < kSteps; ++i) {
+    const float rise = parallaxHitDepth * float(i) / float(kSteps);
+    const float fieldDepth = (1.0 - heightAt(m, shadingUv + offset * rise)) * depth;
+    if (fieldDepth < parallaxHitDepth - rise - depth / 64.0) return 0.0;
+  }
+  return 1.0;
+}
+#else
+float heightFieldShadow(Material m, vec3 l) { return 1.0; }
 #endif
 
 // The shading normal: the interpolated one (for vertex displacement the facets'), tilted by the normal map (tangent space,
@@ -299,6 +340,10 @@ void main() {
     const vec3 b = worldTangent.w * cross(g, t);
     const float vn = max(dot(v0, g), 0.05);
     const float d = parallaxDepth(m, v0, t, b, g);
+    parallaxHitDepth = d;
+    parallaxT = t;
+    parallaxB = b;
+    parallaxN = g;
     shadingUv = texCoord - vec2(dot(v0, t), dot(v0, b)) / uvWorldLength / (kNormalDetail == kParallaxOffset ? 1.0 : vn) * d;
     const vec3 hit = worldPosition - v0 * (d / vn);
     const vec4 clip = frame.viewProjection * vec4(hit, 1.0);
@@ -316,11 +361,13 @@ void main() {
     base *= texel.rgb;
     alpha *= texel.a;
   }
+  base = patternedBase(m, base, objectPosition, volumeTexture);
   float coverage = 1.0;  // what the colour's alpha carries
   if (kAlphaMask == 1u && alpha < m.alpha.x) discard;
   if (kAlphaMask == 2u) {  // a sharp but antialiased edge at the cutoff: coverage 0..1 over about a pixel
     coverage = clamp((alpha - m.alpha.x) / max(fwidth(alpha), 1e-4) + 0.5, 0.0, 1.0);
   }
+  if (kAlphaMask == 3u) coverage = alpha;
   if (m.params.z > 0.5) {
     const ivec2 cell = ivec2(floor(worldPosition.xz * 2.0));
     base *= ((cell.x + cell.y) & 1) == 0 ? 1.0 : 0.3;
@@ -352,7 +399,8 @@ void main() {
   const float dielectricF0 = ((ior - 1.0) / (ior + 1.0)) * ((ior - 1.0) / (ior + 1.0));
   const vec3 r = reflect(-v, n);
   const vec3 specularLight = prefiltered(r, worldPosition, roughness);
-  const vec3 diffuseLight = base * irradiance(n) / kPi;
+  const vec3 lightMap = lightMapFactor(m);
+  const vec3 diffuseLight = base * lightMap * irradiance(n) / kPi;
 
   const vec3 metal = reflectedShare(base, ab) * specularLight;
   const float dielectricWeight = specularWeight(m);  // the specular map
@@ -368,7 +416,7 @@ void main() {
     dielectric = share * specularLight + (1.0 - share) * diffuseLight;  // what the lobe does not reflect diffuses
   }
   vec3 lit = mix(dielectric, metal, metallic) * occlusion;
-  lit += punctualPbr(n, v, base * (1.0 - metallic), mix(vec3(dielectricF0), base, metallic), roughness, metallic,
+  lit += punctualPbr(m, n, v, base * lightMap * (1.0 - metallic), mix(vec3(dielectricF0), base, metallic), roughness, metallic,
                      dielectricWeight);
   color = vec4(lit + emissive, coverage);
 }

@@ -22,11 +22,17 @@ struct Material {
   vec4 displacement;       // scale, bias, target edge pixels, mode (0 none, 1 tessellation, 2 vertex)
   vec4 alpha;              // alpha cutoff (alphaMode MASK), specular factor, specular map rotation
   vec4 specularTransform;
+  vec4 proceduralA;        // procedural colour A, w scale
+  vec4 proceduralB;        // procedural colour B, w octaves
+  vec4 volumeScale;        // volume texture: object position x scale + offset; w procedural pattern (scene::Pattern)
+  vec4 volumeOffset;       // w: parallax self-shadowing (0/1)
+  vec4 lightMapTransform;
+  vec4 lightMap;           // factor rgb, w light map rotation
 };
 
 // Bits of classic1.w: a material samples only the textures it has.
 const uint kHasBaseColor = 1u, kHasMetallicRoughness = 2u, kHasOcclusion = 4u, kHasEmissive = 8u;
-const uint kHasNormal = 16u, kHasHeight = 32u, kHasSpecular = 64u;
+const uint kHasNormal = 16u, kHasHeight = 32u, kHasSpecular = 64u, kHasLightMap = 128u, kHasVolume = 256u;
 
 bool hasTexture(Material m, uint bit) { return (uint(m.classic1.w) & bit) != 0u; }
 
@@ -34,5 +40,21 @@ vec2 transformedUv(vec2 uv, vec4 offsetScale, float rotation) {
   const float c = cos(rotation), s = sin(rotation);
   return mat2(c, -s, s, c) * (uv * offsetScale.zw) + offsetScale.xy;
 }
+
+#ifdef PRISM_SURFACE_PATTERNS
+#include "procedural.glsl"
+
+// The base colour times the material's procedural pattern and volume texture, both at
+// the object-space position.
+vec3 patternedBase(Material m, vec3 base, vec3 objectPosition, sampler3D volume) {
+  const uint pattern = uint(m.volumeScale.w);
+  if (pattern != 0u) {
+    const float t = patternValue(pattern, objectPosition * m.proceduralA.w, uint(m.proceduralB.w));
+    base *= mix(m.proceduralA.rgb, m.proceduralB.rgb, t);
+  }
+  if (hasTexture(m, kHasVolume)) base *= texture(volume, objectPosition * m.volumeScale.xyz + m.volumeOffset.xyz).rgb;
+  return base;
+}
+#endif
 
 #endif

@@ -1,5 +1,6 @@
 #include "passes/forward.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "passes/irradiance_sh.hpp"
@@ -42,7 +43,10 @@ uint32_t ForwardPass::variantOf(const scene::MaterialInfo& material, bool multis
                                                                          : 0u;
   if (material.parallax != scene::Parallax::None && material.displacement == scene::Displacement::None)
     detail = 2u + uint32_t(material.parallax);  // 3 offset, 4 occlusion, 5 relief
-  const uint32_t alpha = material.alphaMode != scene::AlphaMode::Mask ? 0u : multisampled ? 2u : 1u;
+  const uint32_t alpha = material.alphaMode == scene::AlphaMode::Blend  ? kBlend
+                         : material.alphaMode != scene::AlphaMode::Mask ? kOpaque
+                         : multisampled                                 ? kAlphaToCoverage
+                                                                        : kMask;
   return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 | detail << 5 |
          alpha << 8;
 }
@@ -62,25 +66,29 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   }
   desc.fragmentShader = detail >= 3 ? "forward_parallax.frag" : "forward.frag";
   desc.fragmentConstants = {shading, detail, alpha};
-  desc.alphaToCoverage = alpha == 2;
+  desc.alphaToCoverage = alpha == kAlphaToCoverage;
+  desc.alphaBlend = alpha == kBlend;
   desc.samples = multisampled ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
   desc.colorFormats = {kColorFormat};
   desc.depthFormat = kDepthFormat;
-  desc.depthTest = desc.depthWrite = true;
+  desc.depthTest = true;
+  desc.depthWrite = alpha != kBlend;  // blended surfaces leave what is behind them visible
   desc.dynamicCullMode = true;
   desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
                            {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
                            {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)},
-                           {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)}};
+                           {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)},
+                           {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv1)}};
   const char* shadings[] = {"metal_rough", "transmissive", "classic"};
   const char* displacements[] = {"", ".tessellated", ".vertex_displaced"};
   const char* details[] = {"", ".normal_detail", ".facets", ".parallax", ".parallax_occlusion", ".relief"};
   const std::string name = std::string("forward.") + shadings[shading] +
                            displacements[uint32_t(displacement)] + details[detail] +
-                           (alpha == 1   ? ".alpha_mask"
-                            : alpha == 2 ? ".alpha_to_coverage"
-                                         : "") +
+                           (alpha == kMask              ? ".alpha_mask"
+                            : alpha == kAlphaToCoverage ? ".alpha_to_coverage"
+                            : alpha == kBlend           ? ".alpha_blend"
+                                                        : "") +
                            (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
                    vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));
@@ -110,7 +118,9 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
       {12, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},  // normal map
       {13, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_ALL_GRAPHICS,
        nullptr},                                                               // height map
-      {14, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};  // specular map
+      {14, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // specular map
+      {15, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // light map
+      {16, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};  // volume texture (3D)
   PRISM_TRY_ASSIGN(pass.setLayout_,
                    vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
@@ -119,6 +129,96 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "forward.pipeline_layout"));
   PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "forward.sampler"));
   return pass;
+}
+
+std::vector<uint32_t> ForwardPass::blendedBackToFront(const scene::GpuScene& scene, const glm::vec3& eye) {
+  std::vector<uint32_t> blended;
+  for (uint32_t i = 0; i < scene.draws().size(); ++i) {
+    if (scene.info(scene.draws()[i].material).alphaMode == scene::AlphaMode::Blend) blended.push_back(i);
+  }
+  auto distance = [&](uint32_t draw) {
+    const glm::vec3 d = scene.draws()[draw].centre - eye;
+    return glm::dot(d, d);
+  };
+  std::stable_sort(blended.begin(), blended.end(),
+                   [&](uint32_t a, uint32_t b) { return distance(a) > distance(b); });
+  return blended;
+}
+
+ForwardPass::Bindings ForwardPass::readBindings(graph::Builder& b, graph::Buffer frame,
+                                                const ProbeLighting& lighting) const {
+  Bindings bindings;
+  bindings.frame = b.read(frame, graph::Access::UniformGraphics);
+  bindings.sh = b.read(lighting.sh, graph::Access::UniformGraphics);
+  bindings.specular = b.read(lighting.specular, graph::Access::SampledFragment);
+  bindings.irradiance =
+      b.read(lighting.irradiance, graph::Access::SampledFragment, graph::Subresource::mip(0));
+  bindings.brdfLut = b.read(lighting.brdfLut, graph::Access::SampledFragment, graph::Subresource::mip(0));
+  return bindings;
+}
+
+void ForwardPass::prepare(graph::Builder& b, const scene::GpuScene& scene, const ForwardSettings& settings,
+                          const std::vector<uint32_t>& draws) const {
+  if (settings.samples != 1 && settings.samples != kMsaaSamples)
+    b.fail(std::to_string(settings.samples) + " samples: expected 1 or " + std::to_string(kMsaaSamples));
+  for (const uint32_t draw : draws) {
+    const scene::MaterialInfo& info = scene.info(scene.draws()[draw].material);
+    if (auto made = pipeline(variantOf(info, settings.samples == kMsaaSamples)); !made)
+      b.fail(made.error().message);
+  }
+}
+
+void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const scene::GpuScene& scene,
+                         const std::vector<uint32_t>& draws, bool multisampled, uint32_t width,
+                         uint32_t height) const {
+  const vk::Dispatch& vk = state_->vk;
+  const VkCommandBuffer commands = pass.commands();
+  const VkViewport viewport{0, 0, float(width), float(height), 0, 1};
+  const VkRect2D scissor{{0, 0}, {width, height}};
+  vk.vkCmdSetViewport(commands, 0, 1, &viewport);
+  vk.vkCmdSetScissor(commands, 0, 1, &scissor);
+  const VkBuffer vertices = scene.vertexBuffer();
+  const VkDeviceSize offset = 0;
+  vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
+  vk.vkCmdBindIndexBuffer(commands, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+  const VkSampler sampler = sampler_.get();
+  const VkImageView specular = pass.view(d.specular, {}, VK_IMAGE_VIEW_TYPE_CUBE);
+  const VkImageView irradiance = pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE);
+  const VkImageView lut = pass.view(d.brdfLut, graph::Subresource::mip(0));
+  uint32_t bound = ~0u;
+  for (const uint32_t i : draws) {
+    const scene::Draw& draw = scene.draws()[i];
+    const scene::MaterialInfo& info = scene.info(draw.material);
+    if (const uint32_t variant = variantOf(info, multisampled); variant != bound) {
+      vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.at(variant).get());
+      bound = variant;
+    }
+    vk.vkCmdSetCullMode(commands, info.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+    const scene::MaterialTextures& textures = scene.textures(draw.material);
+    vk::PushDescriptors()
+        .uniformBuffer(0, pass.buffer(d.frame))
+        .storageBuffer(1, scene.drawTransformBuffer())
+        .uniformBuffer(2, scene.materialBuffer(), draw.material * scene.materialStride(),
+                       sizeof(scene::GpuMaterial))
+        .storageBuffer(3, scene.lightBuffer())
+        .uniformBuffer(4, pass.buffer(d.sh), 0, passes::IrradianceSh::kCoefficientBytes)
+        .sampledImage(5, specular, sampler)
+        .sampledImage(6, irradiance, sampler)
+        .sampledImage(7, lut, sampler)
+        .sampledImage(8, textures.baseColor, textures.baseColorSampler)
+        .sampledImage(9, textures.metallicRoughness, textures.metallicRoughnessSampler)
+        .sampledImage(10, textures.occlusion, textures.occlusionSampler)
+        .sampledImage(11, textures.emissive, textures.emissiveSampler)
+        .sampledImage(12, textures.normal, textures.normalSampler)
+        .sampledImage(13, textures.height, textures.heightSampler)
+        .sampledImage(14, textures.specular, textures.specularSampler)
+        .sampledImage(15, textures.lightMap, textures.lightMapSampler)
+        .sampledImage(16, textures.volume, textures.volumeSampler)
+        .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
+    const ForwardPush push{i};
+    vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kGraphicsStages, 0, sizeof(push), &push);
+    vk.vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+  }
 }
 
 ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::GpuScene& scene,
@@ -153,92 +253,70 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
               })
           .frame;
 
+  std::vector<uint32_t> surfaces;  // opaque and masked, in scene order
+  for (uint32_t i = 0; i < scene.draws().size(); ++i) {
+    if (scene.info(scene.draws()[i].material).alphaMode != scene::AlphaMode::Blend) surfaces.push_back(i);
+  }
   struct Data {
-    graph::Buffer frame, sh;
-    graph::Texture specular, irradiance, brdfLut, color, depth;
+    Bindings bindings;
+    graph::Texture color, depth;
   };
+  const bool multisampled = settings.samples == kMsaaSamples;
   const Data& data = graph.addPass<Data>(
       "forward", graph::Queue::Graphics,
       [&](graph::Builder& b, Data& d) {
         if (width == 0 || height == 0 || width > 16384 || height > 16384)
           b.fail("target " + std::to_string(width) + "x" + std::to_string(height) +
                  ": expected 1 to 16384 a side");
-        if (settings.samples != 1 && settings.samples != kMsaaSamples)
-          b.fail(std::to_string(settings.samples) + " samples: expected 1 or " +
-                 std::to_string(kMsaaSamples));
-        for (const scene::Draw& draw : scene.draws()) {
-          if (auto made = pipeline(variantOf(scene.info(draw.material), settings.samples == kMsaaSamples));
-              !made)
-            b.fail(made.error().message);
-        }
-        d.frame = b.read(frame, graph::Access::UniformGraphics);
-        d.sh = b.read(lighting.sh, graph::Access::UniformGraphics);
-        d.specular = b.read(lighting.specular, graph::Access::SampledFragment);
-        d.irradiance =
-            b.read(lighting.irradiance, graph::Access::SampledFragment, graph::Subresource::mip(0));
-        d.brdfLut = b.read(lighting.brdfLut, graph::Access::SampledFragment, graph::Subresource::mip(0));
+        prepare(b, scene, settings, surfaces);
+        d.bindings = readBindings(b, frame, lighting);
         const glm::vec4 c = settings.clearColor.value_or(glm::vec4(0.0f));
         const graph::ColorAttachment target{
             settings.clearColor ? graph::AttachmentLoad::Clear : graph::AttachmentLoad::Discard,
             {{c.r, c.g, c.b, c.a}}};
-        const uint32_t samples = settings.samples == kMsaaSamples ? kMsaaSamples : 1;
+        const uint32_t samples = multisampled ? kMsaaSamples : 1;
         d.color = b.colorAttachment(b.create("forward.color", graph::TextureDesc::multisampled2D(
                                                                   kColorFormat, width, height, samples)),
                                     target);
         d.depth = b.depthAttachment(b.create(
             "forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples)));
       },
-      [this, &scene, width, height, multisampled = settings.samples == kMsaaSamples](
-          const Data& d, graph::PassContext& pass) {
-        const vk::Dispatch& vk = state_->vk;
-        const VkCommandBuffer commands = pass.commands();
-        const VkViewport viewport{0, 0, float(width), float(height), 0, 1};
-        const VkRect2D scissor{{0, 0}, {width, height}};
-        vk.vkCmdSetViewport(commands, 0, 1, &viewport);
-        vk.vkCmdSetScissor(commands, 0, 1, &scissor);
-        const VkBuffer vertices = scene.vertexBuffer();
-        const VkDeviceSize offset = 0;
-        vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
-        vk.vkCmdBindIndexBuffer(commands, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
-        const VkSampler sampler = sampler_.get();
-        const VkImageView specular = pass.view(d.specular, {}, VK_IMAGE_VIEW_TYPE_CUBE);
-        const VkImageView irradiance =
-            pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE);
-        const VkImageView lut = pass.view(d.brdfLut, graph::Subresource::mip(0));
-        uint32_t bound = ~0u;
-        for (uint32_t i = 0; i < scene.draws().size(); ++i) {
-          const scene::Draw& draw = scene.draws()[i];
-          const scene::MaterialInfo& info = scene.info(draw.material);
-          if (const uint32_t variant = variantOf(info, multisampled); variant != bound) {
-            vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.at(variant).get());
-            bound = variant;
-          }
-          vk.vkCmdSetCullMode(commands, info.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-          const scene::MaterialTextures& textures = scene.textures(draw.material);
-          vk::PushDescriptors()
-              .uniformBuffer(0, pass.buffer(d.frame))
-              .storageBuffer(1, scene.drawTransformBuffer())
-              .uniformBuffer(2, scene.materialBuffer(), draw.material * scene.materialStride(),
-                             sizeof(scene::GpuMaterial))
-              .storageBuffer(3, scene.lightBuffer())
-              .uniformBuffer(4, pass.buffer(d.sh), 0, passes::IrradianceSh::kCoefficientBytes)
-              .sampledImage(5, specular, sampler)
-              .sampledImage(6, irradiance, sampler)
-              .sampledImage(7, lut, sampler)
-              .sampledImage(8, textures.baseColor, textures.baseColorSampler)
-              .sampledImage(9, textures.metallicRoughness, textures.metallicRoughnessSampler)
-              .sampledImage(10, textures.occlusion, textures.occlusionSampler)
-              .sampledImage(11, textures.emissive, textures.emissiveSampler)
-              .sampledImage(12, textures.normal, textures.normalSampler)
-              .sampledImage(13, textures.height, textures.heightSampler)
-              .sampledImage(14, textures.specular, textures.specularSampler)
-              .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
-          const ForwardPush push{i};
-          vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kGraphicsStages, 0, sizeof(push), &push);
-          vk.vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
-        }
+      [this, &scene, surfaces, width, height, multisampled](const Data& d, graph::PassContext& pass) {
+        record(pass, d.bindings, scene, surfaces, multisampled, width, height);
       });
-  return {data.color, data.depth};
+  return {data.color, data.depth, frame};
+}
+
+ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const scene::GpuScene& scene,
+                                             const ProbeLighting& lighting, const ForwardSettings& settings,
+                                             const Targets& targets, bool resolve) const {
+  const std::vector<uint32_t> blended = blendedBackToFront(scene, settings.camera.eye);
+  if (blended.empty()) return targets;
+  struct Data {
+    Bindings bindings;
+    graph::Texture color, depth, resolved;
+  };
+  const graph::TextureDesc target = graph.textureDesc(targets.color);
+  const bool multisampled = target.samples > 1;
+  const Data& data = graph.addPass<Data>(
+      "forward.blended", graph::Queue::Graphics,
+      [&](graph::Builder& b, Data& d) {
+        prepare(b, scene, settings, blended);
+        if (multisampled != (settings.samples == kMsaaSamples))
+          b.fail("the targets' sample count differs from the settings'");
+        d.bindings = readBindings(b, targets.frame, lighting);
+        d.color = b.colorAttachment(targets.color);
+        d.depth = b.depthAttachment(targets.depth, {graph::AttachmentLoad::Preserve});
+        if (multisampled && resolve) {
+          d.resolved = b.resolveAttachment(
+              d.color, b.create("forward.resolved",
+                                graph::TextureDesc::image2D(target.format, target.width, target.height)));
+        }
+      },
+      [this, &scene, blended, target, multisampled](const Data& d, graph::PassContext& pass) {
+        record(pass, d.bindings, scene, blended, multisampled, target.width, target.height);
+      });
+  return {data.resolved.valid() ? data.resolved : data.color, data.depth, targets.frame};
 }
 
 }  // namespace prism::passes

@@ -11,6 +11,7 @@
 
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "math/view_camera.hpp"
 #include "prism/graph/frame_graph.hpp"
@@ -57,14 +58,35 @@ class ForwardPass {
   struct Targets {
     graph::Texture color;  // linear radiance (multisampled with ForwardSettings::samples > 1)
     graph::Texture depth;  // 0 near .. 1 far, cleared to 1
+    graph::Buffer frame;   // the frame constants, for addBlended
   };
-  // Creates and draws both targets at width x height. The pass object and the scene must
-  // outlive the graph's execution.
+  // Creates both targets at width x height and draws the scene's opaque and alpha-masked
+  // draws. The pass object and the scene must outlive the graph's execution.
   Targets add(graph::FrameGraph& graph, const scene::GpuScene& scene, const ProbeLighting& lighting,
               const ForwardSettings& settings, uint32_t width, uint32_t height) const;
+  // Pass "forward.blended": the alpha-BLEND draws over `targets` (after the sky, which
+  // they do not occlude), back to front by their centres' distance from the eye, depth
+  // tested but not written. With `resolve` multisampled colour is resolved: the returned
+  // colour is then a new single-sampled texture. Without blended draws it adds no pass
+  // (and resolves nothing).
+  Targets addBlended(graph::FrameGraph& graph, const scene::GpuScene& scene, const ProbeLighting& lighting,
+                     const ForwardSettings& settings, const Targets& targets, bool resolve) const;
+  // The scene's blended draws, farthest from `eye` first.
+  static std::vector<uint32_t> blendedBackToFront(const scene::GpuScene& scene, const glm::vec3& eye);
 
  private:
   enum Shading : uint32_t { kMetalRough = 0, kTransmissive = 1, kClassic = 2 };
+  enum Alpha : uint32_t { kOpaque = 0, kMask = 1, kAlphaToCoverage = 2, kBlend = 3 };
+  struct Bindings {  // what every draw reads besides its own material
+    graph::Buffer frame, sh;
+    graph::Texture specular, irradiance, brdfLut;
+  };
+  Bindings readBindings(graph::Builder& b, graph::Buffer frame, const ProbeLighting& lighting) const;
+  // Checks the settings and makes the pipelines of `draws`, failing the pass on a problem.
+  void prepare(graph::Builder& b, const scene::GpuScene& scene, const ForwardSettings& settings,
+               const std::vector<uint32_t>& draws) const;
+  void record(graph::PassContext& pass, const Bindings& bindings, const scene::GpuScene& scene,
+              const std::vector<uint32_t>& draws, bool multisampled, uint32_t width, uint32_t height) const;
   // shading | displacement << 2 | multisampled << 4 | normal detail << 5 | alpha mode << 8
   static uint32_t variantOf(const scene::MaterialInfo& material, bool multisampled);
   // The pipeline of `variant`, made now if this is its first use.

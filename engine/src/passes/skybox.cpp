@@ -63,7 +63,7 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
         d.cube = b.read(cube, graph::Access::SampledFragment);
         d.color = b.colorAttachment(color);
         d.depth = b.depthAttachment(depth, {graph::AttachmentLoad::Preserve});
-        if (target.samples > 1) {
+        if (target.samples > 1 && settings.resolve) {
           d.resolved = b.resolveAttachment(
               d.color, b.create("skybox.resolved",
                                 graph::TextureDesc::image2D(target.format, target.width, target.height)));

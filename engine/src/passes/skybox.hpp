@@ -11,7 +11,8 @@ namespace prism::passes {
 
 struct SkyboxSettings {
   math::ViewCamera camera;
-  float lod = 0.0f;  // > 0 blurs: mip `lod` of the cube (of the specular chain: roughness lod / last mip)
+  float lod = 0.0f;     // > 0 blurs: mip `lod` of the cube (of the specular chain: roughness lod / last mip)
+  bool resolve = true;  // multisampled targets: resolve them (false: a later pass will)
 };
 
 class Skybox {
@@ -19,9 +20,9 @@ class Skybox {
   static Result<Skybox> create(Context::State& state);
 
   // Draws into `color` (RGBA16F) where `depth` (D32) is still at the far plane; returns
-  // their new versions. Multisampled targets (the forward pass's with MSAA) are resolved:
-  // `color` is then a new single-sampled texture. The pass object must outlive the
-  // graph's execution.
+  // their new versions. Multisampled targets (the forward pass's with MSAA) are resolved
+  // (unless settings.resolve is false): `color` is then a new single-sampled texture. The pass object must
+  // outlive the graph's execution.
   struct Targets {
     graph::Texture color, depth;
   };

@@ -111,8 +111,12 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
   // The sky from the specular chain: level 0 is the environment, higher levels blur it
   // (lod = roughness x last level), and the environment's own memory is free once the
   // chain is built.
+  const bool blended = !passes::ForwardPass::blendedBackToFront(scene, forward.camera.eye).empty();
   const passes::Skybox::Targets sky = skybox_.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
-                                                  {settings.forward.camera, settings.skyboxLod});
+                                                  {settings.forward.camera, settings.skyboxLod, !blended});
+  // Alpha-blended surfaces go over the sky; they resolve the targets instead.
+  const passes::ForwardPass::Targets composed =
+      forward_.addBlended(graph, scene, probe.lighting, forward, {sky.color, sky.depth, drawn.frame}, true);
   PRISM_TRY_ASSIGN(const vk::Image output, createOutput(state, settings));
   graph::ImportedTexture outputImport;
   outputImport.image = output.get();
@@ -124,7 +128,7 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
     outputImport.hasExit = true;  // from UNDEFINED to readable
     outputImport.exit = {vk::kSampledRest.layout, vk::kSampledRest.stage, vk::kSampledRest.access};
   }
-  tonemap_.add(graph, sky.color, graph.importTexture("output", outputImport), settings.tonemap);
+  tonemap_.add(graph, composed.color, graph.importTexture("output", outputImport), settings.tonemap);
 
   graph::GraphResources resources(context);
   resources.enableTimestamps(true);

@@ -1,10 +1,12 @@
 #include "scene/gpu_scene.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "try.hpp"
@@ -35,7 +37,8 @@ uint32_t textureBits(const Material& m) {
   return (m.baseColorTexture.texture >= 0 ? 1u : 0u) | (m.metallicRoughnessTexture.texture >= 0 ? 2u : 0u) |
          (m.occlusionTexture.texture >= 0 ? 4u : 0u) | (m.emissiveTexture.texture >= 0 ? 8u : 0u) |
          (m.normalTexture.texture >= 0 ? 16u : 0u) | (m.heightTexture.texture >= 0 ? 32u : 0u) |
-         (m.specularTexture.texture >= 0 ? 64u : 0u);
+         (m.specularTexture.texture >= 0 ? 64u : 0u) | (m.lightMapTexture.texture >= 0 ? 128u : 0u) |
+         (m.volumeTexture.volume >= 0 ? 256u : 0u);
 }
 
 GpuMaterial gpuMaterial(const Material& m) {
@@ -58,7 +61,13 @@ GpuMaterial gpuMaterial(const Material& m) {
           glm::vec4(m.normalScale, m.bumpScale, m.normalTexture.rotation, m.heightTexture.rotation),
           glm::vec4(m.displacementScale, m.displacementBias, m.displacementEdgePixels, float(m.displacement)),
           glm::vec4(m.alphaCutoff, m.specularFactor, m.specularTexture.rotation, 0.0f),
-          offsetScale(m.specularTexture)};
+          offsetScale(m.specularTexture),
+          glm::vec4(m.procedural.colorA, m.procedural.scale),
+          glm::vec4(m.procedural.colorB, float(m.procedural.octaves)),
+          glm::vec4(m.volumeTexture.scale, float(m.procedural.pattern)),
+          glm::vec4(m.volumeTexture.offset, m.parallaxShadows ? 1.0f : 0.0f),
+          offsetScale(m.lightMapTexture),
+          glm::vec4(m.lightMapFactor, m.lightMapTexture.rotation)};
 }
 
 // KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
@@ -79,6 +88,39 @@ Result<vk::Buffer> uploadPool(Context::State& state, const std::vector<T>& items
                    vk::createBuffer(state, {bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT}, name));
   PRISM_TRY(vk::uploadBuffer(state, buffer, std::as_bytes(std::span(items))));
   return buffer;
+}
+
+// An RGBA16F 3D texture of `volume`, resting sampled.
+Result<vk::Image> uploadVolume(Context::State& state, const Volume& volume, const std::string& name) {
+  const size_t voxels = size_t(volume.width) * volume.height * volume.depth;
+  if (voxels == 0 || volume.voxels.size() != voxels)
+    return Error{name + ": " + std::to_string(volume.voxels.size()) + " voxels for " +
+                 std::to_string(volume.width) + "x" + std::to_string(volume.height) + "x" +
+                 std::to_string(volume.depth)};
+  vk::ImageDesc desc;
+  desc.type = VK_IMAGE_TYPE_3D;
+  desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+  desc.extent = {volume.width, volume.height, volume.depth};
+  desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  PRISM_TRY_ASSIGN(vk::Image image, vk::createImage(state, desc, name));
+  std::vector<uint16_t> halves(voxels * 4);
+  for (size_t i = 0; i < voxels; ++i) {
+    for (int c = 0; c < 4; ++c) halves[i * 4 + c] = glm::packHalf1x16(volume.voxels[i][c]);
+  }
+  PRISM_TRY(vk::uploadImage(state, image, 0, 0, std::as_bytes(std::span(halves)), vk::kSampledRest));
+  return image;
+}
+
+// The world-space centre of a primitive's bounding box.
+glm::vec3 drawCentre(const Scene& scene, const Primitive& primitive, const glm::mat4& world) {
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (uint32_t i = 0; i < primitive.indexCount; ++i) {
+    const glm::vec3& p = scene.vertices[scene.indices[primitive.firstIndex + i]].position;
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  return primitive.indexCount == 0 ? glm::vec3(world[3])
+                                   : glm::vec3(world * glm::vec4(0.5f * (lo + hi), 1.0f));
 }
 
 }  // namespace
@@ -147,6 +189,22 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     gpu.samplers_.push_back(std::move(sampler));
   }
 
+  std::vector<Volume> volumes = scene.volumes;
+  volumes.push_back({1, 1, 1, {glm::vec4(1.0f)}});  // the default white voxel
+  for (size_t i = 0; i < volumes.size(); ++i) {
+    const std::string name = "scene.volume" + std::to_string(i);
+    PRISM_TRY_ASSIGN(vk::Image uploaded, uploadVolume(state, volumes[i], name));
+    PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, uploaded, name + ".view"));
+    gpu.volumes_.push_back(std::move(uploaded));
+    gpu.volumeViews_.push_back(std::move(view));
+  }
+  {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = info.minFilter = VK_FILTER_LINEAR;
+    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    PRISM_TRY_ASSIGN(gpu.volumeSampler_, vk::createSampler(state, info, "scene.volume_sampler"));
+  }
+
   const auto defaultTexture = uint32_t(textures.size() - 1);
   auto bind = [&](const TextureRef& ref, VkImageView& view, VkSampler& sampler) {
     const uint32_t t = ref.texture >= 0 && uint32_t(ref.texture) < scene.textures.size()
@@ -164,15 +222,22 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     bind(m.normalTexture, bound.normal, bound.normalSampler);
     bind(m.heightTexture, bound.height, bound.heightSampler);
     bind(m.specularTexture, bound.specular, bound.specularSampler);
+    bind(m.lightMapTexture, bound.lightMap, bound.lightMapSampler);
+    const bool hasVolume =
+        m.volumeTexture.volume >= 0 && size_t(m.volumeTexture.volume) < scene.volumes.size();
+    bound.volume = gpu.volumeViews_[hasVolume ? size_t(m.volumeTexture.volume) : scene.volumes.size()].get();
+    bound.volumeSampler = gpu.volumeSampler_.get();
     gpu.materialTextures_.push_back(bound);
+    const bool parallax = m.heightTexture.texture >= 0 && m.parallax != Parallax::None;
     gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement,
                                  m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0,
-                                 m.heightTexture.texture >= 0 ? m.parallax : Parallax::None, m.alphaMode});
+                                 parallax ? m.parallax : Parallax::None, m.alphaMode});
   }
 
   for (const Instance& instance : scene.instances) {
     for (const Primitive& primitive : scene.meshes[instance.mesh].primitives) {
-      gpu.draws_.push_back({instance.world, primitive.firstIndex, primitive.indexCount, primitive.material});
+      gpu.draws_.push_back({instance.world, drawCentre(scene, primitive, instance.world),
+                            primitive.firstIndex, primitive.indexCount, primitive.material});
     }
   }
   std::vector<GpuDrawTransform> transforms;

@@ -33,11 +33,18 @@ struct GpuMaterial {
   glm::vec4 displacement;  // scale, bias, target edge pixels, mode (Displacement)
   glm::vec4 alpha;         // cutoff, specular factor, 0, 0
   glm::vec4 specularTransform;
+  glm::vec4 proceduralA;   // colour A, scale
+  glm::vec4 proceduralB;   // colour B, octaves
+  glm::vec4 volumeScale;   // w: procedural pattern
+  glm::vec4 volumeOffset;  // w: parallax self-shadowing
+  glm::vec4 lightMapTransform;
+  glm::vec4 lightMap;  // factor, rotation
 };
-static_assert(sizeof(GpuMaterial) == 288);
+static_assert(sizeof(GpuMaterial) == 384);
 
 struct Draw {
   glm::mat4 world;
+  glm::vec3 centre;  // world-space centre of its bounds (sorting blended draws)
   uint32_t firstIndex;
   uint32_t indexCount;
   uint32_t material;
@@ -73,6 +80,10 @@ struct MaterialTextures {
   VkSampler heightSampler;
   VkImageView specular;
   VkSampler specularSampler;
+  VkImageView lightMap;
+  VkSampler lightMapSampler;
+  VkImageView volume;  // 3D
+  VkSampler volumeSampler;
 };
 
 // What draw recording needs to know of a material on the CPU (pipeline and cull mode).
@@ -111,6 +122,9 @@ class GpuScene {
   std::vector<vk::Image> images_;
   std::vector<vk::ImageView> views_;
   std::vector<vk::Sampler> samplers_;  // one per scene texture, then the default
+  std::vector<vk::Image> volumes_;     // the scene's, then a white voxel
+  std::vector<vk::ImageView> volumeViews_;
+  vk::Sampler volumeSampler_;
   std::vector<Draw> draws_;
   std::vector<MaterialTextures> materialTextures_;
   std::vector<MaterialInfo> materialInfo_;

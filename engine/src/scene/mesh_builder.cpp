@@ -8,6 +8,16 @@
 #include <cmath>
 
 namespace prism::scene {
+namespace {
+
+// A vertex whose light-map uv set is its uv (one unwrap for both).
+Vertex vertex(const glm::vec3& position, const glm::vec3& normal, const glm::vec2& uv) {
+  Vertex v{position, normal, uv};
+  v.uv1 = uv;
+  return v;
+}
+
+}  // namespace
 
 void MeshBuilder::triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t material) {
   for (auto& [owner, indices] : pending_) {
@@ -22,10 +32,10 @@ void MeshBuilder::triangle(uint32_t a, uint32_t b, uint32_t c, uint32_t material
 void MeshBuilder::quad(const glm::vec3& corner, const glm::vec3& u, const glm::vec3& v, uint32_t material) {
   const glm::vec3 normal = glm::normalize(glm::cross(u, v));
   const auto base = uint32_t(scene_.vertices.size());
-  scene_.vertices.push_back({corner, normal, {0, 0}});
-  scene_.vertices.push_back({corner + u, normal, {1, 0}});
-  scene_.vertices.push_back({corner + u + v, normal, {1, 1}});
-  scene_.vertices.push_back({corner + v, normal, {0, 1}});
+  scene_.vertices.push_back(vertex(corner, normal, {0, 0}));
+  scene_.vertices.push_back(vertex(corner + u, normal, {1, 0}));
+  scene_.vertices.push_back(vertex(corner + u + v, normal, {1, 1}));
+  scene_.vertices.push_back(vertex(corner + v, normal, {0, 1}));
   triangle(base, base + 1, base + 2, material);
   triangle(base, base + 2, base + 3, material);
 }
@@ -49,7 +59,8 @@ void MeshBuilder::sphere(const glm::vec3& centre, float radius, uint32_t rings, 
     for (uint32_t segment = 0; segment <= segments; ++segment) {
       const float phi = glm::two_pi<float>() * float(segment) / float(segments);
       const glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
-      scene_.vertices.push_back({centre + radius * n, n, {float(segment) / segments, float(ring) / rings}});
+      scene_.vertices.push_back(
+          vertex(centre + radius * n, n, {float(segment) / segments, float(ring) / rings}));
     }
   }
   for (uint32_t ring = 0; ring < rings; ++ring) {

@@ -21,6 +21,7 @@ struct Vertex {
   glm::vec3 normal;
   glm::vec2 uv;
   glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz along +u, w: bitangent = w (normal x tangent)
+  glm::vec2 uv1{0.0f};                        // the second uv set (glTF TEXCOORD_1): light maps
 };
 
 // A texture use: which image and sampler, and its KHR_texture_transform.
@@ -65,8 +66,43 @@ enum class Displacement : uint8_t {
 };
 
 // glTF alphaMode: MASK cuts out where base-colour alpha < alphaCutoff (alpha to coverage
-// under MSAA).
-enum class AlphaMode : uint8_t { Opaque, Mask };
+// under MSAA); BLEND composites over what is behind (drawn after the opaque scene and the
+// sky, back to front by draw centre, without writing depth).
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+
+// Procedural colour computed in the shader from the object-space position p x scale
+// (math/procedural.hpp is the CPU reference): t in [0, 1] picks mix(colorA, colorB, t),
+// which multiplies the base colour.
+enum class Pattern : uint8_t {
+  None,
+  Checker,        // 3D checker of unit cells
+  ValueNoise,     // lattice values, quintic interpolation
+  GradientNoise,  // Perlin-style lattice gradients
+  Fbm,            // `octaves` of gradient noise, lacunarity 2, gain 0.5
+  Marble,         // sin(x + 4 fbm) veins
+  Wood,           // rings around the y axis, perturbed by fbm
+};
+
+struct ProceduralTexture {
+  Pattern pattern = Pattern::None;
+  glm::vec3 colorA{1.0f}, colorB{0.0f};
+  float scale = 4.0f;
+  uint32_t octaves = 5;
+};
+
+// A 3D texture (RGBA, linear): texel (x, y, z) at voxels[((z * height) + y) * width + x].
+struct Volume {
+  uint32_t width = 0, height = 0, depth = 0;
+  std::vector<glm::vec4> voxels;
+};
+
+// A volume texture use: sampled (trilinear, repeating) at objectPosition x scale + offset;
+// it multiplies the base colour.
+struct VolumeRef {
+  int32_t volume = -1;  // index into Scene::volumes, -1 for none
+  glm::vec3 scale{1.0f};
+  glm::vec3 offset{0.0f};
+};
 
 struct Material {
   std::string name;
@@ -77,7 +113,13 @@ struct Material {
   glm::vec3 emissive{0.0f};  // already times KHR_materials_emissive_strength
   float normalScale = 1.0f;
   float occlusionStrength = 1.0f;
-  bool checker = false;  // procedural checker (world xz), for the default scene's floor
+  bool checker = false;  // the default room's floor: a world xz checker
+  ProceduralTexture procedural;
+  VolumeRef volumeTexture;
+  // Light map: baked light on the second uv set (uv1), times lightMapFactor, multiplies
+  // the diffuse lighting (image and punctual lights).
+  TextureRef lightMapTexture;
+  glm::vec3 lightMapFactor{1.0f};
   bool doubleSided = false;
   AlphaMode alphaMode = AlphaMode::Opaque;
   float alphaCutoff = 0.5f;
@@ -106,6 +148,9 @@ struct Material {
   float displacementBias = 0.0f;
   float displacementEdgePixels = 8.0f;  // tessellation: target edge length on screen
   Parallax parallax = Parallax::None;   // needs heightTexture; depth is displacementScale
+  // Parallax occlusion and relief: punctual lights are shadowed by the height field
+  // (a march from the hit point toward each light).
+  bool parallaxShadows = false;
 };
 
 enum class Filter : uint8_t { Nearest, Linear };
@@ -167,6 +212,7 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<ImageRgba32f> images;  // as stored: sRGB-encoded colour is decoded at upload
   std::vector<Texture> textures;
+  std::vector<Volume> volumes;
   std::vector<Camera> cameras;
   std::vector<Light> lights;
   glm::vec3 probe{0.0f};

@@ -44,8 +44,9 @@ struct GraphicsPipelineDesc {
   bool depthWrite = false;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the attachments'
   bool alphaToCoverage = false;                           // the first output's alpha becomes sample coverage
-  bool dynamicCullMode = false;                           // vkCmdSetCullMode (core in 1.3) picks it per draw
-  uint32_t viewMask = 0;                                  // multiview: must match the rendering's
+  bool alphaBlend = false;       // "over": rgb src.a src + (1 - src.a) dst, alpha src.a + (1 - src.a) dst
+  bool dynamicCullMode = false;  // vkCmdSetCullMode (core in 1.3) picks it per draw
+  uint32_t viewMask = 0;         // multiview: must match the rendering's
   // The fragment shader's specialization constants: constant_id i takes value i.
   std::vector<uint32_t> fragmentConstants;
   std::vector<VkVertexInputBindingDescription> vertexBindings;

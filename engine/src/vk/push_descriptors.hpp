@@ -13,7 +13,7 @@ namespace prism::vk {
 
 class PushDescriptors {
  public:
-  static constexpr uint32_t kMaxBindings = 16;
+  static constexpr uint32_t kMaxBindings = 32;  // the spec's minimum maxPushDescriptors
 
   PushDescriptors& storageImage(uint32_t binding, VkImageView view);
   PushDescriptors& sampledImage(uint32_t binding, VkImageView view, VkSampler sampler);
