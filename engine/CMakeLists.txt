@@ -63,7 +63,8 @@ add_library(prism
   src/scene/gpu_scene.cpp
   src/scene/mesh_builder.cpp
   src/scene/showcase_scene.cpp
-  src/scene/tangents.cpp)
+  src/scene/tangents.cpp
+  src/scene/volume_texture.cpp)
 add_library(Prism::prism ALIAS prism)
 
 target_include_directories(prism

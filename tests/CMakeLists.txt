@@ -51,6 +51,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/lighting_math_test.cpp
   unit/memory_type_test.cpp
   unit/optics_test.cpp
+  unit/procedural_test.cpp
   unit/range_allocator_test.cpp
   unit/result_test.cpp
   unit/shader_registry_test.cpp
@@ -73,6 +74,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/memory_test.cpp
   gpu/specular_prefilter_test.cpp
   gpu/surface_detail_test.cpp
+  gpu/texture_mapping_test.cpp
   gpu/tonemap_test.cpp
   gpu/transfer_test.cpp
   gpu/validation_fixture_test.cpp)
