@@ -75,6 +75,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/specular_prefilter_test.cpp
   gpu/surface_detail_test.cpp
   gpu/texture_mapping_test.cpp
+  gpu/parallax_block_test.cpp
   gpu/tonemap_test.cpp
   gpu/transfer_test.cpp
   gpu/validation_fixture_test.cpp)
