@@ -13,6 +13,7 @@
 #define PRISM_SURFACE_PATTERNS
 #include "material.glsl"
 #include "optics.glsl"
+#include "surface_normal.glsl"
 
 layout(constant_id = 0) const uint kVariant = 0;
 // What tilts the shading normal: 0 nothing, 1 a normal or height map (bump, or the
@@ -284,9 +285,8 @@ float heightFieldShadow(Material m, vec3 l) {
 float heightFieldShadow(Material m, vec3 l) { return 1.0; }
 #endif
 
-// The shading normal: the interpolated one (for vertex displacement the facets'), tilted by the normal map (tangent space,
-// x along +u, y along the bitangent w (N x T), scaled by normalScale) or by the height
-// map's gradient (bump mapping): tangent-space (-s dh/du, -s dh/dv, 1), s = bumpScale.
+// The shading normal: the interpolated one (for vertex displacement the displaced
+// facets'), tilted by the normal or height map (common/surface_normal.glsl).
 vec3 shadingNormal(Material m) {
   const vec3 geometric = normalize(worldNormal);
   if (kNormalDetail == 0u) return geometric;
@@ -294,32 +294,14 @@ vec3 shadingNormal(Material m) {
     const vec3 facet = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
     return dot(facet, geometric) < 0.0 ? -facet : facet;
   }
-  const bool normalMap = hasTexture(m, kHasNormal), bumpMap = hasTexture(m, kHasHeight);  // height: bump or displaced
-  if (!normalMap && !bumpMap) return geometric;
-  const vec3 t = normalize(worldTangent.xyz - geometric * dot(geometric, worldTangent.xyz));
-  const vec3 b = worldTangent.w * cross(geometric, t);
-  vec3 local;
-  if (normalMap) {
-    local = texture(normalTexture, transformedUv(shadingUv, m.normalTransform, m.detail.z)).xyz * 2.0 - 1.0;
-    local.xy *= m.detail.x;
-  } else {
-    // Central differences one texel apart; the texture transform's scale carries into d/du.
-    const vec2 uv = transformedUv(shadingUv, m.heightTransform, m.detail.w);
-    const vec2 texel = 1.0 / vec2(textureSize(heightTexture, 0));
-    const float dhdu = (texture(heightTexture, uv + vec2(texel.x, 0)).r - texture(heightTexture, uv - vec2(texel.x, 0)).r) /
-                       (2.0 * texel.x) * m.heightTransform.z;
-    const float dhdv = (texture(heightTexture, uv + vec2(0, texel.y)).r - texture(heightTexture, uv - vec2(0, texel.y)).r) /
-                       (2.0 * texel.y) * m.heightTransform.w;
-    // Bump: bumpScale height units per uv unit. Displacement moved the surface by
-    // scale x height world units along N: divided by the world length of a uv unit along
-    // T and B (the displacing stage's displacedSlope), the same tilt.
-    vec2 slope = m.displacement.w > 0.5 ? displacedSlope : vec2(m.detail.y);
+  // Bump: bumpScale height units per uv unit. Displacement moved the surface by scale x
+  // height world units along N: divided by the world length of a uv unit along T and B
+  // (the displacing stage's displacedSlope), the same tilt.
+  vec2 slope = m.displacement.w > 0.5 ? displacedSlope : vec2(m.detail.y);
 #ifdef PRISM_PARALLAX
-    slope = m.displacement.x / uvWorldLength;
+  slope = m.displacement.x / uvWorldLength;
 #endif
-    local = vec3(-slope.x * dhdu, -slope.y * dhdv, 1.0);
-  }
-  return normalize(mat3(t, b, geometric) * local);
+  return tiltedNormal(m, geometric, worldTangent, shadingUv, slope, normalTexture, heightTexture);
 }
 
 void main() {
@@ -327,13 +309,7 @@ void main() {
   const bool entering = gl_FrontFacing;
   shadingUv = texCoord;
 #ifdef PRISM_PARALLAX
-  {
-    const vec3 dp1 = dFdx(worldPosition), dp2 = dFdy(worldPosition);
-    const vec2 du1 = dFdx(texCoord), du2 = dFdy(texCoord);
-    const float det = du1.x * du2.y - du2.x * du1.y;
-    const vec3 pu = (dp1 * du2.y - dp2 * du1.y) / det, pv = (dp2 * du1.x - dp1 * du2.x) / det;
-    uvWorldLength = abs(det) > 1e-20 ? max(vec2(length(pu), length(pv)), vec2(1e-12)) : vec2(1.0);
-  }
+  uvWorldLength = worldLengthOfUv(worldPosition, texCoord);
   {
     const vec3 g = normalize(worldNormal), v0 = normalize(frame.eye.xyz - worldPosition);
     const vec3 t = normalize(worldTangent.xyz - g * dot(g, worldTangent.xyz));

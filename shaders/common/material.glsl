@@ -20,7 +20,7 @@ struct Material {
   vec4 heightTransform;
   vec4 detail;             // normal scale, bump scale, normal rotation, height rotation
   vec4 displacement;       // scale, bias, target edge pixels, mode (0 none, 1 tessellation, 2 vertex)
-  vec4 alpha;              // alpha cutoff (alphaMode MASK), specular factor, specular map rotation
+  vec4 alpha;              // alpha cutoff, specular factor, specular map rotation, alpha mode (0 opaque, 1 mask, 2 blend)
   vec4 specularTransform;
   vec4 proceduralA;        // procedural colour A, w scale
   vec4 proceduralB;        // procedural colour B, w octaves

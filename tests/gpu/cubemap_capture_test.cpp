@@ -1,6 +1,7 @@
 // Six-view capture on lavapipe with validation: orientation through texture(samplerCube,
 // d) at 1,000 random directions, goldens of the default scene's faces with an analytic
-// check of each face's wall colour, layered (one pass) == per-face. (Multiview capture
+// check of each face's wall colour, layered (one pass) == per-face; a captured probe sees
+// procedural patterns and alpha cut-outs as the forward pass draws them. (Multiview capture
 // is not checked here: lavapipe 22.3 renders every view into layer 0, see
 // passes/cubemap_capture.hpp.)
 #include <glm/geometric.hpp>
@@ -150,7 +151,11 @@ TEST_F(CubemapCaptureTest, DefaultSceneFacesMatchGoldensAndTheirWalls) {
 
 #include <fstream>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "math/procedural.hpp"
 #include "scene/gltf_loader.hpp"
+#include "scene/mesh_builder.hpp"
 
 namespace prism {
 namespace {
@@ -199,6 +204,66 @@ TEST_F(CubemapCaptureTest, CapturesATexturedGltfScene) {
   auto back = vk::readRgba16f(state(), cube, 0, 4);
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(back->at(16, 16)[0], 0.0f);
+}
+
+TEST_F(CubemapCaptureTest, CapturedProbeSeesProceduralAndAlphaMaskedSurfaces) {
+  // Towards -Z: a procedural checker (white / black, 4 cells per unit) on a quad 1 unit
+  // away. Towards +Z: a white quad alpha-masked by a 2 x 2 texture (two texels cut out):
+  // the blue sky shows through those.
+  scene::Scene scene;
+  scene::Material checker;
+  checker.procedural = {scene::Pattern::Checker, glm::vec3(1.0f), glm::vec3(0.0f), 4.0f, 1};
+  scene::Material masked;
+  masked.alphaMode = scene::AlphaMode::Mask;
+  masked.baseColorTexture.texture = 0;
+  ImageRgba32f alpha = ImageRgba32f::filled(2, 2, 1, 1, 1, 0.9f);
+  alpha.at(1, 0)[3] = alpha.at(0, 1)[3] = 0.2f;
+  scene.images.push_back(alpha);
+  const auto nearest = scene::Filter::Nearest;
+  scene.textures.push_back({0, nearest, nearest, nearest});
+  scene.materials = {checker, masked};
+  scene::MeshBuilder builder(scene);
+  builder.quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0);  // object z = 0: the checker's z cell is exact
+  builder.finish("checker", glm::translate(glm::mat4(1.0f), {0, 0, -1}));
+  builder.quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 1);
+  builder.finish("masked", glm::translate(glm::mat4(1.0f), {0, 0, 1}));
+  auto gpu = scene::GpuScene::upload(state(), scene);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  passes::CaptureSettings settings;
+  settings.skyColor = {0.0f, 0.0f, 1.0f, 1.0f};
+  const vk::Image cube = capture(&*gpu, settings, 64);
+
+  std::vector<glm::vec3> directions;
+  std::vector<bool> white;
+  for (int j = 0; j < 8; ++j) {
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 p((i - 3.5f) * 0.25f, (j - 3.5f) * 0.25f, 0.0f);  // cell centres
+      directions.push_back(glm::vec3(p.x, p.y, -1.0f));
+      white.push_back(math::patternValue(1, p * 4.0f, 1) < 0.5f);
+    }
+  }
+  const glm::vec2 quadrants[] = {{-0.5f, -0.5f}, {0.5f, -0.5f}, {-0.5f, 0.5f}, {0.5f, 0.5f}};
+  for (const glm::vec2& q : quadrants) directions.push_back(glm::vec3(q, 1.0f));
+  auto samples = test::sampleCube(state(), cube, directions);
+  ASSERT_TRUE(samples.ok()) << samples.error().message;
+  for (size_t k = 0; k < white.size(); ++k) {
+    const glm::vec4 c = (*samples)[k];
+    if (white[k]) {
+      EXPECT_GT(c.r, 0.2f) << "checker cell " << k;
+    } else {
+      EXPECT_LT(c.r, 1e-3f) << "checker cell " << k;
+    }
+  }
+  for (size_t q = 0; q < 4; ++q) {
+    const glm::vec4 c = (*samples)[white.size() + q];
+    const bool cut = q == 1 || q == 2;  // texels (1, 0) and (0, 1)
+    if (cut) {
+      EXPECT_LT(glm::length(glm::vec3(c) - glm::vec3(0, 0, 1)), 1e-3f) << "quadrant " << q << ": the sky";
+    } else {
+      EXPECT_GT(c.r, 0.2f) << "quadrant " << q << ": the white quad";
+      EXPECT_NEAR(c.r, c.b, 1e-3f) << "quadrant " << q;
+    }
+  }
 }
 
 }  // namespace

@@ -48,7 +48,11 @@ Result<CubemapCapture> CubemapCapture::create(Context::State& state) {
   const VkDescriptorSetLayoutBinding bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+      {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
   PRISM_TRY_ASSIGN(pass.setLayout_,
                    vk::createDescriptorSetLayout(state, bindings, "capture.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
@@ -68,7 +72,9 @@ Result<CubemapCapture> CubemapCapture::create(Context::State& state) {
     scene.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     scene.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
                               {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
-                              {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)}};
+                              {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)},
+                              {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)},
+                              {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv1)}};
     const std::string suffix = suffixes[mode];
     PRISM_TRY_ASSIGN(pass.scenePipelines_[mode], vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(),
                                                                             scene, "capture.scene" + suffix));
@@ -113,6 +119,10 @@ void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* sce
                        sizeof(scene::GpuMaterial))
         .sampledImage(1, textures.baseColor, textures.baseColorSampler)
         .sampledImage(2, textures.emissive, textures.emissiveSampler)
+        .sampledImage(3, textures.normal, textures.normalSampler)
+        .sampledImage(4, textures.height, textures.heightSampler)
+        .sampledImage(5, textures.lightMap, textures.lightMapSampler)
+        .sampledImage(6, textures.volume, textures.volumeSampler)
         .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
     push.model = draw.world;
     push.material = draw.material;

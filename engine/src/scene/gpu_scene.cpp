@@ -60,7 +60,7 @@ GpuMaterial gpuMaterial(const Material& m) {
           offsetScale(m.heightTexture),
           glm::vec4(m.normalScale, m.bumpScale, m.normalTexture.rotation, m.heightTexture.rotation),
           glm::vec4(m.displacementScale, m.displacementBias, m.displacementEdgePixels, float(m.displacement)),
-          glm::vec4(m.alphaCutoff, m.specularFactor, m.specularTexture.rotation, 0.0f),
+          glm::vec4(m.alphaCutoff, m.specularFactor, m.specularTexture.rotation, float(m.alphaMode)),
           offsetScale(m.specularTexture),
           glm::vec4(m.procedural.colorA, m.procedural.scale),
           glm::vec4(m.procedural.colorB, float(m.procedural.octaves)),

@@ -31,7 +31,7 @@ struct GpuMaterial {
   glm::vec4 heightTransform;
   glm::vec4 detail;        // normal scale, bump scale, normal rotation, height rotation
   glm::vec4 displacement;  // scale, bias, target edge pixels, mode (Displacement)
-  glm::vec4 alpha;         // cutoff, specular factor, 0, 0
+  glm::vec4 alpha;         // cutoff, specular factor, specular map rotation, alpha mode (AlphaMode)
   glm::vec4 specularTransform;
   glm::vec4 proceduralA;   // colour A, scale
   glm::vec4 proceduralB;   // colour B, octaves
