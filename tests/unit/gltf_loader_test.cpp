@@ -289,6 +289,12 @@ TEST_F(Gltf, ReadsPrismMaterialsDisplacement) {
   expectError(withDetail(R"({"scale": 1})"), {"PRISM_materials_displacement", "heightTexture must be"});
   expectError(withDetail(R"({"heightTexture": {"index": 0}, "technique": "wobble"})"),
               {"technique 'wobble'"});
+  scene = loadGltf(
+      withDetail(R"({"heightTexture": {"index": 0}, "technique": "relief", "selfShadowing": true})"));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_TRUE(scene->materials[0].parallaxShadows);
+  expectError(withDetail(R"({"heightTexture": {"index": 0}, "selfShadowing": 1})"),
+              {"selfShadowing must be"});
 }
 
 TEST_F(Gltf, ReadsAlphaModeMaskAndRefusesUnknownModes) {
@@ -301,14 +307,59 @@ TEST_F(Gltf, ReadsAlphaModeMaskAndRefusesUnknownModes) {
               {"material 0 'glowing'", "alphaMode 'FOGGY'"});
 }
 
-TEST_F(Gltf, ReadsKhrMaterialsSpecularFactor) {
+TEST_F(Gltf, ReadsKhrMaterialsSpecularFactorAndTexture) {
   const std::string from = R"("extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}})";
-  auto scene =
-      loadGltf(variant(from, R"("extensions": {"KHR_materials_specular": {"specularFactor": 0.3}})"));
+  auto scene = loadGltf(variant(
+      from,
+      R"("extensions": {"KHR_materials_specular": {"specularFactor": 0.3, "specularTexture": {"index": 0}}})"));
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   EXPECT_FLOAT_EQ(scene->materials[0].specularFactor, 0.3f);
+  EXPECT_EQ(scene->materials[0].specularTexture.texture, 0);
+  expectError(variant(from, R"("extensions": {"KHR_materials_specular": {"specularTexture": {"index": 7}}})"),
+              {"KHR_materials_specular", "specularTexture 7 does not exist"});
   expectError(variant(from, R"("extensions": {"KHR_materials_specular": {"specularFactor": 2}})"),
               {"KHR_materials_specular", "specularFactor"});
+}
+
+TEST_F(Gltf, ReadsAlphaBlend) {
+  auto scene = loadGltf(variant(R"("name": "glowing",)", R"("name": "glowing", "alphaMode": "BLEND",)"));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->materials[0].alphaMode, AlphaMode::Blend);
+}
+
+TEST_F(Gltf, ReadsPrismLightMapOnTexcoord1AndProceduralPatterns) {
+  const std::string from = R"("extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}})";
+  auto scene = loadGltf(variant(from, R"("extensions": {
+      "PRISM_materials_lightmap": {"lightMapTexture": {"index": 0, "texCoord": 1}, "factor": [2, 2, 1.5]},
+      "PRISM_materials_procedural": {"pattern": "marble", "colorA": [1, 0.9, 0.8], "scale": 3, "octaves": 4}})"));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const Material& m = scene->materials[0];
+  EXPECT_EQ(m.lightMapTexture.texture, 0);
+  EXPECT_EQ(m.lightMapFactor, glm::vec3(2, 2, 1.5f));
+  EXPECT_EQ(m.procedural.pattern, Pattern::Marble);
+  EXPECT_EQ(m.procedural.colorA, glm::vec3(1, 0.9f, 0.8f));
+  EXPECT_FLOAT_EQ(m.procedural.scale, 3.0f);
+  EXPECT_EQ(m.procedural.octaves, 4u);
+  // Without TEXCOORD_1 in the file, uv1 is the primitive's uv.
+  for (const Vertex& v : scene->vertices) EXPECT_EQ(v.uv1, v.uv);
+  expectError(variant(from, R"("extensions": {"PRISM_materials_lightmap": {"factor": [1, 1, 1]}})"),
+              {"material 0 'glowing'", "PRISM_materials_lightmap", "lightMapTexture is required"});
+  expectError(
+      variant(
+          from,
+          R"("extensions": {"PRISM_materials_lightmap": {"lightMapTexture": {"index": 0, "texCoord": 0}}})"),
+      {"lightMapTexture texCoord 0: expected 1"});
+  expectError(variant(from, R"("extensions": {"PRISM_materials_procedural": {"pattern": "plaid"}})"),
+              {"PRISM_materials_procedural", "pattern 'plaid'"});
+  expectError(
+      variant(from, R"("extensions": {"PRISM_materials_procedural": {"pattern": "wood", "colorB": [1, 2]}})"),
+      {"colorB must be 3 numbers"});
+  expectError(
+      variant(from, R"("extensions": {"PRISM_materials_procedural": {"pattern": "wood", "octaves": 99}})"),
+      {"octaves must be a number from 1"});
+  expectError(
+      variant(R"("baseColorTexture": {"index": 0,)", R"("baseColorTexture": {"index": 0, "texCoord": 1,)"),
+      {"base colour", "texCoord 1", "TEXCOORD_1 is for light maps only"});
 }
 
 TEST_F(Gltf, BadJsonIsAnError) {

@@ -55,7 +55,12 @@ class Loader {
   Status visit(int node, const glm::mat4& parent, int depth);
   Result<TextureRef> textureRef(const tinygltf::TextureInfo& info, const std::string& what, bool srgb);
   Result<TextureRef> textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
-                                const std::string& what, bool srgb);
+                                const std::string& what, bool srgb, int uvSet = 0);
+  // A texture-info object {"index": N, "texCoord": T} inside an extension.
+  Result<TextureRef> extensionTexture(const tinygltf::Value& extension, const char* key,
+                                      const std::string& what, int uvSet) const;
+  Status readPrismExtensions(const tinygltf::ExtensionMap& extensions, const std::string& where,
+                             Material& material) const;
 
   std::string path_;
   const tinygltf::Model& model_;
@@ -257,18 +262,38 @@ Result<float> extensionNumber(const tinygltf::Value& object, const char* key, fl
   return float(value);
 }
 
+// Three numbers, each within [low, high]; `fallback` when absent.
+Result<glm::vec3> extensionVec3(const tinygltf::Value& object, const char* key, glm::vec3 fallback, float low,
+                                float high, const std::string& what) {
+  if (!object.Has(key)) return fallback;
+  const tinygltf::Value& v = object.Get(key);
+  const std::string problem =
+      std::string(key) + " must be 3 numbers from " + std::to_string(low) + " to " + std::to_string(high);
+  if (!v.IsArray() || v.ArrayLen() != 3) return Error{what + ": " + problem};
+  glm::vec3 result;
+  for (int c = 0; c < 3; ++c) {
+    const double value = v.Get(c).IsNumber() ? v.Get(c).GetNumberAsDouble() : std::nan("");
+    if (!(value >= low && value <= high)) return Error{what + ": " + problem};
+    result[c] = float(value);
+  }
+  return result;
+}
+
 const tinygltf::Value* findExtension(const tinygltf::ExtensionMap& extensions, const char* name) {
   const auto it = extensions.find(name);
   return it != extensions.end() && it->second.IsObject() ? &it->second : nullptr;
 }
 
 Result<TextureRef> Loader::textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
-                                      const std::string& what, bool srgb) {
+                                      const std::string& what, bool srgb, int uvSet) {
   TextureRef ref;
   if (index < 0) return ref;
   if (size_t(index) >= scene_.textures.size())
     return fail(what, "texture " + std::to_string(index) + " does not exist");
-  if (texCoord != 0) return fail(what, "only TEXCOORD_0 is supported");
+  if (texCoord != uvSet) {
+    return fail(what, "texCoord " + std::to_string(texCoord) + ": this texture reads TEXCOORD_" +
+                          std::to_string(uvSet) + " (TEXCOORD_1 is for light maps only)");
+  }
   ref.texture = index;
   if (srgb) scene_.textures[index].srgb = true;
   if (const auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
@@ -282,8 +307,8 @@ Result<TextureRef> Loader::textureRef(int index, int texCoord, const tinygltf::E
     ref.offset = vec2("offset", ref.offset);
     ref.scale = vec2("scale", ref.scale);
     if (transform.Has("rotation")) ref.rotation = float(transform.Get("rotation").GetNumberAsDouble());
-    if (transform.Has("texCoord") && transform.Get("texCoord").GetNumberAsInt() != 0) {
-      return fail(what, "KHR_texture_transform texCoord other than 0 is not supported");
+    if (transform.Has("texCoord") && transform.Get("texCoord").GetNumberAsInt() != uvSet) {
+      return fail(what, "KHR_texture_transform texCoord must stay " + std::to_string(uvSet));
     }
   }
   return ref;
@@ -325,7 +350,9 @@ Status Loader::loadMaterials() {
     if (source.alphaMode == "MASK") {
       material.alphaMode = AlphaMode::Mask;
       material.alphaCutoff = float(source.alphaCutoff);
-    } else if (source.alphaMode != "OPAQUE" && source.alphaMode != "BLEND" && !source.alphaMode.empty()) {
+    } else if (source.alphaMode == "BLEND") {
+      material.alphaMode = AlphaMode::Blend;
+    } else if (source.alphaMode != "OPAQUE" && !source.alphaMode.empty()) {
       return fail(what, "alphaMode '" + source.alphaMode + "': expected OPAQUE, MASK or BLEND");
     }
     PRISM_TRY(readMaterialExtensions(source.extensions, what, material));
@@ -359,25 +386,16 @@ Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, 
     PRISM_TRY_ASSIGN(const float distance,
                      extensionNumber(*volume, "attenuationDistance", 0.0f, 0.0f, kHuge, context));
     material.attenuationDistance = distance;  // absent: +infinity, stored as 0 (no absorption)
-    if (volume->Has("attenuationColor")) {
-      const tinygltf::Value& color = volume->Get("attenuationColor");
-      if (!color.IsArray() || color.ArrayLen() != 3)
-        return Error{context + ": attenuationColor must be 3 numbers"};
-      for (int c = 0; c < 3; ++c) {
-        const double value = color.Get(c).GetNumberAsDouble();
-        if (!color.Get(c).IsNumber() || !(value >= 0.0 && value <= 1.0))
-          return Error{context + ": attenuationColor components must be numbers from 0 to 1"};
-        material.attenuationColor[c] = float(value);
-      }
-    }
+    PRISM_TRY_ASSIGN(material.attenuationColor,
+                     extensionVec3(*volume, "attenuationColor", glm::vec3(1.0f), 0.0f, 1.0f, context));
   }
   if (const tinygltf::Value* specular = findExtension(extensions, "KHR_materials_specular")) {
-    PRISM_TRY_ASSIGN(material.specularFactor, extensionNumber(*specular, "specularFactor", 1.0f, 0.0f, 1.0f,
-                                                              where + " KHR_materials_specular"));
+    const std::string context = where + " KHR_materials_specular";
+    PRISM_TRY_ASSIGN(material.specularFactor,
+                     extensionNumber(*specular, "specularFactor", 1.0f, 0.0f, 1.0f, context));
+    PRISM_TRY_ASSIGN(material.specularTexture, extensionTexture(*specular, "specularTexture", context, 0));
   }
-  if (const tinygltf::Value* detail = findExtension(extensions, "PRISM_materials_displacement")) {
-    PRISM_TRY(readDisplacement(*detail, where + " PRISM_materials_displacement", material));
-  }
+  PRISM_TRY(readPrismExtensions(extensions, where, material));
   if (const tinygltf::Value* dispersion = findExtension(extensions, "KHR_materials_dispersion")) {
     PRISM_TRY_ASSIGN(material.dispersion, extensionNumber(*dispersion, "dispersion", 0.0f, 0.0f, 100.0f,
                                                           where + " KHR_materials_dispersion"));
@@ -385,9 +403,71 @@ Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, 
   return {};
 }
 
+Result<TextureRef> Loader::extensionTexture(const tinygltf::Value& extension, const char* key,
+                                            const std::string& what, int uvSet) const {
+  if (!extension.Has(key)) return TextureRef{};
+  const tinygltf::Value& info = extension.Get(key);
+  if (!info.IsObject() || !info.Has("index") || !info.Get("index").IsInt())
+    return Error{what + ": " + key + " must be a texture reference {\"index\": N}"};
+  const int index = info.Get("index").GetNumberAsInt();
+  const int texCoord = info.Has("texCoord") ? info.Get("texCoord").GetNumberAsInt() : uvSet;
+  if (index < 0 || size_t(index) >= scene_.textures.size())
+    return Error{what + ": " + key + " " + std::to_string(index) + " does not exist"};
+  if (texCoord != uvSet)
+    return Error{what + ": " + key + " texCoord " + std::to_string(texCoord) + ": expected " +
+                 std::to_string(uvSet)};
+  TextureRef ref;
+  ref.texture = index;
+  return ref;
+}
+
+// Prism's own material extensions (nothing ratified covers these):
+//   PRISM_materials_displacement (below);
+//   PRISM_materials_lightmap: {"lightMapTexture": {"index": N, "texCoord": 1}, "factor": [r, g, b]}
+//     baked light on TEXCOORD_1 multiplying diffuse lighting;
+//   PRISM_materials_procedural: {"pattern": "checker" | "valueNoise" | "gradientNoise" | "fbm" |
+//     "marble" | "wood", "colorA": [r, g, b], "colorB": [r, g, b], "scale": 4, "octaves": 5}
+//     at the object-space position, multiplying the base colour.
+Status Loader::readPrismExtensions(const tinygltf::ExtensionMap& extensions, const std::string& where,
+                                   Material& material) const {
+  if (const tinygltf::Value* detail = findExtension(extensions, "PRISM_materials_displacement")) {
+    PRISM_TRY(readDisplacement(*detail, where + " PRISM_materials_displacement", material));
+  }
+  if (const tinygltf::Value* lightMap = findExtension(extensions, "PRISM_materials_lightmap")) {
+    const std::string context = where + " PRISM_materials_lightmap";
+    PRISM_TRY_ASSIGN(material.lightMapTexture, extensionTexture(*lightMap, "lightMapTexture", context, 1));
+    if (material.lightMapTexture.texture < 0) return Error{context + ": lightMapTexture is required"};
+    PRISM_TRY_ASSIGN(material.lightMapFactor,
+                     extensionVec3(*lightMap, "factor", glm::vec3(1.0f), 0.0f, 1e6f, context));
+  }
+  if (const tinygltf::Value* procedural = findExtension(extensions, "PRISM_materials_procedural")) {
+    const std::string context = where + " PRISM_materials_procedural";
+    const std::string pattern = procedural->Has("pattern") && procedural->Get("pattern").IsString()
+                                    ? procedural->Get("pattern").Get<std::string>()
+                                    : "";
+    const char* names[] = {"checker", "valueNoise", "gradientNoise", "fbm", "marble", "wood"};
+    for (uint32_t i = 0; i < 6; ++i) {
+      if (pattern == names[i]) material.procedural.pattern = Pattern(i + 1);
+    }
+    if (material.procedural.pattern == Pattern::None) {
+      return Error{context + ": pattern '" + pattern +
+                   "': expected checker, valueNoise, gradientNoise, fbm, marble or wood"};
+    }
+    ProceduralTexture& p = material.procedural;
+    PRISM_TRY_ASSIGN(p.colorA, extensionVec3(*procedural, "colorA", p.colorA, 0.0f, 1e6f, context));
+    PRISM_TRY_ASSIGN(p.colorB, extensionVec3(*procedural, "colorB", p.colorB, 0.0f, 1e6f, context));
+    PRISM_TRY_ASSIGN(p.scale, extensionNumber(*procedural, "scale", p.scale, 1e-6f, 1e6f, context));
+    PRISM_TRY_ASSIGN(const float octaves,
+                     extensionNumber(*procedural, "octaves", 5.0f, 1.0f, 12.0f, context));
+    p.octaves = uint32_t(octaves);
+  }
+  return {};
+}
+
 // PRISM_materials_displacement (Prism's own; no displacement extension is ratified):
 //   {"heightTexture": {"index": N}, "scale": 0.05, "bias": 0, "edgePixels": 8,
-//    "technique": "bump" | "tessellation" | "vertex" | "parallax" | "parallaxOcclusion" | "relief"}
+//    "technique": "bump" | "tessellation" | "vertex" | "parallax" | "parallaxOcclusion" | "relief",
+//    "selfShadowing": false}
 // The height is the texture's red channel. scale and bias are world units (bump: height
 // units per uv unit); the default technique is tessellation.
 Status Loader::readDisplacement(const tinygltf::Value& extension, const std::string& context,
@@ -407,6 +487,11 @@ Status Loader::readDisplacement(const tinygltf::Value& extension, const std::str
                                     ? extension.Get("technique").Get<std::string>()
                                     : "tessellation";
   material.displacementScale = scale;
+  if (extension.Has("selfShadowing")) {
+    if (!extension.Get("selfShadowing").IsBool())
+      return Error{context + ": selfShadowing must be true or false"};
+    material.parallaxShadows = extension.Get("selfShadowing").Get<bool>();
+  }
   if (technique == "bump") {
     material.bumpScale = scale;
   } else if (technique == "tessellation") {
@@ -483,7 +568,7 @@ Status Loader::loadMeshes() {
       }
       const auto position = primitive.attributes.find("POSITION");
       if (position == primitive.attributes.end()) return fail(where, "has no POSITION");
-      std::vector<float> positions, normals, uvs;
+      std::vector<float> positions, normals, uvs, uvs1;
       PRISM_TRY(readFloats(position->second, 3, false, "POSITION of " + where, positions));
       const size_t count = positions.size() / 3;
       if (const auto it = primitive.attributes.find("NORMAL"); it != primitive.attributes.end()) {
@@ -492,12 +577,16 @@ Status Loader::loadMeshes() {
       if (const auto it = primitive.attributes.find("TEXCOORD_0"); it != primitive.attributes.end()) {
         PRISM_TRY(readFloats(it->second, 2, true, "TEXCOORD_0 of " + where, uvs));
       }
+      if (const auto it = primitive.attributes.find("TEXCOORD_1"); it != primitive.attributes.end()) {
+        PRISM_TRY(readFloats(it->second, 2, true, "TEXCOORD_1 of " + where, uvs1));
+      }
       std::vector<float> tangents;
       if (const auto it = primitive.attributes.find("TANGENT"); it != primitive.attributes.end()) {
         PRISM_TRY(readFloats(it->second, 4, false, "TANGENT of " + where, tangents));
       }
       if ((!normals.empty() && normals.size() != positions.size()) ||
-          (!uvs.empty() && uvs.size() / 2 != count) || (!tangents.empty() && tangents.size() / 4 != count)) {
+          (!uvs.empty() && uvs.size() / 2 != count) || (!uvs1.empty() && uvs1.size() / 2 != count) ||
+          (!tangents.empty() && tangents.size() / 4 != count)) {
         return fail(where, "attributes have different element counts");
       }
       std::vector<uint32_t> indices;
@@ -524,6 +613,7 @@ Status Loader::loadMeshes() {
         vertex.position = glm::make_vec3(&positions[3 * v]);
         vertex.normal = normals.empty() ? glm::vec3(0, 0, 1) : glm::make_vec3(&normals[3 * v]);
         vertex.uv = uvs.empty() ? glm::vec2(0) : glm::make_vec2(&uvs[2 * v]);
+        vertex.uv1 = uvs1.empty() ? vertex.uv : glm::make_vec2(&uvs1[2 * v]);
         if (!tangents.empty()) {
           vertex.tangent = glm::make_vec4(&tangents[4 * v]);
           vertex.tangent.w = vertex.tangent.w < 0.0f ? -1.0f : 1.0f;
