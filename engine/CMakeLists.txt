@@ -64,6 +64,7 @@ add_library(prism
   src/scene/mesh_builder.cpp
   src/scene/showcase_scene.cpp
   src/scene/tangents.cpp
+  src/scene/techniques_scene.cpp
   src/scene/volume_texture.cpp)
 add_library(Prism::prism ALIAS prism)
 

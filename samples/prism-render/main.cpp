@@ -19,6 +19,7 @@
 #include "scene/default_scene.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/showcase_scene.hpp"
+#include "scene/techniques_scene.hpp"
 #include "try.hpp"
 
 namespace {
@@ -27,7 +28,7 @@ namespace fs = std::filesystem;
 using namespace prism;
 
 constexpr const char* kUsage =
-    "usage: prism-render [--scene default|classic|detail|FILE.gltf|FILE.glb]\n"
+    "usage: prism-render [--scene default|classic|detail|techniques|FILE.gltf|FILE.glb]\n"
     "                    [--env FILE [--layout equirect|sphere] | --probe-from-scene X,Y,Z]\n"
     "                    [--camera NAME | --look-from X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
     "                    [--size WxH] [--exposure EV] [--tonemap none|aces|reinhard|neutral]\n"
@@ -39,8 +40,9 @@ constexpr const char* kUsage =
     "  glass, water, diamond, dispersive glass); classic is the textbook local model (Phong,\n"
     "  reflection, refraction, refraction mixed with white); detail shows bump, normal map,\n"
     "  tessellated and vertex displacement, parallax occlusion and relief mapping from one\n"
-    "  height map. Without --env or\n"
-    "  --probe-from-scene the probe is the built-in room's, captured at its centre. The camera\n"
+    "  height map; techniques is one panel per texture technique on a 5 x 4 grid (render it\n"
+    "  at 5:4). Without --env or --probe-from-scene the probe is the built-in room's, captured at its "
+    "centre. The camera\n"
     "  is the scene's first (or --camera NAME), else one looking at the scene's centre.\n"
     "  Defaults: 1280x720, 0 EV, aces, sh9, cube 256, no MSAA. --box: parallax-correct the\n"
     "  probe lookups for a probe inside that box. Exit code 0 only on success; on failure no\n"
@@ -203,6 +205,8 @@ Status run(Options& o) {
     scene = scene::classicScene();
   } else if (o.scene == "detail") {
     scene = scene::surfaceDetailScene();
+  } else if (o.scene == "techniques") {
+    scene = scene::techniquesScene();
   } else {
     PRISM_TRY_ASSIGN(scene, scene::loadGltf(o.scene));
   }

@@ -64,9 +64,9 @@ float patternValue(uint pattern, vec3 p, uint octaves) {
   if (pattern == 2u) return valueNoise(p);
   if (pattern == 3u) return clamp(0.5 + 0.5 * gradientNoise(p), 0.0, 1.0);
   if (pattern == 4u) return clamp(0.5 + 0.5 * fbm(p, octaves), 0.0, 1.0);
-  if (pattern == 5u) return 0.5 + 0.5 * sin(p.x + 4.0 * fbm(p, octaves));
+  if (pattern == 5u) return 0.5 + 0.5 * sin(6.0 * p.x + 5.0 * fbm(p, octaves));
   if (pattern == 6u) {
-    const float rings = length(p.xz) + 0.35 * fbm(p, octaves);
+    const float rings = 3.0 * length(p.xz) + 0.8 * fbm(p, octaves);
     return rings - floor(rings);
   }
   return 0.0;

@@ -87,9 +87,9 @@ float patternValue(uint32_t pattern, const glm::vec3& p, uint32_t octaves) {
     case 4:
       return std::clamp(0.5f + 0.5f * fbm(p, octaves), 0.0f, 1.0f);
     case 5:
-      return 0.5f + 0.5f * std::sin(p.x + 4.0f * fbm(p, octaves));
+      return 0.5f + 0.5f * std::sin(6.0f * p.x + 5.0f * fbm(p, octaves));
     case 6: {
-      const float rings = std::sqrt(p.x * p.x + p.z * p.z) + 0.35f * fbm(p, octaves);
+      const float rings = 3.0f * std::sqrt(p.x * p.x + p.z * p.z) + 0.8f * fbm(p, octaves);
       return rings - std::floor(rings);
     }
     default:

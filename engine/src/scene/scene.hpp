@@ -79,8 +79,8 @@ enum class Pattern : uint8_t {
   ValueNoise,     // lattice values, quintic interpolation
   GradientNoise,  // Perlin-style lattice gradients
   Fbm,            // `octaves` of gradient noise, lacunarity 2, gain 0.5
-  Marble,         // sin(x + 4 fbm) veins
-  Wood,           // rings around the y axis, perturbed by fbm
+  Marble,         // sin(6 x + 5 fbm) veins
+  Wood,           // fract(3 r + 0.8 fbm): rings around the y axis (r = |xz|), perturbed
 };
 
 struct ProceduralTexture {

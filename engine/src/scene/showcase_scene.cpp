@@ -9,6 +9,7 @@
 #include "image/normal_from_height.hpp"
 #include "math/optics.hpp"
 #include "scene/mesh_builder.hpp"
+#include "scene/techniques_scene.hpp"
 
 namespace prism::scene {
 namespace {
@@ -121,15 +122,7 @@ Scene classicScene() {
 Scene surfaceDetailScene() {
   Scene scene;
   // Raised square tiles with soft bevels: 8 x 4 over the sphere's uv (u wraps around).
-  constexpr uint32_t kSize = 128;
-  ImageRgba32f height = ImageRgba32f::filled(kSize, kSize, 0, 0, 0, 1);
-  for (uint32_t y = 0; y < kSize; ++y) {
-    for (uint32_t x = 0; x < kSize; ++x) {
-      const float u = std::fmod(float(x) / kSize * 8.0f, 1.0f), v = std::fmod(float(y) / kSize * 4.0f, 1.0f);
-      const float edge = std::min({u, 1.0f - u, v, 1.0f - v});
-      height.at(x, y)[0] = std::clamp(edge * 8.0f, 0.0f, 1.0f);
-    }
-  }
+  const ImageRgba32f height = raisedTiles(128, 8, 4);
   scene.images = {height, normalMapFromHeight(height, 0.02f)};
   scene.textures = {Texture{0}, Texture{1}};
   auto plastic = [&](const std::string& name) {
