@@ -32,7 +32,7 @@ void main() {
   const vec4 texel = texture(baseColorTexture, transformedUv(texCoord, m.baseTransform, m.rotations.x));
   // Six views cannot sort blended surfaces: MASK and BLEND are both cut out at the cutoff.
   if (m.alpha.w > 0.5 && m.baseColor.a * texel.a < m.alpha.x) discard;
-  vec3 base = patternedBase(m, m.baseColor.rgb * texel.rgb, objectPosition, volumeTexture);
+  vec3 base = patternedBase(m, m.baseColor.rgb * texel.rgb, objectPosition, volumeTexture, true, true);
   if (m.params.z > 0.5) {
     const ivec2 cell = ivec2(floor(worldPosition.xz * 2.0));
     base *= ((cell.x + cell.y) & 1) == 0 ? 1.0 : 0.3;

@@ -26,6 +26,10 @@ const uint kParallaxOffset = 3u, kParallaxOcclusion = 4u, kRelief = 5u;  // forw
 // to coverage (under MSAA: the pipeline turns the alpha written into sample coverage),
 // 3 BLEND (alpha written for the pipeline's over blend).
 layout(constant_id = 2) const uint kAlphaMask = 0;
+// Which surface textures the variant samples: bit 0 procedural patterns, 1 volume
+// textures, 2 light maps (none: compiled out).
+layout(constant_id = 3) const uint kSurfaceTextures = 0;
+const uint kPatterns = 1u, kVolumes = 2u, kLightMaps = 4u;
 const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
 const float kPi = 3.14159265358979;
 
@@ -66,7 +70,7 @@ vec2 shadingUv;
 
 // The light map's multiplier on diffuse lighting (1 without one).
 vec3 lightMapFactor(Material m) {
-  if (!hasTexture(m, kHasLightMap)) return vec3(1.0);
+  if ((kSurfaceTextures & kLightMaps) == 0u || !hasTexture(m, kHasLightMap)) return vec3(1.0);
   return m.lightMap.rgb * texture(lightMapTexture, transformedUv(texCoord1, m.lightMapTransform, m.lightMap.w)).rgb;
 }
 
@@ -151,6 +155,8 @@ vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness) {
   return result;
 }
 
+float maxComponent(vec3 v) { return max(v.r, max(v.g, v.b)); }
+
 // The split-sum share of the environment a lobe with this f0 reflects: f0 A + B from the
 // LUT, and with multi-scatter compensation f0 (1 / (A + B) - 1) of it more (the energy a
 // white lobe loses to single scattering, tinted by f0), so a white metal reflects all.
@@ -184,7 +190,7 @@ vec3 punctualPbr(Material m, vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float r
     const vec3 f = (f0 + (1.0 - f0) * pow(1.0 - voh, 5.0)) * mix(dielectricWeight, 1.0, metallic);
     const vec3 specular = ggxDistribution(max(dot(n, h), 0.0), alpha) *
                           smithGgxCorrelatedVisibility(nov, nol, alpha) * f;
-    sum += (diffuseColor * (1.0 - f) / kPi + specular) * incoming * nol;
+    sum += (diffuseColor * (1.0 - maxComponent(f)) / kPi + specular) * incoming * nol;
   }
   return sum;
 }
@@ -337,7 +343,9 @@ void main() {
     base *= texel.rgb;
     alpha *= texel.a;
   }
-  base = patternedBase(m, base, objectPosition, volumeTexture);
+  if (kSurfaceTextures != 0u)
+    base = patternedBase(m, base, objectPosition, volumeTexture, (kSurfaceTextures & kPatterns) != 0u,
+                         (kSurfaceTextures & kVolumes) != 0u);
   float coverage = 1.0;  // what the colour's alpha carries
   if (kAlphaMask == 1u && alpha < m.alpha.x) discard;
   if (kAlphaMask == 2u) {  // a sharp but antialiased edge at the cutoff: coverage 0..1 over about a pixel
@@ -372,7 +380,8 @@ void main() {
   const float ior = m.transmission.y;
   const float nov = max(dot(n, v), 1e-4);
   const vec2 ab = texture(brdfLut, vec2(nov, roughness)).rg;
-  const float dielectricF0 = ((ior - 1.0) / (ior + 1.0)) * ((ior - 1.0) / (ior + 1.0));
+  // KHR_materials_specular's colour tints the dielectric f0 (clamped to 1).
+  const vec3 dielectricF0 = min(vec3(((ior - 1.0) / (ior + 1.0)) * ((ior - 1.0) / (ior + 1.0))) * m.specularColor.rgb, vec3(1.0));
   const vec3 r = reflect(-v, n);
   const vec3 specularLight = prefiltered(r, worldPosition, roughness);
   const vec3 lightMap = lightMapFactor(m);
@@ -386,13 +395,15 @@ void main() {
     // (transmission) or diffused (the rest).
     const float fresnel = fresnelDielectric(nov, entering ? 1.0 / ior : ior) * dielectricWeight;
     const vec3 through = base * transmitted(m, v, n, entering, roughness);
-    dielectric = fresnel * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, m.transmission.x);
+    dielectric = fresnel * m.specularColor.rgb * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, m.transmission.x);
   } else {
-    const float share = reflectedShare(vec3(dielectricF0), ab).x * dielectricWeight;
-    dielectric = share * specularLight + (1.0 - share) * diffuseLight;  // what the lobe does not reflect diffuses
+    // What the lobe does not reflect diffuses (with a coloured f0: less its largest channel,
+    // as KHR_materials_specular's Fresnel mix has it).
+    const vec3 share = reflectedShare(dielectricF0, ab) * dielectricWeight;
+    dielectric = share * specularLight + (1.0 - maxComponent(share)) * diffuseLight;
   }
   vec3 lit = mix(dielectric, metal, metallic) * occlusion;
-  lit += punctualPbr(m, n, v, base * lightMap * (1.0 - metallic), mix(vec3(dielectricF0), base, metallic), roughness, metallic,
+  lit += punctualPbr(m, n, v, base * lightMap * (1.0 - metallic), mix(dielectricF0, base, metallic), roughness, metallic,
                      dielectricWeight);
   color = vec4(lit + emissive, coverage);
 }

@@ -28,6 +28,7 @@ struct Material {
   vec4 volumeOffset;       // w: parallax self-shadowing (0/1)
   vec4 lightMapTransform;
   vec4 lightMap;           // factor rgb, w light map rotation
+  vec4 specularColor;      // KHR_materials_specular colour factor (rgb)
 };
 
 // Bits of classic1.w: a material samples only the textures it has.
@@ -45,14 +46,15 @@ vec2 transformedUv(vec2 uv, vec4 offsetScale, float rotation) {
 #include "procedural.glsl"
 
 // The base colour times the material's procedural pattern and volume texture, both at
-// the object-space position.
-vec3 patternedBase(Material m, vec3 base, vec3 objectPosition, sampler3D volume) {
+// the object-space position. `patterns` and `volumes` false leave those out (the
+// forward pass passes specialization constants: lavapipe pays for untaken branches).
+vec3 patternedBase(Material m, vec3 base, vec3 objectPosition, sampler3D volume, bool patterns, bool volumes) {
   const uint pattern = uint(m.volumeScale.w);
-  if (pattern != 0u) {
+  if (patterns && pattern != 0u) {
     const float t = patternValue(pattern, objectPosition * m.proceduralA.w, uint(m.proceduralB.w));
     base *= mix(m.proceduralA.rgb, m.proceduralB.rgb, t);
   }
-  if (hasTexture(m, kHasVolume)) base *= texture(volume, objectPosition * m.volumeScale.xyz + m.volumeOffset.xyz).rgb;
+  if (volumes && hasTexture(m, kHasVolume)) base *= texture(volume, objectPosition * m.volumeScale.xyz + m.volumeOffset.xyz).rgb;
   return base;
 }
 #endif

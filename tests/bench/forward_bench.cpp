@@ -2,8 +2,8 @@
 // capture -> prefilter -> forward -> skybox -> tonemap graph): GPU time per pass
 // (timestamp queries, median of the runs), the forward pass against a fullscreen pass
 // that samples the cube once per pixel (the skybox over an empty scene, same size, same
-// run), and the graph's transient memory with and without aliasing. Prints markdown for
-// BENCHMARKS.md.
+// run), texture techniques on every sphere against the plain forward pass, and the
+// graph's transient memory with and without aliasing. Prints markdown for BENCHMARKS.md.
 //
 // Usage: prism_forward_bench [WIDTHxHEIGHT=1280x720] [runs=5]
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include "scene/default_scene.hpp"
 #include "scene/gpu_scene.hpp"
 #include "scene/showcase_scene.hpp"
+#include "scene/volume_texture.hpp"
 
 namespace {
 
@@ -61,6 +62,61 @@ int main(int argc, char** argv) {
     m.displacementScale = 0.03f;
     m.heightTexture.texture = 0;
   }
+  // Texture techniques, each on every sphere of the showcase (the forward passes' time
+  // against the plain showcase's, same run). Parallax with and without self-shadowing
+  // has one directional light (shadows are per punctual light); BLEND draws in
+  // forward.blended.
+  auto everyMaterial = [&](scene::Scene scene, auto change) {
+    for (scene::Material& m : scene.materials) change(m);
+    return scene;
+  };
+  scene::Scene tiles = showcase;
+  tiles.images.push_back(ripples);
+  tiles.textures.push_back(scene::Texture{0});
+  tiles.volumes.push_back(
+      scene::bakeVolume({scene::Pattern::Marble, glm::vec3(1.0f), glm::vec3(0.2f), 3.0f, 5}, 32));
+  const scene::Light sun{"sun",           scene::LightType::Directional,
+                         glm::vec3(1.0f), 2.0f,
+                         glm::vec3(0.0f), glm::normalize(glm::vec3(1.0f, -0.6f, -0.7f))};
+  scene::Scene lit = tiles;
+  lit.lights.push_back(sun);
+  auto parallax = [&](bool shadows) {
+    return everyMaterial(lit, [&](scene::Material& m) {
+      m.transmission = 0.0f;
+      m.heightTexture.texture = 0;
+      m.displacementScale = 0.04f;
+      m.parallax = scene::Parallax::Occlusion;
+      m.parallaxShadows = shadows;
+    });
+  };
+  const std::vector<std::pair<std::string, scene::Scene>> techniques = {
+      {"fBm, 5 octaves (procedural)",
+       everyMaterial(tiles,
+                     [](scene::Material& m) {
+                       m.procedural = {scene::Pattern::Fbm, glm::vec3(1.0f), glm::vec3(0.2f), 4.0f, 5};
+                     })},
+      {"marble volume texture (32^3)",
+       everyMaterial(tiles,
+                     [](scene::Material& m) {
+                       m.volumeTexture = {0, glm::vec3(1.0f), glm::vec3(0.5f)};
+                     })},
+      {"light map", everyMaterial(tiles, [](scene::Material& m) { m.lightMapTexture.texture = 0; })},
+      {"alpha BLEND (alpha 0.5)", everyMaterial(tiles,
+                                                [](scene::Material& m) {
+                                                  m.alphaMode = scene::AlphaMode::Blend;
+                                                  m.baseColor.a = 0.5f;
+                                                })},
+      {"one directional light (reference for the next two)",
+       everyMaterial(lit, [](scene::Material& m) { m.transmission = 0.0f; })},
+      {"parallax occlusion, one light", parallax(false)},
+      {"parallax occlusion + self-shadowing, one light", parallax(true)},
+  };
+  std::vector<scene::GpuScene> techniqueGpu;
+  for (const auto& [name, scene] : techniques) {
+    auto uploaded = scene::GpuScene::upload(state, scene);
+    if (!uploaded.ok()) return fail(name + ": " + uploaded.error().message);
+    techniqueGpu.push_back(std::move(uploaded).value());
+  }
   auto showcaseGpu = scene::GpuScene::upload(state, showcase);
   auto emptyGpu = scene::GpuScene::upload(state, empty);
   auto opaqueGpu = scene::GpuScene::upload(state, opaque);
@@ -86,6 +142,7 @@ int main(int argc, char** argv) {
   std::vector<double> opaqueForward;                     // the forward pass with no transmission
   std::vector<double> msaaForward, msaaSkybox;           // the showcase at 4x MSAA
   std::vector<double> tessellatedForward;                // every sphere tessellated and displaced
+  std::vector<std::vector<double>> techniqueForward(techniques.size());  // forward + forward.blended
   std::vector<std::string> order;
   VkDeviceSize peak = 0, unaliased = 0;
   for (int run = 0; run < runs + 1; ++run) {  // the first run warms up
@@ -101,6 +158,15 @@ int main(int argc, char** argv) {
     if (!displacedFrame.ok()) return fail(displacedFrame.error().message);
     if (!frame.ok()) return fail(frame.error().message);
     if (!reference.ok()) return fail(reference.error().message);
+    for (size_t t = 0; t < techniques.size(); ++t) {
+      auto techniqueFrame = renderer->render(*context, techniqueGpu[t], source, settings);
+      if (!techniqueFrame.ok()) return fail(techniques[t].first + ": " + techniqueFrame.error().message);
+      double ms = 0.0;
+      for (const graph::PassTiming& pass : techniqueFrame->passTimes) {
+        if (pass.pass == "forward" || pass.pass == "forward.blended") ms += pass.milliseconds;
+      }
+      if (run > 0) techniqueForward[t].push_back(ms);
+    }
     if (run == 0) {
       for (const graph::PassTiming& pass : frame->passTimes) order.push_back(pass.pass);
       peak = frame->peakTransientBytes;
@@ -146,7 +212,12 @@ int main(int argc, char** argv) {
   std::printf(
       "tessellated displacement (every sphere, 8-px edges): forward %.2f ms, %.2fx the plain forward pass\n",
       median(tessellatedForward), median(tessellatedForward) / forward);
-  std::printf("transient memory: %.1f MiB with aliasing, %.1f MiB without (%.0f%%)\n",
+  std::printf("\n| technique on every sphere | forward ms | x plain forward |\n| --- | --- | --- |\n");
+  for (size_t t = 0; t < techniques.size(); ++t) {
+    const double ms = median(techniqueForward[t]);
+    std::printf("| %s | %.2f | %.2f |\n", techniques[t].first.c_str(), ms, ms / forward);
+  }
+  std::printf("\ntransient memory: %.1f MiB with aliasing, %.1f MiB without (%.0f%%)\n",
               double(peak) / (1 << 20), double(unaliased) / (1 << 20),
               100.0 * double(peak) / double(unaliased));
   return 0;

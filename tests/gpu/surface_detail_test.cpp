@@ -265,5 +265,39 @@ TEST_F(SurfaceDetailTest, SpecularMapScalesTheSpecularTerm) {
   EXPECT_GT(frame->image.at(8, 8)[0], 2.0f / 3.14159265f + 0.01f) << "with the lobe, the highlight adds";
 }
 
+TEST_F(SurfaceDetailTest, SpecularColorTintsTheDielectricF0PerChannel) {
+  // A black dielectric under a white sky only reflects: with specularColor c, channel i is
+  // what a grey dielectric whose IOR gives f0 x c_i reflects (f0 = 0.04 at IOR 1.5).
+  auto reflector = [](float ior, const glm::vec3& color) {
+    scene::Scene scene;
+    scene::Material m;
+    m.baseColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    m.metallic = 0.0f;
+    m.roughness = 0.3f;
+    m.ior = ior;
+    m.specularColor = color;
+    scene.materials.push_back(m);
+    scene::MeshBuilder builder(scene);
+    builder.quad({-2, -2, 0}, {4, 0, 0}, {0, 4, 0}, 0);
+    builder.finish("panel");
+    return scene;
+  };
+  static const CubeRgba32f white = test::uniformCube(8, glm::vec3(1.0f));
+  const math::ViewCamera camera =
+      math::lookAtCamera({0.0f, 1.2f, 3.0f}, glm::vec3(0.0f), 0.5f, 1.0f, 0.1f, 20.0f);
+  const glm::vec3 tint(1.0f, 0.5f, 0.25f);
+  auto tinted = renderLinear(reflector(1.5f, tint), white, camera, 17, 17);
+  ASSERT_TRUE(tinted.ok()) << tinted.error().message;
+  for (int c = 0; c < 3; ++c) {
+    const float root = std::sqrt(0.04f * tint[c]);
+    auto grey =
+        renderLinear(reflector((1.0f + root) / (1.0f - root), glm::vec3(1.0f)), white, camera, 17, 17);
+    ASSERT_TRUE(grey.ok()) << grey.error().message;
+    EXPECT_NEAR(tinted->image.at(8, 8)[c], grey->image.at(8, 8)[c], 2e-3f * grey->image.at(8, 8)[c] + 1e-4f)
+        << "channel " << c;
+  }
+  EXPECT_LT(tinted->image.at(8, 8)[2], 0.6f * tinted->image.at(8, 8)[0]) << "the tint shows";
+}
+
 }  // namespace
 }  // namespace prism

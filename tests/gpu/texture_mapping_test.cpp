@@ -173,21 +173,26 @@ TEST_F(TextureMappingTest, AlphaBlendCompositesBackToFrontInEitherDrawOrder) {
   const glm::vec3 red(1.0f, 0.0f, 0.0f), blue(0.0f, 0.0f, 1.0f), sky(0.2f);
   const glm::vec3 expected = 0.5f * red + 0.5f * (0.6f * blue + 0.4f * sky);
   for (const bool nearFirst : {true, false}) {
-    scene::Scene scene;
-    scene.materials = {layer(red, 0.5f), layer(blue, 0.6f)};
-    scene::MeshBuilder builder(scene);
-    for (const uint32_t material : nearFirst ? std::vector<uint32_t>{0, 1} : std::vector<uint32_t>{1, 0}) {
-      const float z = material == 0 ? 0.5f : -0.5f;
-      builder.quad({-3, -3, z}, {6, 0, 0}, {0, 6, 0}, material);
-      builder.finish(material == 0 ? "near" : "far");
-    }
-    const CubeRgba32f grey = test::uniformCube(8, sky);
-    auto frame = renderLinear(scene, grey, camera_, kSize, kSize);
-    ASSERT_TRUE(frame.ok()) << frame.error().message;
-    const float* centre = frame->image.at(32, 32);
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(centre[c], expected[c], 2e-3f)
-          << "channel " << c << (nearFirst ? ", near first" : ", far first");
+    for (const uint32_t samples : {1u, passes::ForwardPass::kMsaaSamples}) {  // 4x: forward.blended resolves
+      scene::Scene scene;
+      scene.materials = {layer(red, 0.5f), layer(blue, 0.6f)};
+      scene::MeshBuilder builder(scene);
+      for (const uint32_t material : nearFirst ? std::vector<uint32_t>{0, 1} : std::vector<uint32_t>{1, 0}) {
+        const float z = material == 0 ? 0.5f : -0.5f;
+        builder.quad({-3, -3, z}, {6, 0, 0}, {0, 6, 0}, material);
+        builder.finish(material == 0 ? "near" : "far");
+      }
+      const CubeRgba32f grey = test::uniformCube(8, sky);
+      passes::ForwardSettings settings;
+      settings.samples = samples;
+      auto frame = renderLinear(scene, grey, camera_, kSize, kSize, settings);
+      ASSERT_TRUE(frame.ok()) << frame.error().message;
+      const float* centre = frame->image.at(32, 32);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(centre[c], expected[c], 2e-3f)
+            << "channel " << c << (nearFirst ? ", near first" : ", far first") << ", " << samples
+            << " samples";
+      }
     }
   }
 }

@@ -315,6 +315,10 @@ TEST_F(Gltf, ReadsKhrMaterialsSpecularFactorAndTexture) {
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   EXPECT_FLOAT_EQ(scene->materials[0].specularFactor, 0.3f);
   EXPECT_EQ(scene->materials[0].specularTexture.texture, 0);
+  scene = loadGltf(
+      variant(from, R"("extensions": {"KHR_materials_specular": {"specularColorFactor": [1, 0.5, 0.25]}})"));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->materials[0].specularColor, glm::vec3(1, 0.5f, 0.25f));
   expectError(variant(from, R"("extensions": {"KHR_materials_specular": {"specularTexture": {"index": 7}}})"),
               {"KHR_materials_specular", "specularTexture 7 does not exist"});
   expectError(variant(from, R"("extensions": {"KHR_materials_specular": {"specularFactor": 2}})"),

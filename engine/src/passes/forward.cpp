@@ -48,7 +48,7 @@ uint32_t ForwardPass::variantOf(const scene::MaterialInfo& material, bool multis
                          : multisampled                                 ? kAlphaToCoverage
                                                                         : kMask;
   return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 | detail << 5 |
-         alpha << 8;
+         alpha << 8 | material.surfaceTextures << 10;
 }
 
 Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
@@ -58,6 +58,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const bool multisampled = (variant >> 4) & 1;
   const uint32_t detail = (variant >> 5) & 7;
   const uint32_t alpha = (variant >> 8) & 3;
+  const uint32_t surfaceTextures = (variant >> 10) & 7;
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = displacement == scene::Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
   if (displacement == scene::Displacement::Tessellation) {
@@ -65,7 +66,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
     desc.tessEvaluationShader = "forward.tese";
   }
   desc.fragmentShader = detail >= 3 ? "forward_parallax.frag" : "forward.frag";
-  desc.fragmentConstants = {shading, detail, alpha};
+  desc.fragmentConstants = {shading, detail, alpha, surfaceTextures};
   desc.alphaToCoverage = alpha == kAlphaToCoverage;
   desc.alphaBlend = alpha == kBlend;
   desc.samples = multisampled ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
@@ -83,13 +84,14 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const char* shadings[] = {"metal_rough", "transmissive", "classic"};
   const char* displacements[] = {"", ".tessellated", ".vertex_displaced"};
   const char* details[] = {"", ".normal_detail", ".facets", ".parallax", ".parallax_occlusion", ".relief"};
-  const std::string name = std::string("forward.") + shadings[shading] +
-                           displacements[uint32_t(displacement)] + details[detail] +
-                           (alpha == kMask              ? ".alpha_mask"
-                            : alpha == kAlphaToCoverage ? ".alpha_to_coverage"
-                            : alpha == kBlend           ? ".alpha_blend"
-                                                        : "") +
-                           (multisampled ? ".msaa4" : "");
+  const std::string name =
+      std::string("forward.") + shadings[shading] + displacements[uint32_t(displacement)] + details[detail] +
+      (alpha == kMask              ? ".alpha_mask"
+       : alpha == kAlphaToCoverage ? ".alpha_to_coverage"
+       : alpha == kBlend           ? ".alpha_blend"
+                                   : "") +
+      ((surfaceTextures & 1) ? ".procedural" : "") + ((surfaceTextures & 2) ? ".volume" : "") +
+      ((surfaceTextures & 4) ? ".light_map" : "") + (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
                    vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));
   const VkPipeline handle = created.get();

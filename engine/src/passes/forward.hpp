@@ -1,9 +1,10 @@
-// The forward material pass (frame graph passes "forward.frame" and "forward"): draws a
-// GpuScene from a camera into an RGBA16F radiance target with a D32 depth target, lit by a
-// baked probe (the specular chain, SH9 or the irradiance cube, the BRDF LUT) and the
-// scene's punctual lights. One pipeline per material variant (metal/rough, transmissive or
-// classic shading; plain, vertex-displaced or tessellated geometry; 1 or 4 samples), made
-// the first time add() meets it and kept: steady-state frames create none.
+// The forward material pass (frame graph passes "forward.frame", "forward" and, for alpha
+// BLEND, "forward.blended"): draws a GpuScene from a camera into an RGBA16F radiance target
+// with a D32 depth target, lit by a baked probe (the specular chain, SH9 or the irradiance
+// cube, the BRDF LUT) and the scene's punctual lights. One pipeline per material variant
+// (metal/rough, transmissive or classic shading; plain, vertex-displaced or tessellated
+// geometry; normal detail or parallax mode; alpha mode; 1 or 4 samples), made the first
+// time a frame meets it and kept: steady-state frames create none.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -35,7 +36,7 @@ struct ForwardSettings {
   math::ViewCamera camera;
   DiffuseSource diffuse = DiffuseSource::Sh9;
   bool multiScatter = true;  // compensate the energy single-scattering GGX loses at high roughness
-  uint32_t samples = 1;      // 1, or kMsaaSamples: multisampled targets (resolve them with Skybox)
+  uint32_t samples = 1;      // 1, or kMsaaSamples: multisampled targets (Skybox or addBlended resolves them)
   // Box-projected (parallax-corrected) lookups for a probe captured at `probe` inside the
   // box [boxMin, boxMax] (a room, say).
   bool boxProjection = false;
@@ -87,7 +88,8 @@ class ForwardPass {
                const std::vector<uint32_t>& draws) const;
   void record(graph::PassContext& pass, const Bindings& bindings, const scene::GpuScene& scene,
               const std::vector<uint32_t>& draws, bool multisampled, uint32_t width, uint32_t height) const;
-  // shading | displacement << 2 | multisampled << 4 | normal detail << 5 | alpha mode << 8
+  // shading | displacement << 2 | multisampled << 4 | normal detail << 5 | alpha mode << 8 |
+  // surface textures << 10 (MaterialInfo::surfaceTextures)
   static uint32_t variantOf(const scene::MaterialInfo& material, bool multisampled);
   // The pipeline of `variant`, made now if this is its first use.
   Result<VkPipeline> pipeline(uint32_t variant) const;

@@ -394,6 +394,8 @@ Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, 
     PRISM_TRY_ASSIGN(material.specularFactor,
                      extensionNumber(*specular, "specularFactor", 1.0f, 0.0f, 1.0f, context));
     PRISM_TRY_ASSIGN(material.specularTexture, extensionTexture(*specular, "specularTexture", context, 0));
+    PRISM_TRY_ASSIGN(material.specularColor,
+                     extensionVec3(*specular, "specularColorFactor", glm::vec3(1.0f), 0.0f, 1e6f, context));
   }
   PRISM_TRY(readPrismExtensions(extensions, where, material));
   if (const tinygltf::Value* dispersion = findExtension(extensions, "KHR_materials_dispersion")) {

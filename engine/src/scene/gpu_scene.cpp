@@ -67,7 +67,8 @@ GpuMaterial gpuMaterial(const Material& m) {
           glm::vec4(m.volumeTexture.scale, float(m.procedural.pattern)),
           glm::vec4(m.volumeTexture.offset, m.parallaxShadows ? 1.0f : 0.0f),
           offsetScale(m.lightMapTexture),
-          glm::vec4(m.lightMapFactor, m.lightMapTexture.rotation)};
+          glm::vec4(m.lightMapFactor, m.lightMapTexture.rotation),
+          glm::vec4(m.specularColor, 0.0f)};
 }
 
 // KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
@@ -231,7 +232,9 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     const bool parallax = m.heightTexture.texture >= 0 && m.parallax != Parallax::None;
     gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement,
                                  m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0,
-                                 parallax ? m.parallax : Parallax::None, m.alphaMode});
+                                 parallax ? m.parallax : Parallax::None, m.alphaMode,
+                                 (m.procedural.pattern != Pattern::None ? 1u : 0u) | (hasVolume ? 2u : 0u) |
+                                     (m.lightMapTexture.texture >= 0 ? 4u : 0u)});
   }
 
   for (const Instance& instance : scene.instances) {

@@ -38,9 +38,10 @@ struct GpuMaterial {
   glm::vec4 volumeScale;   // w: procedural pattern
   glm::vec4 volumeOffset;  // w: parallax self-shadowing
   glm::vec4 lightMapTransform;
-  glm::vec4 lightMap;  // factor, rotation
+  glm::vec4 lightMap;       // factor, rotation
+  glm::vec4 specularColor;  // rgb
 };
-static_assert(sizeof(GpuMaterial) == 384);
+static_assert(sizeof(GpuMaterial) == 400);
 
 struct Draw {
   glm::mat4 world;
@@ -95,6 +96,7 @@ struct MaterialInfo {
   bool surfaceDetail = false;  // a normal or height texture tilts the shading normal
   Parallax parallax = Parallax::None;
   AlphaMode alphaMode = AlphaMode::Opaque;
+  uint32_t surfaceTextures = 0;  // bits: 1 procedural pattern, 2 volume texture, 4 light map
 };
 
 class GpuScene {
