@@ -215,5 +215,19 @@ TEST_F(TextureMappingTest, BlendedDrawsSortFarthestFirst) {
   EXPECT_EQ(passes::ForwardPass::blendedBackToFront(*gpu, {0, 0, -9}), (std::vector<uint32_t>{0, 2, 1}));
 }
 
+TEST_F(TextureMappingTest, BadVolumesAreErrorsNamingTheVolume) {
+  scene::Scene scene;
+  scene.volumes.push_back(scene::Volume{4, 4, 4, std::vector<glm::vec4>(63)});
+  auto uploaded = scene::GpuScene::upload(state(), scene);
+  ASSERT_FALSE(uploaded.ok());
+  EXPECT_NE(uploaded.error().message.find("scene.volume0: 63 voxels for a 4x4x4 volume"), std::string::npos)
+      << uploaded.error().message;
+  scene.volumes[0] = scene::Volume{1u << 20, 1, 1, {}};
+  uploaded = scene::GpuScene::upload(state(), scene);
+  ASSERT_FALSE(uploaded.ok());
+  EXPECT_NE(uploaded.error().message.find("exceeds the device's 3D image limit"), std::string::npos)
+      << uploaded.error().message;
+}
+
 }  // namespace
 }  // namespace prism

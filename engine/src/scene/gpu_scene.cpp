@@ -93,11 +93,14 @@ Result<vk::Buffer> uploadPool(Context::State& state, const std::vector<T>& items
 
 // An RGBA16F 3D texture of `volume`, resting sampled.
 Result<vk::Image> uploadVolume(Context::State& state, const Volume& volume, const std::string& name) {
+  const std::string size =
+      std::to_string(volume.width) + "x" + std::to_string(volume.height) + "x" + std::to_string(volume.depth);
+  const uint32_t limit = state.properties.limits.maxImageDimension3D;
+  if (std::max({volume.width, volume.height, volume.depth}) > limit)
+    return Error{name + ": " + size + " exceeds the device's 3D image limit of " + std::to_string(limit)};
   const size_t voxels = size_t(volume.width) * volume.height * volume.depth;
   if (voxels == 0 || volume.voxels.size() != voxels)
-    return Error{name + ": " + std::to_string(volume.voxels.size()) + " voxels for " +
-                 std::to_string(volume.width) + "x" + std::to_string(volume.height) + "x" +
-                 std::to_string(volume.depth)};
+    return Error{name + ": " + std::to_string(volume.voxels.size()) + " voxels for a " + size + " volume"};
   vk::ImageDesc desc;
   desc.type = VK_IMAGE_TYPE_3D;
   desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
