@@ -173,6 +173,7 @@ Scene techniquesScene() {
     }
     occlusion.parallax = Parallax::Occlusion;
     occlusion.parallaxShadows = true;
+    occlusion.displacementScale = 0.1f;  // deep enough for the shadows to show
     relief.parallax = Parallax::Relief;
     Material lightMap = plastic("light_map", glm::vec3(0.8f));
     lightMap.roughness = 0.8f;
