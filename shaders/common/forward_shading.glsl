@@ -27,9 +27,9 @@ const uint kParallaxOffset = 3u, kParallaxOcclusion = 4u, kRelief = 5u;  // forw
 // 3 BLEND (alpha written for the pipeline's over blend).
 layout(constant_id = 2) const uint kAlphaMask = 0;
 // Which surface textures the variant samples: bit 0 procedural patterns, 1 volume
-// textures, 2 light maps (none: compiled out).
+// textures, 2 light maps, 3 specular colour maps (none: compiled out).
 layout(constant_id = 3) const uint kSurfaceTextures = 0;
-const uint kPatterns = 1u, kVolumes = 2u, kLightMaps = 4u;
+const uint kPatterns = 1u, kVolumes = 2u, kLightMaps = 4u, kSpecularColorMaps = 8u;
 const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
 const float kPi = 3.14159265358979;
 
@@ -54,6 +54,7 @@ layout(set = 0, binding = 13) uniform sampler2D heightTexture;
 layout(set = 0, binding = 14) uniform sampler2D specularTexture;
 layout(set = 0, binding = 15) uniform sampler2D lightMapTexture;
 layout(set = 0, binding = 16) uniform sampler3D volumeTexture;
+layout(set = 0, binding = 17) uniform sampler2D specularColorTexture;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -172,6 +173,14 @@ float specularWeight(Material m) {
   if (hasTexture(m, kHasSpecular))
     weight *= texture(specularTexture, transformedUv(shadingUv, m.specularTransform, m.alpha.z)).a;
   return weight;
+}
+
+// KHR_materials_specular's colour: factor x texture (rgb).
+vec3 specularTint(Material m) {
+  vec3 tint = m.specularColor.rgb;
+  if ((kSurfaceTextures & kSpecularColorMaps) != 0u && hasTexture(m, kHasSpecularColor))
+    tint *= texture(specularColorTexture, transformedUv(shadingUv, m.specularColorTransform, m.specularColor.w)).rgb;
+  return tint;
 }
 
 // `dielectricWeight` scales the Fresnel term of the dielectric part (the specular map).
@@ -381,7 +390,8 @@ void main() {
   const float nov = max(dot(n, v), 1e-4);
   const vec2 ab = texture(brdfLut, vec2(nov, roughness)).rg;
   // KHR_materials_specular's colour tints the dielectric f0 (clamped to 1).
-  const vec3 dielectricF0 = min(vec3(((ior - 1.0) / (ior + 1.0)) * ((ior - 1.0) / (ior + 1.0))) * m.specularColor.rgb, vec3(1.0));
+  const vec3 tint = specularTint(m);
+  const vec3 dielectricF0 = min(vec3(((ior - 1.0) / (ior + 1.0)) * ((ior - 1.0) / (ior + 1.0))) * tint, vec3(1.0));
   const vec3 r = reflect(-v, n);
   const vec3 specularLight = prefiltered(r, worldPosition, roughness);
   const vec3 lightMap = lightMapFactor(m);
@@ -395,7 +405,7 @@ void main() {
     // (transmission) or diffused (the rest).
     const float fresnel = fresnelDielectric(nov, entering ? 1.0 / ior : ior) * dielectricWeight;
     const vec3 through = base * transmitted(m, v, n, entering, roughness);
-    dielectric = fresnel * m.specularColor.rgb * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, m.transmission.x);
+    dielectric = fresnel * tint * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, m.transmission.x);
   } else {
     // What the lobe does not reflect diffuses (with a coloured f0: less its largest channel,
     // as KHR_materials_specular's Fresnel mix has it).

@@ -28,12 +28,14 @@ struct Material {
   vec4 volumeOffset;       // w: parallax self-shadowing (0/1)
   vec4 lightMapTransform;
   vec4 lightMap;           // factor rgb, w light map rotation
-  vec4 specularColor;      // KHR_materials_specular colour factor (rgb)
+  vec4 specularColor;      // KHR_materials_specular colour factor (rgb), w its texture's rotation
+  vec4 specularColorTransform;
 };
 
 // Bits of classic1.w: a material samples only the textures it has.
 const uint kHasBaseColor = 1u, kHasMetallicRoughness = 2u, kHasOcclusion = 4u, kHasEmissive = 8u;
 const uint kHasNormal = 16u, kHasHeight = 32u, kHasSpecular = 64u, kHasLightMap = 128u, kHasVolume = 256u;
+const uint kHasSpecularColor = 512u;
 
 bool hasTexture(Material m, uint bit) { return (uint(m.classic1.w) & bit) != 0u; }
 

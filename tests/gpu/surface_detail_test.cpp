@@ -297,6 +297,14 @@ TEST_F(SurfaceDetailTest, SpecularColorTintsTheDielectricF0PerChannel) {
         << "channel " << c;
   }
   EXPECT_LT(tinted->image.at(8, 8)[2], 0.6f * tinted->image.at(8, 8)[0]) << "the tint shows";
+  // The same tint from a specular colour texture (a linear texel here) and a white factor.
+  scene::Scene textured = reflector(1.5f, glm::vec3(1.0f));
+  textured.images.push_back(ImageRgba32f::filled(1, 1, tint.r, tint.g, tint.b));
+  textured.textures.push_back(scene::Texture{0});
+  textured.materials[0].specularColorTexture.texture = 0;
+  auto mapped = renderLinear(textured, white, camera, 17, 17);
+  ASSERT_TRUE(mapped.ok()) << mapped.error().message;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(mapped->image.at(8, 8)[c], tinted->image.at(8, 8)[c], 1e-4f) << c;
 }
 
 }  // namespace

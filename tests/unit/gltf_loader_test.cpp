@@ -319,6 +319,11 @@ TEST_F(Gltf, ReadsKhrMaterialsSpecularFactorAndTexture) {
       variant(from, R"("extensions": {"KHR_materials_specular": {"specularColorFactor": [1, 0.5, 0.25]}})"));
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   EXPECT_EQ(scene->materials[0].specularColor, glm::vec3(1, 0.5f, 0.25f));
+  scene = loadGltf(
+      variant(from, R"("extensions": {"KHR_materials_specular": {"specularColorTexture": {"index": 0}}})"));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_EQ(scene->materials[0].specularColorTexture.texture, 0);
+  EXPECT_TRUE(scene->textures[0].srgb) << "specular colour is sRGB-encoded colour";
   expectError(variant(from, R"("extensions": {"KHR_materials_specular": {"specularTexture": {"index": 7}}})"),
               {"KHR_materials_specular", "specularTexture 7 does not exist"});
   expectError(variant(from, R"("extensions": {"KHR_materials_specular": {"specularFactor": 2}})"),

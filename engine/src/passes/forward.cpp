@@ -58,7 +58,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const bool multisampled = (variant >> 4) & 1;
   const uint32_t detail = (variant >> 5) & 7;
   const uint32_t alpha = (variant >> 8) & 3;
-  const uint32_t surfaceTextures = (variant >> 10) & 7;
+  const uint32_t surfaceTextures = (variant >> 10) & 15;
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = displacement == scene::Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
   if (displacement == scene::Displacement::Tessellation) {
@@ -91,7 +91,8 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
        : alpha == kBlend           ? ".alpha_blend"
                                    : "") +
       ((surfaceTextures & 1) ? ".procedural" : "") + ((surfaceTextures & 2) ? ".volume" : "") +
-      ((surfaceTextures & 4) ? ".light_map" : "") + (multisampled ? ".msaa4" : "");
+      ((surfaceTextures & 4) ? ".light_map" : "") + ((surfaceTextures & 8) ? ".specular_color_map" : "") +
+      (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
                    vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));
   const VkPipeline handle = created.get();
@@ -122,7 +123,8 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
        nullptr},                                                               // height map
       {14, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // specular map
       {15, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // light map
-      {16, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};  // volume texture (3D)
+      {16, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // volume texture (3D)
+      {17, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};  // specular colour map
   PRISM_TRY_ASSIGN(pass.setLayout_,
                    vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
@@ -216,6 +218,7 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const scen
         .sampledImage(14, textures.specular, textures.specularSampler)
         .sampledImage(15, textures.lightMap, textures.lightMapSampler)
         .sampledImage(16, textures.volume, textures.volumeSampler)
+        .sampledImage(17, textures.specularColor, textures.specularColorSampler)
         .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
     const ForwardPush push{i};
     vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kGraphicsStages, 0, sizeof(push), &push);

@@ -89,7 +89,7 @@ class ForwardPass {
   void record(graph::PassContext& pass, const Bindings& bindings, const scene::GpuScene& scene,
               const std::vector<uint32_t>& draws, bool multisampled, uint32_t width, uint32_t height) const;
   // shading | displacement << 2 | multisampled << 4 | normal detail << 5 | alpha mode << 8 |
-  // surface textures << 10 (MaterialInfo::surfaceTextures)
+  // surface textures << 10 (MaterialInfo::surfaceTextures, 4 bits)
   static uint32_t variantOf(const scene::MaterialInfo& material, bool multisampled);
   // The pipeline of `variant`, made now if this is its first use.
   Result<VkPipeline> pipeline(uint32_t variant) const;

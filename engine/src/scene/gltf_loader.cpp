@@ -356,6 +356,8 @@ Status Loader::loadMaterials() {
       return fail(what, "alphaMode '" + source.alphaMode + "': expected OPAQUE, MASK or BLEND");
     }
     PRISM_TRY(readMaterialExtensions(source.extensions, what, material));
+    if (material.specularColorTexture.texture >= 0)
+      scene_.textures[material.specularColorTexture.texture].srgb = true;  // colour, as glTF stores it
     scene_.materials.push_back(material);
   }
   // Primitives without a material get glTF's default (white, metallic 1, roughness 1).
@@ -396,6 +398,8 @@ Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, 
     PRISM_TRY_ASSIGN(material.specularTexture, extensionTexture(*specular, "specularTexture", context, 0));
     PRISM_TRY_ASSIGN(material.specularColor,
                      extensionVec3(*specular, "specularColorFactor", glm::vec3(1.0f), 0.0f, 1e6f, context));
+    PRISM_TRY_ASSIGN(material.specularColorTexture,
+                     extensionTexture(*specular, "specularColorTexture", context, 0));
   }
   PRISM_TRY(readPrismExtensions(extensions, where, material));
   if (const tinygltf::Value* dispersion = findExtension(extensions, "KHR_materials_dispersion")) {

@@ -38,7 +38,7 @@ uint32_t textureBits(const Material& m) {
          (m.occlusionTexture.texture >= 0 ? 4u : 0u) | (m.emissiveTexture.texture >= 0 ? 8u : 0u) |
          (m.normalTexture.texture >= 0 ? 16u : 0u) | (m.heightTexture.texture >= 0 ? 32u : 0u) |
          (m.specularTexture.texture >= 0 ? 64u : 0u) | (m.lightMapTexture.texture >= 0 ? 128u : 0u) |
-         (m.volumeTexture.volume >= 0 ? 256u : 0u);
+         (m.volumeTexture.volume >= 0 ? 256u : 0u) | (m.specularColorTexture.texture >= 0 ? 512u : 0u);
 }
 
 GpuMaterial gpuMaterial(const Material& m) {
@@ -68,7 +68,8 @@ GpuMaterial gpuMaterial(const Material& m) {
           glm::vec4(m.volumeTexture.offset, m.parallaxShadows ? 1.0f : 0.0f),
           offsetScale(m.lightMapTexture),
           glm::vec4(m.lightMapFactor, m.lightMapTexture.rotation),
-          glm::vec4(m.specularColor, 0.0f)};
+          glm::vec4(m.specularColor, m.specularColorTexture.rotation),
+          offsetScale(m.specularColorTexture)};
 }
 
 // KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
@@ -227,6 +228,7 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     bind(m.heightTexture, bound.height, bound.heightSampler);
     bind(m.specularTexture, bound.specular, bound.specularSampler);
     bind(m.lightMapTexture, bound.lightMap, bound.lightMapSampler);
+    bind(m.specularColorTexture, bound.specularColor, bound.specularColorSampler);
     const bool hasVolume =
         m.volumeTexture.volume >= 0 && size_t(m.volumeTexture.volume) < scene.volumes.size();
     bound.volume = gpu.volumeViews_[hasVolume ? size_t(m.volumeTexture.volume) : scene.volumes.size()].get();
@@ -237,7 +239,8 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
                                  m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0,
                                  parallax ? m.parallax : Parallax::None, m.alphaMode,
                                  (m.procedural.pattern != Pattern::None ? 1u : 0u) | (hasVolume ? 2u : 0u) |
-                                     (m.lightMapTexture.texture >= 0 ? 4u : 0u)});
+                                     (m.lightMapTexture.texture >= 0 ? 4u : 0u) |
+                                     (m.specularColorTexture.texture >= 0 ? 8u : 0u)});
   }
 
   for (const Instance& instance : scene.instances) {

@@ -39,9 +39,10 @@ struct GpuMaterial {
   glm::vec4 volumeOffset;  // w: parallax self-shadowing
   glm::vec4 lightMapTransform;
   glm::vec4 lightMap;       // factor, rotation
-  glm::vec4 specularColor;  // rgb
+  glm::vec4 specularColor;  // rgb, w specular colour map rotation
+  glm::vec4 specularColorTransform;
 };
-static_assert(sizeof(GpuMaterial) == 400);
+static_assert(sizeof(GpuMaterial) == 416);
 
 struct Draw {
   glm::mat4 world;
@@ -85,6 +86,8 @@ struct MaterialTextures {
   VkSampler lightMapSampler;
   VkImageView volume;  // 3D
   VkSampler volumeSampler;
+  VkImageView specularColor;
+  VkSampler specularColorSampler;
 };
 
 // What draw recording needs to know of a material on the CPU (pipeline and cull mode).
@@ -96,7 +99,8 @@ struct MaterialInfo {
   bool surfaceDetail = false;  // a normal or height texture tilts the shading normal
   Parallax parallax = Parallax::None;
   AlphaMode alphaMode = AlphaMode::Opaque;
-  uint32_t surfaceTextures = 0;  // bits: 1 procedural pattern, 2 volume texture, 4 light map
+  uint32_t surfaceTextures =
+      0;  // bits: 1 procedural pattern, 2 volume texture, 4 light map, 8 specular colour map
 };
 
 class GpuScene {

@@ -127,7 +127,10 @@ struct Material {
   // greyscale multiplier on the specular term (the dielectric lobe; the classic kS).
   float specularFactor = 1.0f;
   TextureRef specularTexture;
-  glm::vec3 specularColor{1.0f};  // KHR_materials_specular's specularColorFactor: tints the dielectric f0
+  // KHR_materials_specular's specularColorFactor x specularColorTexture (rgb, sRGB):
+  // tints the dielectric f0.
+  glm::vec3 specularColor{1.0f};
+  TextureRef specularColorTexture;
   // KHR_materials_ior, _transmission, _volume and _dispersion.
   float ior = 1.5f;
   float transmission = 0.0f;
