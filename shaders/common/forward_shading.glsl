@@ -79,7 +79,6 @@ vec3 lightMapFactor(Material m) {
 // (1 without parallax or with self-shadowing off).
 float heightFieldShadow(Material m, vec3 l);
 
-
 // The probe's direction for a lookup from `position`: the direction itself, or with a
 // box, where the ray hits the box as seen from the probe (parallax correction).
 vec3 probeDirection(vec3 direction, vec3 position) {

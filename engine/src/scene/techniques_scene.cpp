@@ -131,12 +131,12 @@ const std::vector<TechniquePanel>& techniquePanels() {
 
 Scene techniquesScene() {
   Scene scene;
+  enum : int32_t { kTiles, kTilesNormal, kLightMap, kStripes, kHoles, kLeaves };  // texture = image index
   scene.images = {raisedTiles(128, 8, 4), normalMapFromHeight(raisedTiles(128, 8, 4), 0.02f),
                   lightMapTexture(64),    alphaPattern(64, false),
                   alphaPattern(64, true), leafTexture(128)};
   for (uint32_t i = 0; i < scene.images.size(); ++i) scene.textures.push_back(Texture{i});
-  scene.textures[5].srgb = false;
-  scene.textures[5].wrapU = scene.textures[5].wrapV = Wrap::ClampToEdge;
+  scene.textures[kLeaves].wrapU = scene.textures[kLeaves].wrapV = Wrap::ClampToEdge;
   const ProceduralTexture marble{Pattern::Marble, {0.95f, 0.94f, 0.9f}, {0.25f, 0.3f, 0.4f}, 3.0f, 5};
   const ProceduralTexture wood{Pattern::Wood, {0.75f, 0.5f, 0.28f}, {0.4f, 0.22f, 0.1f}, 5.0f, 4};
   // Blocks of marble and wood in [0, 1)^3 texture space; a sphere of radius 0.4 spans 0.1..0.9.
@@ -150,14 +150,14 @@ Scene techniquesScene() {
   auto add = [&](Material m) { materials.push_back(std::move(m)); };
   {  // row 0
     Material bump = plastic("bump");
-    bump.heightTexture.texture = 0;
+    bump.heightTexture.texture = kTiles;
     bump.bumpScale = 0.02f;
     Material normal = plastic("normal_map");
-    normal.normalTexture.texture = 1;
+    normal.normalTexture.texture = kTilesNormal;
     Material tessellated = plastic("tessellation"), vertex = plastic("vertex_displacement"),
              offset = plastic("parallax_offset");
     for (Material* m : {&tessellated, &vertex, &offset}) {
-      m->heightTexture.texture = 0;
+      m->heightTexture.texture = kTiles;
       m->displacementScale = 0.04f;
     }
     tessellated.displacement = Displacement::Tessellation;
@@ -168,7 +168,7 @@ Scene techniquesScene() {
   {  // row 1
     Material occlusion = plastic("parallax_occlusion_shadowed"), relief = plastic("relief");
     for (Material* m : {&occlusion, &relief}) {
-      m->heightTexture.texture = 0;
+      m->heightTexture.texture = kTiles;
       m->displacementScale = 0.05f;
     }
     occlusion.parallax = Parallax::Occlusion;
@@ -177,12 +177,12 @@ Scene techniquesScene() {
     relief.parallax = Parallax::Relief;
     Material lightMap = plastic("light_map", glm::vec3(0.8f));
     lightMap.roughness = 0.8f;
-    lightMap.lightMapTexture.texture = 2;
+    lightMap.lightMapTexture.texture = kLightMap;
     Material specular = plastic("specular_map", {0.1f, 0.2f, 0.6f});
     specular.roughness = 0.15f;
-    specular.specularTexture.texture = 3;
+    specular.specularTexture.texture = kStripes;
     Material mask = plastic("alpha_mask", {0.9f, 0.7f, 0.2f});
-    mask.baseColorTexture.texture = 4;
+    mask.baseColorTexture.texture = kHoles;
     mask.alphaMode = AlphaMode::Mask;
     mask.doubleSided = true;
     for (Material* m : {&occlusion, &relief, &lightMap, &specular, &mask}) add(*m);
@@ -190,7 +190,7 @@ Scene techniquesScene() {
   {  // row 2
     Material bush = plastic("alpha_blend_bush", glm::vec3(1.0f));
     bush.roughness = 0.9f;
-    bush.baseColorTexture.texture = 5;
+    bush.baseColorTexture.texture = kLeaves;
     bush.alphaMode = AlphaMode::Blend;
     bush.doubleSided = true;
     Material marbleSphere = plastic("volume_marble", glm::vec3(1.0f)),
