@@ -56,7 +56,8 @@ class Loader {
   Result<TextureRef> textureRef(const tinygltf::TextureInfo& info, const std::string& what, bool srgb);
   Result<TextureRef> textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                                 const std::string& what, bool srgb, int uvSet = 0);
-  // A texture-info object {"index": N, "texCoord": T} inside an extension.
+  // A texture-info object {"index": N, "texCoord": T} inside an extension (its own
+  // KHR_texture_transform is not read).
   Result<TextureRef> extensionTexture(const tinygltf::Value& extension, const char* key,
                                       const std::string& what, int uvSet) const;
   Status readPrismExtensions(const tinygltf::ExtensionMap& extensions, const std::string& where,
@@ -478,13 +479,9 @@ Status Loader::readPrismExtensions(const tinygltf::ExtensionMap& extensions, con
 // units per uv unit); the default technique is tessellation.
 Status Loader::readDisplacement(const tinygltf::Value& extension, const std::string& context,
                                 Material& material) const {
-  if (!extension.Has("heightTexture") || !extension.Get("heightTexture").IsObject() ||
-      !extension.Get("heightTexture").Has("index") || !extension.Get("heightTexture").Get("index").IsInt())
+  if (!extension.Has("heightTexture"))
     return Error{context + ": heightTexture must be a texture reference {\"index\": N}"};
-  const int index = extension.Get("heightTexture").Get("index").GetNumberAsInt();
-  if (index < 0 || size_t(index) >= scene_.textures.size())
-    return Error{context + ": heightTexture " + std::to_string(index) + " does not exist"};
-  material.heightTexture.texture = index;
+  PRISM_TRY_ASSIGN(material.heightTexture, extensionTexture(extension, "heightTexture", context, 0));
   PRISM_TRY_ASSIGN(const float scale, extensionNumber(extension, "scale", 0.05f, -1e6f, 1e6f, context));
   PRISM_TRY_ASSIGN(material.displacementBias, extensionNumber(extension, "bias", 0.0f, -1e6f, 1e6f, context));
   PRISM_TRY_ASSIGN(material.displacementEdgePixels,
