@@ -339,11 +339,13 @@ TEST_F(Gltf, ReadsAlphaBlend) {
 TEST_F(Gltf, ReadsPrismLightMapOnTexcoord1AndProceduralPatterns) {
   const std::string from = R"("extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}})";
   auto scene = loadGltf(variant(from, R"("extensions": {
-      "PRISM_materials_lightmap": {"lightMapTexture": {"index": 0, "texCoord": 1}, "factor": [2, 2, 1.5]},
+      "PRISM_materials_lightmap": {"lightMapTexture": {"index": 0, "texCoord": 1,
+          "extensions": {"KHR_texture_transform": {"scale": [0.5, 0.25]}}}, "factor": [2, 2, 1.5]},
       "PRISM_materials_procedural": {"pattern": "marble", "colorA": [1, 0.9, 0.8], "scale": 3, "octaves": 4}})"));
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   const Material& m = scene->materials[0];
   EXPECT_EQ(m.lightMapTexture.texture, 0);
+  EXPECT_EQ(m.lightMapTexture.scale, glm::vec2(0.5f, 0.25f)) << "its KHR_texture_transform";
   EXPECT_EQ(m.lightMapFactor, glm::vec3(2, 2, 1.5f));
   EXPECT_EQ(m.procedural.pattern, Pattern::Marble);
   EXPECT_EQ(m.procedural.colorA, glm::vec3(1, 0.9f, 0.8f));

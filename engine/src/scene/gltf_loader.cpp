@@ -56,8 +56,8 @@ class Loader {
   Result<TextureRef> textureRef(const tinygltf::TextureInfo& info, const std::string& what, bool srgb);
   Result<TextureRef> textureRef(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
                                 const std::string& what, bool srgb, int uvSet = 0);
-  // A texture-info object {"index": N, "texCoord": T} inside an extension (its own
-  // KHR_texture_transform is not read).
+  // A texture-info object {"index": N, "texCoord": T, "extensions": {KHR_texture_transform}}
+  // inside an extension.
   Result<TextureRef> extensionTexture(const tinygltf::Value& extension, const char* key,
                                       const std::string& what, int uvSet) const;
   Status readPrismExtensions(const tinygltf::ExtensionMap& extensions, const std::string& where,
@@ -280,6 +280,23 @@ Result<glm::vec3> extensionVec3(const tinygltf::Value& object, const char* key, 
   return result;
 }
 
+const std::string kTransformTexCoord = "KHR_texture_transform texCoord must stay ";
+
+// KHR_texture_transform's offset, scale and rotation into `ref`; false when it names a uv
+// set other than `uvSet`.
+bool applyTextureTransform(const tinygltf::Value& transform, int uvSet, TextureRef& ref) {
+  auto vec2 = [&](const char* key, glm::vec2 fallback) {
+    if (!transform.Has(key)) return fallback;
+    const tinygltf::Value& v = transform.Get(key);
+    if (!v.IsArray() || v.ArrayLen() != 2) return fallback;
+    return glm::vec2(float(v.Get(0).GetNumberAsDouble()), float(v.Get(1).GetNumberAsDouble()));
+  };
+  ref.offset = vec2("offset", ref.offset);
+  ref.scale = vec2("scale", ref.scale);
+  if (transform.Has("rotation")) ref.rotation = float(transform.Get("rotation").GetNumberAsDouble());
+  return !transform.Has("texCoord") || transform.Get("texCoord").GetNumberAsInt() == uvSet;
+}
+
 const tinygltf::Value* findExtension(const tinygltf::ExtensionMap& extensions, const char* name) {
   const auto it = extensions.find(name);
   return it != extensions.end() && it->second.IsObject() ? &it->second : nullptr;
@@ -298,19 +315,8 @@ Result<TextureRef> Loader::textureRef(int index, int texCoord, const tinygltf::E
   ref.texture = index;
   if (srgb) scene_.textures[index].srgb = true;
   if (const auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
-    const tinygltf::Value& transform = it->second;
-    auto vec2 = [&](const char* key, glm::vec2 fallback) {
-      if (!transform.Has(key)) return fallback;
-      const tinygltf::Value& v = transform.Get(key);
-      if (!v.IsArray() || v.ArrayLen() != 2) return fallback;
-      return glm::vec2(float(v.Get(0).GetNumberAsDouble()), float(v.Get(1).GetNumberAsDouble()));
-    };
-    ref.offset = vec2("offset", ref.offset);
-    ref.scale = vec2("scale", ref.scale);
-    if (transform.Has("rotation")) ref.rotation = float(transform.Get("rotation").GetNumberAsDouble());
-    if (transform.Has("texCoord") && transform.Get("texCoord").GetNumberAsInt() != uvSet) {
-      return fail(what, "KHR_texture_transform texCoord must stay " + std::to_string(uvSet));
-    }
+    if (!applyTextureTransform(it->second, uvSet, ref))
+      return fail(what, kTransformTexCoord + std::to_string(uvSet));
   }
   return ref;
 }
@@ -425,6 +431,9 @@ Result<TextureRef> Loader::extensionTexture(const tinygltf::Value& extension, co
                  std::to_string(uvSet)};
   TextureRef ref;
   ref.texture = index;
+  if (info.Has("extensions") && info.Get("extensions").Has("KHR_texture_transform") &&
+      !applyTextureTransform(info.Get("extensions").Get("KHR_texture_transform"), uvSet, ref))
+    return Error{what + ": " + key + " " + kTransformTexCoord + std::to_string(uvSet)};
   return ref;
 }
 
