@@ -41,9 +41,9 @@ constexpr const char* kUsage =
     "  reflection, refraction, refraction mixed with white); detail shows bump, normal map,\n"
     "  tessellated and vertex displacement, parallax occlusion and relief mapping from one\n"
     "  height map; techniques is one panel per texture technique on a 5 x 4 grid (render it\n"
-    "  at 5:4). Without --env or --probe-from-scene the probe is the built-in room's, captured at its "
-    "centre. The camera\n"
-    "  is the scene's first (or --camera NAME), else one looking at the scene's centre.\n"
+    "  at 5:4). Without --env or --probe-from-scene the probe is the built-in room's, captured\n"
+    "  at its centre. The camera is the scene's first (or --camera NAME), else one looking at\n"
+    "  the scene's centre.\n"
     "  Defaults: 1280x720, 0 EV, aces, sh9, cube 256, no MSAA. --box: parallax-correct the\n"
     "  probe lookups for a probe inside that box. Exit code 0 only on success; on failure no\n"
     "  output file is left.\n";
@@ -233,15 +233,11 @@ Status run(Options& o) {
     environment.image = &*image;
     environment.layout = o.layout;
   } else if (o.probeFromScene) {
-    environment.kind = render::EnvironmentSource::Kind::Capture;
-    environment.captureScene = &gpuScene;
-    environment.probe = *o.probeFromScene;
+    environment = render::EnvironmentSource::capture(gpuScene, *o.probeFromScene, o.cubeSize);
   } else {
     const scene::Scene defaultRoom = scene::defaultScene();
     PRISM_TRY_ASSIGN(room, scene::GpuScene::upload(state, defaultRoom));
-    environment.kind = render::EnvironmentSource::Kind::Capture;
-    environment.captureScene = &*room;
-    environment.probe = defaultRoom.probe;
+    environment = render::EnvironmentSource::capture(*room, defaultRoom.probe, o.cubeSize);
   }
 
   PRISM_TRY_ASSIGN(const render::Frame frame, renderer.render(context, gpuScene, environment, o.frame));

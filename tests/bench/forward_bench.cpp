@@ -126,11 +126,7 @@ int main(int argc, char** argv) {
   if (!showcaseGpu.ok() || !emptyGpu.ok() || !opaqueGpu.ok() || !roomGpu.ok())
     return fail("scene upload failed");
 
-  render::EnvironmentSource source;
-  source.kind = render::EnvironmentSource::Kind::Capture;
-  source.captureScene = &*roomGpu;
-  source.probe = room.probe;
-  source.size = 256;
+  const render::EnvironmentSource source = render::EnvironmentSource::capture(*roomGpu, room.probe, 256);
   render::FrameSettings settings;
   settings.width = width;
   settings.height = height;

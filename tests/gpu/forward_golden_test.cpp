@@ -33,11 +33,7 @@ class ForwardGolden : public test::GpuTest {
     auto roomGpu = scene::GpuScene::upload(state(), room);
     EXPECT_TRUE(sceneGpu.ok() && roomGpu.ok());
     if (!sceneGpu.ok() || !roomGpu.ok()) return {};
-    render::EnvironmentSource source;
-    source.kind = render::EnvironmentSource::Kind::Capture;
-    source.captureScene = &*roomGpu;
-    source.probe = room.probe;
-    source.size = 64;
+    const render::EnvironmentSource source = render::EnvironmentSource::capture(*roomGpu, room.probe, 64);
     render::FrameSettings settings;
     settings.width = width;
     settings.height = height;

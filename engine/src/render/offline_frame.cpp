@@ -2,6 +2,7 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 
@@ -111,7 +112,9 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
   // The sky from the specular chain: level 0 is the environment, higher levels blur it
   // (lod = roughness x last level), and the environment's own memory is free once the
   // chain is built.
-  const bool blended = !passes::ForwardPass::blendedBackToFront(scene, forward.camera.eye).empty();
+  const bool blended = std::any_of(scene.draws().begin(), scene.draws().end(), [&](const scene::Draw& draw) {
+    return scene.info(draw.material).alphaMode == scene::AlphaMode::Blend;
+  });
   const passes::Skybox::Targets sky = skybox_.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
                                                   {settings.forward.camera, settings.skyboxLod, !blended});
   // Alpha-blended surfaces go over the sky; they resolve the targets instead.

@@ -28,6 +28,16 @@ struct EnvironmentSource {
   const scene::GpuScene* captureScene = nullptr;  // Kind::Capture: what the probe sees
   glm::vec3 probe{0.0f};
   uint32_t size = 256;  // the cube's size for Image and Capture
+
+  // A capture of `scene` from `probe` into a `size` cube.
+  static EnvironmentSource capture(const scene::GpuScene& scene, const glm::vec3& probe, uint32_t size) {
+    EnvironmentSource source;
+    source.kind = Kind::Capture;
+    source.captureScene = &scene;
+    source.probe = probe;
+    source.size = size;
+    return source;
+  }
 };
 
 struct FrameSettings {

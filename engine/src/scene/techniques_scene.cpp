@@ -214,8 +214,11 @@ Scene techniquesScene() {
   add(patterned("wood", wood));
   scene.materials = materials;
 
-  for (uint32_t i = 0; i < techniquePanels().size(); ++i) {
-    const TechniquePanel& panel = techniquePanels()[i];
+  for (const TechniquePanel& panel : techniquePanels()) {
+    // Each panel wears the material of its own name.
+    const auto i = uint32_t(std::find_if(materials.begin(), materials.end(),
+                                         [&](const Material& m) { return m.name == panel.name; }) -
+                            materials.begin());
     const glm::mat4 world = glm::translate(glm::mat4(1.0f), cellCentre(panel.column, panel.row));
     MeshBuilder builder(scene);
     if (panel.name == "alpha_blend_bush") {
