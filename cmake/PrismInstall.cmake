@@ -1,10 +1,11 @@
 # `cmake --install` lays out Prism for host engines: headers, the static libraries and
-# a CMake package (find_package(Prism) -> Prism::prism).
+# a CMake package (find_package(Prism) -> Prism::prism, which links every layer).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(PRISM_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Prism")
-install(TARGETS prism prism_shaders EXPORT PrismTargets
+install(TARGETS prism prism_core prism_graph prism_passes prism_scene prism_render prism_shaders
+        EXPORT PrismTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY engine/include/prism DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT PrismTargets NAMESPACE Prism:: DESTINATION ${PRISM_CMAKE_DIR})

@@ -93,6 +93,8 @@ prism_add_test(prism_golden_tests LABEL golden SOURCES
   gpu/forward_golden_test.cpp
   gpu/triangle_test.cpp)
 
+add_subdirectory(layering)
+
 if(PRISM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "graph/execute_one_shot.hpp"
+#include "graph/texture_io.hpp"
 #include "ibl/probe_passes.hpp"
 #include "image/cube_faces.hpp"
 #include "passes/cubemap_capture.hpp"
@@ -17,7 +18,6 @@
 #include "scene/gltf_loader.hpp"
 #include "scene/gpu_scene.hpp"
 #include "try.hpp"
-#include "vk/texture_io.hpp"
 
 namespace prism::bake {
 namespace {
@@ -39,11 +39,11 @@ class Stopwatch {
   Clock::time_point last_ = Clock::now();
 };
 
-Result<CubeRgba32f> readCube(Context::State& state, const vk::Image& image, uint32_t mip) {
+Result<CubeRgba32f> readCube(vk::ContextState& state, const vk::Image& image, uint32_t mip) {
   CubeRgba32f cube;
   cube.size = std::max(1u, image.desc().extent.width >> mip);
   for (uint32_t face = 0; face < 6; ++face) {
-    PRISM_TRY_ASSIGN(cube.faces[face], vk::readRgba16f(state, image, mip, face));
+    PRISM_TRY_ASSIGN(cube.faces[face], graph::readRgba16f(state, image, mip, face));
   }
   return cube;
 }
@@ -51,7 +51,7 @@ Result<CubeRgba32f> readCube(Context::State& state, const vk::Image& image, uint
 }  // namespace
 
 Result<Results> run(Context& context, const Settings& settings, void (*progress)(const std::string&)) {
-  Context::State& state = context.state();
+  vk::ContextState& state = vk::stateOf(context);
   Results results;
   Stopwatch stopwatch(results.timings);
 
@@ -105,7 +105,8 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
         return Error{settings.input.string() + ": " + problem};
       sourceDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
                                         TextureDesc::fullMipCount(std::max(image.width, image.height)));
-      PRISM_TRY_ASSIGN(sourceImage, vk::createRgba16fTexture(state, sourceDesc, {&image, 1}, "bake.source"));
+      PRISM_TRY_ASSIGN(sourceImage,
+                       graph::createRgba16fTexture(state, sourceDesc, {&image, 1}, "bake.source"));
       break;
     }
     case Source::Faces: {
@@ -123,10 +124,11 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   const std::span<const ImageRgba32f> faceImages =
       faces ? std::span<const ImageRgba32f>(faces->faces) : std::span<const ImageRgba32f>();
   PRISM_TRY_ASSIGN(vk::Image environmentImage,
-                   vk::createRgba16fTexture(state, cubeDesc, faceImages, "bake.environment"));
-  PRISM_TRY_ASSIGN(vk::Image specularImage, vk::createRgba16fTexture(state, cubeDesc, {}, "bake.specular"));
+                   graph::createRgba16fTexture(state, cubeDesc, faceImages, "bake.environment"));
+  PRISM_TRY_ASSIGN(vk::Image specularImage,
+                   graph::createRgba16fTexture(state, cubeDesc, {}, "bake.specular"));
   PRISM_TRY_ASSIGN(vk::Image irradianceImage,
-                   vk::createRgba16fTexture(state, irradianceDesc, {}, "bake.irradiance"));
+                   graph::createRgba16fTexture(state, irradianceDesc, {}, "bake.irradiance"));
   vk::ImageDesc lutDesc;
   lutDesc.format = passes::BrdfLut::kFormat;
   lutDesc.extent = {settings.lutSize, settings.lutSize, 1};
@@ -148,19 +150,20 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   resources.enableTimestamps(true);
   graph::FrameGraph graph;
   graph::Texture environment =
-      graph.importTexture("environment", vk::importRested(environmentImage, cubeDesc));
+      graph.importTexture("environment", graph::importRested(environmentImage, cubeDesc));
   if (gpuScene) {
     passes::CaptureSettings captureSettings;
     captureSettings.probe = probe;
-    environment = capture.add(graph, &*gpuScene, captureSettings, environment);
+    environment = capture.add(graph, gpuScene->view(), captureSettings, environment);
   } else if (sourceImage) {
     graph::Texture source =
-        mips.add(graph, graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc)));
+        mips.add(graph, graph.importTexture("source", graph::importRested(*sourceImage, sourceDesc)));
     environment = toCube.add(graph, source, imageLayout, environment);
   }
   ibl::ProbeTargets targets;
-  targets.specular = graph.importTexture("specular", vk::importRested(specularImage, cubeDesc));
-  targets.irradiance = graph.importTexture("irradiance", vk::importRested(irradianceImage, irradianceDesc));
+  targets.specular = graph.importTexture("specular", graph::importRested(specularImage, cubeDesc));
+  targets.irradiance =
+      graph.importTexture("irradiance", graph::importRested(irradianceImage, irradianceDesc));
   graph::ImportedBuffer shHost;
   shHost.buffer = shBuffer.get();
   shHost.desc = {passes::IrradianceSh::kCoefficientBytes};
@@ -173,7 +176,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   lutHost.desc = TextureDesc::image2D(lutDesc.format, settings.lutSize, settings.lutSize);
   lutHost.usage = lutDesc.usage;
   lutHost.hasExit = true;  // from UNDEFINED to readable
-  lutHost.exit = {vk::kSampledRest.layout, vk::kSampledRest.stage, vk::kSampledRest.access};
+  lutHost.exit = {graph::kSampledRest.layout, graph::kSampledRest.stage, graph::kSampledRest.access};
   graph::ImportedTexture albedoHost = lutHost;
   albedoHost.image = albedoImage.get();
   albedoHost.desc = TextureDesc::image2D(albedoDesc.format, settings.lutSize, 1);
@@ -206,12 +209,12 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
     results.sh.coefficients[i] = {coefficients[4 * i], coefficients[4 * i + 1], coefficients[4 * i + 2]};
   }
   PRISM_TRY_ASSIGN(const std::vector<std::byte> lutBytes,
-                   vk::readImage(state, lutImage, 0, 0, vk::kSampledRest));
+                   vk::readImage(state, lutImage, 0, 0, graph::kSampledRest));
   results.brdfLut = ImageRgba32f::filled(settings.lutSize, settings.lutSize, 0, 0, 0, 1);
   std::vector<uint16_t> halves(size_t(settings.lutSize) * settings.lutSize * 2);
   std::memcpy(halves.data(), lutBytes.data(), halves.size() * 2);
   PRISM_TRY_ASSIGN(const std::vector<std::byte> albedoBytes,
-                   vk::readImage(state, albedoImage, 0, 0, vk::kSampledRest));
+                   vk::readImage(state, albedoImage, 0, 0, graph::kSampledRest));
   std::vector<float> averageAlbedo(settings.lutSize);
   std::memcpy(averageAlbedo.data(), albedoBytes.data(), averageAlbedo.size() * sizeof(float));
   for (size_t i = 0; i < halves.size() / 2; ++i) {

@@ -21,6 +21,7 @@
 #include "scene/showcase_scene.hpp"
 #include "scene/techniques_scene.hpp"
 #include "try.hpp"
+#include "vk/context_state.hpp"
 
 namespace {
 
@@ -180,14 +181,14 @@ Result<math::ViewCamera> chooseCamera(const Options& o, const scene::Scene& scen
   }
   if (!o.camera.empty()) {
     for (const scene::Camera& camera : scene.cameras) {
-      if (camera.name == o.camera) return math::sceneCamera(camera, aspect);
+      if (camera.name == o.camera) return camera.viewCamera(aspect);
     }
     std::string names;
     for (const scene::Camera& camera : scene.cameras) names += (names.empty() ? "" : ", ") + camera.name;
     return Error{"--camera " + o.camera + ": the scene has no such camera (" +
                  (names.empty() ? std::string("it has none") : "it has " + names) + ")"};
   }
-  if (!scene.cameras.empty()) return math::sceneCamera(scene.cameras.front(), aspect);
+  if (!scene.cameras.empty()) return scene.cameras.front().viewCamera(aspect);
   const scene::Bounds bounds = scene::worldBounds(scene);
   const glm::vec3 centre = bounds.centre();
   const float radius = std::max(1e-3f, 0.5f * glm::length(bounds.hi - bounds.lo));
@@ -216,7 +217,7 @@ Status run(Options& o) {
   PRISM_TRY_ASSIGN(Context context,
                    Context::createHeadless({.validation = o.validation, .device = o.device}));
   std::fprintf(stderr, "prism-render: device %s\n", context.deviceInfo().name.c_str());
-  Context::State& state = context.state();
+  vk::ContextState& state = vk::stateOf(context);
   PRISM_TRY_ASSIGN(const render::OfflineRenderer renderer, render::OfflineRenderer::create(state));
   PRISM_TRY_ASSIGN(const scene::GpuScene gpuScene, scene::GpuScene::upload(state, scene));
 

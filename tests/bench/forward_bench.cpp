@@ -18,6 +18,7 @@
 #include "scene/gpu_scene.hpp"
 #include "scene/showcase_scene.hpp"
 #include "scene/volume_texture.hpp"
+#include "vk/context_state.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
   const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   auto context = Context::createHeadless();
   if (!context.ok()) return fail(context.error().message);
-  Context::State& state = context->state();
+  vk::ContextState& state = vk::stateOf(*context);
   auto renderer = render::OfflineRenderer::create(state);
   if (!renderer.ok()) return fail(renderer.error().message);
   const scene::Scene showcase = scene::showcaseScene(), room = scene::defaultScene();
@@ -130,7 +131,7 @@ int main(int argc, char** argv) {
   render::FrameSettings settings;
   settings.width = width;
   settings.height = height;
-  settings.forward.camera = math::sceneCamera(showcase.cameras.front(), float(width) / float(height));
+  settings.forward.camera = showcase.cameras.front().viewCamera(float(width) / float(height));
 
   std::map<std::string, std::vector<double>> passTimes;  // showcase frame
   std::vector<double> fullscreenSample;                  // the skybox over the empty scene

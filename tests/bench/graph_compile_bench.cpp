@@ -20,7 +20,7 @@ void declareLinear(FrameGraph& graph, int passes) {
   for (int i = 0; i < passes; ++i) {
     previous = graph
                    .addPass<One>(
-                       "linear", Queue::Compute,
+                       "linear",
                        [&](Builder& b, One& d) {
                          if (previous.valid()) (void)b.read(previous, Access::SampledCompute);
                          d.out = b.write(b.create("t", kDesc), Access::StorageWriteCompute);
@@ -39,7 +39,7 @@ void declareDiamonds(FrameGraph& graph, int passes) {
     auto pass = [&](std::initializer_list<Texture> reads) {
       return graph
           .addPass<One>(
-              "diamond", Queue::Compute,
+              "diamond",
               [&](Builder& b, One& d) {
                 for (Texture t : reads) {
                   if (t.valid()) (void)b.read(t, Access::SampledCompute);
@@ -55,7 +55,7 @@ void declareDiamonds(FrameGraph& graph, int passes) {
     input = pass({left, right});
   }
   graph.addPass<One>(
-      "present", Queue::Graphics,
+      "present",
       [&](Builder& b, One&) {
         (void)b.read(input, Access::SampledFragment);
         b.sideEffect();

@@ -15,6 +15,7 @@
 #include "passes/specular_prefilter.hpp"
 #include "prism/graph/frame_graph.hpp"
 #include "specular_study.hpp"
+#include "vk/context_state.hpp"
 
 namespace {
 
@@ -75,7 +76,7 @@ int run(uint32_t size, int probes) {
         std::fprintf(stderr, "prism_specular_bench: %s\n", chain.error().message.c_str());
         return 1;
       }
-      auto rms = test::levelErrors(context->state(), environment.cube, chain->chain, levels, probes);
+      auto rms = test::levelErrors(vk::stateOf(*context), environment.cube, chain->chain, levels, probes);
       if (!rms.ok()) {
         std::fprintf(stderr, "prism_specular_bench: %s\n", rms.error().message.c_str());
         return 1;

@@ -5,10 +5,10 @@
 
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
+#include "graph/texture_io.hpp"
 #include "math/ggx.hpp"
 #include "passes/brdf_lut.hpp"
 #include "prism/graph/graph_resources.hpp"
-#include "vk/texture_io.hpp"
 
 namespace prism {
 namespace {
@@ -42,7 +42,7 @@ class BrdfLutTest : public test::GpuTest {
     imported.desc = graph::TextureDesc::image2D(desc.format, size, size);
     imported.usage = desc.usage;
     imported.hasExit = true;  // starts UNDEFINED, ends readable
-    imported.exit = {vk::kSampledRest.layout, vk::kSampledRest.stage, vk::kSampledRest.access};
+    imported.exit = {graph::kSampledRest.layout, graph::kSampledRest.stage, graph::kSampledRest.access};
     graph::ImportedTexture importedAlbedo = imported;
     importedAlbedo.image = albedo->get();
     importedAlbedo.desc = graph::TextureDesc::image2D(albedoDesc.format, size, 1);
@@ -53,8 +53,8 @@ class BrdfLutTest : public test::GpuTest {
     EXPECT_TRUE(executed.ok()) << executed.error().message;
 
     Baked baked;
-    auto bytes = vk::readImage(state(), *image, 0, 0, vk::kSampledRest);
-    auto albedoBytes = vk::readImage(state(), *albedo, 0, 0, vk::kSampledRest);
+    auto bytes = vk::readImage(state(), *image, 0, 0, graph::kSampledRest);
+    auto albedoBytes = vk::readImage(state(), *albedo, 0, 0, graph::kSampledRest);
     EXPECT_TRUE(bytes.ok() && albedoBytes.ok());
     if (!bytes.ok() || !albedoBytes.ok()) return baked;
     std::vector<uint16_t> halves(size * size * 2);

@@ -11,8 +11,8 @@ namespace {
 
 class ComputePattern : public test::GpuTest {};
 
-constexpr vk::ImageState kStorageWrite{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+constexpr ResourceState kStorageWrite{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
 
 TEST_F(ComputePattern, StorageImageReadbackMatchesExactly) {
   constexpr uint32_t kWidth = 37, kHeight = 29, kSeed = 0xC0FFEEu;  // not multiples of 8

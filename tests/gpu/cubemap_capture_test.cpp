@@ -11,11 +11,12 @@
 #include "cube_probe.hpp"
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
+#include "graph/texture_io.hpp"
 #include "image_diff.hpp"
 #include "passes/cubemap_capture.hpp"
 #include "prism/graph/graph_resources.hpp"
 #include "scene/default_scene.hpp"
-#include "vk/texture_io.hpp"
+#include "scene/gpu_scene.hpp"
 
 namespace prism {
 namespace {
@@ -37,10 +38,11 @@ class CubemapCaptureTest : public test::GpuTest {
 
   vk::Image capture(const scene::GpuScene* scene, const passes::CaptureSettings& settings, uint32_t size) {
     const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size);
-    auto cube = vk::createRgba16fTexture(state(), desc, {}, "test.captured_cube");
+    auto cube = graph::createRgba16fTexture(state(), desc, {}, "test.captured_cube");
     EXPECT_TRUE(cube.ok());
     graph::FrameGraph graph;
-    capture_->add(graph, scene, settings, graph.importTexture("cube", vk::importRested(*cube, desc)));
+    capture_->add(graph, scene ? scene->view() : SceneView{}, settings,
+                  graph.importTexture("cube", graph::importRested(*cube, desc)));
     const Status compiled = graph.compile(*resources_);
     EXPECT_TRUE(compiled.ok()) << compiled.error().message;
     const Status executed = graph::executeOneShot(state(), graph, *resources_, "test.capture");
@@ -54,7 +56,7 @@ class CubemapCaptureTest : public test::GpuTest {
 
 TEST_F(CubemapCaptureTest, AbsurdSettingsFailTheCompileNamingThePass) {
   const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 8);
-  auto cube = vk::createRgba16fTexture(state(), desc, {}, "test.unused_cube");
+  auto cube = graph::createRgba16fTexture(state(), desc, {}, "test.unused_cube");
   ASSERT_TRUE(cube.ok());
   struct Case {
     passes::CaptureMode mode;
@@ -80,7 +82,8 @@ TEST_F(CubemapCaptureTest, AbsurdSettingsFailTheCompileNamingThePass) {
     settings.near = c.near;
     settings.far = c.far;
     graph::FrameGraph graph;
-    capture_->add(graph, nullptr, settings, graph.importTexture("cube", vk::importRested(*cube, desc)));
+    capture_->add(graph, SceneView{}, settings,
+                  graph.importTexture("cube", graph::importRested(*cube, desc)));
     const Status compiled = graph.compile(*resources_);
     ASSERT_FALSE(compiled.ok()) << c.problem;
     EXPECT_NE(compiled.error().message.find("1 frame graph error"), std::string::npos)
@@ -117,8 +120,8 @@ TEST_F(CubemapCaptureTest, LayeredAndPerFaceAgreeOnTheDefaultScene) {
   settings.mode = passes::CaptureMode::PerFace;
   const vk::Image perFace = capture(&*scene, settings, 64);
   for (uint32_t face = 0; face < 6; ++face) {
-    auto a = vk::readRgba16f(state(), layered, 0, face);
-    auto b = vk::readRgba16f(state(), perFace, 0, face);
+    auto a = graph::readRgba16f(state(), layered, 0, face);
+    auto b = graph::readRgba16f(state(), perFace, 0, face);
     ASSERT_TRUE(a.ok() && b.ok());
     EXPECT_EQ(a->pixels, b->pixels) << "face " << face;
   }
@@ -131,7 +134,7 @@ TEST_F(CubemapCaptureTest, DefaultSceneFacesMatchGoldensAndTheirWalls) {
   // The wall straight ahead of each face: +X red, -X green, +Y blue, -Y cyan, +Z magenta, -Z yellow.
   const glm::vec3 walls[6] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 1, 1}, {1, 0, 1}, {1, 1, 0}};
   for (uint32_t face = 0; face < 6; ++face) {
-    auto image = vk::readRgba16f(state(), cube, 0, face);
+    auto image = graph::readRgba16f(state(), cube, 0, face);
     ASSERT_TRUE(image.ok());
     const float* centre = image->at(32, 32);
     for (int c = 0; c < 3; ++c) {
@@ -194,14 +197,14 @@ TEST_F(CubemapCaptureTest, CapturesATexturedGltfScene) {
   passes::CaptureSettings settings;
   settings.probe = glm::vec3(0.0f);
   const vk::Image cube = capture(&*gpu, settings, 32);
-  auto face = vk::readRgba16f(state(), cube, 0, 5);  // -Z: s grows towards -X
+  auto face = graph::readRgba16f(state(), cube, 0, 5);  // -Z: s grows towards -X
   ASSERT_TRUE(face.ok());
   const float* towardsPlusX = face->at(8, 16);    // u > 0.5 on the quad: green
   const float* towardsMinusX = face->at(24, 16);  // u < 0.5: red
   EXPECT_GT(towardsPlusX[1], 4.0f * towardsPlusX[0]) << towardsPlusX[0] << " " << towardsPlusX[1];
   EXPECT_GT(towardsMinusX[0], 4.0f * towardsMinusX[1]) << towardsMinusX[0] << " " << towardsMinusX[1];
   // The sky (black) shows in the opposite direction.
-  auto back = vk::readRgba16f(state(), cube, 0, 4);
+  auto back = graph::readRgba16f(state(), cube, 0, 4);
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(back->at(16, 16)[0], 0.0f);
 }

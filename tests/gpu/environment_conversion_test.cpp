@@ -9,6 +9,7 @@
 #include "cube_probe.hpp"
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
+#include "graph/texture_io.hpp"
 #include "image/cube_faces.hpp"
 #include "math/cube_map.hpp"
 #include "math/environment_mapping.hpp"
@@ -16,7 +17,6 @@
 #include "passes/environment_to_cube.hpp"
 #include "passes/mipgen.hpp"
 #include "prism/graph/graph_resources.hpp"
-#include "vk/texture_io.hpp"
 
 namespace prism {
 namespace {
@@ -76,13 +76,14 @@ class EnvironmentConversion : public test::GpuTest {
                              TextureDesc::fullMipCount(std::max(source.width, source.height)));
     const TextureDesc cubeDesc =
         TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size, TextureDesc::fullMipCount(size));
-    auto sourceImage = vk::createRgba16fTexture(state(), sourceDesc, {&source, 1}, "test.source");
-    auto cubeImage = vk::createRgba16fTexture(state(), cubeDesc, {}, "test.cube");
+    auto sourceImage = graph::createRgba16fTexture(state(), sourceDesc, {&source, 1}, "test.source");
+    auto cubeImage = graph::createRgba16fTexture(state(), cubeDesc, {}, "test.cube");
     EXPECT_TRUE(sourceImage.ok() && cubeImage.ok());
     graph::FrameGraph graph;
-    graph::Texture sourceTexture = graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc));
+    graph::Texture sourceTexture =
+        graph.importTexture("source", graph::importRested(*sourceImage, sourceDesc));
     sourceTexture = mips_->add(graph, sourceTexture);
-    graph::Texture cube = graph.importTexture("cube", vk::importRested(*cubeImage, cubeDesc));
+    graph::Texture cube = graph.importTexture("cube", graph::importRested(*cubeImage, cubeDesc));
     cube = toCube_->add(graph, sourceTexture, layout, cube);
     mips_->add(graph, cube);
     run(graph);
@@ -96,11 +97,11 @@ class EnvironmentConversion : public test::GpuTest {
 };
 
 // Every cube texel must hold the direction it stands for, within a texel's angle.
-void expectDirectionsMatch(Context::State& state, const vk::Image& cube, uint32_t size, float minZ) {
+void expectDirectionsMatch(vk::ContextState& state, const vk::Image& cube, uint32_t size, float minZ) {
   const float texelAngle = 2.0f / size;
   float worst = 0.0f;
   for (uint32_t face = 0; face < 6; ++face) {
-    auto texels = vk::readRgba16f(state, cube, 0, face);
+    auto texels = graph::readRgba16f(state, cube, 0, face);
     ASSERT_TRUE(texels.ok()) << texels.error().message;
     for (uint32_t y = 0; y < size; ++y) {
       for (uint32_t x = 0; x < size; ++x) {
@@ -147,13 +148,13 @@ TEST_F(EnvironmentConversion, SphereMapToCubeMatchesTheCpuMapping) {
 TEST_F(EnvironmentConversion, ANonSquareSphereMapFailsTheCompile) {
   const TextureDesc sourceDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 32, 16);
   const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 8);
-  auto sourceImage = vk::createRgba16fTexture(state(), sourceDesc, {}, "test.source");
-  auto cubeImage = vk::createRgba16fTexture(state(), cubeDesc, {}, "test.cube");
+  auto sourceImage = graph::createRgba16fTexture(state(), sourceDesc, {}, "test.source");
+  auto cubeImage = graph::createRgba16fTexture(state(), cubeDesc, {}, "test.cube");
   ASSERT_TRUE(sourceImage.ok() && cubeImage.ok());
   graph::FrameGraph graph;
-  toCube_->add(graph, graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc)),
+  toCube_->add(graph, graph.importTexture("source", graph::importRested(*sourceImage, sourceDesc)),
                EnvironmentLayout::SphereMap,
-               graph.importTexture("cube", vk::importRested(*cubeImage, cubeDesc)));
+               graph.importTexture("cube", graph::importRested(*cubeImage, cubeDesc)));
   const Status compiled = graph.compile(*resources_);
   ASSERT_FALSE(compiled.ok());
   EXPECT_NE(compiled.error().message.find("pass 'environment_to_cube'"), std::string::npos)
@@ -178,8 +179,8 @@ TEST_F(EnvironmentConversion, SixFacesUploadAsTheCubeTheSamplerSees) {
   }
   auto cube = cubeFromFaces(faces, {"px", "nx", "py", "ny", "pz", "nz"});
   ASSERT_TRUE(cube.ok()) << cube.error().message;
-  auto image = vk::createRgba16fTexture(state(), TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize),
-                                        cube->faces, "test.face_cube");
+  auto image = graph::createRgba16fTexture(state(), TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize),
+                                           cube->faces, "test.face_cube");
   ASSERT_TRUE(image.ok()) << image.error().message;
   const auto directions = test::randomUnitDirections(1000, 8);
   auto samples = test::sampleCube(state(), *image, directions);
@@ -195,14 +196,14 @@ TEST_F(EnvironmentConversion, CubeToSphereMapMatchesTheCpuMapping) {
   const TextureDesc cubeDesc =
       TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 32, TextureDesc::fullMipCount(32));
   const TextureDesc sphereDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kSize, kSize);
-  auto sphereImage = vk::createRgba16fTexture(state(), sphereDesc, {}, "test.sphere");
+  auto sphereImage = graph::createRgba16fTexture(state(), sphereDesc, {}, "test.sphere");
   ASSERT_TRUE(sphereImage.ok());
   graph::FrameGraph graph;
-  fromCube_->add(graph, graph.importTexture("cube", vk::importRested(cube, cubeDesc)),
+  fromCube_->add(graph, graph.importTexture("cube", graph::importRested(cube, cubeDesc)),
                  EnvironmentLayout::SphereMap,
-                 graph.importTexture("sphere", vk::importRested(*sphereImage, sphereDesc)));
+                 graph.importTexture("sphere", graph::importRested(*sphereImage, sphereDesc)));
   run(graph);
-  auto sphere = vk::readRgba16f(state(), *sphereImage, 0, 0);
+  auto sphere = graph::readRgba16f(state(), *sphereImage, 0, 0);
   ASSERT_TRUE(sphere.ok());
   uint32_t inside = 0;
   for (uint32_t y = 0; y < kSize; ++y) {
@@ -229,8 +230,8 @@ TEST_F(EnvironmentConversion, CubeMipChainIsTheBoxFilter) {
   });
   const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 16);
   for (uint32_t face = 0; face < 6; ++face) {
-    auto mip0 = vk::readRgba16f(state(), cube, 0, face);
-    auto mip1 = vk::readRgba16f(state(), cube, 1, face);
+    auto mip0 = graph::readRgba16f(state(), cube, 0, face);
+    auto mip1 = graph::readRgba16f(state(), cube, 1, face);
     ASSERT_TRUE(mip0.ok() && mip1.ok());
     for (uint32_t y = 0; y < 8; ++y) {
       for (uint32_t x = 0; x < 8; ++x) {
@@ -260,14 +261,14 @@ TEST_F(EnvironmentConversion, EquirectRoundTripKeepsMeanRadiance) {
   const TextureDesc cubeDesc =
       TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 64, TextureDesc::fullMipCount(64));
   const TextureDesc backDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kWidth, kHeight);
-  auto backImage = vk::createRgba16fTexture(state(), backDesc, {}, "test.back");
+  auto backImage = graph::createRgba16fTexture(state(), backDesc, {}, "test.back");
   ASSERT_TRUE(backImage.ok());
   graph::FrameGraph graph;
-  const graph::Texture cubeTexture = graph.importTexture("cube", vk::importRested(cube, cubeDesc));
+  const graph::Texture cubeTexture = graph.importTexture("cube", graph::importRested(cube, cubeDesc));
   fromCube_->add(graph, cubeTexture, EnvironmentLayout::Equirect,
-                 graph.importTexture("back", vk::importRested(*backImage, backDesc)));
+                 graph.importTexture("back", graph::importRested(*backImage, backDesc)));
   run(graph);
-  auto back = vk::readRgba16f(state(), *backImage, 0, 0);
+  auto back = graph::readRgba16f(state(), *backImage, 0, 0);
   ASSERT_TRUE(back.ok());
 
   // Solid-angle-weighted mean (equirect rows weigh sin(theta)).

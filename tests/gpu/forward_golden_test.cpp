@@ -37,7 +37,7 @@ class ForwardGolden : public test::GpuTest {
     render::FrameSettings settings;
     settings.width = width;
     settings.height = height;
-    settings.forward.camera = math::sceneCamera(scene.cameras.front(), float(width) / float(height));
+    settings.forward.camera = scene.cameras.front().viewCamera(float(width) / float(height));
     auto frame = renderer->render(context(), *sceneGpu, source, settings);
     EXPECT_TRUE(frame.ok()) << frame.error().message;
     return frame.ok() ? std::move(frame->image) : ImageRgba32f{};

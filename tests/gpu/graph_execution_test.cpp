@@ -63,7 +63,7 @@ struct Pipelines {
   std::vector<VkDescriptorSet> downsampleSets;
   vk::Sampler nearest;
 
-  static Result<Pipelines> create(Context::State& state) {
+  static Result<Pipelines> create(vk::ContextState& state) {
     Pipelines p;
     const VkDescriptorSetLayoutBinding storage{0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
                                                VK_SHADER_STAGE_COMPUTE_BIT};
@@ -121,7 +121,7 @@ struct Pipelines {
   }
 };
 
-void writeImage(Context::State& state, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+void writeImage(vk::ContextState& state, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
                 VkImageView view, VkSampler sampler, VkImageLayout layout) {
   const VkDescriptorImageInfo image{sampler, view, layout};
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -134,14 +134,14 @@ void writeImage(Context::State& state, VkDescriptorSet set, uint32_t binding, Vk
 }
 
 // Declares the whole frame: gradient -> downsample x5 -> show -> readback.
-void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, VkBuffer readback) {
+void declareFrame(FrameGraph& graph, vk::ContextState& state, const Pipelines& p, VkBuffer readback) {
   struct Chain {
     Texture texture;
   };
   const Texture mip0 =
       graph
           .addPass<Chain>(
-              "gradient", Queue::Compute,
+              "gradient",
               [&](Builder& b, Chain& d) {
                 d.texture = b.create("chain", TextureDesc::image2D(kFormat, kSize, kSize, kMips));
                 d.texture = b.write(d.texture, Access::StorageWriteCompute, Subresource::mip(0));
@@ -162,7 +162,7 @@ void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, 
     chain =
         graph
             .addPass<Chain>(
-                "downsample" + std::to_string(mip), Queue::Compute,
+                "downsample" + std::to_string(mip),
                 [&](Builder& b, Chain& d) {
                   d.texture = b.read(chain, Access::SampledCompute, Subresource::mip(mip - 1));
                   d.texture = b.write(d.texture, Access::StorageWriteCompute, Subresource::mip(mip));
@@ -189,7 +189,7 @@ void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, 
     Texture chain, picture, depth;
   };
   const Show& show = graph.addPass<Show>(
-      "show", Queue::Graphics,
+      "show",
       [&](Builder& b, Show& d) {
         d.chain = b.read(chain, Access::SampledFragment);
         d.picture = b.create("picture", TextureDesc::image2D(kFormat, kShownSize, kShownSize));
@@ -226,7 +226,7 @@ void declareFrame(FrameGraph& graph, Context::State& state, const Pipelines& p, 
     Buffer target;
   };
   graph.addPass<Copy>(
-      "readback", Queue::Graphics,
+      "readback",
       [&](Builder& b, Copy& d) {
         d.picture = b.read(show.picture, Access::TransferSrc);
         d.target = b.write(target, Access::TransferDst);
@@ -365,7 +365,7 @@ TEST_F(GraphExecution, PersistentTextureKeepsItsContentAcrossFrames) {
   // Frame 1 writes the history; nothing reads it this frame, yet it is kept.
   FrameGraph first;
   first.addPass<One>(
-      "write_history", Queue::Compute,
+      "write_history",
       [&](Builder& b, One& d) {
         d.history = b.write(b.persistent("history", desc), Access::StorageWriteCompute);
       },
@@ -385,7 +385,7 @@ TEST_F(GraphExecution, PersistentTextureKeepsItsContentAcrossFrames) {
   host.hasExit = true;
   host.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
   second.addPass<One>(
-      "read_history", Queue::Graphics,
+      "read_history",
       [&](Builder& b, One& d) {
         d.history = b.read(b.persistent("history", desc), Access::TransferSrc);
         d.target = b.write(b.importBuffer("readback", host), Access::TransferDst);
@@ -413,7 +413,7 @@ TEST_F(GraphExecution, BadHandleInExecuteIsAnErrorNamingThePass) {
   FrameGraph graph;
   struct Nothing {};
   graph.addPass<Nothing>(
-      "confused", Queue::Compute, [](Builder& b, Nothing&) { b.sideEffect(); },
+      "confused", [](Builder& b, Nothing&) { b.sideEffect(); },
       [](const Nothing&, PassContext& pass) { EXPECT_EQ(pass.image(Texture{}), VK_NULL_HANDLE); });
   ASSERT_TRUE(graph.compile(*resources_).ok());
   Status executed;
@@ -422,6 +422,45 @@ TEST_F(GraphExecution, BadHandleInExecuteIsAnErrorNamingThePass) {
               }).ok());
   ASSERT_FALSE(executed.ok());
   EXPECT_NE(executed.error().message.find("pass 'confused': invalid handle"), std::string::npos)
+      << executed.error().message;
+}
+
+}  // namespace
+}  // namespace prism::graph
+
+namespace prism::graph {
+namespace {
+
+// A pass that resolves a texture another pass declared gets no barrier for it: execute
+// refuses it, naming both, before the pass can record a use of it.
+TEST_F(GraphExecution, ResolvingAHandleThePassDidNotDeclareIsAnError) {
+  FrameGraph graph;
+  struct Written {
+    Texture target;
+  };
+  const Written& written = graph.addPass<Written>(
+      "writer",
+      [](Builder& b, Written& d) {
+        d.target = b.create("target", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 4, 4));
+        d.target = b.write(d.target, Access::TransferDst);
+        b.sideEffect();
+      },
+      [](const Written&, PassContext&) {});
+  const Texture target = written.target;
+  VkImage resolved = VK_NULL_HANDLE;
+  struct Nothing {};
+  graph.addPass<Nothing>(
+      "sneaky", [](Builder& b, Nothing&) { b.sideEffect(); },
+      [&](const Nothing&, PassContext& pass) { resolved = pass.image(target); });
+  ASSERT_TRUE(graph.compile(*resources_).ok());
+  Status executed;
+  ASSERT_TRUE(vk::submitOneShot(state(), "test.frame", [&](VkCommandBuffer cmd) {
+                executed = graph.execute(*resources_, cmd);
+              }).ok());
+  ASSERT_FALSE(executed.ok());
+  EXPECT_EQ(resolved, VK_NULL_HANDLE);
+  EXPECT_NE(executed.error().message.find("pass 'sneaky': resource 'target' was not declared by this pass"),
+            std::string::npos)
       << executed.error().message;
 }
 

@@ -131,7 +131,7 @@ TEST_F(HostEngine, PrismRecordsIntoTheHostsCommandBuffer) {
   ASSERT_TRUE(context.ok()) << context.error().message;
   EXPECT_FALSE(context->headless());
   EXPECT_EQ(context->device(), device_);
-  Context::State& state = context->state();
+  vk::ContextState& state = vk::stateOf(*context);
 
   constexpr uint32_t kSize = 16, kSeed = 7;
   vk::ImageDesc desc;
@@ -151,10 +151,10 @@ TEST_F(HostEngine, PrismRecordsIntoTheHostsCommandBuffer) {
 
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   ASSERT_EQ(vk_.vkBeginCommandBuffer(commands_, &begin), VK_SUCCESS);
-  const vk::ImageState storage{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                               VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
-  const vk::ImageState copySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                  VK_ACCESS_2_TRANSFER_READ_BIT};
+  const ResourceState storage{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                              VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+  const ResourceState copySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                 VK_ACCESS_2_TRANSFER_READ_BIT};
   vk::imageBarrier(state, commands_, image->get(), vk::wholeRange(*image), {}, storage);
   fill->record(commands_, view->get(), {kSize, kSize}, kSeed);
   vk::imageBarrier(state, commands_, image->get(), vk::wholeRange(*image), storage, copySource);
@@ -179,7 +179,7 @@ TEST_F(HostEngine, PrismRecordsIntoTheHostsCommandBuffer) {
 TEST_F(HostEngine, HostContextNeverSubmits) {
   auto context = Context::createFromHost(hostInfo());
   ASSERT_TRUE(context.ok()) << context.error().message;
-  const Status status = vk::submitOneShot(context->state(), "host_test.submit", [](VkCommandBuffer) {});
+  const Status status = vk::submitOneShot(vk::stateOf(*context), "host_test.submit", [](VkCommandBuffer) {});
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.error().message.find("headless"), std::string::npos) << status.error().message;
 }

@@ -6,13 +6,13 @@
 
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
+#include "graph/texture_io.hpp"
 #include "math/cube_map.hpp"
 #include "math/sh9.hpp"
 #include "passes/irradiance_cube.hpp"
 #include "passes/mipgen.hpp"
 #include "prism/graph/graph_resources.hpp"
 #include "test_cubes.hpp"
-#include "vk/texture_io.hpp"
 
 namespace prism {
 namespace {
@@ -31,15 +31,16 @@ class IrradianceCubeTest : public test::GpuTest {
     const uint32_t mipLevels = TextureDesc::fullMipCount(source.size);
     const TextureDesc sourceDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, mipLevels);
     const TextureDesc outputDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size);
-    auto sourceImage = vk::createRgba16fTexture(state(), sourceDesc, source.faces, "test.irradiance_source");
-    auto outputImage = vk::createRgba16fTexture(state(), outputDesc, {}, "test.irradiance");
+    auto sourceImage =
+        graph::createRgba16fTexture(state(), sourceDesc, source.faces, "test.irradiance_source");
+    auto outputImage = graph::createRgba16fTexture(state(), outputDesc, {}, "test.irradiance");
     ASSERT_TRUE(sourceImage.ok() && outputImage.ok());
     graph::GraphResources resources(context());
     graph::FrameGraph graph;
     const graph::Texture chain =
-        mips->add(graph, graph.importTexture("source", vk::importRested(*sourceImage, sourceDesc)));
+        mips->add(graph, graph.importTexture("source", graph::importRested(*sourceImage, sourceDesc)));
     convolve->add(graph, chain, tileTree->add(graph, chain, "test"),
-                  graph.importTexture("irradiance", vk::importRested(*outputImage, outputDesc)));
+                  graph.importTexture("irradiance", graph::importRested(*outputImage, outputDesc)));
     const Status compiled = graph.compile(resources);
     ASSERT_TRUE(compiled.ok()) << compiled.error().message;
     const Status executed = graph::executeOneShot(state(), graph, resources, "test.irradiance");
@@ -47,7 +48,7 @@ class IrradianceCubeTest : public test::GpuTest {
 
     double worst = 0.0;
     for (uint32_t face = 0; face < 6; ++face) {
-      auto result = vk::readRgba16f(state(), *outputImage, 0, face);
+      auto result = graph::readRgba16f(state(), *outputImage, 0, face);
       ASSERT_TRUE(result.ok());
       for (uint32_t y = 0; y < size; ++y) {
         for (uint32_t x = 0; x < size; ++x) {

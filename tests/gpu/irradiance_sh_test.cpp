@@ -7,10 +7,10 @@
 
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
+#include "graph/texture_io.hpp"
 #include "math/sh9.hpp"
 #include "passes/irradiance_sh.hpp"
 #include "prism/graph/graph_resources.hpp"
-#include "vk/texture_io.hpp"
 
 namespace prism {
 namespace {
@@ -22,7 +22,7 @@ class IrradianceShTest : public test::GpuTest {
     auto pass = passes::IrradianceSh::create(state());
     EXPECT_TRUE(pass.ok());
     const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, cube.size);
-    auto image = vk::createRgba16fTexture(state(), desc, cube.faces, "test.sh_cube");
+    auto image = graph::createRgba16fTexture(state(), desc, cube.faces, "test.sh_cube");
     auto readback = vk::createBuffer(state(),
                                      {passes::IrradianceSh::kCoefficientBytes,
                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::Readback},
@@ -36,7 +36,7 @@ class IrradianceShTest : public test::GpuTest {
     host.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
     host.hasExit = true;
     host.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-    pass->add(graph, graph.importTexture("cube", vk::importRested(*image, desc)),
+    pass->add(graph, graph.importTexture("cube", graph::importRested(*image, desc)),
               graph.importBuffer("sh", host));
     const Status compiled = graph.compile(resources);
     EXPECT_TRUE(compiled.ok()) << compiled.error().message;

@@ -211,8 +211,10 @@ TEST_F(TextureMappingTest, BlendedDrawsSortFarthestFirst) {
   builder.finish("opaque");
   auto gpu = scene::GpuScene::upload(state(), scene);
   ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-  EXPECT_EQ(passes::ForwardPass::blendedBackToFront(*gpu, {0, 0, 3}), (std::vector<uint32_t>{1, 2, 0}));
-  EXPECT_EQ(passes::ForwardPass::blendedBackToFront(*gpu, {0, 0, -9}), (std::vector<uint32_t>{0, 2, 1}));
+  EXPECT_EQ(passes::ForwardPass::blendedBackToFront(gpu->view(), {0, 0, 3}),
+            (std::vector<uint32_t>{1, 2, 0}));
+  EXPECT_EQ(passes::ForwardPass::blendedBackToFront(gpu->view(), {0, 0, -9}),
+            (std::vector<uint32_t>{0, 2, 1}));
 }
 
 TEST_F(TextureMappingTest, BadVolumesAreErrorsNamingTheVolume) {

@@ -8,9 +8,9 @@
 
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
+#include "graph/texture_io.hpp"
 #include "passes/tonemap.hpp"
 #include "prism/graph/graph_resources.hpp"
-#include "vk/texture_io.hpp"
 
 namespace prism {
 namespace {
@@ -38,7 +38,7 @@ TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
   ASSERT_TRUE(pass.ok()) << pass.error().message;
   const ImageRgba32f input = ramp();
   const auto inputDesc = graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kWidth, kHeight);
-  auto source = vk::createRgba16fTexture(state(), inputDesc, {&input, 1}, "test.hdr");
+  auto source = graph::createRgba16fTexture(state(), inputDesc, {&input, 1}, "test.hdr");
   ASSERT_TRUE(source.ok());
 
   for (const math::Tonemap mapping :
@@ -57,15 +57,15 @@ TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
       imported.desc = graph::TextureDesc::image2D(desc.format, kWidth, kHeight);
       imported.usage = desc.usage;
       imported.hasExit = true;
-      imported.exit = {vk::kSampledRest.layout, vk::kSampledRest.stage, vk::kSampledRest.access};
+      imported.exit = {graph::kSampledRest.layout, graph::kSampledRest.stage, graph::kSampledRest.access};
 
       graph::GraphResources resources(context());
       graph::FrameGraph graph;
-      pass->add(graph, graph.importTexture("hdr", vk::importRested(*source, inputDesc)),
+      pass->add(graph, graph.importTexture("hdr", graph::importRested(*source, inputDesc)),
                 graph.importTexture("output", imported), {exposure, mapping});
       ASSERT_TRUE(graph.compile(resources).ok());
       ASSERT_TRUE(graph::executeOneShot(state(), graph, resources, "tonemap test").ok());
-      auto bytes = vk::readImage(state(), *output, 0, 0, vk::kSampledRest);
+      auto bytes = vk::readImage(state(), *output, 0, 0, graph::kSampledRest);
       ASSERT_TRUE(bytes.ok());
 
       float worst = 0.0f;

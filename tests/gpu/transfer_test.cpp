@@ -10,9 +10,9 @@ namespace {
 
 class Transfer : public test::GpuTest {};
 
-constexpr vk::ImageState kSampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+constexpr ResourceState kSampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                 VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 
 std::vector<std::byte> texelsFor(uint32_t count, float base) {
   std::vector<float> values(count * 4);

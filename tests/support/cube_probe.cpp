@@ -25,7 +25,7 @@ std::vector<glm::vec3> randomUnitDirections(int count, uint32_t seed) {
   return directions;
 }
 
-Result<std::vector<glm::vec4>> sampleCube(Context::State& state, const vk::Image& cube,
+Result<std::vector<glm::vec4>> sampleCube(vk::ContextState& state, const vk::Image& cube,
                                           const std::vector<glm::vec3>& directions) {
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};

@@ -12,8 +12,8 @@
 
 namespace prism::test {
 
-// `cube` must rest in vk::kSampledRest (RGBA16F, cube-compatible). Level 0, bilinear.
-Result<std::vector<glm::vec4>> sampleCube(Context::State& state, const vk::Image& cube,
+// `cube` must rest in graph::kSampledRest (RGBA16F, cube-compatible). Level 0, bilinear.
+Result<std::vector<glm::vec4>> sampleCube(vk::ContextState& state, const vk::Image& cube,
                                           const std::vector<glm::vec3>& directions);
 
 std::vector<glm::vec3> randomUnitDirections(int count, uint32_t seed);

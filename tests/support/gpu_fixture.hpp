@@ -22,7 +22,7 @@ class GpuTest : public ::testing::Test {
   void TearDown() override;
 
   Context& context() { return *context_; }
-  Context::State& state() { return context_->state(); }
+  vk::ContextState& state() { return vk::stateOf(*context_); }
 
   // For tests that provoke validation messages on purpose: returns what was seen so
   // far and forgets it, so TearDown only judges what came after.

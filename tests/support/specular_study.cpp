@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "graph/execute_one_shot.hpp"
+#include "graph/texture_io.hpp"
 #include "math/cube_map.hpp"
 #include "math/ggx.hpp"
 #include "passes/mipgen.hpp"
@@ -14,7 +15,6 @@
 #include "prism/graph/graph_resources.hpp"
 #include "test_cubes.hpp"
 #include "try.hpp"
-#include "vk/texture_io.hpp"
 
 namespace prism::test {
 
@@ -85,7 +85,7 @@ glm::dvec3 referencePrefilter(const CubeRgba32f& source, const glm::dvec3& n, fl
 
 Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source, uint32_t levels,
                                      const passes::SpecularSettings& settings) {
-  Context::State& state = context.state();
+  vk::ContextState& state = vk::stateOf(context);
   PRISM_TRY_ASSIGN(const passes::MipChain mips, passes::MipChain::create(state));
   PRISM_TRY_ASSIGN(const passes::SpecularPrefilter specular, passes::SpecularPrefilter::create(state));
   PRISM_TRY_ASSIGN(const passes::EnvironmentTiles tileTree, passes::EnvironmentTiles::create(state));
@@ -93,16 +93,16 @@ Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source
       TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, TextureDesc::fullMipCount(source.size));
   const TextureDesc chainDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, levels);
   PRISM_TRY_ASSIGN(vk::Image environment,
-                   vk::createRgba16fTexture(state, environmentDesc, source.faces, "study.environment"));
+                   graph::createRgba16fTexture(state, environmentDesc, source.faces, "study.environment"));
   SpecularRun run;
-  PRISM_TRY_ASSIGN(run.chain, vk::createRgba16fTexture(state, chainDesc, {}, "study.specular"));
+  PRISM_TRY_ASSIGN(run.chain, graph::createRgba16fTexture(state, chainDesc, {}, "study.specular"));
   graph::GraphResources resources(context);
   resources.enableTimestamps(true);
   graph::FrameGraph graph;
   const graph::Texture env =
-      mips.add(graph, graph.importTexture("environment", vk::importRested(environment, environmentDesc)));
+      mips.add(graph, graph.importTexture("environment", graph::importRested(environment, environmentDesc)));
   specular.add(graph, env, tileTree.add(graph, env, "study"),
-               graph.importTexture("specular", vk::importRested(run.chain, chainDesc)), settings);
+               graph.importTexture("specular", graph::importRested(run.chain, chainDesc)), settings);
   PRISM_TRY(graph.compile(resources));
   PRISM_TRY(graph::executeOneShot(state, graph, resources, "study.specular"));
   PRISM_TRY_ASSIGN(const std::vector<graph::PassTiming> timings, resources.passTimings());
@@ -118,7 +118,7 @@ Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source
   return run;
 }
 
-Result<std::vector<double>> levelErrors(Context::State& state, const CubeRgba32f& source,
+Result<std::vector<double>> levelErrors(vk::ContextState& state, const CubeRgba32f& source,
                                         const vk::Image& chain, uint32_t levels, int probes, Probes where) {
   std::vector<double> rms(levels, 0.0);
   std::mt19937 random(5);
@@ -126,7 +126,7 @@ Result<std::vector<double>> levelErrors(Context::State& state, const CubeRgba32f
     const uint32_t size = std::max(1u, source.size >> level);
     std::array<ImageRgba32f, 6> faces;
     for (uint32_t face = 0; face < 6; ++face) {
-      PRISM_TRY_ASSIGN(faces[face], vk::readRgba16f(state, chain, level, face));
+      PRISM_TRY_ASSIGN(faces[face], graph::readRgba16f(state, chain, level, face));
     }
     struct Probe {
       uint32_t face, x, y;

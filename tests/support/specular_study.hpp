@@ -41,7 +41,7 @@ enum class Probes { Anywhere, FaceEdges };
 
 // RMS relative error (over RGB) of levels 1.. of `chain` at `probes` random texels per
 // level; entry 0 is unused.
-Result<std::vector<double>> levelErrors(Context::State& state, const CubeRgba32f& source,
+Result<std::vector<double>> levelErrors(vk::ContextState& state, const CubeRgba32f& source,
                                         const vk::Image& chain, uint32_t levels, int probes = 200,
                                         Probes where = Probes::Anywhere);
 

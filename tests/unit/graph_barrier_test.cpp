@@ -54,7 +54,7 @@ class GraphBarriers : public ::testing::Test {
                  const TextureDesc& desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 64, 64, 4)) {
     return graph
         .addPass<Handles>(
-            name, Queue::Compute,
+            name,
             [&](Builder& b, Handles& h) {
               h.texture = texture.valid() ? texture : b.create(name + ".out", desc);
               h.texture = b.write(h.texture, access, range);
@@ -65,7 +65,7 @@ class GraphBarriers : public ::testing::Test {
 
   void sideEffectReader(const std::string& name, Texture texture, Access access, Subresource range) {
     graph.addPass<Handles>(
-        name, Queue::Graphics,
+        name,
         [&](Builder& b, Handles& h) {
           h.texture = b.read(texture, access, range);
           b.sideEffect();
@@ -105,7 +105,7 @@ TEST_F(GraphBarriers, MipChainDownsampleHasOneNarrowBarrierPerStep) {
   for (uint32_t mip = 1; mip < kMips; ++mip) {
     chain = graph
                 .addPass<Handles>(
-                    "down" + std::to_string(mip), Queue::Compute,
+                    "down" + std::to_string(mip),
                     [&](Builder& b, Handles& h) {
                       h.texture = b.read(chain, Access::SampledCompute, Subresource::mip(mip - 1));
                       h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(mip));
@@ -136,7 +136,7 @@ TEST_F(GraphBarriers, SixFaceWritesThenOneReadOfTheCube) {
   for (uint32_t face = 0; face < 6; ++face) {
     cube = graph
                .addPass<Handles>(
-                   "face" + std::to_string(face), Queue::Graphics,
+                   "face" + std::to_string(face),
                    [&](Builder& b, Handles& h) {
                      h.texture = cube.valid()
                                      ? cube
@@ -205,7 +205,7 @@ TEST_F(GraphBarriers, UnreadPassIsCulledWithItsResources) {
 
 TEST_F(GraphBarriers, SideEffectPassIsNeverCulled) {
   graph.addPass<Handles>(
-      "upload", Queue::Compute, [](Builder& b, Handles&) { b.sideEffect(); }, kNoExecute);
+      "upload", [](Builder& b, Handles&) { b.sideEffect(); }, kNoExecute);
   compile();
   EXPECT_EQ(graph.compiled().passes.size(), 1u);
   EXPECT_TRUE(graph.compiled().culledPasses.empty());
@@ -223,8 +223,7 @@ TEST_F(GraphBarriers, ImportedImageEndsInItsExitState) {
                VK_ACCESS_2_TRANSFER_READ_BIT};
   const Texture target = graph.importTexture("backbuffer", host);
   graph.addPass<Handles>(
-      "draw", Queue::Graphics, [&](Builder& b, Handles& h) { h.texture = b.colorAttachment(target); },
-      kNoExecute);
+      "draw", [&](Builder& b, Handles& h) { h.texture = b.colorAttachment(target); }, kNoExecute);
   compile();
   const uint32_t r = graph.resourceOf(target);
   EXPECT_EQ(imageBarriers("draw"),
@@ -316,7 +315,7 @@ TEST(GraphOrder, ShuffledIndependentPassesGiveEquivalentPlans) {
       latest[step.chain] =
           graph
               .addPass<Handles>(
-                  name, Queue::Compute,
+                  name,
                   [&](Builder& b, Handles& h) {
                     Texture& t = latest[step.chain];
                     if (step.stage == 0) {
@@ -335,7 +334,7 @@ TEST(GraphOrder, ShuffledIndependentPassesGiveEquivalentPlans) {
               .texture;
     }
     graph.addPass<Handles>(
-        "present", Queue::Graphics,
+        "present",
         [&](Builder& b, Handles&) {
           for (const Texture& t : latest) (void)b.read(t, Access::SampledFragment);
           b.sideEffect();
@@ -364,7 +363,7 @@ TEST_F(GraphBarriers, PersistentTextureRestsBetweenFrames) {
   // Frame 1: nothing survives yet; the write is kept (it is visible next frame).
   Texture history;
   graph.addPass<Handles>(
-      "accumulate", Queue::Compute,
+      "accumulate",
       [&](Builder& b, Handles& h) {
         history = b.persistent("history", desc);
         h.texture = b.write(history, Access::StorageWriteCompute);
@@ -386,7 +385,7 @@ TEST_F(GraphBarriers, PersistentTextureRestsBetweenFrames) {
   graph.reset();
   device.persistent.insert("history");
   graph.addPass<Handles>(
-      "use", Queue::Compute,
+      "use",
       [&](Builder& b, Handles& h) {
         h.texture = b.read(b.persistent("history", desc), Access::SampledCompute);
         b.sideEffect();

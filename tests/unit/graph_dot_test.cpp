@@ -22,7 +22,7 @@ TEST(GraphDot, ShowsPassesVersionsCulledNodesAndBarriers) {
   const Texture mip0 =
       graph
           .addPass<Handles>(
-              "capture", Queue::Graphics,
+              "capture",
               [](Builder& b, Handles& h) {
                 h.texture = b.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 64, 3));
                 h.texture = b.colorAttachment(h.texture, {AttachmentLoad::Clear}, {0, 1, 0, 6});
@@ -33,7 +33,7 @@ TEST(GraphDot, ShowsPassesVersionsCulledNodesAndBarriers) {
   for (uint32_t mip = 1; mip < 3; ++mip) {
     chain = graph
                 .addPass<Handles>(
-                    "mip" + std::to_string(mip), Queue::Compute,
+                    "mip" + std::to_string(mip),
                     [&](Builder& b, Handles& h) {
                       h.texture = b.read(chain, Access::SampledCompute, Subresource::mip(mip - 1));
                       h.texture = b.write(h.texture, Access::StorageWriteCompute, Subresource::mip(mip));
@@ -42,7 +42,7 @@ TEST(GraphDot, ShowsPassesVersionsCulledNodesAndBarriers) {
                 .texture;
   }
   graph.addPass<Handles>(
-      "debug_view", Queue::Graphics,
+      "debug_view",
       [&](Builder& b, Handles& h) {
         (void)b.read(chain, Access::SampledFragment);
         h.texture = b.colorAttachment(
@@ -50,7 +50,7 @@ TEST(GraphDot, ShowsPassesVersionsCulledNodesAndBarriers) {
       },
       kNoExecute);  // nobody reads debug_image: culled
   graph.addPass<Handles>(
-      "shade", Queue::Graphics,
+      "shade",
       [&](Builder& b, Handles&) {
         (void)b.read(chain, Access::SampledFragment);
         b.sideEffect();

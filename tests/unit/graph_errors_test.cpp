@@ -29,7 +29,7 @@ TEST(GraphErrors, ReadingANeverWrittenResource) {
   FrameGraph graph;
   int line = 0;
   graph.addPass<Handles>(
-      "blur", Queue::Compute,
+      "blur",
       [&](Builder& b, Handles& h) {
         h.texture = b.create("scratch", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8));
         line = __LINE__ + 1;
@@ -52,7 +52,7 @@ TEST(GraphErrors, WritingAReadOnlyImport) {
   const Texture environment = graph.importTexture("host_environment", host);
   int line = 0;
   graph.addPass<Handles>(
-      "scribble", Queue::Compute,
+      "scribble",
       [&](Builder& b, Handles& h) {
         line = __LINE__ + 1;
         h.texture = b.write(environment, Access::StorageWriteCompute);
@@ -65,7 +65,7 @@ TEST(GraphErrors, UsageTheFormatDoesNotSupport) {
   FrameGraph graph;
   int line = 0;
   graph.addPass<Handles>(
-      "store_srgb", Queue::Compute,
+      "store_srgb",
       [&](Builder& b, Handles& h) {
         h.texture = b.create("srgb", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_SRGB, 8, 8));
         line = __LINE__ + 1;
@@ -81,7 +81,7 @@ TEST(GraphErrors, SubresourceOutOfRange) {
   FrameGraph graph;
   int line = 0;
   graph.addPass<Handles>(
-      "too_deep", Queue::Compute,
+      "too_deep",
       [&](Builder& b, Handles& h) {
         h.texture = b.create("chain", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 16, 16, 3));
         line = __LINE__ + 1;
@@ -95,7 +95,7 @@ TEST(GraphErrors, SubresourceOutOfRange) {
 TEST(GraphErrors, AbsurdRangesDoNotWrapAround) {
   FrameGraph graph;
   graph.addPass<Handles>(
-      "absurd", Queue::Compute,
+      "absurd",
       [&](Builder& b, Handles& h) {
         const auto desc = TextureDesc::cube(VK_FORMAT_R8G8B8A8_UNORM, 16, 2);
         (void)b.write(b.create("mips", desc), Access::StorageWriteCompute, {0xFFFFFFF0u, 0x20, 0, 6});
@@ -111,7 +111,7 @@ TEST(GraphErrors, StaleHandleAfterAWrite) {
   FrameGraph graph;
   Texture first, second;
   graph.addPass<Handles>(
-      "fill", Queue::Compute,
+      "fill",
       [&](Builder& b, Handles&) {
         first = b.create("image", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8));
         second = b.write(first, Access::StorageWriteCompute);
@@ -119,7 +119,7 @@ TEST(GraphErrors, StaleHandleAfterAWrite) {
       kNoExecute);
   int line = 0;
   graph.addPass<Handles>(
-      "late", Queue::Compute,
+      "late",
       [&](Builder& b, Handles& h) {
         line = __LINE__ + 1;
         h.texture = b.write(first, Access::StorageWriteCompute);  // should use `second`
@@ -133,14 +133,14 @@ TEST(GraphErrors, TwoLayoutsForOneSubresourceInOnePass) {
   FrameGraph graph;
   Texture image;
   graph.addPass<Handles>(
-      "fill", Queue::Compute,
+      "fill",
       [&](Builder& b, Handles&) {
         image = b.write(b.create("image", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8)),
                         Access::StorageWriteCompute);
       },
       kNoExecute);
   graph.addPass<Handles>(
-      "confused", Queue::Compute,
+      "confused",
       [&](Builder& b, Handles& h) {
         (void)b.read(image, Access::SampledCompute);
         h.texture = b.write(image, Access::StorageWriteCompute);
@@ -153,7 +153,7 @@ TEST(GraphErrors, TwoLayoutsForOneSubresourceInOnePass) {
 TEST(GraphErrors, EveryErrorIsReportedAtOnce) {
   FrameGraph graph;
   graph.addPass<Handles>(
-      "a", Queue::Compute,
+      "a",
       [&](Builder& b, Handles& h) {
         h.texture = b.create("x", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 0, 8));
         (void)b.read(Texture{}, Access::SampledCompute);
@@ -166,7 +166,7 @@ TEST(GraphErrors, APassRefusesItsSettings) {
   FrameGraph graph;
   int line = 0;
   graph.addPass<Handles>(
-      "capture", Queue::Graphics,
+      "capture",
       [&](Builder& b, Handles&) {
         line = __LINE__ + 1;
         b.fail("probe position is not finite");
@@ -211,7 +211,7 @@ TEST(GraphErrors, MultisampleMisuse) {
   };
   int mixedLine = 0, notAttachmentLine = 0, wrongTargetLine = 0;
   graph.addPass<Targets>(
-      "draw", Queue::Graphics,
+      "draw",
       [&](Builder& b, Targets& t) {
         t.color = b.colorAttachment(
             b.create("msaa_color", TextureDesc::multisampled2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8, 4)));

@@ -22,7 +22,7 @@ std::vector<Texture> chain(FrameGraph& graph, uint32_t length, const TextureDesc
   for (uint32_t i = 0; i < length; ++i) {
     textures.push_back(graph
                            .addPass<Handles>(
-                               "step" + std::to_string(i), Queue::Compute,
+                               "step" + std::to_string(i),
                                [&](Builder& b, Handles& h) {
                                  if (i > 0) (void)b.read(textures.back(), Access::SampledCompute);
                                  h.texture = b.create("t" + std::to_string(i), desc);
@@ -32,7 +32,7 @@ std::vector<Texture> chain(FrameGraph& graph, uint32_t length, const TextureDesc
                            .texture);
   }
   graph.addPass<Handles>(
-      "present", Queue::Graphics,
+      "present",
       [&](Builder& b, Handles&) {
         (void)b.read(textures.back(), Access::SampledFragment);
         b.sideEffect();
@@ -97,7 +97,7 @@ TEST(GraphMemory, ImagesAndBuffersNeverShareAHeap) {
     Buffer buffer;
   };
   graph.addPass<Both>(
-      "both", Queue::Compute,
+      "both",
       [](Builder& b, Both& d) {
         d.texture = b.write(b.create("image", TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 8)),
                             Access::StorageWriteCompute);

@@ -14,6 +14,10 @@
 
 namespace prism {
 
+namespace vk {
+struct ContextState;  // what a Context holds: Prism-internal
+}
+
 // What a host must enable on its VkDevice before handing it to Prism.
 // Also required, and checked at context creation (they are properties, not features to
 // enable): subgroup vote and ballot operations in compute shaders.
@@ -89,13 +93,10 @@ class Context {
   uint64_t deviceBytesInUse() const;
   uint64_t deviceBytesReserved() const;
 
-  struct State;  // Prism-internal
-  State& state() { return *state_; }
-  const State& state() const { return *state_; }
-
  private:
-  explicit Context(std::unique_ptr<State> state);
-  std::unique_ptr<State> state_;
+  friend struct ContextAccess;  // Prism's own layers reach the device state through it
+  explicit Context(std::unique_ptr<vk::ContextState> state);
+  std::unique_ptr<vk::ContextState> state_;
 };
 
 }  // namespace prism

@@ -5,7 +5,7 @@
 
 namespace prism::graph {
 
-Status executeOneShot(Context::State& state, FrameGraph& graph, GraphResources& resources,
+Status executeOneShot(vk::ContextState& state, FrameGraph& graph, GraphResources& resources,
                       std::string_view label) {
   Status executed;
   PRISM_TRY(vk::submitOneShot(

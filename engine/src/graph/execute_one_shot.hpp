@@ -11,7 +11,7 @@
 namespace prism::graph {
 
 // The first error of recording (FrameGraph::execute) or of the submission.
-Status executeOneShot(Context::State& state, FrameGraph& graph, GraphResources& resources,
+Status executeOneShot(vk::ContextState& state, FrameGraph& graph, GraphResources& resources,
                       std::string_view label);
 
 }  // namespace prism::graph

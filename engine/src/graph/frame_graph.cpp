@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "graph/graph_state.hpp"
+#include "math/mip_levels.hpp"
 
 namespace prism::graph {
 
@@ -12,11 +13,7 @@ TextureDesc TextureDesc::image2D(VkFormat format, uint32_t width, uint32_t heigh
   return {TextureType::Tex2D, format, width, height, 1, mips, 1};
 }
 
-uint32_t TextureDesc::fullMipCount(uint32_t largestExtent) {
-  uint32_t mips = 1;
-  while ((largestExtent >> mips) > 0) ++mips;
-  return mips;
-}
+uint32_t TextureDesc::fullMipCount(uint32_t largestExtent) { return math::fullMipCount(largestExtent); }
 
 TextureDesc TextureDesc::multisampled2D(VkFormat format, uint32_t width, uint32_t height, uint32_t samples) {
   TextureDesc desc = image2D(format, width, height);
@@ -387,13 +384,12 @@ FrameGraph::~FrameGraph() = default;
 FrameGraph::FrameGraph(FrameGraph&&) noexcept = default;
 FrameGraph& FrameGraph::operator=(FrameGraph&&) noexcept = default;
 
-Builder FrameGraph::beginPass(std::string_view name, Queue queue, std::unique_ptr<detail::PassNodeBase> node,
+Builder FrameGraph::beginPass(std::string_view name, std::unique_ptr<detail::PassNodeBase> node,
                               std::source_location at) {
   GraphState& graph = *state_;
   graph.compiledOk = false;
   detail::PassRecord pass;
   pass.name = name;
-  pass.queue = queue;
   pass.node = std::move(node);
   pass.firstAccess = uint32_t(graph.accesses.size());
   pass.declaredAt = at;

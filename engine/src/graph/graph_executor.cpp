@@ -40,6 +40,8 @@ class ExecutionContext final : public PassContext {
     return *view;
   }
 
+  // The pass whose execute function runs next: it may resolve only what it declared.
+  void beginPass(const detail::PassRecord& pass) { pass_ = &pass; }
   // A pass's execute function cannot return errors; the first one is reported after it.
   const std::string& firstError() const { return firstError_; }
 
@@ -51,6 +53,12 @@ class ExecutionContext final : public PassContext {
       return kInvalidIndex;
     }
     const uint32_t r = graph_.nodes[node].resource;
+    if (!declared(r)) {
+      // Without a declaration the graph planned no barrier for this use.
+      fail("resource '" + graph_.resources[r].name +
+           "' was not declared by this pass (read or write it in setup)");
+      return kInvalidIndex;
+    }
     if (graph_.resources[r].texture != texture) {
       fail("resource '" + graph_.resources[r].name + "' is not a " + (texture ? "texture" : "buffer"));
       return kInvalidIndex;
@@ -62,6 +70,12 @@ class ExecutionContext final : public PassContext {
     }
     return r;
   }
+  bool declared(uint32_t resource) const {
+    for (uint32_t a = pass_->firstAccess; a < pass_->firstAccess + pass_->accessCount; ++a) {
+      if (graph_.accesses[a].resource == resource) return true;
+    }
+    return false;
+  }
   void fail(const std::string& message) const {
     if (firstError_.empty()) firstError_ = message;
   }
@@ -69,11 +83,12 @@ class ExecutionContext final : public PassContext {
   const GraphState& graph_;
   GraphResources::Impl& resources_;
   VkCommandBuffer commands_;
+  const detail::PassRecord* pass_ = nullptr;
   mutable std::string firstError_;
   TextureDesc invalidDesc_{};
 };
 
-void recordBarriers(Context::State& state, const GraphState& graph, const GraphResources::Impl& resources,
+void recordBarriers(vk::ContextState& state, const GraphState& graph, const GraphResources::Impl& resources,
                     const PassPlan& pass, VkCommandBuffer commands,
                     std::vector<VkImageMemoryBarrier2>& images,
                     std::vector<VkBufferMemoryBarrier2>& buffers) {
@@ -112,7 +127,7 @@ void recordBarriers(Context::State& state, const GraphState& graph, const GraphR
   state.vk.vkCmdPipelineBarrier2(commands, &dependency);
 }
 
-Status beginRendering(Context::State& state, const GraphState& graph, GraphResources::Impl& resources,
+Status beginRendering(vk::ContextState& state, const GraphState& graph, GraphResources::Impl& resources,
                       const PassPlan& pass, VkCommandBuffer commands) {
   const CompiledGraph& plan = graph.compiled;
   std::vector<VkRenderingAttachmentInfo> colors;
@@ -175,8 +190,8 @@ Status beginRendering(Context::State& state, const GraphState& graph, GraphResou
 Status FrameGraph::execute(GraphResources& resources, VkCommandBuffer commands) {
   const GraphState& graph = *state_;
   if (!graph.compiledOk) return Error{"frame graph: execute needs a successful compile first"};
-  GraphResources::Impl& physical = resources.impl();
-  Context::State& state = physical.state;
+  GraphResources::Impl& physical = *resources.impl_;
+  vk::ContextState& state = physical.state;
   PRISM_TRY(physical.prepare(graph));
 
   const auto passCount = uint32_t(graph.compiled.passes.size());
@@ -201,6 +216,7 @@ Status FrameGraph::execute(GraphResources& resources, VkCommandBuffer commands) 
     recordBarriers(state, graph, physical, pass, commands, imageBarriers, bufferBarriers);
     const bool rendering = pass.attachments.count > 0;
     if (rendering) PRISM_TRY(beginRendering(state, graph, physical, pass, commands));
+    context.beginPass(record);
     record.node->execute(context);
     if (rendering) state.vk.vkCmdEndRendering(commands);
     if (physical.timestamps) {

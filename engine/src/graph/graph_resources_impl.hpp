@@ -16,7 +16,7 @@ namespace prism::graph {
 vk::ImageDesc toImageDesc(const TextureDesc& desc, VkImageUsageFlags usage);
 
 struct GraphResources::Impl {
-  explicit Impl(Context& context) : state(context.state()) {}
+  explicit Impl(Context& context) : state(vk::stateOf(context)) {}
   ~Impl();
 
   // Binds a physical image or buffer to every surviving resource of `graph`'s plan.
@@ -60,7 +60,7 @@ struct GraphResources::Impl {
     bool initialized = false;  // written by a finished frame
   };
 
-  Context::State& state;
+  vk::ContextState& state;
   GraphResourceStats stats;
   uint64_t frame = 0;
   std::vector<Heap> heaps;

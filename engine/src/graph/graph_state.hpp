@@ -53,7 +53,6 @@ struct AccessRecord {
 
 struct PassRecord {
   std::string name;
-  Queue queue = Queue::Graphics;
   std::unique_ptr<PassNodeBase> node;
   bool sideEffect = false;
   uint32_t viewMask = 0;

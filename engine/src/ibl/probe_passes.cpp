@@ -7,7 +7,7 @@
 
 namespace prism::ibl {
 
-Result<ProbePasses> ProbePasses::create(Context::State& state) {
+Result<ProbePasses> ProbePasses::create(vk::ContextState& state) {
   // Pipeline creation is thread-safe in Vulkan; these passes allocate no memory.
   std::optional<Result<passes::IrradianceCube>> irradiance;
   std::optional<Result<passes::IrradianceSh>> sh;

@@ -6,10 +6,10 @@
 
 #include "passes/brdf_lut.hpp"
 #include "passes/environment_tiles.hpp"
-#include "passes/forward.hpp"
 #include "passes/irradiance_cube.hpp"
 #include "passes/irradiance_sh.hpp"
 #include "passes/mipgen.hpp"
+#include "passes/probe_lighting.hpp"
 #include "passes/specular_prefilter.hpp"
 
 namespace prism::ibl {
@@ -39,7 +39,7 @@ struct ProbeResults {
 class ProbePasses {
  public:
   // Creates every pipeline, on two threads (a CPU device compiles each to machine code).
-  static Result<ProbePasses> create(Context::State& state);
+  static Result<ProbePasses> create(vk::ContextState& state);
 
   // `environment`: an RGBA16F cube with a full mip chain, mip 0 written. The pass objects
   // must outlive the graph's execution.

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "image/atomic_write.hpp"
-#include "prism/graph/resources.hpp"
+#include "math/mip_levels.hpp"
 #include "try.hpp"
 
 namespace prism {
@@ -166,7 +166,7 @@ Result<std::vector<CubeRgba32f>> loadKtx2Cube(const std::filesystem::path& path)
                      "not a " + std::string(faceCount != 6 ? "cube map" : "square 2D cube") + " texture");
   }
   if (supercompression != 0) return fileError(path, "supercompressed files are not supported");
-  const uint32_t fullChain = graph::TextureDesc::fullMipCount(width);
+  const uint32_t fullChain = math::fullMipCount(width);
   if (levelCount == 0 || levelCount > fullChain)
     return fileError(path, "levelCount " + std::to_string(levelCount) + " out of range");
   const size_t levelIndexAt = kHeaderBytes;

@@ -24,10 +24,8 @@ ViewCamera lookAtCamera(const glm::vec3& eye, const glm::vec3& target, float yfo
   return {eye, glm::lookAtRH(eye, target, upHint), vulkanPerspective(yfov, aspect, near, far)};
 }
 
-ViewCamera sceneCamera(const scene::Camera& camera, float aspect) {
-  const float a = camera.aspect > 0.0f ? camera.aspect : aspect;
-  return {glm::vec3(camera.world[3]), glm::inverse(camera.world),
-          vulkanPerspective(camera.yfov, a, camera.znear, camera.zfar)};
+ViewCamera cameraFromWorld(const glm::mat4& world, float yfov, float aspect, float near, float far) {
+  return {glm::vec3(world[3]), glm::inverse(world), vulkanPerspective(yfov, aspect, near, far)};
 }
 
 }  // namespace prism::math

@@ -6,8 +6,6 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "scene/scene.hpp"
-
 namespace prism::math {
 
 struct ViewCamera {
@@ -21,7 +19,7 @@ struct ViewCamera {
 ViewCamera lookAtCamera(const glm::vec3& eye, const glm::vec3& target, float yfov, float aspect, float near,
                         float far, const glm::vec3& up = {0.0f, 1.0f, 0.0f});
 
-// A glTF camera node; its own aspect ratio when it has one, else `aspect`.
-ViewCamera sceneCamera(const scene::Camera& camera, float aspect);
+// A camera placed by its world matrix (camera -> world, looking down local -Z).
+ViewCamera cameraFromWorld(const glm::mat4& world, float yfov, float aspect, float near, float far);
 
 }  // namespace prism::math

@@ -4,7 +4,7 @@
 
 namespace prism::passes {
 
-Result<BrdfLut> BrdfLut::create(Context::State& state) {
+Result<BrdfLut> BrdfLut::create(vk::ContextState& state) {
   BrdfLut pass;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
   PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "brdf_lut.comp", bindings,
@@ -16,7 +16,7 @@ BrdfLut::Textures BrdfLut::add(graph::FrameGraph& graph, graph::Texture lut, gra
                                uint32_t samples) const {
   const graph::TextureDesc desc = graph.textureDesc(lut);
   return graph.addPass<Textures>(
-      "brdf_lut", graph::Queue::Compute,
+      "brdf_lut",
       [&](graph::Builder& b, Textures& d) {
         if (samples == 0) b.fail("samples must be at least 1");
         d.lut = b.write(lut, graph::Access::StorageWriteCompute, graph::Subresource::mip(0));

@@ -19,7 +19,7 @@ class BrdfLut {
   static constexpr uint32_t kDefaultSize = 128;
   static constexpr uint32_t kDefaultSamples = 512;
 
-  static Result<BrdfLut> create(Context::State& state);
+  static Result<BrdfLut> create(vk::ContextState& state);
 
   struct Textures {
     graph::Texture lut;            // mip 0 written, RG16F

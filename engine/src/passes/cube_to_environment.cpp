@@ -5,7 +5,7 @@
 
 namespace prism::passes {
 
-Result<CubeToEnvironment> CubeToEnvironment::create(Context::State& state) {
+Result<CubeToEnvironment> CubeToEnvironment::create(vk::ContextState& state) {
   CubeToEnvironment pass;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
@@ -23,7 +23,7 @@ graph::Texture CubeToEnvironment::add(graph::FrameGraph& graph, graph::Texture c
   const graph::TextureDesc desc = graph.textureDesc(target);
   return graph
       .addPass<Data>(
-          "cube_to_environment", graph::Queue::Compute,
+          "cube_to_environment",
           [&](graph::Builder& b, Data& d) {
             if (const std::string problem = layoutProblem(layout, desc.width, desc.height); !problem.empty())
               b.fail(problem);

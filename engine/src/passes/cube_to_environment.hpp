@@ -9,7 +9,7 @@ namespace prism::passes {
 
 class CubeToEnvironment {
  public:
-  static Result<CubeToEnvironment> create(Context::State& state);
+  static Result<CubeToEnvironment> create(vk::ContextState& state);
 
   // Returns the target's new version.
   // The pass object (and the scene) must outlive the graph's execution.

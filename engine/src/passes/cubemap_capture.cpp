@@ -42,7 +42,7 @@ std::string settingsProblem(const CaptureSettings& settings) {
 
 }  // namespace
 
-Result<CubemapCapture> CubemapCapture::create(Context::State& state) {
+Result<CubemapCapture> CubemapCapture::create(vk::ContextState& state) {
   CubemapCapture pass;
   pass.state_ = &state;
   const VkDescriptorSetLayoutBinding bindings[] = {
@@ -69,12 +69,12 @@ Result<CubemapCapture> CubemapCapture::create(Context::State& state) {
     scene.depthFormat = kDepthFormat;
     scene.depthTest = scene.depthWrite = true;
     scene.viewMask = CaptureMode(mode) == CaptureMode::Multiview ? kAllFaces : 0;
-    scene.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    scene.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
-                              {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
-                              {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)},
-                              {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)},
-                              {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv1)}};
+    scene.vertexBindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    scene.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+                              {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+                              {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
+                              {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
+                              {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv1)}};
     const std::string suffix = suffixes[mode];
     PRISM_TRY_ASSIGN(pass.scenePipelines_[mode], vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(),
                                                                             scene, "capture.scene" + suffix));
@@ -90,8 +90,8 @@ Result<CubemapCapture> CubemapCapture::create(Context::State& state) {
   return pass;
 }
 
-void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* scene,
-                            const CaptureSettings& settings, uint32_t faceBase) const {
+void CubemapCapture::record(VkCommandBuffer commands, const SceneView& scene, const CaptureSettings& settings,
+                            uint32_t faceBase) const {
   const vk::Dispatch& vk = state_->vk;
   const auto mode = uint32_t(settings.mode);
   const uint32_t instances = settings.mode == CaptureMode::Layered ? 6 : 1;  // one per face
@@ -105,18 +105,17 @@ void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* sce
   vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipelines_[mode].get());
   vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kPushStages, 0, sizeof(push), &push);
   vk.vkCmdDraw(commands, 3, instances, 0, 0);
-  if (scene == nullptr || scene->draws().empty()) return;
+  if (scene.draws.empty()) return;
 
   vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelines_[mode].get());
-  const VkBuffer vertices = scene->vertexBuffer();
+  const VkBuffer vertices = scene.vertices;
   const VkDeviceSize offset = 0;
   vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
-  vk.vkCmdBindIndexBuffer(commands, scene->indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
-  for (const scene::Draw& draw : scene->draws()) {
-    const scene::MaterialTextures& textures = scene->textures(draw.material);
+  vk.vkCmdBindIndexBuffer(commands, scene.indices, 0, VK_INDEX_TYPE_UINT32);
+  for (const Draw& draw : scene.draws) {
+    const MaterialTextures& textures = scene.textures(draw.material);
     vk::PushDescriptors()
-        .uniformBuffer(0, scene->materialBuffer(), draw.material * scene->materialStride(),
-                       sizeof(scene::GpuMaterial))
+        .uniformBuffer(0, scene.materials, draw.material * scene.materialStride, sizeof(GpuMaterial))
         .sampledImage(1, textures.baseColor, textures.baseColorSampler)
         .sampledImage(2, textures.emissive, textures.emissiveSampler)
         .sampledImage(3, textures.normal, textures.normalSampler)
@@ -131,7 +130,7 @@ void CubemapCapture::record(VkCommandBuffer commands, const scene::GpuScene* sce
   }
 }
 
-graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const scene::GpuScene* scene,
+graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const SceneView& scene,
                                    const CaptureSettings& settings, graph::Texture cube) const {
   struct Data {
     graph::Texture cube, depth;
@@ -151,7 +150,7 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const scene::GpuSce
     const bool multiview = settings.mode == CaptureMode::Multiview;
     return graph
         .addPass<Data>(
-            multiview ? "capture.multiview" : "capture.layered", graph::Queue::Graphics,
+            multiview ? "capture.multiview" : "capture.layered",
             [&](graph::Builder& b, Data& d) {
               if (!problem.empty()) b.fail(problem);
               d.cube = b.colorAttachment(cube, clear, {0, 1, 0, 6});
@@ -167,7 +166,7 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const scene::GpuSce
   graph::Texture depth;
   for (uint32_t face = 0; face < 6; ++face) {
     const Data& data = graph.addPass<Data>(
-        "capture.face" + std::to_string(face), graph::Queue::Graphics,
+        "capture.face" + std::to_string(face),
         [&](graph::Builder& b, Data& d) {
           if (face == 0 && !problem.empty()) b.fail(problem);
           d.cube = b.colorAttachment(cube, clear, graph::Subresource::mipLayer(0, face));

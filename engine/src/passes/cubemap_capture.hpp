@@ -7,8 +7,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "passes/scene_view.hpp"
 #include "prism/graph/frame_graph.hpp"
-#include "scene/gpu_scene.hpp"
 #include "vk/resources.hpp"
 
 namespace prism::passes {
@@ -42,18 +42,18 @@ class CubemapCapture {
   static constexpr VkFormat kColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
-  static Result<CubemapCapture> create(Context::State& state);
+  static Result<CubemapCapture> create(vk::ContextState& state);
 
-  // `scene` may be null (sky only). Returns the cube's new version.
-  // The pass object (and the scene) must outlive the graph's execution.
-  graph::Texture add(graph::FrameGraph& graph, const scene::GpuScene* scene, const CaptureSettings& settings,
+  // A view with no draws captures the sky only. Returns the cube's new version. The pass
+  // object and what the scene view points at must outlive the graph's execution.
+  graph::Texture add(graph::FrameGraph& graph, const SceneView& scene, const CaptureSettings& settings,
                      graph::Texture cube) const;
 
  private:
-  void record(VkCommandBuffer commands, const scene::GpuScene* scene, const CaptureSettings& settings,
+  void record(VkCommandBuffer commands, const SceneView& scene, const CaptureSettings& settings,
               uint32_t faceBase) const;
 
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout pipelineLayout_;
   vk::Pipeline scenePipelines_[3];  // by CaptureMode

@@ -12,7 +12,7 @@ struct PushConstants {
 };
 }  // namespace
 
-Result<DebugTriangle> DebugTriangle::create(Context::State& state, VkFormat colorFormat) {
+Result<DebugTriangle> DebugTriangle::create(vk::ContextState& state, VkFormat colorFormat) {
   DebugTriangle pass;
   pass.state_ = &state;
   const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(PushConstants)};
@@ -59,7 +59,7 @@ void DebugTriangle::record(VkCommandBuffer commands, VkImageView target, VkExten
   vk.vkCmdEndRendering(commands);
 }
 
-Result<ImageRgba32f> drawDebugTriangle(Context::State& state, VkExtent2D extent,
+Result<ImageRgba32f> drawDebugTriangle(vk::ContextState& state, VkExtent2D extent,
                                        const TriangleCorners& corners, const std::array<float, 4>& clear) {
   vk::ImageDesc desc;
   desc.format = VK_FORMAT_R8G8B8A8_UNORM;
@@ -68,9 +68,9 @@ Result<ImageRgba32f> drawDebugTriangle(Context::State& state, VkExtent2D extent,
   PRISM_TRY_ASSIGN(vk::Image target, vk::createImage(state, desc, "debug_triangle.target"));
   PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, target, "debug_triangle.target.view"));
   PRISM_TRY_ASSIGN(DebugTriangle triangle, DebugTriangle::create(state, desc.format));
-  const vk::ImageState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+  const ResourceState attachment{VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
   PRISM_TRY(vk::submitOneShot(state, "debug_triangle", [&](VkCommandBuffer commands) {
     vk::imageBarrier(state, commands, target.get(), vk::wholeRange(target), {}, attachment);
     triangle.record(commands, view.get(), extent, corners, clear);

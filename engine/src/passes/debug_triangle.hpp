@@ -20,21 +20,21 @@ constexpr std::array<float, 4> kSmokeClear = {0.02f, 0.03f, 0.05f, 1.0f};
 
 class DebugTriangle {
  public:
-  static Result<DebugTriangle> create(Context::State& state, VkFormat colorFormat);
+  static Result<DebugTriangle> create(vk::ContextState& state, VkFormat colorFormat);
 
   // Clears `target` (COLOR_ATTACHMENT_OPTIMAL) to `clear` and draws the triangle.
   void record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent, const TriangleCorners& corners,
               const std::array<float, 4>& clear);
 
  private:
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   vk::PipelineLayout pipelineLayout_;
   vk::Pipeline pipeline_;
 };
 
 // Headless only: draws into a fresh RGBA8 target, submits, and reads it back (UNORM
 // values as linear floats).
-Result<ImageRgba32f> drawDebugTriangle(Context::State& state, VkExtent2D extent,
+Result<ImageRgba32f> drawDebugTriangle(vk::ContextState& state, VkExtent2D extent,
                                        const TriangleCorners& corners = kSmokeCorners,
                                        const std::array<float, 4>& clear = kSmokeClear);
 

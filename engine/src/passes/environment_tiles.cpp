@@ -41,7 +41,7 @@ EnvironmentTiles::Tree EnvironmentTiles::tree(uint32_t sourceSize, uint32_t mipL
   return t;
 }
 
-Result<EnvironmentTiles> EnvironmentTiles::create(Context::State& state) {
+Result<EnvironmentTiles> EnvironmentTiles::create(vk::ContextState& state) {
   EnvironmentTiles pass;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
@@ -65,7 +65,7 @@ EnvironmentTiles::Tiles EnvironmentTiles::add(graph::FrameGraph& graph, graph::T
     tiles =
         graph
             .addPass<Data>(
-                name + ".tiles." + std::to_string(level), graph::Queue::Compute,
+                name + ".tiles." + std::to_string(level),
                 [&](graph::Builder& b, Data& d) {
                   d.source = b.read(source, graph::Access::SampledCompute, graph::Subresource::mip(t.mip));
                   d.tiles =

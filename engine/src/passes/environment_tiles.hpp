@@ -43,7 +43,7 @@ class EnvironmentTiles {
   };
   static Tree tree(uint32_t sourceSize, uint32_t mipLevels);
 
-  static Result<EnvironmentTiles> create(Context::State& state);
+  static Result<EnvironmentTiles> create(vk::ContextState& state);
 
   struct Tiles {
     graph::Buffer buffer;  // a new transient buffer, level 1 first

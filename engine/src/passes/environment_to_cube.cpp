@@ -10,7 +10,7 @@ std::string layoutProblem(EnvironmentLayout layout, uint32_t width, uint32_t hei
   return "a sphere map must be square, this one is " + std::to_string(width) + "x" + std::to_string(height);
 }
 
-Result<EnvironmentToCube> EnvironmentToCube::create(Context::State& state) {
+Result<EnvironmentToCube> EnvironmentToCube::create(vk::ContextState& state) {
   EnvironmentToCube pass;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
@@ -31,7 +31,7 @@ graph::Texture EnvironmentToCube::add(graph::FrameGraph& graph, graph::Texture s
   const VkSampler sampler = layout == EnvironmentLayout::Equirect ? repeatU_.get() : clamped_.get();
   return graph
       .addPass<Data>(
-          "environment_to_cube", graph::Queue::Compute,
+          "environment_to_cube",
           [&](graph::Builder& b, Data& d) {
             if (const std::string problem = layoutProblem(layout, sourceDesc.width, sourceDesc.height);
                 !problem.empty())

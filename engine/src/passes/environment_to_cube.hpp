@@ -18,7 +18,7 @@ std::string layoutProblem(EnvironmentLayout layout, uint32_t width, uint32_t hei
 
 class EnvironmentToCube {
  public:
-  static Result<EnvironmentToCube> create(Context::State& state);
+  static Result<EnvironmentToCube> create(vk::ContextState& state);
 
   // Returns the cube's new version.
   // The pass object (and the scene) must outlive the graph's execution.

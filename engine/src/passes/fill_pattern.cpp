@@ -8,7 +8,7 @@ std::array<uint32_t, 4> fillPatternTexel(uint32_t x, uint32_t y, uint32_t seed) 
   return {x, y, x ^ y ^ seed, x * 65599u + y * 31u + seed};
 }
 
-Result<FillPattern> FillPattern::create(Context::State& state) {
+Result<FillPattern> FillPattern::create(vk::ContextState& state) {
   FillPattern pass;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
   PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "fill_pattern.comp", bindings,

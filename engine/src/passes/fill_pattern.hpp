@@ -18,7 +18,7 @@ std::array<uint32_t, 4> fillPatternTexel(uint32_t x, uint32_t y, uint32_t seed);
 
 class FillPattern {
  public:
-  static Result<FillPattern> create(Context::State& state);
+  static Result<FillPattern> create(vk::ContextState& state);
 
   // Records the fill; `target` must be an RGBA32_UINT storage view in GENERAL layout.
   void record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent, uint32_t seed) const;

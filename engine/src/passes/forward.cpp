@@ -33,20 +33,18 @@ constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_ALL_GRAPHICS;  //
 
 }  // namespace
 
-uint32_t ForwardPass::variantOf(const scene::MaterialInfo& material, bool multisampled) {
-  const Shading shading = material.model == scene::ShadingModel::Classic ? kClassic
-                          : material.transmissive                        ? kTransmissive
-                                                                         : kMetalRough;
+uint32_t ForwardPass::variantOf(const MaterialInfo& material, bool multisampled) {
+  const Shading shading = material.model == ShadingModel::Classic ? kClassic
+                          : material.transmissive                 ? kTransmissive
+                                                                  : kMetalRough;
   // shaders/forward.frag's kNormalDetail: none, tangent-space tilt, or the displaced facets.
-  uint32_t detail = material.displacement == scene::Displacement::Vertex ? 2u
-                    : material.surfaceDetail                             ? 1u
-                                                                         : 0u;
-  if (material.parallax != scene::Parallax::None && material.displacement == scene::Displacement::None)
+  uint32_t detail = material.displacement == Displacement::Vertex ? 2u : material.surfaceDetail ? 1u : 0u;
+  if (material.parallax != Parallax::None && material.displacement == Displacement::None)
     detail = 2u + uint32_t(material.parallax);  // 3 offset, 4 occlusion, 5 relief
-  const uint32_t alpha = material.alphaMode == scene::AlphaMode::Blend  ? kBlend
-                         : material.alphaMode != scene::AlphaMode::Mask ? kOpaque
-                         : multisampled                                 ? kAlphaToCoverage
-                                                                        : kMask;
+  const uint32_t alpha = material.alphaMode == AlphaMode::Blend  ? kBlend
+                         : material.alphaMode != AlphaMode::Mask ? kOpaque
+                         : multisampled                          ? kAlphaToCoverage
+                                                                 : kMask;
   return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 | detail << 5 |
          alpha << 8 | material.surfaceTextures << 10;
 }
@@ -54,14 +52,14 @@ uint32_t ForwardPass::variantOf(const scene::MaterialInfo& material, bool multis
 Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   if (const auto found = pipelines_.find(variant); found != pipelines_.end()) return found->second.get();
   const uint32_t shading = variant & 3;
-  const auto displacement = scene::Displacement((variant >> 2) & 3);
+  const auto displacement = Displacement((variant >> 2) & 3);
   const bool multisampled = (variant >> 4) & 1;
   const uint32_t detail = (variant >> 5) & 7;
   const uint32_t alpha = (variant >> 8) & 3;
   const uint32_t surfaceTextures = (variant >> 10) & 15;
   vk::GraphicsPipelineDesc desc;
-  desc.vertexShader = displacement == scene::Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
-  if (displacement == scene::Displacement::Tessellation) {
+  desc.vertexShader = displacement == Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
+  if (displacement == Displacement::Tessellation) {
     desc.tessControlShader = "forward.tesc";
     desc.tessEvaluationShader = "forward.tese";
   }
@@ -75,12 +73,12 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   desc.depthTest = true;
   desc.depthWrite = alpha != kBlend;  // blended surfaces leave what is behind them visible
   desc.dynamicCullMode = true;
-  desc.vertexBindings = {{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-  desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
-                           {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
-                           {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv)},
-                           {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)},
-                           {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv1)}};
+  desc.vertexBindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  desc.vertexAttributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+                           {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+                           {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
+                           {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
+                           {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv1)}};
   const char* shadings[] = {"metal_rough", "transmissive", "classic"};
   const char* displacements[] = {"", ".tessellated", ".vertex_displaced"};
   const char* details[] = {"", ".normal_detail", ".facets", ".parallax", ".parallax_occlusion", ".relief"};
@@ -100,7 +98,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   return handle;
 }
 
-Result<ForwardPass> ForwardPass::create(Context::State& state) {
+Result<ForwardPass> ForwardPass::create(vk::ContextState& state) {
   ForwardPass pass;
   pass.state_ = &state;
   constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -135,13 +133,13 @@ Result<ForwardPass> ForwardPass::create(Context::State& state) {
   return pass;
 }
 
-std::vector<uint32_t> ForwardPass::blendedBackToFront(const scene::GpuScene& scene, const glm::vec3& eye) {
+std::vector<uint32_t> ForwardPass::blendedBackToFront(const SceneView& scene, const glm::vec3& eye) {
   std::vector<uint32_t> blended;
-  for (uint32_t i = 0; i < scene.draws().size(); ++i) {
-    if (scene.info(scene.draws()[i].material).alphaMode == scene::AlphaMode::Blend) blended.push_back(i);
+  for (uint32_t i = 0; i < scene.draws.size(); ++i) {
+    if (scene.info(scene.draws[i].material).alphaMode == AlphaMode::Blend) blended.push_back(i);
   }
   auto distance = [&](uint32_t draw) {
-    const glm::vec3 d = scene.draws()[draw].centre - eye;
+    const glm::vec3 d = scene.draws[draw].centre - eye;
     return glm::dot(d, d);
   };
   std::stable_sort(blended.begin(), blended.end(),
@@ -161,18 +159,18 @@ ForwardPass::Bindings ForwardPass::readBindings(graph::Builder& b, graph::Buffer
   return bindings;
 }
 
-void ForwardPass::prepare(graph::Builder& b, const scene::GpuScene& scene, const ForwardSettings& settings,
+void ForwardPass::prepare(graph::Builder& b, const SceneView& scene, const ForwardSettings& settings,
                           const std::vector<uint32_t>& draws) const {
   if (settings.samples != 1 && settings.samples != kMsaaSamples)
     b.fail(std::to_string(settings.samples) + " samples: expected 1 or " + std::to_string(kMsaaSamples));
   for (const uint32_t draw : draws) {
-    const scene::MaterialInfo& info = scene.info(scene.draws()[draw].material);
+    const MaterialInfo& info = scene.info(scene.draws[draw].material);
     if (auto made = pipeline(variantOf(info, settings.samples == kMsaaSamples)); !made)
       b.fail(made.error().message);
   }
 }
 
-void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const scene::GpuScene& scene,
+void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const SceneView& scene,
                          const std::vector<uint32_t>& draws, bool multisampled, uint32_t width,
                          uint32_t height) const {
   const vk::Dispatch& vk = state_->vk;
@@ -181,30 +179,29 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const scen
   const VkRect2D scissor{{0, 0}, {width, height}};
   vk.vkCmdSetViewport(commands, 0, 1, &viewport);
   vk.vkCmdSetScissor(commands, 0, 1, &scissor);
-  const VkBuffer vertices = scene.vertexBuffer();
+  const VkBuffer vertices = scene.vertices;
   const VkDeviceSize offset = 0;
   vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
-  vk.vkCmdBindIndexBuffer(commands, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+  vk.vkCmdBindIndexBuffer(commands, scene.indices, 0, VK_INDEX_TYPE_UINT32);
   const VkSampler sampler = sampler_.get();
   const VkImageView specular = pass.view(d.specular, {}, VK_IMAGE_VIEW_TYPE_CUBE);
   const VkImageView irradiance = pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE);
   const VkImageView lut = pass.view(d.brdfLut, graph::Subresource::mip(0));
   uint32_t bound = ~0u;
   for (const uint32_t i : draws) {
-    const scene::Draw& draw = scene.draws()[i];
-    const scene::MaterialInfo& info = scene.info(draw.material);
+    const Draw& draw = scene.draws[i];
+    const MaterialInfo& info = scene.info(draw.material);
     if (const uint32_t variant = variantOf(info, multisampled); variant != bound) {
       vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.at(variant).get());
       bound = variant;
     }
     vk.vkCmdSetCullMode(commands, info.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-    const scene::MaterialTextures& textures = scene.textures(draw.material);
+    const MaterialTextures& textures = scene.textures(draw.material);
     vk::PushDescriptors()
         .uniformBuffer(0, pass.buffer(d.frame))
-        .storageBuffer(1, scene.drawTransformBuffer())
-        .uniformBuffer(2, scene.materialBuffer(), draw.material * scene.materialStride(),
-                       sizeof(scene::GpuMaterial))
-        .storageBuffer(3, scene.lightBuffer())
+        .storageBuffer(1, scene.drawTransforms)
+        .uniformBuffer(2, scene.materials, draw.material * scene.materialStride, sizeof(GpuMaterial))
+        .storageBuffer(3, scene.lights)
         .uniformBuffer(4, pass.buffer(d.sh), 0, passes::IrradianceSh::kCoefficientBytes)
         .sampledImage(5, specular, sampler)
         .sampledImage(6, irradiance, sampler)
@@ -226,7 +223,7 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const scen
   }
 }
 
-ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::GpuScene& scene,
+ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView& scene,
                                       const ProbeLighting& lighting, const ForwardSettings& settings,
                                       uint32_t width, uint32_t height) const {
   FrameConstants constants{};
@@ -238,7 +235,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
   constants.probe = glm::vec4(settings.probe, 0.0f);
   constants.options[0] = uint32_t(settings.diffuse);
   constants.options[1] = settings.multiScatter ? 1 : 0;
-  constants.options[2] = scene.lightCount();
+  constants.options[2] = scene.lightCount;
   constants.viewport = glm::vec4(float(width), float(height), 0.0f, 0.0f);
 
   struct FrameData {
@@ -247,7 +244,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
   const graph::Buffer frame =
       graph
           .addPass<FrameData>(
-              "forward.frame", graph::Queue::Graphics,
+              "forward.frame",
               [&](graph::Builder& b, FrameData& d) {
                 d.frame = b.write(b.create("forward.frame", graph::BufferDesc{sizeof(FrameConstants)}),
                                   graph::Access::TransferDst);
@@ -259,8 +256,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
           .frame;
 
   std::vector<uint32_t> surfaces;  // opaque and masked, in scene order
-  for (uint32_t i = 0; i < scene.draws().size(); ++i) {
-    if (scene.info(scene.draws()[i].material).alphaMode != scene::AlphaMode::Blend) surfaces.push_back(i);
+  for (uint32_t i = 0; i < scene.draws.size(); ++i) {
+    if (scene.info(scene.draws[i].material).alphaMode != AlphaMode::Blend) surfaces.push_back(i);
   }
   struct Data {
     Bindings bindings;
@@ -268,7 +265,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
   };
   const bool multisampled = settings.samples == kMsaaSamples;
   const Data& data = graph.addPass<Data>(
-      "forward", graph::Queue::Graphics,
+      "forward",
       [&](graph::Builder& b, Data& d) {
         if (width == 0 || height == 0 || width > 16384 || height > 16384)
           b.fail("target " + std::to_string(width) + "x" + std::to_string(height) +
@@ -286,13 +283,13 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const scene::Gpu
         d.depth = b.depthAttachment(b.create(
             "forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples)));
       },
-      [this, &scene, surfaces, width, height, multisampled](const Data& d, graph::PassContext& pass) {
+      [this, scene, surfaces, width, height, multisampled](const Data& d, graph::PassContext& pass) {
         record(pass, d.bindings, scene, surfaces, multisampled, width, height);
       });
   return {data.color, data.depth, frame};
 }
 
-ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const scene::GpuScene& scene,
+ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const SceneView& scene,
                                              const ProbeLighting& lighting, const ForwardSettings& settings,
                                              const Targets& targets, bool resolve) const {
   const std::vector<uint32_t> blended = blendedBackToFront(scene, settings.camera.eye);
@@ -304,7 +301,7 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const sce
   const graph::TextureDesc target = graph.textureDesc(targets.color);
   const bool multisampled = target.samples > 1;
   const Data& data = graph.addPass<Data>(
-      "forward.blended", graph::Queue::Graphics,
+      "forward.blended",
       [&](graph::Builder& b, Data& d) {
         prepare(b, scene, settings, blended);
         if (multisampled != (settings.samples == kMsaaSamples))
@@ -318,7 +315,7 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const sce
                                 graph::TextureDesc::image2D(target.format, target.width, target.height)));
         }
       },
-      [this, &scene, blended, target, multisampled](const Data& d, graph::PassContext& pass) {
+      [this, scene, blended, target, multisampled](const Data& d, graph::PassContext& pass) {
         record(pass, d.bindings, scene, blended, multisampled, target.width, target.height);
       });
   return {data.resolved.valid() ? data.resolved : data.color, data.depth, targets.frame};

@@ -15,22 +15,12 @@
 #include <vector>
 
 #include "math/view_camera.hpp"
+#include "passes/probe_lighting.hpp"
+#include "passes/scene_view.hpp"
 #include "prism/graph/frame_graph.hpp"
-#include "scene/gpu_scene.hpp"
 #include "vk/resources.hpp"
 
 namespace prism::passes {
-
-enum class DiffuseSource : uint32_t { Sh9 = 0, IrradianceCube = 1 };
-
-// The probe as the forward pass reads it. Both diffuse sources must be given; the one
-// ForwardSettings::diffuse names is used.
-struct ProbeLighting {
-  graph::Texture specular;    // RGBA16F cube, level m prefiltered for roughness m / (levels - 1)
-  graph::Texture irradiance;  // RGBA16F cube: E(n)
-  graph::Buffer sh;        // 9 vec4: SH9 radiance coefficients (math/sh9.hpp order), read as a uniform buffer
-  graph::Texture brdfLut;  // RG16F split-sum (A, B)
-};
 
 struct ForwardSettings {
   math::ViewCamera camera;
@@ -52,7 +42,7 @@ class ForwardPass {
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static constexpr uint32_t kMsaaSamples = 4;
 
-  static Result<ForwardPass> create(Context::State& state);
+  static Result<ForwardPass> create(vk::ContextState& state);
   // How many variant pipelines have been made so far (tests: a second frame makes none).
   size_t pipelineCount() const { return pipelines_.size(); }
 
@@ -62,18 +52,19 @@ class ForwardPass {
     graph::Buffer frame;   // the frame constants, for addBlended
   };
   // Creates both targets at width x height and draws the scene's opaque and alpha-masked
-  // draws. The pass object and the scene must outlive the graph's execution.
-  Targets add(graph::FrameGraph& graph, const scene::GpuScene& scene, const ProbeLighting& lighting,
+  // draws. The pass object and what the scene view points at must outlive the graph's
+  // execution.
+  Targets add(graph::FrameGraph& graph, const SceneView& scene, const ProbeLighting& lighting,
               const ForwardSettings& settings, uint32_t width, uint32_t height) const;
   // Pass "forward.blended": the alpha-BLEND draws over `targets` (after the sky, which
   // they do not occlude), back to front by their centres' distance from the eye, depth
   // tested but not written. With `resolve` multisampled colour is resolved: the returned
   // colour is then a new single-sampled texture. Without blended draws it adds no pass
   // (and resolves nothing).
-  Targets addBlended(graph::FrameGraph& graph, const scene::GpuScene& scene, const ProbeLighting& lighting,
+  Targets addBlended(graph::FrameGraph& graph, const SceneView& scene, const ProbeLighting& lighting,
                      const ForwardSettings& settings, const Targets& targets, bool resolve) const;
   // The scene's blended draws, farthest from `eye` first.
-  static std::vector<uint32_t> blendedBackToFront(const scene::GpuScene& scene, const glm::vec3& eye);
+  static std::vector<uint32_t> blendedBackToFront(const SceneView& scene, const glm::vec3& eye);
 
  private:
   enum Shading : uint32_t { kMetalRough = 0, kTransmissive = 1, kClassic = 2 };
@@ -84,17 +75,17 @@ class ForwardPass {
   };
   Bindings readBindings(graph::Builder& b, graph::Buffer frame, const ProbeLighting& lighting) const;
   // Checks the settings and makes the pipelines of `draws`, failing the pass on a problem.
-  void prepare(graph::Builder& b, const scene::GpuScene& scene, const ForwardSettings& settings,
+  void prepare(graph::Builder& b, const SceneView& scene, const ForwardSettings& settings,
                const std::vector<uint32_t>& draws) const;
-  void record(graph::PassContext& pass, const Bindings& bindings, const scene::GpuScene& scene,
+  void record(graph::PassContext& pass, const Bindings& bindings, const SceneView& scene,
               const std::vector<uint32_t>& draws, bool multisampled, uint32_t width, uint32_t height) const;
   // shading | displacement << 2 | multisampled << 4 | normal detail << 5 | alpha mode << 8 |
   // surface textures << 10 (MaterialInfo::surfaceTextures, 4 bits)
-  static uint32_t variantOf(const scene::MaterialInfo& material, bool multisampled);
+  static uint32_t variantOf(const MaterialInfo& material, bool multisampled);
   // The pipeline of `variant`, made now if this is its first use.
   Result<VkPipeline> pipeline(uint32_t variant) const;
 
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout pipelineLayout_;
   mutable std::map<uint32_t, vk::Pipeline> pipelines_;  // externally synchronized, as the Context

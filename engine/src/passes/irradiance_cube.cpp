@@ -12,7 +12,7 @@ struct Push {
 };
 }  // namespace
 
-Result<IrradianceCube> IrradianceCube::create(Context::State& state) {
+Result<IrradianceCube> IrradianceCube::create(vk::ContextState& state) {
   IrradianceCube pass;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                        VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
@@ -33,7 +33,7 @@ graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture sour
   const uint32_t size = graph.textureDesc(irradiance).width;
   return graph
       .addPass<Convolve>(
-          "irradiance_cube.convolve", graph::Queue::Compute,
+          "irradiance_cube.convolve",
           [&](graph::Builder& b, Convolve& d) {
             d.tiles = b.read(tiles.buffer, graph::Access::StorageBufferReadCompute);
             d.source = b.read(source, graph::Access::SampledCompute, graph::Subresource::mip(tiles.tree.mip));

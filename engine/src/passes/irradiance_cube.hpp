@@ -21,7 +21,7 @@ class IrradianceCube {
   // bright: the test environments are within 0.2% of the brute force so.
   static constexpr float kHorizonRadius = 0.4f;
 
-  static Result<IrradianceCube> create(Context::State& state);
+  static Result<IrradianceCube> create(vk::ContextState& state);
 
   // Writes mip 0 of `irradiance`; returns its new version. The pass object must outlive
   // the graph's execution.

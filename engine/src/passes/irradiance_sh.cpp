@@ -5,7 +5,7 @@
 
 namespace prism::passes {
 
-Result<IrradianceSh> IrradianceSh::create(Context::State& state) {
+Result<IrradianceSh> IrradianceSh::create(vk::ContextState& state) {
   IrradianceSh pass;
   const VkDescriptorType projectBindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                               VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
@@ -29,7 +29,7 @@ graph::Buffer IrradianceSh::add(graph::FrameGraph& graph, graph::Texture cube,
     graph::Buffer partials;
   };
   const Project& projected = graph.addPass<Project>(
-      "irradiance_sh.project", graph::Queue::Compute,
+      "irradiance_sh.project",
       [&](graph::Builder& b, Project& d) {
         d.cube = b.read(cube, graph::Access::SampledCompute, graph::Subresource::mip(0));
         d.partials =
@@ -50,7 +50,7 @@ graph::Buffer IrradianceSh::add(graph::FrameGraph& graph, graph::Texture cube,
   };
   return graph
       .addPass<Reduce>(
-          "irradiance_sh.reduce", graph::Queue::Compute,
+          "irradiance_sh.reduce",
           [&](graph::Builder& b, Reduce& d) {
             d.partials = b.read(projected.partials, graph::Access::StorageBufferReadCompute);
             d.coefficients = b.write(coefficients, graph::Access::StorageBufferWriteCompute);

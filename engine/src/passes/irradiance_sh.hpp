@@ -12,7 +12,7 @@ class IrradianceSh {
  public:
   static constexpr VkDeviceSize kCoefficientBytes = 9 * 4 * sizeof(float);
 
-  static Result<IrradianceSh> create(Context::State& state);
+  static Result<IrradianceSh> create(vk::ContextState& state);
 
   // Projects `cube` (RGBA16F, mip 0) into `coefficients` (at least kCoefficientBytes);
   // returns the buffer's new version. The pass object must outlive the graph's execution.

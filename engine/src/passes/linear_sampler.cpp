@@ -2,7 +2,7 @@
 
 namespace prism::passes {
 
-Result<vk::Sampler> createLinearSampler(Context::State& state, bool repeatU, std::string_view name,
+Result<vk::Sampler> createLinearSampler(vk::ContextState& state, bool repeatU, std::string_view name,
                                         VkSamplerMipmapMode mipmapMode) {
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   info.magFilter = VK_FILTER_LINEAR;

@@ -7,7 +7,7 @@
 
 namespace prism::passes {
 
-Result<vk::Sampler> createLinearSampler(Context::State& state, bool repeatU, std::string_view name,
+Result<vk::Sampler> createLinearSampler(vk::ContextState& state, bool repeatU, std::string_view name,
                                         VkSamplerMipmapMode mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR);
 
 }  // namespace prism::passes

@@ -8,7 +8,7 @@
 
 namespace prism::passes {
 
-Result<MipChain> MipChain::create(Context::State& state) {
+Result<MipChain> MipChain::create(vk::ContextState& state) {
   MipChain pass;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
@@ -28,7 +28,7 @@ graph::Texture MipChain::add(graph::FrameGraph& graph, graph::Texture texture) c
     texture =
         graph
             .addPass<Data>(
-                "mipgen." + std::to_string(mip), graph::Queue::Compute,
+                "mipgen." + std::to_string(mip),
                 [&](graph::Builder& b, Data& d) {
                   d.texture =
                       b.read(texture, graph::Access::SampledCompute, graph::Subresource::mip(mip - 1));

@@ -10,7 +10,7 @@ namespace prism::passes {
 
 class MipChain {
  public:
-  static Result<MipChain> create(Context::State& state);
+  static Result<MipChain> create(vk::ContextState& state);
 
   // Fills mips 1 .. mipLevels-1 from mip 0; returns the texture's final version.
   // The pass object (and the scene) must outlive the graph's execution.

@@ -19,7 +19,7 @@ struct SkyboxPush {
 
 }  // namespace
 
-Result<Skybox> Skybox::create(Context::State& state) {
+Result<Skybox> Skybox::create(vk::ContextState& state) {
   Skybox pass;
   pass.state_ = &state;
   const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
@@ -54,7 +54,7 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
                         glm::vec4(settings.camera.eye, settings.lod)};
   const graph::TextureDesc target = graph.textureDesc(color);
   const Data& data = graph.addPass<Data>(
-      "skybox", graph::Queue::Graphics,
+      "skybox",
       [&](graph::Builder& b, Data& d) {
         if (!(settings.lod >= 0.0f) || !std::isfinite(settings.lod)) b.fail("lod must be finite and >= 0");
         if (target.samples != 1 && target.samples != ForwardPass::kMsaaSamples)

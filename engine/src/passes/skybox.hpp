@@ -17,7 +17,7 @@ struct SkyboxSettings {
 
 class Skybox {
  public:
-  static Result<Skybox> create(Context::State& state);
+  static Result<Skybox> create(vk::ContextState& state);
 
   // Draws into `color` (RGBA16F) where `depth` (D32) is still at the far plane; returns
   // their new versions. Multisampled targets (the forward pass's with MSAA) are resolved
@@ -30,7 +30,7 @@ class Skybox {
               const SkyboxSettings& settings) const;
 
  private:
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout pipelineLayout_;
   vk::Pipeline pipelines_[2];  // single-sampled, ForwardPass::kMsaaSamples

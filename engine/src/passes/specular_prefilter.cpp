@@ -24,7 +24,7 @@ struct TilePush {
 };
 }  // namespace
 
-Result<SpecularPrefilter> SpecularPrefilter::create(Context::State& state) {
+Result<SpecularPrefilter> SpecularPrefilter::create(vk::ContextState& state) {
   SpecularPrefilter pass;
   pass.state_ = &state;
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
@@ -69,7 +69,7 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
   // Level 0: the unfiltered environment.
   chain = graph
               .addPass<Copy>(
-                  "specular.level0", graph::Queue::Compute,
+                  "specular.level0",
                   [&](graph::Builder& b, Copy& d) {
                     if (const std::string problem = settings.problem(); !problem.empty()) b.fail(problem);
                     d.environment =
@@ -105,7 +105,7 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
       chain =
           graph
               .addPass<TileLevel>(
-                  name, graph::Queue::Compute,
+                  name,
                   [&](graph::Builder& b, TileLevel& d) {
                     d.tiles = b.read(tiles.buffer, graph::Access::StorageBufferReadCompute);
                     d.environment =
@@ -134,7 +134,7 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
     chain =
         graph
             .addPass<Level>(
-                name, graph::Queue::Compute,
+                name,
                 [&](graph::Builder& b, Level& d) {
                   d.environment = b.read(environment, graph::Access::SampledCompute);
                   d.chain = b.write(chain, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));

@@ -48,7 +48,7 @@ class SpecularPrefilter {
   // Radians: larger tiles straddle the horizon too coarsely for the rough levels' wide
   // cosine (1% and more at roughness 1). 0.1 is an 8x8-texel tile of a 128 face.
   static constexpr float kMaxTileRadius = 0.1f;
-  static Result<SpecularPrefilter> create(Context::State& state);
+  static Result<SpecularPrefilter> create(vk::ContextState& state);
 
   // `environment`: RGBA16F cube with a full mip chain; `chain`: RGBA16F cube of the same
   // size (any mip count). Returns the chain's final version. The pass object must
@@ -60,7 +60,7 @@ class SpecularPrefilter {
                      const SpecularSettings& settings = {}) const;
 
  private:
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   vk::ComputeProgram program_;
   vk::ComputeProgram tileProgram_;
   vk::Sampler sampler_;

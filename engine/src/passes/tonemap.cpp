@@ -19,7 +19,7 @@ struct TonemapPush {
 
 }  // namespace
 
-Result<TonemapPass> TonemapPass::create(Context::State& state) {
+Result<TonemapPass> TonemapPass::create(vk::ContextState& state) {
   TonemapPass pass;
   pass.state_ = &state;
   const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
@@ -53,7 +53,7 @@ graph::Texture TonemapPass::add(graph::FrameGraph& graph, graph::Texture hdr, gr
   const VkPipeline pipeline = out.format == kDisplayFormat ? display_.get() : linear_.get();
   return graph
       .addPass<Data>(
-          "tonemap", graph::Queue::Graphics,
+          "tonemap",
           [&](graph::Builder& b, Data& d) {
             if (out.format != kDisplayFormat && out.format != kLinearFormat)
               b.fail("output format " + std::to_string(out.format) + ": expected R8G8B8A8_SRGB or RGBA16F");

@@ -20,7 +20,7 @@ class TonemapPass {
   static constexpr VkFormat kDisplayFormat = VK_FORMAT_R8G8B8A8_SRGB;
   static constexpr VkFormat kLinearFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
-  static Result<TonemapPass> create(Context::State& state);
+  static Result<TonemapPass> create(vk::ContextState& state);
 
   // Writes mip 0 of `output` (kDisplayFormat or kLinearFormat, the size of `hdr`); returns
   // its new version. The pass object must outlive the graph's execution.
@@ -28,7 +28,7 @@ class TonemapPass {
                      const TonemapSettings& settings) const;
 
  private:
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   vk::DescriptorSetLayout setLayout_;
   vk::PipelineLayout pipelineLayout_;
   vk::Pipeline display_, linear_;

@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "graph/execute_one_shot.hpp"
+#include "graph/texture_io.hpp"
 #include "try.hpp"
-#include "vk/texture_io.hpp"
 
 namespace prism::render {
 namespace {
@@ -16,9 +16,9 @@ namespace {
 using graph::TextureDesc;
 
 // The frame's output: 8-bit sRGB or RGBA16F, readable once the graph is done.
-Result<vk::Image> createOutput(Context::State& state, const FrameSettings& settings) {
+Result<vk::Image> createOutput(vk::ContextState& state, const FrameSettings& settings) {
   if (settings.linearOutput) {
-    return vk::createRgba16fTexture(
+    return graph::createRgba16fTexture(
         state, TextureDesc::image2D(passes::TonemapPass::kLinearFormat, settings.width, settings.height), {},
         "frame.output");
   }
@@ -30,10 +30,11 @@ Result<vk::Image> createOutput(Context::State& state, const FrameSettings& setti
   return vk::createImage(state, desc, "frame.output");
 }
 
-Result<ImageRgba32f> readOutput(Context::State& state, const vk::Image& output,
+Result<ImageRgba32f> readOutput(vk::ContextState& state, const vk::Image& output,
                                 const FrameSettings& settings) {
-  if (settings.linearOutput) return vk::readRgba16f(state, output, 0, 0);
-  PRISM_TRY_ASSIGN(const std::vector<std::byte> bytes, vk::readImage(state, output, 0, 0, vk::kSampledRest));
+  if (settings.linearOutput) return graph::readRgba16f(state, output, 0, 0);
+  PRISM_TRY_ASSIGN(const std::vector<std::byte> bytes,
+                   vk::readImage(state, output, 0, 0, graph::kSampledRest));
   ImageRgba32f image = ImageRgba32f::filled(settings.width, settings.height, 0, 0, 0, 1);
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     const float encoded = float(uint8_t(bytes[i])) / 255.0f;
@@ -44,7 +45,7 @@ Result<ImageRgba32f> readOutput(Context::State& state, const vk::Image& output,
 
 }  // namespace
 
-Result<OfflineRenderer> OfflineRenderer::create(Context::State& state) {
+Result<OfflineRenderer> OfflineRenderer::create(vk::ContextState& state) {
   OfflineRenderer renderer;
   PRISM_TRY_ASSIGN(renderer.probe_, ibl::ProbePasses::create(state));
   PRISM_TRY_ASSIGN(renderer.capture_, passes::CubemapCapture::create(state));
@@ -59,7 +60,7 @@ Result<OfflineRenderer> OfflineRenderer::create(Context::State& state) {
 Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& scene,
                                       const EnvironmentSource& environment,
                                       const FrameSettings& settings) const {
-  Context::State& state = context.state();
+  vk::ContextState& state = vk::stateOf(context);
   graph::FrameGraph graph;
   std::optional<vk::Image> uploaded;  // outlive the graph's execution
   graph::Texture cube;
@@ -69,9 +70,9 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
         return Error{"frame: no environment cube"};
       const TextureDesc desc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.cube->size,
                                                  TextureDesc::fullMipCount(environment.cube->size));
-      PRISM_TRY_ASSIGN(uploaded,
-                       vk::createRgba16fTexture(state, desc, environment.cube->faces, "frame.environment"));
-      cube = graph.importTexture("environment", vk::importRested(*uploaded, desc));
+      PRISM_TRY_ASSIGN(
+          uploaded, graph::createRgba16fTexture(state, desc, environment.cube->faces, "frame.environment"));
+      cube = graph.importTexture("environment", graph::importRested(*uploaded, desc));
       break;
     }
     case EnvironmentSource::Kind::Image: {
@@ -84,9 +85,9 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
           TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
                                TextureDesc::fullMipCount(std::max(image.width, image.height)));
       PRISM_TRY_ASSIGN(uploaded,
-                       vk::createRgba16fTexture(state, desc, {&image, 1}, "frame.environment_image"));
+                       graph::createRgba16fTexture(state, desc, {&image, 1}, "frame.environment_image"));
       const graph::Texture source =
-          mips_.add(graph, graph.importTexture("environment_image", vk::importRested(*uploaded, desc)));
+          mips_.add(graph, graph.importTexture("environment_image", graph::importRested(*uploaded, desc)));
       cube = toCube_.add(
           graph, source, environment.layout,
           graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
@@ -97,7 +98,7 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
       passes::CaptureSettings capture;
       capture.probe = environment.probe;
       cube = capture_.add(
-          graph, environment.captureScene, capture,
+          graph, environment.captureScene ? environment.captureScene->view() : SceneView{}, capture,
           graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
                                                         TextureDesc::fullMipCount(environment.size))));
       break;
@@ -108,28 +109,28 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
   passes::ForwardSettings forward = settings.forward;
   forward.clearColor.reset();  // the skybox fills every pixel the scene leaves
   const passes::ForwardPass::Targets drawn =
-      forward_.add(graph, scene, probe.lighting, forward, settings.width, settings.height);
+      forward_.add(graph, scene.view(), probe.lighting, forward, settings.width, settings.height);
   // The sky from the specular chain: level 0 is the environment, higher levels blur it
   // (lod = roughness x last level), and the environment's own memory is free once the
   // chain is built.
-  const bool blended = std::any_of(scene.draws().begin(), scene.draws().end(), [&](const scene::Draw& draw) {
-    return scene.info(draw.material).alphaMode == scene::AlphaMode::Blend;
+  const bool blended = std::any_of(scene.draws().begin(), scene.draws().end(), [&](const Draw& draw) {
+    return scene.info(draw.material).alphaMode == AlphaMode::Blend;
   });
   const passes::Skybox::Targets sky = skybox_.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
                                                   {settings.forward.camera, settings.skyboxLod, !blended});
   // Alpha-blended surfaces go over the sky; they resolve the targets instead.
-  const passes::ForwardPass::Targets composed =
-      forward_.addBlended(graph, scene, probe.lighting, forward, {sky.color, sky.depth, drawn.frame}, true);
+  const passes::ForwardPass::Targets composed = forward_.addBlended(
+      graph, scene.view(), probe.lighting, forward, {sky.color, sky.depth, drawn.frame}, true);
   PRISM_TRY_ASSIGN(const vk::Image output, createOutput(state, settings));
   graph::ImportedTexture outputImport;
   outputImport.image = output.get();
   outputImport.desc = TextureDesc::image2D(output.desc().format, settings.width, settings.height);
   outputImport.usage = output.desc().usage;
   if (settings.linearOutput) {
-    outputImport = vk::importRested(output, outputImport.desc);
+    outputImport = graph::importRested(output, outputImport.desc);
   } else {
     outputImport.hasExit = true;  // from UNDEFINED to readable
-    outputImport.exit = {vk::kSampledRest.layout, vk::kSampledRest.stage, vk::kSampledRest.access};
+    outputImport.exit = {graph::kSampledRest.layout, graph::kSampledRest.stage, graph::kSampledRest.access};
   }
   tonemap_.add(graph, composed.color, graph.importTexture("output", outputImport), settings.tonemap);
 

@@ -16,6 +16,7 @@
 #include "passes/tonemap.hpp"
 #include "prism/graph/graph_resources.hpp"
 #include "prism/image.hpp"
+#include "scene/gpu_scene.hpp"
 
 namespace prism::render {
 
@@ -58,7 +59,7 @@ struct Frame {
 
 class OfflineRenderer {
  public:
-  static Result<OfflineRenderer> create(Context::State& state);
+  static Result<OfflineRenderer> create(vk::ContextState& state);
 
   Result<Frame> render(Context& context, const scene::GpuScene& scene, const EnvironmentSource& environment,
                        const FrameSettings& settings) const;

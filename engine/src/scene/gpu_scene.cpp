@@ -9,10 +9,10 @@
 #include <limits>
 #include <string>
 
+#include "graph/texture_io.hpp"
 #include "try.hpp"
 #include "vk/commands.hpp"
 #include "vk/context_state.hpp"
-#include "vk/texture_io.hpp"
 
 namespace prism::scene {
 namespace {
@@ -83,7 +83,7 @@ GpuLight gpuLight(const Light& light) {
 }
 
 template <typename T>
-Result<vk::Buffer> uploadPool(Context::State& state, const std::vector<T>& items, VkBufferUsageFlags usage,
+Result<vk::Buffer> uploadPool(vk::ContextState& state, const std::vector<T>& items, VkBufferUsageFlags usage,
                               std::string_view name) {
   const VkDeviceSize bytes = std::max<VkDeviceSize>(sizeof(T), items.size() * sizeof(T));
   PRISM_TRY_ASSIGN(vk::Buffer buffer,
@@ -93,7 +93,7 @@ Result<vk::Buffer> uploadPool(Context::State& state, const std::vector<T>& items
 }
 
 // An RGBA16F 3D texture of `volume`, resting sampled.
-Result<vk::Image> uploadVolume(Context::State& state, const Volume& volume, const std::string& name) {
+Result<vk::Image> uploadVolume(vk::ContextState& state, const Volume& volume, const std::string& name) {
   const std::string size =
       std::to_string(volume.width) + "x" + std::to_string(volume.height) + "x" + std::to_string(volume.depth);
   const uint32_t limit = state.properties.limits.maxImageDimension3D;
@@ -112,7 +112,7 @@ Result<vk::Image> uploadVolume(Context::State& state, const Volume& volume, cons
   for (size_t i = 0; i < voxels; ++i) {
     for (int c = 0; c < 4; ++c) halves[i * 4 + c] = glm::packHalf1x16(volume.voxels[i][c]);
   }
-  PRISM_TRY(vk::uploadImage(state, image, 0, 0, std::as_bytes(std::span(halves)), vk::kSampledRest));
+  PRISM_TRY(vk::uploadImage(state, image, 0, 0, std::as_bytes(std::span(halves)), graph::kSampledRest));
   return image;
 }
 
@@ -130,7 +130,7 @@ glm::vec3 drawCentre(const Scene& scene, const Primitive& primitive, const glm::
 
 }  // namespace
 
-Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
+Result<GpuScene> GpuScene::upload(vk::ContextState& state, const Scene& scene) {
   GpuScene gpu;
   PRISM_TRY_ASSIGN(gpu.vertices_,
                    uploadPool(state, scene.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "scene.vertices"));
@@ -171,7 +171,7 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
     const graph::TextureDesc desc =
         graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height);
     const std::string name = "scene.image" + std::to_string(i);
-    PRISM_TRY_ASSIGN(vk::Image uploaded, vk::createRgba16fTexture(state, desc, {&image, 1}, name));
+    PRISM_TRY_ASSIGN(vk::Image uploaded, graph::createRgba16fTexture(state, desc, {&image, 1}, name));
     PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, uploaded, name + ".view"));
     gpu.images_.push_back(std::move(uploaded));
     gpu.views_.push_back(std::move(view));
@@ -258,6 +258,15 @@ Result<GpuScene> GpuScene::upload(Context::State& state, const Scene& scene) {
   PRISM_TRY_ASSIGN(gpu.drawTransforms_, uploadPool(state, transforms, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                    "scene.draw_transforms"));
   return gpu;
+}
+
+}  // namespace prism::scene
+
+namespace prism::scene {
+
+SceneView GpuScene::view() const {
+  return {vertices_.get(), indices_.get(), materials_.get(), materialStride_,   drawTransforms_.get(),
+          lights_.get(),   lightCount_,    draws_,           materialTextures_, materialInfo_};
 }
 
 }  // namespace prism::scene

@@ -12,17 +12,18 @@
 #include <string>
 #include <vector>
 
+#include "math/view_camera.hpp"
+#include "passes/scene_view.hpp"
 #include "prism/image.hpp"
 
 namespace prism::scene {
 
-struct Vertex {
-  glm::vec3 position;
-  glm::vec3 normal;
-  glm::vec2 uv;
-  glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz along +u, w: bitangent = w (normal x tangent)
-  glm::vec2 uv1{0.0f};                        // the second uv set (glTF TEXCOORD_1): light maps
-};
+// The vertex layout and material enums are the passes' (passes/scene_view.hpp).
+using prism::AlphaMode;
+using prism::Displacement;
+using prism::Parallax;
+using prism::ShadingModel;
+using prism::Vertex;
 
 // A texture use: which image and sampler, and its KHR_texture_transform.
 struct TextureRef {
@@ -30,11 +31,6 @@ struct TextureRef {
   glm::vec2 offset{0.0f};
   glm::vec2 scale{1.0f};
   float rotation = 0.0f;
-};
-
-enum class ShadingModel : uint8_t {
-  MetalRough,  // glTF core PBR (with transmission, volume, IOR and dispersion)
-  Classic,     // the textbook local model: ambient + Phong diffuse/specular + reflected + transmitted
 };
 
 // The classic model's coefficients: I = ambient kA base E/pi + sum over lights of
@@ -48,27 +44,6 @@ struct ClassicTerms {
   float transmission = 0.0f;
   float whiteMix = 0.0f;  // the refracted colour mixed this much with white
 };
-
-// Parallax mapping: the height map as a relief hanging displacementScale (world units)
-// below the polygon, found along the view ray in the fragment shader.
-enum class Parallax : uint8_t {
-  None,
-  Offset,     // one step (with offset limiting)
-  Occlusion,  // ray march in layers, linear refinement between the last two
-  Relief,     // ray march, then binary search
-};
-
-// How the height map moves geometry (not just the shading normal).
-enum class Displacement : uint8_t {
-  None,
-  Tessellation,  // tessellation shaders subdivide to ~displacementEdgePixels and displace
-  Vertex,        // the vertex shader displaces the mesh's own vertices (pre-tessellated meshes)
-};
-
-// glTF alphaMode: MASK cuts out where base-colour alpha < alphaCutoff (alpha to coverage
-// under MSAA); BLEND composites over what is behind (drawn after the opaque scene and the
-// sky, back to front by draw centre, without writing depth).
-enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 
 // Procedural colour computed in the shader from the object-space position p x scale
 // (math/procedural.hpp is the CPU reference): t in [0, 1] picks mix(colorA, colorB, t),
@@ -190,6 +165,10 @@ struct Camera {
   float aspect = 0.0f;  // 0: the viewport's
   float znear = 0.05f;
   float zfar = 100.0f;
+  // As the forward pass's camera: its own aspect ratio when it has one, else the viewport's.
+  math::ViewCamera viewCamera(float viewportAspect) const {
+    return math::cameraFromWorld(world, yfov, aspect > 0.0f ? aspect : viewportAspect, znear, zfar);
+  }
 };
 
 // KHR_lights_punctual, in world space. Intensity: candela for point and spot lights, lux

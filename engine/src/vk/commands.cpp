@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "prism/graph/access.hpp"
+#include "prism/access.hpp"
 #include "vk/check.hpp"
 #include "vk/context_state.hpp"
 #include "vk/debug_names.hpp"
@@ -13,12 +13,8 @@ namespace prism::vk {
 namespace {
 
 // Stage/access/layout come from the one access table.
-ImageState stateFor(graph::Access access) {
-  const graph::AccessInfo& info = graph::accessInfo(access);
-  return {info.layout, info.stage, info.access};
-}
-const ImageState kTransferDst = stateFor(graph::Access::TransferDst);
-const ImageState kTransferSrc = stateFor(graph::Access::TransferSrc);
+const ResourceState kTransferDst = stateAfter(accessInfo(Access::TransferDst));
+const ResourceState kTransferSrc = stateAfter(accessInfo(Access::TransferSrc));
 
 VkExtent3D mipExtent(const ImageDesc& desc, uint32_t mip) {
   return {std::max(1u, desc.extent.width >> mip), std::max(1u, desc.extent.height >> mip),
@@ -47,7 +43,7 @@ VkBufferImageCopy copyRegion(const Image& image, uint32_t mip, uint32_t layer) {
 
 }  // namespace
 
-Status submitOneShot(Context::State& state, std::string_view label,
+Status submitOneShot(vk::ContextState& state, std::string_view label,
                      const std::function<void(VkCommandBuffer)>& record) {
   if (!state.ownsDevice) {
     return Error{std::string(label) +
@@ -62,7 +58,7 @@ Status submitOneShot(Context::State& state, std::string_view label,
   PRISM_TRY(check(state.vk.vkAllocateCommandBuffers(state.device, &allocateInfo, &commands),
                   "vkAllocateCommandBuffers", label));
   struct FreeOnExit {
-    Context::State& state;
+    vk::ContextState& state;
     VkCommandBuffer commands;
     ~FreeOnExit() { state.vk.vkFreeCommandBuffers(state.device, state.oneShotPool, 1, &commands); }
   } freeOnExit{state, commands};
@@ -94,8 +90,8 @@ Status submitOneShot(Context::State& state, std::string_view label,
                label);
 }
 
-VkImageMemoryBarrier2 makeImageBarrier(VkImage image, VkImageSubresourceRange range, const ImageState& from,
-                                       const ImageState& to) {
+VkImageMemoryBarrier2 makeImageBarrier(VkImage image, VkImageSubresourceRange range,
+                                       const ResourceState& from, const ResourceState& to) {
   VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
   barrier.srcStageMask = from.stage;
   barrier.srcAccessMask = from.access;
@@ -110,8 +106,8 @@ VkImageMemoryBarrier2 makeImageBarrier(VkImage image, VkImageSubresourceRange ra
   return barrier;
 }
 
-void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image,
-                  VkImageSubresourceRange range, const ImageState& from, const ImageState& to) {
+void imageBarrier(vk::ContextState& state, VkCommandBuffer commands, VkImage image,
+                  VkImageSubresourceRange range, const ResourceState& from, const ResourceState& to) {
   const VkImageMemoryBarrier2 barrier = makeImageBarrier(image, range, from, to);
   VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dependency.imageMemoryBarrierCount = 1;
@@ -119,7 +115,7 @@ void imageBarrier(Context::State& state, VkCommandBuffer commands, VkImage image
   state.vk.vkCmdPipelineBarrier2(commands, &dependency);
 }
 
-void memoryBarrier(Context::State& state, VkCommandBuffer commands, VkPipelineStageFlags2 srcStage,
+void memoryBarrier(vk::ContextState& state, VkCommandBuffer commands, VkPipelineStageFlags2 srcStage,
                    VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
   VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
   barrier.srcStageMask = srcStage;
@@ -132,13 +128,13 @@ void memoryBarrier(Context::State& state, VkCommandBuffer commands, VkPipelineSt
   state.vk.vkCmdPipelineBarrier2(commands, &dependency);
 }
 
-void transferToHostBarrier(Context::State& state, VkCommandBuffer commands) {
+void transferToHostBarrier(vk::ContextState& state, VkCommandBuffer commands) {
   memoryBarrier(state, commands, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-Status uploadImage(Context::State& state, const Image& image, uint32_t mip, uint32_t layer,
-                   std::span<const std::byte> texels, const ImageState& after) {
+Status uploadImage(vk::ContextState& state, const Image& image, uint32_t mip, uint32_t layer,
+                   std::span<const std::byte> texels, const ResourceState& after) {
   PRISM_TRY_ASSIGN(const VkDeviceSize bytes, subresourceBytes(image, mip, layer));
   if (texels.size() != bytes) {
     return Error{"uploadImage: " + std::to_string(texels.size()) + " bytes given, mip " +
@@ -151,14 +147,14 @@ Status uploadImage(Context::State& state, const Image& image, uint32_t mip, uint
   const VkImageSubresourceRange range{aspectOf(image.desc().format), mip, 1, layer, 1};
   const VkBufferImageCopy region = copyRegion(image, mip, layer);
   return submitOneShot(state, "prism.upload_image", [&](VkCommandBuffer commands) {
-    imageBarrier(state, commands, image.get(), range, ImageState{}, kTransferDst);
+    imageBarrier(state, commands, image.get(), range, ResourceState{}, kTransferDst);
     state.vk.vkCmdCopyBufferToImage(commands, staging.get(), image.get(),
                                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     imageBarrier(state, commands, image.get(), range, kTransferDst, after);
   });
 }
 
-Status uploadBuffer(Context::State& state, const Buffer& buffer, std::span<const std::byte> bytes) {
+Status uploadBuffer(vk::ContextState& state, const Buffer& buffer, std::span<const std::byte> bytes) {
   if (bytes.size() > buffer.size()) {
     return Error{"uploadBuffer: " + std::to_string(bytes.size()) + " bytes into a buffer of " +
                  std::to_string(buffer.size())};
@@ -176,8 +172,8 @@ Status uploadBuffer(Context::State& state, const Buffer& buffer, std::span<const
   });
 }
 
-Result<std::vector<std::byte>> readImage(Context::State& state, const Image& image, uint32_t mip,
-                                         uint32_t layer, const ImageState& current) {
+Result<std::vector<std::byte>> readImage(vk::ContextState& state, const Image& image, uint32_t mip,
+                                         uint32_t layer, const ResourceState& current) {
   PRISM_TRY_ASSIGN(const VkDeviceSize bytes, subresourceBytes(image, mip, layer));
   PRISM_TRY_ASSIGN(Buffer staging,
                    createBuffer(state, {bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback},
@@ -186,8 +182,8 @@ Result<std::vector<std::byte>> readImage(Context::State& state, const Image& ima
   const VkBufferImageCopy region = copyRegion(image, mip, layer);
   // Whatever uses the image next must wait for this copy's read (and see the layout
   // transition back): the image returns to its layout with a conservative scope.
-  const ImageState back{current.layout, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                        VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
+  const ResourceState back{current.layout, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                           VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
   PRISM_TRY(submitOneShot(state, "prism.read_image", [&](VkCommandBuffer commands) {
     imageBarrier(state, commands, image.get(), range, current, kTransferSrc);
     state.vk.vkCmdCopyImageToBuffer(commands, image.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,

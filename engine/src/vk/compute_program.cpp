@@ -9,7 +9,7 @@
 
 namespace prism::vk {
 
-Result<ComputeProgram> ComputeProgram::create(Context::State& state, std::string_view shader,
+Result<ComputeProgram> ComputeProgram::create(vk::ContextState& state, std::string_view shader,
                                               std::span<const VkDescriptorType> bindings,
                                               uint32_t pushConstantBytes, std::string_view name) {
   ComputeProgram program;

@@ -14,7 +14,7 @@ namespace prism::vk {
 class ComputeProgram {
  public:
   // `bindings`: descriptor types of bindings 0, 1, ... of set 0 (compute stage).
-  static Result<ComputeProgram> create(Context::State& state, std::string_view shader,
+  static Result<ComputeProgram> create(vk::ContextState& state, std::string_view shader,
                                        std::span<const VkDescriptorType> bindings, uint32_t pushConstantBytes,
                                        std::string_view name);
 
@@ -24,7 +24,7 @@ class ComputeProgram {
   void dispatch(VkCommandBuffer commands, uint32_t x, uint32_t y, uint32_t z) const;
 
  private:
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   uint32_t pushConstantBytes_ = 0;
   DescriptorSetLayout setLayout_;
   PipelineLayout pipelineLayout_;

@@ -117,7 +117,7 @@ bool matchesRequest(const DeviceInfo& info, const std::string& request) {
   return info.name.find(request) != std::string::npos;
 }
 
-Status finishState(Context::State& state) {
+Status finishState(vk::ContextState& state) {
   state.vk.vkGetPhysicalDeviceProperties(state.physicalDevice, &state.properties);
   state.vk.vkGetPhysicalDeviceMemoryProperties(state.physicalDevice, &state.memoryProperties);
   state.vk.vkGetDeviceQueue(state.device, state.queueFamilyIndex, state.queueIndex, &state.queue);
@@ -130,7 +130,7 @@ Status finishState(Context::State& state) {
 
 }  // namespace
 
-Context::State::~State() {
+vk::ContextState::~ContextState() {
   if (device != VK_NULL_HANDLE && ownsDevice) vk.vkDeviceWaitIdle(device);
   if (oneShotPool != VK_NULL_HANDLE) vk.vkDestroyCommandPool(device, oneShotPool, callbacks);
   memory.reset();
@@ -157,7 +157,7 @@ void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
 DeviceRequirements Context::requirements() { return DeviceRequirements{}; }
 
 Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
-  auto state = std::make_unique<State>();
+  auto state = std::make_unique<vk::ContextState>();
   state->ownsDevice = true;
   vk::Dispatch& vk = state->vk;
   PRISM_TRY(vk.loadLoader(&::vkGetInstanceProcAddr));
@@ -279,7 +279,7 @@ Result<Context> Context::createFromHost(const HostContextInfo& host) {
     return Error{"host context: Prism needs Vulkan 1.3, the host's device is " +
                  versionString(host.apiVersion)};
   }
-  auto state = std::make_unique<State>();
+  auto state = std::make_unique<vk::ContextState>();
   state->instance = host.instance;
   state->physicalDevice = host.physicalDevice;
   state->device = host.device;
@@ -305,7 +305,7 @@ Result<Context> Context::createFromHost(const HostContextInfo& host) {
   return Context(std::move(state));
 }
 
-Context::Context(std::unique_ptr<State> state) : state_(std::move(state)) {}
+Context::Context(std::unique_ptr<vk::ContextState> state) : state_(std::move(state)) {}
 Context::Context(Context&&) noexcept = default;
 Context& Context::operator=(Context&&) noexcept = default;
 Context::~Context() = default;

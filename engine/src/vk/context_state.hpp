@@ -12,9 +12,10 @@
 #include "vk/validation_messenger.hpp"
 
 namespace prism {
+namespace vk {
 
-struct Context::State {
-  vk::Dispatch vk;
+struct ContextState {
+  Dispatch vk;
   VkInstance instance = VK_NULL_HANDLE;
   VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
   VkDevice device = VK_NULL_HANDLE;
@@ -30,14 +31,27 @@ struct Context::State {
   VkPhysicalDeviceProperties properties{};
   VkPhysicalDeviceMemoryProperties memoryProperties{};
 
-  std::unique_ptr<vk::ValidationMessenger> messenger;  // headless + validation only
-  std::unique_ptr<vk::DeviceMemory> memory;
+  std::unique_ptr<ValidationMessenger> messenger;  // headless + validation only
+  std::unique_ptr<DeviceMemory> memory;
   VkCommandPool oneShotPool = VK_NULL_HANDLE;  // headless only
 
-  State() = default;
-  State(const State&) = delete;
-  State& operator=(const State&) = delete;
-  ~State();
+  ContextState() = default;
+  ContextState(const ContextState&) = delete;
+  ContextState& operator=(const ContextState&) = delete;
+  ~ContextState();
 };
+
+}  // namespace vk
+
+struct ContextAccess {
+  static vk::ContextState& state(Context& context) { return *context.state_; }
+  static const vk::ContextState& state(const Context& context) { return *context.state_; }
+};
+
+namespace vk {
+// The device state behind a Context, for Prism's own code (and tests).
+inline ContextState& stateOf(Context& context) { return ContextAccess::state(context); }
+inline const ContextState& stateOf(const Context& context) { return ContextAccess::state(context); }
+}  // namespace vk
 
 }  // namespace prism

@@ -6,7 +6,7 @@
 
 namespace prism::vk {
 
-void setObjectName(Context::State& state, VkObjectType type, uint64_t handle, std::string_view name) {
+void setObjectName(vk::ContextState& state, VkObjectType type, uint64_t handle, std::string_view name) {
   if (!state.debugUtils || handle == 0) return;
   const std::string terminated(name);
   VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
@@ -17,7 +17,7 @@ void setObjectName(Context::State& state, VkObjectType type, uint64_t handle, st
   (void)state.vk.vkSetDebugUtilsObjectNameEXT(state.device, &info);
 }
 
-DebugLabel::DebugLabel(Context::State& state, VkCommandBuffer commands, std::string_view name)
+DebugLabel::DebugLabel(vk::ContextState& state, VkCommandBuffer commands, std::string_view name)
     : state_(state), commands_(commands) {
   if (!state_.debugUtils) return;
   const std::string terminated(name);

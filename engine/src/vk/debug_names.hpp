@@ -10,7 +10,7 @@
 
 namespace prism::vk {
 
-void setObjectName(Context::State& state, VkObjectType type, uint64_t handle, std::string_view name);
+void setObjectName(vk::ContextState& state, VkObjectType type, uint64_t handle, std::string_view name);
 
 template <typename Handle>
 struct ObjectTypeOf;
@@ -39,20 +39,20 @@ PRISM_OBJECT_TYPE(VkDevice, VK_OBJECT_TYPE_DEVICE)
 #undef PRISM_OBJECT_TYPE
 
 template <typename Handle>
-void setName(Context::State& state, Handle handle, std::string_view name) {
+void setName(vk::ContextState& state, Handle handle, std::string_view name) {
   setObjectName(state, ObjectTypeOf<Handle>::value, reinterpret_cast<uint64_t>(handle), name);
 }
 
 // Opens a debug label on construction, closes it on destruction.
 class DebugLabel {
  public:
-  DebugLabel(Context::State& state, VkCommandBuffer commands, std::string_view name);
+  DebugLabel(vk::ContextState& state, VkCommandBuffer commands, std::string_view name);
   ~DebugLabel();
   DebugLabel(const DebugLabel&) = delete;
   DebugLabel& operator=(const DebugLabel&) = delete;
 
  private:
-  Context::State& state_;
+  vk::ContextState& state_;
   VkCommandBuffer commands_;
 };
 

@@ -14,7 +14,7 @@ std::string quoted(std::string_view kind, std::string_view name) {
 }
 }  // namespace
 
-Result<ShaderModule> createShaderModule(Context::State& state, std::string_view shaderName) {
+Result<ShaderModule> createShaderModule(vk::ContextState& state, std::string_view shaderName) {
   const std::span<const uint32_t> words = shaders::find(shaderName);
   if (words.empty()) return Error{"shader '" + std::string(shaderName) + "' is not embedded in Prism"};
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -27,7 +27,7 @@ Result<ShaderModule> createShaderModule(Context::State& state, std::string_view 
   return ShaderModule(state, module);
 }
 
-Result<DescriptorSetLayout> createDescriptorSetLayout(Context::State& state,
+Result<DescriptorSetLayout> createDescriptorSetLayout(vk::ContextState& state,
                                                       std::span<const VkDescriptorSetLayoutBinding> bindings,
                                                       std::string_view name, bool push) {
   VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
@@ -41,7 +41,7 @@ Result<DescriptorSetLayout> createDescriptorSetLayout(Context::State& state,
   return DescriptorSetLayout(state, layout);
 }
 
-Result<PipelineLayout> createPipelineLayout(Context::State& state,
+Result<PipelineLayout> createPipelineLayout(vk::ContextState& state,
                                             std::span<const VkDescriptorSetLayout> setLayouts,
                                             std::span<const VkPushConstantRange> pushConstants,
                                             std::string_view name) {
@@ -57,7 +57,7 @@ Result<PipelineLayout> createPipelineLayout(Context::State& state,
   return PipelineLayout(state, layout);
 }
 
-Result<Pipeline> createComputePipeline(Context::State& state, VkPipelineLayout layout,
+Result<Pipeline> createComputePipeline(vk::ContextState& state, VkPipelineLayout layout,
                                        std::string_view shaderName, std::string_view name) {
   PRISM_TRY_ASSIGN(const ShaderModule module, createShaderModule(state, shaderName));
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
@@ -74,7 +74,7 @@ Result<Pipeline> createComputePipeline(Context::State& state, VkPipelineLayout l
   return Pipeline(state, pipeline);
 }
 
-Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout layout,
+Result<Pipeline> createGraphicsPipeline(vk::ContextState& state, VkPipelineLayout layout,
                                         const GraphicsPipelineDesc& desc, std::string_view name) {
   const bool tessellated = !desc.tessControlShader.empty();
   PRISM_TRY_ASSIGN(const ShaderModule vertex, createShaderModule(state, desc.vertexShader));
@@ -181,7 +181,7 @@ Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout 
   return Pipeline(state, pipeline);
 }
 
-Result<DescriptorPool> createDescriptorPool(Context::State& state, uint32_t maxSets,
+Result<DescriptorPool> createDescriptorPool(vk::ContextState& state, uint32_t maxSets,
                                             std::span<const VkDescriptorPoolSize> sizes,
                                             std::string_view name) {
   VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -195,7 +195,7 @@ Result<DescriptorPool> createDescriptorPool(Context::State& state, uint32_t maxS
   return DescriptorPool(state, pool);
 }
 
-Result<VkDescriptorSet> allocateDescriptorSet(Context::State& state, VkDescriptorPool pool,
+Result<VkDescriptorSet> allocateDescriptorSet(vk::ContextState& state, VkDescriptorPool pool,
                                               VkDescriptorSetLayout layout, std::string_view name) {
   VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   info.descriptorPool = pool;

@@ -12,19 +12,19 @@
 
 namespace prism::vk {
 
-Result<ShaderModule> createShaderModule(Context::State& state, std::string_view shaderName);
+Result<ShaderModule> createShaderModule(vk::ContextState& state, std::string_view shaderName);
 
 // `push`: a layout for vkCmdPushDescriptorSetKHR (what Prism's passes use).
-Result<DescriptorSetLayout> createDescriptorSetLayout(Context::State& state,
+Result<DescriptorSetLayout> createDescriptorSetLayout(vk::ContextState& state,
                                                       std::span<const VkDescriptorSetLayoutBinding> bindings,
                                                       std::string_view name, bool push = false);
 
-Result<PipelineLayout> createPipelineLayout(Context::State& state,
+Result<PipelineLayout> createPipelineLayout(vk::ContextState& state,
                                             std::span<const VkDescriptorSetLayout> setLayouts,
                                             std::span<const VkPushConstantRange> pushConstants,
                                             std::string_view name);
 
-Result<Pipeline> createComputePipeline(Context::State& state, VkPipelineLayout layout,
+Result<Pipeline> createComputePipeline(vk::ContextState& state, VkPipelineLayout layout,
                                        std::string_view shaderName, std::string_view name);
 
 // A pipeline for dynamic rendering: viewport and scissor are dynamic state (and the cull
@@ -53,13 +53,13 @@ struct GraphicsPipelineDesc {
   std::vector<VkVertexInputAttributeDescription> vertexAttributes;
 };
 
-Result<Pipeline> createGraphicsPipeline(Context::State& state, VkPipelineLayout layout,
+Result<Pipeline> createGraphicsPipeline(vk::ContextState& state, VkPipelineLayout layout,
                                         const GraphicsPipelineDesc& desc, std::string_view name);
 
-Result<DescriptorPool> createDescriptorPool(Context::State& state, uint32_t maxSets,
+Result<DescriptorPool> createDescriptorPool(vk::ContextState& state, uint32_t maxSets,
                                             std::span<const VkDescriptorPoolSize> sizes,
                                             std::string_view name);
-Result<VkDescriptorSet> allocateDescriptorSet(Context::State& state, VkDescriptorPool pool,
+Result<VkDescriptorSet> allocateDescriptorSet(vk::ContextState& state, VkDescriptorPool pool,
                                               VkDescriptorSetLayout layout, std::string_view name);
 
 }  // namespace prism::vk

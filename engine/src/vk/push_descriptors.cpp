@@ -44,7 +44,7 @@ PushDescriptors& PushDescriptors::uniformBuffer(uint32_t binding, VkBuffer buffe
   return *this;
 }
 
-void PushDescriptors::push(Context::State& state, VkCommandBuffer commands, VkPipelineBindPoint bindPoint,
+void PushDescriptors::push(vk::ContextState& state, VkCommandBuffer commands, VkPipelineBindPoint bindPoint,
                            VkPipelineLayout layout, uint32_t set) const {
   state.vk.vkCmdPushDescriptorSetKHR(commands, bindPoint, layout, set, count_, writes_.data());
 }

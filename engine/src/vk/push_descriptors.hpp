@@ -22,7 +22,7 @@ class PushDescriptors {
                                  VkDeviceSize size = VK_WHOLE_SIZE);
 
   // Pushes everything added to set `set` of `layout`.
-  void push(Context::State& state, VkCommandBuffer commands, VkPipelineBindPoint bindPoint,
+  void push(vk::ContextState& state, VkCommandBuffer commands, VkPipelineBindPoint bindPoint,
             VkPipelineLayout layout, uint32_t set = 0) const;
 
  private:

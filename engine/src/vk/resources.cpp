@@ -6,9 +6,9 @@
 
 namespace prism::vk {
 
-#define PRISM_DESTROY(Handle, function)                       \
-  void destroyHandle(Context::State& state, Handle handle) {  \
-    state.vk.function(state.device, handle, state.callbacks); \
+#define PRISM_DESTROY(Handle, function)                        \
+  void destroyHandle(vk::ContextState& state, Handle handle) { \
+    state.vk.function(state.device, handle, state.callbacks);  \
   }
 PRISM_DESTROY(VkImageView, vkDestroyImageView)
 PRISM_DESTROY(VkSampler, vkDestroySampler)
@@ -91,8 +91,8 @@ std::string label(std::string_view kind, std::string_view name) {
 // Creates a buffer or image and binds it: to `placed` memory when given (it then owns
 // no memory), else to a fresh allocation of its own.
 struct ResourceFactory {
-  static Result<Buffer> buffer(Context::State& state, const BufferDesc& desc, const MemoryAllocation* placed,
-                               std::string_view name) {
+  static Result<Buffer> buffer(vk::ContextState& state, const BufferDesc& desc,
+                               const MemoryAllocation* placed, std::string_view name) {
     if (desc.size == 0) return Error{"createBuffer (" + label("buffer", name) + "): size is 0"};
     const VkBufferCreateInfo info = bufferCreateInfo(desc);
     Buffer buffer;
@@ -116,7 +116,7 @@ struct ResourceFactory {
     return buffer;
   }
 
-  static Result<Image> image(Context::State& state, const ImageDesc& desc, const MemoryAllocation* placed,
+  static Result<Image> image(vk::ContextState& state, const ImageDesc& desc, const MemoryAllocation* placed,
                              std::string_view name) {
     const VkImageCreateInfo info = imageCreateInfo(desc);
     Image image;
@@ -141,21 +141,21 @@ struct ResourceFactory {
   }
 };
 
-Result<Buffer> createBuffer(Context::State& state, const BufferDesc& desc, std::string_view name) {
+Result<Buffer> createBuffer(vk::ContextState& state, const BufferDesc& desc, std::string_view name) {
   return ResourceFactory::buffer(state, desc, nullptr, name);
 }
 
-Result<Buffer> createBufferAt(Context::State& state, const BufferDesc& desc, VkDeviceMemory memory,
+Result<Buffer> createBufferAt(vk::ContextState& state, const BufferDesc& desc, VkDeviceMemory memory,
                               VkDeviceSize offset, std::string_view name) {
   const MemoryAllocation placed{memory, offset};
   return ResourceFactory::buffer(state, desc, &placed, name);
 }
 
-Result<Image> createImage(Context::State& state, const ImageDesc& desc, std::string_view name) {
+Result<Image> createImage(vk::ContextState& state, const ImageDesc& desc, std::string_view name) {
   return ResourceFactory::image(state, desc, nullptr, name);
 }
 
-Result<Image> createImageAt(Context::State& state, const ImageDesc& desc, VkDeviceMemory memory,
+Result<Image> createImageAt(vk::ContextState& state, const ImageDesc& desc, VkDeviceMemory memory,
                             VkDeviceSize offset, std::string_view name) {
   const MemoryAllocation placed{memory, offset};
   return ResourceFactory::image(state, desc, &placed, name);
@@ -182,7 +182,7 @@ VkImageSubresourceRange wholeRange(const Image& image) {
   return {aspectOf(image.desc().format), 0, image.desc().mipLevels, 0, image.desc().arrayLayers};
 }
 
-Result<ImageView> createImageView(Context::State& state, const Image& image, std::string_view name,
+Result<ImageView> createImageView(vk::ContextState& state, const Image& image, std::string_view name,
                                   VkImageSubresourceRange range, VkImageViewType viewType) {
   const ImageDesc& desc = image.desc();
   if (range.aspectMask == 0) range = wholeRange(image);
@@ -205,7 +205,8 @@ Result<ImageView> createImageView(Context::State& state, const Image& image, std
   return ImageView(state, view);
 }
 
-Result<Sampler> createSampler(Context::State& state, const VkSamplerCreateInfo& info, std::string_view name) {
+Result<Sampler> createSampler(vk::ContextState& state, const VkSamplerCreateInfo& info,
+                              std::string_view name) {
   VkSampler sampler = VK_NULL_HANDLE;
   PRISM_TRY(check(state.vk.vkCreateSampler(state.device, &info, state.callbacks, &sampler), "vkCreateSampler",
                   "sampler '" + std::string(name) + "'"));

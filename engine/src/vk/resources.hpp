@@ -14,22 +14,22 @@
 namespace prism::vk {
 
 // Destroys any handle Prism owns without memory of its own.
-void destroyHandle(Context::State& state, VkImageView handle);
-void destroyHandle(Context::State& state, VkSampler handle);
-void destroyHandle(Context::State& state, VkShaderModule handle);
-void destroyHandle(Context::State& state, VkPipeline handle);
-void destroyHandle(Context::State& state, VkPipelineLayout handle);
-void destroyHandle(Context::State& state, VkDescriptorSetLayout handle);
-void destroyHandle(Context::State& state, VkDescriptorPool handle);
-void destroyHandle(Context::State& state, VkCommandPool handle);
-void destroyHandle(Context::State& state, VkFence handle);
-void destroyHandle(Context::State& state, VkQueryPool handle);
+void destroyHandle(vk::ContextState& state, VkImageView handle);
+void destroyHandle(vk::ContextState& state, VkSampler handle);
+void destroyHandle(vk::ContextState& state, VkShaderModule handle);
+void destroyHandle(vk::ContextState& state, VkPipeline handle);
+void destroyHandle(vk::ContextState& state, VkPipelineLayout handle);
+void destroyHandle(vk::ContextState& state, VkDescriptorSetLayout handle);
+void destroyHandle(vk::ContextState& state, VkDescriptorPool handle);
+void destroyHandle(vk::ContextState& state, VkCommandPool handle);
+void destroyHandle(vk::ContextState& state, VkFence handle);
+void destroyHandle(vk::ContextState& state, VkQueryPool handle);
 
 template <typename Handle>
 class Owned {
  public:
   Owned() = default;
-  Owned(Context::State& state, Handle handle) : state_(&state), handle_(handle) {}
+  Owned(vk::ContextState& state, Handle handle) : state_(&state), handle_(handle) {}
   Owned(Owned&& other) noexcept
       : state_(other.state_), handle_(std::exchange(other.handle_, Handle(VK_NULL_HANDLE))) {}
   Owned& operator=(Owned&& other) noexcept {
@@ -50,7 +50,7 @@ class Owned {
   }
 
  private:
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   Handle handle_ = VK_NULL_HANDLE;
 };
 
@@ -83,7 +83,7 @@ class Buffer {
 
  private:
   friend struct ResourceFactory;
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   VkBuffer buffer_ = VK_NULL_HANDLE;
   VkDeviceSize size_ = 0;
   MemoryAllocation allocation_;
@@ -113,20 +113,20 @@ class Image {
 
  private:
   friend struct ResourceFactory;
-  Context::State* state_ = nullptr;
+  vk::ContextState* state_ = nullptr;
   VkImage image_ = VK_NULL_HANDLE;
   ImageDesc desc_;
   MemoryAllocation allocation_;
 };
 
-Result<Buffer> createBuffer(Context::State& state, const BufferDesc& desc, std::string_view name);
-Result<Image> createImage(Context::State& state, const ImageDesc& desc, std::string_view name);
+Result<Buffer> createBuffer(vk::ContextState& state, const BufferDesc& desc, std::string_view name);
+Result<Image> createImage(vk::ContextState& state, const ImageDesc& desc, std::string_view name);
 
 // Resources bound to memory someone else owns (the frame graph's aliased heaps); they
 // free nothing but themselves.
-Result<Buffer> createBufferAt(Context::State& state, const BufferDesc& desc, VkDeviceMemory memory,
+Result<Buffer> createBufferAt(vk::ContextState& state, const BufferDesc& desc, VkDeviceMemory memory,
                               VkDeviceSize offset, std::string_view name);
-Result<Image> createImageAt(Context::State& state, const ImageDesc& desc, VkDeviceMemory memory,
+Result<Image> createImageAt(vk::ContextState& state, const ImageDesc& desc, VkDeviceMemory memory,
                             VkDeviceSize offset, std::string_view name);
 
 // The create infos Prism uses (optimal tiling, exclusive, starting UNDEFINED), shared
@@ -136,10 +136,11 @@ VkBufferCreateInfo bufferCreateInfo(const BufferDesc& desc);
 
 // A view of `image` with the aspect its format implies. viewType defaults to the
 // image's own shape (2D, 2D array, cube when cube-compatible with 6 layers, 3D).
-Result<ImageView> createImageView(Context::State& state, const Image& image, std::string_view name,
+Result<ImageView> createImageView(vk::ContextState& state, const Image& image, std::string_view name,
                                   VkImageSubresourceRange range = {},
                                   VkImageViewType viewType = VK_IMAGE_VIEW_TYPE_MAX_ENUM);
-Result<Sampler> createSampler(Context::State& state, const VkSamplerCreateInfo& info, std::string_view name);
+Result<Sampler> createSampler(vk::ContextState& state, const VkSamplerCreateInfo& info,
+                              std::string_view name);
 
 VkImageAspectFlags aspectOf(VkFormat format);
 // The whole image: every mip and layer.

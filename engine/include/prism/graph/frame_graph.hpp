@@ -4,7 +4,7 @@
 //
 //   FrameGraph graph;
 //   struct Fill { Texture target; };
-//   graph.addPass<Fill>("fill", Queue::Compute,
+//   graph.addPass<Fill>("fill",
 //       [](Builder& b, Fill& d) {
 //         d.target = b.create("target", TextureDesc::image2D(VK_FORMAT_R32G32B32A32_UINT, 64, 64));
 //         d.target = b.write(d.target, Access::StorageWriteCompute);
@@ -20,14 +20,11 @@
 #include <string>
 #include <string_view>
 
-#include "prism/graph/access.hpp"
 #include "prism/graph/plan.hpp"
 #include "prism/graph/resources.hpp"
 #include "prism/result.hpp"
 
 namespace prism::graph {
-
-enum class Queue { Graphics, Compute };
 
 class FrameGraph;
 class GraphResources;
@@ -139,12 +136,12 @@ class FrameGraph {
   // setup filled in (its handles are what later passes use); it stays valid as long as
   // the graph.
   template <typename Data, typename Setup, typename Execute>
-  const Data& addPass(std::string_view name, Queue queue, Setup&& setup, Execute&& execute,
+  const Data& addPass(std::string_view name, Setup&& setup, Execute&& execute,
                       std::source_location at = std::source_location::current()) {
     auto node = std::make_unique<detail::PassNode<Data>>();
     node->run = std::forward<Execute>(execute);
     Data& data = node->data;
-    Builder builder = beginPass(name, queue, std::move(node), at);
+    Builder builder = beginPass(name, std::move(node), at);
     setup(builder, data);
     return data;
   }
@@ -186,11 +183,8 @@ class FrameGraph {
   uint32_t resourceOf(Texture texture) const;
   uint32_t resourceOf(Buffer buffer) const;
 
-  detail::GraphState& state() { return *state_; }  // Prism-internal
-  const detail::GraphState& state() const { return *state_; }
-
  private:
-  Builder beginPass(std::string_view name, Queue queue, std::unique_ptr<detail::PassNodeBase> node,
+  Builder beginPass(std::string_view name, std::unique_ptr<detail::PassNodeBase> node,
                     std::source_location at);
   std::unique_ptr<detail::GraphState> state_;
 };

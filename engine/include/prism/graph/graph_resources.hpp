@@ -50,9 +50,9 @@ class GraphResources final : public GraphDevice {
   VkImage persistentImage(std::string_view name) const;
 
   struct Impl;  // Prism-internal
-  Impl& impl() { return *impl_; }
 
  private:
+  friend class FrameGraph;  // execute() binds the plan to these resources
   std::unique_ptr<Impl> impl_;
 };
 

@@ -6,7 +6,14 @@
 
 #include <cstdint>
 
+#include "prism/access.hpp"
+
 namespace prism::graph {
+
+using prism::Access;
+using prism::AccessInfo;
+using prism::accessInfo;
+using prism::ResourceState;
 
 constexpr uint32_t kInvalidIndex = ~0u;
 
@@ -62,14 +69,6 @@ struct Subresource {
   static Subresource mip(uint32_t mip) { return {mip, 1, 0, kAll}; }
   static Subresource layer(uint32_t layer) { return {0, kAll, layer, 1}; }
   static Subresource mipLayer(uint32_t mip, uint32_t layer) { return {mip, 1, layer, 1}; }
-};
-
-// Where a resource stands: its layout (images) and the last stage/access that used it.
-struct ResourceState {
-  VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
-  VkAccessFlags2 access = VK_ACCESS_2_NONE;
-  friend bool operator==(const ResourceState&, const ResourceState&) = default;
 };
 
 // A host image the graph uses but does not own. Prism barriers from `entry` and leaves

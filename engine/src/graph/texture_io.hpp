@@ -7,10 +7,10 @@
 #include "vk/commands.hpp"
 #include "vk/resources.hpp"
 
-namespace prism::vk {
+namespace prism::graph {
 
 // Where these textures rest between uses: sampled by compute or fragment shaders.
-inline constexpr ImageState kSampledRest{
+inline constexpr ResourceState kSampledRest{
     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
@@ -18,13 +18,14 @@ inline constexpr ImageState kSampledRest{
 // An RGBA16F texture described by `desc` (format forced to RGBA16F), usable as sampled,
 // storage, colour attachment and transfer source/destination. `layers` (when given) fill mip 0 of layers
 // 0..n-1; every subresource ends in kSampledRest.
-Result<Image> createRgba16fTexture(Context::State& state, const graph::TextureDesc& desc,
-                                   std::span<const ImageRgba32f> layers, std::string_view name);
+Result<vk::Image> createRgba16fTexture(vk::ContextState& state, const TextureDesc& desc,
+                                       std::span<const ImageRgba32f> layers, std::string_view name);
 
 // Mip `mip` of layer `layer`, decoded to float. The image must rest in kSampledRest.
-Result<ImageRgba32f> readRgba16f(Context::State& state, const Image& image, uint32_t mip, uint32_t layer);
+Result<ImageRgba32f> readRgba16f(vk::ContextState& state, const vk::Image& image, uint32_t mip,
+                                 uint32_t layer);
 
 // The image as a frame graph import that starts and ends in kSampledRest.
-graph::ImportedTexture importRested(const Image& image, const graph::TextureDesc& desc);
+ImportedTexture importRested(const vk::Image& image, const TextureDesc& desc);
 
-}  // namespace prism::vk
+}  // namespace prism::graph

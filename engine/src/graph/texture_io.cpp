@@ -1,4 +1,4 @@
-#include "vk/texture_io.hpp"
+#include "graph/texture_io.hpp"
 
 #include <glm/gtc/packing.hpp>
 
@@ -8,19 +8,19 @@
 #include "graph/graph_resources_impl.hpp"
 #include "try.hpp"
 
-namespace prism::vk {
+namespace prism::graph {
 namespace {
 constexpr VkImageUsageFlags kUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 }  // namespace
 
-Result<Image> createRgba16fTexture(Context::State& state, const graph::TextureDesc& desc,
-                                   std::span<const ImageRgba32f> layers, std::string_view name) {
-  graph::TextureDesc half = desc;
+Result<vk::Image> createRgba16fTexture(vk::ContextState& state, const TextureDesc& desc,
+                                       std::span<const ImageRgba32f> layers, std::string_view name) {
+  TextureDesc half = desc;
   half.format = VK_FORMAT_R16G16B16A16_SFLOAT;
   if (layers.size() > half.layers) return Error{std::string(name) + ": more images than layers"};
-  PRISM_TRY_ASSIGN(Image image, createImage(state, graph::toImageDesc(half, kUsage), name));
+  PRISM_TRY_ASSIGN(vk::Image image, vk::createImage(state, toImageDesc(half, kUsage), name));
   for (uint32_t layer = 0; layer < layers.size(); ++layer) {
     const ImageRgba32f& source = layers[layer];
     if (source.width != half.width || source.height != half.height) {
@@ -30,22 +30,23 @@ Result<Image> createRgba16fTexture(Context::State& state, const graph::TextureDe
     }
     std::vector<uint16_t> halves(source.pixels.size());
     for (size_t i = 0; i < halves.size(); ++i) halves[i] = glm::packHalf1x16(source.pixels[i]);
-    PRISM_TRY(uploadImage(state, image, 0, layer, std::as_bytes(std::span(halves)), kSampledRest));
+    PRISM_TRY(vk::uploadImage(state, image, 0, layer, std::as_bytes(std::span(halves)), kSampledRest));
   }
   // Whatever was not uploaded still needs to leave UNDEFINED for the rest state.
-  PRISM_TRY(submitOneShot(state, "prism.texture_rest", [&](VkCommandBuffer commands) {
+  PRISM_TRY(vk::submitOneShot(state, "prism.texture_rest", [&](VkCommandBuffer commands) {
     for (uint32_t layer = 0; layer < half.layers; ++layer) {
       const bool uploaded = layer < layers.size();
       const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, uploaded ? 1u : 0u,
                                           uploaded ? half.mipLevels - 1 : half.mipLevels, layer, 1};
-      if (range.levelCount > 0) imageBarrier(state, commands, image.get(), range, {}, kSampledRest);
+      if (range.levelCount > 0) vk::imageBarrier(state, commands, image.get(), range, {}, kSampledRest);
     }
   }));
   return image;
 }
 
-Result<ImageRgba32f> readRgba16f(Context::State& state, const Image& image, uint32_t mip, uint32_t layer) {
-  PRISM_TRY_ASSIGN(const std::vector<std::byte> bytes, readImage(state, image, mip, layer, kSampledRest));
+Result<ImageRgba32f> readRgba16f(vk::ContextState& state, const vk::Image& image, uint32_t mip,
+                                 uint32_t layer) {
+  PRISM_TRY_ASSIGN(const std::vector<std::byte> bytes, vk::readImage(state, image, mip, layer, kSampledRest));
   const uint32_t width = std::max(1u, image.desc().extent.width >> mip);
   const uint32_t height = std::max(1u, image.desc().extent.height >> mip);
   ImageRgba32f result = ImageRgba32f::filled(width, height, 0, 0, 0, 0);
@@ -55,8 +56,8 @@ Result<ImageRgba32f> readRgba16f(Context::State& state, const Image& image, uint
   return result;
 }
 
-graph::ImportedTexture importRested(const Image& image, const graph::TextureDesc& desc) {
-  graph::ImportedTexture imported;
+ImportedTexture importRested(const vk::Image& image, const TextureDesc& desc) {
+  ImportedTexture imported;
   imported.image = image.get();
   imported.desc = desc;
   imported.desc.format = image.desc().format;
@@ -65,4 +66,4 @@ graph::ImportedTexture importRested(const Image& image, const graph::TextureDesc
   return imported;
 }
 
-}  // namespace prism::vk
+}  // namespace prism::graph

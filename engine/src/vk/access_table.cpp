@@ -1,11 +1,11 @@
-// The one access table: every graph access -> {stage2, access2, layout, usage, format
+// The one access table: every access -> {stage2, access2, layout, usage, format
 // feature}. Keep it complete: tests walk every Access value. Depth uses the combined
 // depth-stencil layouts, which need no separateDepthStencilLayouts feature.
-#include "prism/graph/access.hpp"
+#include "prism/access.hpp"
 
 #include <array>
 
-namespace prism::graph {
+namespace prism {
 namespace {
 
 constexpr VkPipelineStageFlags2 kFragmentTests =
@@ -85,4 +85,4 @@ constexpr std::array<AccessInfo, size_t(Access::Count)> kTable = {{
 
 const AccessInfo& accessInfo(Access access) { return kTable[size_t(access)]; }
 
-}  // namespace prism::graph
+}  // namespace prism

@@ -1,13 +1,14 @@
-// Every way a pass can touch a resource, and the one table that maps each access to
-// its synchronization2 stage, access mask and image layout. Nothing else in Prism
-// spells stage or access masks for graph resources.
+// Every way a pass can touch a resource, the one table that maps each access to its
+// synchronization2 stage, access mask and image layout, and the state a resource is
+// left in. Nothing else in Prism spells stage or access masks. The frame graph speaks
+// these as prism::graph::Access and prism::graph::ResourceState.
 #pragma once
 
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
 
-namespace prism::graph {
+namespace prism {
 
 enum class Access : uint8_t {
   // images
@@ -51,4 +52,16 @@ struct AccessInfo {
 
 const AccessInfo& accessInfo(Access access);
 
-}  // namespace prism::graph
+// Where a resource (or a subresource of an image) stands: its layout (images) and the
+// last stage/access that used it. Host images enter Prism with one and leave with one.
+struct ResourceState {
+  VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
+  VkAccessFlags2 access = VK_ACCESS_2_NONE;
+  friend bool operator==(const ResourceState&, const ResourceState&) = default;
+};
+
+// The state `access` leaves a resource in.
+constexpr ResourceState stateAfter(const AccessInfo& info) { return {info.layout, info.stage, info.access}; }
+
+}  // namespace prism

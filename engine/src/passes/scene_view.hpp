@@ -1,0 +1,163 @@
+// What the forward and capture passes draw: a plain view of geometry, materials and
+// lights on the GPU, plus what each draw needs on the CPU (pipeline choice, cull mode,
+// blended order). Prism's scene::GpuScene is one producer of it; a host engine can fill
+// one from its own buffers. Every buffer and span must outlive the frame graph's
+// execution.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <span>
+
+namespace prism {
+
+// The vertex layout, binding 0 at this stride: locations 0 position, 1 normal, 2 uv,
+// 3 tangent, 4 uv1.
+struct Vertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+  glm::vec2 uv;
+  glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz along +u, w: bitangent = w (normal x tangent)
+  glm::vec2 uv1{0.0f};                        // the second uv set (glTF TEXCOORD_1): light maps
+};
+
+enum class ShadingModel : uint8_t {
+  MetalRough,  // glTF core PBR (with transmission, volume, IOR and dispersion)
+  Classic,     // the textbook local model: ambient + Phong diffuse/specular + reflected + transmitted
+};
+
+// Parallax mapping: the height map as a relief hanging displacementScale (world units)
+// below the polygon, found along the view ray in the fragment shader.
+enum class Parallax : uint8_t {
+  None,
+  Offset,     // one step (with offset limiting)
+  Occlusion,  // ray march in layers, linear refinement between the last two
+  Relief,     // ray march, then binary search
+};
+
+// How the height map moves geometry (not just the shading normal).
+enum class Displacement : uint8_t {
+  None,
+  Tessellation,  // tessellation shaders subdivide to ~displacementEdgePixels and displace
+  Vertex,        // the vertex shader displaces the mesh's own vertices (pre-tessellated meshes)
+};
+
+// glTF alphaMode: MASK cuts out where base-colour alpha < alphaCutoff (alpha to coverage
+// under MSAA); BLEND composites over what is behind (drawn after the opaque scene and the
+// sky, back to front by draw centre, without writing depth).
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+
+// The std430 layout of shaders/common/material.glsl's Material.
+struct GpuMaterial {
+  glm::vec4 baseColor;
+  glm::vec4 emissive;  // w: occlusion strength
+  glm::vec4 params;    // metallic, roughness, checker, shading model
+  glm::vec4 baseTransform;
+  glm::vec4 emissiveTransform;
+  glm::vec4 metalRoughTransform;
+  glm::vec4 occlusionTransform;
+  glm::vec4 rotations;
+  glm::vec4 transmission;  // transmission, ior, thickness, dispersion
+  glm::vec4 attenuation;   // colour, distance
+  glm::vec4 classic0;      // ambient, diffuse, specular, shininess
+  glm::vec4 classic1;      // reflection, transmission, white mix, texture bits (material.glsl kHas*)
+  glm::vec4 normalTransform;
+  glm::vec4 heightTransform;
+  glm::vec4 detail;        // normal scale, bump scale, normal rotation, height rotation
+  glm::vec4 displacement;  // scale, bias, target edge pixels, mode (Displacement)
+  glm::vec4 alpha;         // cutoff, specular factor, specular map rotation, alpha mode (AlphaMode)
+  glm::vec4 specularTransform;
+  glm::vec4 proceduralA;   // colour A, scale
+  glm::vec4 proceduralB;   // colour B, octaves
+  glm::vec4 volumeScale;   // w: procedural pattern
+  glm::vec4 volumeOffset;  // w: parallax self-shadowing
+  glm::vec4 lightMapTransform;
+  glm::vec4 lightMap;       // factor, rotation
+  glm::vec4 specularColor;  // rgb, w specular colour map rotation
+  glm::vec4 specularColorTransform;
+};
+static_assert(sizeof(GpuMaterial) == 416);
+
+// One indexed draw of the view's index buffer.
+struct Draw {
+  glm::mat4 world;
+  glm::vec3 centre;  // world-space centre of its bounds (sorting blended draws)
+  uint32_t firstIndex;
+  uint32_t indexCount;
+  uint32_t material;
+};
+
+// The std430 layout of shaders/forward.vert's DrawTransform: one per Draw.
+struct GpuDrawTransform {
+  glm::mat4 world;
+  glm::mat4 normal;  // inverse transpose of world's 3x3, in a mat4 for alignment; [3][3]: sign of det
+};
+
+// The std430 layout of shaders/common/lights.glsl's Light.
+struct GpuLight {
+  glm::vec4 positionType;    // xyz position, w type (0 directional, 1 point, 2 spot)
+  glm::vec4 directionRange;  // xyz where it shines, w range (0: unlimited)
+  glm::vec4 color;           // rgb colour x intensity
+  glm::vec4 cone;            // spot: angle scale and offset (KHR_lights_punctual), 0, 0
+};
+
+// What a material's textures bind to (a white texel where it has none).
+struct MaterialTextures {
+  VkImageView baseColor;
+  VkSampler baseColorSampler;
+  VkImageView emissive;
+  VkSampler emissiveSampler;
+  VkImageView metallicRoughness;
+  VkSampler metallicRoughnessSampler;
+  VkImageView occlusion;
+  VkSampler occlusionSampler;
+  VkImageView normal;
+  VkSampler normalSampler;
+  VkImageView height;
+  VkSampler heightSampler;
+  VkImageView specular;
+  VkSampler specularSampler;
+  VkImageView lightMap;
+  VkSampler lightMapSampler;
+  VkImageView volume;  // 3D
+  VkSampler volumeSampler;
+  VkImageView specularColor;
+  VkSampler specularColorSampler;
+};
+
+// What draw recording needs to know of a material on the CPU (pipeline and cull mode).
+struct MaterialInfo {
+  ShadingModel model = ShadingModel::MetalRough;
+  bool transmissive = false;
+  bool doubleSided = false;
+  Displacement displacement = Displacement::None;
+  bool surfaceDetail = false;  // a normal or height texture tilts the shading normal
+  Parallax parallax = Parallax::None;
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  uint32_t surfaceTextures =
+      0;  // bits: 1 procedural pattern, 2 volume texture, 4 light map, 8 specular colour map
+};
+
+struct SceneView {
+  VkBuffer vertices = VK_NULL_HANDLE;                 // Vertex records
+  VkBuffer indices = VK_NULL_HANDLE;                  // uint32 indices into vertices
+  VkBuffer materials = VK_NULL_HANDLE;                // one GpuMaterial every materialStride bytes
+  VkDeviceSize materialStride = sizeof(GpuMaterial);  // a multiple of minUniformBufferOffsetAlignment
+  VkBuffer drawTransforms = VK_NULL_HANDLE;           // one GpuDrawTransform per draw, std430
+  VkBuffer lights = VK_NULL_HANDLE;                   // GpuLight records, at least one element
+  uint32_t lightCount = 0;                            // how many of them are real
+  std::span<const Draw> draws;
+  std::span<const MaterialTextures> materialTextures;  // per material
+  std::span<const MaterialInfo> materialInfo;          // per material
+
+  const MaterialInfo& info(uint32_t material) const { return materialInfo[material]; }
+  const MaterialTextures& textures(uint32_t material) const { return materialTextures[material]; }
+};
+
+}  // namespace prism
