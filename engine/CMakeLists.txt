@@ -33,12 +33,13 @@ function(prism_add_layer name)
   target_compile_definitions(prism_${name} PRIVATE VK_NO_PROTOTYPES)
   target_link_libraries(prism_${name} PUBLIC ${ARG_LINK} PRIVATE ${ARG_PRIVATE_LINK})
   set_target_properties(prism_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY PRISM_PUBLIC_INCLUDE_ROOTS "${root}/include")
   prism_set_warnings(prism_${name})
 endfunction()
 
 prism_add_layer(core
-  DIRS vk image math try.hpp
-  PUBLIC access.hpp context.hpp image.hpp result.hpp
+  DIRS vk image math
+  PUBLIC access.hpp context.hpp image.hpp result.hpp try.hpp image math
   LINK Vulkan::Headers glm::glm
   PRIVATE_LINK Vulkan::Vulkan prism_shaders PkgConfig::stb OpenEXR::OpenEXR ZLIB::ZLIB
   SOURCES
@@ -92,6 +93,7 @@ prism_add_layer(graph
 
 prism_add_layer(passes
   DIRS passes ibl
+  PUBLIC passes ibl
   LINK prism_graph
   SOURCES
     src/passes/brdf_lut.cpp
@@ -113,6 +115,7 @@ prism_add_layer(passes
 
 prism_add_layer(scene
   DIRS scene
+  PUBLIC scene
   LINK prism_passes
   PRIVATE_LINK TinyGLTF::TinyGLTF
   SOURCES
@@ -128,15 +131,21 @@ prism_add_layer(scene
 
 prism_add_layer(render
   DIRS render
+  PUBLIC render
   LINK prism_scene
   SOURCES
-    src/render/offline_frame.cpp)
+    src/render/offline_frame.cpp
+    src/render/probe_bake.cpp)
 
+# What a host (and every sample) gets: the public headers of all layers and their
+# libraries, never the internal include roots.
+get_property(public_roots GLOBAL PROPERTY PRISM_PUBLIC_INCLUDE_ROOTS)
 add_library(prism INTERFACE)
-target_link_libraries(prism INTERFACE prism_render)
+target_include_directories(prism INTERFACE "$<BUILD_INTERFACE:${public_roots}>" $<INSTALL_INTERFACE:include>)
+target_link_libraries(prism INTERFACE $<LINK_ONLY:prism_render> Vulkan::Headers glm::glm)
 add_library(Prism::prism ALIAS prism)
 
-# Prism's internals, for its own tests, benchmarks and samples only.
+# Prism's internals, for its own tests and benchmarks only.
 add_library(prism_internal INTERFACE)
 target_compile_definitions(prism_internal INTERFACE VK_NO_PROTOTYPES)
-target_link_libraries(prism_internal INTERFACE prism prism_shaders)
+target_link_libraries(prism_internal INTERFACE prism_render prism_shaders)

@@ -15,10 +15,10 @@
 #include <thread>
 #include <vector>
 
-#include "bake.hpp"
 #include "cli_args.hpp"
-#include "image/cube_faces.hpp"
-#include "image/ktx2.hpp"
+#include "prism/image/cube_faces.hpp"
+#include "prism/image/ktx2.hpp"
+#include "prism/render/probe_bake.hpp"
 
 namespace {
 

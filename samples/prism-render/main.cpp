@@ -13,15 +13,14 @@
 #include <string>
 
 #include "cli_args.hpp"
-#include "math/tonemap.hpp"
-#include "render/offline_frame.hpp"
-#include "scene/bounds.hpp"
-#include "scene/default_scene.hpp"
-#include "scene/gltf_loader.hpp"
-#include "scene/showcase_scene.hpp"
-#include "scene/techniques_scene.hpp"
-#include "try.hpp"
-#include "vk/context_state.hpp"
+#include "prism/math/tonemap.hpp"
+#include "prism/render/offline_frame.hpp"
+#include "prism/scene/bounds.hpp"
+#include "prism/scene/default_scene.hpp"
+#include "prism/scene/gltf_loader.hpp"
+#include "prism/scene/showcase_scene.hpp"
+#include "prism/scene/techniques_scene.hpp"
+#include "prism/try.hpp"
 
 namespace {
 
@@ -217,9 +216,8 @@ Status run(Options& o) {
   PRISM_TRY_ASSIGN(Context context,
                    Context::createHeadless({.validation = o.validation, .device = o.device}));
   std::fprintf(stderr, "prism-render: device %s\n", context.deviceInfo().name.c_str());
-  vk::ContextState& state = vk::stateOf(context);
-  PRISM_TRY_ASSIGN(const render::OfflineRenderer renderer, render::OfflineRenderer::create(state));
-  PRISM_TRY_ASSIGN(const scene::GpuScene gpuScene, scene::GpuScene::upload(state, scene));
+  PRISM_TRY_ASSIGN(const render::OfflineRenderer renderer, render::OfflineRenderer::create(context));
+  PRISM_TRY_ASSIGN(const scene::GpuScene gpuScene, scene::GpuScene::upload(context, scene));
 
   render::EnvironmentSource environment;
   environment.size = o.cubeSize;
@@ -237,7 +235,7 @@ Status run(Options& o) {
     environment = render::EnvironmentSource::capture(gpuScene, *o.probeFromScene, o.cubeSize);
   } else {
     const scene::Scene defaultRoom = scene::defaultScene();
-    PRISM_TRY_ASSIGN(room, scene::GpuScene::upload(state, defaultRoom));
+    PRISM_TRY_ASSIGN(room, scene::GpuScene::upload(context, defaultRoom));
     environment = render::EnvironmentSource::capture(*room, defaultRoom.probe, o.cubeSize);
   }
 

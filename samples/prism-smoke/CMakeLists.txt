@@ -1,3 +1,3 @@
 add_executable(prism-smoke main.cpp)
-target_link_libraries(prism-smoke PRIVATE prism_internal)
+target_link_libraries(prism-smoke PRIVATE Prism::prism)
 prism_set_warnings(prism-smoke)

@@ -6,10 +6,9 @@
 #include <filesystem>
 #include <string>
 
-#include "passes/debug_triangle.hpp"
 #include "prism/context.hpp"
 #include "prism/image.hpp"
-#include "vk/context_state.hpp"
+#include "prism/passes/debug_triangle.hpp"
 
 namespace {
 
@@ -76,8 +75,7 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "prism-smoke: device %s (%s %s)\n", device.name.c_str(), device.driverName.c_str(),
                device.driverInfo.c_str());
 
-  const auto image =
-      prism::passes::drawDebugTriangle(prism::vk::stateOf(*context), {options->size, options->size});
+  const auto image = prism::passes::drawDebugTriangle(*context, {options->size, options->size});
   if (!image) return fail(image.error().message);
   const prism::ValidationReport report = context->validationReport();
   for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());

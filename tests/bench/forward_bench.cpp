@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "render/offline_frame.hpp"
-#include "scene/default_scene.hpp"
-#include "scene/gpu_scene.hpp"
-#include "scene/showcase_scene.hpp"
+#include "prism/render/offline_frame.hpp"
+#include "prism/scene/default_scene.hpp"
+#include "prism/scene/gpu_scene.hpp"
+#include "prism/scene/showcase_scene.hpp"
 #include "scene/volume_texture.hpp"
 #include "vk/context_state.hpp"
 
@@ -42,8 +42,7 @@ int main(int argc, char** argv) {
   const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   auto context = Context::createHeadless();
   if (!context.ok()) return fail(context.error().message);
-  vk::ContextState& state = vk::stateOf(*context);
-  auto renderer = render::OfflineRenderer::create(state);
+  auto renderer = render::OfflineRenderer::create(*context);
   if (!renderer.ok()) return fail(renderer.error().message);
   const scene::Scene showcase = scene::showcaseScene(), room = scene::defaultScene();
   scene::Scene empty = showcase, opaque = showcase;
@@ -114,16 +113,16 @@ int main(int argc, char** argv) {
   };
   std::vector<scene::GpuScene> techniqueGpu;
   for (const auto& [name, scene] : techniques) {
-    auto uploaded = scene::GpuScene::upload(state, scene);
+    auto uploaded = scene::GpuScene::upload(*context, scene);
     if (!uploaded.ok()) return fail(name + ": " + uploaded.error().message);
     techniqueGpu.push_back(std::move(uploaded).value());
   }
-  auto showcaseGpu = scene::GpuScene::upload(state, showcase);
-  auto emptyGpu = scene::GpuScene::upload(state, empty);
-  auto opaqueGpu = scene::GpuScene::upload(state, opaque);
-  auto displacedGpu = scene::GpuScene::upload(state, displaced);
+  auto showcaseGpu = scene::GpuScene::upload(*context, showcase);
+  auto emptyGpu = scene::GpuScene::upload(*context, empty);
+  auto opaqueGpu = scene::GpuScene::upload(*context, opaque);
+  auto displacedGpu = scene::GpuScene::upload(*context, displaced);
   if (!displacedGpu.ok()) return fail(displacedGpu.error().message);
-  auto roomGpu = scene::GpuScene::upload(state, room);
+  auto roomGpu = scene::GpuScene::upload(*context, room);
   if (!showcaseGpu.ok() || !emptyGpu.ok() || !opaqueGpu.ok() || !roomGpu.ok())
     return fail("scene upload failed");
 

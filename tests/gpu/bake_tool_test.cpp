@@ -6,9 +6,9 @@
 #include <filesystem>
 
 #include "gpu_fixture.hpp"
-#include "image/ktx2.hpp"
 #include "image_diff.hpp"
 #include "prism/image.hpp"
+#include "prism/image/ktx2.hpp"
 #include "tool_run.hpp"
 
 namespace prism {

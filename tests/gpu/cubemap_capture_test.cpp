@@ -13,10 +13,10 @@
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
 #include "image_diff.hpp"
-#include "passes/cubemap_capture.hpp"
 #include "prism/graph/graph_resources.hpp"
-#include "scene/default_scene.hpp"
-#include "scene/gpu_scene.hpp"
+#include "prism/passes/cubemap_capture.hpp"
+#include "prism/scene/default_scene.hpp"
+#include "prism/scene/gpu_scene.hpp"
 
 namespace prism {
 namespace {
@@ -25,7 +25,7 @@ class CubemapCaptureTest : public test::GpuTest {
  protected:
   void SetUp() override {
     test::GpuTest::SetUp();
-    auto capture = passes::CubemapCapture::create(state());
+    auto capture = passes::CubemapCapture::create(context());
     ASSERT_TRUE(capture.ok()) << capture.error().message;
     capture_ = std::make_unique<passes::CubemapCapture>(std::move(capture).value());
     resources_ = std::make_unique<graph::GraphResources>(context());
@@ -112,7 +112,7 @@ TEST_F(CubemapCaptureTest, SamplingTheCaptureAtDReturnsDirectionD) {
 }
 
 TEST_F(CubemapCaptureTest, LayeredAndPerFaceAgreeOnTheDefaultScene) {
-  auto scene = scene::GpuScene::upload(state(), scene::defaultScene());
+  auto scene = scene::GpuScene::upload(context(), scene::defaultScene());
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   passes::CaptureSettings settings;
   settings.mode = passes::CaptureMode::Layered;
@@ -128,7 +128,7 @@ TEST_F(CubemapCaptureTest, LayeredAndPerFaceAgreeOnTheDefaultScene) {
 }
 
 TEST_F(CubemapCaptureTest, DefaultSceneFacesMatchGoldensAndTheirWalls) {
-  auto scene = scene::GpuScene::upload(state(), scene::defaultScene());
+  auto scene = scene::GpuScene::upload(context(), scene::defaultScene());
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   const vk::Image cube = capture(&*scene, {}, 64);
   // The wall straight ahead of each face: +X red, -X green, +Y blue, -Y cyan, +Z magenta, -Z yellow.
@@ -157,7 +157,7 @@ TEST_F(CubemapCaptureTest, DefaultSceneFacesMatchGoldensAndTheirWalls) {
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "math/procedural.hpp"
-#include "scene/gltf_loader.hpp"
+#include "prism/scene/gltf_loader.hpp"
 #include "scene/mesh_builder.hpp"
 
 namespace prism {
@@ -192,7 +192,7 @@ TEST_F(CubemapCaptureTest, CapturesATexturedGltfScene) {
                   {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}]})";
   auto loaded = scene::loadGltf(dir / "quad.gltf");
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  auto gpu = scene::GpuScene::upload(state(), *loaded);
+  auto gpu = scene::GpuScene::upload(context(), *loaded);
   ASSERT_TRUE(gpu.ok()) << gpu.error().message;
   passes::CaptureSettings settings;
   settings.probe = glm::vec3(0.0f);
@@ -230,7 +230,7 @@ TEST_F(CubemapCaptureTest, CapturedProbeSeesProceduralAndAlphaMaskedSurfaces) {
   builder.finish("checker", glm::translate(glm::mat4(1.0f), {0, 0, -1}));
   builder.quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 1);
   builder.finish("masked", glm::translate(glm::mat4(1.0f), {0, 0, 1}));
-  auto gpu = scene::GpuScene::upload(state(), scene);
+  auto gpu = scene::GpuScene::upload(context(), scene);
   ASSERT_TRUE(gpu.ok()) << gpu.error().message;
   passes::CaptureSettings settings;
   settings.skyColor = {0.0f, 0.0f, 1.0f, 1.0f};

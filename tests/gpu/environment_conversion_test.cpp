@@ -10,13 +10,13 @@
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
-#include "image/cube_faces.hpp"
 #include "math/cube_map.hpp"
 #include "math/environment_mapping.hpp"
-#include "passes/cube_to_environment.hpp"
-#include "passes/environment_to_cube.hpp"
-#include "passes/mipgen.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "prism/image/cube_faces.hpp"
+#include "prism/passes/cube_to_environment.hpp"
+#include "prism/passes/environment_to_cube.hpp"
+#include "prism/passes/mipgen.hpp"
 
 namespace prism {
 namespace {
@@ -45,9 +45,9 @@ class EnvironmentConversion : public test::GpuTest {
  protected:
   void SetUp() override {
     test::GpuTest::SetUp();
-    auto toCube = passes::EnvironmentToCube::create(state());
-    auto fromCube = passes::CubeToEnvironment::create(state());
-    auto mips = passes::MipChain::create(state());
+    auto toCube = passes::EnvironmentToCube::create(context());
+    auto fromCube = passes::CubeToEnvironment::create(context());
+    auto mips = passes::MipChain::create(context());
     ASSERT_TRUE(toCube.ok() && fromCube.ok() && mips.ok());
     toCube_ = std::make_unique<passes::EnvironmentToCube>(std::move(toCube).value());
     fromCube_ = std::make_unique<passes::CubeToEnvironment>(std::move(fromCube).value());

@@ -6,12 +6,12 @@
 // displacement_test.cpp, parallax_block_test.cpp and texture_mapping_test.cpp.
 #include "gpu_fixture.hpp"
 #include "image_diff.hpp"
-#include "render/offline_frame.hpp"
-#include "scene/default_scene.hpp"
-#include "scene/gltf_loader.hpp"
-#include "scene/gpu_scene.hpp"
-#include "scene/showcase_scene.hpp"
-#include "scene/techniques_scene.hpp"
+#include "prism/render/offline_frame.hpp"
+#include "prism/scene/default_scene.hpp"
+#include "prism/scene/gltf_loader.hpp"
+#include "prism/scene/gpu_scene.hpp"
+#include "prism/scene/showcase_scene.hpp"
+#include "prism/scene/techniques_scene.hpp"
 
 namespace prism {
 namespace {
@@ -25,12 +25,12 @@ class ForwardGolden : public test::GpuTest {
   }
 
   ImageRgba32f renderInRoom(const scene::Scene& scene, uint32_t width, uint32_t height) {
-    auto renderer = render::OfflineRenderer::create(state());
+    auto renderer = render::OfflineRenderer::create(context());
     EXPECT_TRUE(renderer.ok()) << renderer.error().message;
     if (!renderer.ok()) return {};
     const scene::Scene room = scene::defaultScene();
-    auto sceneGpu = scene::GpuScene::upload(state(), scene);
-    auto roomGpu = scene::GpuScene::upload(state(), room);
+    auto sceneGpu = scene::GpuScene::upload(context(), scene);
+    auto roomGpu = scene::GpuScene::upload(context(), room);
     EXPECT_TRUE(sceneGpu.ok() && roomGpu.ok());
     if (!sceneGpu.ok() || !roomGpu.ok()) return {};
     const render::EnvironmentSource source = render::EnvironmentSource::capture(*roomGpu, room.probe, 64);

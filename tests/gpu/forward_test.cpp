@@ -10,7 +10,7 @@
 #include "forward_scenes.hpp"
 #include "gpu_fixture.hpp"
 #include "math/optics.hpp"
-#include "math/sh9.hpp"
+#include "prism/math/sh9.hpp"
 #include "scene/mesh_builder.hpp"
 #include "test_cubes.hpp"
 

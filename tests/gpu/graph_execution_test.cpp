@@ -10,7 +10,7 @@
 #include "passes/fill_pattern.hpp"
 #include "prism/graph/frame_graph.hpp"
 #include "prism/graph/graph_resources.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 #include "vk/commands.hpp"
 #include "vk/context_state.hpp"
 #include "vk/pipelines.hpp"

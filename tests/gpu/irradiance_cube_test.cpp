@@ -8,10 +8,10 @@
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
 #include "math/cube_map.hpp"
-#include "math/sh9.hpp"
 #include "passes/irradiance_cube.hpp"
-#include "passes/mipgen.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "prism/math/sh9.hpp"
+#include "prism/passes/mipgen.hpp"
 #include "test_cubes.hpp"
 
 namespace prism {
@@ -24,7 +24,7 @@ class IrradianceCubeTest : public test::GpuTest {
   // Convolves `source` on the GPU into an irradiance cube of `size`; checks it against the
   // CPU integral within `tolerance` (relative).
   void expectMatchesReference(const CubeRgba32f& source, uint32_t size, double tolerance) {
-    auto mips = passes::MipChain::create(state());
+    auto mips = passes::MipChain::create(context());
     auto convolve = passes::IrradianceCube::create(state());
     auto tileTree = passes::EnvironmentTiles::create(state());
     ASSERT_TRUE(mips.ok() && convolve.ok() && tileTree.ok());

@@ -8,9 +8,9 @@
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
-#include "math/sh9.hpp"
 #include "passes/irradiance_sh.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "prism/math/sh9.hpp"
 
 namespace prism {
 namespace {

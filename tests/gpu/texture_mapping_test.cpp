@@ -209,7 +209,7 @@ TEST_F(TextureMappingTest, BlendedDrawsSortFarthestFirst) {
   }
   builder.quad({-1, -1, -5}, {2, 0, 0}, {0, 2, 0}, 1);  // opaque: not in the list
   builder.finish("opaque");
-  auto gpu = scene::GpuScene::upload(state(), scene);
+  auto gpu = scene::GpuScene::upload(context(), scene);
   ASSERT_TRUE(gpu.ok()) << gpu.error().message;
   EXPECT_EQ(passes::ForwardPass::blendedBackToFront(gpu->view(), {0, 0, 3}),
             (std::vector<uint32_t>{1, 2, 0}));
@@ -220,12 +220,12 @@ TEST_F(TextureMappingTest, BlendedDrawsSortFarthestFirst) {
 TEST_F(TextureMappingTest, BadVolumesAreErrorsNamingTheVolume) {
   scene::Scene scene;
   scene.volumes.push_back(scene::Volume{4, 4, 4, std::vector<glm::vec4>(63)});
-  auto uploaded = scene::GpuScene::upload(state(), scene);
+  auto uploaded = scene::GpuScene::upload(context(), scene);
   ASSERT_FALSE(uploaded.ok());
   EXPECT_NE(uploaded.error().message.find("scene.volume0: 63 voxels for a 4x4x4 volume"), std::string::npos)
       << uploaded.error().message;
   scene.volumes[0] = scene::Volume{1u << 20, 1, 1, {}};
-  uploaded = scene::GpuScene::upload(state(), scene);
+  uploaded = scene::GpuScene::upload(context(), scene);
   ASSERT_FALSE(uploaded.ok());
   EXPECT_NE(uploaded.error().message.find("exceeds the device's 3D image limit"), std::string::npos)
       << uploaded.error().message;

@@ -9,8 +9,8 @@
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
-#include "passes/tonemap.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "prism/passes/tonemap.hpp"
 
 namespace prism {
 namespace {
@@ -34,7 +34,7 @@ ImageRgba32f ramp() {
 }
 
 TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
-  auto pass = passes::TonemapPass::create(state());
+  auto pass = passes::TonemapPass::create(context());
   ASSERT_TRUE(pass.ok()) << pass.error().message;
   const ImageRgba32f input = ramp();
   const auto inputDesc = graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kWidth, kHeight);
@@ -100,7 +100,7 @@ TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
 }
 
 TEST_F(TonemapTest, AbsurdExposureFailsTheCompileNamingThePass) {
-  auto pass = passes::TonemapPass::create(state());
+  auto pass = passes::TonemapPass::create(context());
   ASSERT_TRUE(pass.ok());
   graph::FrameGraph graph;
   const graph::Texture hdr =

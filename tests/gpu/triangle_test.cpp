@@ -5,7 +5,7 @@
 
 #include "gpu_fixture.hpp"
 #include "image_diff.hpp"
-#include "passes/debug_triangle.hpp"
+#include "prism/passes/debug_triangle.hpp"
 
 namespace prism {
 namespace {
@@ -32,13 +32,13 @@ double edgeDistance(Point a, Point b, Point opposite, Point p) {
 }
 
 TEST_F(Triangle, MatchesGolden) {
-  auto image = passes::drawDebugTriangle(state(), {kWidth, kHeight});
+  auto image = passes::drawDebugTriangle(context(), {kWidth, kHeight});
   ASSERT_TRUE(image.ok()) << image.error().message;
   EXPECT_TRUE(test::matchesGolden(*image, "triangle"));
 }
 
 TEST_F(Triangle, CoverageMatchesTheEdgeFunctions) {
-  auto image = passes::drawDebugTriangle(state(), {kWidth, kHeight});
+  auto image = passes::drawDebugTriangle(context(), {kWidth, kHeight});
   ASSERT_TRUE(image.ok()) << image.error().message;
   const Point a = toPixels(kCorners.corners[0]), b = toPixels(kCorners.corners[1]),
               c = toPixels(kCorners.corners[2]);

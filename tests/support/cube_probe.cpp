@@ -8,7 +8,7 @@
 #include <random>
 
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 #include "vk/commands.hpp"
 #include "vk/compute_program.hpp"
 

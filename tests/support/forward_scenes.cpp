@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "math/cube_map.hpp"
-#include "scene/gpu_scene.hpp"
-#include "try.hpp"
+#include "prism/scene/gpu_scene.hpp"
+#include "prism/try.hpp"
 
 namespace prism::test {
 
@@ -21,7 +21,7 @@ void ForwardRenderTest::TearDownTestSuite() {
 
 const render::OfflineRenderer& ForwardRenderTest::renderer() {
   if (!renderer_) {
-    auto created = render::OfflineRenderer::create(state());
+    auto created = render::OfflineRenderer::create(context());
     if (!created.ok()) ADD_FAILURE() << created.error().message;
     renderer_ = std::make_unique<render::OfflineRenderer>(std::move(*created));
   }
@@ -34,7 +34,7 @@ Result<render::Frame> ForwardRenderTest::renderLinear(const scene::Scene& scene,
                                                       uint32_t height,
                                                       const passes::ForwardSettings& settings) {
   const render::OfflineRenderer& frameRenderer = renderer();
-  PRISM_TRY_ASSIGN(const scene::GpuScene gpu, scene::GpuScene::upload(state(), scene));
+  PRISM_TRY_ASSIGN(const scene::GpuScene gpu, scene::GpuScene::upload(context(), scene));
   render::EnvironmentSource source;
   source.cube = &environment;
   render::FrameSettings frame;

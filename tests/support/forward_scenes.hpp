@@ -7,11 +7,11 @@
 #include <memory>
 
 #include "gpu_fixture.hpp"
-#include "math/view_camera.hpp"
 #include "prism/context.hpp"
 #include "prism/image.hpp"
-#include "render/offline_frame.hpp"
-#include "scene/scene.hpp"
+#include "prism/math/view_camera.hpp"
+#include "prism/render/offline_frame.hpp"
+#include "prism/scene/scene.hpp"
 
 namespace prism::test {
 

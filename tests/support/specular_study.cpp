@@ -10,11 +10,11 @@
 #include "graph/texture_io.hpp"
 #include "math/cube_map.hpp"
 #include "math/ggx.hpp"
-#include "passes/mipgen.hpp"
 #include "passes/specular_prefilter.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "prism/passes/mipgen.hpp"
+#include "prism/try.hpp"
 #include "test_cubes.hpp"
-#include "try.hpp"
 
 namespace prism::test {
 
@@ -86,7 +86,7 @@ glm::dvec3 referencePrefilter(const CubeRgba32f& source, const glm::dvec3& n, fl
 Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source, uint32_t levels,
                                      const passes::SpecularSettings& settings) {
   vk::ContextState& state = vk::stateOf(context);
-  PRISM_TRY_ASSIGN(const passes::MipChain mips, passes::MipChain::create(state));
+  PRISM_TRY_ASSIGN(const passes::MipChain mips, passes::MipChain::create(context));
   PRISM_TRY_ASSIGN(const passes::SpecularPrefilter specular, passes::SpecularPrefilter::create(state));
   PRISM_TRY_ASSIGN(const passes::EnvironmentTiles tileTree, passes::EnvironmentTiles::create(state));
   const TextureDesc environmentDesc =

@@ -157,7 +157,7 @@ TEST_F(ExrCube, MismatchedFacesAreRefusedAndNothingIsWritten) {
 }  // namespace
 }  // namespace prism
 
-#include "image/cube_faces.hpp"
+#include "prism/image/cube_faces.hpp"
 
 namespace prism {
 namespace {

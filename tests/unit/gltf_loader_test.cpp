@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "image_diff.hpp"
-#include "scene/gltf_loader.hpp"
+#include "prism/scene/gltf_loader.hpp"
 
 namespace prism::scene {
 namespace {

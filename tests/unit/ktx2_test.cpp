@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "image/ktx2.hpp"
 #include "image_diff.hpp"
+#include "prism/image/ktx2.hpp"
 
 namespace prism {
 namespace {

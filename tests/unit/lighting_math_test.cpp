@@ -11,7 +11,7 @@
 #include "cube_probe.hpp"
 #include "math/cube_map.hpp"
 #include "math/ggx.hpp"
-#include "math/sh9.hpp"
+#include "prism/math/sh9.hpp"
 #include "test_cubes.hpp"
 
 namespace prism::math {

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "math/optics.hpp"
-#include "math/tonemap.hpp"
-#include "math/view_camera.hpp"
+#include "prism/math/tonemap.hpp"
+#include "prism/math/view_camera.hpp"
 
 namespace prism::math {
 namespace {

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "prism/result.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism {
 namespace {

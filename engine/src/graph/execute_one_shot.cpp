@@ -1,6 +1,6 @@
 #include "graph/execute_one_shot.hpp"
 
-#include "try.hpp"
+#include "prism/try.hpp"
 #include "vk/commands.hpp"
 
 namespace prism::graph {

@@ -2,7 +2,7 @@
 #include <vector>
 
 #include "graph/graph_resources_impl.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 #include "vk/commands.hpp"
 #include "vk/debug_names.hpp"
 

@@ -2,7 +2,7 @@
 // textures; all cached across frames.
 #include "graph/graph_resources_impl.hpp"
 
-#include "try.hpp"
+#include "prism/try.hpp"
 #include "vk/check.hpp"
 #include "vk/debug_names.hpp"
 

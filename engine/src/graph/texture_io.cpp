@@ -6,7 +6,7 @@
 #include <string>
 
 #include "graph/graph_resources_impl.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism::graph {
 namespace {

@@ -1,13 +1,36 @@
-#include "ibl/probe_passes.hpp"
+#include "prism/ibl/probe_passes.hpp"
 
 #include <optional>
 #include <thread>
 
-#include "try.hpp"
+#include "passes/brdf_lut.hpp"
+#include "passes/environment_tiles.hpp"
+#include "passes/irradiance_cube.hpp"
+#include "passes/irradiance_sh.hpp"
+#include "passes/specular_prefilter.hpp"
+#include "prism/passes/mipgen.hpp"
+#include "prism/try.hpp"
+#include "vk/context_state.hpp"
 
 namespace prism::ibl {
 
-Result<ProbePasses> ProbePasses::create(vk::ContextState& state) {
+static_assert(ProbeSettings::kDefaultIrradianceSize == passes::IrradianceCube::kDefaultSize);
+static_assert(ProbeSettings::kDefaultLutSize == passes::BrdfLut::kDefaultSize);
+static_assert(ProbeTargets::kLutFormat == ProbeTargets::kLutFormat);
+static_assert(ProbeTargets::kAverageAlbedoFormat == ProbeTargets::kAverageAlbedoFormat);
+static_assert(ProbeTargets::kShBytes == ProbeTargets::kShBytes);
+
+struct ProbePasses::Impl {
+  passes::MipChain mips;
+  passes::EnvironmentTiles tiles;
+  passes::SpecularPrefilter specular;
+  passes::IrradianceCube irradiance;
+  passes::IrradianceSh sh;
+  passes::BrdfLut lut;
+};
+
+Result<ProbePasses> ProbePasses::create(Context& context) {
+  vk::ContextState& state = vk::stateOf(context);
   // Pipeline creation is thread-safe in Vulkan; these passes allocate no memory.
   std::optional<Result<passes::IrradianceCube>> irradiance;
   std::optional<Result<passes::IrradianceSh>> sh;
@@ -19,16 +42,18 @@ Result<ProbePasses> ProbePasses::create(vk::ContextState& state) {
     sh = passes::IrradianceSh::create(state);
     lut = passes::BrdfLut::create(state);
   });
-  auto mips = passes::MipChain::create(state);
+  auto mips = passes::MipChain::create(context);
   auto specular = passes::SpecularPrefilter::create(state);
   second.join();
+  auto impl = std::make_shared<Impl>();
+  PRISM_TRY_ASSIGN(impl->mips, std::move(mips));
+  PRISM_TRY_ASSIGN(impl->specular, std::move(specular));
+  PRISM_TRY_ASSIGN(impl->irradiance, std::move(*irradiance));
+  PRISM_TRY_ASSIGN(impl->sh, std::move(*sh));
+  PRISM_TRY_ASSIGN(impl->lut, std::move(*lut));
+  PRISM_TRY_ASSIGN(impl->tiles, std::move(*tiles));
   ProbePasses passes;
-  PRISM_TRY_ASSIGN(passes.mips_, std::move(mips));
-  PRISM_TRY_ASSIGN(passes.specular_, std::move(specular));
-  PRISM_TRY_ASSIGN(passes.irradiance_, std::move(*irradiance));
-  PRISM_TRY_ASSIGN(passes.sh_, std::move(*sh));
-  PRISM_TRY_ASSIGN(passes.lut_, std::move(*lut));
-  PRISM_TRY_ASSIGN(passes.tiles_, std::move(*tiles));
+  passes.impl_ = std::move(impl);
   return passes;
 }
 
@@ -45,27 +70,26 @@ ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environme
     targets.irradiance = graph.create(
         "probe.irradiance", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, settings.irradianceSize));
   }
-  if (!targets.sh.valid())
-    targets.sh = graph.create("probe.sh9", graph::BufferDesc{passes::IrradianceSh::kCoefficientBytes});
+  if (!targets.sh.valid()) targets.sh = graph.create("probe.sh9", graph::BufferDesc{ProbeTargets::kShBytes});
   if (!targets.brdfLut.valid()) {
     targets.brdfLut = graph.create(
-        "probe.brdf_lut", TextureDesc::image2D(passes::BrdfLut::kFormat, settings.lutSize, settings.lutSize));
+        "probe.brdf_lut", TextureDesc::image2D(ProbeTargets::kLutFormat, settings.lutSize, settings.lutSize));
   }
   if (!targets.averageAlbedo.valid()) {
     targets.averageAlbedo =
         graph.create("probe.brdf_lut.average_albedo",
-                     TextureDesc::image2D(passes::BrdfLut::kAverageFormat, settings.lutSize, 1));
+                     TextureDesc::image2D(ProbeTargets::kAverageAlbedoFormat, settings.lutSize, 1));
   }
 
   ProbeResults results;
-  results.environment = mips_.add(graph, environment);
+  results.environment = impl_->mips.add(graph, environment);
   // One tile tree for the irradiance cube and the rough specular levels.
-  const passes::EnvironmentTiles::Tiles tiles = tiles_.add(graph, results.environment, "environment");
+  const passes::EnvironmentTiles::Tiles tiles = impl_->tiles.add(graph, results.environment, "environment");
   results.lighting.specular =
-      specular_.add(graph, results.environment, tiles, targets.specular, settings.specular);
-  results.lighting.irradiance = irradiance_.add(graph, results.environment, tiles, targets.irradiance);
-  results.lighting.sh = sh_.add(graph, results.environment, targets.sh);
-  const passes::BrdfLut::Textures lut = lut_.add(graph, targets.brdfLut, targets.averageAlbedo);
+      impl_->specular.add(graph, results.environment, tiles, targets.specular, settings.specular);
+  results.lighting.irradiance = impl_->irradiance.add(graph, results.environment, tiles, targets.irradiance);
+  results.lighting.sh = impl_->sh.add(graph, results.environment, targets.sh);
+  const passes::BrdfLut::Textures lut = impl_->lut.add(graph, targets.brdfLut, targets.averageAlbedo);
   results.lighting.brdfLut = lut.lut;
   results.averageAlbedo = lut.averageAlbedo;
   return results;

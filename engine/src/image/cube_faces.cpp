@@ -1,8 +1,8 @@
-#include "image/cube_faces.hpp"
+#include "prism/image/cube_faces.hpp"
 
 #include <string>
 
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism {
 

@@ -12,7 +12,7 @@
 #include "image/exr_io.hpp"
 #include "math/cube_map.hpp"
 #include "prism/image.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism {
 namespace {

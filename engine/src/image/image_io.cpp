@@ -16,7 +16,7 @@
 #include "image/png_encode.hpp"
 #include "image/radiance_hdr.hpp"
 #include "prism/image.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism {
 namespace {

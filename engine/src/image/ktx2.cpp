@@ -1,4 +1,4 @@
-#include "image/ktx2.hpp"
+#include "prism/image/ktx2.hpp"
 
 #include <glm/gtc/packing.hpp>
 
@@ -9,7 +9,7 @@
 
 #include "image/atomic_write.hpp"
 #include "math/mip_levels.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism {
 namespace {

@@ -1,4 +1,4 @@
-#include "math/sh9.hpp"
+#include "prism/math/sh9.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>

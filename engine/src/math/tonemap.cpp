@@ -1,4 +1,4 @@
-#include "math/tonemap.hpp"
+#include "prism/math/tonemap.hpp"
 
 #include <glm/common.hpp>
 #include <glm/mat3x3.hpp>

@@ -1,4 +1,4 @@
-#include "math/view_camera.hpp"
+#include "prism/math/view_camera.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 

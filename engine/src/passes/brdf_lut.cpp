@@ -1,6 +1,6 @@
 #include "passes/brdf_lut.hpp"
 
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism::passes {
 

@@ -1,17 +1,28 @@
-#include "passes/cube_to_environment.hpp"
+#include "prism/passes/cube_to_environment.hpp"
 
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
+#include "vk/compute_program.hpp"
+#include "vk/context_state.hpp"
+#include "vk/resources.hpp"
 
 namespace prism::passes {
 
-Result<CubeToEnvironment> CubeToEnvironment::create(vk::ContextState& state) {
+struct CubeToEnvironment::Impl {
+  vk::ComputeProgram program;
+  vk::Sampler sampler;
+};
+
+Result<CubeToEnvironment> CubeToEnvironment::create(Context& context) {
+  vk::ContextState& state = vk::stateOf(context);
   CubeToEnvironment pass;
+  pass.impl_ = std::make_shared<Impl>();
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
-  PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "cube_to_environment.comp", bindings,
-                                                             sizeof(uint32_t), "cube_to_environment"));
-  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "cube_to_environment.sampler"));
+  PRISM_TRY_ASSIGN(pass.impl_->program,
+                   vk::ComputeProgram::create(state, "cube_to_environment.comp", bindings, sizeof(uint32_t),
+                                              "cube_to_environment"));
+  PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "cube_to_environment.sampler"));
   return pass;
 }
 
@@ -32,14 +43,14 @@ graph::Texture CubeToEnvironment::add(graph::FrameGraph& graph, graph::Texture c
           },
           [this, layout, desc](const Data& d, graph::PassContext& pass) {
             const uint32_t mapping = uint32_t(layout);
-            program_.bind(
+            impl_->program.bind(
                 pass.commands(),
                 vk::PushDescriptors()
-                    .sampledImage(0, pass.view(d.cube, {}, VK_IMAGE_VIEW_TYPE_CUBE), sampler_.get())
+                    .sampledImage(0, pass.view(d.cube, {}, VK_IMAGE_VIEW_TYPE_CUBE), impl_->sampler.get())
                     .storageImage(1, pass.view(d.target, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_2D)),
                 &mapping);
-            program_.dispatch(pass.commands(), vk::groupsFor(desc.width, 8), vk::groupsFor(desc.height, 8),
-                              1);
+            impl_->program.dispatch(pass.commands(), vk::groupsFor(desc.width, 8),
+                                    vk::groupsFor(desc.height, 8), 1);
           })
       .target;
 }

@@ -1,14 +1,16 @@
-#include "passes/cubemap_capture.hpp"
+#include "prism/passes/cubemap_capture.hpp"
 
 #include <glm/mat4x4.hpp>
 
 #include <cmath>
 #include <string>
 
-#include "try.hpp"
+#include "prism/try.hpp"
+#include "vk/compute_program.hpp"
 #include "vk/context_state.hpp"
 #include "vk/pipelines.hpp"
 #include "vk/push_descriptors.hpp"
+#include "vk/resources.hpp"
 
 namespace prism::passes {
 namespace {
@@ -42,9 +44,19 @@ std::string settingsProblem(const CaptureSettings& settings) {
 
 }  // namespace
 
-Result<CubemapCapture> CubemapCapture::create(vk::ContextState& state) {
+struct CubemapCapture::Impl {
+  vk::ContextState* state = nullptr;
+  vk::DescriptorSetLayout setLayout;
+  vk::PipelineLayout pipelineLayout;
+  vk::Pipeline scenePipelines[3];  // by CaptureMode
+  vk::Pipeline skyPipelines[3];
+};
+
+Result<CubemapCapture> CubemapCapture::create(Context& context) {
+  vk::ContextState& state = vk::stateOf(context);
   CubemapCapture pass;
-  pass.state_ = &state;
+  pass.impl_ = std::make_shared<Impl>();
+  pass.impl_->state = &state;
   const VkDescriptorSetLayoutBinding bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -53,11 +65,11 @@ Result<CubemapCapture> CubemapCapture::create(vk::ContextState& state) {
       {4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {5, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {6, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-  PRISM_TRY_ASSIGN(pass.setLayout_,
+  PRISM_TRY_ASSIGN(pass.impl_->setLayout,
                    vk::createDescriptorSetLayout(state, bindings, "capture.set_layout", true));
-  const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
+  const VkDescriptorSetLayout setLayout = pass.impl_->setLayout.get();
   const VkPushConstantRange push{kPushStages, 0, sizeof(CapturePush)};
-  PRISM_TRY_ASSIGN(pass.pipelineLayout_,
+  PRISM_TRY_ASSIGN(pass.impl_->pipelineLayout,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "capture.pipeline_layout"));
   const char* suffixes[3] = {".per_face", ".layered", ".multiview"};
   for (int mode = 0; mode < 3; ++mode) {
@@ -76,23 +88,25 @@ Result<CubemapCapture> CubemapCapture::create(vk::ContextState& state) {
                               {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
                               {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv1)}};
     const std::string suffix = suffixes[mode];
-    PRISM_TRY_ASSIGN(pass.scenePipelines_[mode], vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(),
-                                                                            scene, "capture.scene" + suffix));
+    PRISM_TRY_ASSIGN(
+        pass.impl_->scenePipelines[mode],
+        vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(), scene, "capture.scene" + suffix));
     vk::GraphicsPipelineDesc sky;
     sky.vertexShader = layered ? "capture_sky_layered.vert" : "capture_sky.vert";
     sky.fragmentShader = "capture_sky.frag";
     sky.colorFormats = {kColorFormat};
     sky.depthFormat = kDepthFormat;
     sky.viewMask = scene.viewMask;
-    PRISM_TRY_ASSIGN(pass.skyPipelines_[mode], vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(),
-                                                                          sky, "capture.sky" + suffix));
+    PRISM_TRY_ASSIGN(
+        pass.impl_->skyPipelines[mode],
+        vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(), sky, "capture.sky" + suffix));
   }
   return pass;
 }
 
 void CubemapCapture::record(VkCommandBuffer commands, const SceneView& scene, const CaptureSettings& settings,
                             uint32_t faceBase) const {
-  const vk::Dispatch& vk = state_->vk;
+  const vk::Dispatch& vk = impl_->state->vk;
   const auto mode = uint32_t(settings.mode);
   const uint32_t instances = settings.mode == CaptureMode::Layered ? 6 : 1;  // one per face
   CapturePush push{glm::mat4(1.0f),
@@ -102,12 +116,12 @@ void CubemapCapture::record(VkCommandBuffer commands, const SceneView& scene, co
                    faceBase,
                    0,
                    uint32_t(settings.sky)};
-  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, skyPipelines_[mode].get());
-  vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kPushStages, 0, sizeof(push), &push);
+  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->skyPipelines[mode].get());
+  vk.vkCmdPushConstants(commands, impl_->pipelineLayout.get(), kPushStages, 0, sizeof(push), &push);
   vk.vkCmdDraw(commands, 3, instances, 0, 0);
   if (scene.draws.empty()) return;
 
-  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelines_[mode].get());
+  vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->scenePipelines[mode].get());
   const VkBuffer vertices = scene.vertices;
   const VkDeviceSize offset = 0;
   vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
@@ -122,10 +136,10 @@ void CubemapCapture::record(VkCommandBuffer commands, const SceneView& scene, co
         .sampledImage(4, textures.height, textures.heightSampler)
         .sampledImage(5, textures.lightMap, textures.lightMapSampler)
         .sampledImage(6, textures.volume, textures.volumeSampler)
-        .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
+        .push(*impl_->state, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelineLayout.get());
     push.model = draw.world;
     push.material = draw.material;
-    vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kPushStages, 0, sizeof(push), &push);
+    vk.vkCmdPushConstants(commands, impl_->pipelineLayout.get(), kPushStages, 0, sizeof(push), &push);
     vk.vkCmdDrawIndexed(commands, draw.indexCount, instances, draw.firstIndex, 0, 0);
   }
 }
@@ -139,8 +153,8 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const SceneView& sc
   auto viewportAndScissor = [this, size](VkCommandBuffer commands) {
     const VkViewport viewport{0, 0, float(size), float(size), 0, 1};
     const VkRect2D scissor{{0, 0}, {size, size}};
-    state_->vk.vkCmdSetViewport(commands, 0, 1, &viewport);
-    state_->vk.vkCmdSetScissor(commands, 0, 1, &scissor);
+    impl_->state->vk.vkCmdSetViewport(commands, 0, 1, &viewport);
+    impl_->state->vk.vkCmdSetScissor(commands, 0, 1, &scissor);
   };
   const graph::TextureDesc depthDesc{graph::TextureType::Array2D, kDepthFormat, size, size, 1, 1, 6};
   const graph::ColorAttachment clear{graph::AttachmentLoad::Clear, {}};

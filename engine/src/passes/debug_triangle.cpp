@@ -1,16 +1,31 @@
-#include "passes/debug_triangle.hpp"
+#include "prism/passes/debug_triangle.hpp"
 
-#include "try.hpp"
+#include "prism/try.hpp"
 #include "vk/commands.hpp"
 #include "vk/context_state.hpp"
 #include "vk/pipelines.hpp"
 
 namespace prism::passes {
 namespace {
+
+// The pipeline, recorded over a cleared target.
+class DebugTriangle {
+ public:
+  static Result<DebugTriangle> create(vk::ContextState& state, VkFormat colorFormat);
+
+  // Clears `target` (COLOR_ATTACHMENT_OPTIMAL) to `clear` and draws the triangle.
+  void record(VkCommandBuffer commands, VkImageView target, VkExtent2D extent, const TriangleCorners& corners,
+              const std::array<float, 4>& clear);
+
+ private:
+  vk::ContextState* state_ = nullptr;
+  vk::PipelineLayout pipelineLayout_;
+  vk::Pipeline pipeline_;
+};
+
 struct PushConstants {
   float corners[3][4];  // std430 vec4 per corner
 };
-}  // namespace
 
 Result<DebugTriangle> DebugTriangle::create(vk::ContextState& state, VkFormat colorFormat) {
   DebugTriangle pass;
@@ -59,8 +74,11 @@ void DebugTriangle::record(VkCommandBuffer commands, VkImageView target, VkExten
   vk.vkCmdEndRendering(commands);
 }
 
-Result<ImageRgba32f> drawDebugTriangle(vk::ContextState& state, VkExtent2D extent,
-                                       const TriangleCorners& corners, const std::array<float, 4>& clear) {
+}  // namespace
+
+Result<ImageRgba32f> drawDebugTriangle(Context& context, VkExtent2D extent, const TriangleCorners& corners,
+                                       const std::array<float, 4>& clear) {
+  vk::ContextState& state = vk::stateOf(context);
   vk::ImageDesc desc;
   desc.format = VK_FORMAT_R8G8B8A8_UNORM;
   desc.extent = {extent.width, extent.height, 1};

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism::passes {
 namespace {

@@ -1,7 +1,10 @@
-#include "passes/environment_to_cube.hpp"
+#include "prism/passes/environment_to_cube.hpp"
 
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
+#include "vk/compute_program.hpp"
+#include "vk/context_state.hpp"
+#include "vk/resources.hpp"
 
 namespace prism::passes {
 
@@ -10,14 +13,25 @@ std::string layoutProblem(EnvironmentLayout layout, uint32_t width, uint32_t hei
   return "a sphere map must be square, this one is " + std::to_string(width) + "x" + std::to_string(height);
 }
 
-Result<EnvironmentToCube> EnvironmentToCube::create(vk::ContextState& state) {
+struct EnvironmentToCube::Impl {
+  vk::ComputeProgram program;
+  vk::Sampler repeatU;
+  vk::Sampler clamped;
+};
+
+Result<EnvironmentToCube> EnvironmentToCube::create(Context& context) {
+  vk::ContextState& state = vk::stateOf(context);
   EnvironmentToCube pass;
+  pass.impl_ = std::make_shared<Impl>();
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
-  PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "environment_to_cube.comp", bindings,
-                                                             2 * sizeof(uint32_t), "environment_to_cube"));
-  PRISM_TRY_ASSIGN(pass.repeatU_, createLinearSampler(state, true, "environment_to_cube.equirect_sampler"));
-  PRISM_TRY_ASSIGN(pass.clamped_, createLinearSampler(state, false, "environment_to_cube.sphere_sampler"));
+  PRISM_TRY_ASSIGN(pass.impl_->program,
+                   vk::ComputeProgram::create(state, "environment_to_cube.comp", bindings,
+                                              2 * sizeof(uint32_t), "environment_to_cube"));
+  PRISM_TRY_ASSIGN(pass.impl_->repeatU,
+                   createLinearSampler(state, true, "environment_to_cube.equirect_sampler"));
+  PRISM_TRY_ASSIGN(pass.impl_->clamped,
+                   createLinearSampler(state, false, "environment_to_cube.sphere_sampler"));
   return pass;
 }
 
@@ -28,7 +42,8 @@ graph::Texture EnvironmentToCube::add(graph::FrameGraph& graph, graph::Texture s
   };
   const uint32_t size = graph.textureDesc(cube).width;
   const graph::TextureDesc sourceDesc = graph.textureDesc(source);
-  const VkSampler sampler = layout == EnvironmentLayout::Equirect ? repeatU_.get() : clamped_.get();
+  const VkSampler sampler =
+      layout == EnvironmentLayout::Equirect ? impl_->repeatU.get() : impl_->clamped.get();
   return graph
       .addPass<Data>(
           "environment_to_cube",
@@ -41,13 +56,13 @@ graph::Texture EnvironmentToCube::add(graph::FrameGraph& graph, graph::Texture s
           },
           [this, layout, size, sampler](const Data& d, graph::PassContext& pass) {
             const uint32_t push[2] = {uint32_t(layout), size};
-            program_.bind(pass.commands(),
-                          vk::PushDescriptors()
-                              .sampledImage(0, pass.view(d.source, {}, VK_IMAGE_VIEW_TYPE_2D), sampler)
-                              .storageImage(1, pass.view(d.cube, graph::Subresource::mip(0),
-                                                         VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
-                          push);
-            program_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+            impl_->program.bind(pass.commands(),
+                                vk::PushDescriptors()
+                                    .sampledImage(0, pass.view(d.source, {}, VK_IMAGE_VIEW_TYPE_2D), sampler)
+                                    .storageImage(1, pass.view(d.cube, graph::Subresource::mip(0),
+                                                               VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                                push);
+            impl_->program.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
           })
       .cube;
 }

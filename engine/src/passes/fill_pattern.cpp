@@ -1,6 +1,6 @@
 #include "passes/fill_pattern.hpp"
 
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism::passes {
 

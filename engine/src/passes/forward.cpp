@@ -1,14 +1,16 @@
-#include "passes/forward.hpp"
+#include "prism/passes/forward.hpp"
 
 #include <algorithm>
 #include <string>
 
 #include "passes/irradiance_sh.hpp"
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
+#include "vk/compute_program.hpp"
 #include "vk/context_state.hpp"
 #include "vk/pipelines.hpp"
 #include "vk/push_descriptors.hpp"
+#include "vk/resources.hpp"
 
 namespace prism::passes {
 namespace {
@@ -33,6 +35,14 @@ constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_ALL_GRAPHICS;  //
 
 }  // namespace
 
+struct ForwardPass::Impl {
+  vk::ContextState* state = nullptr;
+  vk::DescriptorSetLayout setLayout;
+  vk::PipelineLayout pipelineLayout;
+  std::map<uint32_t, vk::Pipeline> pipelines;  // externally synchronized, as the Context
+  vk::Sampler sampler;
+};
+
 uint32_t ForwardPass::variantOf(const MaterialInfo& material, bool multisampled) {
   const Shading shading = material.model == ShadingModel::Classic ? kClassic
                           : material.transmissive                 ? kTransmissive
@@ -49,8 +59,11 @@ uint32_t ForwardPass::variantOf(const MaterialInfo& material, bool multisampled)
          alpha << 8 | material.surfaceTextures << 10;
 }
 
+size_t ForwardPass::pipelineCount() const { return impl_->pipelines.size(); }
+
 Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
-  if (const auto found = pipelines_.find(variant); found != pipelines_.end()) return found->second.get();
+  if (const auto found = impl_->pipelines.find(variant); found != impl_->pipelines.end())
+    return found->second.get();
   const uint32_t shading = variant & 3;
   const auto displacement = Displacement((variant >> 2) & 3);
   const bool multisampled = (variant >> 4) & 1;
@@ -92,15 +105,17 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
       ((surfaceTextures & 4) ? ".light_map" : "") + ((surfaceTextures & 8) ? ".specular_color_map" : "") +
       (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
-                   vk::createGraphicsPipeline(*state_, pipelineLayout_.get(), desc, name));
+                   vk::createGraphicsPipeline(*impl_->state, impl_->pipelineLayout.get(), desc, name));
   const VkPipeline handle = created.get();
-  pipelines_.emplace(variant, std::move(created));
+  impl_->pipelines.emplace(variant, std::move(created));
   return handle;
 }
 
-Result<ForwardPass> ForwardPass::create(vk::ContextState& state) {
+Result<ForwardPass> ForwardPass::create(Context& context) {
+  vk::ContextState& state = vk::stateOf(context);
   ForwardPass pass;
-  pass.state_ = &state;
+  pass.impl_ = std::make_shared<Impl>();
+  pass.impl_->state = &state;
   constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
   const VkDescriptorSetLayoutBinding bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kGraphicsStages, nullptr},             // frame
@@ -123,13 +138,13 @@ Result<ForwardPass> ForwardPass::create(vk::ContextState& state) {
       {15, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // light map
       {16, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // volume texture (3D)
       {17, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};  // specular colour map
-  PRISM_TRY_ASSIGN(pass.setLayout_,
+  PRISM_TRY_ASSIGN(pass.impl_->setLayout,
                    vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
-  const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
+  const VkDescriptorSetLayout setLayout = pass.impl_->setLayout.get();
   const VkPushConstantRange push{kGraphicsStages, 0, sizeof(ForwardPush)};
-  PRISM_TRY_ASSIGN(pass.pipelineLayout_,
+  PRISM_TRY_ASSIGN(pass.impl_->pipelineLayout,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "forward.pipeline_layout"));
-  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "forward.sampler"));
+  PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "forward.sampler"));
   return pass;
 }
 
@@ -173,7 +188,7 @@ void ForwardPass::prepare(graph::Builder& b, const SceneView& scene, const Forwa
 void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const SceneView& scene,
                          const std::vector<uint32_t>& draws, bool multisampled, uint32_t width,
                          uint32_t height) const {
-  const vk::Dispatch& vk = state_->vk;
+  const vk::Dispatch& vk = impl_->state->vk;
   const VkCommandBuffer commands = pass.commands();
   const VkViewport viewport{0, 0, float(width), float(height), 0, 1};
   const VkRect2D scissor{{0, 0}, {width, height}};
@@ -183,7 +198,7 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
   const VkDeviceSize offset = 0;
   vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
   vk.vkCmdBindIndexBuffer(commands, scene.indices, 0, VK_INDEX_TYPE_UINT32);
-  const VkSampler sampler = sampler_.get();
+  const VkSampler sampler = impl_->sampler.get();
   const VkImageView specular = pass.view(d.specular, {}, VK_IMAGE_VIEW_TYPE_CUBE);
   const VkImageView irradiance = pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE);
   const VkImageView lut = pass.view(d.brdfLut, graph::Subresource::mip(0));
@@ -192,7 +207,7 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
     const Draw& draw = scene.draws[i];
     const MaterialInfo& info = scene.info(draw.material);
     if (const uint32_t variant = variantOf(info, multisampled); variant != bound) {
-      vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.at(variant).get());
+      vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelines.at(variant).get());
       bound = variant;
     }
     vk.vkCmdSetCullMode(commands, info.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
@@ -216,9 +231,9 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
         .sampledImage(15, textures.lightMap, textures.lightMapSampler)
         .sampledImage(16, textures.volume, textures.volumeSampler)
         .sampledImage(17, textures.specularColor, textures.specularColorSampler)
-        .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
+        .push(*impl_->state, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelineLayout.get());
     const ForwardPush push{i};
-    vk.vkCmdPushConstants(commands, pipelineLayout_.get(), kGraphicsStages, 0, sizeof(push), &push);
+    vk.vkCmdPushConstants(commands, impl_->pipelineLayout.get(), kGraphicsStages, 0, sizeof(push), &push);
     vk.vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
   }
 }
@@ -250,8 +265,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
                                   graph::Access::TransferDst);
               },
               [this, constants](const FrameData& d, graph::PassContext& pass) {
-                state_->vk.vkCmdUpdateBuffer(pass.commands(), pass.buffer(d.frame), 0, sizeof(constants),
-                                             &constants);
+                impl_->state->vk.vkCmdUpdateBuffer(pass.commands(), pass.buffer(d.frame), 0,
+                                                   sizeof(constants), &constants);
               })
           .frame;
 

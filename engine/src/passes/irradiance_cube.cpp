@@ -1,7 +1,7 @@
 #include "passes/irradiance_cube.hpp"
 
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism::passes {
 namespace {

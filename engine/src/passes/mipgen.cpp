@@ -1,20 +1,30 @@
-#include "passes/mipgen.hpp"
+#include "prism/passes/mipgen.hpp"
 
 #include <algorithm>
 #include <string>
 
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
+#include "vk/compute_program.hpp"
+#include "vk/context_state.hpp"
+#include "vk/resources.hpp"
 
 namespace prism::passes {
 
-Result<MipChain> MipChain::create(vk::ContextState& state) {
+struct MipChain::Impl {
+  vk::ComputeProgram program;
+  vk::Sampler sampler;
+};
+
+Result<MipChain> MipChain::create(Context& context) {
+  vk::ContextState& state = vk::stateOf(context);
   MipChain pass;
+  pass.impl_ = std::make_shared<Impl>();
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
-  PRISM_TRY_ASSIGN(pass.program_,
+  PRISM_TRY_ASSIGN(pass.impl_->program,
                    vk::ComputeProgram::create(state, "downsample.comp", bindings, 0, "mipgen"));
-  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "mipgen.sampler"));
+  PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "mipgen.sampler"));
   return pass;
 }
 
@@ -36,16 +46,16 @@ graph::Texture MipChain::add(graph::FrameGraph& graph, graph::Texture texture) c
                       b.write(d.texture, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
                 },
                 [this, mip, width, height, layers = desc.layers](const Data& d, graph::PassContext& pass) {
-                  program_.bind(pass.commands(),
-                                vk::PushDescriptors()
-                                    .sampledImage(0,
-                                                  pass.view(d.texture, graph::Subresource::mip(mip - 1),
-                                                            VK_IMAGE_VIEW_TYPE_2D_ARRAY),
-                                                  sampler_.get())
-                                    .storageImage(1, pass.view(d.texture, graph::Subresource::mip(mip),
-                                                               VK_IMAGE_VIEW_TYPE_2D_ARRAY)));
-                  program_.dispatch(pass.commands(), vk::groupsFor(width, 8), vk::groupsFor(height, 8),
-                                    layers);
+                  impl_->program.bind(pass.commands(),
+                                      vk::PushDescriptors()
+                                          .sampledImage(0,
+                                                        pass.view(d.texture, graph::Subresource::mip(mip - 1),
+                                                                  VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                                                        impl_->sampler.get())
+                                          .storageImage(1, pass.view(d.texture, graph::Subresource::mip(mip),
+                                                                     VK_IMAGE_VIEW_TYPE_2D_ARRAY)));
+                  impl_->program.dispatch(pass.commands(), vk::groupsFor(width, 8), vk::groupsFor(height, 8),
+                                          layers);
                 })
             .texture;
   }

@@ -1,13 +1,15 @@
-#include "passes/skybox.hpp"
+#include "prism/passes/skybox.hpp"
 
 #include <cmath>
 
-#include "passes/forward.hpp"
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/passes/forward.hpp"
+#include "prism/try.hpp"
+#include "vk/compute_program.hpp"
 #include "vk/context_state.hpp"
 #include "vk/pipelines.hpp"
 #include "vk/push_descriptors.hpp"
+#include "vk/resources.hpp"
 
 namespace prism::passes {
 namespace {
@@ -19,16 +21,26 @@ struct SkyboxPush {
 
 }  // namespace
 
-Result<Skybox> Skybox::create(vk::ContextState& state) {
+struct Skybox::Impl {
+  vk::ContextState* state = nullptr;
+  vk::DescriptorSetLayout setLayout;
+  vk::PipelineLayout pipelineLayout;
+  vk::Pipeline pipelines[2];  // single-sampled, ForwardPass::kMsaaSamples
+  vk::Sampler sampler;
+};
+
+Result<Skybox> Skybox::create(Context& context) {
+  vk::ContextState& state = vk::stateOf(context);
   Skybox pass;
-  pass.state_ = &state;
+  pass.impl_ = std::make_shared<Impl>();
+  pass.impl_->state = &state;
   const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                              VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  PRISM_TRY_ASSIGN(pass.setLayout_,
+  PRISM_TRY_ASSIGN(pass.impl_->setLayout,
                    vk::createDescriptorSetLayout(state, {&binding, 1}, "skybox.set_layout", true));
-  const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
+  const VkDescriptorSetLayout setLayout = pass.impl_->setLayout.get();
   const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(SkyboxPush)};
-  PRISM_TRY_ASSIGN(pass.pipelineLayout_,
+  PRISM_TRY_ASSIGN(pass.impl_->pipelineLayout,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "skybox.pipeline_layout"));
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = "skybox.vert";
@@ -36,12 +48,12 @@ Result<Skybox> Skybox::create(vk::ContextState& state) {
   desc.colorFormats = {ForwardPass::kColorFormat};
   desc.depthFormat = ForwardPass::kDepthFormat;
   desc.depthTest = true;  // LESS_OR_EQUAL against the cleared 1.0
-  PRISM_TRY_ASSIGN(pass.pipelines_[0],
-                   vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "skybox"));
+  PRISM_TRY_ASSIGN(pass.impl_->pipelines[0],
+                   vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(), desc, "skybox"));
   desc.samples = VkSampleCountFlagBits(ForwardPass::kMsaaSamples);
-  PRISM_TRY_ASSIGN(pass.pipelines_[1],
-                   vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "skybox.msaa4"));
-  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "skybox.sampler"));
+  PRISM_TRY_ASSIGN(pass.impl_->pipelines[1],
+                   vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(), desc, "skybox.msaa4"));
+  PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "skybox.sampler"));
   return pass;
 }
 
@@ -70,19 +82,19 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
         }
       },
       [this, push, target](const Data& d, graph::PassContext& pass) {
-        const vk::Dispatch& vk = state_->vk;
+        const vk::Dispatch& vk = impl_->state->vk;
         const VkCommandBuffer commands = pass.commands();
         const VkViewport viewport{0, 0, float(target.width), float(target.height), 0, 1};
         const VkRect2D scissor{{0, 0}, {target.width, target.height}};
         vk.vkCmdSetViewport(commands, 0, 1, &viewport);
         vk.vkCmdSetScissor(commands, 0, 1, &scissor);
         vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                             pipelines_[target.samples > 1 ? 1 : 0].get());
+                             impl_->pipelines[target.samples > 1 ? 1 : 0].get());
         vk::PushDescriptors()
-            .sampledImage(0, pass.view(d.cube, {}, VK_IMAGE_VIEW_TYPE_CUBE), sampler_.get())
-            .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
-        vk.vkCmdPushConstants(commands, pipelineLayout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
-                              &push);
+            .sampledImage(0, pass.view(d.cube, {}, VK_IMAGE_VIEW_TYPE_CUBE), impl_->sampler.get())
+            .push(*impl_->state, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelineLayout.get());
+        vk.vkCmdPushConstants(commands, impl_->pipelineLayout.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                              sizeof(push), &push);
         vk.vkCmdDraw(commands, 3, 1, 0, 0);
       });
   return {data.resolved.valid() ? data.resolved : data.color, data.depth};

@@ -6,7 +6,7 @@
 
 #include "math/ggx.hpp"
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 #include "vk/context_state.hpp"
 
 namespace prism::passes {

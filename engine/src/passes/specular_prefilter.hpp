@@ -11,37 +11,10 @@
 
 #include "passes/environment_tiles.hpp"
 #include "prism/graph/frame_graph.hpp"
+#include "prism/passes/specular_settings.hpp"
 #include "vk/compute_program.hpp"
 
 namespace prism::passes {
-
-struct SpecularSettings {
-  static constexpr uint32_t kDefaultSamples = 256;
-  // GGX samples per texel at level 1; each sampled level after it doubles them, up to 4x:
-  // FIS error grows with roughness at a fixed count, and each level has 4x fewer texels.
-  uint32_t samples = kDefaultSamples;
-  // When not empty, level m >= 1 takes samplesPerLevel[m - 1] instead (the last entry
-  // repeats for the levels past the end).
-  std::vector<uint32_t> samplesPerLevel;
-  bool filtered = true;  // false: plain importance sampling from mip 0 at every level, for comparisons
-  // FIS reads mip 0.5 log2(sample solid angle / texel solid angle) + lodBias. The usual
-  // +1 over-blurs narrow lobes: at 0.5 the smooth levels are 20-50% closer to the brute
-  // force (BENCHMARKS.md).
-  float lodBias = 0.5f;
-  float tileRoughness = 0.3f;  // levels this rough or rougher use the tile quadrature; > 1: never
-  // The tile quadrature sums the coarsest tiles no wider than tileRadius * alpha (and at
-  // most kMaxTileRadius): a quarter of the taps per step up. Smaller is more exact and
-  // slower; 0.7 keeps the tests' tile levels within 0.1-0.8% of the brute force.
-  float tileRadius = 0.7f;
-
-  static constexpr uint32_t kMaxSamples = 65536;  // the most samples a setting may ask for
-
-  uint32_t samplesFor(uint32_t mip) const;
-  // Why these settings cannot be used (a count of 0 or above kMaxSamples, a lod bias that
-  // is not finite, a tile radius <= 0...); empty when they can. add() fails the graph
-  // compile with it.
-  std::string problem() const;
-};
 
 class SpecularPrefilter {
  public:

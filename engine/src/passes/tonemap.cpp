@@ -1,13 +1,15 @@
-#include "passes/tonemap.hpp"
+#include "prism/passes/tonemap.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "passes/linear_sampler.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
+#include "vk/compute_program.hpp"
 #include "vk/context_state.hpp"
 #include "vk/pipelines.hpp"
 #include "vk/push_descriptors.hpp"
+#include "vk/resources.hpp"
 
 namespace prism::passes {
 namespace {
@@ -19,27 +21,37 @@ struct TonemapPush {
 
 }  // namespace
 
-Result<TonemapPass> TonemapPass::create(vk::ContextState& state) {
+struct TonemapPass::Impl {
+  vk::ContextState* state = nullptr;
+  vk::DescriptorSetLayout setLayout;
+  vk::PipelineLayout pipelineLayout;
+  vk::Pipeline display, linear;
+  vk::Sampler sampler;
+};
+
+Result<TonemapPass> TonemapPass::create(Context& context) {
+  vk::ContextState& state = vk::stateOf(context);
   TonemapPass pass;
-  pass.state_ = &state;
+  pass.impl_ = std::make_shared<Impl>();
+  pass.impl_->state = &state;
   const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                              VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-  PRISM_TRY_ASSIGN(pass.setLayout_,
+  PRISM_TRY_ASSIGN(pass.impl_->setLayout,
                    vk::createDescriptorSetLayout(state, {&binding, 1}, "tonemap.set_layout", true));
-  const VkDescriptorSetLayout setLayout = pass.setLayout_.get();
+  const VkDescriptorSetLayout setLayout = pass.impl_->setLayout.get();
   const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(TonemapPush)};
-  PRISM_TRY_ASSIGN(pass.pipelineLayout_,
+  PRISM_TRY_ASSIGN(pass.impl_->pipelineLayout,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "tonemap.pipeline_layout"));
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = "fullscreen.vert";
   desc.fragmentShader = "tonemap.frag";
   desc.colorFormats = {kDisplayFormat};
-  PRISM_TRY_ASSIGN(pass.display_,
-                   vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "tonemap.display"));
+  PRISM_TRY_ASSIGN(pass.impl_->display, vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(),
+                                                                   desc, "tonemap.display"));
   desc.colorFormats = {kLinearFormat};
-  PRISM_TRY_ASSIGN(pass.linear_,
-                   vk::createGraphicsPipeline(state, pass.pipelineLayout_.get(), desc, "tonemap.linear"));
-  PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "tonemap.sampler"));
+  PRISM_TRY_ASSIGN(pass.impl_->linear, vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(),
+                                                                  desc, "tonemap.linear"));
+  PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "tonemap.sampler"));
   return pass;
 }
 
@@ -50,7 +62,7 @@ graph::Texture TonemapPass::add(graph::FrameGraph& graph, graph::Texture hdr, gr
   };
   const graph::TextureDesc in = graph.textureDesc(hdr), out = graph.textureDesc(output);
   const TonemapPush push{std::exp2(settings.exposure), uint32_t(settings.mapping)};
-  const VkPipeline pipeline = out.format == kDisplayFormat ? display_.get() : linear_.get();
+  const VkPipeline pipeline = out.format == kDisplayFormat ? impl_->display.get() : impl_->linear.get();
   return graph
       .addPass<Data>(
           "tonemap",
@@ -66,7 +78,7 @@ graph::Texture TonemapPass::add(graph::FrameGraph& graph, graph::Texture hdr, gr
             d.output = b.colorAttachment(output, {graph::AttachmentLoad::Discard, {}});
           },
           [this, push, pipeline, out](const Data& d, graph::PassContext& pass) {
-            const vk::Dispatch& vk = state_->vk;
+            const vk::Dispatch& vk = impl_->state->vk;
             const VkCommandBuffer commands = pass.commands();
             const VkViewport viewport{0, 0, float(out.width), float(out.height), 0, 1};
             const VkRect2D scissor{{0, 0}, {out.width, out.height}};
@@ -74,9 +86,9 @@ graph::Texture TonemapPass::add(graph::FrameGraph& graph, graph::Texture hdr, gr
             vk.vkCmdSetScissor(commands, 0, 1, &scissor);
             vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             vk::PushDescriptors()
-                .sampledImage(0, pass.view(d.hdr, graph::Subresource::mip(0)), sampler_.get())
-                .push(*state_, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get());
-            vk.vkCmdPushConstants(commands, pipelineLayout_.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                .sampledImage(0, pass.view(d.hdr, graph::Subresource::mip(0)), impl_->sampler.get())
+                .push(*impl_->state, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelineLayout.get());
+            vk.vkCmdPushConstants(commands, impl_->pipelineLayout.get(), VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                   sizeof(push), &push);
             vk.vkCmdDraw(commands, 3, 1, 0, 0);
           })

@@ -1,4 +1,4 @@
-#include "render/offline_frame.hpp"
+#include "prism/render/offline_frame.hpp"
 
 #include <glm/gtc/packing.hpp>
 
@@ -8,7 +8,7 @@
 
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism::render {
 namespace {
@@ -45,15 +45,15 @@ Result<ImageRgba32f> readOutput(vk::ContextState& state, const vk::Image& output
 
 }  // namespace
 
-Result<OfflineRenderer> OfflineRenderer::create(vk::ContextState& state) {
+Result<OfflineRenderer> OfflineRenderer::create(Context& context) {
   OfflineRenderer renderer;
-  PRISM_TRY_ASSIGN(renderer.probe_, ibl::ProbePasses::create(state));
-  PRISM_TRY_ASSIGN(renderer.capture_, passes::CubemapCapture::create(state));
-  PRISM_TRY_ASSIGN(renderer.toCube_, passes::EnvironmentToCube::create(state));
-  PRISM_TRY_ASSIGN(renderer.mips_, passes::MipChain::create(state));
-  PRISM_TRY_ASSIGN(renderer.forward_, passes::ForwardPass::create(state));
-  PRISM_TRY_ASSIGN(renderer.skybox_, passes::Skybox::create(state));
-  PRISM_TRY_ASSIGN(renderer.tonemap_, passes::TonemapPass::create(state));
+  PRISM_TRY_ASSIGN(renderer.probe_, ibl::ProbePasses::create(context));
+  PRISM_TRY_ASSIGN(renderer.capture_, passes::CubemapCapture::create(context));
+  PRISM_TRY_ASSIGN(renderer.toCube_, passes::EnvironmentToCube::create(context));
+  PRISM_TRY_ASSIGN(renderer.mips_, passes::MipChain::create(context));
+  PRISM_TRY_ASSIGN(renderer.forward_, passes::ForwardPass::create(context));
+  PRISM_TRY_ASSIGN(renderer.skybox_, passes::Skybox::create(context));
+  PRISM_TRY_ASSIGN(renderer.tonemap_, passes::TonemapPass::create(context));
   return renderer;
 }
 

@@ -1,4 +1,4 @@
-#include "scene/bounds.hpp"
+#include "prism/scene/bounds.hpp"
 
 #include <glm/common.hpp>
 #include <glm/mat4x4.hpp>

@@ -1,4 +1,4 @@
-#include "scene/default_scene.hpp"
+#include "prism/scene/default_scene.hpp"
 
 #include "scene/mesh_builder.hpp"
 

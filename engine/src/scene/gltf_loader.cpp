@@ -1,4 +1,4 @@
-#include "scene/gltf_loader.hpp"
+#include "prism/scene/gltf_loader.hpp"
 
 #include <tiny_gltf.h>
 
@@ -12,9 +12,9 @@
 #include <limits>
 #include <string>
 
-#include "scene/bounds.hpp"
+#include "prism/scene/bounds.hpp"
+#include "prism/try.hpp"
 #include "scene/tangents.hpp"
-#include "try.hpp"
 
 namespace prism::scene {
 namespace {

@@ -1,4 +1,4 @@
-#include "scene/gpu_scene.hpp"
+#include "prism/scene/gpu_scene.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/packing.hpp>
@@ -10,7 +10,7 @@
 #include <string>
 
 #include "graph/texture_io.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 #include "vk/commands.hpp"
 #include "vk/context_state.hpp"
 
@@ -130,29 +130,45 @@ glm::vec3 drawCentre(const Scene& scene, const Primitive& primitive, const glm::
 
 }  // namespace
 
-Result<GpuScene> GpuScene::upload(vk::ContextState& state, const Scene& scene) {
-  GpuScene gpu;
-  PRISM_TRY_ASSIGN(gpu.vertices_,
+struct GpuScene::Impl {
+  vk::Buffer vertices, indices, materials, drawTransforms, lights;
+  uint32_t lightCount = 0;
+  VkDeviceSize materialStride = sizeof(GpuMaterial);
+  std::vector<vk::Image> images;
+  std::vector<vk::ImageView> views;
+  std::vector<vk::Sampler> samplers;  // one per scene texture, then the default
+  std::vector<vk::Image> volumes;     // the scene's, then a white voxel
+  std::vector<vk::ImageView> volumeViews;
+  vk::Sampler volumeSampler;
+  std::vector<Draw> draws;
+  std::vector<MaterialTextures> materialTextures;
+  std::vector<MaterialInfo> materialInfo;
+};
+
+Result<GpuScene> GpuScene::upload(Context& context, const Scene& scene) {
+  vk::ContextState& state = vk::stateOf(context);
+  auto impl = std::make_shared<Impl>();
+  Impl& gpu = *impl;
+  PRISM_TRY_ASSIGN(gpu.vertices,
                    uploadPool(state, scene.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "scene.vertices"));
-  PRISM_TRY_ASSIGN(gpu.indices_,
+  PRISM_TRY_ASSIGN(gpu.indices,
                    uploadPool(state, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "scene.indices"));
 
   const VkDeviceSize alignment =
       std::max<VkDeviceSize>(1, state.properties.limits.minUniformBufferOffsetAlignment);
-  gpu.materialStride_ = (sizeof(GpuMaterial) + alignment - 1) / alignment * alignment;
-  std::vector<std::byte> materials(std::max<size_t>(1, scene.materials.size()) * gpu.materialStride_);
+  gpu.materialStride = (sizeof(GpuMaterial) + alignment - 1) / alignment * alignment;
+  std::vector<std::byte> materials(std::max<size_t>(1, scene.materials.size()) * gpu.materialStride);
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const GpuMaterial material = gpuMaterial(scene.materials[i]);
-    std::memcpy(materials.data() + i * gpu.materialStride_, &material, sizeof(material));
+    std::memcpy(materials.data() + i * gpu.materialStride, &material, sizeof(material));
   }
-  PRISM_TRY_ASSIGN(gpu.materials_,
+  PRISM_TRY_ASSIGN(gpu.materials,
                    uploadPool(state, materials, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "scene.materials"));
   std::vector<GpuLight> lights;
   for (const Light& light : scene.lights) lights.push_back(gpuLight(light));
-  gpu.lightCount_ = uint32_t(lights.size());
+  gpu.lightCount = uint32_t(lights.size());
   if (lights.empty()) lights.push_back({});
-  PRISM_TRY_ASSIGN(gpu.lights_,
-                   uploadPool(state, lights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.lights"));
+  PRISM_TRY_ASSIGN(gpu.lights, uploadPool(state, lights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.lights"));
 
   // Images: sRGB-encoded ones (used as colour) are decoded to linear at upload.
   std::vector<bool> srgb(scene.images.size(), false);
@@ -173,8 +189,8 @@ Result<GpuScene> GpuScene::upload(vk::ContextState& state, const Scene& scene) {
     const std::string name = "scene.image" + std::to_string(i);
     PRISM_TRY_ASSIGN(vk::Image uploaded, graph::createRgba16fTexture(state, desc, {&image, 1}, name));
     PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, uploaded, name + ".view"));
-    gpu.images_.push_back(std::move(uploaded));
-    gpu.views_.push_back(std::move(view));
+    gpu.images.push_back(std::move(uploaded));
+    gpu.views.push_back(std::move(view));
   }
 
   std::vector<Texture> textures = scene.textures;
@@ -191,7 +207,7 @@ Result<GpuScene> GpuScene::upload(vk::ContextState& state, const Scene& scene) {
     info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
     PRISM_TRY_ASSIGN(vk::Sampler sampler,
                      vk::createSampler(state, info, "scene.sampler" + std::to_string(i)));
-    gpu.samplers_.push_back(std::move(sampler));
+    gpu.samplers.push_back(std::move(sampler));
   }
 
   std::vector<Volume> volumes = scene.volumes;
@@ -200,14 +216,14 @@ Result<GpuScene> GpuScene::upload(vk::ContextState& state, const Scene& scene) {
     const std::string name = "scene.volume" + std::to_string(i);
     PRISM_TRY_ASSIGN(vk::Image uploaded, uploadVolume(state, volumes[i], name));
     PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, uploaded, name + ".view"));
-    gpu.volumes_.push_back(std::move(uploaded));
-    gpu.volumeViews_.push_back(std::move(view));
+    gpu.volumes.push_back(std::move(uploaded));
+    gpu.volumeViews.push_back(std::move(view));
   }
   {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = info.minFilter = VK_FILTER_LINEAR;
     info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    PRISM_TRY_ASSIGN(gpu.volumeSampler_, vk::createSampler(state, info, "scene.volume_sampler"));
+    PRISM_TRY_ASSIGN(gpu.volumeSampler, vk::createSampler(state, info, "scene.volume_sampler"));
   }
 
   const auto defaultTexture = uint32_t(textures.size() - 1);
@@ -215,8 +231,8 @@ Result<GpuScene> GpuScene::upload(vk::ContextState& state, const Scene& scene) {
     const uint32_t t = ref.texture >= 0 && uint32_t(ref.texture) < scene.textures.size()
                            ? uint32_t(ref.texture)
                            : defaultTexture;
-    view = gpu.views_[textures[t].image].get();
-    sampler = gpu.samplers_[t].get();
+    view = gpu.views[textures[t].image].get();
+    sampler = gpu.samplers[t].get();
   };
   for (const Material& m : scene.materials) {
     MaterialTextures bound{};
@@ -231,33 +247,35 @@ Result<GpuScene> GpuScene::upload(vk::ContextState& state, const Scene& scene) {
     bind(m.specularColorTexture, bound.specularColor, bound.specularColorSampler);
     const bool hasVolume =
         m.volumeTexture.volume >= 0 && size_t(m.volumeTexture.volume) < scene.volumes.size();
-    bound.volume = gpu.volumeViews_[hasVolume ? size_t(m.volumeTexture.volume) : scene.volumes.size()].get();
-    bound.volumeSampler = gpu.volumeSampler_.get();
-    gpu.materialTextures_.push_back(bound);
+    bound.volume = gpu.volumeViews[hasVolume ? size_t(m.volumeTexture.volume) : scene.volumes.size()].get();
+    bound.volumeSampler = gpu.volumeSampler.get();
+    gpu.materialTextures.push_back(bound);
     const bool parallax = m.heightTexture.texture >= 0 && m.parallax != Parallax::None;
-    gpu.materialInfo_.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement,
-                                 m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0,
-                                 parallax ? m.parallax : Parallax::None, m.alphaMode,
-                                 (m.procedural.pattern != Pattern::None ? 1u : 0u) | (hasVolume ? 2u : 0u) |
-                                     (m.lightMapTexture.texture >= 0 ? 4u : 0u) |
-                                     (m.specularColorTexture.texture >= 0 ? 8u : 0u)});
+    gpu.materialInfo.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement,
+                                m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0,
+                                parallax ? m.parallax : Parallax::None, m.alphaMode,
+                                (m.procedural.pattern != Pattern::None ? 1u : 0u) | (hasVolume ? 2u : 0u) |
+                                    (m.lightMapTexture.texture >= 0 ? 4u : 0u) |
+                                    (m.specularColorTexture.texture >= 0 ? 8u : 0u)});
   }
 
   for (const Instance& instance : scene.instances) {
     for (const Primitive& primitive : scene.meshes[instance.mesh].primitives) {
-      gpu.draws_.push_back({instance.world, drawCentre(scene, primitive, instance.world),
-                            primitive.firstIndex, primitive.indexCount, primitive.material});
+      gpu.draws.push_back({instance.world, drawCentre(scene, primitive, instance.world), primitive.firstIndex,
+                           primitive.indexCount, primitive.material});
     }
   }
   std::vector<GpuDrawTransform> transforms;
-  for (const Draw& draw : gpu.draws_) {
+  for (const Draw& draw : gpu.draws) {
     glm::mat4 normal(glm::transpose(glm::inverse(glm::mat3(draw.world))));
     normal[3][3] = glm::determinant(glm::mat3(draw.world)) < 0.0f ? -1.0f : 1.0f;  // mirrored: flip w
     transforms.push_back({draw.world, normal});
   }
-  PRISM_TRY_ASSIGN(gpu.drawTransforms_, uploadPool(state, transforms, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                                   "scene.draw_transforms"));
-  return gpu;
+  PRISM_TRY_ASSIGN(gpu.drawTransforms, uploadPool(state, transforms, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                  "scene.draw_transforms"));
+  GpuScene uploaded;
+  uploaded.impl_ = std::move(impl);
+  return uploaded;
 }
 
 }  // namespace prism::scene
@@ -265,8 +283,13 @@ Result<GpuScene> GpuScene::upload(vk::ContextState& state, const Scene& scene) {
 namespace prism::scene {
 
 SceneView GpuScene::view() const {
-  return {vertices_.get(), indices_.get(), materials_.get(), materialStride_,   drawTransforms_.get(),
-          lights_.get(),   lightCount_,    draws_,           materialTextures_, materialInfo_};
+  const Impl& gpu = *impl_;
+  return {gpu.vertices.get(),       gpu.indices.get(), gpu.materials.get(), gpu.materialStride,
+          gpu.drawTransforms.get(), gpu.lights.get(),  gpu.lightCount,      gpu.draws,
+          gpu.materialTextures,     gpu.materialInfo};
 }
+
+const std::vector<Draw>& GpuScene::draws() const { return impl_->draws; }
+const MaterialInfo& GpuScene::info(uint32_t material) const { return impl_->materialInfo[material]; }
 
 }  // namespace prism::scene

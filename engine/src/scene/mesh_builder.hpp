@@ -1,7 +1,7 @@
 // Procedural geometry appended to a scene's vertex/index pool.
 #pragma once
 
-#include "scene/scene.hpp"
+#include "prism/scene/scene.hpp"
 
 namespace prism::scene {
 

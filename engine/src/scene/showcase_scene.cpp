@@ -1,4 +1,4 @@
-#include "scene/showcase_scene.hpp"
+#include "prism/scene/showcase_scene.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -8,8 +8,8 @@
 
 #include "image/normal_from_height.hpp"
 #include "math/optics.hpp"
+#include "prism/scene/techniques_scene.hpp"
 #include "scene/mesh_builder.hpp"
-#include "scene/techniques_scene.hpp"
 
 namespace prism::scene {
 namespace {

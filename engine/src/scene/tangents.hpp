@@ -14,7 +14,7 @@
 
 #include <span>
 
-#include "scene/scene.hpp"
+#include "prism/scene/scene.hpp"
 
 namespace prism::scene {
 

@@ -1,4 +1,4 @@
-#include "scene/techniques_scene.hpp"
+#include "prism/scene/techniques_scene.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 

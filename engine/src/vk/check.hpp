@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "prism/result.hpp"
-#include "try.hpp"
+#include "prism/try.hpp"
 
 namespace prism::vk {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "try.hpp"
+#include "prism/try.hpp"
 #include "vk/context_state.hpp"
 #include "vk/pipelines.hpp"
 

@@ -1,5 +1,5 @@
-// prism-bake's work: a source cube (scene capture or environment image) and everything
-// prefiltered from it, read back to the CPU.
+// A probe bake, as prism-bake runs it: a source cube (a scene capture or an environment
+// image) and everything prefiltered from it, read back to the CPU.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "math/sh9.hpp"
-#include "passes/specular_prefilter.hpp"
 #include "prism/context.hpp"
 #include "prism/image.hpp"
+#include "prism/math/sh9.hpp"
+#include "prism/passes/specular_settings.hpp"
 
 namespace prism::bake {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "prism/image.hpp"
-#include "scene/scene.hpp"
+#include "prism/scene/scene.hpp"
 
 namespace prism::scene {
 

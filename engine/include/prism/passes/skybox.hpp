@@ -3,9 +3,11 @@
 // with the cube seen along the pixel's view ray.
 #pragma once
 
-#include "math/view_camera.hpp"
+#include <memory>
+
+#include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
-#include "vk/resources.hpp"
+#include "prism/math/view_camera.hpp"
 
 namespace prism::passes {
 
@@ -17,7 +19,7 @@ struct SkyboxSettings {
 
 class Skybox {
  public:
-  static Result<Skybox> create(vk::ContextState& state);
+  static Result<Skybox> create(Context& context);
 
   // Draws into `color` (RGBA16F) where `depth` (D32) is still at the far plane; returns
   // their new versions. Multisampled targets (the forward pass's with MSAA) are resolved
@@ -30,11 +32,8 @@ class Skybox {
               const SkyboxSettings& settings) const;
 
  private:
-  vk::ContextState* state_ = nullptr;
-  vk::DescriptorSetLayout setLayout_;
-  vk::PipelineLayout pipelineLayout_;
-  vk::Pipeline pipelines_[2];  // single-sampled, ForwardPass::kMsaaSamples
-  vk::Sampler sampler_;
+  struct Impl;  // pipelines, layouts, samplers
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace prism::passes

@@ -7,6 +7,8 @@
 // time a frame meets it and kept: steady-state frames create none.
 #pragma once
 
+#include <memory>
+
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -14,11 +16,11 @@
 #include <optional>
 #include <vector>
 
-#include "math/view_camera.hpp"
-#include "passes/probe_lighting.hpp"
-#include "passes/scene_view.hpp"
+#include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
-#include "vk/resources.hpp"
+#include "prism/math/view_camera.hpp"
+#include "prism/passes/probe_lighting.hpp"
+#include "prism/passes/scene_view.hpp"
 
 namespace prism::passes {
 
@@ -42,9 +44,9 @@ class ForwardPass {
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static constexpr uint32_t kMsaaSamples = 4;
 
-  static Result<ForwardPass> create(vk::ContextState& state);
+  static Result<ForwardPass> create(Context& context);
   // How many variant pipelines have been made so far (tests: a second frame makes none).
-  size_t pipelineCount() const { return pipelines_.size(); }
+  size_t pipelineCount() const;
 
   struct Targets {
     graph::Texture color;  // linear radiance (multisampled with ForwardSettings::samples > 1)
@@ -85,11 +87,8 @@ class ForwardPass {
   // The pipeline of `variant`, made now if this is its first use.
   Result<VkPipeline> pipeline(uint32_t variant) const;
 
-  vk::ContextState* state_ = nullptr;
-  vk::DescriptorSetLayout setLayout_;
-  vk::PipelineLayout pipelineLayout_;
-  mutable std::map<uint32_t, vk::Pipeline> pipelines_;  // externally synchronized, as the Context
-  vk::Sampler sampler_;
+  struct Impl;  // pipelines, layouts, samplers
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace prism::passes

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "math/view_camera.hpp"
-#include "passes/scene_view.hpp"
 #include "prism/image.hpp"
+#include "prism/math/view_camera.hpp"
+#include "prism/passes/scene_view.hpp"
 
 namespace prism::scene {
 

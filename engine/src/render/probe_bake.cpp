@@ -1,4 +1,4 @@
-#include "bake.hpp"
+#include "prism/render/probe_bake.hpp"
 
 #include <glm/gtc/packing.hpp>
 
@@ -9,15 +9,16 @@
 
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
-#include "ibl/probe_passes.hpp"
-#include "image/cube_faces.hpp"
-#include "passes/cubemap_capture.hpp"
-#include "passes/environment_to_cube.hpp"
 #include "prism/graph/graph_resources.hpp"
-#include "scene/default_scene.hpp"
-#include "scene/gltf_loader.hpp"
-#include "scene/gpu_scene.hpp"
-#include "try.hpp"
+#include "prism/ibl/probe_passes.hpp"
+#include "prism/image/cube_faces.hpp"
+#include "prism/passes/cubemap_capture.hpp"
+#include "prism/passes/environment_to_cube.hpp"
+#include "prism/passes/mipgen.hpp"
+#include "prism/scene/default_scene.hpp"
+#include "prism/scene/gltf_loader.hpp"
+#include "prism/scene/gpu_scene.hpp"
+#include "prism/try.hpp"
 
 namespace prism::bake {
 namespace {
@@ -62,11 +63,11 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   std::optional<Result<passes::MipChain>> mipsCreated;
   std::optional<Result<passes::EnvironmentToCube>> toCubeCreated;
   std::thread sources([&] {
-    captureCreated = passes::CubemapCapture::create(state);
-    mipsCreated = passes::MipChain::create(state);
-    toCubeCreated = passes::EnvironmentToCube::create(state);
+    captureCreated = passes::CubemapCapture::create(context);
+    mipsCreated = passes::MipChain::create(context);
+    toCubeCreated = passes::EnvironmentToCube::create(context);
   });
-  Result<ibl::ProbePasses> probeCreated = ibl::ProbePasses::create(state);
+  Result<ibl::ProbePasses> probeCreated = ibl::ProbePasses::create(context);
   sources.join();
   if (!probeCreated.ok()) return probeCreated.error();
   const ibl::ProbePasses probePasses = std::move(*probeCreated);
@@ -94,7 +95,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
         PRISM_TRY_ASSIGN(scene, scene::loadGltf(settings.input));
       }
       probe = settings.probe.value_or(scene.probe);
-      PRISM_TRY_ASSIGN(gpuScene, scene::GpuScene::upload(state, scene));
+      PRISM_TRY_ASSIGN(gpuScene, scene::GpuScene::upload(context, scene));
       break;
     }
     case Source::Equirect:
@@ -130,19 +131,19 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   PRISM_TRY_ASSIGN(vk::Image irradianceImage,
                    graph::createRgba16fTexture(state, irradianceDesc, {}, "bake.irradiance"));
   vk::ImageDesc lutDesc;
-  lutDesc.format = passes::BrdfLut::kFormat;
+  lutDesc.format = ibl::ProbeTargets::kLutFormat;
   lutDesc.extent = {settings.lutSize, settings.lutSize, 1};
   lutDesc.usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   PRISM_TRY_ASSIGN(vk::Image lutImage, vk::createImage(state, lutDesc, "bake.brdf_lut"));
   vk::ImageDesc albedoDesc = lutDesc;
-  albedoDesc.format = passes::BrdfLut::kAverageFormat;
+  albedoDesc.format = ibl::ProbeTargets::kAverageAlbedoFormat;
   albedoDesc.extent = {settings.lutSize, 1, 1};
   PRISM_TRY_ASSIGN(vk::Image albedoImage, vk::createImage(state, albedoDesc, "bake.brdf_lut.average_albedo"));
-  PRISM_TRY_ASSIGN(vk::Buffer shBuffer,
-                   vk::createBuffer(state,
-                                    {passes::IrradianceSh::kCoefficientBytes,
-                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::Readback},
-                                    "bake.sh9"));
+  PRISM_TRY_ASSIGN(
+      vk::Buffer shBuffer,
+      vk::createBuffer(
+          state, {ibl::ProbeTargets::kShBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::Readback},
+          "bake.sh9"));
   stopwatch.lap("allocation");
 
   progress("recording the frame graph");
@@ -166,7 +167,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
       graph.importTexture("irradiance", graph::importRested(irradianceImage, irradianceDesc));
   graph::ImportedBuffer shHost;
   shHost.buffer = shBuffer.get();
-  shHost.desc = {passes::IrradianceSh::kCoefficientBytes};
+  shHost.desc = {ibl::ProbeTargets::kShBytes};
   shHost.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   shHost.hasExit = true;
   shHost.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};

@@ -3,7 +3,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "scene/scene.hpp"
+#include "prism/scene/scene.hpp"
 
 namespace prism::scene {
 

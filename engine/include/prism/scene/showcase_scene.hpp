@@ -5,7 +5,7 @@
 // spheres except the mirror. No room, no lights: it is lit by whatever probe it is given.
 #pragma once
 
-#include "scene/scene.hpp"
+#include "prism/scene/scene.hpp"
 
 namespace prism::scene {
 

@@ -4,12 +4,14 @@
 // the result with texture(samplerCube, d) returns what the scene shows in direction d.
 #pragma once
 
+#include <memory>
+
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "passes/scene_view.hpp"
+#include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
-#include "vk/resources.hpp"
+#include "prism/passes/scene_view.hpp"
 
 namespace prism::passes {
 
@@ -42,7 +44,7 @@ class CubemapCapture {
   static constexpr VkFormat kColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
-  static Result<CubemapCapture> create(vk::ContextState& state);
+  static Result<CubemapCapture> create(Context& context);
 
   // A view with no draws captures the sky only. Returns the cube's new version. The pass
   // object and what the scene view points at must outlive the graph's execution.
@@ -53,11 +55,8 @@ class CubemapCapture {
   void record(VkCommandBuffer commands, const SceneView& scene, const CaptureSettings& settings,
               uint32_t faceBase) const;
 
-  vk::ContextState* state_ = nullptr;
-  vk::DescriptorSetLayout setLayout_;
-  vk::PipelineLayout pipelineLayout_;
-  vk::Pipeline scenePipelines_[3];  // by CaptureMode
-  vk::Pipeline skyPipelines_[3];
+  struct Impl;  // pipelines, layouts, samplers
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace prism::passes

@@ -3,10 +3,12 @@
 // each cube texel's footprint; the cube (RGBA16F) gets mip 0 of all six faces.
 #pragma once
 
+#include <memory>
+
 #include <string>
 
+#include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
-#include "vk/compute_program.hpp"
 
 namespace prism::passes {
 
@@ -18,7 +20,7 @@ std::string layoutProblem(EnvironmentLayout layout, uint32_t width, uint32_t hei
 
 class EnvironmentToCube {
  public:
-  static Result<EnvironmentToCube> create(vk::ContextState& state);
+  static Result<EnvironmentToCube> create(Context& context);
 
   // Returns the cube's new version.
   // The pass object (and the scene) must outlive the graph's execution.
@@ -26,9 +28,8 @@ class EnvironmentToCube {
                      graph::Texture cube) const;
 
  private:
-  vk::ComputeProgram program_;
-  vk::Sampler repeatU_;
-  vk::Sampler clamped_;
+  struct Impl;  // pipelines, layouts, samplers
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace prism::passes

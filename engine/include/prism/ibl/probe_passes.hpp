@@ -1,33 +1,40 @@
 // Everything a probe is prefiltered into, as one set of frame graph passes: from an
 // environment cube (mip 0 written) to its mip chain, tile tree, GGX specular chain,
-// irradiance cube, SH9 and the BRDF LUT. The bake tool reads the results back; the
-// renderer hands them straight to the forward pass (passes::ProbeLighting).
+// irradiance cube, SH9 and the BRDF LUT. A bake tool reads the results back; a renderer
+// hands ProbeResults::lighting straight to the forward pass.
 #pragma once
 
-#include "passes/brdf_lut.hpp"
-#include "passes/environment_tiles.hpp"
-#include "passes/irradiance_cube.hpp"
-#include "passes/irradiance_sh.hpp"
-#include "passes/mipgen.hpp"
-#include "passes/probe_lighting.hpp"
-#include "passes/specular_prefilter.hpp"
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+
+#include "prism/context.hpp"
+#include "prism/graph/frame_graph.hpp"
+#include "prism/passes/probe_lighting.hpp"
+#include "prism/passes/specular_settings.hpp"
 
 namespace prism::ibl {
 
 struct ProbeSettings {
+  static constexpr uint32_t kDefaultIrradianceSize = 32;
+  static constexpr uint32_t kDefaultLutSize = 128;
   passes::SpecularSettings specular;
-  uint32_t irradianceSize = passes::IrradianceCube::kDefaultSize;
-  uint32_t lutSize = passes::BrdfLut::kDefaultSize;
+  uint32_t irradianceSize = kDefaultIrradianceSize;  // per face
+  uint32_t lutSize = kDefaultLutSize;
 };
 
 // Where the results go. Invalid handles become transient textures and buffers the graph
 // creates (and may alias once read).
 struct ProbeTargets {
+  static constexpr VkFormat kLutFormat = VK_FORMAT_R16G16_SFLOAT;         // (A, B)
+  static constexpr VkFormat kAverageAlbedoFormat = VK_FORMAT_R32_SFLOAT;  // E_avg per LUT row
+  static constexpr VkDeviceSize kShBytes = 9 * 4 * sizeof(float);         // 9 vec4
   graph::Texture specular;       // RGBA16F cube, the environment's size, any mip count
   graph::Texture irradiance;     // RGBA16F cube
-  graph::Buffer sh;              // at least IrradianceSh::kCoefficientBytes
-  graph::Texture brdfLut;        // BrdfLut::kFormat
-  graph::Texture averageAlbedo;  // BrdfLut::kAverageFormat, lutSize x 1
+  graph::Buffer sh;              // at least kShBytes
+  graph::Texture brdfLut;        // kLutFormat
+  graph::Texture averageAlbedo;  // kAverageAlbedoFormat, lutSize x 1
 };
 
 struct ProbeResults {
@@ -39,7 +46,7 @@ struct ProbeResults {
 class ProbePasses {
  public:
   // Creates every pipeline, on two threads (a CPU device compiles each to machine code).
-  static Result<ProbePasses> create(vk::ContextState& state);
+  static Result<ProbePasses> create(Context& context);
 
   // `environment`: an RGBA16F cube with a full mip chain, mip 0 written. The pass objects
   // must outlive the graph's execution.
@@ -47,12 +54,8 @@ class ProbePasses {
                    ProbeTargets targets = {}) const;
 
  private:
-  passes::MipChain mips_;
-  passes::EnvironmentTiles tiles_;
-  passes::SpecularPrefilter specular_;
-  passes::IrradianceCube irradiance_;
-  passes::IrradianceSh sh_;
-  passes::BrdfLut lut_;
+  struct Impl;  // the prefilter passes
+  std::shared_ptr<const Impl> impl_;
 };
 
 }  // namespace prism::ibl

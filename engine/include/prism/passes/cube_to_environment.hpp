@@ -3,13 +3,15 @@
 // target is a 2D RGBA16F texture (mip 0 written).
 #pragma once
 
-#include "passes/environment_to_cube.hpp"
+#include <memory>
+
+#include "prism/passes/environment_to_cube.hpp"
 
 namespace prism::passes {
 
 class CubeToEnvironment {
  public:
-  static Result<CubeToEnvironment> create(vk::ContextState& state);
+  static Result<CubeToEnvironment> create(Context& context);
 
   // Returns the target's new version.
   // The pass object (and the scene) must outlive the graph's execution.
@@ -17,8 +19,8 @@ class CubeToEnvironment {
                      graph::Texture target) const;
 
  private:
-  vk::ComputeProgram program_;
-  vk::Sampler sampler_;
+  struct Impl;  // pipelines, layouts, samplers
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace prism::passes

@@ -10,7 +10,7 @@
 #include <filesystem>
 
 #include "prism/result.hpp"
-#include "scene/scene.hpp"
+#include "prism/scene/scene.hpp"
 
 namespace prism::scene {
 

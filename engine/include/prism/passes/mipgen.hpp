@@ -3,22 +3,24 @@
 // narrow barrier per step.
 #pragma once
 
+#include <memory>
+
+#include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
-#include "vk/compute_program.hpp"
 
 namespace prism::passes {
 
 class MipChain {
  public:
-  static Result<MipChain> create(vk::ContextState& state);
+  static Result<MipChain> create(Context& context);
 
   // Fills mips 1 .. mipLevels-1 from mip 0; returns the texture's final version.
   // The pass object (and the scene) must outlive the graph's execution.
   graph::Texture add(graph::FrameGraph& graph, graph::Texture texture) const;
 
  private:
-  vk::ComputeProgram program_;
-  vk::Sampler sampler_;
+  struct Impl;  // pipelines, layouts, samplers
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace prism::passes

@@ -8,15 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "ibl/probe_passes.hpp"
-#include "passes/cubemap_capture.hpp"
-#include "passes/environment_to_cube.hpp"
-#include "passes/forward.hpp"
-#include "passes/skybox.hpp"
-#include "passes/tonemap.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "prism/ibl/probe_passes.hpp"
 #include "prism/image.hpp"
-#include "scene/gpu_scene.hpp"
+#include "prism/passes/cubemap_capture.hpp"
+#include "prism/passes/environment_to_cube.hpp"
+#include "prism/passes/forward.hpp"
+#include "prism/passes/mipgen.hpp"
+#include "prism/passes/skybox.hpp"
+#include "prism/passes/tonemap.hpp"
+#include "prism/scene/gpu_scene.hpp"
 
 namespace prism::render {
 
@@ -59,7 +60,7 @@ struct Frame {
 
 class OfflineRenderer {
  public:
-  static Result<OfflineRenderer> create(vk::ContextState& state);
+  static Result<OfflineRenderer> create(Context& context);
 
   Result<Frame> render(Context& context, const scene::GpuScene& scene, const EnvironmentSource& environment,
                        const FrameSettings& settings) const;

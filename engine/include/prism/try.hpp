@@ -1,4 +1,5 @@
-// Early return on failure for Status and Result expressions inside Prism.
+// Early return on failure for Status and Result expressions, for code that itself
+// returns Status or Result (Prism, its tools, a host that likes the style).
 #pragma once
 
 #include <utility>

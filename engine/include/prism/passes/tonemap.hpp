@@ -4,9 +4,11 @@
 // comparisons). math/tonemap.hpp holds the CPU references of the operators.
 #pragma once
 
-#include "math/tonemap.hpp"
+#include <memory>
+
+#include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
-#include "vk/resources.hpp"
+#include "prism/math/tonemap.hpp"
 
 namespace prism::passes {
 
@@ -20,7 +22,7 @@ class TonemapPass {
   static constexpr VkFormat kDisplayFormat = VK_FORMAT_R8G8B8A8_SRGB;
   static constexpr VkFormat kLinearFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
-  static Result<TonemapPass> create(vk::ContextState& state);
+  static Result<TonemapPass> create(Context& context);
 
   // Writes mip 0 of `output` (kDisplayFormat or kLinearFormat, the size of `hdr`); returns
   // its new version. The pass object must outlive the graph's execution.
@@ -28,11 +30,8 @@ class TonemapPass {
                      const TonemapSettings& settings) const;
 
  private:
-  vk::ContextState* state_ = nullptr;
-  vk::DescriptorSetLayout setLayout_;
-  vk::PipelineLayout pipelineLayout_;
-  vk::Pipeline display_, linear_;
-  vk::Sampler sampler_;
+  struct Impl;  // pipelines, layouts, samplers
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace prism::passes

@@ -4,7 +4,7 @@
 // at the room's centre.
 #pragma once
 
-#include "scene/scene.hpp"
+#include "prism/scene/scene.hpp"
 
 namespace prism::scene {
 
