@@ -241,6 +241,19 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
 ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView& scene,
                                       const ProbeLighting& lighting, const ForwardSettings& settings,
                                       uint32_t width, uint32_t height) const {
+  const uint32_t samples = settings.samples == kMsaaSamples ? kMsaaSamples : 1;
+  const graph::Texture color =
+      graph.create("forward.color", graph::TextureDesc::multisampled2D(kColorFormat, width, height, samples));
+  const graph::Texture depth =
+      graph.create("forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples));
+  return add(graph, scene, lighting, settings, color, depth);
+}
+
+ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView& scene,
+                                      const ProbeLighting& lighting, const ForwardSettings& settings,
+                                      graph::Texture color, graph::Texture depth) const {
+  const graph::TextureDesc colorDesc = graph.textureDesc(color), depthDesc = graph.textureDesc(depth);
+  const uint32_t width = colorDesc.width, height = colorDesc.height;
   FrameConstants constants{};
   constants.viewProjection = settings.camera.viewProjection();
   const uint32_t specularMips = graph.textureDesc(lighting.specular).mipLevels;
@@ -285,18 +298,20 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
         if (width == 0 || height == 0 || width > 16384 || height > 16384)
           b.fail("target " + std::to_string(width) + "x" + std::to_string(height) +
                  ": expected 1 to 16384 a side");
+        if (colorDesc.format != kColorFormat || depthDesc.format != kDepthFormat)
+          b.fail("the targets must be RGBA16F colour and D32 depth");
+        if (depthDesc.width != width || depthDesc.height != height || colorDesc.samples != depthDesc.samples ||
+            colorDesc.samples != (multisampled ? kMsaaSamples : 1))
+          b.fail("colour and depth targets differ in size or sample count, or from settings.samples");
         prepare(b, scene, settings, surfaces);
         d.bindings = readBindings(b, frame, lighting);
         const glm::vec4 c = settings.clearColor.value_or(glm::vec4(0.0f));
         const graph::ColorAttachment target{
             settings.clearColor ? graph::AttachmentLoad::Clear : graph::AttachmentLoad::Discard,
             {{c.r, c.g, c.b, c.a}}};
-        const uint32_t samples = multisampled ? kMsaaSamples : 1;
-        d.color = b.colorAttachment(b.create("forward.color", graph::TextureDesc::multisampled2D(
-                                                                  kColorFormat, width, height, samples)),
-                                    target);
-        d.depth = b.depthAttachment(b.create(
-            "forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples)));
+        d.color = b.colorAttachment(color, target);
+        d.depth = b.depthAttachment(depth, {settings.clearDepth ? graph::AttachmentLoad::Clear
+                                                                : graph::AttachmentLoad::Preserve});
       },
       [this, scene, surfaces, width, height, multisampled](const Data& d, graph::PassContext& pass) {
         record(pass, d.bindings, scene, surfaces, multisampled, width, height);

@@ -36,6 +36,8 @@ struct ForwardSettings {
   // The colour target starts as this; none when a skybox (or anything else) will cover
   // every pixel the scene leaves.
   std::optional<glm::vec4> clearColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  // The depth target starts cleared to 1 (far); false keeps it (a host's depth pre-pass).
+  bool clearDepth = true;
 };
 
 class ForwardPass {
@@ -53,9 +55,13 @@ class ForwardPass {
     graph::Texture depth;  // 0 near .. 1 far, cleared to 1
     graph::Buffer frame;   // the frame constants, for addBlended
   };
-  // Creates both targets at width x height and draws the scene's opaque and alpha-masked
-  // draws. The pass object and what the scene view points at must outlive the graph's
-  // execution.
+  // Draws the scene's opaque and alpha-masked draws into `color` (kColorFormat) and
+  // `depth` (kDepthFormat), of one size and settings.samples: a host's imported images or
+  // an earlier pass's.
+  Targets add(graph::FrameGraph& graph, const SceneView& scene, const ProbeLighting& lighting,
+              const ForwardSettings& settings, graph::Texture color, graph::Texture depth) const;
+  // The same into two new transient targets of width x height. The pass object and what
+  // the scene view points at must outlive the graph's execution.
   Targets add(graph::FrameGraph& graph, const SceneView& scene, const ProbeLighting& lighting,
               const ForwardSettings& settings, uint32_t width, uint32_t height) const;
   // Pass "forward.blended": the alpha-BLEND draws over `targets` (after the sky, which
