@@ -11,6 +11,7 @@ list(GET PRISM_LAVAPIPE_ICD 0 PRISM_LAVAPIPE_ICD)
 
 add_library(prism_test_support STATIC
   support/gpu_fixture.cpp
+  support/host_engine.cpp
   support/cube_probe.cpp
   support/forward_scenes.cpp
   support/image_diff.cpp
@@ -65,6 +66,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/displacement_test.cpp
   gpu/environment_conversion_test.cpp
   gpu/forward_test.cpp
+  gpu/frames_in_flight_test.cpp
   gpu/refraction_test.cpp
   gpu/graph_execution_test.cpp
   gpu/host_context_test.cpp

@@ -6,125 +6,17 @@
 #include <vector>
 
 #include "gpu_fixture.hpp"
+#include "host_engine.hpp"
 #include "passes/fill_pattern.hpp"
 #include "vk/commands.hpp"
 #include "vk/context_state.hpp"
 #include "vk/dispatch.hpp"
 #include "vk/validation_messenger.hpp"
 
-extern "C" VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetInstanceProcAddr(VkInstance instance,
-                                                                          const char* name);
-
 namespace prism {
 namespace {
 
-// What a host engine owns; built the way an engine would, with its own messenger.
-class HostEngine : public ::testing::Test {
- protected:
-  void SetUp() override {
-    test::pinLavapipeEnvironment();
-    ASSERT_TRUE(vk_.loadLoader(&::vkGetInstanceProcAddr).ok());
-    const char* layers[] = {"VK_LAYER_KHRONOS_validation"};
-    const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME, VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME};
-    const VkValidationFeatureEnableEXT sync = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
-    VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
-    features.enabledValidationFeatureCount = 1;
-    features.pEnabledValidationFeatures = &sync;
-    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
-    app.apiVersion = VK_API_VERSION_1_3;
-    VkInstanceCreateInfo instanceInfo{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO, &features};
-    instanceInfo.pApplicationInfo = &app;
-    instanceInfo.enabledLayerCount = 1;
-    instanceInfo.ppEnabledLayerNames = layers;
-    instanceInfo.enabledExtensionCount = 2;
-    instanceInfo.ppEnabledExtensionNames = extensions;
-    ASSERT_EQ(vk_.vkCreateInstance(&instanceInfo, nullptr, &instance_), VK_SUCCESS);
-    ASSERT_TRUE(vk_.loadInstance(instance_, true).ok());
-    ASSERT_TRUE(messenger_.attach(instance_, vk_.vkGetInstanceProcAddr).ok());
-
-    uint32_t count = 0;
-    vk_.vkEnumeratePhysicalDevices(instance_, &count, nullptr);
-    std::vector<VkPhysicalDevice> devices(count);
-    vk_.vkEnumeratePhysicalDevices(instance_, &count, devices.data());
-    for (VkPhysicalDevice device : devices) {
-      VkPhysicalDeviceProperties properties;
-      vk_.vkGetPhysicalDeviceProperties(device, &properties);
-      if (std::strstr(properties.deviceName, "llvmpipe")) physicalDevice_ = device;
-    }
-    ASSERT_NE(physicalDevice_, VK_NULL_HANDLE) << "lavapipe not found";
-
-    // The host enables what Prism asks for, next to its own features.
-    VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
-    VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v12};
-    VkPhysicalDeviceFeatures2 deviceFeatures{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v11};
-    DeviceRequirements::enableFeatures(deviceFeatures, v11, v12, v13);
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-    queueInfo.queueFamilyIndex = 0;  // lavapipe's one family does graphics + compute
-    queueInfo.queueCount = 1;
-    queueInfo.pQueuePriorities = &priority;
-    const DeviceRequirements requirements = Context::requirements();
-    VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &deviceFeatures};
-    deviceInfo.queueCreateInfoCount = 1;
-    deviceInfo.pQueueCreateInfos = &queueInfo;
-    deviceInfo.enabledExtensionCount = uint32_t(requirements.deviceExtensions.size());
-    deviceInfo.ppEnabledExtensionNames = requirements.deviceExtensions.data();
-    ASSERT_EQ(vk_.vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_), VK_SUCCESS);
-    ASSERT_TRUE(vk_.loadDevice(device_).ok());
-    vk_.vkGetDeviceQueue(device_, 0, 0, &queue_);
-
-    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    ASSERT_EQ(vk_.vkCreateCommandPool(device_, &poolInfo, nullptr, &pool_), VK_SUCCESS);
-    VkCommandBufferAllocateInfo allocate{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    allocate.commandPool = pool_;
-    allocate.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    allocate.commandBufferCount = 1;
-    ASSERT_EQ(vk_.vkAllocateCommandBuffers(device_, &allocate, &commands_), VK_SUCCESS);
-  }
-
-  void TearDown() override {
-    if (device_ != VK_NULL_HANDLE) {
-      vk_.vkDeviceWaitIdle(device_);
-      vk_.vkDestroyCommandPool(device_, pool_, nullptr);
-      vk_.vkDestroyDevice(device_, nullptr);
-    }
-    const ValidationReport report = messenger_.report();
-    EXPECT_EQ(report.errors + report.warnings, 0u) << test::describe(report);
-    messenger_.detach();
-    if (instance_ != VK_NULL_HANDLE) vk_.vkDestroyInstance(instance_, nullptr);
-  }
-
-  HostContextInfo hostInfo() const {
-    HostContextInfo info;
-    info.instance = instance_;
-    info.physicalDevice = physicalDevice_;
-    info.device = device_;
-    info.queueFamilyIndex = 0;
-    info.getInstanceProcAddr = &::vkGetInstanceProcAddr;
-    info.debugUtilsEnabled = true;
-    return info;
-  }
-
-  void submitAndWait() {
-    VkCommandBufferSubmitInfo commandInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    commandInfo.commandBuffer = commands_;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &commandInfo;
-    ASSERT_EQ(vk_.vkQueueSubmit2(queue_, 1, &submit, VK_NULL_HANDLE), VK_SUCCESS);
-    ASSERT_EQ(vk_.vkQueueWaitIdle(queue_), VK_SUCCESS);
-  }
-
-  vk::Dispatch vk_;
-  vk::ValidationMessenger messenger_;
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkQueue queue_ = VK_NULL_HANDLE;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
-  VkCommandBuffer commands_ = VK_NULL_HANDLE;
-};
+using test::HostEngine;
 
 TEST_F(HostEngine, PrismRecordsIntoTheHostsCommandBuffer) {
   auto context = Context::createFromHost(hostInfo());

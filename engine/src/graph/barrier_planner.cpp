@@ -109,7 +109,13 @@ void Planner::initialize(uint32_t r) {
     initial.visibleAccess = kPersistentRestState.access;
     initial.defined = true;
   } else {
-    // Discarded content; wait for whoever used this memory before.
+    // Discarded content; wait for whoever used this memory before: earlier passes of this
+    // graph, and with frames in flight whatever an earlier frame's graph did with it (its
+    // commands come earlier in submission order).
+    if (device_.framesOverlap()) {
+      initial.writeStage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+      initial.writeAccess = VK_ACCESS_2_MEMORY_WRITE_BIT;
+    }
     const auto [first, count] = predecessors_[r];
     for (uint32_t i = 0; i < count; ++i) {
       initial.writeStage |= summaryStages_[first[i]];

@@ -195,10 +195,10 @@ Status FrameGraph::execute(GraphResources& resources, VkCommandBuffer commands) 
   PRISM_TRY(physical.prepare(graph));
 
   const auto passCount = uint32_t(graph.compiled.passes.size());
-  physical.timedPasses.clear();
+  GraphResources::Impl::TimedFrame* timed = nullptr;
   if (physical.timestamps && passCount > 0) {
-    PRISM_TRY(physical.prepareQueries(passCount));
-    state.vk.vkCmdResetQueryPool(commands, physical.queryPool.get(), 0, 2 * passCount);
+    PRISM_TRY_ASSIGN(timed, physical.prepareQueries(passCount));
+    state.vk.vkCmdResetQueryPool(commands, timed->pool.get(), 0, 2 * passCount);
   }
 
   std::vector<VkImageMemoryBarrier2> imageBarriers;
@@ -208,10 +208,10 @@ Status FrameGraph::execute(GraphResources& resources, VkCommandBuffer commands) 
     const PassPlan& pass = graph.compiled.passes[order];
     const detail::PassRecord& record = graph.passes[pass.pass];
     vk::DebugLabel label(state, commands, record.name);
-    if (physical.timestamps) {
-      state.vk.vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, physical.queryPool.get(),
+    if (timed) {
+      state.vk.vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timed->pool.get(),
                                     2 * order);
-      physical.timedPasses.push_back(record.name);
+      timed->passes.push_back(record.name);
     }
     recordBarriers(state, graph, physical, pass, commands, imageBarriers, bufferBarriers);
     const bool rendering = pass.attachments.count > 0;
@@ -219,8 +219,8 @@ Status FrameGraph::execute(GraphResources& resources, VkCommandBuffer commands) 
     context.beginPass(record);
     record.node->execute(context);
     if (rendering) state.vk.vkCmdEndRendering(commands);
-    if (physical.timestamps) {
-      state.vk.vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, physical.queryPool.get(),
+    if (timed) {
+      state.vk.vkCmdWriteTimestamp2(commands, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timed->pool.get(),
                                     2 * order + 1);
     }
     if (!context.firstError().empty()) {

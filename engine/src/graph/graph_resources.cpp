@@ -25,13 +25,35 @@ GraphResources::GraphResources(Context& context) : impl_(std::make_unique<Impl>(
 GraphResources::~GraphResources() = default;
 
 GraphResources::Impl::~Impl() {
-  queryPool.reset();
+  timedFrames.clear();
   // Images and buffers before the heaps they are bound to.
   importedViews.clear();
+  for (auto& [lastUse, object] : retired) object.reset();
   images.clear();
   buffers.clear();
   persistent.clear();
   for (Heap& heap : heaps) state.memory->free(heap.memory);
+}
+
+void GraphResources::Impl::retireHeapMemory(const vk::MemoryAllocation& memory, uint64_t lastUse) {
+  struct Freed {
+    Freed(vk::DeviceMemory& from, const vk::MemoryAllocation& freed) : pool(&from), allocation(freed) {}
+    Freed(Freed&& other) noexcept : pool(std::exchange(other.pool, nullptr)), allocation(other.allocation) {}
+    ~Freed() {
+      if (pool) pool->free(allocation);
+    }
+    vk::DeviceMemory* pool;
+    vk::MemoryAllocation allocation;
+  };
+  retire(Freed(*state.memory, memory), lastUse);
+}
+
+void GraphResources::Impl::collectRetired() {
+  // In retirement order: what was bound to a heap goes before the heap.
+  for (auto& [lastUse, object] : retired) {
+    if (lastUse <= completed) object.reset();
+  }
+  std::erase_if(retired, [](const auto& entry) { return entry.second == nullptr; });
 }
 
 VkMemoryRequirements GraphResources::imageRequirements(const TextureDesc& desc,
@@ -60,6 +82,35 @@ VkFormatFeatureFlags GraphResources::formatFeatures(VkFormat format) const {
   return properties.optimalTilingFeatures;
 }
 
+bool GraphResources::framesOverlap() const { return impl_->hostFrames; }
+
+Status GraphResources::beginFrame(uint64_t frame, uint64_t completedFrame) {
+  Impl& impl = *impl_;
+  if (completedFrame >= frame ||
+      (impl.hostFrames && (frame < impl.frame || completedFrame < impl.completed))) {
+    return Error{
+        "GraphResources::beginFrame(" + std::to_string(frame) + ", " + std::to_string(completedFrame) +
+        "): frames must not go backwards and the completed frame must be older than the recorded one"};
+  }
+  impl.hostFrames = true;
+  impl.frame = frame;
+  impl.completed = completedFrame;
+  impl.collectRetired();
+  return {};
+}
+
+void GraphResources::forgetImage(VkImage image) {
+  Impl& impl = *impl_;
+  for (auto it = impl.importedViews.begin(); it != impl.importedViews.end();) {
+    if (std::get<0>(it->first) != image) {
+      ++it;
+      continue;
+    }
+    impl.retire(std::move(it->second.view), it->second.lastFrame);
+    it = impl.importedViews.erase(it);
+  }
+}
+
 bool GraphResources::persistentExists(std::string_view name, const TextureDesc& desc) const {
   const auto it = impl_->persistent.find(name);
   return it != impl_->persistent.end() && it->second.initialized && it->second.desc == desc;
@@ -69,35 +120,49 @@ const GraphResourceStats& GraphResources::stats() const { return impl_->stats; }
 
 void GraphResources::enableTimestamps(bool enabled) { impl_->timestamps = enabled; }
 
-Status GraphResources::Impl::prepareQueries(uint32_t passes) {
-  if (2 * passes <= queryCapacity) return {};
-  queryPool.reset();
+Result<GraphResources::Impl::TimedFrame*> GraphResources::Impl::prepareQueries(uint32_t passes) {
+  // Reuse the pool of a completed frame (its results were there to read); a pool the
+  // frame being recorded already used is rewritten by this execution.
+  TimedFrame* reusable = nullptr;
+  for (TimedFrame& timed : timedFrames) {
+    if ((timed.frame <= completed || timed.frame == frame) && (!reusable || timed.frame < reusable->frame))
+      reusable = &timed;
+  }
+  if (!reusable) reusable = &timedFrames.emplace_back();
+  reusable->frame = frame;
+  reusable->passes.clear();
+  if (2 * passes <= reusable->capacity) return reusable;
   VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   info.queryType = VK_QUERY_TYPE_TIMESTAMP;
   info.queryCount = 2 * passes;
   VkQueryPool pool = VK_NULL_HANDLE;
   PRISM_TRY(vk::check(state.vk.vkCreateQueryPool(state.device, &info, state.callbacks, &pool),
                       "vkCreateQueryPool", "graph timestamps"));
-  vk::setName(state, pool, "graph.timestamps");
-  queryPool = vk::Owned<VkQueryPool>(state, pool);
-  queryCapacity = 2 * passes;
-  return {};
+  vk::setName(state, pool, "graph.timestamps." + std::to_string(timedFrames.size() - 1));
+  reusable->pool = vk::Owned<VkQueryPool>(state, pool);
+  reusable->capacity = 2 * passes;
+  return reusable;
 }
 
 Result<std::vector<PassTiming>> GraphResources::passTimings() const {
   const Impl& impl = *impl_;
-  if (!impl.timestamps || impl.timedPasses.empty())
-    return Error{"graph timestamps: none recorded (enableTimestamps)"};
-  std::vector<uint64_t> ticks(impl.timedPasses.size() * 2);
+  const Impl::TimedFrame* newest = nullptr;
+  for (const Impl::TimedFrame& timed : impl.timedFrames) {
+    const bool readable = !impl.hostFrames || timed.frame <= impl.completed;
+    if (readable && !timed.passes.empty() && (!newest || timed.frame > newest->frame)) newest = &timed;
+  }
+  if (!impl.timestamps || newest == nullptr)
+    return Error{"graph timestamps: none recorded by a completed frame (enableTimestamps)"};
+  std::vector<uint64_t> ticks(newest->passes.size() * 2);
   PRISM_TRY(vk::check(
-      impl.state.vk.vkGetQueryPoolResults(impl.state.device, impl.queryPool.get(), 0, uint32_t(ticks.size()),
+      impl.state.vk.vkGetQueryPoolResults(impl.state.device, newest->pool.get(), 0, uint32_t(ticks.size()),
                                           ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
                                           VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
       "vkGetQueryPoolResults", "graph timestamps"));
   const double period = impl.state.properties.limits.timestampPeriod;  // nanoseconds per tick
   std::vector<PassTiming> timings;
-  for (size_t i = 0; i < impl.timedPasses.size(); ++i) {
-    timings.push_back({impl.timedPasses[i], double(ticks[2 * i + 1] - ticks[2 * i]) * period * 1e-6});
+  for (size_t i = 0; i < newest->passes.size(); ++i) {
+    timings.push_back({newest->passes[i], double(ticks[2 * i + 1] - ticks[2 * i]) * period * 1e-6});
   }
   return timings;
 }
@@ -115,10 +180,25 @@ Status GraphResources::Impl::prepareHeaps(const CompiledGraph& plan) {
         heaps[i].plan.alignment >= wanted.alignment) {
       continue;
     }
-    // Outgrown: whatever was bound to the old heap goes with it.
-    std::erase_if(images, [&](const auto& entry) { return std::get<0>(entry.first) == i; });
-    std::erase_if(buffers, [&](const auto& entry) { return std::get<0>(entry.first) == i; });
-    if (i < heaps.size()) state.memory->free(heaps[i].memory);
+    // Outgrown: whatever was bound to the old heap goes with it, once no frame in flight
+    // uses them (this frame's earlier graphs may have).
+    for (auto it = images.begin(); it != images.end();) {
+      if (std::get<0>(it->first) != i) {
+        ++it;
+        continue;
+      }
+      retire(std::move(it->second), frame);
+      it = images.erase(it);
+    }
+    for (auto it = buffers.begin(); it != buffers.end();) {
+      if (std::get<0>(it->first) != i) {
+        ++it;
+        continue;
+      }
+      retire(std::move(it->second), frame);
+      it = buffers.erase(it);
+    }
+    if (i < heaps.size()) retireHeapMemory(heaps[i].memory, frame);
     const VkMemoryRequirements requirements{wanted.size, wanted.alignment, wanted.memoryTypeBits};
     PRISM_TRY_ASSIGN(
         vk::MemoryAllocation memory,
@@ -167,7 +247,10 @@ Result<GraphResources::Impl::ImageEntry*> GraphResources::Impl::persistentImage(
   PRISM_TRY_ASSIGN(vk::Image image,
                    vk::createImage(state, toImageDesc(record.textureDesc, usage), record.name));
   stats.imagesCreated++;
-  if (it != persistent.end()) persistent.erase(it);
+  if (it != persistent.end()) {
+    retire(std::move(it->second), frame);  // recreated: earlier frames may still read the old one
+    persistent.erase(it);
+  }
   it = persistent
            .emplace(record.name,
                     PersistentEntry{record.textureDesc, ImageEntry{std::move(image), {}, usage, 0}, false})
@@ -192,8 +275,11 @@ Result<VkBuffer> GraphResources::Impl::transientBuffer(const detail::ResourceRec
 }
 
 Status GraphResources::Impl::prepare(const detail::GraphState& graph) {
-  ++frame;
-  importedViews.clear();
+  if (!hostFrames) {
+    ++frame;
+    completed = frame - 1;
+    collectRetired();
+  }
   const CompiledGraph& plan = graph.compiled;
   PRISM_TRY(prepareHeaps(plan));
   frameImages.assign(graph.resources.size(), VK_NULL_HANDLE);
@@ -216,12 +302,18 @@ Status GraphResources::Impl::prepare(const detail::GraphState& graph) {
       PRISM_TRY_ASSIGN(frameBuffers[r], transientBuffer(record, resourcePlan));
     }
   }
-  // Physical resources no graph has used for a while go (their frames have finished).
+  // Physical resources no graph has used for a while go, once their last frame finished.
   constexpr uint64_t kEvictAfterFrames = 4;
-  std::erase_if(images,
-                [&](const auto& entry) { return entry.second.lastFrame + kEvictAfterFrames < frame; });
-  std::erase_if(buffers,
-                [&](const auto& entry) { return entry.second.lastFrame + kEvictAfterFrames < frame; });
+  auto evictable = [&](uint64_t lastFrame) {
+    return lastFrame + kEvictAfterFrames < frame && lastFrame <= completed;
+  };
+  std::erase_if(images, [&](const auto& entry) { return evictable(entry.second.lastFrame); });
+  std::erase_if(buffers, [&](const auto& entry) { return evictable(entry.second.lastFrame); });
+  // Headless callers may destroy an imported image right after its frame (and get its handle
+  // value again): views of host images outlive their frame only for hosts that beginFrame.
+  std::erase_if(importedViews, [&](const auto& entry) {
+    return hostFrames ? evictable(entry.second.lastFrame) : entry.second.lastFrame < frame;
+  });
   return {};
 }
 
@@ -241,22 +333,27 @@ Result<VkImageView> GraphResources::Impl::view(const detail::GraphState& graph, 
   const VkImageSubresourceRange vkRange{vk::aspectOf(desc.format), range.baseMip, range.mipCount,
                                         range.baseLayer, range.layerCount};
   const std::string name = record.name + ".view";
-  ImageEntry* entry = frameEntries[r];
-  if (entry == nullptr) {  // imported: views live for this frame only
-    VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    info.image = frameImages[r];
-    info.viewType = type;
-    info.format = desc.format;
-    info.subresourceRange = vkRange;
-    VkImageView view = VK_NULL_HANDLE;
-    PRISM_TRY(vk::check(state.vk.vkCreateImageView(state.device, &info, state.callbacks, &view),
-                        "vkCreateImageView", name));
-    vk::setName(state, view, name);
-    stats.imageViewsCreated++;
-    importedViews.emplace_back(state, view);
-    return view;
-  }
   const ViewKey key{range, type};
+  ImageEntry* entry = frameEntries[r];
+  if (entry == nullptr) {  // imported: kept while the host keeps using the image
+    const ImportedViewKey importedKey{frameImages[r], desc.format, key};
+    auto imported = importedViews.find(importedKey);
+    if (imported == importedViews.end()) {
+      VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+      info.image = frameImages[r];
+      info.viewType = type;
+      info.format = desc.format;
+      info.subresourceRange = vkRange;
+      VkImageView view = VK_NULL_HANDLE;
+      PRISM_TRY(vk::check(state.vk.vkCreateImageView(state.device, &info, state.callbacks, &view),
+                          "vkCreateImageView", name));
+      vk::setName(state, view, name);
+      stats.imageViewsCreated++;
+      imported = importedViews.emplace(importedKey, ImportedView{vk::ImageView(state, view), 0}).first;
+    }
+    imported->second.lastFrame = frame;
+    return imported->second.view.get();
+  }
   auto it = entry->views.find(key);
   if (it == entry->views.end()) {
     PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, entry->image, name, vkRange, type));

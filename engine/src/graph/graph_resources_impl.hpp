@@ -21,6 +21,8 @@ struct GraphResources::Impl {
 
   // Binds a physical image or buffer to every surviving resource of `graph`'s plan.
   Status prepare(const detail::GraphState& graph);
+  // Destroys what the frames up to `completed` retired.
+  void collectRetired();
   // A view of `range` of resource `r` (resolved range), created once and cached.
   Result<VkImageView> view(const detail::GraphState& graph, uint32_t r, Subresource range,
                            VkImageViewType type);
@@ -62,19 +64,50 @@ struct GraphResources::Impl {
 
   vk::ContextState& state;
   GraphResourceStats stats;
+  // `frame` is being recorded; `completed` is the newest frame finished on the GPU.
+  // Headless (no beginFrame): each execute is a frame and its predecessor has finished.
+  bool hostFrames = false;
   uint64_t frame = 0;
+  uint64_t completed = 0;
   std::vector<Heap> heaps;
   std::map<ImageKey, ImageEntry> images;
   std::map<BufferKey, BufferEntry> buffers;
   std::map<std::string, PersistentEntry, std::less<>> persistent;
-  std::vector<vk::ImageView> importedViews;  // per frame: host images may go away
+  // Views of host images, by image and view; dropped when unused for a few frames.
+  struct ImportedView {
+    vk::ImageView view;
+    uint64_t lastFrame = 0;
+  };
+  using ImportedViewKey = std::tuple<VkImage, VkFormat, ViewKey>;
+  std::map<ImportedViewKey, ImportedView> importedViews;
 
-  // Timestamps: two queries per pass of the last execution.
+  // What a frame in flight may still use, with the frame that last used it: destroyed in
+  // order once that frame completes.
+  struct Retired {
+    virtual ~Retired() = default;
+  };
+  std::vector<std::pair<uint64_t, std::unique_ptr<Retired>>> retired;
+  template <typename T>
+  void retire(T object, uint64_t lastUse) {
+    struct Kept final : Retired {
+      explicit Kept(T kept) : value(std::move(kept)) {}
+      T value;
+    };
+    retired.emplace_back(lastUse, std::make_unique<Kept>(std::move(object)));
+  }
+  void retireHeapMemory(const vk::MemoryAllocation& memory, uint64_t lastUse);
+
+  // Timestamps: two queries per pass, one pool per frame that may still be running.
   bool timestamps = false;
-  vk::Owned<VkQueryPool> queryPool;
-  uint32_t queryCapacity = 0;
-  std::vector<std::string> timedPasses;
-  Status prepareQueries(uint32_t passes);
+  struct TimedFrame {
+    uint64_t frame = 0;
+    vk::Owned<VkQueryPool> pool;
+    uint32_t capacity = 0;
+    std::vector<std::string> passes;
+  };
+  std::vector<TimedFrame> timedFrames;
+  // A pool for this execution's `passes`: one no running frame still writes.
+  Result<TimedFrame*> prepareQueries(uint32_t passes);
 
   // This frame's physical resources, per graph resource index.
   std::vector<VkImage> frameImages;

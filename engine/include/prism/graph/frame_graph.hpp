@@ -40,6 +40,9 @@ class GraphDevice {
   // Whether a persistent texture of this name and description survives from an earlier
   // frame (its content is then defined and in the persistent rest state).
   virtual bool persistentExists(std::string_view name, const TextureDesc& desc) const = 0;
+  // Whether an earlier frame's graph may still run on the GPU while this one does (frames
+  // in flight): the first use of each transient then waits for it.
+  virtual bool framesOverlap() const { return false; }
 };
 
 // Handed to a pass's execute function: the command buffer and the physical resources.

@@ -2,8 +2,14 @@
 // and buffers placed in them, views, and persistent textures. Kept across frames, so
 // rebuilding the same graph every frame creates no Vulkan objects after the first.
 //
-// Reuse assumes the previous execution with these resources has finished on the GPU
-// (headless: its fence; a host: its frame fence) before the next one is recorded.
+// Frames in flight: a host that records frame N+1 while frames N and N-1 run calls
+// beginFrame(N + 1, newest completed frame) before recording it. Nothing a frame newer
+// than the completed one may still use is then destroyed, reset or overwritten: views,
+// outgrown heaps, evicted or recreated images and buffers, and timestamp queries wait for
+// their frame to complete, and the first use of each transient in a frame waits for the
+// earlier frames' work on its memory (one barrier, see GraphDevice::framesOverlap).
+// Without beginFrame every execute counts as a frame whose predecessor has finished on
+// the GPU (headless tools wait for each one).
 #pragma once
 
 #include <memory>
@@ -38,12 +44,24 @@ class GraphResources final : public GraphDevice {
   VkMemoryRequirements bufferRequirements(const BufferDesc& desc, VkBufferUsageFlags usage) const override;
   VkFormatFeatureFlags formatFeatures(VkFormat format) const override;
   bool persistentExists(std::string_view name, const TextureDesc& desc) const override;
+  bool framesOverlap() const override;
+
+  // `frame` numbers the host's frames (1, 2, 3, ...: one more each frame, several graphs
+  // may execute in one); `completedFrame` is the newest frame whose GPU work has finished
+  // (a fence or timeline semaphore value; 0 for none), never `frame` or newer. Objects
+  // retired by completed frames are destroyed here.
+  Status beginFrame(uint64_t frame, uint64_t completedFrame);
+  // After beginFrame, views of imported images are kept across frames, found by VkImage:
+  // call this before destroying an image a graph imported (its views go once the frames
+  // that used them complete).
+  void forgetImage(VkImage image);
 
   // Cumulative counts of the Vulkan objects these resources have created.
   const GraphResourceStats& stats() const;
   // With timestamps on, every execute writes a GPU timestamp before and after each pass.
   void enableTimestamps(bool enabled);
-  // The last execution's per-pass GPU times; call after its submission has finished.
+  // Per-pass GPU times: of the newest completed frame that recorded them (after
+  // beginFrame), or of the last execution (without: call after its submission finished).
   Result<std::vector<PassTiming>> passTimings() const;
 
   // A persistent texture's image, or VK_NULL_HANDLE before its first frame.
