@@ -104,6 +104,7 @@ prism_add_layer(passes
     src/passes/environment_to_cube.cpp
     src/passes/fill_pattern.cpp
     src/passes/forward.cpp
+    src/passes/material.cpp
     src/passes/irradiance_cube.cpp
     src/passes/irradiance_sh.cpp
     src/passes/linear_sampler.cpp

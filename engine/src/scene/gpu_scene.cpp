@@ -30,58 +30,6 @@ VkSamplerAddressMode addressMode(Wrap wrap) {
 
 VkFilter filter(Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
 
-glm::vec4 offsetScale(const TextureRef& ref) { return {ref.offset, ref.scale}; }
-
-// shaders/common/material.glsl's kHas* bits.
-uint32_t textureBits(const Material& m) {
-  return (m.baseColorTexture.texture >= 0 ? 1u : 0u) | (m.metallicRoughnessTexture.texture >= 0 ? 2u : 0u) |
-         (m.occlusionTexture.texture >= 0 ? 4u : 0u) | (m.emissiveTexture.texture >= 0 ? 8u : 0u) |
-         (m.normalTexture.texture >= 0 ? 16u : 0u) | (m.heightTexture.texture >= 0 ? 32u : 0u) |
-         (m.specularTexture.texture >= 0 ? 64u : 0u) | (m.lightMapTexture.texture >= 0 ? 128u : 0u) |
-         (m.volumeTexture.volume >= 0 ? 256u : 0u) | (m.specularColorTexture.texture >= 0 ? 512u : 0u);
-}
-
-GpuMaterial gpuMaterial(const Material& m) {
-  const ClassicTerms& c = m.classic;
-  return {m.baseColor,
-          glm::vec4(m.emissive, m.occlusionStrength),
-          glm::vec4(m.metallic, m.roughness, m.checker ? 1.0f : 0.0f, float(m.model)),
-          offsetScale(m.baseColorTexture),
-          offsetScale(m.emissiveTexture),
-          offsetScale(m.metallicRoughnessTexture),
-          offsetScale(m.occlusionTexture),
-          glm::vec4(m.baseColorTexture.rotation, m.emissiveTexture.rotation,
-                    m.metallicRoughnessTexture.rotation, m.occlusionTexture.rotation),
-          glm::vec4(m.transmission, m.ior, m.thickness, m.dispersion),
-          glm::vec4(m.attenuationColor, m.attenuationDistance),
-          glm::vec4(c.ambient, c.diffuse, c.specular, c.shininess),
-          glm::vec4(c.reflection, c.transmission, c.whiteMix, float(textureBits(m))),
-          offsetScale(m.normalTexture),
-          offsetScale(m.heightTexture),
-          glm::vec4(m.normalScale, m.bumpScale, m.normalTexture.rotation, m.heightTexture.rotation),
-          glm::vec4(m.displacementScale, m.displacementBias, m.displacementEdgePixels, float(m.displacement)),
-          glm::vec4(m.alphaCutoff, m.specularFactor, m.specularTexture.rotation, float(m.alphaMode)),
-          offsetScale(m.specularTexture),
-          glm::vec4(m.procedural.colorA, m.procedural.scale),
-          glm::vec4(m.procedural.colorB, float(m.procedural.octaves)),
-          glm::vec4(m.volumeTexture.scale, float(m.procedural.pattern)),
-          glm::vec4(m.volumeTexture.offset, m.parallaxShadows ? 1.0f : 0.0f),
-          offsetScale(m.lightMapTexture),
-          glm::vec4(m.lightMapFactor, m.lightMapTexture.rotation),
-          glm::vec4(m.specularColor, m.specularColorTexture.rotation),
-          offsetScale(m.specularColorTexture)};
-}
-
-// KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
-// cosine of the angle to the axis.
-GpuLight gpuLight(const Light& light) {
-  const float cosOuter = std::cos(light.outerConeAngle);
-  const float scale = 1.0f / std::max(1e-4f, std::cos(light.innerConeAngle) - cosOuter);
-  return {glm::vec4(light.position, float(light.type)),
-          glm::vec4(glm::normalize(light.direction), light.range),
-          glm::vec4(light.color * light.intensity, 0.0f), glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f)};
-}
-
 template <typename T>
 Result<vk::Buffer> uploadPool(vk::ContextState& state, const std::vector<T>& items, VkBufferUsageFlags usage,
                               std::string_view name) {
@@ -159,13 +107,13 @@ Result<GpuScene> GpuScene::upload(Context& context, const Scene& scene) {
   gpu.materialStride = (sizeof(GpuMaterial) + alignment - 1) / alignment * alignment;
   std::vector<std::byte> materials(std::max<size_t>(1, scene.materials.size()) * gpu.materialStride);
   for (size_t i = 0; i < scene.materials.size(); ++i) {
-    const GpuMaterial material = gpuMaterial(scene.materials[i]);
+    const GpuMaterial material = packMaterial(scene.materials[i]);
     std::memcpy(materials.data() + i * gpu.materialStride, &material, sizeof(material));
   }
   PRISM_TRY_ASSIGN(gpu.materials,
                    uploadPool(state, materials, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "scene.materials"));
   std::vector<GpuLight> lights;
-  for (const Light& light : scene.lights) lights.push_back(gpuLight(light));
+  for (const Light& light : scene.lights) lights.push_back(packLight(light));
   gpu.lightCount = uint32_t(lights.size());
   if (lights.empty()) lights.push_back({});
   PRISM_TRY_ASSIGN(gpu.lights, uploadPool(state, lights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.lights"));
@@ -250,13 +198,9 @@ Result<GpuScene> GpuScene::upload(Context& context, const Scene& scene) {
     bound.volume = gpu.volumeViews[hasVolume ? size_t(m.volumeTexture.volume) : scene.volumes.size()].get();
     bound.volumeSampler = gpu.volumeSampler.get();
     gpu.materialTextures.push_back(bound);
-    const bool parallax = m.heightTexture.texture >= 0 && m.parallax != Parallax::None;
-    gpu.materialInfo.push_back({m.model, m.transmission > 0.0f, m.doubleSided, m.displacement,
-                                m.normalTexture.texture >= 0 || m.heightTexture.texture >= 0,
-                                parallax ? m.parallax : Parallax::None, m.alphaMode,
-                                (m.procedural.pattern != Pattern::None ? 1u : 0u) | (hasVolume ? 2u : 0u) |
-                                    (m.lightMapTexture.texture >= 0 ? 4u : 0u) |
-                                    (m.specularColorTexture.texture >= 0 ? 8u : 0u)});
+    MaterialInfo info = materialInfo(m);
+    if (!hasVolume) info.surfaceTextures &= ~2u;
+    gpu.materialInfo.push_back(info);
   }
 
   for (const Instance& instance : scene.instances) {
@@ -266,11 +210,7 @@ Result<GpuScene> GpuScene::upload(Context& context, const Scene& scene) {
     }
   }
   std::vector<GpuDrawTransform> transforms;
-  for (const Draw& draw : gpu.draws) {
-    glm::mat4 normal(glm::transpose(glm::inverse(glm::mat3(draw.world))));
-    normal[3][3] = glm::determinant(glm::mat3(draw.world)) < 0.0f ? -1.0f : 1.0f;  // mirrored: flip w
-    transforms.push_back({draw.world, normal});
-  }
+  for (const Draw& draw : gpu.draws) transforms.push_back(drawTransform(draw.world));
   PRISM_TRY_ASSIGN(gpu.drawTransforms, uploadPool(state, transforms, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                   "scene.draw_transforms"));
   GpuScene uploaded;
