@@ -100,3 +100,17 @@ add_subdirectory(layering)
 if(PRISM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# A host engine built against the installed package (tests/consumer/host_embed.cmake).
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
+if(TARGET prism-render)
+  add_test(NAME consumer.host_embed
+           COMMAND ${CMAKE_COMMAND} -DPRISM_BUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DHOST_EMBED_SOURCE=${PROJECT_SOURCE_DIR}/samples/host-embed
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/test-output/consumer
+                   -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/materials_scene.gltf
+                   -DPRISM_RENDER=$<TARGET_FILE:prism-render>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/host_embed.cmake)
+  set_tests_properties(consumer.host_embed PROPERTIES LABELS gpu
+    ENVIRONMENT "VK_ICD_FILENAMES=${PRISM_LAVAPIPE_ICD};LP_NATIVE_VECTOR_WIDTH=256;MESA_SHADER_CACHE_DISABLE=true;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+endif()

@@ -1,0 +1,35 @@
+// The host engine's own Vulkan: instance with validation (synchronization validation,
+// across submissions too) and its own messenger, a lavapipe (or first) device with the
+// features Prism asks for, one queue, a command pool, and allocation callbacks that count
+// what is allocated through them (the host hands them to Prism).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+struct AllocationCounter {
+  std::atomic<uint64_t> allocations{0};  // pfnAllocation calls
+  VkAllocationCallbacks callbacks() const;
+};
+
+struct HostDevice {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queueFamily = 0;
+  VkCommandPool commandPool = VK_NULL_HANDLE;
+  std::atomic<uint32_t> validationMessages{0};  // errors and warnings seen by the messenger
+
+  // Empty on success, else what failed.
+  std::string create();
+  void destroy();
+  uint32_t memoryType(uint32_t allowed, VkMemoryPropertyFlags properties) const;
+};
+
+// Fails the program with `what` when `result` is not VK_SUCCESS.
+void check(VkResult result, const char* what);
