@@ -11,6 +11,8 @@
 #include "gpu_fixture.hpp"
 #include "math/optics.hpp"
 #include "prism/math/sh9.hpp"
+#include "prism/passes/forward.hpp"
+#include "prism/scene/gpu_scene.hpp"
 #include "scene/mesh_builder.hpp"
 #include "test_cubes.hpp"
 
@@ -456,3 +458,55 @@ TEST_F(ForwardTest, DirectionalLightGivesLambertOnTheClassicDiffuseTerm) {
 
 }  // namespace
 }  // namespace prism
+
+namespace prism::passes {
+namespace {
+
+// ForwardPass::add makes the pipelines its draws lack; prewarm makes them all first, so the
+// first frame makes none.
+class ForwardPrewarm : public test::GpuTest {
+ protected:
+  // The pipelines one frame's add() creates on `pass`.
+  size_t pipelinesMadeByAFrame(const ForwardPass& pass, const SceneView& view) {
+    graph::FrameGraph graph;
+    using graph::TextureDesc;
+    ProbeLighting lighting;
+    lighting.specular = graph.create("specular", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 4));
+    lighting.irradiance = graph.create("irradiance", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 4));
+    lighting.sh = graph.create("sh", graph::BufferDesc{144});
+    lighting.brdfLut = graph.create("lut", TextureDesc::image2D(VK_FORMAT_R16G16_SFLOAT, 8, 8));
+    ForwardSettings settings;
+    settings.camera = math::lookAtCamera({0, 0, 4}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+    const size_t before = pass.pipelineCount();
+    pass.add(graph, view, lighting, settings, 16, 16);
+    return pass.pipelineCount() - before;
+  }
+};
+
+TEST_F(ForwardPrewarm, LeavesTheFirstFrameNoPipelineToMake) {
+  scene::Scene scene;
+  for (int i = 0; i < 4; ++i) scene.materials.push_back(Material{});
+  scene.materials[1].transmission = 1.0f;
+  scene.materials[2].model = ShadingModel::Classic;
+  scene.materials[3].alphaMode = AlphaMode::Mask;
+  scene::MeshBuilder builder(scene);
+  for (uint32_t i = 0; i < 4; ++i) builder.sphere({float(i) - 1.5f, 0, 0}, 0.4f, 8, 16, i);
+  builder.finish("spheres");
+  auto gpu = scene::GpuScene::upload(context(), scene);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  const SceneView view = gpu->view();
+
+  auto cold = ForwardPass::create(context());
+  ASSERT_TRUE(cold.ok()) << cold.error().message;
+  EXPECT_EQ(pipelinesMadeByAFrame(*cold, view), 4u) << "without prewarm the first frame makes them";
+
+  auto warm = ForwardPass::create(context());
+  ASSERT_TRUE(warm.ok()) << warm.error().message;
+  ASSERT_TRUE(warm->prewarm(view.materialInfo).ok());
+  EXPECT_EQ(warm->pipelineCount(), 4u);
+  EXPECT_EQ(pipelinesMadeByAFrame(*warm, view), 0u);
+  EXPECT_FALSE(warm->prewarm(view.materialInfo, 2).ok()) << "2 samples is not a variant";
+}
+
+}  // namespace
+}  // namespace prism::passes

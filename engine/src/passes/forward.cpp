@@ -174,6 +174,14 @@ ForwardPass::Bindings ForwardPass::readBindings(graph::Builder& b, graph::Buffer
   return bindings;
 }
 
+Status ForwardPass::prewarm(std::span<const MaterialInfo> materials, uint32_t samples) const {
+  if (samples != 1 && samples != kMsaaSamples)
+    return Error{"forward prewarm: " + std::to_string(samples) + " samples: expected 1 or " +
+                 std::to_string(kMsaaSamples)};
+  for (const MaterialInfo& info : materials) PRISM_TRY(pipeline(variantOf(info, samples == kMsaaSamples)));
+  return {};
+}
+
 void ForwardPass::prepare(graph::Builder& b, const SceneView& scene, const ForwardSettings& settings,
                           const std::vector<uint32_t>& draws) const {
   if (settings.samples != 1 && settings.samples != kMsaaSamples)

@@ -14,6 +14,7 @@
 
 #include <map>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "prism/context.hpp"
@@ -47,6 +48,10 @@ class ForwardPass {
   static constexpr uint32_t kMsaaSamples = 4;
 
   static Result<ForwardPass> create(Context& context);
+  // Makes, now, the pipeline of every material variant in `materials` at `samples` (1 or
+  // kMsaaSamples), so no frame drawing them creates one (a first-use hitch otherwise).
+  // Pass a scene view's materialInfo, or a list of the variants a level will use.
+  Status prewarm(std::span<const MaterialInfo> materials, uint32_t samples = 1) const;
   // How many variant pipelines have been made so far (tests: a second frame makes none).
   size_t pipelineCount() const;
 
