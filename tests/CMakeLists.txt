@@ -50,6 +50,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/image_io_test.cpp
   unit/ktx2_test.cpp
   unit/lighting_math_test.cpp
+  unit/material_layout_test.cpp
   unit/memory_type_test.cpp
   unit/optics_test.cpp
   unit/procedural_test.cpp

@@ -1,5 +1,5 @@
-// The scene's materials as GpuScene uploads them (engine/src/scene/gpu_scene.hpp,
-// GpuMaterial), shared by the capture and forward shaders.
+// The materials as the forward and capture passes read them: prism/passes/scene_view.hpp
+// GpuMaterial, member by member (tests/unit/material_layout_test.cpp reads the SPIR-V).
 #ifndef PRISM_MATERIAL_GLSL
 #define PRISM_MATERIAL_GLSL
 

@@ -53,7 +53,9 @@ enum class Displacement : uint8_t {
 // sky, back to front by draw centre, without writing depth).
 enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 
-// The std430 layout of shaders/common/material.glsl's Material.
+// The layout of shaders/common/material.glsl's Material (a uniform block per draw, all
+// vec4: std140 and std430 agree), member by member: names and offsets are checked against
+// the compiled shaders (tests/unit/material_layout_test.cpp). packMaterial fills it.
 struct GpuMaterial {
   glm::vec4 baseColor;
   glm::vec4 emissive;  // w: occlusion strength
