@@ -115,3 +115,8 @@ if(TARGET prism-render)
   set_tests_properties(consumer.host_embed PROPERTIES LABELS gpu
     ENVIRONMENT "VK_ICD_FILENAMES=${PRISM_LAVAPIPE_ICD};LP_NATIVE_VECTOR_WIDTH=256;MESA_SHADER_CACHE_DISABLE=true;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
 endif()
+
+# README code blocks marked as excerpts are the code they quote (tests/consumer/readme_excerpts.cmake).
+add_test(NAME readme.excerpts
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/readme_excerpts.cmake)
+set_tests_properties(readme.excerpts PROPERTIES LABELS unit)

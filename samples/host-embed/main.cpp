@@ -106,6 +106,7 @@ struct Passes {
 
 // One frame of Prism inside the host's frame: capture, prefilter, forward, skybox,
 // tonemap into the host's colour image, which enters and leaves in the host's states.
+// README: begin embedding-frame
 void addPrismFrame(prism::graph::FrameGraph& graph, const Passes& passes, const HostScene& scene,
                    const FrameSlot& slot, const Options& o) {
   using namespace prism;
@@ -152,6 +153,7 @@ void addPrismFrame(prism::graph::FrameGraph& graph, const Passes& passes, const 
                 VK_ACCESS_2_TRANSFER_WRITE_BIT};
   passes.tonemap.add(graph, sky.color, graph.importTexture("host.color", color), {});
 }
+// README: end embedding-frame
 
 void barrier(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to,
              VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
@@ -231,6 +233,7 @@ bool run(HostDevice& device, const Options& o) {
   uint64_t allocationsAfterWarmUp = 0, bytesAfterWarmUp = 0;
   prism::graph::GraphResourceStats statsAfterWarmUp;
   size_t pipelinesAfterWarmUp = 0;
+  // README: begin embedding-loop
   for (uint64_t frame = 1; frame <= o.frames; ++frame) {
     FrameSlot& slot = slots[frame % kFramesInFlight];
     if (slot.frame != 0) {  // the slot's previous frame must be done before it is reused
@@ -248,6 +251,7 @@ bool run(HostDevice& device, const Options& o) {
     check(vkBeginCommandBuffer(slot.commands, &begin), "vkBeginCommandBuffer");
     // On an error the command buffer is half recorded: the host would reset it, not submit.
     require(graph.execute(resources, slot.commands));
+    // README: end embedding-loop
 
     // The host's own drawing after Prism's: the HUD copy, then the image rests readable.
     VkBufferImageCopy region{};
