@@ -406,12 +406,14 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
   transforms_ = hostBuffer(transforms, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   lights_ = hostBuffer(packedLights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
-  view_.vertices = vertices_.buffer;
-  view_.indices = indices_.buffer;
-  view_.materials = materials_.buffer;
+  view_.vertices = {vertices_.buffer, vertices_.size};
+  view_.indices = {indices_.buffer, indices_.size};
+  view_.materials = {materials_.buffer, materials_.size};
   view_.materialStride = stride;
-  view_.drawTransforms = transforms_.buffer;
-  view_.lights = lights_.buffer;
+  view_.drawTransforms = {transforms_.buffer, transforms_.size};
+  view_.lights = {lights_.buffer, lights_.size};
+  // Written by the host before the first frame and waited for: nothing pending.
+  view_.bufferState = {};
   view_.lightCount = uint32_t(lights.size());
   view_.draws = draws_;
   view_.materialTextures = textures_;

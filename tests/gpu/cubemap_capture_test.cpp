@@ -15,8 +15,10 @@
 #include "image_diff.hpp"
 #include "prism/graph/graph_resources.hpp"
 #include "prism/passes/cubemap_capture.hpp"
+#include "prism/passes/material.hpp"
 #include "prism/scene/default_scene.hpp"
 #include "prism/scene/gpu_scene.hpp"
+#include "vk/commands.hpp"
 
 namespace prism {
 namespace {
@@ -267,6 +269,48 @@ TEST_F(CubemapCaptureTest, CapturedProbeSeesProceduralAndAlphaMaskedSurfaces) {
       EXPECT_NEAR(c.r, c.b, 1e-3f) << "quadrant " << q;
     }
   }
+}
+
+}  // namespace
+}  // namespace prism
+
+namespace prism {
+namespace {
+
+// Host-fed geometry is barriered by the graph: the host rewrites a material with a
+// transfer recorded just before the graph, in the same command buffer, and says so in the
+// view's bufferState. The capture sees the new material, and synchronization validation
+// sees the transfer ordered before the capture's reads (it reports a read-after-write
+// hazard when the buffers are not imported).
+TEST_F(CubemapCaptureTest, HostWritesToSceneBuffersRecordedBeforeTheGraphAreWaitedFor) {
+  const scene::Scene room = scene::defaultScene();
+  auto gpu = scene::GpuScene::upload(context(), room);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  SceneView view = gpu->view();
+  view.bufferState = stateAfter(accessInfo(Access::TransferDst));
+  Material green = room.materials[0];  // the +X wall, red until now
+  green.baseColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  green.emissive = glm::vec3(0.0f, 4.0f, 0.0f);
+  const GpuMaterial packed = packMaterial(green);
+
+  constexpr uint32_t kSize = 16;
+  const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize);
+  auto cube = graph::createRgba16fTexture(state(), desc, {}, "test.captured_cube");
+  ASSERT_TRUE(cube.ok()) << cube.error().message;
+  graph::FrameGraph graph;
+  capture_->add(graph, view, {}, graph.importTexture("cube", graph::importRested(*cube, desc)));
+  ASSERT_TRUE(graph.compile(*resources_).ok());
+  Status executed;
+  ASSERT_TRUE(vk::submitOneShot(state(), "test.host_update", [&](VkCommandBuffer commands) {
+                state().vk.vkCmdUpdateBuffer(commands, view.materials.buffer, 0, sizeof(packed), &packed);
+                executed = graph.execute(*resources_, commands);
+              }).ok());
+  ASSERT_TRUE(executed.ok()) << executed.error().message;
+  auto face = graph::readRgba16f(state(), *cube, 0, 0);
+  ASSERT_TRUE(face.ok()) << face.error().message;
+  const float* centre = face->at(kSize / 2, kSize / 2);
+  EXPECT_GT(centre[1], 3.0f) << "the +X wall shows the host's new material";
+  EXPECT_LT(centre[0], 0.1f);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "passes/scene_imports.hpp"
 #include "prism/try.hpp"
 #include "vk/compute_program.hpp"
 #include "vk/context_state.hpp"
@@ -122,14 +123,14 @@ void CubemapCapture::record(VkCommandBuffer commands, const SceneView& scene, co
   if (scene.draws.empty()) return;
 
   vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->scenePipelines[mode].get());
-  const VkBuffer vertices = scene.vertices;
+  const VkBuffer vertices = scene.vertices.buffer;
   const VkDeviceSize offset = 0;
   vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
-  vk.vkCmdBindIndexBuffer(commands, scene.indices, 0, VK_INDEX_TYPE_UINT32);
+  vk.vkCmdBindIndexBuffer(commands, scene.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
   for (const Draw& draw : scene.draws) {
     const MaterialTextures& textures = scene.textures(draw.material);
     vk::PushDescriptors()
-        .uniformBuffer(0, scene.materials, draw.material * scene.materialStride, sizeof(GpuMaterial))
+        .uniformBuffer(0, scene.materials.buffer, draw.material * scene.materialStride, sizeof(GpuMaterial))
         .sampledImage(1, textures.baseColor, textures.baseColorSampler)
         .sampledImage(2, textures.emissive, textures.emissiveSampler)
         .sampledImage(3, textures.normal, textures.normalSampler)
@@ -148,6 +149,16 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const SceneView& sc
                                    const CaptureSettings& settings, graph::Texture cube) const {
   struct Data {
     graph::Texture cube, depth;
+    SceneBuffers buffers;
+  };
+  // The view with the buffers the graph resolved (the same ones, barriered).
+  auto resolved = [scene](const Data& d, graph::PassContext& pass) {
+    SceneView view = scene;
+    if (view.draws.empty()) return view;
+    view.vertices.buffer = pass.buffer(d.buffers.vertices);
+    view.indices.buffer = pass.buffer(d.buffers.indices);
+    view.materials.buffer = pass.buffer(d.buffers.materials);
+    return view;
   };
   const uint32_t size = graph.textureDesc(cube).width;
   auto viewportAndScissor = [this, size](VkCommandBuffer commands) {
@@ -169,11 +180,12 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const SceneView& sc
               if (!problem.empty()) b.fail(problem);
               d.cube = b.colorAttachment(cube, clear, {0, 1, 0, 6});
               d.depth = b.depthAttachment(b.create("capture.depth", depthDesc), {}, {0, 1, 0, 6});
+              d.buffers = readSceneBuffers(b, scene, false);
               if (multiview) b.multiview(kAllFaces);
             },
-            [this, scene, settings, viewportAndScissor](const Data&, graph::PassContext& pass) {
+            [this, resolved, settings, viewportAndScissor](const Data& d, graph::PassContext& pass) {
               viewportAndScissor(pass.commands());
-              record(pass.commands(), scene, settings, 0);
+              record(pass.commands(), resolved(d, pass), settings, 0);
             })
         .cube;
   }
@@ -186,10 +198,11 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const SceneView& sc
           d.cube = b.colorAttachment(cube, clear, graph::Subresource::mipLayer(0, face));
           if (!depth.valid()) depth = b.create("capture.depth", depthDesc);
           d.depth = b.depthAttachment(depth, {}, graph::Subresource::mipLayer(0, face));
+          d.buffers = readSceneBuffers(b, scene, false);
         },
-        [this, scene, settings, face, viewportAndScissor](const Data&, graph::PassContext& pass) {
+        [this, resolved, settings, face, viewportAndScissor](const Data& d, graph::PassContext& pass) {
           viewportAndScissor(pass.commands());
-          record(pass.commands(), scene, settings, face);
+          record(pass.commands(), resolved(d, pass), settings, face);
         });
     cube = data.cube;
     depth = data.depth;

@@ -5,6 +5,7 @@
 
 #include "passes/irradiance_sh.hpp"
 #include "passes/linear_sampler.hpp"
+#include "passes/scene_imports.hpp"
 #include "prism/try.hpp"
 #include "vk/compute_program.hpp"
 #include "vk/context_state.hpp"
@@ -162,9 +163,16 @@ std::vector<uint32_t> ForwardPass::blendedBackToFront(const SceneView& scene, co
   return blended;
 }
 
+struct ForwardPass::Bindings {
+  graph::Buffer frame, sh;
+  graph::Texture specular, irradiance, brdfLut;
+  SceneBuffers scene;
+};
+
 ForwardPass::Bindings ForwardPass::readBindings(graph::Builder& b, graph::Buffer frame,
-                                                const ProbeLighting& lighting) const {
+                                                const ProbeLighting& lighting, const SceneView& scene) const {
   Bindings bindings;
+  bindings.scene = readSceneBuffers(b, scene, true);
   bindings.frame = b.read(frame, graph::Access::UniformGraphics);
   bindings.sh = b.read(lighting.sh, graph::Access::UniformGraphics);
   bindings.specular = b.read(lighting.specular, graph::Access::SampledFragment);
@@ -202,10 +210,11 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
   const VkRect2D scissor{{0, 0}, {width, height}};
   vk.vkCmdSetViewport(commands, 0, 1, &viewport);
   vk.vkCmdSetScissor(commands, 0, 1, &scissor);
-  const VkBuffer vertices = scene.vertices;
+  if (draws.empty()) return;
+  const VkBuffer vertices = pass.buffer(d.scene.vertices);
   const VkDeviceSize offset = 0;
   vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
-  vk.vkCmdBindIndexBuffer(commands, scene.indices, 0, VK_INDEX_TYPE_UINT32);
+  vk.vkCmdBindIndexBuffer(commands, pass.buffer(d.scene.indices), 0, VK_INDEX_TYPE_UINT32);
   const VkSampler sampler = impl_->sampler.get();
   const VkImageView specular = pass.view(d.specular, {}, VK_IMAGE_VIEW_TYPE_CUBE);
   const VkImageView irradiance = pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE);
@@ -222,9 +231,10 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
     const MaterialTextures& textures = scene.textures(draw.material);
     vk::PushDescriptors()
         .uniformBuffer(0, pass.buffer(d.frame))
-        .storageBuffer(1, scene.drawTransforms)
-        .uniformBuffer(2, scene.materials, draw.material * scene.materialStride, sizeof(GpuMaterial))
-        .storageBuffer(3, scene.lights)
+        .storageBuffer(1, pass.buffer(d.scene.drawTransforms))
+        .uniformBuffer(2, pass.buffer(d.scene.materials), draw.material * scene.materialStride,
+                       sizeof(GpuMaterial))
+        .storageBuffer(3, pass.buffer(d.scene.lights))
         .uniformBuffer(4, pass.buffer(d.sh), 0, passes::IrradianceSh::kCoefficientBytes)
         .sampledImage(5, specular, sampler)
         .sampledImage(6, irradiance, sampler)
@@ -312,7 +322,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
             colorDesc.samples != (multisampled ? kMsaaSamples : 1))
           b.fail("colour and depth targets differ in size or sample count, or from settings.samples");
         prepare(b, scene, settings, surfaces);
-        d.bindings = readBindings(b, frame, lighting);
+        d.bindings = readBindings(b, frame, lighting, scene);
         const glm::vec4 c = settings.clearColor.value_or(glm::vec4(0.0f));
         const graph::ColorAttachment target{
             settings.clearColor ? graph::AttachmentLoad::Clear : graph::AttachmentLoad::Discard,
@@ -344,7 +354,7 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const Sce
         prepare(b, scene, settings, blended);
         if (multisampled != (settings.samples == kMsaaSamples))
           b.fail("the targets' sample count differs from the settings'");
-        d.bindings = readBindings(b, targets.frame, lighting);
+        d.bindings = readBindings(b, targets.frame, lighting, scene);
         d.color = b.colorAttachment(targets.color);
         d.depth = b.depthAttachment(targets.depth, {graph::AttachmentLoad::Preserve});
         if (multisampled && resolve) {

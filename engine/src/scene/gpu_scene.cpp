@@ -224,9 +224,19 @@ namespace prism::scene {
 
 SceneView GpuScene::view() const {
   const Impl& gpu = *impl_;
-  return {gpu.vertices.get(),       gpu.indices.get(), gpu.materials.get(), gpu.materialStride,
-          gpu.drawTransforms.get(), gpu.lights.get(),  gpu.lightCount,      gpu.draws,
-          gpu.materialTextures,     gpu.materialInfo};
+  auto whole = [](const vk::Buffer& buffer) { return SceneBuffer{buffer.get(), buffer.size()}; };
+  SceneView view;
+  view.vertices = whole(gpu.vertices);
+  view.indices = whole(gpu.indices);
+  view.materials = whole(gpu.materials);
+  view.materialStride = gpu.materialStride;
+  view.drawTransforms = whole(gpu.drawTransforms);
+  view.lights = whole(gpu.lights);
+  view.lightCount = gpu.lightCount;
+  view.draws = gpu.draws;
+  view.materialTextures = gpu.materialTextures;
+  view.materialInfo = gpu.materialInfo;
+  return view;  // uploads were waited for: nothing pending (bufferState)
 }
 
 const std::vector<Draw>& GpuScene::draws() const { return impl_->draws; }

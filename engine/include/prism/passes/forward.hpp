@@ -82,11 +82,9 @@ class ForwardPass {
  private:
   enum Shading : uint32_t { kMetalRough = 0, kTransmissive = 1, kClassic = 2 };
   enum Alpha : uint32_t { kOpaque = 0, kMask = 1, kAlphaToCoverage = 2, kBlend = 3 };
-  struct Bindings {  // what every draw reads besides its own material
-    graph::Buffer frame, sh;
-    graph::Texture specular, irradiance, brdfLut;
-  };
-  Bindings readBindings(graph::Builder& b, graph::Buffer frame, const ProbeLighting& lighting) const;
+  struct Bindings;  // what the draws read: frame constants, the probe, the scene's buffers
+  Bindings readBindings(graph::Builder& b, graph::Buffer frame, const ProbeLighting& lighting,
+                        const SceneView& scene) const;
   // Checks the settings and makes the pipelines of `draws`, failing the pass on a problem.
   void prepare(graph::Builder& b, const SceneView& scene, const ForwardSettings& settings,
                const std::vector<uint32_t>& draws) const;

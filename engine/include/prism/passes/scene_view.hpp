@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <span>
 
+#include "prism/access.hpp"
+
 namespace prism {
 
 // The vertex layout, binding 0 at this stride: locations 0 position, 1 normal, 2 uv,
@@ -146,14 +148,25 @@ struct MaterialInfo {
       0;  // bits: 1 procedural pattern, 2 volume texture, 4 light map, 8 specular colour map
 };
 
+// A buffer the passes read: the handle and the bytes of it in use.
+struct SceneBuffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceSize size = 0;
+};
+
+// The buffers enter each pass's frame graph as read-only imports in `bufferState` (the
+// host's last write to them, say an update recorded just before the graph), so the graph
+// barriers them like its own. Textures are sampled as they are: in
+// SHADER_READ_ONLY_OPTIMAL, with their writes already visible.
 struct SceneView {
-  VkBuffer vertices = VK_NULL_HANDLE;                 // Vertex records
-  VkBuffer indices = VK_NULL_HANDLE;                  // uint32 indices into vertices
-  VkBuffer materials = VK_NULL_HANDLE;                // one GpuMaterial every materialStride bytes
+  SceneBuffer vertices;   // Vertex records (VERTEX_BUFFER usage)
+  SceneBuffer indices;    // uint32 indices into vertices (INDEX_BUFFER)
+  SceneBuffer materials;  // one GpuMaterial every materialStride bytes (UNIFORM_BUFFER)
   VkDeviceSize materialStride = sizeof(GpuMaterial);  // a multiple of minUniformBufferOffsetAlignment
-  VkBuffer drawTransforms = VK_NULL_HANDLE;           // one GpuDrawTransform per draw, std430
-  VkBuffer lights = VK_NULL_HANDLE;                   // GpuLight records, at least one element
-  uint32_t lightCount = 0;                            // how many of them are real
+  SceneBuffer drawTransforms;  // one GpuDrawTransform per draw, std430 (STORAGE_BUFFER)
+  SceneBuffer lights;          // GpuLight records, at least one element (STORAGE_BUFFER)
+  uint32_t lightCount = 0;     // how many of them are real
+  ResourceState bufferState;   // default: nothing pending
   std::span<const Draw> draws;
   std::span<const MaterialTextures> materialTextures;  // per material
   std::span<const MaterialInfo> materialInfo;          // per material
