@@ -5,9 +5,17 @@
 #include <cstring>
 #include <vector>
 
+#include <glm/gtc/packing.hpp>
 #include "gpu_fixture.hpp"
 #include "host_engine.hpp"
+
+#include <algorithm>
+
 #include "passes/fill_pattern.hpp"
+#include "prism/graph/graph_resources.hpp"
+#include "prism/passes/cubemap_capture.hpp"
+#include "prism/scene/default_scene.hpp"
+#include "prism/scene/gpu_scene.hpp"
 #include "vk/commands.hpp"
 #include "vk/context_state.hpp"
 #include "vk/dispatch.hpp"
@@ -85,6 +93,79 @@ TEST_F(HostEngine, RejectsIncompleteOrOldHandles) {
   const auto result = Context::createFromHost(old);
   ASSERT_FALSE(result.ok());
   EXPECT_NE(result.error().message.find("1.3"), std::string::npos) << result.error().message;
+}
+
+}  // namespace
+}  // namespace prism
+
+namespace prism {
+namespace {
+
+// Uploads on a host context are recorded into the host's command buffer, never submitted:
+// here the default room is recorded, then captured by a graph in the same command buffer
+// (its buffers' bufferState orders the capture after the copies), and the +X face read
+// back by the host.
+TEST_F(HostEngine, SceneUploadsAreRecordedIntoTheHostsCommandBuffer) {
+  auto context = Context::createFromHost(hostInfo());
+  ASSERT_TRUE(context.ok()) << context.error().message;
+  const scene::Scene room = scene::defaultScene();
+  const auto refused = scene::GpuScene::upload(*context, room);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("GpuScene::record"), std::string::npos) << refused.error().message;
+
+  vk::ContextState& state = vk::stateOf(*context);
+  auto capture = passes::CubemapCapture::create(*context);
+  ASSERT_TRUE(capture.ok()) << capture.error().message;
+  constexpr uint32_t kSize = 16;
+  auto readback = vk::createBuffer(
+      state, {kSize * kSize * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
+      "host.readback");
+  ASSERT_TRUE(readback.ok()) << readback.error().message;
+  graph::GraphResources resources(*context);
+
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  ASSERT_EQ(vk_.vkBeginCommandBuffer(commands_, &begin), VK_SUCCESS);
+  auto gpu = scene::GpuScene::record(*context, room, commands_);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  graph::FrameGraph graph;
+  const graph::Texture cube =
+      capture->add(graph, gpu->view(), {},
+                   graph.create("cube", graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize)));
+  struct Copy {
+    graph::Texture cube;
+    graph::Buffer out;
+  };
+  graph.addPass<Copy>(
+      "copy",
+      [&](graph::Builder& b, Copy& d) {
+        d.cube = b.read(cube, Access::TransferSrc, graph::Subresource::mipLayer(0, 0));
+        graph::ImportedBuffer out;
+        out.buffer = readback->get();
+        out.desc = {readback->size()};
+        out.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+        out.hasExit = true;
+        out.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
+        d.out = b.write(b.importBuffer("readback", out), Access::TransferDst);
+      },
+      [&](const Copy& d, graph::PassContext& pass) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {kSize, kSize, 1};
+        vk_.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.cube), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                   pass.buffer(d.out), 1, &region);
+      });
+  ASSERT_TRUE(graph.compile(resources).ok());
+  ASSERT_TRUE(graph.execute(resources, commands_).ok());
+  ASSERT_EQ(vk_.vkEndCommandBuffer(commands_), VK_SUCCESS);
+  submitAndWait();
+  gpu->releaseStaging();  // the host knows the upload's submission completed
+
+  const auto* halves = reinterpret_cast<const uint16_t*>(readback->mapped());
+  const size_t centre = (kSize / 2 * kSize + kSize / 2) * 4;
+  const glm::vec3 wall(glm::unpackHalf1x16(halves[centre]), glm::unpackHalf1x16(halves[centre + 1]),
+                       glm::unpackHalf1x16(halves[centre + 2]));
+  EXPECT_GT(wall.r, 3.0f * std::max(wall.g, wall.b)) << "+X is the red wall: " << wall.r << " " << wall.g;
+  EXPECT_TRUE(gpu->view().bufferState == ResourceState{}) << "nothing pending once released";
 }
 
 }  // namespace

@@ -30,18 +30,50 @@ VkSamplerAddressMode addressMode(Wrap wrap) {
 
 VkFilter filter(Filter f) { return f == Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
 
+// Where the scene's uploads go: submissions of Prism's own, each waited for (headless),
+// or a command buffer the host submits, their staging kept until it has completed.
+struct Uploads {
+  vk::ContextState& state;
+  VkCommandBuffer commands;  // VK_NULL_HANDLE: submit and wait
+  std::vector<vk::Buffer>& staging;
+
+  Status buffer(const vk::Buffer& buffer, std::span<const std::byte> bytes) const {
+    if (commands == VK_NULL_HANDLE) return vk::uploadBuffer(state, buffer, bytes);
+    return vk::recordBufferUpload(state, commands, buffer, bytes, staging);
+  }
+  // Mip 0 of a one-layer image, which then rests sampled.
+  Status image(const vk::Image& image, std::span<const std::byte> texels) const {
+    if (commands == VK_NULL_HANDLE) return vk::uploadImage(state, image, 0, 0, texels, graph::kSampledRest);
+    return vk::recordImageUpload(state, commands, image, 0, 0, texels, graph::kSampledRest, staging);
+  }
+};
+
 template <typename T>
-Result<vk::Buffer> uploadPool(vk::ContextState& state, const std::vector<T>& items, VkBufferUsageFlags usage,
+Result<vk::Buffer> uploadPool(const Uploads& uploads, const std::vector<T>& items, VkBufferUsageFlags usage,
                               std::string_view name) {
   const VkDeviceSize bytes = std::max<VkDeviceSize>(sizeof(T), items.size() * sizeof(T));
   PRISM_TRY_ASSIGN(vk::Buffer buffer,
-                   vk::createBuffer(state, {bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT}, name));
-  PRISM_TRY(vk::uploadBuffer(state, buffer, std::as_bytes(std::span(items))));
+                   vk::createBuffer(uploads.state, {bytes, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT}, name));
+  PRISM_TRY(uploads.buffer(buffer, std::as_bytes(std::span(items))));
   return buffer;
 }
 
+// An RGBA16F 2D texture of `image`, resting sampled.
+Result<vk::Image> uploadTexture(const Uploads& uploads, const ImageRgba32f& image, const std::string& name) {
+  vk::ImageDesc desc;
+  desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+  desc.extent = {image.width, image.height, 1};
+  desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  PRISM_TRY_ASSIGN(vk::Image texture, vk::createImage(uploads.state, desc, name));
+  std::vector<uint16_t> halves(image.pixels.size());
+  for (size_t i = 0; i < halves.size(); ++i) halves[i] = glm::packHalf1x16(image.pixels[i]);
+  PRISM_TRY(uploads.image(texture, std::as_bytes(std::span(halves))));
+  return texture;
+}
+
 // An RGBA16F 3D texture of `volume`, resting sampled.
-Result<vk::Image> uploadVolume(vk::ContextState& state, const Volume& volume, const std::string& name) {
+Result<vk::Image> uploadVolume(const Uploads& uploads, const Volume& volume, const std::string& name) {
+  vk::ContextState& state = uploads.state;
   const std::string size =
       std::to_string(volume.width) + "x" + std::to_string(volume.height) + "x" + std::to_string(volume.depth);
   const uint32_t limit = state.properties.limits.maxImageDimension3D;
@@ -60,7 +92,7 @@ Result<vk::Image> uploadVolume(vk::ContextState& state, const Volume& volume, co
   for (size_t i = 0; i < voxels; ++i) {
     for (int c = 0; c < 4; ++c) halves[i * 4 + c] = glm::packHalf1x16(volume.voxels[i][c]);
   }
-  PRISM_TRY(vk::uploadImage(state, image, 0, 0, std::as_bytes(std::span(halves)), graph::kSampledRest));
+  PRISM_TRY(uploads.image(image, std::as_bytes(std::span(halves))));
   return image;
 }
 
@@ -91,16 +123,37 @@ struct GpuScene::Impl {
   std::vector<Draw> draws;
   std::vector<MaterialTextures> materialTextures;
   std::vector<MaterialInfo> materialInfo;
+  std::vector<vk::Buffer> staging;  // recorded uploads: until releaseStaging()
+  bool recorded = false;            // uploaded by a host's command buffer
 };
 
 Result<GpuScene> GpuScene::upload(Context& context, const Scene& scene) {
+  if (!context.headless())
+    return Error{
+        "GpuScene::upload: a host context records uploads (GpuScene::record), Prism never submits there"};
+  return create(context, scene, VK_NULL_HANDLE);
+}
+
+Result<GpuScene> GpuScene::record(Context& context, const Scene& scene, VkCommandBuffer commands) {
+  if (commands == VK_NULL_HANDLE) return Error{"GpuScene::record: no command buffer"};
+  return create(context, scene, commands);
+}
+
+void GpuScene::releaseStaging() {
+  impl_->staging.clear();
+  impl_->recorded = false;
+}
+
+Result<GpuScene> GpuScene::create(Context& context, const Scene& scene, VkCommandBuffer commands) {
   vk::ContextState& state = vk::stateOf(context);
   auto impl = std::make_shared<Impl>();
   Impl& gpu = *impl;
+  gpu.recorded = commands != VK_NULL_HANDLE;
+  const Uploads uploads{state, commands, gpu.staging};
   PRISM_TRY_ASSIGN(gpu.vertices,
-                   uploadPool(state, scene.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "scene.vertices"));
+                   uploadPool(uploads, scene.vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "scene.vertices"));
   PRISM_TRY_ASSIGN(gpu.indices,
-                   uploadPool(state, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "scene.indices"));
+                   uploadPool(uploads, scene.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "scene.indices"));
 
   const VkDeviceSize alignment =
       std::max<VkDeviceSize>(1, state.properties.limits.minUniformBufferOffsetAlignment);
@@ -111,12 +164,13 @@ Result<GpuScene> GpuScene::upload(Context& context, const Scene& scene) {
     std::memcpy(materials.data() + i * gpu.materialStride, &material, sizeof(material));
   }
   PRISM_TRY_ASSIGN(gpu.materials,
-                   uploadPool(state, materials, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "scene.materials"));
+                   uploadPool(uploads, materials, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "scene.materials"));
   std::vector<GpuLight> lights;
   for (const Light& light : scene.lights) lights.push_back(packLight(light));
   gpu.lightCount = uint32_t(lights.size());
   if (lights.empty()) lights.push_back({});
-  PRISM_TRY_ASSIGN(gpu.lights, uploadPool(state, lights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.lights"));
+  PRISM_TRY_ASSIGN(gpu.lights,
+                   uploadPool(uploads, lights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.lights"));
 
   // Images: sRGB-encoded ones (used as colour) are decoded to linear at upload.
   std::vector<bool> srgb(scene.images.size(), false);
@@ -132,10 +186,8 @@ Result<GpuScene> GpuScene::upload(Context& context, const Scene& scene) {
         if (p % 4 != 3) image.pixels[p] = srgbToLinear(image.pixels[p]);
       }
     }
-    const graph::TextureDesc desc =
-        graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height);
     const std::string name = "scene.image" + std::to_string(i);
-    PRISM_TRY_ASSIGN(vk::Image uploaded, graph::createRgba16fTexture(state, desc, {&image, 1}, name));
+    PRISM_TRY_ASSIGN(vk::Image uploaded, uploadTexture(uploads, image, name));
     PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, uploaded, name + ".view"));
     gpu.images.push_back(std::move(uploaded));
     gpu.views.push_back(std::move(view));
@@ -162,7 +214,7 @@ Result<GpuScene> GpuScene::upload(Context& context, const Scene& scene) {
   volumes.push_back({1, 1, 1, {glm::vec4(1.0f)}});  // the default white voxel
   for (size_t i = 0; i < volumes.size(); ++i) {
     const std::string name = "scene.volume" + std::to_string(i);
-    PRISM_TRY_ASSIGN(vk::Image uploaded, uploadVolume(state, volumes[i], name));
+    PRISM_TRY_ASSIGN(vk::Image uploaded, uploadVolume(uploads, volumes[i], name));
     PRISM_TRY_ASSIGN(vk::ImageView view, vk::createImageView(state, uploaded, name + ".view"));
     gpu.volumes.push_back(std::move(uploaded));
     gpu.volumeViews.push_back(std::move(view));
@@ -211,7 +263,7 @@ Result<GpuScene> GpuScene::upload(Context& context, const Scene& scene) {
   }
   std::vector<GpuDrawTransform> transforms;
   for (const Draw& draw : gpu.draws) transforms.push_back(drawTransform(draw.world));
-  PRISM_TRY_ASSIGN(gpu.drawTransforms, uploadPool(state, transforms, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+  PRISM_TRY_ASSIGN(gpu.drawTransforms, uploadPool(uploads, transforms, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                   "scene.draw_transforms"));
   GpuScene uploaded;
   uploaded.impl_ = std::move(impl);
@@ -236,7 +288,9 @@ SceneView GpuScene::view() const {
   view.draws = gpu.draws;
   view.materialTextures = gpu.materialTextures;
   view.materialInfo = gpu.materialInfo;
-  return view;  // uploads were waited for: nothing pending (bufferState)
+  // Uploads Prism waited for leave nothing pending; recorded ones were last transfers.
+  if (gpu.recorded) view.bufferState = stateAfter(accessInfo(Access::TransferDst));
+  return view;
 }
 
 const std::vector<Draw>& GpuScene::draws() const { return impl_->draws; }

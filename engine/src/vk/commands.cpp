@@ -133,43 +133,65 @@ void transferToHostBarrier(vk::ContextState& state, VkCommandBuffer commands) {
                 VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
-Status uploadImage(vk::ContextState& state, const Image& image, uint32_t mip, uint32_t layer,
-                   std::span<const std::byte> texels, const ResourceState& after) {
+Status recordImageUpload(vk::ContextState& state, VkCommandBuffer commands, const Image& image, uint32_t mip,
+                         uint32_t layer, std::span<const std::byte> texels, const ResourceState& after,
+                         std::vector<Buffer>& staging) {
   PRISM_TRY_ASSIGN(const VkDeviceSize bytes, subresourceBytes(image, mip, layer));
   if (texels.size() != bytes) {
     return Error{"uploadImage: " + std::to_string(texels.size()) + " bytes given, mip " +
                  std::to_string(mip) + " needs " + std::to_string(bytes)};
   }
-  PRISM_TRY_ASSIGN(Buffer staging,
+  PRISM_TRY_ASSIGN(Buffer source,
                    createBuffer(state, {bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload},
                                 "prism.upload_staging"));
-  std::memcpy(staging.mapped(), texels.data(), bytes);
+  std::memcpy(source.mapped(), texels.data(), bytes);
   const VkImageSubresourceRange range{aspectOf(image.desc().format), mip, 1, layer, 1};
   const VkBufferImageCopy region = copyRegion(image, mip, layer);
-  return submitOneShot(state, "prism.upload_image", [&](VkCommandBuffer commands) {
-    imageBarrier(state, commands, image.get(), range, ResourceState{}, kTransferDst);
-    state.vk.vkCmdCopyBufferToImage(commands, staging.get(), image.get(),
-                                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    imageBarrier(state, commands, image.get(), range, kTransferDst, after);
-  });
+  imageBarrier(state, commands, image.get(), range, ResourceState{}, kTransferDst);
+  state.vk.vkCmdCopyBufferToImage(commands, source.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                  1, &region);
+  imageBarrier(state, commands, image.get(), range, kTransferDst, after);
+  staging.push_back(std::move(source));
+  return {};
 }
 
-Status uploadBuffer(vk::ContextState& state, const Buffer& buffer, std::span<const std::byte> bytes) {
+Status recordBufferUpload(vk::ContextState& state, VkCommandBuffer commands, const Buffer& buffer,
+                          std::span<const std::byte> bytes, std::vector<Buffer>& staging) {
   if (bytes.size() > buffer.size()) {
     return Error{"uploadBuffer: " + std::to_string(bytes.size()) + " bytes into a buffer of " +
                  std::to_string(buffer.size())};
   }
   if (bytes.empty()) return {};
-  PRISM_TRY_ASSIGN(Buffer staging,
+  PRISM_TRY_ASSIGN(Buffer source,
                    createBuffer(state, {bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUsage::Upload},
                                 "prism.upload_staging"));
-  std::memcpy(staging.mapped(), bytes.data(), bytes.size());
-  return submitOneShot(state, "prism.upload_buffer", [&](VkCommandBuffer commands) {
-    const VkBufferCopy region{0, 0, bytes.size()};
-    state.vk.vkCmdCopyBuffer(commands, staging.get(), buffer.get(), 1, &region);
-    memoryBarrier(state, commands, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
-  });
+  std::memcpy(source.mapped(), bytes.data(), bytes.size());
+  const VkBufferCopy region{0, 0, bytes.size()};
+  state.vk.vkCmdCopyBuffer(commands, source.get(), buffer.get(), 1, &region);
+  memoryBarrier(state, commands, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
+  staging.push_back(std::move(source));
+  return {};
+}
+
+Status uploadImage(vk::ContextState& state, const Image& image, uint32_t mip, uint32_t layer,
+                   std::span<const std::byte> texels, const ResourceState& after) {
+  std::vector<Buffer> staging;
+  Status recorded;
+  PRISM_TRY(submitOneShot(state, "prism.upload_image", [&](VkCommandBuffer commands) {
+    recorded = recordImageUpload(state, commands, image, mip, layer, texels, after, staging);
+  }));
+  return recorded;
+}
+
+Status uploadBuffer(vk::ContextState& state, const Buffer& buffer, std::span<const std::byte> bytes) {
+  if (bytes.empty()) return {};
+  std::vector<Buffer> staging;
+  Status recorded;
+  PRISM_TRY(submitOneShot(state, "prism.upload_buffer", [&](VkCommandBuffer commands) {
+    recorded = recordBufferUpload(state, commands, buffer, bytes, staging);
+  }));
+  return recorded;
 }
 
 Result<std::vector<std::byte>> readImage(vk::ContextState& state, const Image& image, uint32_t mip,

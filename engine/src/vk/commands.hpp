@@ -44,6 +44,15 @@ Status uploadImage(vk::ContextState& state, const Image& image, uint32_t mip, ui
 // visible to every later command (headless contexts).
 Status uploadBuffer(vk::ContextState& state, const Buffer& buffer, std::span<const std::byte> bytes);
 
+// The same two uploads recorded into `commands` (any context: a host's command buffer),
+// their staging buffers appended to `staging`, which must outlive the submission. The
+// buffer copy is made visible to every later command of the queue.
+Status recordImageUpload(vk::ContextState& state, VkCommandBuffer commands, const Image& image, uint32_t mip,
+                         uint32_t layer, std::span<const std::byte> texels, const ResourceState& after,
+                         std::vector<Buffer>& staging);
+Status recordBufferUpload(vk::ContextState& state, VkCommandBuffer commands, const Buffer& buffer,
+                          std::span<const std::byte> bytes, std::vector<Buffer>& staging);
+
 // Copies one mip of one layer out, tightly packed; the subresource goes back to `current`.
 Result<std::vector<std::byte>> readImage(vk::ContextState& state, const Image& image, uint32_t mip,
                                          uint32_t layer, const ResourceState& current);
