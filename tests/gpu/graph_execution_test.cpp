@@ -466,3 +466,42 @@ TEST_F(GraphExecution, ResolvingAHandleThePassDidNotDeclareIsAnError) {
 
 }  // namespace
 }  // namespace prism::graph
+
+namespace prism::graph {
+namespace {
+
+// The views a pass declared exist before any command is recorded: resolving one in
+// execute creates nothing.
+TEST_F(GraphExecution, DeclaredViewsAreMadeBeforeRecording) {
+  FrameGraph graph;
+  struct Written {
+    Texture target;
+  };
+  uint64_t viewsBefore = 0, viewsAfter = 0;
+  VkImageView resolved = VK_NULL_HANDLE;
+  graph.addPass<Written>(
+      "writer",
+      [](Builder& b, Written& d) {
+        d.target = b.create("target", TextureDesc::cube(VK_FORMAT_R32G32B32A32_SFLOAT, 4, 3));
+        d.target = b.write(d.target, Access::StorageWriteCompute, Subresource::mip(1));
+        b.sideEffect();
+      },
+      [&](const Written& d, PassContext& pass) {
+        viewsBefore = resources_->stats().imageViewsCreated;
+        resolved = pass.view(d.target, Subresource::mip(1));
+        viewsAfter = resources_->stats().imageViewsCreated;
+      });
+  ASSERT_TRUE(graph.compile(*resources_).ok());
+  const uint64_t atStart = resources_->stats().imageViewsCreated;
+  Status executed;
+  ASSERT_TRUE(vk::submitOneShot(state(), "test.frame", [&](VkCommandBuffer cmd) {
+                executed = graph.execute(*resources_, cmd);
+              }).ok());
+  ASSERT_TRUE(executed.ok()) << executed.error().message;
+  EXPECT_NE(resolved, VK_NULL_HANDLE);
+  EXPECT_EQ(viewsBefore, atStart + 1) << "the declared view was made before the pass ran";
+  EXPECT_EQ(viewsAfter, viewsBefore) << "resolving it in execute made nothing";
+}
+
+}  // namespace
+}  // namespace prism::graph

@@ -127,6 +127,39 @@ void recordBarriers(vk::ContextState& state, const GraphState& graph, const Grap
   state.vk.vkCmdPipelineBarrier2(commands, &dependency);
 }
 
+VkImageViewType attachmentViewType(const Subresource& range) {
+  return range.layerCount > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+}
+
+// Every view the surviving passes declared (what they sample, store to and render to),
+// made before any command is recorded: a view that cannot be made is an error naming its
+// pass and resource, never a null handle in the middle of a pass.
+Status createDeclaredViews(const GraphState& graph, GraphResources::Impl& resources) {
+  constexpr VkImageUsageFlags kViewUsages = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT;
+  const CompiledGraph& plan = graph.compiled;
+  for (const PassPlan& pass : plan.passes) {
+    const detail::PassRecord& record = graph.passes[pass.pass];
+    auto made = [&](uint32_t resource, Subresource range, VkImageViewType type) -> Status {
+      auto view = resources.view(graph, resource, range, type);
+      if (view) return {};
+      return Error{"pass '" + record.name + "': view of '" + graph.resources[resource].name +
+                   "': " + view.error().message};
+    };
+    for (uint32_t i = pass.attachments.first; i < pass.attachments.first + pass.attachments.count; ++i) {
+      const AttachmentPlan& a = plan.attachments[i];
+      PRISM_TRY(made(a.resource, a.range, attachmentViewType(a.range)));
+    }
+    for (uint32_t a = record.firstAccess; a < record.firstAccess + record.accessCount; ++a) {
+      const detail::AccessRecord& access = graph.accesses[a];
+      if (!graph.resources[access.resource].texture || access.attachment != detail::AttachmentKind::None ||
+          (accessInfo(access.access).imageUsage & kViewUsages) == 0)
+        continue;
+      PRISM_TRY(made(access.resource, access.range, VK_IMAGE_VIEW_TYPE_MAX_ENUM));
+    }
+  }
+  return {};
+}
+
 Status beginRendering(vk::ContextState& state, const GraphState& graph, GraphResources::Impl& resources,
                       const PassPlan& pass, VkCommandBuffer commands) {
   const CompiledGraph& plan = graph.compiled;
@@ -140,10 +173,8 @@ Status beginRendering(vk::ContextState& state, const GraphState& graph, GraphRes
   for (uint32_t i = pass.attachments.first; i < pass.attachments.first + pass.attachments.count; ++i) {
     const AttachmentPlan& a = plan.attachments[i];
     const TextureDesc& desc = graph.resources[a.resource].textureDesc;
-    PRISM_TRY_ASSIGN(
-        const VkImageView view,
-        resources.view(graph, a.resource, a.range,
-                       a.range.layerCount > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D));
+    PRISM_TRY_ASSIGN(const VkImageView view,
+                     resources.view(graph, a.resource, a.range, attachmentViewType(a.range)));
     VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     info.imageView = view;
     info.imageLayout =
@@ -193,6 +224,7 @@ Status FrameGraph::execute(GraphResources& resources, VkCommandBuffer commands) 
   GraphResources::Impl& physical = *resources.impl_;
   vk::ContextState& state = physical.state;
   PRISM_TRY(physical.prepare(graph));
+  PRISM_TRY(createDeclaredViews(graph, physical));
 
   const auto passCount = uint32_t(graph.compiled.passes.size());
   GraphResources::Impl::TimedFrame* timed = nullptr;
