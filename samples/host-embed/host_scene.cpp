@@ -418,6 +418,7 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
   view_.draws = draws_;
   view_.materialTextures = textures_;
   view_.materialInfo = info_;
+  view_.images = sceneImages_;
   return {};
 }
 
@@ -450,6 +451,15 @@ std::string HostScene::upload(const HostDevice& device, const std::vector<std::v
                  VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     images_.push_back(image);
+    // Uploaded and waited for before any frame: in SHADER_READ_ONLY_OPTIMAL, nothing pending.
+    prism::graph::TextureDesc desc;
+    desc.type =
+        type == VK_IMAGE_TYPE_3D ? prism::graph::TextureType::Tex3D : prism::graph::TextureType::Tex2D;
+    desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+    desc.width = extent.width;
+    desc.height = extent.height;
+    desc.depth = extent.depth;
+    sceneImages_.push_back({image.image, desc, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
   };
   for (size_t i = 0; i < rgba.size(); ++i) {
     uploadImage(rgba[i], VK_IMAGE_TYPE_2D, {extents[i].width, extents[i].height, 1}, VK_IMAGE_VIEW_TYPE_2D);

@@ -54,6 +54,7 @@ class HostScene {
   std::vector<prism::Draw> draws_;
   std::vector<prism::MaterialTextures> textures_;
   std::vector<prism::MaterialInfo> info_;
+  std::vector<prism::SceneImage> sceneImages_;  // images_ as the passes import them
   prism::SceneView view_;
   glm::mat4 cameraWorld_{1.0f};
   float cameraYfov_ = 0.8f, cameraNear_ = 0.05f, cameraFar_ = 100.0f, cameraAspect_ = 0.0f;

@@ -315,3 +315,54 @@ TEST_F(CubemapCaptureTest, HostWritesToSceneBuffersRecordedBeforeTheGraphAreWait
 
 }  // namespace
 }  // namespace prism
+
+namespace prism {
+namespace {
+
+// Scene images are imported too: the host clears the white texel every untextured
+// material samples to green just before the graph and leaves it in TRANSFER_DST_OPTIMAL,
+// as its SceneImage says. The graph moves it to SHADER_READ_ONLY_OPTIMAL for the capture
+// and back; the red +X wall loses its red.
+TEST_F(CubemapCaptureTest, HostWritesToSceneImagesRecordedBeforeTheGraphAreWaitedFor) {
+  auto gpu = scene::GpuScene::upload(context(), scene::defaultScene());
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  SceneView view = gpu->view();
+  ASSERT_EQ(view.images.size(), 2u) << "the room has no textures: the white texel and the white voxel";
+  std::vector<SceneImage> images(view.images.begin(), view.images.end());
+  const ResourceState cleared{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                              VK_ACCESS_2_TRANSFER_WRITE_BIT};
+  images[0].state = cleared;
+  view.images = images;
+
+  constexpr uint32_t kSize = 16;
+  const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize);
+  auto cube = graph::createRgba16fTexture(state(), desc, {}, "test.captured_cube");
+  ASSERT_TRUE(cube.ok()) << cube.error().message;
+  graph::FrameGraph graph;
+  capture_->add(graph, view, {}, graph.importTexture("cube", graph::importRested(*cube, desc)));
+  ASSERT_TRUE(graph.compile(*resources_).ok());
+  Status executed;
+  const VkImageSubresourceRange whole{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  ASSERT_TRUE(vk::submitOneShot(state(), "test.host_clear", [&](VkCommandBuffer commands) {
+                vk::imageBarrier(state(), commands, images[0].image, whole,
+                                 {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0},
+                                 cleared);
+                const VkClearColorValue green{{0.0f, 1.0f, 0.0f, 1.0f}};
+                state().vk.vkCmdClearColorImage(commands, images[0].image,
+                                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &green, 1, &whole);
+                executed = graph.execute(*resources_, commands);
+                // The graph left the image as the host said it was; the host puts it back.
+                vk::imageBarrier(state(), commands, images[0].image, whole, cleared,
+                                 {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+              }).ok());
+  ASSERT_TRUE(executed.ok()) << executed.error().message;
+  auto face = graph::readRgba16f(state(), *cube, 0, 0);
+  ASSERT_TRUE(face.ok()) << face.error().message;
+  const float* centre = face->at(kSize / 2, kSize / 2);
+  EXPECT_LT(centre[0], 0.01f) << "red x green texel";
+  EXPECT_GT(centre[1], 0.0f);
+}
+
+}  // namespace
+}  // namespace prism

@@ -14,6 +14,7 @@ enum class Access : uint8_t {
   // images
   SampledFragment,
   SampledCompute,
+  SampledGraphics,  // any graphics shader stage (displacement samples in vertex and tessellation)
   StorageReadCompute,
   StorageWriteCompute,
   StorageReadWriteCompute,

@@ -1,5 +1,7 @@
 #include "passes/scene_imports.hpp"
 
+#include <string>
+
 namespace prism::passes {
 namespace {
 
@@ -19,6 +21,17 @@ graph::Buffer readImport(graph::Builder& b, const char* name, const SceneBuffer&
 SceneBuffers readSceneBuffers(graph::Builder& b, const SceneView& scene, bool withLighting) {
   SceneBuffers buffers;
   if (scene.draws.empty()) return buffers;
+  // The textures' images: the passes bind the scene's own views, the graph orders them.
+  for (size_t i = 0; i < scene.images.size(); ++i) {
+    const SceneImage& image = scene.images[i];
+    graph::ImportedTexture imported;
+    imported.image = image.image;
+    imported.desc = image.desc;
+    imported.usage = image.usage;
+    imported.entry = image.state;
+    imported.readOnly = true;
+    b.read(b.importTexture("scene.image" + std::to_string(i), imported), graph::Access::SampledGraphics);
+  }
   buffers.vertices = readImport(b, "scene.vertices", scene.vertices, scene, graph::Access::VertexBuffer);
   buffers.indices = readImport(b, "scene.indices", scene.indices, scene, graph::Access::IndexBuffer);
   buffers.materials =

@@ -11,8 +11,8 @@ struct SceneBuffers {
   graph::Buffer vertices, indices, materials, drawTransforms, lights;
 };
 
-// Imports (in scene.bufferState) and reads the buffers in the pass `b` declares. Capture
-// reads no transforms or lights (withLighting false).
+// Imports (in their states) and reads the scene's buffers and images in the pass `b`
+// declares. Capture reads no transforms or lights (withLighting false).
 SceneBuffers readSceneBuffers(graph::Builder& b, const SceneView& scene, bool withLighting);
 
 }  // namespace prism::passes

@@ -123,7 +123,8 @@ struct GpuScene::Impl {
   std::vector<Draw> draws;
   std::vector<MaterialTextures> materialTextures;
   std::vector<MaterialInfo> materialInfo;
-  std::vector<vk::Buffer> staging;  // recorded uploads: until releaseStaging()
+  std::vector<SceneImage> sceneImages;  // images and volumes as the passes import them
+  std::vector<vk::Buffer> staging;      // recorded uploads: until releaseStaging()
   bool recorded = false;            // uploaded by a host's command buffer
 };
 
@@ -142,6 +143,8 @@ Result<GpuScene> GpuScene::record(Context& context, const Scene& scene, VkComman
 void GpuScene::releaseStaging() {
   impl_->staging.clear();
   impl_->recorded = false;
+  for (SceneImage& image : impl_->sceneImages)
+    image.state = {image.state.layout, VK_PIPELINE_STAGE_2_NONE, 0};
 }
 
 Result<GpuScene> GpuScene::create(Context& context, const Scene& scene, VkCommandBuffer commands) {
@@ -219,6 +222,23 @@ Result<GpuScene> GpuScene::create(Context& context, const Scene& scene, VkComman
     gpu.volumes.push_back(std::move(uploaded));
     gpu.volumeViews.push_back(std::move(view));
   }
+  // Uploads leave every image in SHADER_READ_ONLY_OPTIMAL: waited for (nothing pending), or
+  // recorded, with the copies made visible to compute and fragment sampling.
+  const ResourceState resting = gpu.recorded
+                                    ? graph::kSampledRest
+                                    : ResourceState{graph::kSampledRest.layout, VK_PIPELINE_STAGE_2_NONE, 0};
+  auto sceneImage = [&resting](const vk::Image& image) {
+    const vk::ImageDesc& d = image.desc();
+    graph::TextureDesc desc;
+    desc.type = d.type == VK_IMAGE_TYPE_3D ? graph::TextureType::Tex3D : graph::TextureType::Tex2D;
+    desc.format = d.format;
+    desc.width = d.extent.width;
+    desc.height = d.extent.height;
+    desc.depth = d.extent.depth;
+    return SceneImage{image.get(), desc, d.usage, resting};
+  };
+  for (const vk::Image& image : gpu.images) gpu.sceneImages.push_back(sceneImage(image));
+  for (const vk::Image& volume : gpu.volumes) gpu.sceneImages.push_back(sceneImage(volume));
   {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = info.minFilter = VK_FILTER_LINEAR;
@@ -288,6 +308,7 @@ SceneView GpuScene::view() const {
   view.draws = gpu.draws;
   view.materialTextures = gpu.materialTextures;
   view.materialInfo = gpu.materialInfo;
+  view.images = gpu.sceneImages;
   // Uploads Prism waited for leave nothing pending; recorded ones were last transfers.
   if (gpu.recorded) view.bufferState = stateAfter(accessInfo(Access::TransferDst));
   return view;

@@ -4,10 +4,10 @@
 // the result with texture(samplerCube, d) returns what the scene shows in direction d.
 #pragma once
 
-#include <memory>
-
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+
+#include <memory>
 
 #include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"

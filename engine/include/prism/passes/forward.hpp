@@ -1,5 +1,5 @@
 // The forward material pass (frame graph passes "forward.frame", "forward" and, for alpha
-// BLEND, "forward.blended"): draws a GpuScene from a camera into an RGBA16F radiance target
+// BLEND, "forward.blended"): draws a SceneView from a camera into an RGBA16F radiance target
 // with a D32 depth target, lit by a baked probe (the specular chain, SH9 or the irradiance
 // cube, the BRDF LUT) and the scene's punctual lights. One pipeline per material variant
 // (metal/rough, transmissive or classic shading; plain, vertex-displaced or tessellated
@@ -7,12 +7,10 @@
 // time a frame meets it and kept: steady-state frames create none.
 #pragma once
 
-#include <memory>
-
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>

@@ -16,6 +16,7 @@
 #include <span>
 
 #include "prism/access.hpp"
+#include "prism/graph/resources.hpp"
 
 namespace prism {
 
@@ -154,10 +155,19 @@ struct SceneBuffer {
   VkDeviceSize size = 0;
 };
 
-// The buffers enter each pass's frame graph as read-only imports in `bufferState` (the
-// host's last write to them, say an update recorded just before the graph), so the graph
-// barriers them like its own. Textures are sampled as they are: in
-// SHADER_READ_ONLY_OPTIMAL, with their writes already visible.
+// An image behind the views of MaterialTextures, and where it stands when the frame
+// starts (its layout, the host's last use of it).
+struct SceneImage {
+  VkImage image = VK_NULL_HANDLE;
+  graph::TextureDesc desc;  // the whole image (Tex2D or Tex3D)
+  VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+  ResourceState state{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
+};
+
+// The buffers and images enter each pass's frame graph as read-only imports in their
+// states (the host's last write to them, say an update recorded just before the graph),
+// so the graph barriers them like its own: images are sampled in SHADER_READ_ONLY_OPTIMAL
+// and left in their state again.
 struct SceneView {
   SceneBuffer vertices;   // Vertex records (VERTEX_BUFFER usage)
   SceneBuffer indices;    // uint32 indices into vertices (INDEX_BUFFER)
@@ -170,6 +180,7 @@ struct SceneView {
   std::span<const Draw> draws;
   std::span<const MaterialTextures> materialTextures;  // per material
   std::span<const MaterialInfo> materialInfo;          // per material
+  std::span<const SceneImage> images;  // every image MaterialTextures views (empty: not tracked)
 
   const MaterialInfo& info(uint32_t material) const { return materialInfo[material]; }
   const MaterialTextures& textures(uint32_t material) const { return materialTextures[material]; }
