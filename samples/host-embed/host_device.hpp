@@ -33,3 +33,8 @@ struct HostDevice {
 
 // Fails the program with `what` when `result` is not VK_SUCCESS.
 void check(VkResult result, const char* what);
+
+// One barrier over mip 0, layer 0 of a colour image.
+void imageBarrier(VkCommandBuffer commands, VkImage image, VkImageLayout from, VkImageLayout to,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess);

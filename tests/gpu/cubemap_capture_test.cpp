@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <functional>
 
 #include "cube_probe.hpp"
 #include "gpu_fixture.hpp"
@@ -18,6 +19,7 @@
 #include "prism/passes/material.hpp"
 #include "prism/scene/default_scene.hpp"
 #include "prism/scene/gpu_scene.hpp"
+#include "prism/try.hpp"
 #include "vk/commands.hpp"
 
 namespace prism {
@@ -277,6 +279,28 @@ TEST_F(CubemapCaptureTest, CapturedProbeSeesProceduralAndAlphaMaskedSurfaces) {
 namespace prism {
 namespace {
 
+// Captures `view` into a `size` cube in one submission, with the host's `before` and
+// `after` commands around the graph; returns the +X face.
+Result<ImageRgba32f> captureWithHostCommands(vk::ContextState& state, graph::GraphResources& resources,
+                                             const passes::CubemapCapture& capture, const SceneView& view,
+                                             uint32_t size,
+                                             const std::function<void(VkCommandBuffer)>& before,
+                                             const std::function<void(VkCommandBuffer)>& after = {}) {
+  const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size);
+  PRISM_TRY_ASSIGN(vk::Image cube, graph::createRgba16fTexture(state, desc, {}, "test.captured_cube"));
+  graph::FrameGraph graph;
+  capture.add(graph, view, {}, graph.importTexture("cube", graph::importRested(cube, desc)));
+  PRISM_TRY(graph.compile(resources));
+  Status executed;
+  PRISM_TRY(vk::submitOneShot(state, "test.host_commands", [&](VkCommandBuffer commands) {
+    before(commands);
+    executed = graph.execute(resources, commands);
+    if (after) after(commands);
+  }));
+  PRISM_TRY(executed);
+  return graph::readRgba16f(state, cube, 0, 0);
+}
+
 // Host-fed geometry is barriered by the graph: the host rewrites a material with a
 // transfer recorded just before the graph, in the same command buffer, and says so in the
 // view's bufferState. The capture sees the new material, and synchronization validation
@@ -294,30 +318,15 @@ TEST_F(CubemapCaptureTest, HostWritesToSceneBuffersRecordedBeforeTheGraphAreWait
   const GpuMaterial packed = packMaterial(green);
 
   constexpr uint32_t kSize = 16;
-  const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize);
-  auto cube = graph::createRgba16fTexture(state(), desc, {}, "test.captured_cube");
-  ASSERT_TRUE(cube.ok()) << cube.error().message;
-  graph::FrameGraph graph;
-  capture_->add(graph, view, {}, graph.importTexture("cube", graph::importRested(*cube, desc)));
-  ASSERT_TRUE(graph.compile(*resources_).ok());
-  Status executed;
-  ASSERT_TRUE(vk::submitOneShot(state(), "test.host_update", [&](VkCommandBuffer commands) {
-                state().vk.vkCmdUpdateBuffer(commands, view.materials.buffer, 0, sizeof(packed), &packed);
-                executed = graph.execute(*resources_, commands);
-              }).ok());
-  ASSERT_TRUE(executed.ok()) << executed.error().message;
-  auto face = graph::readRgba16f(state(), *cube, 0, 0);
+  auto face =
+      captureWithHostCommands(state(), *resources_, *capture_, view, kSize, [&](VkCommandBuffer commands) {
+        state().vk.vkCmdUpdateBuffer(commands, view.materials.buffer, 0, sizeof(packed), &packed);
+      });
   ASSERT_TRUE(face.ok()) << face.error().message;
   const float* centre = face->at(kSize / 2, kSize / 2);
   EXPECT_GT(centre[1], 3.0f) << "the +X wall shows the host's new material";
   EXPECT_LT(centre[0], 0.1f);
 }
-
-}  // namespace
-}  // namespace prism
-
-namespace prism {
-namespace {
 
 // Scene images are imported too: the host clears the white texel every untextured
 // material samples to green just before the graph and leaves it in TRANSFER_DST_OPTIMAL,
@@ -335,29 +344,21 @@ TEST_F(CubemapCaptureTest, HostWritesToSceneImagesRecordedBeforeTheGraphAreWaite
   view.images = images;
 
   constexpr uint32_t kSize = 16;
-  const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize);
-  auto cube = graph::createRgba16fTexture(state(), desc, {}, "test.captured_cube");
-  ASSERT_TRUE(cube.ok()) << cube.error().message;
-  graph::FrameGraph graph;
-  capture_->add(graph, view, {}, graph.importTexture("cube", graph::importRested(*cube, desc)));
-  ASSERT_TRUE(graph.compile(*resources_).ok());
-  Status executed;
   const VkImageSubresourceRange whole{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  ASSERT_TRUE(vk::submitOneShot(state(), "test.host_clear", [&](VkCommandBuffer commands) {
-                vk::imageBarrier(state(), commands, images[0].image, whole,
-                                 {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0},
-                                 cleared);
-                const VkClearColorValue green{{0.0f, 1.0f, 0.0f, 1.0f}};
-                state().vk.vkCmdClearColorImage(commands, images[0].image,
-                                                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &green, 1, &whole);
-                executed = graph.execute(*resources_, commands);
-                // The graph left the image as the host said it was; the host puts it back.
-                vk::imageBarrier(state(), commands, images[0].image, whole, cleared,
-                                 {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-              }).ok());
-  ASSERT_TRUE(executed.ok()) << executed.error().message;
-  auto face = graph::readRgba16f(state(), *cube, 0, 0);
+  auto face = captureWithHostCommands(
+      state(), *resources_, *capture_, view, kSize,
+      [&](VkCommandBuffer commands) {
+        vk::imageBarrier(state(), commands, images[0].image, whole,
+                         {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0}, cleared);
+        const VkClearColorValue green{{0.0f, 1.0f, 0.0f, 1.0f}};
+        state().vk.vkCmdClearColorImage(commands, images[0].image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                        &green, 1, &whole);
+      },
+      [&](VkCommandBuffer commands) {  // the graph left it as the host said; the host puts it back
+        vk::imageBarrier(state(), commands, images[0].image, whole, cleared,
+                         {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+      });
   ASSERT_TRUE(face.ok()) << face.error().message;
   const float* centre = face->at(kSize / 2, kSize / 2);
   EXPECT_LT(centre[0], 0.01f) << "red x green texel";

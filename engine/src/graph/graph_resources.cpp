@@ -182,22 +182,18 @@ Status GraphResources::Impl::prepareHeaps(const CompiledGraph& plan) {
     }
     // Outgrown: whatever was bound to the old heap goes with it, once no frame in flight
     // uses them (this frame's earlier graphs may have).
-    for (auto it = images.begin(); it != images.end();) {
-      if (std::get<0>(it->first) != i) {
-        ++it;
-        continue;
+    auto retireBoundToHeap = [&](auto& entries) {
+      for (auto it = entries.begin(); it != entries.end();) {
+        if (std::get<0>(it->first) != i) {
+          ++it;
+          continue;
+        }
+        retire(std::move(it->second), frame);
+        it = entries.erase(it);
       }
-      retire(std::move(it->second), frame);
-      it = images.erase(it);
-    }
-    for (auto it = buffers.begin(); it != buffers.end();) {
-      if (std::get<0>(it->first) != i) {
-        ++it;
-        continue;
-      }
-      retire(std::move(it->second), frame);
-      it = buffers.erase(it);
-    }
+    };
+    retireBoundToHeap(images);
+    retireBoundToHeap(buffers);
     if (i < heaps.size()) retireHeapMemory(heaps[i].memory, frame);
     const VkMemoryRequirements requirements{wanted.size, wanted.alignment, wanted.memoryTypeBits};
     PRISM_TRY_ASSIGN(
