@@ -89,7 +89,8 @@ prism_add_layer(graph
     src/graph/graph_executor.cpp
     src/graph/graph_resources.cpp
     src/graph/memory_placement.cpp
-    src/graph/texture_io.cpp)
+    src/graph/texture_io.cpp
+    src/graph/uploaded_texture.cpp)
 
 prism_add_layer(passes
   DIRS passes ibl

@@ -13,7 +13,10 @@
 
 #include "passes/fill_pattern.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "prism/graph/uploaded_texture.hpp"
 #include "prism/passes/cubemap_capture.hpp"
+#include "prism/passes/environment_to_cube.hpp"
+#include "prism/passes/mipgen.hpp"
 #include "prism/scene/default_scene.hpp"
 #include "prism/scene/gpu_scene.hpp"
 #include "vk/commands.hpp"
@@ -166,6 +169,77 @@ TEST_F(HostEngine, SceneUploadsAreRecordedIntoTheHostsCommandBuffer) {
                        glm::unpackHalf1x16(halves[centre + 2]));
   EXPECT_GT(wall.r, 3.0f * std::max(wall.g, wall.b)) << "+X is the red wall: " << wall.r << " " << wall.g;
   EXPECT_TRUE(gpu->view().bufferState == ResourceState{}) << "nothing pending once released";
+}
+
+}  // namespace
+}  // namespace prism
+
+namespace prism {
+namespace {
+
+// An environment image uploaded for a host: recorded into its command buffer with the
+// graph that turns it into a cube (its mips, then the cube), submitted by the host.
+TEST_F(HostEngine, EnvironmentUploadsAreRecordedIntoTheHostsCommandBuffer) {
+  auto context = Context::createFromHost(hostInfo());
+  ASSERT_TRUE(context.ok()) << context.error().message;
+  vk::ContextState& state = vk::stateOf(*context);
+  auto mips = passes::MipChain::create(*context);
+  auto toCube = passes::EnvironmentToCube::create(*context);
+  ASSERT_TRUE(mips.ok() && toCube.ok());
+  constexpr uint32_t kSize = 8;
+  auto readback = vk::createBuffer(
+      state, {kSize * kSize * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
+      "host.readback");
+  ASSERT_TRUE(readback.ok()) << readback.error().message;
+  graph::GraphResources resources(*context);
+
+  const ImageRgba32f sky = ImageRgba32f::filled(16, 8, 0.25f, 0.5f, 0.75f, 1.0f);
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  ASSERT_EQ(vk_.vkBeginCommandBuffer(commands_, &begin), VK_SUCCESS);
+  auto uploaded = graph::UploadedTexture::record(
+      *context, graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 16, 8, 5), {&sky, 1}, commands_,
+      "host.sky");
+  ASSERT_TRUE(uploaded.ok()) << uploaded.error().message;
+  graph::FrameGraph graph;
+  const graph::Texture source = mips->add(graph, graph.importTexture("sky", uploaded->import()));
+  const graph::Texture cube =
+      toCube->add(graph, source, passes::EnvironmentLayout::Equirect,
+                  graph.create("cube", graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize)));
+  struct Copy {
+    graph::Texture cube;
+    graph::Buffer out;
+  };
+  graph.addPass<Copy>(
+      "copy",
+      [&](graph::Builder& b, Copy& d) {
+        d.cube = b.read(cube, Access::TransferSrc, graph::Subresource::mipLayer(0, 0));
+        graph::ImportedBuffer out;
+        out.buffer = readback->get();
+        out.desc = {readback->size()};
+        out.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+        out.hasExit = true;
+        out.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
+        d.out = b.write(b.importBuffer("readback", out), Access::TransferDst);
+      },
+      [&](const Copy& d, graph::PassContext& pass) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {kSize, kSize, 1};
+        vk_.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.cube), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                   pass.buffer(d.out), 1, &region);
+      });
+  ASSERT_TRUE(graph.compile(resources).ok());
+  ASSERT_TRUE(graph.execute(resources, commands_).ok());
+  ASSERT_EQ(vk_.vkEndCommandBuffer(commands_), VK_SUCCESS);
+  submitAndWait();
+  uploaded->releaseStaging();
+
+  const auto* halves = reinterpret_cast<const uint16_t*>(readback->mapped());
+  for (uint32_t texel = 0; texel < kSize * kSize; ++texel) {
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_NEAR(glm::unpackHalf1x16(halves[texel * 4 + c]), sky.pixels[c], 1e-3f) << "texel " << texel;
+    }
+  }
 }
 
 }  // namespace

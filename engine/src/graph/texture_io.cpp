@@ -3,6 +3,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "graph/graph_resources_impl.hpp"
@@ -15,12 +16,12 @@ constexpr VkImageUsageFlags kUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE
                                      VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 }  // namespace
 
-Result<vk::Image> createRgba16fTexture(vk::ContextState& state, const TextureDesc& desc,
-                                       std::span<const ImageRgba32f> layers, std::string_view name) {
+Result<vk::Image> recordRgba16fTexture(vk::ContextState& state, VkCommandBuffer commands,
+                                       const TextureDesc& desc, std::span<const ImageRgba32f> layers,
+                                       std::string_view name, std::vector<vk::Buffer>& staging) {
   TextureDesc half = desc;
   half.format = VK_FORMAT_R16G16B16A16_SFLOAT;
   if (layers.size() > half.layers) return Error{std::string(name) + ": more images than layers"};
-  PRISM_TRY_ASSIGN(vk::Image image, vk::createImage(state, toImageDesc(half, kUsage), name));
   for (uint32_t layer = 0; layer < layers.size(); ++layer) {
     const ImageRgba32f& source = layers[layer];
     if (source.width != half.width || source.height != half.height) {
@@ -28,20 +29,32 @@ Result<vk::Image> createRgba16fTexture(vk::ContextState& state, const TextureDes
                    std::to_string(source.width) + "x" + std::to_string(source.height) + ", the texture is " +
                    std::to_string(half.width) + "x" + std::to_string(half.height)};
     }
-    std::vector<uint16_t> halves(source.pixels.size());
-    for (size_t i = 0; i < halves.size(); ++i) halves[i] = glm::packHalf1x16(source.pixels[i]);
-    PRISM_TRY(vk::uploadImage(state, image, 0, layer, std::as_bytes(std::span(halves)), kSampledRest));
   }
-  // Whatever was not uploaded still needs to leave UNDEFINED for the rest state.
-  PRISM_TRY(vk::submitOneShot(state, "prism.texture_rest", [&](VkCommandBuffer commands) {
-    for (uint32_t layer = 0; layer < half.layers; ++layer) {
-      const bool uploaded = layer < layers.size();
-      const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, uploaded ? 1u : 0u,
-                                          uploaded ? half.mipLevels - 1 : half.mipLevels, layer, 1};
-      if (range.levelCount > 0) vk::imageBarrier(state, commands, image.get(), range, {}, kSampledRest);
+  PRISM_TRY_ASSIGN(vk::Image image, vk::createImage(state, toImageDesc(half, kUsage), name));
+  for (uint32_t layer = 0; layer < half.layers; ++layer) {
+    const bool uploaded = layer < layers.size();
+    if (uploaded) {
+      std::vector<uint16_t> halves(layers[layer].pixels.size());
+      for (size_t i = 0; i < halves.size(); ++i) halves[i] = glm::packHalf1x16(layers[layer].pixels[i]);
+      PRISM_TRY(vk::recordImageUpload(state, commands, image, 0, layer, std::as_bytes(std::span(halves)),
+                                      kSampledRest, staging));
     }
-  }));
+    // Whatever was not uploaded still needs to leave UNDEFINED for the rest state.
+    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, uploaded ? 1u : 0u,
+                                        uploaded ? half.mipLevels - 1 : half.mipLevels, layer, 1};
+    if (range.levelCount > 0) vk::imageBarrier(state, commands, image.get(), range, {}, kSampledRest);
+  }
   return image;
+}
+
+Result<vk::Image> createRgba16fTexture(vk::ContextState& state, const TextureDesc& desc,
+                                       std::span<const ImageRgba32f> layers, std::string_view name) {
+  std::vector<vk::Buffer> staging;
+  std::optional<Result<vk::Image>> recorded;
+  PRISM_TRY(vk::submitOneShot(state, "prism.texture_upload", [&](VkCommandBuffer commands) {
+    recorded = recordRgba16fTexture(state, commands, desc, layers, name, staging);
+  }));
+  return std::move(*recorded);
 }
 
 Result<ImageRgba32f> readRgba16f(vk::ContextState& state, const vk::Image& image, uint32_t mip,

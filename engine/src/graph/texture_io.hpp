@@ -21,6 +21,12 @@ inline constexpr ResourceState kSampledRest{
 Result<vk::Image> createRgba16fTexture(vk::ContextState& state, const TextureDesc& desc,
                                        std::span<const ImageRgba32f> layers, std::string_view name);
 
+// The same recorded into `commands` (any context), its staging appended to `staging`,
+// which must outlive the submission.
+Result<vk::Image> recordRgba16fTexture(vk::ContextState& state, VkCommandBuffer commands,
+                                       const TextureDesc& desc, std::span<const ImageRgba32f> layers,
+                                       std::string_view name, std::vector<vk::Buffer>& staging);
+
 // Mip `mip` of layer `layer`, decoded to float. The image must rest in kSampledRest.
 Result<ImageRgba32f> readRgba16f(vk::ContextState& state, const vk::Image& image, uint32_t mip,
                                  uint32_t layer);
