@@ -35,6 +35,7 @@ function(prism_add_layer name)
   set_target_properties(prism_${name} PROPERTIES EXPORT_NAME ${name})
   set_property(GLOBAL APPEND PROPERTY PRISM_PUBLIC_INCLUDE_ROOTS "${root}/include")
   prism_set_warnings(prism_${name})
+  prism_sanitizer_interface(prism_${name})
 endfunction()
 
 prism_add_layer(core
