@@ -12,6 +12,7 @@
 #include <functional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -123,6 +124,25 @@ prism::Result<Options> parse(int argc, char** argv) {
   return options;
 }
 
+// A JSON string literal of `text`: quotes, backslashes and control characters escaped
+// (paths and device names may hold any of them).
+std::string jsonString(std::string_view text) {
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      quoted += '\\';
+      quoted += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", unsigned(static_cast<unsigned char>(c)));
+      quoted += escaped;
+    } else {
+      quoted += c;
+    }
+  }
+  return quoted + '"';
+}
+
 std::string shJson(const prism::math::Sh9& sh) {
   std::ostringstream json;
   json << "{\n  \"basis\": \"real spherical harmonics, L_lm = integral of L Y_lm; order Y00, Y1-1, Y10, Y11, "
@@ -139,17 +159,19 @@ std::string bakeJson(const Options& options, const prism::bake::Results& results
   const Settings& s = options.settings;
   const char* sources[] = {"default scene", "glTF scene", "equirect", "sphere map", "faces"};
   std::ostringstream json;
-  json << "{\n  \"device\": \"" << device << "\",\n  \"settings\": {\"source\": \"" << sources[int(s.source)]
-       << "\", \"input\": \"" << s.input.string() << "\", \"size\": " << results.environment.size
-       << ", \"irradianceSize\": " << s.irradianceSize << ", \"samples\": " << s.samples
-       << ", \"specularLevels\": " << results.specular.size() << "},\n  \"timingsMs\": {";
+  json << "{\n  \"device\": " << jsonString(device) << ",\n  \"settings\": {\"source\": \""
+       << sources[int(s.source)] << "\", \"input\": " << jsonString(s.input.string())
+       << ", \"size\": " << results.environment.size << ", \"irradianceSize\": " << s.irradianceSize
+       << ", \"samples\": " << s.samples << ", \"specularLevels\": " << results.specular.size()
+       << "},\n  \"timingsMs\": {";
   for (size_t i = 0; i < results.timings.size(); ++i) {
-    json << (i ? ", " : "") << "\"" << results.timings[i].stage << "\": " << results.timings[i].milliseconds;
+    json << (i ? ", " : "") << jsonString(results.timings[i].stage) << ": "
+         << results.timings[i].milliseconds;
   }
   json << "},\n  \"gpuPassMs\": {";
   for (size_t i = 0; i < results.gpuPasses.size(); ++i) {
-    json << (i ? ", " : "") << "\"" << results.gpuPasses[i].stage
-         << "\": " << results.gpuPasses[i].milliseconds;
+    json << (i ? ", " : "") << jsonString(results.gpuPasses[i].stage) << ": "
+         << results.gpuPasses[i].milliseconds;
   }
   json << "},\n  \"peakDeviceBytes\": " << results.peakDeviceBytes << "\n}\n";
   return json.str();

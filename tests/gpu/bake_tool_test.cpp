@@ -4,6 +4,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "gpu_fixture.hpp"
 #include "image_diff.hpp"
@@ -73,6 +76,31 @@ TEST(BakeTool, BadInputNamesTheFileAndWritesNothing) {
         << run.output;
     EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << "no partial outputs";
   }
+}
+
+}  // namespace
+}  // namespace prism
+
+namespace prism {
+namespace {
+
+// bake.json stays valid JSON for any input path: a quote and a backslash in the file name
+// are escaped, never written raw.
+TEST(BakeTool, EscapesTheInputPathInBakeJson) {
+  const fs::path dir = fs::path(test::testOutputDir()) / "bake_json_escape";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path sky = dir / "sky\"quote\\back.exr";
+  ASSERT_TRUE(writeExr(sky, ImageRgba32f::filled(16, 8, 0.5f, 0.5f, 0.5f, 1.0f)).ok());
+  const fs::path out = dir / "out";
+  // Single quotes: the shell passes the name through as it is.
+  const test::ToolRun run =
+      bake("--env '" + sky.string() + "' --size 8 --irradiance-size 4 --samples 8 --out " + out.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  std::ifstream in(out / "bake.json");
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("sky\\\"quote\\\\back.exr\""), std::string::npos) << json;
+  EXPECT_EQ(json.find("sky\"quote"), std::string::npos) << "a raw quote ends the string early: " << json;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <OpenImageIO/imageio.h>
 
@@ -294,6 +295,34 @@ TEST_F(ImageIo, FailedWriteLeavesNoFile) {
   ASSERT_FALSE(png.ok());
   EXPECT_NE(png.error().message.find(missingDir.string()), std::string::npos) << png.error().message;
   EXPECT_FALSE(fs::exists(missingDir));
+}
+
+// A symlink planted where a predictable temporary name would be is never followed: the
+// temporary is made exclusively under a fresh name, and the written file is an ordinary
+// file with the usual permissions.
+TEST_F(ImageIo, WritesNeverFollowASymlinkBesideTheDestination) {
+  const fs::path victim = dir_ / "victim.txt";
+  {
+    std::ofstream out(victim);
+    out << "keep me";
+  }
+  const fs::path destination = dir_ / "x.png";
+  for (const char* planted : {"x.png.prism-tmp", ".x.png.prism-tmp"})
+    fs::create_symlink(victim, dir_ / planted);
+  ASSERT_TRUE(writePng(destination, hdrRamp(4, 4)).ok());
+  std::ifstream in(victim);
+  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(content, "keep me");
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(destination)));
+  const fs::perms perms = fs::status(destination).permissions();
+  EXPECT_NE(perms & fs::perms::owner_read, fs::perms::none);
+  EXPECT_NE(perms & fs::perms::others_read, fs::perms::none)
+      << "0644 under the usual umask, not mkstemp's 0600";
+  size_t temporaries = 0;
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    if (entry.path().filename().string().find("prism-tmp-") != std::string::npos) ++temporaries;
+  }
+  EXPECT_EQ(temporaries, 0u) << "the fresh temporary was renamed away";
 }
 
 TEST_F(ImageIo, RejectsInconsistentImages) {
