@@ -29,7 +29,10 @@ mode_t currentUmask() {
 // ordinary new file would get.
 Result<std::filesystem::path> createTemporary(const std::filesystem::path& destination) {
   const std::filesystem::path folder = destination.parent_path().empty() ? "." : destination.parent_path();
-  std::string pattern = (folder / ("." + destination.filename().string() + ".prism-tmp-XXXXXX")).string();
+  std::string hidden = ".";  // appended piecewise: GCC 12 -O3 warns (falsely) on "." + string
+  hidden += destination.filename().string();
+  hidden += ".prism-tmp-XXXXXX";
+  const std::string pattern = (folder / hidden).string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = mkstemp(name.data());
