@@ -120,3 +120,6 @@ endif()
 add_test(NAME readme.excerpts
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/readme_excerpts.cmake)
 set_tests_properties(readme.excerpts PROPERTIES LABELS unit)
+add_test(NAME samples.public_only
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/samples_public_only.cmake)
+set_tests_properties(samples.public_only PROPERTIES LABELS unit)

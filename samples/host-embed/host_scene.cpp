@@ -72,32 +72,62 @@ glm::mat4 localMatrix(const tinygltf::Node& node) {
   return m;
 }
 
-// A float accessor's elements (tightly packed `components` floats each).
-std::vector<float> readFloats(const tinygltf::Model& model, int index, int components) {
+// Where accessor `index`'s elements lie, each `elementBytes` wide and `stride` apart;
+// null, with `problem` saying why, when the accessor does not fit its buffer.
+const unsigned char* accessorData(const tinygltf::Model& model, int index, size_t elementBytes,
+                                  size_t& stride, std::string& problem) {
+  if (index < 0 || size_t(index) >= model.accessors.size()) {
+    problem = "accessor " + std::to_string(index) + " does not exist";
+    return nullptr;
+  }
   const tinygltf::Accessor& accessor = model.accessors[index];
+  if (accessor.bufferView < 0 || size_t(accessor.bufferView) >= model.bufferViews.size()) {
+    problem = "accessor " + std::to_string(index) + " has no buffer view";
+    return nullptr;
+  }
   const tinygltf::BufferView& view = model.bufferViews[accessor.bufferView];
-  const unsigned char* data = model.buffers[view.buffer].data.data() + view.byteOffset + accessor.byteOffset;
-  const size_t stride = view.byteStride ? view.byteStride : components * sizeof(float);
-  std::vector<float> out(accessor.count * components);
-  for (size_t i = 0; i < accessor.count; ++i)
-    std::memcpy(&out[i * components], data + i * stride, components * 4);
+  stride = view.byteStride ? view.byteStride : elementBytes;
+  const size_t span =
+      accessor.count == 0 ? 0 : accessor.byteOffset + (accessor.count - 1) * stride + elementBytes;
+  if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size() || stride < elementBytes ||
+      span > view.byteLength || view.byteOffset + view.byteLength > model.buffers[view.buffer].data.size()) {
+    problem = "accessor " + std::to_string(index) + " runs past its buffer";
+    return nullptr;
+  }
+  return model.buffers[view.buffer].data.data() + view.byteOffset + accessor.byteOffset;
+}
+
+// A float accessor's elements, `components` floats each (empty, with `problem`, if bad).
+std::vector<float> readFloats(const tinygltf::Model& model, int index, int components, std::string& problem) {
+  size_t stride = 0;
+  const unsigned char* data = accessorData(model, index, components * sizeof(float), stride, problem);
+  if (data == nullptr) return {};
+  if (model.accessors[index].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) {
+    problem = "accessor " + std::to_string(index) + " is not float";
+    return {};
+  }
+  const size_t count = model.accessors[index].count;
+  std::vector<float> out(count * components);
+  for (size_t i = 0; i < count; ++i) std::memcpy(&out[i * components], data + i * stride, components * 4);
   return out;
 }
 
-std::vector<uint32_t> readIndices(const tinygltf::Model& model, int index) {
-  const tinygltf::Accessor& accessor = model.accessors[index];
-  const tinygltf::BufferView& view = model.bufferViews[accessor.bufferView];
-  const unsigned char* data = model.buffers[view.buffer].data.data() + view.byteOffset + accessor.byteOffset;
-  std::vector<uint32_t> out(accessor.count);
-  for (size_t i = 0; i < accessor.count; ++i) {
-    if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) out[i] = data[i];
-    if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
-      uint16_t v;
-      std::memcpy(&v, data + 2 * i, 2);
-      out[i] = v;
-    }
-    if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) std::memcpy(&out[i], data + 4 * i, 4);
+std::vector<uint32_t> readIndices(const tinygltf::Model& model, int index, std::string& problem) {
+  const int type =
+      index >= 0 && size_t(index) < model.accessors.size() ? model.accessors[index].componentType : 0;
+  const size_t bytes = type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 1
+                       : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
+                       : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT   ? 4
+                                                                        : 0;
+  if (bytes == 0) {
+    problem = "indices: accessor " + std::to_string(index) + " is missing or not unsigned";
+    return {};
   }
+  size_t stride = 0;
+  const unsigned char* data = accessorData(model, index, bytes, stride, problem);
+  if (data == nullptr) return {};
+  std::vector<uint32_t> out(model.accessors[index].count, 0);
+  for (size_t i = 0; i < out.size(); ++i) std::memcpy(&out[i], data + i * stride, bytes);  // little endian
   return out;
 }
 
@@ -216,19 +246,44 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
   std::vector<uint32_t> indices;
   std::vector<prism::Light> lights;
   bool haveCamera = false;
+  std::string problem;  // the first thing found wrong
   auto visit = [&](auto&& self, int index, const glm::mat4& parent) -> void {
+    if (!problem.empty()) return;
+    if (index < 0 || size_t(index) >= model.nodes.size()) {
+      problem = "node " + std::to_string(index) + " does not exist";
+      return;
+    }
     const tinygltf::Node& node = model.nodes[index];
     const glm::mat4 world = parent * localMatrix(node);
-    if (node.mesh >= 0) {
+    if (node.mesh >= int(model.meshes.size()))
+      problem = "mesh " + std::to_string(node.mesh) + " does not exist";
+    if (node.mesh >= 0 && problem.empty()) {
       for (const tinygltf::Primitive& primitive : model.meshes[node.mesh].primitives) {
-        const std::vector<float> positions = readFloats(model, primitive.attributes.at("POSITION"), 3);
+        const auto positionIt = primitive.attributes.find("POSITION");
         const auto normalIt = primitive.attributes.find("NORMAL");
         const auto uvIt = primitive.attributes.find("TEXCOORD_0");
+        const std::vector<float> positions = positionIt != primitive.attributes.end()
+                                                 ? readFloats(model, positionIt->second, 3, problem)
+                                                 : std::vector<float>{};
         const std::vector<float> normals = normalIt != primitive.attributes.end()
-                                               ? readFloats(model, normalIt->second, 3)
+                                               ? readFloats(model, normalIt->second, 3, problem)
                                                : std::vector<float>{};
-        const std::vector<float> uvs =
-            uvIt != primitive.attributes.end() ? readFloats(model, uvIt->second, 2) : std::vector<float>{};
+        const std::vector<float> uvs = uvIt != primitive.attributes.end()
+                                           ? readFloats(model, uvIt->second, 2, problem)
+                                           : std::vector<float>{};
+        const std::vector<uint32_t> primitiveIndices = readIndices(model, primitive.indices, problem);
+        const size_t count = positions.size() / 3;
+        if (problem.empty() && (count == 0 || (!normals.empty() && normals.size() != positions.size()) ||
+                                (!uvs.empty() && uvs.size() / 2 != count)))
+          problem = "a primitive's POSITION, NORMAL and TEXCOORD_0 disagree in count (or it has none)";
+        if (problem.empty() &&
+            (primitive.material < 0 || size_t(primitive.material) >= model.materials.size()))
+          problem = "a primitive has no material (host-embed keeps no default one)";
+        for (uint32_t i : primitiveIndices) {
+          if (problem.empty() && i >= count)
+            problem = "index " + std::to_string(i) + " past its primitive's vertices";
+        }
+        if (!problem.empty()) return;
         const auto base = uint32_t(vertices.size());
         glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
         for (size_t v = 0; v < positions.size() / 3; ++v) {
@@ -242,13 +297,15 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
           vertices.push_back(vertex);
         }
         const auto first = uint32_t(indices.size());
-        for (uint32_t i : readIndices(model, primitive.indices)) indices.push_back(base + i);
+        for (uint32_t i : primitiveIndices) indices.push_back(base + i);
         const glm::vec3 centre(world * glm::vec4(0.5f * (lo + hi), 1.0f));
         draws_.push_back(
             {world, centre, first, uint32_t(indices.size()) - first, uint32_t(primitive.material)});
       }
     }
-    if (node.camera >= 0 && !haveCamera) {
+    if (node.camera >= int(model.cameras.size()))
+      problem = "camera " + std::to_string(node.camera) + " does not exist";
+    if (node.camera >= 0 && !haveCamera && problem.empty()) {
       const tinygltf::PerspectiveCamera& p = model.cameras[node.camera].perspective;
       cameraWorld_ = world;
       cameraYfov_ = float(p.yfov);
@@ -258,7 +315,12 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
       haveCamera = true;
     }
     if (const auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end()) {
-      const tinygltf::Light& source = model.lights[it->second.Get("light").GetNumberAsInt()];
+      const int index = it->second.Get("light").GetNumberAsInt();
+      if (index < 0 || size_t(index) >= model.lights.size()) {
+        problem = "light " + std::to_string(index) + " does not exist";
+        return;
+      }
+      const tinygltf::Light& source = model.lights[index];
       prism::Light light;
       light.type = source.type == "directional" ? prism::LightType::Directional
                    : source.type == "spot"      ? prism::LightType::Spot
@@ -275,7 +337,20 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
     for (int child : node.children) self(self, child, world);
   };
   const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
+  if (size_t(sceneIndex) >= model.scenes.size()) return gltf.string() + ": no scene";
   for (int root : model.scenes[sceneIndex].nodes) visit(visit, root, glm::mat4(1.0f));
+  for (const tinygltf::Texture& texture : model.textures) {
+    if (texture.source < 0 || size_t(texture.source) >= model.images.size() ||
+        texture.sampler >= int(model.samplers.size()))
+      problem = "a texture's image or sampler does not exist";
+  }
+  for (const tinygltf::Material& material : model.materials) {
+    for (int t : {material.pbrMetallicRoughness.baseColorTexture.index, material.emissiveTexture.index}) {
+      if (t >= int(model.textures.size()))
+        problem = "material '" + material.name + "': texture " + std::to_string(t) + " does not exist";
+    }
+  }
+  if (!problem.empty()) return gltf.string() + ": " + problem;
 
   // Images in RGBA16F (Prism's scenes do the same): sRGB ones (base colour, emissive)
   // decoded to linear first. Then a white texel for missing textures.

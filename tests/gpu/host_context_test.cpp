@@ -104,6 +104,35 @@ TEST_F(HostEngine, RejectsIncompleteOrOldHandles) {
 namespace prism {
 namespace {
 
+// A pass that copies mip 0 of the cube's +X face (size x size) into `readback`, which it
+// leaves for the host to read.
+void addFaceReadback(graph::FrameGraph& graph, const vk::Dispatch& vk, graph::Texture cube,
+                     const vk::Buffer& readback, uint32_t size) {
+  struct Copy {
+    graph::Texture cube;
+    graph::Buffer out;
+  };
+  graph.addPass<Copy>(
+      "copy",
+      [&](graph::Builder& b, Copy& d) {
+        d.cube = b.read(cube, Access::TransferSrc, graph::Subresource::mipLayer(0, 0));
+        graph::ImportedBuffer out;
+        out.buffer = readback.get();
+        out.desc = {readback.size()};
+        out.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+        out.hasExit = true;
+        out.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
+        d.out = b.write(b.importBuffer("readback", out), Access::TransferDst);
+      },
+      [&vk, size](const Copy& d, graph::PassContext& pass) {
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {size, size, 1};
+        vk.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.cube), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                  pass.buffer(d.out), 1, &region);
+      });
+}
+
 // Uploads on a host context are recorded into the host's command buffer, never submitted:
 // here the default room is recorded, then captured by a graph in the same command buffer
 // (its buffers' bufferState orders the capture after the copies), and the +X face read
@@ -134,29 +163,7 @@ TEST_F(HostEngine, SceneUploadsAreRecordedIntoTheHostsCommandBuffer) {
   const graph::Texture cube =
       capture->add(graph, gpu->view(), {},
                    graph.create("cube", graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize)));
-  struct Copy {
-    graph::Texture cube;
-    graph::Buffer out;
-  };
-  graph.addPass<Copy>(
-      "copy",
-      [&](graph::Builder& b, Copy& d) {
-        d.cube = b.read(cube, Access::TransferSrc, graph::Subresource::mipLayer(0, 0));
-        graph::ImportedBuffer out;
-        out.buffer = readback->get();
-        out.desc = {readback->size()};
-        out.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-        out.hasExit = true;
-        out.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-        d.out = b.write(b.importBuffer("readback", out), Access::TransferDst);
-      },
-      [&](const Copy& d, graph::PassContext& pass) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {kSize, kSize, 1};
-        vk_.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.cube), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                   pass.buffer(d.out), 1, &region);
-      });
+  addFaceReadback(graph, vk_, cube, *readback, kSize);
   ASSERT_TRUE(graph.compile(resources).ok());
   ASSERT_TRUE(graph.execute(resources, commands_).ok());
   ASSERT_EQ(vk_.vkEndCommandBuffer(commands_), VK_SUCCESS);
@@ -205,29 +212,7 @@ TEST_F(HostEngine, EnvironmentUploadsAreRecordedIntoTheHostsCommandBuffer) {
   const graph::Texture cube =
       toCube->add(graph, source, passes::EnvironmentLayout::Equirect,
                   graph.create("cube", graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize)));
-  struct Copy {
-    graph::Texture cube;
-    graph::Buffer out;
-  };
-  graph.addPass<Copy>(
-      "copy",
-      [&](graph::Builder& b, Copy& d) {
-        d.cube = b.read(cube, Access::TransferSrc, graph::Subresource::mipLayer(0, 0));
-        graph::ImportedBuffer out;
-        out.buffer = readback->get();
-        out.desc = {readback->size()};
-        out.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-        out.hasExit = true;
-        out.exit = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
-        d.out = b.write(b.importBuffer("readback", out), Access::TransferDst);
-      },
-      [&](const Copy& d, graph::PassContext& pass) {
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {kSize, kSize, 1};
-        vk_.vkCmdCopyImageToBuffer(pass.commands(), pass.image(d.cube), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                   pass.buffer(d.out), 1, &region);
-      });
+  addFaceReadback(graph, vk_, cube, *readback, kSize);
   ASSERT_TRUE(graph.compile(resources).ok());
   ASSERT_TRUE(graph.execute(resources, commands_).ok());
   ASSERT_EQ(vk_.vkEndCommandBuffer(commands_), VK_SUCCESS);
