@@ -7,7 +7,7 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0) uniform samplerCube cube;
-layout(set = 0, binding = 1, rgba16f) uniform writeonly image2D target;
+layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D target;
 layout(push_constant) uniform Push {
   uint mapping;  // kLayoutEquirect or kLayoutSphereMap
 } push;

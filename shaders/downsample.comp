@@ -3,7 +3,7 @@
 // centre of each 2x2 block, which is the exact box filter for even sizes.
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(set = 0, binding = 0) uniform sampler2DArray source;  // a view of mip i-1, all layers
-layout(set = 0, binding = 1, rgba16f) uniform writeonly image2DArray target;  // mip i
+layout(set = 0, binding = 1, rgba32f) uniform writeonly image2DArray target;  // mip i
 
 void main() {
   const ivec3 id = ivec3(gl_GlobalInvocationID);

@@ -10,7 +10,7 @@
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(set = 0, binding = 0) uniform sampler2D source;  // with its mip chain
-layout(set = 0, binding = 1, rgba16f) uniform writeonly image2DArray cube;
+layout(set = 0, binding = 1, rgba32f) uniform writeonly image2DArray cube;
 layout(push_constant) uniform Push {
   uint mapping;  // kLayoutEquirect or kLayoutSphereMap
   uint size;    // cube face size

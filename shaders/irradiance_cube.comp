@@ -10,7 +10,7 @@ layout(set = 0, binding = 1) uniform sampler2DArray tileTexels;  // the tree's m
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "environment_tiles_sum.glsl"
 
-layout(set = 0, binding = 2, rgba16f) uniform writeonly image2DArray irradiance;
+layout(set = 0, binding = 2, rgba32f) uniform writeonly image2DArray irradiance;
 layout(push_constant) uniform Push {
   float horizonRadius;
   uint sourceSize;

@@ -12,7 +12,7 @@
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(set = 0, binding = 0) uniform samplerCube source;  // the environment with its mip chain
-layout(set = 0, binding = 1, rgba16f) uniform writeonly image2DArray target;  // this level
+layout(set = 0, binding = 1, rgba32f) uniform writeonly image2DArray target;  // this level
 layout(push_constant) uniform Push {
   float roughness;
   uint samples;

@@ -14,6 +14,7 @@ add_library(prism_test_support STATIC
   support/host_engine.cpp
   support/cube_probe.cpp
   support/forward_scenes.cpp
+  support/gltf_writer.cpp
   support/image_diff.cpp
   support/mock_graph_device.cpp
   support/specular_study.cpp
@@ -68,6 +69,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/environment_conversion_test.cpp
   gpu/forward_test.cpp
   gpu/frames_in_flight_test.cpp
+  gpu/glass_sphere_tool_test.cpp
   gpu/refraction_test.cpp
   gpu/graph_execution_test.cpp
   gpu/host_context_test.cpp

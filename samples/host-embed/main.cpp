@@ -115,7 +115,7 @@ void addPrismFrame(prism::graph::FrameGraph& graph, const Passes& passes, const 
   capture.probe = o.probe;
   const graph::Texture cube = passes.capture.add(
       graph, scene.view(), capture,
-      graph.create("host.environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, o.cubeSize,
+      graph.create("host.environment", TextureDesc::cube(graph::kRadianceFormat, o.cubeSize,
                                                          TextureDesc::fullMipCount(o.cubeSize))));
   const ibl::ProbeResults probe = passes.probe.add(graph, cube, {});
 

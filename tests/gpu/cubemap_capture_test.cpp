@@ -41,8 +41,8 @@ class CubemapCaptureTest : public test::GpuTest {
   }
 
   vk::Image capture(const scene::GpuScene* scene, const passes::CaptureSettings& settings, uint32_t size) {
-    const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size);
-    auto cube = graph::createRgba16fTexture(state(), desc, {}, "test.captured_cube");
+    const graph::TextureDesc desc = graph::TextureDesc::cube(graph::kRadianceFormat, size);
+    auto cube = graph::createFloatTexture(state(), desc, {}, "test.captured_cube");
     EXPECT_TRUE(cube.ok());
     graph::FrameGraph graph;
     capture_->add(graph, scene ? scene->view() : SceneView{}, settings,
@@ -59,8 +59,8 @@ class CubemapCaptureTest : public test::GpuTest {
 };
 
 TEST_F(CubemapCaptureTest, AbsurdSettingsFailTheCompileNamingThePass) {
-  const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 8);
-  auto cube = graph::createRgba16fTexture(state(), desc, {}, "test.unused_cube");
+  const graph::TextureDesc desc = graph::TextureDesc::cube(graph::kRadianceFormat, 8);
+  auto cube = graph::createFloatTexture(state(), desc, {}, "test.unused_cube");
   ASSERT_TRUE(cube.ok());
   struct Case {
     passes::CaptureMode mode;
@@ -124,8 +124,8 @@ TEST_F(CubemapCaptureTest, LayeredAndPerFaceAgreeOnTheDefaultScene) {
   settings.mode = passes::CaptureMode::PerFace;
   const vk::Image perFace = capture(&*scene, settings, 64);
   for (uint32_t face = 0; face < 6; ++face) {
-    auto a = graph::readRgba16f(state(), layered, 0, face);
-    auto b = graph::readRgba16f(state(), perFace, 0, face);
+    auto a = graph::readFloatTexture(state(), layered, 0, face);
+    auto b = graph::readFloatTexture(state(), perFace, 0, face);
     ASSERT_TRUE(a.ok() && b.ok());
     EXPECT_EQ(a->pixels, b->pixels) << "face " << face;
   }
@@ -138,7 +138,7 @@ TEST_F(CubemapCaptureTest, DefaultSceneFacesMatchGoldensAndTheirWalls) {
   // The wall straight ahead of each face: +X red, -X green, +Y blue, -Y cyan, +Z magenta, -Z yellow.
   const glm::vec3 walls[6] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 1, 1}, {1, 0, 1}, {1, 1, 0}};
   for (uint32_t face = 0; face < 6; ++face) {
-    auto image = graph::readRgba16f(state(), cube, 0, face);
+    auto image = graph::readFloatTexture(state(), cube, 0, face);
     ASSERT_TRUE(image.ok());
     const float* centre = image->at(32, 32);
     for (int c = 0; c < 3; ++c) {
@@ -201,14 +201,14 @@ TEST_F(CubemapCaptureTest, CapturesATexturedGltfScene) {
   passes::CaptureSettings settings;
   settings.probe = glm::vec3(0.0f);
   const vk::Image cube = capture(&*gpu, settings, 32);
-  auto face = graph::readRgba16f(state(), cube, 0, 5);  // -Z: s grows towards -X
+  auto face = graph::readFloatTexture(state(), cube, 0, 5);  // -Z: s grows towards -X
   ASSERT_TRUE(face.ok());
   const float* towardsPlusX = face->at(8, 16);    // u > 0.5 on the quad: green
   const float* towardsMinusX = face->at(24, 16);  // u < 0.5: red
   EXPECT_GT(towardsPlusX[1], 4.0f * towardsPlusX[0]) << towardsPlusX[0] << " " << towardsPlusX[1];
   EXPECT_GT(towardsMinusX[0], 4.0f * towardsMinusX[1]) << towardsMinusX[0] << " " << towardsMinusX[1];
   // The sky (black) shows in the opposite direction.
-  auto back = graph::readRgba16f(state(), cube, 0, 4);
+  auto back = graph::readFloatTexture(state(), cube, 0, 4);
   ASSERT_TRUE(back.ok());
   EXPECT_EQ(back->at(16, 16)[0], 0.0f);
 }
@@ -286,8 +286,8 @@ Result<ImageRgba32f> captureWithHostCommands(vk::ContextState& state, graph::Gra
                                              uint32_t size,
                                              const std::function<void(VkCommandBuffer)>& before,
                                              const std::function<void(VkCommandBuffer)>& after = {}) {
-  const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size);
-  PRISM_TRY_ASSIGN(vk::Image cube, graph::createRgba16fTexture(state, desc, {}, "test.captured_cube"));
+  const graph::TextureDesc desc = graph::TextureDesc::cube(graph::kRadianceFormat, size);
+  PRISM_TRY_ASSIGN(vk::Image cube, graph::createFloatTexture(state, desc, {}, "test.captured_cube"));
   graph::FrameGraph graph;
   capture.add(graph, view, {}, graph.importTexture("cube", graph::importRested(cube, desc)));
   PRISM_TRY(graph.compile(resources));
@@ -298,7 +298,7 @@ Result<ImageRgba32f> captureWithHostCommands(vk::ContextState& state, graph::Gra
     if (after) after(commands);
   }));
   PRISM_TRY(executed);
-  return graph::readRgba16f(state, cube, 0, 0);
+  return graph::readFloatTexture(state, cube, 0, 0);
 }
 
 // Host-fed geometry is barriered by the graph: the host rewrites a material with a

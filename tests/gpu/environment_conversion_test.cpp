@@ -72,12 +72,12 @@ class EnvironmentConversion : public test::GpuTest {
   // source image (with mips) -> cube of `size` (with mips); returns the cube image.
   vk::Image toCube(const ImageRgba32f& source, EnvironmentLayout layout, uint32_t size) {
     const TextureDesc sourceDesc =
-        TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, source.width, source.height,
+        TextureDesc::image2D(graph::kRadianceFormat, source.width, source.height,
                              TextureDesc::fullMipCount(std::max(source.width, source.height)));
     const TextureDesc cubeDesc =
-        TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size, TextureDesc::fullMipCount(size));
-    auto sourceImage = graph::createRgba16fTexture(state(), sourceDesc, {&source, 1}, "test.source");
-    auto cubeImage = graph::createRgba16fTexture(state(), cubeDesc, {}, "test.cube");
+        TextureDesc::cube(graph::kRadianceFormat, size, TextureDesc::fullMipCount(size));
+    auto sourceImage = graph::createFloatTexture(state(), sourceDesc, {&source, 1}, "test.source");
+    auto cubeImage = graph::createFloatTexture(state(), cubeDesc, {}, "test.cube");
     EXPECT_TRUE(sourceImage.ok() && cubeImage.ok());
     graph::FrameGraph graph;
     graph::Texture sourceTexture =
@@ -101,7 +101,7 @@ void expectDirectionsMatch(vk::ContextState& state, const vk::Image& cube, uint3
   const float texelAngle = 2.0f / size;
   float worst = 0.0f;
   for (uint32_t face = 0; face < 6; ++face) {
-    auto texels = graph::readRgba16f(state, cube, 0, face);
+    auto texels = graph::readFloatTexture(state, cube, 0, face);
     ASSERT_TRUE(texels.ok()) << texels.error().message;
     for (uint32_t y = 0; y < size; ++y) {
       for (uint32_t x = 0; x < size; ++x) {
@@ -146,10 +146,10 @@ TEST_F(EnvironmentConversion, SphereMapToCubeMatchesTheCpuMapping) {
 }
 
 TEST_F(EnvironmentConversion, ANonSquareSphereMapFailsTheCompile) {
-  const TextureDesc sourceDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 32, 16);
-  const TextureDesc cubeDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 8);
-  auto sourceImage = graph::createRgba16fTexture(state(), sourceDesc, {}, "test.source");
-  auto cubeImage = graph::createRgba16fTexture(state(), cubeDesc, {}, "test.cube");
+  const TextureDesc sourceDesc = TextureDesc::image2D(graph::kRadianceFormat, 32, 16);
+  const TextureDesc cubeDesc = TextureDesc::cube(graph::kRadianceFormat, 8);
+  auto sourceImage = graph::createFloatTexture(state(), sourceDesc, {}, "test.source");
+  auto cubeImage = graph::createFloatTexture(state(), cubeDesc, {}, "test.cube");
   ASSERT_TRUE(sourceImage.ok() && cubeImage.ok());
   graph::FrameGraph graph;
   toCube_->add(graph, graph.importTexture("source", graph::importRested(*sourceImage, sourceDesc)),
@@ -179,7 +179,7 @@ TEST_F(EnvironmentConversion, SixFacesUploadAsTheCubeTheSamplerSees) {
   }
   auto cube = cubeFromFaces(faces, {"px", "nx", "py", "ny", "pz", "nz"});
   ASSERT_TRUE(cube.ok()) << cube.error().message;
-  auto image = graph::createRgba16fTexture(state(), TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize),
+  auto image = graph::createFloatTexture(state(), TextureDesc::cube(graph::kRadianceFormat, kSize),
                                            cube->faces, "test.face_cube");
   ASSERT_TRUE(image.ok()) << image.error().message;
   const auto directions = test::randomUnitDirections(1000, 8);
@@ -194,16 +194,16 @@ TEST_F(EnvironmentConversion, CubeToSphereMapMatchesTheCpuMapping) {
   const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 32);
   constexpr uint32_t kSize = 64;
   const TextureDesc cubeDesc =
-      TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 32, TextureDesc::fullMipCount(32));
-  const TextureDesc sphereDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kSize, kSize);
-  auto sphereImage = graph::createRgba16fTexture(state(), sphereDesc, {}, "test.sphere");
+      TextureDesc::cube(graph::kRadianceFormat, 32, TextureDesc::fullMipCount(32));
+  const TextureDesc sphereDesc = TextureDesc::image2D(graph::kRadianceFormat, kSize, kSize);
+  auto sphereImage = graph::createFloatTexture(state(), sphereDesc, {}, "test.sphere");
   ASSERT_TRUE(sphereImage.ok());
   graph::FrameGraph graph;
   fromCube_->add(graph, graph.importTexture("cube", graph::importRested(cube, cubeDesc)),
                  EnvironmentLayout::SphereMap,
                  graph.importTexture("sphere", graph::importRested(*sphereImage, sphereDesc)));
   run(graph);
-  auto sphere = graph::readRgba16f(state(), *sphereImage, 0, 0);
+  auto sphere = graph::readFloatTexture(state(), *sphereImage, 0, 0);
   ASSERT_TRUE(sphere.ok());
   uint32_t inside = 0;
   for (uint32_t y = 0; y < kSize; ++y) {
@@ -230,8 +230,8 @@ TEST_F(EnvironmentConversion, CubeMipChainIsTheBoxFilter) {
   });
   const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 16);
   for (uint32_t face = 0; face < 6; ++face) {
-    auto mip0 = graph::readRgba16f(state(), cube, 0, face);
-    auto mip1 = graph::readRgba16f(state(), cube, 1, face);
+    auto mip0 = graph::readFloatTexture(state(), cube, 0, face);
+    auto mip1 = graph::readFloatTexture(state(), cube, 1, face);
     ASSERT_TRUE(mip0.ok() && mip1.ok());
     for (uint32_t y = 0; y < 8; ++y) {
       for (uint32_t x = 0; x < 8; ++x) {
@@ -259,16 +259,16 @@ TEST_F(EnvironmentConversion, EquirectRoundTripKeepsMeanRadiance) {
   const vk::Image cube = toCube(source, EnvironmentLayout::Equirect, 64);
 
   const TextureDesc cubeDesc =
-      TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 64, TextureDesc::fullMipCount(64));
-  const TextureDesc backDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kWidth, kHeight);
-  auto backImage = graph::createRgba16fTexture(state(), backDesc, {}, "test.back");
+      TextureDesc::cube(graph::kRadianceFormat, 64, TextureDesc::fullMipCount(64));
+  const TextureDesc backDesc = TextureDesc::image2D(graph::kRadianceFormat, kWidth, kHeight);
+  auto backImage = graph::createFloatTexture(state(), backDesc, {}, "test.back");
   ASSERT_TRUE(backImage.ok());
   graph::FrameGraph graph;
   const graph::Texture cubeTexture = graph.importTexture("cube", graph::importRested(cube, cubeDesc));
   fromCube_->add(graph, cubeTexture, EnvironmentLayout::Equirect,
                  graph.importTexture("back", graph::importRested(*backImage, backDesc)));
   run(graph);
-  auto back = graph::readRgba16f(state(), *backImage, 0, 0);
+  auto back = graph::readFloatTexture(state(), *backImage, 0, 0);
   ASSERT_TRUE(back.ok());
 
   // Solid-angle-weighted mean (equirect rows weigh sin(theta)).

@@ -471,8 +471,8 @@ class ForwardPrewarm : public test::GpuTest {
     graph::FrameGraph graph;
     using graph::TextureDesc;
     ProbeLighting lighting;
-    lighting.specular = graph.create("specular", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 4));
-    lighting.irradiance = graph.create("irradiance", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 4));
+    lighting.specular = graph.create("specular", TextureDesc::cube(graph::kRadianceFormat, 8, 4));
+    lighting.irradiance = graph.create("irradiance", TextureDesc::cube(graph::kRadianceFormat, 4));
     lighting.sh = graph.create("sh", graph::BufferDesc{144});
     lighting.brdfLut = graph.create("lut", TextureDesc::image2D(VK_FORMAT_R16G16_SFLOAT, 8, 8));
     ForwardSettings settings;

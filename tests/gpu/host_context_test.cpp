@@ -5,7 +5,6 @@
 #include <cstring>
 #include <vector>
 
-#include <glm/gtc/packing.hpp>
 #include "gpu_fixture.hpp"
 #include "host_engine.hpp"
 
@@ -150,7 +149,7 @@ TEST_F(HostEngine, SceneUploadsAreRecordedIntoTheHostsCommandBuffer) {
   ASSERT_TRUE(capture.ok()) << capture.error().message;
   constexpr uint32_t kSize = 16;
   auto readback = vk::createBuffer(
-      state, {kSize * kSize * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
+      state, {kSize * kSize * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
       "host.readback");
   ASSERT_TRUE(readback.ok()) << readback.error().message;
   graph::GraphResources resources(*context);
@@ -162,7 +161,7 @@ TEST_F(HostEngine, SceneUploadsAreRecordedIntoTheHostsCommandBuffer) {
   graph::FrameGraph graph;
   const graph::Texture cube =
       capture->add(graph, gpu->view(), {},
-                   graph.create("cube", graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize)));
+                   graph.create("cube", graph::TextureDesc::cube(graph::kRadianceFormat, kSize)));
   addFaceReadback(graph, vk_, cube, *readback, kSize);
   ASSERT_TRUE(graph.compile(resources).ok());
   ASSERT_TRUE(graph.execute(resources, commands_).ok());
@@ -170,10 +169,9 @@ TEST_F(HostEngine, SceneUploadsAreRecordedIntoTheHostsCommandBuffer) {
   submitAndWait();
   gpu->releaseStaging();  // the host knows the upload's submission completed
 
-  const auto* halves = reinterpret_cast<const uint16_t*>(readback->mapped());
+  const auto* texels = reinterpret_cast<const float*>(readback->mapped());
   const size_t centre = (kSize / 2 * kSize + kSize / 2) * 4;
-  const glm::vec3 wall(glm::unpackHalf1x16(halves[centre]), glm::unpackHalf1x16(halves[centre + 1]),
-                       glm::unpackHalf1x16(halves[centre + 2]));
+  const glm::vec3 wall(texels[centre], texels[centre + 1], texels[centre + 2]);
   EXPECT_GT(wall.r, 3.0f * std::max(wall.g, wall.b)) << "+X is the red wall: " << wall.r << " " << wall.g;
   EXPECT_TRUE(gpu->view().bufferState == ResourceState{}) << "nothing pending once released";
 }
@@ -195,7 +193,7 @@ TEST_F(HostEngine, EnvironmentUploadsAreRecordedIntoTheHostsCommandBuffer) {
   ASSERT_TRUE(mips.ok() && toCube.ok());
   constexpr uint32_t kSize = 8;
   auto readback = vk::createBuffer(
-      state, {kSize * kSize * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
+      state, {kSize * kSize * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUsage::Readback},
       "host.readback");
   ASSERT_TRUE(readback.ok()) << readback.error().message;
   graph::GraphResources resources(*context);
@@ -204,14 +202,14 @@ TEST_F(HostEngine, EnvironmentUploadsAreRecordedIntoTheHostsCommandBuffer) {
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   ASSERT_EQ(vk_.vkBeginCommandBuffer(commands_, &begin), VK_SUCCESS);
   auto uploaded = graph::UploadedTexture::record(
-      *context, graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 16, 8, 5), {&sky, 1}, commands_,
+      *context, graph::TextureDesc::image2D(graph::kRadianceFormat, 16, 8, 5), {&sky, 1}, commands_,
       "host.sky");
   ASSERT_TRUE(uploaded.ok()) << uploaded.error().message;
   graph::FrameGraph graph;
   const graph::Texture source = mips->add(graph, graph.importTexture("sky", uploaded->import()));
   const graph::Texture cube =
       toCube->add(graph, source, passes::EnvironmentLayout::Equirect,
-                  graph.create("cube", graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, kSize)));
+                  graph.create("cube", graph::TextureDesc::cube(graph::kRadianceFormat, kSize)));
   addFaceReadback(graph, vk_, cube, *readback, kSize);
   ASSERT_TRUE(graph.compile(resources).ok());
   ASSERT_TRUE(graph.execute(resources, commands_).ok());
@@ -219,10 +217,10 @@ TEST_F(HostEngine, EnvironmentUploadsAreRecordedIntoTheHostsCommandBuffer) {
   submitAndWait();
   uploaded->releaseStaging();
 
-  const auto* halves = reinterpret_cast<const uint16_t*>(readback->mapped());
+  const auto* texels = reinterpret_cast<const float*>(readback->mapped());
   for (uint32_t texel = 0; texel < kSize * kSize; ++texel) {
     for (int c = 0; c < 3; ++c) {
-      ASSERT_NEAR(glm::unpackHalf1x16(halves[texel * 4 + c]), sky.pixels[c], 1e-3f) << "texel " << texel;
+      ASSERT_NEAR(texels[texel * 4 + c], sky.pixels[c], 1e-5f) << "texel " << texel;
     }
   }
 }

@@ -29,11 +29,11 @@ class IrradianceCubeTest : public test::GpuTest {
     auto tileTree = passes::EnvironmentTiles::create(state());
     ASSERT_TRUE(mips.ok() && convolve.ok() && tileTree.ok());
     const uint32_t mipLevels = TextureDesc::fullMipCount(source.size);
-    const TextureDesc sourceDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, mipLevels);
-    const TextureDesc outputDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size);
+    const TextureDesc sourceDesc = TextureDesc::cube(graph::kRadianceFormat, source.size, mipLevels);
+    const TextureDesc outputDesc = TextureDesc::cube(graph::kRadianceFormat, size);
     auto sourceImage =
-        graph::createRgba16fTexture(state(), sourceDesc, source.faces, "test.irradiance_source");
-    auto outputImage = graph::createRgba16fTexture(state(), outputDesc, {}, "test.irradiance");
+        graph::createFloatTexture(state(), sourceDesc, source.faces, "test.irradiance_source");
+    auto outputImage = graph::createFloatTexture(state(), outputDesc, {}, "test.irradiance");
     ASSERT_TRUE(sourceImage.ok() && outputImage.ok());
     graph::GraphResources resources(context());
     graph::FrameGraph graph;
@@ -48,7 +48,7 @@ class IrradianceCubeTest : public test::GpuTest {
 
     double worst = 0.0;
     for (uint32_t face = 0; face < 6; ++face) {
-      auto result = graph::readRgba16f(state(), *outputImage, 0, face);
+      auto result = graph::readFloatTexture(state(), *outputImage, 0, face);
       ASSERT_TRUE(result.ok());
       for (uint32_t y = 0; y < size; ++y) {
         for (uint32_t x = 0; x < size; ++x) {

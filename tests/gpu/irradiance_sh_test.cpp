@@ -21,8 +21,8 @@ class IrradianceShTest : public test::GpuTest {
   std::array<glm::dvec3, 9> project(const CubeRgba32f& cube) {
     auto pass = passes::IrradianceSh::create(state());
     EXPECT_TRUE(pass.ok());
-    const graph::TextureDesc desc = graph::TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, cube.size);
-    auto image = graph::createRgba16fTexture(state(), desc, cube.faces, "test.sh_cube");
+    const graph::TextureDesc desc = graph::TextureDesc::cube(graph::kRadianceFormat, cube.size);
+    auto image = graph::createFloatTexture(state(), desc, cube.faces, "test.sh_cube");
     auto readback = vk::createBuffer(state(),
                                      {passes::IrradianceSh::kCoefficientBytes,
                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUsage::Readback},

@@ -41,7 +41,7 @@ TEST_F(SpecularPrefilterTest, WhiteFurnaceAtEveryLevel) {
   ASSERT_TRUE(run.ok()) << run.error().message;
   for (uint32_t level = 0; level < kLevels; ++level) {
     for (uint32_t face = 0; face < 6; ++face) {
-      auto texels = graph::readRgba16f(state(), run->chain, level, face);
+      auto texels = graph::readFloatTexture(state(), run->chain, level, face);
       ASSERT_TRUE(texels.ok());
       for (size_t i = 0; i < texels->pixels.size(); i += 4) {
         ASSERT_NEAR(texels->pixels[i], 1.0f, 0.005f) << "level " << level << " face " << face;

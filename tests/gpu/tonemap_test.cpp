@@ -1,7 +1,6 @@
 // The tonemap pass against its CPU references (math/tonemap.hpp): every operator over a
 // ramp of radiance from 0 to ~60, at two exposures, into 8-bit sRGB (within one step)
 // and, with no operator, into RGBA16F (radiance x 2^EV within half precision).
-#include <glm/gtc/packing.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -37,8 +36,8 @@ TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
   auto pass = passes::TonemapPass::create(context());
   ASSERT_TRUE(pass.ok()) << pass.error().message;
   const ImageRgba32f input = ramp();
-  const auto inputDesc = graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, kWidth, kHeight);
-  auto source = graph::createRgba16fTexture(state(), inputDesc, {&input, 1}, "test.hdr");
+  const auto inputDesc = graph::TextureDesc::image2D(graph::kRadianceFormat, kWidth, kHeight);
+  auto source = graph::createFloatTexture(state(), inputDesc, {&input, 1}, "test.hdr");
   ASSERT_TRUE(source.ok());
 
   for (const math::Tonemap mapping :
@@ -71,17 +70,12 @@ TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
       float worst = 0.0f;
       for (uint32_t i = 0; i < kWidth * kHeight; ++i) {
         const float* in = &input.pixels[i * 4];
-        const glm::vec3 half(glm::unpackHalf1x16(glm::packHalf1x16(in[0])),
-                             glm::unpackHalf1x16(glm::packHalf1x16(in[1])),
-                             glm::unpackHalf1x16(glm::packHalf1x16(in[2])));
-        const glm::vec3 expected = math::tonemap(mapping, half * std::exp2(exposure));
+        const glm::vec3 expected = math::tonemap(mapping, glm::vec3(in[0], in[1], in[2]) * std::exp2(exposure));
         for (int c = 0; c < 3; ++c) {
           float actual;
           float error;
           if (linear) {
-            uint16_t h;
-            std::memcpy(&h, bytes->data() + (i * 4 + c) * 2, 2);
-            actual = glm::unpackHalf1x16(h);
+            std::memcpy(&actual, bytes->data() + (i * 4 + c) * sizeof(float), sizeof(float));
             error = std::abs(actual - expected[c]) / std::max(1.0f, expected[c]);
           } else {
             actual = float(uint8_t((*bytes)[i * 4 + c])) / 255.0f;
@@ -91,7 +85,7 @@ TEST_F(TonemapTest, EveryOperatorMatchesItsCpuReference) {
         }
       }
       if (linear) {
-        EXPECT_LT(worst, 1e-3f) << "relative error, exposure " << exposure;
+        EXPECT_LT(worst, 1e-5f) << "relative error (float32 output), exposure " << exposure;
       } else {
         EXPECT_LE(worst, 1.01f) << "8-bit steps, operator " << int(mapping) << ", exposure " << exposure;
       }
@@ -104,7 +98,7 @@ TEST_F(TonemapTest, AbsurdExposureFailsTheCompileNamingThePass) {
   ASSERT_TRUE(pass.ok());
   graph::FrameGraph graph;
   const graph::Texture hdr =
-      graph.create("hdr", graph::TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 8, 8));
+      graph.create("hdr", graph::TextureDesc::image2D(graph::kRadianceFormat, 8, 8));
   const graph::Texture out = graph.create("out", graph::TextureDesc::image2D(VK_FORMAT_R8G8B8A8_UNORM, 8, 4));
   pass->add(graph, hdr, out, {std::nanf(""), math::Tonemap::Aces});
   graph::GraphResources resources(context());

@@ -90,12 +90,12 @@ Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source
   PRISM_TRY_ASSIGN(const passes::SpecularPrefilter specular, passes::SpecularPrefilter::create(state));
   PRISM_TRY_ASSIGN(const passes::EnvironmentTiles tileTree, passes::EnvironmentTiles::create(state));
   const TextureDesc environmentDesc =
-      TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, TextureDesc::fullMipCount(source.size));
-  const TextureDesc chainDesc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, source.size, levels);
+      TextureDesc::cube(graph::kRadianceFormat, source.size, TextureDesc::fullMipCount(source.size));
+  const TextureDesc chainDesc = TextureDesc::cube(graph::kRadianceFormat, source.size, levels);
   PRISM_TRY_ASSIGN(vk::Image environment,
-                   graph::createRgba16fTexture(state, environmentDesc, source.faces, "study.environment"));
+                   graph::createFloatTexture(state, environmentDesc, source.faces, "study.environment"));
   SpecularRun run;
-  PRISM_TRY_ASSIGN(run.chain, graph::createRgba16fTexture(state, chainDesc, {}, "study.specular"));
+  PRISM_TRY_ASSIGN(run.chain, graph::createFloatTexture(state, chainDesc, {}, "study.specular"));
   graph::GraphResources resources(context);
   resources.enableTimestamps(true);
   graph::FrameGraph graph;
@@ -126,7 +126,7 @@ Result<std::vector<double>> levelErrors(vk::ContextState& state, const CubeRgba3
     const uint32_t size = std::max(1u, source.size >> level);
     std::array<ImageRgba32f, 6> faces;
     for (uint32_t face = 0; face < 6; ++face) {
-      PRISM_TRY_ASSIGN(faces[face], graph::readRgba16f(state, chain, level, face));
+      PRISM_TRY_ASSIGN(faces[face], graph::readFloatTexture(state, chain, level, face));
     }
     struct Probe {
       uint32_t face, x, y;

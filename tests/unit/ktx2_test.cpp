@@ -79,8 +79,8 @@ TEST_F(Ktx2, StructureFollowsTheSpec) {
   const Bytes file = readAll(path);
   const uint8_t identifier[12] = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, '\r', '\n', 0x1A, '\n'};
   ASSERT_EQ(std::memcmp(file.data.data(), identifier, 12), 0);
-  EXPECT_EQ(file.u32(12), 97u) << "vkFormat R16G16B16A16_SFLOAT";
-  EXPECT_EQ(file.u32(16), 2u) << "typeSize";
+  EXPECT_EQ(file.u32(12), 109u) << "vkFormat R32G32B32A32_SFLOAT";
+  EXPECT_EQ(file.u32(16), 4u) << "typeSize";
   EXPECT_EQ(file.u32(20), kSize);
   EXPECT_EQ(file.u32(24), kSize);
   EXPECT_EQ(file.u32(28), 0u) << "pixelDepth";
@@ -98,19 +98,19 @@ TEST_F(Ktx2, StructureFollowsTheSpec) {
   EXPECT_EQ(file.u32(dfdOffset + 8) & 0xFFFF, 2u) << "DFD version 2";
   EXPECT_EQ(file.data[dfdOffset + 12], 1u) << "colorModel RGBSDA";
   EXPECT_EQ(file.data[dfdOffset + 14], 1u) << "transfer linear";
-  EXPECT_EQ(file.data[dfdOffset + 20], 8u) << "bytesPlane0";
+  EXPECT_EQ(file.data[dfdOffset + 20], 16u) << "bytesPlane0";
   EXPECT_EQ((file.u32(dfdOffset + 8) >> 16) + 4, dfdLength);
   EXPECT_EQ(kvdOffset, dfdOffset + dfdLength);
   const std::string kvd(file.data.begin() + kvdOffset, file.data.begin() + kvdOffset + kvdLength);
   EXPECT_NE(kvd.find("KTXwriter"), std::string::npos);
   EXPECT_NE(kvd.find(std::string("KTXorientation\0rd", 17)), std::string::npos);
-  // Levels: 8-byte aligned, exact sizes, smallest first, the last one ending the file.
+  // Levels: 16-byte aligned, exact sizes, smallest first, the last one ending the file.
   uint64_t previousOffset = file.data.size();
   for (uint32_t level = 0; level < kLevels; ++level) {
     const uint64_t offset = file.u64(80 + 24 * level), length = file.u64(88 + 24 * level);
     const uint64_t size = std::max(1u, kSize >> level);
-    EXPECT_EQ(offset % 8, 0u) << level;
-    EXPECT_EQ(length, size * size * 6 * 8) << level;
+    EXPECT_EQ(offset % 16, 0u) << level;
+    EXPECT_EQ(length, size * size * 6 * 16) << level;
     EXPECT_EQ(file.u64(96 + 24 * level), length) << "uncompressedByteLength";
     EXPECT_LT(offset, previousOffset) << "level " << level << " must come before level " << level - 1;
     if (level == 0) {

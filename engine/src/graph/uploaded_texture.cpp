@@ -20,10 +20,10 @@ Result<UploadedTexture> UploadedTexture::record(Context& context, const TextureD
   if (commands == VK_NULL_HANDLE)
     return Error{std::string(name) + ": no command buffer to record the upload into"};
   auto impl = std::make_shared<Impl>();
-  PRISM_TRY_ASSIGN(impl->image,
-                   recordRgba16fTexture(vk::stateOf(context), commands, desc, layers, name, impl->staging));
   impl->desc = desc;
-  impl->desc.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+  impl->desc.format = kRadianceFormat;
+  PRISM_TRY_ASSIGN(impl->image, recordFloatTexture(vk::stateOf(context), commands, impl->desc, layers, name,
+                                                   impl->staging));
   UploadedTexture texture;
   texture.impl_ = std::move(impl);
   return texture;

@@ -64,11 +64,11 @@ ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environme
   if (!targets.specular.valid()) {
     targets.specular = graph.create(
         "probe.specular",
-        TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environmentDesc.width, environmentDesc.mipLevels));
+        TextureDesc::cube(graph::kRadianceFormat, environmentDesc.width, environmentDesc.mipLevels));
   }
   if (!targets.irradiance.valid()) {
     targets.irradiance = graph.create(
-        "probe.irradiance", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, settings.irradianceSize));
+        "probe.irradiance", TextureDesc::cube(graph::kRadianceFormat, settings.irradianceSize));
   }
   if (!targets.sh.valid()) targets.sh = graph.create("probe.sh9", graph::BufferDesc{ProbeTargets::kShBytes});
   if (!targets.brdfLut.valid()) {

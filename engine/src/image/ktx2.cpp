@@ -16,8 +16,9 @@ namespace {
 
 constexpr std::array<uint8_t, 12> kIdentifier = {0xAB, 0x4B, 0x54, 0x58, 0x20, 0x32,
                                                  0x30, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A};
-constexpr uint32_t kVkFormatRgba16f = 97;  // VK_FORMAT_R16G16B16A16_SFLOAT
-constexpr uint32_t kTexelBytes = 8;
+constexpr uint32_t kVkFormatRgba16f = 97;   // VK_FORMAT_R16G16B16A16_SFLOAT: read only
+constexpr uint32_t kVkFormatRgba32f = 109;  // VK_FORMAT_R32G32B32A32_SFLOAT: written
+constexpr uint32_t kTexelBytes = 16;        // written texels
 constexpr size_t kHeaderBytes = 12 + 9 * 4 + 4 * 4 + 2 * 8;  // identifier, header, index
 constexpr uint32_t kMaxSize = 16384;
 
@@ -51,7 +52,7 @@ void pad(std::vector<uint8_t>& out, size_t alignment) {
   while (out.size() % alignment != 0) out.push_back(0);
 }
 
-// The basic data format descriptor of RGBA16F: RGBSDA, BT.709, linear, 4 float samples.
+// The basic data format descriptor of RGBA32F: RGBSDA, BT.709, linear, 4 float samples.
 std::vector<uint8_t> formatDescriptor() {
   std::vector<uint8_t> block;
   constexpr uint32_t kBlockSize = 24 + 4 * 16;
@@ -60,12 +61,12 @@ std::vector<uint8_t> formatDescriptor() {
   put32(block, 2u | (kBlockSize << 16));      // versionNumber 2, descriptorBlockSize
   put32(block, 1u | (1u << 8) | (1u << 16));  // colorModel RGBSDA, primaries BT709, transfer linear, flags 0
   put32(block, 0);                            // texelBlockDimension 0..3 (1x1x1x1)
-  put32(block, kTexelBytes);                  // bytesPlane0 = 8
+  put32(block, kTexelBytes);                  // bytesPlane0 = 16
   put32(block, 0);                            // bytesPlane4..7
   const uint8_t channels[4] = {0, 1, 2, 15};  // R, G, B, A
   for (int i = 0; i < 4; ++i) {
     const uint32_t channelType = channels[i] | 0x80u | 0x40u;            // float, signed
-    put32(block, uint32_t(16 * i) | (15u << 16) | (channelType << 24));  // bitOffset, bitLength - 1, channel
+    put32(block, uint32_t(32 * i) | (31u << 16) | (channelType << 24));  // bitOffset, bitLength - 1, channel
     put32(block, 0);                                                     // samplePosition 0..3
     put32(block, 0xBF800000u);                                           // sampleLower: -1.0f
     put32(block, 0x3F800000u);                                           // sampleUpper: 1.0f
@@ -104,7 +105,7 @@ Status writeKtx2Cube(const std::filesystem::path& path, const std::vector<CubeRg
   }
   const auto levelCount = uint32_t(levels.size());
   std::vector<uint8_t> file(kIdentifier.begin(), kIdentifier.end());
-  for (uint32_t value : {kVkFormatRgba16f, 2u /*typeSize*/, size, size, 0u, 0u, 6u, levelCount, 0u})
+  for (uint32_t value : {kVkFormatRgba32f, 4u /*typeSize*/, size, size, 0u, 0u, 6u, levelCount, 0u})
     put32(file, value);
   const size_t indexAt = file.size();
   for (int i = 0; i < 4; ++i) put32(file, 0);  // dfd, kvd offsets/lengths: set below
@@ -123,15 +124,15 @@ Status writeKtx2Cube(const std::filesystem::path& path, const std::vector<CubeRg
   set32(file, indexAt + 8, uint32_t(kvdAt));
   set32(file, indexAt + 12, uint32_t(file.size() - kvdAt));
 
-  // Levels, smallest first, each aligned to lcm(texel size, 4) = 8.
+  // Levels, smallest first, each aligned to lcm(texel size, 4) = 16.
   for (uint32_t level = levelCount; level-- > 0;) {
     pad(file, kTexelBytes);
     const size_t at = file.size();
     for (int face = 0; face < 6; ++face) {
       for (float value : levels[level].faces[face].pixels) {
-        const uint16_t half = glm::packHalf1x16(value);
-        file.push_back(uint8_t(half));
-        file.push_back(uint8_t(half >> 8));
+        uint32_t bits;
+        std::memcpy(&bits, &value, sizeof(bits));
+        put32(file, bits);
       }
     }
     const uint64_t length = file.size() - at;
@@ -158,8 +159,9 @@ Result<std::vector<CubeRgba32f>> loadKtx2Cube(const std::filesystem::path& path)
   const uint32_t vkFormat = get32(file, 12), width = get32(file, 20), height = get32(file, 24);
   const uint32_t faceCount = get32(file, 36), levelCount = get32(file, 40),
                  supercompression = get32(file, 44);
-  if (vkFormat != kVkFormatRgba16f)
-    return fileError(path, "vkFormat " + std::to_string(vkFormat) + " is not RGBA16F");
+  if (vkFormat != kVkFormatRgba32f && vkFormat != kVkFormatRgba16f)
+    return fileError(path, "vkFormat " + std::to_string(vkFormat) + " is neither RGBA32F nor RGBA16F");
+  const uint32_t texelBytes = vkFormat == kVkFormatRgba32f ? 16 : 8;
   if (faceCount != 6 || width != height || width == 0 || width > kMaxSize || get32(file, 28) != 0 ||
       get32(file, 32) > 1) {
     return fileError(path,
@@ -177,7 +179,7 @@ Result<std::vector<CubeRgba32f>> loadKtx2Cube(const std::filesystem::path& path)
     const uint64_t offset = get64(file, levelIndexAt + 24 * level);
     const uint64_t length = get64(file, levelIndexAt + 24 * level + 8);
     const uint32_t size = std::max(1u, width >> level);
-    const uint64_t expected = uint64_t(size) * size * 6 * kTexelBytes;
+    const uint64_t expected = uint64_t(size) * size * 6 * texelBytes;
     if (length != expected || offset > file.size() || length > file.size() - offset) {
       return fileError(path, "level " + std::to_string(level) + " (" + std::to_string(length) + " bytes at " +
                                  std::to_string(offset) + ") does not fit: file has " +
@@ -190,8 +192,13 @@ Result<std::vector<CubeRgba32f>> loadKtx2Cube(const std::filesystem::path& path)
     for (int face = 0; face < 6; ++face) {
       cube.faces[face] = ImageRgba32f::filled(size, size, 0, 0, 0, 0);
       for (float& value : cube.faces[face].pixels) {
-        value = glm::unpackHalf1x16(uint16_t(file[at] | (file[at + 1] << 8)));
-        at += 2;
+        if (texelBytes == 16) {
+          const uint32_t bits = get32(file, at);
+          std::memcpy(&value, &bits, sizeof(value));
+        } else {
+          value = glm::unpackHalf1x16(uint16_t(file[at] | (file[at + 1] << 8)));
+        }
+        at += texelBytes / 4;  // the bytes of one channel
       }
     }
   }

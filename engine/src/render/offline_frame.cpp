@@ -18,7 +18,7 @@ using graph::TextureDesc;
 // The frame's output: 8-bit sRGB or RGBA16F, readable once the graph is done.
 Result<vk::Image> createOutput(vk::ContextState& state, const FrameSettings& settings) {
   if (settings.linearOutput) {
-    return graph::createRgba16fTexture(
+    return graph::createFloatTexture(
         state, TextureDesc::image2D(passes::TonemapPass::kLinearFormat, settings.width, settings.height), {},
         "frame.output");
   }
@@ -32,7 +32,7 @@ Result<vk::Image> createOutput(vk::ContextState& state, const FrameSettings& set
 
 Result<ImageRgba32f> readOutput(vk::ContextState& state, const vk::Image& output,
                                 const FrameSettings& settings) {
-  if (settings.linearOutput) return graph::readRgba16f(state, output, 0, 0);
+  if (settings.linearOutput) return graph::readFloatTexture(state, output, 0, 0);
   PRISM_TRY_ASSIGN(const std::vector<std::byte> bytes,
                    vk::readImage(state, output, 0, 0, graph::kSampledRest));
   ImageRgba32f image = ImageRgba32f::filled(settings.width, settings.height, 0, 0, 0, 1);
@@ -68,10 +68,10 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
     case EnvironmentSource::Kind::Cube: {
       if (environment.cube == nullptr || environment.cube->size == 0)
         return Error{"frame: no environment cube"};
-      const TextureDesc desc = TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.cube->size,
+      const TextureDesc desc = TextureDesc::cube(graph::kRadianceFormat, environment.cube->size,
                                                  TextureDesc::fullMipCount(environment.cube->size));
       PRISM_TRY_ASSIGN(
-          uploaded, graph::createRgba16fTexture(state, desc, environment.cube->faces, "frame.environment"));
+          uploaded, graph::createFloatTexture(state, desc, environment.cube->faces, "frame.environment"));
       cube = graph.importTexture("environment", graph::importRested(*uploaded, desc));
       break;
     }
@@ -82,15 +82,15 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
           !problem.empty())
         return Error{"frame: environment image: " + problem};
       const TextureDesc desc =
-          TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
+          TextureDesc::image2D(graph::kRadianceFormat, image.width, image.height,
                                TextureDesc::fullMipCount(std::max(image.width, image.height)));
       PRISM_TRY_ASSIGN(uploaded,
-                       graph::createRgba16fTexture(state, desc, {&image, 1}, "frame.environment_image"));
+                       graph::createFloatTexture(state, desc, {&image, 1}, "frame.environment_image"));
       const graph::Texture source =
           mips_.add(graph, graph.importTexture("environment_image", graph::importRested(*uploaded, desc)));
       cube = toCube_.add(
           graph, source, environment.layout,
-          graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
+          graph.create("environment", TextureDesc::cube(graph::kRadianceFormat, environment.size,
                                                         TextureDesc::fullMipCount(environment.size))));
       break;
     }
@@ -99,7 +99,7 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
       capture.probe = environment.probe;
       cube = capture_.add(
           graph, environment.captureScene ? environment.captureScene->view() : SceneView{}, capture,
-          graph.create("environment", TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, environment.size,
+          graph.create("environment", TextureDesc::cube(graph::kRadianceFormat, environment.size,
                                                         TextureDesc::fullMipCount(environment.size))));
       break;
     }

@@ -44,7 +44,7 @@ Result<CubeRgba32f> readCube(vk::ContextState& state, const vk::Image& image, ui
   CubeRgba32f cube;
   cube.size = std::max(1u, image.desc().extent.width >> mip);
   for (uint32_t face = 0; face < 6; ++face) {
-    PRISM_TRY_ASSIGN(cube.faces[face], graph::readRgba16f(state, image, mip, face));
+    PRISM_TRY_ASSIGN(cube.faces[face], graph::readFloatTexture(state, image, mip, face));
   }
   return cube;
 }
@@ -104,10 +104,10 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
       if (const std::string problem = passes::layoutProblem(imageLayout, image.width, image.height);
           !problem.empty())
         return Error{settings.input.string() + ": " + problem};
-      sourceDesc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, image.width, image.height,
+      sourceDesc = TextureDesc::image2D(graph::kRadianceFormat, image.width, image.height,
                                         TextureDesc::fullMipCount(std::max(image.width, image.height)));
       PRISM_TRY_ASSIGN(sourceImage,
-                       graph::createRgba16fTexture(state, sourceDesc, {&image, 1}, "bake.source"));
+                       graph::createFloatTexture(state, sourceDesc, {&image, 1}, "bake.source"));
       break;
     }
     case Source::Faces: {
@@ -119,17 +119,17 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   stopwatch.lap("source");
 
   const TextureDesc cubeDesc =
-      TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, size, TextureDesc::fullMipCount(size));
+      TextureDesc::cube(graph::kRadianceFormat, size, TextureDesc::fullMipCount(size));
   const TextureDesc irradianceDesc =
-      TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, settings.irradianceSize);
+      TextureDesc::cube(graph::kRadianceFormat, settings.irradianceSize);
   const std::span<const ImageRgba32f> faceImages =
       faces ? std::span<const ImageRgba32f>(faces->faces) : std::span<const ImageRgba32f>();
   PRISM_TRY_ASSIGN(vk::Image environmentImage,
-                   graph::createRgba16fTexture(state, cubeDesc, faceImages, "bake.environment"));
+                   graph::createFloatTexture(state, cubeDesc, faceImages, "bake.environment"));
   PRISM_TRY_ASSIGN(vk::Image specularImage,
-                   graph::createRgba16fTexture(state, cubeDesc, {}, "bake.specular"));
+                   graph::createFloatTexture(state, cubeDesc, {}, "bake.specular"));
   PRISM_TRY_ASSIGN(vk::Image irradianceImage,
-                   graph::createRgba16fTexture(state, irradianceDesc, {}, "bake.irradiance"));
+                   graph::createFloatTexture(state, irradianceDesc, {}, "bake.irradiance"));
   vk::ImageDesc lutDesc;
   lutDesc.format = ibl::ProbeTargets::kLutFormat;
   lutDesc.extent = {settings.lutSize, settings.lutSize, 1};

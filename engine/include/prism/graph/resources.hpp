@@ -33,6 +33,10 @@ struct Buffer {
 
 enum class TextureType { Tex2D, Array2D, Cube, Tex3D };
 
+// Radiance (environments, cubes, the probe's levels, HDR colour targets) is float32:
+// photographed suns reach 1e5-1e9, past half-float's 65,504, beside skies of about 1.
+inline constexpr VkFormat kRadianceFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+
 struct TextureDesc {
   TextureType type = TextureType::Tex2D;
   VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;

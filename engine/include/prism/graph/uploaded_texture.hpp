@@ -1,5 +1,5 @@
 // A texture a host has Prism upload from CPU images (an environment image, a cube's six
-// faces): RGBA16F, mip 0 of each given layer filled, every subresource resting in
+// faces): kRadianceFormat (RGBA32F), mip 0 of each given layer filled, every subresource resting in
 // SHADER_READ_ONLY_OPTIMAL. The copies are recorded into a command buffer the host gives
 // and submits (Prism submits nothing); the staging memory stays until releaseStaging(),
 // which the host calls once that submission has completed. Graphs use it through
@@ -20,7 +20,7 @@ namespace prism::graph {
 
 class UploadedTexture {
  public:
-  // `desc` any format (RGBA16F is used), any mip count; `layers` fill mip 0 of layers
+  // `desc` any format (kRadianceFormat is used), any mip count; `layers` fill mip 0 of layers
   // 0..n-1 (each desc.width x desc.height).
   static Result<UploadedTexture> record(Context& context, const TextureDesc& desc,
                                         std::span<const ImageRgba32f> layers, VkCommandBuffer commands,

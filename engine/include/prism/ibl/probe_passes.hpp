@@ -30,8 +30,8 @@ struct ProbeTargets {
   static constexpr VkFormat kLutFormat = VK_FORMAT_R16G16_SFLOAT;         // (A, B)
   static constexpr VkFormat kAverageAlbedoFormat = VK_FORMAT_R32_SFLOAT;  // E_avg per LUT row
   static constexpr VkDeviceSize kShBytes = 9 * 4 * sizeof(float);         // 9 vec4
-  graph::Texture specular;       // RGBA16F cube, the environment's size, any mip count
-  graph::Texture irradiance;     // RGBA16F cube
+  graph::Texture specular;       // RGBA32F cube, the environment's size, any mip count
+  graph::Texture irradiance;     // RGBA32F cube
   graph::Buffer sh;              // at least kShBytes
   graph::Texture brdfLut;        // kLutFormat
   graph::Texture averageAlbedo;  // kAverageAlbedoFormat, lutSize x 1
@@ -48,7 +48,7 @@ class ProbePasses {
   // Creates every pipeline, on two threads (a CPU device compiles each to machine code).
   static Result<ProbePasses> create(Context& context);
 
-  // `environment`: an RGBA16F cube with a full mip chain, mip 0 written. The pass objects
+  // `environment`: an RGBA32F cube with a full mip chain, mip 0 written. The pass objects
   // must outlive the graph's execution.
   ProbeResults add(graph::FrameGraph& graph, graph::Texture environment, const ProbeSettings& settings,
                    ProbeTargets targets = {}) const;

@@ -1,4 +1,5 @@
-// KTX 2.0 cube maps with full mip chains, RGBA16F (VK_FORMAT_R16G16B16A16_SFLOAT), no
+// KTX 2.0 cube maps with full mip chains, written RGBA32F (VK_FORMAT_R32G32B32A32_SFLOAT:
+// a sun past half-float's 65,504 stays finite), read RGBA32F or RGBA16F, no
 // supercompression: Prism's own writer and reader (libktx is not packaged here).
 // Layout per the KTX 2.0 spec: identifier, header (faceCount 6, levelCount N), level
 // index (level 0 first), a basic data format descriptor (RGBSDA, linear, 4 float

@@ -1,6 +1,6 @@
 // Cube -> equirect or sphere-map image (frame graph pass), for exports and checks. The
 // cube is sampled through its mip chain at the footprint of each output pixel; the
-// target is a 2D RGBA16F texture (mip 0 written).
+// target is a 2D RGBA32F texture (mip 0 written).
 #pragma once
 
 #include <memory>

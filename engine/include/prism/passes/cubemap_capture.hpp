@@ -1,4 +1,4 @@
-// Six-view capture: renders a scene from a probe into mip 0 of an RGBA16F cube (with a
+// Six-view capture: renders a scene from a probe into mip 0 of an RGBA32F cube (with a
 // D32 depth cube of its own), 90-degree views per math/capture_camera.hpp, in one
 // layered pass or six per-face passes (see CaptureMode). Sampling
 // the result with texture(samplerCube, d) returns what the scene shows in direction d.
@@ -41,7 +41,7 @@ struct CaptureSettings {
 
 class CubemapCapture {
  public:
-  static constexpr VkFormat kColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  static constexpr VkFormat kColorFormat = graph::kRadianceFormat;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
   static Result<CubemapCapture> create(Context& context);

@@ -1,6 +1,6 @@
-// Equirect or sphere-map image -> cube (frame graph pass). The source is a 2D RGBA16F
+// Equirect or sphere-map image -> cube (frame graph pass). The source is a 2D RGBA32F
 // texture with its mip chain (see MipChain), sampled trilinearly at the mip that matches
-// each cube texel's footprint; the cube (RGBA16F) gets mip 0 of all six faces.
+// each cube texel's footprint; the cube (RGBA32F) gets mip 0 of all six faces.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,5 @@
 // The forward material pass (frame graph passes "forward.frame", "forward" and, for alpha
-// BLEND, "forward.blended"): draws a SceneView from a camera into an RGBA16F radiance target
+// BLEND, "forward.blended"): draws a SceneView from a camera into an RGBA32F radiance target
 // with a D32 depth target, lit by a baked probe (the specular chain, SH9 or the irradiance
 // cube, the BRDF LUT) and the scene's punctual lights. One pipeline per material variant
 // (metal/rough, transmissive or classic shading; plain, vertex-displaced or tessellated
@@ -41,7 +41,7 @@ struct ForwardSettings {
 
 class ForwardPass {
  public:
-  static constexpr VkFormat kColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  static constexpr VkFormat kColorFormat = graph::kRadianceFormat;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
   static constexpr uint32_t kMsaaSamples = 4;
 

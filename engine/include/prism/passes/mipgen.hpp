@@ -1,4 +1,4 @@
-// Mip chain of a 2D, array or cube RGBA16F texture (frame graph passes): one pass per
+// Mip chain of a 2D, array or cube RGBA32F texture (frame graph passes): one pass per
 // level, each reading only mip i-1 and writing only mip i, so the graph places one
 // narrow barrier per step.
 #pragma once

@@ -1,6 +1,6 @@
 // Exposure and display mapping (frame graph pass "tonemap"): the forward pass's linear
 // radiance to an output image, either 8-bit sRGB for display (the format encodes on
-// store) or RGBA16F (with Tonemap::None: linear radiance x exposure, for numeric
+// store) or RGBA32F (with Tonemap::None: linear radiance x exposure, for numeric
 // comparisons). math/tonemap.hpp holds the CPU references of the operators.
 #pragma once
 
@@ -20,7 +20,7 @@ struct TonemapSettings {
 class TonemapPass {
  public:
   static constexpr VkFormat kDisplayFormat = VK_FORMAT_R8G8B8A8_SRGB;
-  static constexpr VkFormat kLinearFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  static constexpr VkFormat kLinearFormat = graph::kRadianceFormat;
 
   static Result<TonemapPass> create(Context& context);
 

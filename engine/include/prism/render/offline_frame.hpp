@@ -47,7 +47,7 @@ struct FrameSettings {
   passes::ForwardSettings forward;  // its camera is the frame's
   float skyboxLod = 0.0f;
   passes::TonemapSettings tonemap;
-  bool linearOutput = false;  // RGBA16F radiance x exposure (use Tonemap::None) instead of 8-bit sRGB
+  bool linearOutput = false;  // RGBA32F radiance x exposure (use Tonemap::None) instead of 8-bit sRGB
   ibl::ProbeSettings probe;
 };
 

@@ -1,0 +1,169 @@
+// Solid glass as a user renders it: a glTF UV sphere (KHR_materials_transmission, _ior,
+// _volume) through the loader and prism-render, against a CPU ray trace of the sphere.
+// Under an environment that stores each direction d as its colour (0.5 + 0.5 d) every
+// pixel spells out the direction it looked up.
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+#include "forward_scenes.hpp"
+#include "gltf_writer.hpp"
+#include "image_diff.hpp"
+#include "math/environment_mapping.hpp"
+#include "math/optics.hpp"
+#include "prism/image.hpp"
+#include "tool_run.hpp"
+
+namespace prism {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr float kDegrees = 3.14159265f / 180.0f;
+constexpr uint32_t kSize = 256;
+const glm::vec3 kEye(0.0f, 0.0f, -4.0f);
+constexpr float kFovDegrees = 40.0f;
+
+fs::path outputDir() {
+  const fs::path dir = fs::path(test::testOutputDir()) / "glass_sphere_tool";
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A float equirect whose every pixel holds 0.5 + 0.5 d for its direction d.
+fs::path directionCodedSky() {
+  const fs::path path = outputDir() / "directions.exr";
+  if (fs::exists(path)) return path;
+  ImageRgba32f sky = ImageRgba32f::filled(2048, 1024, 0, 0, 0, 1);
+  for (uint32_t y = 0; y < sky.height; ++y) {
+    for (uint32_t x = 0; x < sky.width; ++x) {
+      const glm::vec3 d = math::directionFromEquirect({(x + 0.5f) / sky.width, (y + 0.5f) / sky.height});
+      float* p = sky.at(x, y);
+      for (int c = 0; c < 3; ++c) p[c] = 0.5f + 0.5f * d[c];
+    }
+  }
+  EXPECT_TRUE(writeExr(path, sky, ExrPixelType::Float).ok());
+  return path;
+}
+
+// prism-render's image of `gltf` from kEye looking at the origin, linear radiance.
+std::optional<ImageRgba32f> renderSphere(const fs::path& gltf, const fs::path& sky) {
+  const fs::path out = fs::path(gltf).replace_extension(".exr");
+  fs::remove(out);
+  const test::ToolRun run = test::runTool(
+      PRISM_RENDER_PATH, "--scene " + gltf.string() + " --env " + sky.string() +
+                             " --look-from 0,0,-4 --look-at 0,0,0 --fov 40 --size 256x256 --tonemap none --out " +
+                             out.string());
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  auto image = loadImage(out);
+  if (!image.ok()) {
+    ADD_FAILURE() << image.error().message;
+    return std::nullopt;
+  }
+  return std::move(*image);
+}
+
+float angleDegrees(const glm::vec3& a, const glm::vec3& b) {
+  return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)) / kDegrees;
+}
+
+// Where the view ray `ray` from kEye leaves a unit sphere at the origin after refracting
+// in and out at `ior`; nullopt when it misses.
+std::optional<glm::vec3> traceSphere(const glm::vec3& ray, float ior) {
+  const float b = glm::dot(kEye, ray), c = glm::dot(kEye, kEye) - 1.0f;
+  if (b * b - c <= 0.0f) return std::nullopt;
+  const glm::vec3 hit = kEye + (-b - std::sqrt(b * b - c)) * ray;
+  const glm::vec3 inside = *math::refractDirection(ray, hit, 1.0f / ior);
+  const glm::vec3 exitPoint = hit + inside * (2.0f * glm::dot(inside, -hit));
+  return math::refractDirection(inside, -exitPoint, ior);  // inside a sphere the exit never reflects totally
+}
+
+struct Deviation {
+  float worst = 0.0f, worstImpact = 0.0f;
+  uint32_t pixels = 0;
+};
+
+// The largest angle between each pixel's looked-up direction and the ray trace's, over the
+// pixels whose ray passes the centre at up to `maxImpact` radii.
+Deviation exitDeviation(const ImageRgba32f& image, float ior, float maxImpact) {
+  const math::ViewCamera camera =
+      math::lookAtCamera(kEye, glm::vec3(0.0f), kFovDegrees * kDegrees, 1.0f, 4e-3f, 400.0f);
+  Deviation d;
+  for (uint32_t y = 0; y < image.height; ++y) {
+    for (uint32_t x = 0; x < image.width; ++x) {
+      const glm::vec3 ray = test::pixelRay(camera, x, y, image.width, image.height);
+      const float impact = glm::length(glm::cross(-kEye, ray));
+      if (impact > maxImpact) continue;
+      const auto expected = traceSphere(ray, ior);
+      if (!expected) continue;
+      const float* p = image.at(x, y);
+      const float angle = angleDegrees(2.0f * glm::vec3(p[0], p[1], p[2]) - 1.0f, *expected);
+      if (angle > d.worst) {
+        d.worst = angle;
+        d.worstImpact = impact;
+      }
+      ++d.pixels;
+    }
+  }
+  return d;
+}
+
+// KHR_materials_specular's factor 0 takes the reflections out: the pixel is the refracted
+// ray's alone.
+std::string glassMaterial(float ior, const std::string& more = "") {
+  return R"({"pbrMetallicRoughness": {"metallicFactor": 0, "roughnessFactor": 0},
+  "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1},
+                 "KHR_materials_ior": {"ior": )" +
+         std::to_string(ior) + R"(}, "KHR_materials_volume": {"thicknessFactor": 2},
+                 "KHR_materials_specular": {"specularFactor": 0})" +
+         more + "}}";
+}
+
+TEST(GlassSphereTool, ExitDirectionsMatchTheTwoInterfaceRayTrace) {
+  // Before float radiance, half-float rounding in the environment, the cube and the
+  // output put pixels up to 0.17 degrees off (and reading the direction from an image
+  // that mixes in the Fresnel reflection, as the issue did, showed a lens of IOR ~1.43).
+  const fs::path gltf = outputDir() / "glass.gltf";
+  ASSERT_TRUE(test::writeSphereGltf(gltf, {.materialJson = glassMaterial(1.5f)}));
+  const auto image = renderSphere(gltf, directionCodedSky());
+  ASSERT_TRUE(image);
+  const Deviation d = exitDeviation(*image, 1.5f, 0.9f);
+  EXPECT_GT(d.pixels, 20000u);
+  EXPECT_LT(d.worst, 0.1f) << "at " << d.worstImpact << " of the radius";
+}
+
+TEST(GlassSphereTool, DispersiveExitDirectionsMatchTheRayTracePerChannel) {
+  // KHR_materials_dispersion: each channel refracts at its own IOR, so channel c holds
+  // 0.5 + 0.5 d_c[c] of its own exit direction d_c.
+  const fs::path gltf = outputDir() / "dispersive.gltf";
+  ASSERT_TRUE(test::writeSphereGltf(
+      gltf, {.materialJson = glassMaterial(1.5f, R"(, "KHR_materials_dispersion": {"dispersion": 3})")}));
+  const auto image = renderSphere(gltf, directionCodedSky());
+  ASSERT_TRUE(image);
+  const glm::vec3 iors = math::dispersionIors(1.5f, 3.0f);
+  const math::ViewCamera camera =
+      math::lookAtCamera(kEye, glm::vec3(0.0f), kFovDegrees * kDegrees, 1.0f, 4e-3f, 400.0f);
+  float worst = 0.0f;
+  uint32_t pixels = 0;
+  for (uint32_t y = 0; y < kSize; ++y) {
+    for (uint32_t x = 0; x < kSize; ++x) {
+      const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+      if (glm::length(glm::cross(-kEye, ray)) > 0.9f) continue;
+      for (int c = 0; c < 3; ++c) {
+        const auto expected = traceSphere(ray, iors[c]);
+        if (!expected) continue;
+        // A component's error in radians bounds its share of the angle.
+        worst = std::max(worst, std::abs(2.0f * image->at(x, y)[c] - 1.0f - (*expected)[c]) / kDegrees);
+      }
+      ++pixels;
+    }
+  }
+  EXPECT_GT(pixels, 20000u);
+  EXPECT_LT(worst, 0.1f) << "degrees";
+}
+
+}  // namespace
+}  // namespace prism
