@@ -107,25 +107,42 @@ vec3 irradiance(vec3 n) {
   return max(e, vec3(0.0));
 }
 
-// Where a ray refracted in at `position` (normal n) along `inside` leaves a solid object,
-// modelled as a sphere `thickness` wide touching the surface there: the exit direction
-// (refracted again, or internally reflected), the exit point and the path length inside.
-vec3 exitDirection(vec3 inside, vec3 position, vec3 n, float ior, float thickness, out vec3 exitPoint,
-                   out float pathLength) {
+// Light refracted into a solid object at `position` (normal n) along `inside`, modelled as
+// a sphere `thickness` wide touching the surface there. Every chord of a sphere meets the
+// surface at the same angle, so each interface reflects the same R (the entry Fresnel, by
+// reciprocity) and transmits 1 - R: the k-th exit carries (1 - R) R^k, refracted out where
+// the ray has bounced k times inside, absorbed over k + 1 chords. kInternalExits exits
+// are looked up; the last also takes what the later ones would carry, so a white furnace
+// stays exactly white. Returns the sum, per unit of light that entered.
+const int kInternalExits = 4;
+vec3 solidTransmission(vec3 inside, vec3 position, vec3 n, float ior, float thickness, float weight,
+                       float roughness, vec3 sigma) {
   const float radius = 0.5 * thickness;
   const vec3 centre = position - n * radius;
-  pathLength = 2.0 * radius * max(dot(inside, -n), 0.0);
-  exitPoint = position + inside * pathLength;
-  const vec3 exitNormal = normalize(exitPoint - centre);
-  const vec3 leaving = refract(inside, -exitNormal, ior);
-  return dot(leaving, leaving) > 0.0 ? leaving : reflect(inside, -exitNormal);  // total internal reflection
+  const float cosInside = max(dot(inside, -n), 0.0);
+  const float chord = 2.0 * radius * cosInside;
+  const float reflectance = fresnelDielectric(cosInside, ior) * weight;  // from inside, at every exit
+  const vec3 absorbed = exp(-sigma * chord);
+  vec3 direction = inside, point = position, carried = vec3(1.0 - reflectance), sum = vec3(0.0);
+  for (int k = 0; k < kInternalExits; ++k) {
+    point += direction * chord;
+    carried *= absorbed;
+    const vec3 exitNormal = normalize(point - centre);
+    const vec3 leaving = refract(direction, -exitNormal, ior);
+    const vec3 share = k + 1 < kInternalExits ? carried : carried / max(1.0 - reflectance, 1e-6);
+    if (dot(leaving, leaving) > 0.0) sum += share * prefiltered(leaving, point, roughness);
+    direction = reflect(direction, exitNormal);
+    carried *= reflectance;
+  }
+  return sum;
 }
 
-// Radiance transmitted to the eye through the surface: thin-walled (thickness 0) objects
-// pass the view ray straight on, solid ones refract it in and out (exitDirection), with
-// Beer-Lambert absorption over the path. With dispersion each channel takes its own IOR.
-// Seen from inside (a back face), one interface refracts it out, or reflects it back.
-vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness) {
+// Radiance transmitted to the eye through the surface, per unit that is not reflected at
+// it: thin-walled (thickness 0) objects pass the view ray straight on, solid ones refract
+// it in and out (solidTransmission), with Beer-Lambert absorption over the path. With
+// dispersion each channel takes its own IOR. Seen from inside (a back face), one
+// interface refracts it out, or reflects it back.
+vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness, float weight) {
   const vec3 iors = dispersionIors(m.transmission.y, m.transmission.w);
   const float thickness = m.transmission.z;
   const vec3 sigma = m.attenuation.w > 0.0 ? -log(max(m.attenuation.rgb, vec3(1e-4))) / m.attenuation.w : vec3(0.0);
@@ -133,19 +150,19 @@ vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness) {
   vec3 result = vec3(0.0);
   for (int c = 0; c < channels; ++c) {
     const float ior = iors[channels == 3 ? c : 1];
-    vec3 direction = -v, position = worldPosition;
-    float pathLength = 0.0;
-    if (thickness > 0.0 || !entering) {
+    vec3 radiance;
+    if (thickness == 0.0 && entering) {
+      radiance = prefiltered(-v, worldPosition, roughness);
+    } else {
       const vec3 inside = refract(-v, n, entering ? 1.0 / ior : ior);
       if (dot(inside, inside) == 0.0) {
-        direction = reflect(-v, n);  // total internal reflection
+        radiance = prefiltered(reflect(-v, n), worldPosition, roughness);  // total internal reflection
       } else if (entering) {
-        direction = exitDirection(inside, worldPosition, n, ior, thickness, position, pathLength);
+        radiance = solidTransmission(inside, worldPosition, n, ior, thickness, weight, roughness, sigma);
       } else {
-        direction = inside;
+        radiance = prefiltered(inside, worldPosition, roughness);
       }
     }
-    const vec3 radiance = prefiltered(direction, position, roughness) * exp(-sigma * pathLength);
     if (channels == 3) {
       result[c] = radiance[c];
     } else {
@@ -403,7 +420,7 @@ void main() {
     // Exact Fresnel for the smooth interface; what it does not reflect is refracted
     // (transmission) or diffused (the rest).
     const float fresnel = fresnelDielectric(nov, entering ? 1.0 / ior : ior) * dielectricWeight;
-    const vec3 through = base * transmitted(m, v, n, entering, roughness);
+    const vec3 through = base * transmitted(m, v, n, entering, roughness, dielectricWeight);
     dielectric = fresnel * tint * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, m.transmission.x);
   } else {
     // What the lobe does not reflect diffuses (with a coloured f0: less its largest channel,

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "forward_scenes.hpp"
+#include "glass_reference.hpp"
 #include "gpu_fixture.hpp"
 #include "math/optics.hpp"
 #include "prism/math/sh9.hpp"
@@ -211,10 +212,11 @@ TEST_F(ForwardTest, BoxProjectedMirrorMatchesTheCpuParallaxCorrection) {
   EXPECT_LT(agreement.max, 0.02);
 }
 
-TEST_F(ForwardTest, SolidDispersiveGlassSphereMatchesTheCpuTwoInterfaceReference) {
+TEST_F(ForwardTest, SolidDispersiveGlassSphereMatchesTheCpuInternalBounceReference) {
   // Fresnel-weighted reflection plus, per channel, the ray refracted in at its own IOR,
-  // through the sphere (absorbed on the way) and refracted out: exact for a sphere whose
-  // thickness is its diameter.
+  // through the sphere (absorbed on the way), out through the exit's Fresnel, and the
+  // light reflected inside that leaves later: exact for a sphere whose thickness is its
+  // diameter.
   scene::Material glass = whiteMaterial(0.0f, 0.0f);
   glass.transmission = 1.0f;
   glass.ior = 1.5f;
@@ -228,25 +230,17 @@ TEST_F(ForwardTest, SolidDispersiveGlassSphereMatchesTheCpuTwoInterfaceReference
       math::lookAtCamera({0.4f, 0.5f, 3.0f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
   auto frame = renderLinear(oneSphere(glass), environment, camera, 72, 72);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
-  const glm::vec3 iors = math::dispersionIors(glass.ior, glass.dispersion);
-  const glm::vec3 sigma = -glm::log(glass.attenuationColor) / glass.attenuationDistance;
+  const test::SolidGlass reference{.ior = glass.ior,
+                                    .dispersion = glass.dispersion,
+                                    .sigma = -glm::log(glass.attenuationColor) / glass.attenuationDistance};
   const Agreement agreement = compareSphere(
       frame->image, camera, glm::vec3(0.0f), 1.0f, [&](const glm::vec3& p, const glm::vec3& ray) {
-        const glm::vec3 n = glm::normalize(p);
-        const float fresnel = math::fresnelDielectric(glm::dot(n, -ray), 1.0f / glass.ior);
-        glm::vec3 through;
-        for (int c = 0; c < 3; ++c) {
-          const glm::vec3 inside = *math::refractDirection(ray, n, 1.0f / iors[c]);
-          const float length = 2.0f * glm::dot(inside, -n);  // the chord of the unit sphere
-          const glm::vec3 exitNormal = glm::normalize(p + inside * length);
-          const auto out = math::refractDirection(inside, -exitNormal, iors[c]);
-          through[c] = test::sampleCube(environment, *out)[c] * std::exp(-sigma[c] * length);
-        }
-        const glm::vec3 reflected = test::sampleCube(environment, math::reflectDirection(ray, n));
-        return fresnel * reflected + (1.0f - fresnel) * through;
+        return test::solidSphereRadiance(p, ray, glm::vec3(0.0f), 1.0f, reference,
+                                         [&](const glm::vec3& d) { return test::sampleCube(environment, d); });
       });
   ASSERT_GT(agreement.pixels, 1000u);
-  EXPECT_LT(agreement.rms, 0.002);  // measured 0.00025; without dispersion it would be 0.0067
+  // Measured 0.00022; the two-interface model (every exit transmits all) is 0.017 off.
+  EXPECT_LT(agreement.rms, 0.002);
   EXPECT_LT(agreement.max, 0.015);
 }
 

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "forward_scenes.hpp"
+#include "glass_reference.hpp"
 #include "gltf_writer.hpp"
 #include "image_diff.hpp"
 #include "math/environment_mapping.hpp"
@@ -33,21 +34,24 @@ fs::path outputDir() {
   return dir;
 }
 
-// A float equirect whose every pixel holds 0.5 + 0.5 d for its direction d.
-fs::path directionCodedSky() {
-  const fs::path path = outputDir() / "directions.exr";
-  if (fs::exists(path)) return path;
+// A float equirect NAME.exr whose every pixel holds radiance(its direction).
+template <typename Radiance>
+fs::path writeSky(const std::string& name, Radiance radiance) {
+  const fs::path path = outputDir() / (name + ".exr");
   ImageRgba32f sky = ImageRgba32f::filled(2048, 1024, 0, 0, 0, 1);
   for (uint32_t y = 0; y < sky.height; ++y) {
     for (uint32_t x = 0; x < sky.width; ++x) {
-      const glm::vec3 d = math::directionFromEquirect({(x + 0.5f) / sky.width, (y + 0.5f) / sky.height});
-      float* p = sky.at(x, y);
-      for (int c = 0; c < 3; ++c) p[c] = 0.5f + 0.5f * d[c];
+      const glm::vec3 value =
+          radiance(math::directionFromEquirect({(x + 0.5f) / sky.width, (y + 0.5f) / sky.height}));
+      for (int c = 0; c < 3; ++c) sky.at(x, y)[c] = value[c];
     }
   }
   EXPECT_TRUE(writeExr(path, sky, ExrPixelType::Float).ok());
   return path;
 }
+
+glm::vec3 encodedDirection(const glm::vec3& d) { return 0.5f + 0.5f * d; }
+fs::path directionCodedSky() { return writeSky("directions", encodedDirection); }
 
 // prism-render's image of `gltf` from kEye looking at the origin, linear radiance.
 std::optional<ImageRgba32f> renderSphere(const fs::path& gltf, const fs::path& sky) {
@@ -163,6 +167,47 @@ TEST(GlassSphereTool, DispersiveExitDirectionsMatchTheRayTracePerChannel) {
   }
   EXPECT_GT(pixels, 20000u);
   EXPECT_LT(worst, 0.1f) << "degrees";
+}
+
+// Bright toward +Y+Z, dark the other way: the through, reflected and internally bounced
+// directions all see different radiance.
+glm::vec3 twoToneRadiance(const glm::vec3& d) {
+  return glm::vec3(1.0f + 0.9f * glm::dot(d, glm::normalize(glm::vec3(0.0f, 1.0f, 1.0f))));
+}
+
+TEST(GlassSphereTool, EnergyMatchesTheInternalBounceReferenceAndTheFurnaceStaysWhite) {
+  // The exit's Fresnel and the light reflected inside that leaves later. The two-interface
+  // model (every exit transmits all) is 4% too bright at the centre and 9% at 0.9 radii.
+  const fs::path gltf = outputDir() / "clear_glass.gltf";
+  ASSERT_TRUE(test::writeSphereGltf(gltf, {.materialJson = R"({"pbrMetallicRoughness": {"metallicFactor": 0, "roughnessFactor": 0},
+  "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1}, "KHR_materials_ior": {"ior": 1.5},
+                 "KHR_materials_volume": {"thicknessFactor": 2}}})"}));
+  const auto lit = renderSphere(gltf, writeSky("two_tone", twoToneRadiance));
+  const auto furnace = renderSphere(gltf, writeSky("white", [](const glm::vec3&) { return glm::vec3(1.0f); }));
+  ASSERT_TRUE(lit && furnace);
+  const math::ViewCamera camera =
+      math::lookAtCamera(kEye, glm::vec3(0.0f), kFovDegrees * kDegrees, 1.0f, 4e-3f, 400.0f);
+  float worst = 0.0f, worstImpact = 0.0f, furnaceWorst = 0.0f;
+  for (uint32_t y = 0; y < kSize; ++y) {
+    for (uint32_t x = 0; x < kSize; ++x) {
+      const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+      const float impact = glm::length(glm::cross(-kEye, ray));
+      if (impact > 0.9f) continue;
+      const float b = glm::dot(kEye, ray);
+      const glm::vec3 hit = kEye + (-b - std::sqrt(b * b - glm::dot(kEye, kEye) + 1.0f)) * ray;
+      const float expected = test::solidSphereRadiance(hit, ray, glm::vec3(0.0f), 1.0f, {}, twoToneRadiance).g;
+      const float error = std::abs(lit->at(x, y)[1] / expected - 1.0f);
+      if (error > worst) {
+        worst = error;
+        worstImpact = impact;
+      }
+      furnaceWorst = std::max(furnaceWorst, std::abs(furnace->at(x, y)[1] - 1.0f));
+    }
+  }
+  std::printf("worst relative error %.4f at %.2f radii; white furnace off by %.2g\n", worst, worstImpact,
+              furnaceWorst);
+  EXPECT_LT(worst, 0.01f) << "relative, at " << worstImpact << " radii";
+  EXPECT_LT(furnaceWorst, 1e-3f);
 }
 
 }  // namespace
