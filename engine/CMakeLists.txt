@@ -67,6 +67,7 @@ prism_add_layer(core
     src/image/normal_from_height.cpp
     src/image/png_encode.cpp
     src/image/radiance_hdr.cpp
+    src/image/radiance_policy.cpp
     src/math/capture_camera.cpp
     src/math/cube_map.cpp
     src/math/environment_mapping.cpp

@@ -73,6 +73,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/refraction_test.cpp
   gpu/graph_execution_test.cpp
   gpu/host_context_test.cpp
+  gpu/hostile_pixels_tool_test.cpp
   gpu/render_tool_test.cpp
   gpu/irradiance_cube_test.cpp
   gpu/irradiance_sh_test.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 namespace prism::cli {
 
@@ -34,6 +35,18 @@ Result<glm::vec3> vector3(const std::string& flag, const char* text) {
     return Error{flag + " " + text + ": expected three finite numbers X,Y,Z"};
   }
   return v;
+}
+
+Result<NonFinitePixels> nonFinitePolicy(const std::string& flag, const char* text) {
+  const std::string value = text;
+  if (value == "error") return NonFinitePixels::Error;
+  if (value == "zero") return NonFinitePixels::Zero;
+  return Error{flag + " " + value + ": expected error or zero"};
+}
+
+void printWarnings(const char* tool, const std::string& lines) {
+  std::istringstream in(lines);
+  for (std::string line; std::getline(in, line);) std::fprintf(stderr, "%s: warning: %s\n", tool, line.c_str());
 }
 
 }  // namespace prism::cli

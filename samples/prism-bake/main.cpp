@@ -30,12 +30,15 @@ using prism::bake::Source;
 constexpr const char* kUsage =
     "usage: prism-bake [--env FILE --layout equirect|sphere] [--faces px,nx,py,ny,pz,nz]\n"
     "                  [--scene default|FILE.gltf|FILE.glb] [--probe X,Y,Z] [--size N]\n"
-    "                  [--irradiance-size N] [--samples N] [--out DIR] [--device NAME] [--validation]\n"
+    "                  [--irradiance-size N] [--samples N] [--non-finite error|zero] [--out DIR]\n"
+    "                  [--device NAME] [--validation]\n"
     "  With no source, bakes the built-in scene's probe. Writes into DIR (default: out):\n"
     "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, sh9.json,\n"
     "  brdf_lut.exr, bake.json and tonemapped previews (preview_*.png). Exit code 0 only on\n"
     "  success; on failure DIR is untouched. --samples: FIS samples at specular level 1\n"
-    "  (default 256; each sampled level doubles them, up to 4x; rough levels use no samples).\n";
+    "  (default 256; each sampled level doubles them, up to 4x; rough levels use no samples).\n"
+    "  Source texels: negative radiance is clamped to 0 (counted); NaN or infinity is an error\n"
+    "  unless --non-finite zero replaces them with 0 (counted). Radiance is float32 throughout.\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-bake: %s\n", message.c_str());
@@ -107,6 +110,10 @@ prism::Result<Options> parse(int argc, char** argv) {
       auto samples = prism::cli::wholeNumber(flag, value, 1, 65536);
       if (!samples) return samples.error();
       options.settings.samples = *samples;
+    } else if (flag == "--non-finite") {
+      auto policy = prism::cli::nonFinitePolicy(flag, value);
+      if (!policy) return policy.error();
+      options.settings.nonFinite = *policy;
     } else if (flag == "--out") {
       options.out = value;
     } else if (flag == "--device") {
@@ -143,7 +150,11 @@ std::string jsonString(std::string_view text) {
   return quoted + '"';
 }
 
-std::string shJson(const prism::math::Sh9& sh) {
+prism::Result<std::string> shJson(const prism::math::Sh9& sh) {
+  for (const glm::dvec3& c : sh.coefficients) {
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
+      return prism::Error{"sh9.json: the coefficients are not finite: not written"};
+  }
   std::ostringstream json;
   json << "{\n  \"basis\": \"real spherical harmonics, L_lm = integral of L Y_lm; order Y00, Y1-1, Y10, Y11, "
           "Y2-2, Y2-1, Y20, Y21, Y22\",\n  \"coefficients\": [";
@@ -190,10 +201,13 @@ prism::Status writeText(const fs::path& path, const std::string& text) {
 prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& results) {
   using prism::ExrPixelType;
   std::vector<std::function<prism::Status()>> jobs = {
-      [&] { return prism::writeExrCube(dir / "environment.exr", results.environment, ExrPixelType::Half); },
+      [&] { return prism::writeExrCube(dir / "environment.exr", results.environment, ExrPixelType::Float); },
       [&] { return prism::writeKtx2Cube(dir / "specular.ktx2", results.specular); },
-      [&] { return prism::writeExrCube(dir / "irradiance.exr", results.irradiance, ExrPixelType::Half); },
-      [&] { return writeText(dir / "sh9.json", shJson(results.sh)); },
+      [&] { return prism::writeExrCube(dir / "irradiance.exr", results.irradiance, ExrPixelType::Float); },
+      [&] {
+        auto json = shJson(results.sh);
+        return json ? writeText(dir / "sh9.json", *json) : prism::Status(json.error());
+      },
       [&] { return prism::writeExr(dir / "brdf_lut.exr", results.brdfLut, ExrPixelType::Half); },
       // Previews for people: tonemapped PNGs.
       [&] {
@@ -209,7 +223,7 @@ prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& resu
   for (size_t level = 0; level < results.specular.size(); ++level) {
     jobs.push_back([&, level] {
       return prism::writeExrCube(dir / ("specular_mip" + std::to_string(level) + ".exr"),
-                                 results.specular[level], ExrPixelType::Half);
+                                 results.specular[level], ExrPixelType::Float);
     });
   }
   std::vector<prism::Status> statuses(jobs.size());
@@ -246,6 +260,7 @@ int main(int argc, char** argv) {
 
   auto results = prism::bake::run(*context, options->settings, progress);
   if (!results) return fail(results.error().message);
+  prism::cli::printWarnings("prism-bake", results->repairs);
   results->timings.insert(results->timings.begin(), {"context", contextMs});
   const prism::ValidationReport report = context->validationReport();
   for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());

@@ -33,7 +33,7 @@ constexpr const char* kUsage =
     "                    [--camera NAME | --look-from X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
     "                    [--size WxH] [--exposure EV] [--tonemap none|aces|reinhard|neutral]\n"
     "                    [--diffuse sh9|cube] [--cube-size N] [--skybox-lod L] [--msaa 1|4]\n"
-    "                    [--no-multiscatter]\n"
+    "                    [--no-multiscatter] [--non-finite error|zero]\n"
     "                    [--box MINX,MINY,MINZ MAXX,MAXY,MAXZ] [--device NAME] [--validation]\n"
     "                    --out FILE.exr|FILE.png\n"
     "  --scene default is the showcase (spheres: gold and red plastic over roughness, mirror,\n"
@@ -45,8 +45,9 @@ constexpr const char* kUsage =
     "  at its centre. The camera is the scene's first (or --camera NAME), else one looking at\n"
     "  the scene's centre.\n"
     "  Defaults: 1280x720, 0 EV, aces, sh9, cube 256, no MSAA. --box: parallax-correct the\n"
-    "  probe lookups for a probe inside that box. Exit code 0 only on success; on failure no\n"
-    "  output file is left.\n";
+    "  probe lookups for a probe inside that box. --env texels: negative radiance is clamped\n"
+    "  to 0 (counted); NaN or infinity is an error unless --non-finite zero replaces them with\n"
+    "  0. Exit code 0 only on success; on failure no output file is left.\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-render: %s\n", message.c_str());
@@ -58,6 +59,7 @@ struct Options {
   std::optional<fs::path> env;
   passes::EnvironmentLayout layout = passes::EnvironmentLayout::Equirect;
   std::optional<glm::vec3> probeFromScene;
+  NonFinitePixels nonFinite = NonFinitePixels::Error;
   std::string camera;
   std::optional<glm::vec3> lookFrom, lookAt;
   float fovDegrees = 45.0f;
@@ -145,6 +147,8 @@ Result<Options> parse(int argc, char** argv) {
       if (!glm::all(glm::lessThan(o.frame.forward.boxMin, o.frame.forward.boxMax)))
         return Error{"--box: the first corner must be below the second on every axis"};
       o.frame.forward.boxProjection = true;
+    } else if (flag == "--non-finite") {
+      PRISM_TRY_ASSIGN(o.nonFinite, cli::nonFinitePolicy(flag, value));
     } else if (flag == "--out") {
       o.out = value;
     } else if (flag == "--device") {
@@ -225,6 +229,8 @@ Status run(Options& o) {
   std::optional<scene::GpuScene> room;
   if (o.env) {
     PRISM_TRY_ASSIGN(image, loadImage(*o.env));
+    PRISM_TRY_ASSIGN(const PixelRepairs repairs, applyRadiancePolicy(*image, o.env->string(), o.nonFinite));
+    cli::printWarnings("prism-render", repairs.summary(o.env->string()));
     if (const std::string problem = passes::layoutProblem(o.layout, image->width, image->height);
         !problem.empty())
       return Error{o.env->string() + ": " + problem};

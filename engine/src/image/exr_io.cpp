@@ -10,11 +10,13 @@
 #include <ImfVersion.h>
 #include <half.h>
 
+#include <cmath>
 #include <exception>
 #include <fstream>
 #include <string>
 
 #include "image/atomic_write.hpp"
+#include "prism/image/radiance_policy.hpp"
 
 namespace prism::image {
 namespace {
@@ -84,6 +86,15 @@ Result<ExrPixels> readExr(const std::filesystem::path& path, uint32_t maxDimensi
 
 Status writeExrPixels(const std::filesystem::path& path, uint32_t width, uint32_t height, const float* rgba,
                       ExrPixelType pixelType, bool cubeEnvmap) {
+  const size_t count = size_t(width) * height * 4;
+  if (const size_t bad = countNonFinite(rgba, count); bad > 0)
+    return fileError(path, std::to_string(bad) + " NaN or infinite values: not written");
+  if (pixelType == ExrPixelType::Half) {
+    for (size_t i = 0; i < count; ++i) {
+      if (std::abs(rgba[i]) > 65504.0f)
+        return fileError(path, "a value of " + std::to_string(rgba[i]) + " is past half-float: not written");
+    }
+  }
   return writeAtomically(path, [&](const std::filesystem::path& temporary) -> Status {
     try {
       Imf::Header header(static_cast<int>(width), static_cast<int>(height));
@@ -96,7 +107,6 @@ Status writeExrPixels(const std::filesystem::path& path, uint32_t width, uint32_
       Imf::FrameBuffer frameBuffer;
       std::vector<half> halves;
       std::vector<float> floats;
-      const size_t count = size_t(width) * height * 4;
       if (type == Imf::HALF) {
         halves.assign(rgba, rgba + count);
         insertSlices(frameBuffer, Imf::HALF, halves.data(), width, kRgba);

@@ -9,6 +9,7 @@
 
 #include "image/atomic_write.hpp"
 #include "math/mip_levels.hpp"
+#include "prism/image/radiance_policy.hpp"
 #include "prism/try.hpp"
 
 namespace prism {
@@ -97,9 +98,14 @@ Status writeKtx2Cube(const std::filesystem::path& path, const std::vector<CubeRg
                                  " wide, expected " + std::to_string(expected));
     }
     for (int face = 0; face < 6; ++face) {
-      if (levels[level].faces[face].pixels.size() != size_t(expected) * expected * 4) {
+      const std::vector<float>& pixels = levels[level].faces[face].pixels;
+      if (pixels.size() != size_t(expected) * expected * 4) {
         return fileError(
             path, "level " + std::to_string(level) + " face " + std::to_string(face) + " has the wrong size");
+      }
+      if (const size_t bad = countNonFinite(pixels.data(), pixels.size()); bad > 0) {
+        return fileError(path, "level " + std::to_string(level) + " face " + std::to_string(face) + " holds " +
+                                   std::to_string(bad) + " NaN or infinite values: not written");
       }
     }
   }

@@ -100,7 +100,10 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
     }
     case Source::Equirect:
     case Source::SphereMap: {
-      PRISM_TRY_ASSIGN(const ImageRgba32f image, loadImage(settings.input));
+      PRISM_TRY_ASSIGN(ImageRgba32f image, loadImage(settings.input));
+      PRISM_TRY_ASSIGN(const PixelRepairs repairs,
+                       applyRadiancePolicy(image, settings.input.string(), settings.nonFinite));
+      results.repairs += repairs.summary(settings.input.string());
       if (const std::string problem = passes::layoutProblem(imageLayout, image.width, image.height);
           !problem.empty())
         return Error{settings.input.string() + ": " + problem};
@@ -112,6 +115,11 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
     }
     case Source::Faces: {
       PRISM_TRY_ASSIGN(faces, loadCubeFaces(settings.faces));
+      for (int face = 0; face < 6; ++face) {
+        const std::string name = settings.faces[face].string();
+        PRISM_TRY_ASSIGN(const PixelRepairs repairs, applyRadiancePolicy(faces->faces[face], name, settings.nonFinite));
+        results.repairs += repairs.summary(name);
+      }
       size = faces->size;
       break;
     }

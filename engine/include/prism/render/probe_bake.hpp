@@ -12,6 +12,7 @@
 
 #include "prism/context.hpp"
 #include "prism/image.hpp"
+#include "prism/image/radiance_policy.hpp"
 #include "prism/math/sh9.hpp"
 #include "prism/passes/specular_settings.hpp"
 
@@ -28,6 +29,7 @@ struct Settings {
   uint32_t irradianceSize = 32;
   uint32_t samples = passes::SpecularSettings::kDefaultSamples;
   uint32_t lutSize = 128;
+  NonFinitePixels nonFinite = NonFinitePixels::Error;  // NaN/Inf in an environment image
 };
 
 struct Timing {
@@ -44,6 +46,7 @@ struct Results {
   std::vector<Timing> timings;    // CPU wall time per stage
   std::vector<Timing> gpuPasses;  // GPU time per frame graph pass (timestamp queries)
   uint64_t peakDeviceBytes = 0;
+  std::string repairs;  // what the hostile-pixel policy changed in the source, one line each
 };
 
 // Runs the whole bake on `context` (headless). `progress` gets one line per stage.

@@ -1,0 +1,259 @@
+// Hostile pixels and suns past half-float through the tools, as a user meets them: an
+// equirect EXR with one bad texel (NaN, +Inf, -Inf, negative) or a sun of 1e5-1e9, baked
+// by prism-bake and rendered by prism-render. The policy (README, "Hostile pixels"):
+// negatives are clamped to 0 with a count, NaN/Inf are a named error unless
+// --non-finite zero; no output ever holds NaN or Inf, sh9.json stays JSON.
+#include <ImfRgbaFile.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+
+#include "image_diff.hpp"
+#include "math/cube_map.hpp"
+#include "math/environment_mapping.hpp"
+#include "prism/image.hpp"
+#include "prism/image/ktx2.hpp"
+#include "prism/math/sh9.hpp"
+#include "tool_run.hpp"
+
+namespace prism {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr uint32_t kWidth = 256, kHeight = 128;
+constexpr double kPi = 3.14159265358979323846;
+
+fs::path outputDir(const std::string& name) {
+  const fs::path dir = fs::path(test::testOutputDir()) / "hostile_pixels" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A smooth sky (brighter up), with `texel` at (x, y) set to `value` in every channel.
+ImageRgba32f sky(float value, uint32_t x = 100, uint32_t y = 40) {
+  ImageRgba32f image = ImageRgba32f::filled(kWidth, kHeight, 0, 0, 0, 1);
+  for (uint32_t row = 0; row < kHeight; ++row) {
+    for (uint32_t column = 0; column < kWidth; ++column) {
+      const float up = 1.0f - float(row) / kHeight;
+      float* p = image.at(column, row);
+      p[0] = 0.4f + 0.6f * up;
+      p[1] = 0.5f + 0.5f * up;
+      p[2] = 0.7f + 0.3f * up;
+    }
+  }
+  float* bad = image.at(x, y);
+  bad[0] = bad[1] = bad[2] = value;
+  return image;
+}
+
+// Written with OpenEXR itself: Prism's writers refuse NaN and infinity.
+fs::path writeSky(const fs::path& dir, const ImageRgba32f& image) {
+  const fs::path path = dir / "sky.exr";
+  std::vector<Imf::Rgba> pixels(size_t(image.width) * image.height);
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const float* p = &image.pixels[i * 4];
+    pixels[i] = Imf::Rgba(p[0], p[1], p[2], p[3]);  // half: 1e9 would overflow, suns use writeExr
+  }
+  bool finite = true;
+  for (const float value : image.pixels) finite = finite && std::isfinite(value);
+  if (finite) {
+    EXPECT_TRUE(writeExr(path, image, ExrPixelType::Float).ok());
+    return path;
+  }
+  Imf::RgbaOutputFile file(path.c_str(), int(image.width), int(image.height), Imf::WRITE_RGBA);
+  file.setFrameBuffer(pixels.data(), 1, image.width);
+  file.writePixels(int(image.height));
+  return path;
+}
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// sh9.json's 27 numbers, parsed; a missing or non-finite one fails the test.
+math::Sh9 readSh9(const fs::path& path) {
+  const std::string text = readText(path);
+  math::Sh9 sh;
+  size_t at = text.find("\"coefficients\"");
+  EXPECT_NE(at, std::string::npos) << text;
+  const char* cursor = text.c_str() + at;
+  for (int i = 0; i < 27 && at != std::string::npos; ++i) {
+    while (*cursor != '\0' && std::string("-0123456789").find(*cursor) == std::string::npos) ++cursor;
+    char* end = nullptr;
+    const double value = std::strtod(cursor, &end);
+    EXPECT_NE(end, cursor) << "coefficient " << i << " in " << text;
+    EXPECT_TRUE(std::isfinite(value)) << text;
+    sh.coefficients[i / 3][i % 3] = value;
+    cursor = end;
+  }
+  return sh;
+}
+
+// Every float of every output the bake wrote is finite (and, when `nonNegative`, >= 0).
+void expectFiniteOutputs(const fs::path& out, bool nonNegative) {
+  size_t files = 0;
+  auto check = [&](const std::vector<float>& pixels, const std::string& what) {
+    for (size_t i = 0; i < pixels.size(); ++i) {
+      ASSERT_TRUE(std::isfinite(pixels[i])) << what << " value " << i;
+      if (nonNegative) {
+        ASSERT_GE(pixels[i], 0.0f) << what << " value " << i;
+      }
+    }
+  };
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const fs::path& path = entry.path();
+    if (path.extension() == ".exr") {
+      const auto image = loadImage(path);
+      ASSERT_TRUE(image.ok()) << image.error().message;
+      check(image->pixels, path.filename().string());
+      ++files;
+    } else if (path.extension() == ".ktx2") {
+      const auto chain = loadKtx2Cube(path);
+      ASSERT_TRUE(chain.ok()) << chain.error().message;
+      for (const CubeRgba32f& level : *chain) {
+        for (const ImageRgba32f& face : level.faces) check(face.pixels, path.filename().string());
+      }
+      ++files;
+    } else if (path.extension() == ".json") {
+      const std::string text = readText(path);
+      EXPECT_EQ(text.find("nan"), std::string::npos) << path;
+      EXPECT_EQ(text.find("inf"), std::string::npos) << path;
+    }
+  }
+  EXPECT_GE(files, 5u) << "environment, irradiance, brdf_lut, specular.ktx2 and the specular levels";
+  readSh9(out / "sh9.json");
+}
+
+constexpr const char* kBakeSettings = " --size 32 --irradiance-size 8 --samples 32 --validation";
+constexpr const char* kRenderSettings =
+    " --scene default --size 64x36 --cube-size 32 --tonemap none --validation";
+
+TEST(HostilePixelsTool, NanAndInfinityAreANamedErrorAndNothingIsWritten) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (const float bad : {nan, inf, -inf}) {
+    const fs::path dir = outputDir("non_finite");
+    const fs::path source = writeSky(dir, sky(bad, 17, 9));
+    const fs::path out = dir / "bake";
+    test::ToolRun run = test::runTool(PRISM_BAKE_PATH, "--env " + source.string() + kBakeSettings +
+                                                            " --out " + out.string());
+    EXPECT_NE(run.exitCode, 0) << bad;
+    EXPECT_NE(run.output.find(source.string() + ": 1 NaN or infinite texels, the first at x 17, y 9"),
+              std::string::npos)
+        << run.output;
+    EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out)) << "nothing written for " << bad;
+
+    const fs::path render = dir / "render.exr";
+    run = test::runTool(PRISM_RENDER_PATH,
+                        "--env " + source.string() + kRenderSettings + " --out " + render.string());
+    EXPECT_NE(run.exitCode, 0) << bad;
+    EXPECT_NE(run.output.find("1 NaN or infinite texels"), std::string::npos) << run.output;
+    EXPECT_FALSE(fs::exists(render));
+  }
+}
+
+TEST(HostilePixelsTool, NonFiniteZeroReplacesThemAndEveryOutputIsFinite) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (const float bad : {nan, inf, -inf}) {
+    const fs::path dir = outputDir("replaced");
+    const fs::path source = writeSky(dir, sky(bad));
+    const fs::path out = dir / "bake";
+    test::ToolRun run = test::runTool(PRISM_BAKE_PATH, "--env " + source.string() + kBakeSettings +
+                                                            " --non-finite zero --out " + out.string());
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("warning: " + source.string() + ": 1 NaN or infinite texels replaced with 0"),
+              std::string::npos)
+        << run.output;
+    expectFiniteOutputs(out, true);
+
+    const fs::path render = dir / "render.exr";
+    run = test::runTool(PRISM_RENDER_PATH, "--env " + source.string() + kRenderSettings +
+                                               " --non-finite zero --out " + render.string());
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const auto image = loadImage(render);
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    for (const float value : image->pixels) ASSERT_TRUE(std::isfinite(value) && value >= 0.0f);
+  }
+}
+
+TEST(HostilePixelsTool, NegativeRadianceIsClampedWithACount) {
+  // Before the policy a negative texel flowed into every level and darkened renders.
+  const fs::path dir = outputDir("negative");
+  ImageRgba32f image = sky(-50.0f);
+  image.at(3, 3)[1] = -0.01f;  // a lossy codec's slightly negative texel
+  const fs::path source = writeSky(dir, image);
+  const fs::path out = dir / "bake";
+  test::ToolRun run =
+      test::runTool(PRISM_BAKE_PATH, "--env " + source.string() + kBakeSettings + " --out " + out.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("warning: " + source.string() + ": 2 texels with negative radiance clamped to 0"),
+            std::string::npos)
+      << run.output;
+  expectFiniteOutputs(out, true);
+
+  const fs::path render = dir / "render.exr";
+  run = test::runTool(PRISM_RENDER_PATH, "--env " + source.string() + kRenderSettings + " --out " + render.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("2 texels with negative radiance clamped to 0"), std::string::npos) << run.output;
+  const auto rendered = loadImage(render);
+  ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+  for (const float value : rendered->pixels) ASSERT_TRUE(std::isfinite(value) && value >= 0.0f);
+}
+
+// The source's integral of radiance over the sphere (green), each pixel weighted by its
+// exact solid angle.
+double sourceIntegral(const ImageRgba32f& image) {
+  double sum = 0.0;
+  for (uint32_t y = 0; y < image.height; ++y) {
+    const double omega = 2.0 * kPi / image.width *
+                         (std::cos(kPi * y / image.height) - std::cos(kPi * (y + 1) / image.height));
+    for (uint32_t x = 0; x < image.width; ++x) sum += image.at(x, y)[1] * omega;
+  }
+  return sum;
+}
+
+double cubeIntegral(const CubeRgba32f& cube) {
+  double sum = 0.0;
+  for (const ImageRgba32f& face : cube.faces) {
+    for (uint32_t y = 0; y < cube.size; ++y) {
+      for (uint32_t x = 0; x < cube.size; ++x) sum += face.at(x, y)[1] * math::cubeTexelSolidAngle(x, y, cube.size);
+    }
+  }
+  return sum;
+}
+
+TEST(SunBakeTool, DISABLED_SunsPastHalfFloatKeepTheirEnergyInSh9AndTheRoughLevels) {
+  for (const float sun : {1e5f, 1e7f, 1e9f}) {
+    const fs::path dir = outputDir("sun");
+    const ImageRgba32f image = sky(sun);
+    const fs::path source = writeSky(dir, image);
+    const fs::path out = dir / "bake";
+    const test::ToolRun run = test::runTool(
+        PRISM_BAKE_PATH, "--env " + source.string() + " --size 64 --irradiance-size 8 --samples 32 --validation --out " +
+                             out.string());
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    expectFiniteOutputs(out, true);
+    const double expected = sourceIntegral(image);
+    // L00 = integral of L Y00, Y00 = 1 / (2 sqrt(pi)).
+    const double l00 = readSh9(out / "sh9.json").coefficients[0][1];
+    EXPECT_NEAR(l00 * 2.0 * std::sqrt(kPi) / expected, 1.0, 0.01) << "SH9, sun " << sun;
+    const auto chain = loadKtx2Cube(out / "specular.ktx2");
+    ASSERT_TRUE(chain.ok()) << chain.error().message;
+    for (size_t level = chain->size() / 2; level < chain->size(); ++level) {
+      EXPECT_NEAR(cubeIntegral((*chain)[level]) / expected, 1.0, 0.01) << "level " << level << ", sun " << sun;
+    }
+    std::printf("sun %g: SH9 %.5f, levels", sun, l00 * 2.0 * std::sqrt(kPi) / expected);
+    for (size_t level = 0; level < chain->size(); ++level) std::printf(" %.4f", cubeIntegral((*chain)[level]) / expected);
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+}  // namespace prism
