@@ -1,12 +1,15 @@
 #version 460
 // Equirect or sphere-map image -> mip 0 of a cube (one invocation a texel, z = face).
-// Filtered: each cube texel's footprint in the source (where its neighbours land) picks
-// the mip from the footprint's short side and spreads up to 16 taps along its long side,
-// so downsampling neither aliases nor over-blurs where the source is stretched (the
-// equirect poles, the sphere map's rim). Equirect u wraps (REPEAT sampler): no seam.
+// Equirect: each cube texel is the exact solid-angle-weighted average of the source pixels
+// it overlaps (common/equirect_overlap.glsl), so the cube's integral over the sphere is
+// the source's and a small sun keeps its energy wherever it falls. Sphere map: filtered,
+// each cube texel's footprint in the source (where its neighbours land) picks the mip
+// from the footprint's short side and spreads up to 16 taps along its long side, so
+// downsampling neither aliases nor over-blurs at the rim.
 #extension GL_GOOGLE_include_directive : require
 #include "cube_map.glsl"
 #include "environment_mapping.glsl"
+#include "equirect_overlap.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(set = 0, binding = 0) uniform sampler2D source;  // with its mip chain
@@ -40,15 +43,15 @@ vec3 filteredSample(vec2 uv, vec2 dx, vec2 dy) {
 void main() {
   const uvec3 id = gl_GlobalInvocationID;
   if (id.x >= push.size || id.y >= push.size) return;
+  if (push.mapping == kLayoutEquirect) {
+    imageStore(cube, ivec3(id), vec4(equirectTexelAverage(source, id.z, id.xy, push.size), 1.0));
+    return;
+  }
   const float size = float(push.size);
   const vec2 st = (vec2(id.xy) + 0.5) / size;
   const vec2 uv = environmentUv(push.mapping, cubeDirection(id.z, st));
   // Footprint: where the neighbouring cube texels land in the source.
   vec2 dx = environmentUv(push.mapping, cubeDirection(id.z, st + vec2(1.0 / size, 0.0))) - uv;
   vec2 dy = environmentUv(push.mapping, cubeDirection(id.z, st + vec2(0.0, 1.0 / size))) - uv;
-  if (push.mapping == kLayoutEquirect) {
-    dx.x -= round(dx.x);  // across the wrap seam
-    dy.x -= round(dy.x);
-  }
   imageStore(cube, ivec3(id), vec4(filteredSample(uv, dx, dy), 1.0));
 }

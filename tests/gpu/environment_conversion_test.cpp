@@ -12,8 +12,10 @@
 #include "graph/texture_io.hpp"
 #include "math/cube_map.hpp"
 #include "math/environment_mapping.hpp"
+#include "math/mip_levels.hpp"
 #include "prism/graph/graph_resources.hpp"
 #include "prism/image/cube_faces.hpp"
+#include "prism/math/sh9.hpp"
 #include "prism/passes/cube_to_environment.hpp"
 #include "prism/passes/environment_to_cube.hpp"
 #include "prism/passes/mipgen.hpp"
@@ -224,7 +226,7 @@ TEST_F(EnvironmentConversion, CubeToSphereMapMatchesTheCpuMapping) {
   EXPECT_GT(inside, 2000u);
 }
 
-TEST_F(EnvironmentConversion, CubeMipChainIsTheBoxFilter) {
+TEST_F(EnvironmentConversion, CubeMipChainIsTheSolidAngleWeightedBoxFilter) {
   const ImageRgba32f source = environmentImage(EnvironmentLayout::Equirect, 128, 64, [](const glm::vec3& d) {
     return glm::vec3(1.0f + d.x, 2.0f + d.y * d.y, 0.5f + 0.5f * d.z);
   });
@@ -236,9 +238,15 @@ TEST_F(EnvironmentConversion, CubeMipChainIsTheBoxFilter) {
     for (uint32_t y = 0; y < 8; ++y) {
       for (uint32_t x = 0; x < 8; ++x) {
         for (int c = 0; c < 3; ++c) {
-          const float box = 0.25f * (mip0->at(2 * x, 2 * y)[c] + mip0->at(2 * x + 1, 2 * y)[c] +
-                                     mip0->at(2 * x, 2 * y + 1)[c] + mip0->at(2 * x + 1, 2 * y + 1)[c]);
-          ASSERT_NEAR(mip1->at(x, y)[c], box, 2e-3f * std::abs(box) + 1e-3f) << face << " " << x << "," << y;
+          double sum = 0.0, weights = 0.0;
+          for (uint32_t j = 2 * y; j < 2 * y + 2; ++j) {
+            for (uint32_t i = 2 * x; i < 2 * x + 2; ++i) {
+              sum += mip0->at(i, j)[c] * math::cubeTexelSolidAngle(i, j, 16);
+              weights += math::cubeTexelSolidAngle(i, j, 16);
+            }
+          }
+          EXPECT_NEAR(weights, math::cubeTexelSolidAngle(x, y, 8), 1e-9);
+          ASSERT_NEAR(mip1->at(x, y)[c], sum / weights, 2e-5 * std::abs(sum / weights)) << face << " " << x << "," << y;
         }
       }
     }
@@ -290,6 +298,96 @@ TEST_F(EnvironmentConversion, EquirectRoundTripKeepsMeanRadiance) {
   }
   std::cout << "[ prism    ] mean radiance ratio " << after.x / before.x << " " << after.y / before.y << " "
             << after.z / before.z << "\n";
+}
+
+
+CubeRgba32f readCube(vk::ContextState& state, const vk::Image& image, uint32_t size, uint32_t mip) {
+  CubeRgba32f cube;
+  cube.size = std::max(1u, size >> mip);
+  for (uint32_t face = 0; face < 6; ++face) {
+    auto texels = graph::readFloatTexture(state, image, mip, face);
+    EXPECT_TRUE(texels.ok()) << texels.error().message;
+    if (texels.ok()) cube.faces[face] = std::move(*texels);
+  }
+  return cube;
+}
+
+double cubeIntegral(const CubeRgba32f& cube) {
+  double sum = 0.0;
+  for (const ImageRgba32f& face : cube.faces) {
+    for (uint32_t y = 0; y < cube.size; ++y) {
+      for (uint32_t x = 0; x < cube.size; ++x) sum += face.at(x, y)[1] * math::cubeTexelSolidAngle(x, y, cube.size);
+    }
+  }
+  return sum;
+}
+
+// An equirect pixel's exact solid angle.
+double equirectPixelSolidAngle(uint32_t y, uint32_t width, uint32_t height) {
+  const double pi = glm::pi<double>();
+  return 2.0 * pi / width * (std::cos(pi * y / height) - std::cos(pi * (y + 1) / height));
+}
+
+// The brute force: each source pixel projected at its centre, weighted by its solid angle.
+math::Sh9 projectEquirect(const ImageRgba32f& image) {
+  math::Sh9 sh;
+  for (uint32_t y = 0; y < image.height; ++y) {
+    const double omega = equirectPixelSolidAngle(y, image.width, image.height);
+    for (uint32_t x = 0; x < image.width; ++x) {
+      const glm::dvec3 d = math::directionFromEquirect({(x + 0.5f) / image.width, (y + 0.5f) / image.height});
+      const auto basis = math::shBasis(d);
+      const float* p = image.at(x, y);
+      for (int i = 0; i < 9; ++i) sh.coefficients[i] += glm::dvec3(p[0], p[1], p[2]) * basis[i] * omega;
+    }
+  }
+  return sh;
+}
+
+TEST_F(EnvironmentConversion, EquirectToCubeKeepsASmallSunsEnergyAtEverySize) {
+  // A smooth daylight sky with a sun 30,000x its mean: 12 source pixels, then single
+  // pixels (at a pole row, on the wrap seam, mid-sky). Before exact overlap a 256 cube
+  // lost 0.9% of the 12-pixel sun's energy (1.2% at 128) and SH9 irradiance was 3.4% off.
+  constexpr uint32_t kWidth = 1024, kHeight = 512;
+  const ImageRgba32f sky = environmentImage(EnvironmentLayout::Equirect, kWidth, kHeight, [](const glm::vec3& d) {
+    return glm::vec3(0.3f + 0.7f * std::max(d.y, 0.0f), 0.4f + 0.6f * std::max(d.y, 0.0f), 0.6f);
+  });
+  struct Sun {
+    uint32_t x, y, width, height;
+  };
+  const Sun suns[] = {{700, 150, 4, 3}, {300, 0, 1, 1}, {0, 200, 1, 1}, {517, 333, 1, 1}, {1023, 511, 1, 1}};
+  for (const Sun& sun : suns) {
+    ImageRgba32f source = sky;
+    for (uint32_t y = sun.y; y < sun.y + sun.height; ++y) {
+      for (uint32_t x = sun.x; x < sun.x + sun.width; ++x) {
+        for (int c = 0; c < 3; ++c) source.at(x, y)[c] = 30000.0f * 0.6f;
+      }
+    }
+    double expected = 0.0;
+    for (uint32_t y = 0; y < kHeight; ++y) {
+      for (uint32_t x = 0; x < kWidth; ++x) expected += source.at(x, y)[1] * equirectPixelSolidAngle(y, kWidth, kHeight);
+    }
+    const math::Sh9 reference = projectEquirect(source);
+    for (const uint32_t size : sun.width > 1 ? std::vector<uint32_t>{64, 128, 256, 512} : std::vector<uint32_t>{64, 128}) {
+      const vk::Image cubeImage = toCube(source, EnvironmentLayout::Equirect, size);
+      for (uint32_t mip = 0; mip <= math::fullMipCount(size) - 1; ++mip) {
+        const CubeRgba32f cube = readCube(state(), cubeImage, size, mip);
+        const double ratio = cubeIntegral(cube) / expected;
+        EXPECT_NEAR(ratio, 1.0, 0.002) << "sun at " << sun.x << "," << sun.y << ", cube " << size << " mip " << mip;
+        if (mip > 0) continue;
+        const math::Sh9 got = math::projectCube(cube);
+        double worst = 0.0, mean = 0.0;
+        const auto normals = test::randomUnitDirections(200, 11);
+        for (const glm::vec3& n : normals) mean += math::shIrradiance(reference, n).y / normals.size();
+        for (const glm::vec3& n : normals) {
+          worst = std::max(worst, std::abs(math::shIrradiance(got, n).y - math::shIrradiance(reference, n).y));
+        }
+        EXPECT_LT(worst / mean, 0.005) << "SH9 irradiance, sun at " << sun.x << "," << sun.y << ", cube " << size;
+        if (sun.width > 1)
+          std::cout << "[ prism    ] cube " << size << ": integral " << ratio << ", SH9 irradiance off by "
+                    << worst / mean << " of the mean\n";
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ Result<MipChain> MipChain::create(Context& context) {
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
   PRISM_TRY_ASSIGN(pass.impl_->program,
-                   vk::ComputeProgram::create(state, "downsample.comp", bindings, 0, "mipgen"));
+                   vk::ComputeProgram::create(state, "downsample.comp", bindings, sizeof(uint32_t), "mipgen"));
   PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "mipgen.sampler"));
   return pass;
 }
@@ -45,7 +45,8 @@ graph::Texture MipChain::add(graph::FrameGraph& graph, graph::Texture texture) c
                   d.texture =
                       b.write(d.texture, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
                 },
-                [this, mip, width, height, layers = desc.layers](const Data& d, graph::PassContext& pass) {
+                [this, mip, width, height, layers = desc.layers,
+                 cube = uint32_t(desc.type == graph::TextureType::Cube)](const Data& d, graph::PassContext& pass) {
                   impl_->program.bind(pass.commands(),
                                       vk::PushDescriptors()
                                           .sampledImage(0,
@@ -53,7 +54,8 @@ graph::Texture MipChain::add(graph::FrameGraph& graph, graph::Texture texture) c
                                                                   VK_IMAGE_VIEW_TYPE_2D_ARRAY),
                                                         impl_->sampler.get())
                                           .storageImage(1, pass.view(d.texture, graph::Subresource::mip(mip),
-                                                                     VK_IMAGE_VIEW_TYPE_2D_ARRAY)));
+                                                                     VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                                      &cube);
                   impl_->program.dispatch(pass.commands(), vk::groupsFor(width, 8), vk::groupsFor(height, 8),
                                           layers);
                 })

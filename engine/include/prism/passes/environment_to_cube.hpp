@@ -1,6 +1,9 @@
-// Equirect or sphere-map image -> cube (frame graph pass). The source is a 2D RGBA32F
-// texture with its mip chain (see MipChain), sampled trilinearly at the mip that matches
-// each cube texel's footprint; the cube (RGBA32F) gets mip 0 of all six faces.
+// Equirect or sphere-map image -> cube (frame graph pass); the cube (RGBA32F) gets mip 0
+// of all six faces. Equirect: each cube texel is the exact solid-angle-weighted average
+// of the source pixels it overlaps, so the cube's integral over the sphere is the
+// source's (a sun of one pixel keeps its energy at any cube size); only the source's mip
+// 0 is read. Sphere map: the source's mip chain (see MipChain) is sampled at the mip that
+// matches each cube texel's footprint.
 #pragma once
 
 #include <memory>
