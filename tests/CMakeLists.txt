@@ -10,6 +10,7 @@ endif()
 list(GET PRISM_LAVAPIPE_ICD 0 PRISM_LAVAPIPE_ICD)
 
 add_library(prism_test_support STATIC
+  support/bake_outputs.cpp
   support/gpu_fixture.cpp
   support/host_engine.cpp
   support/cube_probe.cpp
@@ -70,6 +71,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/forward_test.cpp
   gpu/frames_in_flight_test.cpp
   gpu/glass_sphere_tool_test.cpp
+  gpu/real_hdri_tool_test.cpp
   gpu/refraction_test.cpp
   gpu/graph_execution_test.cpp
   gpu/host_context_test.cpp

@@ -7,19 +7,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <string>
 
+#include "bake_outputs.hpp"
 #include "image_diff.hpp"
-#include "math/cube_map.hpp"
-#include "math/environment_mapping.hpp"
 #include "prism/image.hpp"
 #include "prism/image/ktx2.hpp"
-#include "prism/math/sh9.hpp"
 #include "tool_run.hpp"
 
 namespace prism {
@@ -27,7 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr uint32_t kWidth = 256, kHeight = 128;
-constexpr double kPi = 3.14159265358979323846;
 
 fs::path outputDir(const std::string& name) {
   const fs::path dir = fs::path(test::testOutputDir()) / "hostile_pixels" / name;
@@ -73,65 +67,6 @@ fs::path writeSky(const fs::path& dir, const ImageRgba32f& image) {
   return path;
 }
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// sh9.json's 27 numbers, parsed; a missing or non-finite one fails the test.
-math::Sh9 readSh9(const fs::path& path) {
-  const std::string text = readText(path);
-  math::Sh9 sh;
-  size_t at = text.find("\"coefficients\"");
-  EXPECT_NE(at, std::string::npos) << text;
-  const char* cursor = text.c_str() + at;
-  for (int i = 0; i < 27 && at != std::string::npos; ++i) {
-    while (*cursor != '\0' && std::string("-0123456789").find(*cursor) == std::string::npos) ++cursor;
-    char* end = nullptr;
-    const double value = std::strtod(cursor, &end);
-    EXPECT_NE(end, cursor) << "coefficient " << i << " in " << text;
-    EXPECT_TRUE(std::isfinite(value)) << text;
-    sh.coefficients[i / 3][i % 3] = value;
-    cursor = end;
-  }
-  return sh;
-}
-
-// Every float of every output the bake wrote is finite (and, when `nonNegative`, >= 0).
-void expectFiniteOutputs(const fs::path& out, bool nonNegative) {
-  size_t files = 0;
-  auto check = [&](const std::vector<float>& pixels, const std::string& what) {
-    for (size_t i = 0; i < pixels.size(); ++i) {
-      ASSERT_TRUE(std::isfinite(pixels[i])) << what << " value " << i;
-      if (nonNegative) {
-        ASSERT_GE(pixels[i], 0.0f) << what << " value " << i;
-      }
-    }
-  };
-  for (const auto& entry : fs::directory_iterator(out)) {
-    const fs::path& path = entry.path();
-    if (path.extension() == ".exr") {
-      const auto image = loadImage(path);
-      ASSERT_TRUE(image.ok()) << image.error().message;
-      check(image->pixels, path.filename().string());
-      ++files;
-    } else if (path.extension() == ".ktx2") {
-      const auto chain = loadKtx2Cube(path);
-      ASSERT_TRUE(chain.ok()) << chain.error().message;
-      for (const CubeRgba32f& level : *chain) {
-        for (const ImageRgba32f& face : level.faces) check(face.pixels, path.filename().string());
-      }
-      ++files;
-    } else if (path.extension() == ".json") {
-      const std::string text = readText(path);
-      EXPECT_EQ(text.find("nan"), std::string::npos) << path;
-      EXPECT_EQ(text.find("inf"), std::string::npos) << path;
-    }
-  }
-  EXPECT_GE(files, 5u) << "environment, irradiance, brdf_lut, specular.ktx2 and the specular levels";
-  readSh9(out / "sh9.json");
-}
-
 constexpr const char* kBakeSettings = " --size 32 --irradiance-size 8 --samples 32 --validation";
 constexpr const char* kRenderSettings =
     " --scene default --size 64x36 --cube-size 32 --tonemap none --validation";
@@ -171,7 +106,7 @@ TEST(HostilePixelsTool, NonFiniteZeroReplacesThemAndEveryOutputIsFinite) {
     EXPECT_NE(run.output.find("warning: " + source.string() + ": 1 NaN or infinite texels replaced with 0"),
               std::string::npos)
         << run.output;
-    expectFiniteOutputs(out, true);
+    test::expectFiniteOutputs(out, true);
 
     const fs::path render = dir / "render.exr";
     run = test::runTool(PRISM_RENDER_PATH, "--env " + source.string() + kRenderSettings +
@@ -196,7 +131,7 @@ TEST(HostilePixelsTool, NegativeRadianceIsClampedWithACount) {
   EXPECT_NE(run.output.find("warning: " + source.string() + ": 2 texels with negative radiance clamped to 0"),
             std::string::npos)
       << run.output;
-  expectFiniteOutputs(out, true);
+  test::expectFiniteOutputs(out, true);
 
   const fs::path render = dir / "render.exr";
   run = test::runTool(PRISM_RENDER_PATH, "--env " + source.string() + kRenderSettings + " --out " + render.string());
@@ -205,28 +140,6 @@ TEST(HostilePixelsTool, NegativeRadianceIsClampedWithACount) {
   const auto rendered = loadImage(render);
   ASSERT_TRUE(rendered.ok()) << rendered.error().message;
   for (const float value : rendered->pixels) ASSERT_TRUE(std::isfinite(value) && value >= 0.0f);
-}
-
-// The source's integral of radiance over the sphere (green), each pixel weighted by its
-// exact solid angle.
-double sourceIntegral(const ImageRgba32f& image) {
-  double sum = 0.0;
-  for (uint32_t y = 0; y < image.height; ++y) {
-    const double omega = 2.0 * kPi / image.width *
-                         (std::cos(kPi * y / image.height) - std::cos(kPi * (y + 1) / image.height));
-    for (uint32_t x = 0; x < image.width; ++x) sum += image.at(x, y)[1] * omega;
-  }
-  return sum;
-}
-
-double cubeIntegral(const CubeRgba32f& cube) {
-  double sum = 0.0;
-  for (const ImageRgba32f& face : cube.faces) {
-    for (uint32_t y = 0; y < cube.size; ++y) {
-      for (uint32_t x = 0; x < cube.size; ++x) sum += face.at(x, y)[1] * math::cubeTexelSolidAngle(x, y, cube.size);
-    }
-  }
-  return sum;
 }
 
 TEST(SunBakeTool, SunsPastHalfFloatKeepTheirEnergyInSh9AndTheRoughLevels) {
@@ -239,11 +152,10 @@ TEST(SunBakeTool, SunsPastHalfFloatKeepTheirEnergyInSh9AndTheRoughLevels) {
         PRISM_BAKE_PATH, "--env " + source.string() + " --size 64 --irradiance-size 8 --samples 32 --validation --out " +
                              out.string());
     ASSERT_EQ(run.exitCode, 0) << run.output;
-    expectFiniteOutputs(out, true);
-    const double expected = sourceIntegral(image);
-    // L00 = integral of L Y00, Y00 = 1 / (2 sqrt(pi)).
-    const double l00 = readSh9(out / "sh9.json").coefficients[0][1];
-    EXPECT_NEAR(l00 * 2.0 * std::sqrt(kPi) / expected, 1.0, 0.01) << "SH9, sun " << sun;
+    test::expectFiniteOutputs(out, true);
+    const double expected = test::equirectIntegral(image);
+    const double fromSh9 = test::integralFromSh9(test::readSh9(out / "sh9.json"));
+    EXPECT_NEAR(fromSh9 / expected, 1.0, 0.01) << "SH9, sun " << sun;
     const auto chain = loadKtx2Cube(out / "specular.ktx2");
     ASSERT_TRUE(chain.ok()) << chain.error().message;
     // The rough levels (roughness >= 0.5) down to 2 x 2: texels hold the prefiltered
@@ -251,10 +163,10 @@ TEST(SunBakeTool, SunsPastHalfFloatKeepTheirEnergyInSh9AndTheRoughLevels) {
     // At 1 x 1 that quadrature is six points (measured 12.5-15% high under a sun): not a
     // statement about energy, left out.
     for (size_t level = chain->size() / 2; level + 1 < chain->size(); ++level) {
-      EXPECT_NEAR(cubeIntegral((*chain)[level]) / expected, 1.0, 0.01) << "level " << level << ", sun " << sun;
+      EXPECT_NEAR(test::cubeIntegral((*chain)[level]) / expected, 1.0, 0.01) << "level " << level << ", sun " << sun;
     }
-    std::printf("sun %g: SH9 %.5f, levels", sun, l00 * 2.0 * std::sqrt(kPi) / expected);
-    for (size_t level = 0; level < chain->size(); ++level) std::printf(" %.4f", cubeIntegral((*chain)[level]) / expected);
+    std::printf("sun %g: SH9 %.5f, levels", sun, fromSh9 / expected);
+    for (size_t level = 0; level < chain->size(); ++level) std::printf(" %.4f", test::cubeIntegral((*chain)[level]) / expected);
     std::printf("\n");
   }
 }
