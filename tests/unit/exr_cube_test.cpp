@@ -1,8 +1,12 @@
-// OpenEXR cube environment maps: exact round trips, OpenEXR's own directions agree with
-// Prism's cube convention, other tools see the envmap attribute, bad files are errors.
+// OpenEXR cube environment maps: each pixel holds the value at OpenEXR's own direction
+// for it (a resample of Prism's texel centres, both ways), other tools see the envmap
+// attribute, bad files are errors.
 #include <gtest/gtest.h>
 
 #include <ImfEnvmap.h>
+#include <ImfHeader.h>
+#include <ImfRgbaFile.h>
+#include <ImfStandardAttributes.h>
 #include <glm/geometric.hpp>
 
 #include <cstdio>
@@ -48,59 +52,123 @@ CubeRgba32f numberedCube(uint32_t size) {
   return cube;
 }
 
-void expectSameCube(const CubeRgba32f& a, const CubeRgba32f& b) {
-  ASSERT_EQ(a.size, b.size);
-  for (int face = 0; face < 6; ++face) EXPECT_EQ(a.faces[face].pixels, b.faces[face].pixels) << "face " << face;
+
+// A cube whose every texel holds f(direction through its centre).
+template <typename Radiance>
+CubeRgba32f analyticCube(uint32_t size, Radiance f) {
+  CubeRgba32f cube;
+  cube.size = size;
+  for (uint32_t face = 0; face < 6; ++face) {
+    cube.faces[face] = ImageRgba32f::filled(size, size, 0, 0, 0, 1);
+    for (uint32_t y = 0; y < size; ++y) {
+      for (uint32_t x = 0; x < size; ++x) {
+        const glm::vec3 value = f(math::cubeTexelDirection(math::CubeFace(face), x, y, size));
+        float* p = cube.faces[face].at(x, y);
+        p[0] = value.x, p[1] = value.y, p[2] = value.z;
+      }
+    }
+  }
+  return cube;
 }
 
-TEST_F(ExrCube, FloatAndHalfRoundTripsAreExact) {
-  const CubeRgba32f cube = numberedCube(8);
+glm::vec3 smoothSky(const glm::vec3& d) { return {1.5f + d.x, 2.0f + d.y * d.y, 1.2f + 0.5f * d.z}; }
+
+TEST_F(ExrCube, ARoundTripIsAResampleThatKeepsASmoothEnvironment) {
+  // Not a permutation any more: the file holds values at OpenEXR's directions.
+  const CubeRgba32f cube = analyticCube(16, smoothSky);
   for (const ExrPixelType type : {ExrPixelType::Float, ExrPixelType::Half}) {
     const fs::path path = dir_ / (type == ExrPixelType::Float ? "float.exr" : "half.exr");
     ASSERT_TRUE(writeExrCube(path, cube, type).ok());
     const auto loaded = loadExrCube(path);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-    expectSameCube(*loaded, cube);
+    ASSERT_EQ(loaded->size, 16u);
+    float worst = 0.0f;
+    for (int face = 0; face < 6; ++face) {
+      for (size_t i = 0; i < cube.faces[face].pixels.size(); ++i) {
+        worst = std::max(worst, std::abs(loaded->faces[face].pixels[i] / cube.faces[face].pixels[i] - 1.0f));
+      }
+    }
+    EXPECT_LT(worst, 0.01f) << (type == ExrPixelType::Float ? "float" : "half");
   }
 }
 
-TEST_F(ExrCube, OpenExrDirectionsAgreeWithPrismsCube) {
-  // Store each texel's own Prism direction, then read the strip as a plain image and ask
-  // OpenEXR which direction each of its pixels means.
-  constexpr uint32_t kSize = 16;
-  CubeRgba32f cube;
-  cube.size = kSize;
-  for (uint32_t face = 0; face < 6; ++face) {
-    cube.faces[face] = ImageRgba32f::filled(kSize, kSize, 0, 0, 0, 1);
-    for (uint32_t y = 0; y < kSize; ++y) {
-      for (uint32_t x = 0; x < kSize; ++x) {
-        const glm::vec3 d = math::cubeTexelDirection(math::CubeFace(face), x, y, kSize);
-        float* p = cube.faces[face].at(x, y);
-        p[0] = d.x, p[1] = d.y, p[2] = d.z;
-      }
-    }
-  }
-  const fs::path path = dir_ / "directions.exr";
-  ASSERT_TRUE(writeExrCube(path, cube, ExrPixelType::Float).ok());
+// Each pixel of a written cube EXR, read as a plain strip, against f at OpenEXR's own
+// direction for that pixel: the worst angle between the stored direction and it.
+float worstStoredAngle(const fs::path& path, uint32_t size) {
   const auto strip = loadImage(path);
-  ASSERT_TRUE(strip.ok()) << strip.error().message;
-  ASSERT_EQ(strip->width, kSize);
-  ASSERT_EQ(strip->height, 6 * kSize);
-
-  const Imath::Box2i window(Imath::V2i(0, 0), Imath::V2i(kSize - 1, 6 * kSize - 1));
-  const float texelAngle = 2.0f / kSize;  // about one texel at the face centre, in radians
+  EXPECT_TRUE(strip.ok()) << strip.error().message;
+  if (!strip.ok()) return 180.0f;
+  const Imath::Box2i window(Imath::V2i(0, 0), Imath::V2i(int(size) - 1, 6 * int(size) - 1));
+  float worst = 0.0f;
   for (int face = 0; face < 6; ++face) {
-    for (uint32_t py = 0; py < kSize; ++py) {
-      for (uint32_t px = 0; px < kSize; ++px) {
+    for (uint32_t py = 0; py < size; ++py) {
+      for (uint32_t px = 0; px < size; ++px) {
         const Imath::V2f pif{float(px), float(py)};
         const Imath::V2f at = Imf::CubeMap::pixelPosition(Imf::CubeMapFace(face), window, pif);
         const Imath::V3f expected = Imf::CubeMap::direction(Imf::CubeMapFace(face), window, pif).normalized();
         const float* stored = strip->at(uint32_t(at.x), uint32_t(at.y));
-        const float cosine = glm::dot(glm::vec3(stored[0], stored[1], stored[2]),
+        const float cosine = glm::dot(glm::normalize(glm::vec3(stored[0], stored[1], stored[2])),
                                       glm::vec3(expected.x, expected.y, expected.z));
-        ASSERT_GT(cosine, std::cos(texelAngle)) << "face " << face << " pixel " << px << "," << py;
+        worst = std::max(worst, std::acos(std::clamp(cosine, -1.0f, 1.0f)) * 180.0f / 3.14159265f);
       }
     }
+  }
+  return worst;
+}
+
+TEST_F(ExrCube, SmallLevelsHoldTheirValuesAtOpenExrsDirections) {
+  // A direction-coded environment's 2 x 2 and 1 x 1 levels. OpenEXR puts a 2 x 2 face's
+  // pixels on the cube's corners; storing Vulkan's texel centres there, as Prism did, was
+  // 19.5 degrees off at 2 x 2 (3.8 at 8 x 8; now 0.02 and 1.4, bilinear at the edges).
+  const auto direction = [](const glm::vec3& d) { return d; };
+  for (const uint32_t size : {1u, 2u, 8u}) {
+    const fs::path path = dir_ / ("level" + std::to_string(size) + ".exr");
+    ASSERT_TRUE(writeExrCube(path, analyticCube(size, direction), ExrPixelType::Float).ok());
+    const float worst = worstStoredAngle(path, size);
+    std::printf("%u x %u: worst %.3f degrees\n", size, size, worst);
+    EXPECT_LT(worst, size == 8 ? 2.0f : 0.05f) << size << " x " << size;
+  }
+}
+
+TEST_F(ExrCube, ReadingAFileInOpenExrsConventionResamplesToTexelCentres) {
+  // As another tool writes it: each pixel holds the direction OpenEXR assigns to it (read
+  // as a permutation, as Prism did, 19.5 degrees off at 2 x 2 and 3.8 at 8 x 8).
+  for (const int size : {2, 8}) {
+    const fs::path path = dir_ / ("foreign" + std::to_string(size) + ".exr");
+    const Imath::Box2i window(Imath::V2i(0, 0), Imath::V2i(size - 1, 6 * size - 1));
+    std::vector<Imf::Rgba> pixels(size_t(size) * 6 * size);
+    for (int face = 0; face < 6; ++face) {
+      for (int py = 0; py < size; ++py) {
+        for (int px = 0; px < size; ++px) {
+          const Imath::V2f pif{float(px), float(py)};
+          const Imath::V2f at = Imf::CubeMap::pixelPosition(Imf::CubeMapFace(face), window, pif);
+          const Imath::V3f d = Imf::CubeMap::direction(Imf::CubeMapFace(face), window, pif).normalized();
+          pixels[size_t(at.y) * size + size_t(at.x)] = Imf::Rgba(d.x, d.y, d.z, 1.0f);
+        }
+      }
+    }
+    Imf::Header header(size, 6 * size);
+    Imf::addEnvmap(header, Imf::ENVMAP_CUBE);
+    {
+      Imf::RgbaOutputFile file(path.c_str(), header, Imf::WRITE_RGBA);
+      file.setFrameBuffer(pixels.data(), 1, size_t(size));
+      file.writePixels(6 * size);
+    }
+    const auto cube = loadExrCube(path);
+    ASSERT_TRUE(cube.ok()) << cube.error().message;
+    float worst = 0.0f;
+    for (uint32_t face = 0; face < 6; ++face) {
+      for (uint32_t y = 0; y < uint32_t(size); ++y) {
+        for (uint32_t x = 0; x < uint32_t(size); ++x) {
+          const float* p = cube->faces[face].at(x, y);
+          const float cosine = glm::dot(glm::normalize(glm::vec3(p[0], p[1], p[2])),
+                                        math::cubeTexelDirection(math::CubeFace(face), x, y, uint32_t(size)));
+          worst = std::max(worst, std::acos(std::clamp(cosine, -1.0f, 1.0f)) * 180.0f / 3.14159265f);
+        }
+      }
+    }
+    std::printf("read %d x %d: worst %.3f degrees\n", size, size, worst);
+    EXPECT_LT(worst, size == 2 ? 3.0f : 0.5f) << size << " x " << size;
   }
 }
 

@@ -42,8 +42,11 @@ struct CubeRgba32f {
 };
 
 // OpenEXR cube environment maps (envmap attribute ENVMAP_CUBE, one N x 6N strip in
-// OpenEXR's own face layout and orientation, readable by other EXR tools). Texels are
-// mapped through Imf::CubeMap, so the directions agree with Prism's convention.
+// OpenEXR's own face layout and orientation, readable by other EXR tools) in OpenEXR's
+// own convention: a face's pixel 0 and N-1 lie on its edges (Imf::CubeMap::direction),
+// where Vulkan's texel centres are half a texel inside. Writing samples the cube at each
+// pixel's OpenEXR direction (bilinear, across faces at edges and corners), reading
+// samples the file at each Vulkan texel centre: a round trip is a resample, not exact.
 Status writeExrCube(const std::filesystem::path& path, const CubeRgba32f& cube,
                     ExrPixelType pixelType = ExrPixelType::Half);
 Result<CubeRgba32f> loadExrCube(const std::filesystem::path& path);
