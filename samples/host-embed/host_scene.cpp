@@ -438,10 +438,11 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
     const VkImageView white = images_[model.images.size()].view;
     const VkSampler linear = samplers_[whiteTexture];
     bound.emissive = bound.metallicRoughness = bound.occlusion = bound.normal = bound.height = white;
-    bound.specular = bound.lightMap = bound.specularColor = white;
+    bound.specular = bound.lightMap = bound.specularColor = bound.transmission = bound.thickness = white;
     bound.emissiveSampler = bound.metallicRoughnessSampler = bound.occlusionSampler = linear;
     bound.normalSampler = bound.heightSampler = bound.specularSampler = linear;
     bound.lightMapSampler = bound.specularColorSampler = bound.volumeSampler = linear;
+    bound.transmissionSampler = bound.thicknessSampler = linear;
     bound.volume = whiteVoxel;
     textures_.push_back(bound);
   }

@@ -27,9 +27,10 @@ const uint kParallaxOffset = 3u, kParallaxOcclusion = 4u, kRelief = 5u;  // forw
 // 3 BLEND (alpha written for the pipeline's over blend).
 layout(constant_id = 2) const uint kAlphaMask = 0;
 // Which surface textures the variant samples: bit 0 procedural patterns, 1 volume
-// textures, 2 light maps, 3 specular colour maps (none: compiled out).
+// textures, 2 light maps, 3 specular colour maps, 4 transmission and thickness maps (none:
+// compiled out).
 layout(constant_id = 3) const uint kSurfaceTextures = 0;
-const uint kPatterns = 1u, kVolumes = 2u, kLightMaps = 4u, kSpecularColorMaps = 8u;
+const uint kPatterns = 1u, kVolumes = 2u, kLightMaps = 4u, kSpecularColorMaps = 8u, kTransmissionMaps = 16u;
 const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
 const float kPi = 3.14159265358979;
 
@@ -55,6 +56,8 @@ layout(set = 0, binding = 14) uniform sampler2D specularTexture;
 layout(set = 0, binding = 15) uniform sampler2D lightMapTexture;
 layout(set = 0, binding = 16) uniform sampler3D volumeTexture;
 layout(set = 0, binding = 17) uniform sampler2D specularColorTexture;
+layout(set = 0, binding = 18) uniform sampler2D transmissionTexture;
+layout(set = 0, binding = 19) uniform sampler2D thicknessTexture;
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -138,13 +141,12 @@ vec3 solidTransmission(vec3 inside, vec3 position, vec3 n, float ior, float thic
 }
 
 // Radiance transmitted to the eye through the surface, per unit that is not reflected at
-// it: thin-walled (thickness 0) objects pass the view ray straight on, solid ones refract
+// it (`roughness` already scaled by the IOR: transmissionRoughness): thin-walled (thickness 0) objects pass the view ray straight on, solid ones refract
 // it in and out (solidTransmission), with Beer-Lambert absorption over the path. With
 // dispersion each channel takes its own IOR. Seen from inside (a back face), one
 // interface refracts it out, or reflects it back.
-vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness, float weight) {
+vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness, float thickness, float weight) {
   const vec3 iors = dispersionIors(m.transmission.y, m.transmission.w);
-  const float thickness = m.transmission.z;
   const vec3 sigma = m.attenuation.w > 0.0 ? -log(max(m.attenuation.rgb, vec3(1e-4))) / m.attenuation.w : vec3(0.0);
   const int channels = m.transmission.w > 0.0 ? 3 : 1;
   vec3 result = vec3(0.0);
@@ -173,6 +175,23 @@ vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness, flo
 }
 
 float maxComponent(vec3 v) { return max(v.r, max(v.g, v.b)); }
+
+// How rough transmission blurs: the lobe's roughness scaled by the IOR, as
+// KHR_materials_volume's reference (the glTF sample viewer, Filament) has it: nothing at
+// IOR 1 (no refraction, nothing to spread), the whole roughness from IOR 1.5 on.
+float transmissionRoughness(float roughness, float ior) { return roughness * clamp(2.0 * ior - 2.0, 0.0, 1.0); }
+
+// KHR_materials_transmission's factor x transmissionTexture (red) and KHR_materials_volume's
+// thickness x thicknessTexture (green).
+vec2 transmissionAndThickness(Material m) {
+  vec2 result = m.transmission.xz;
+  if ((kSurfaceTextures & kTransmissionMaps) == 0u) return result;
+  if (hasTexture(m, kHasTransmission))
+    result.x *= texture(transmissionTexture, transformedUv(shadingUv, m.transmissionTransform, m.transmissionMaps.x)).r;
+  if (hasTexture(m, kHasThickness))
+    result.y *= texture(thicknessTexture, transformedUv(shadingUv, m.thicknessTransform, m.transmissionMaps.y)).g;
+  return result;
+}
 
 // The split-sum share of the environment a lobe with this f0 reflects: f0 A + B from the
 // LUT, and with multi-scatter compensation f0 (1 / (A + B) - 1) of it more (the energy a
@@ -416,12 +435,14 @@ void main() {
   const vec3 metal = reflectedShare(base, ab) * specularLight;
   const float dielectricWeight = specularWeight(m);  // the specular map
   vec3 dielectric;
-  if (kVariant == kTransmissive && m.transmission.x > 0.0) {
+  const vec2 transmission = kVariant == kTransmissive ? transmissionAndThickness(m) : vec2(0.0);
+  if (kVariant == kTransmissive && transmission.x > 0.0) {
     // Exact Fresnel for the smooth interface; what it does not reflect is refracted
     // (transmission) or diffused (the rest).
     const float fresnel = fresnelDielectric(nov, entering ? 1.0 / ior : ior) * dielectricWeight;
-    const vec3 through = base * transmitted(m, v, n, entering, roughness, dielectricWeight);
-    dielectric = fresnel * tint * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, m.transmission.x);
+    const vec3 through = base * transmitted(m, v, n, entering, transmissionRoughness(roughness, ior), transmission.y,
+                                            dielectricWeight);
+    dielectric = fresnel * tint * specularLight + (1.0 - fresnel) * mix(diffuseLight, through, transmission.x);
   } else {
     // What the lobe does not reflect diffuses (with a coloured f0: less its largest channel,
     // as KHR_materials_specular's Fresnel mix has it).

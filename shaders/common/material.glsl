@@ -30,12 +30,15 @@ struct Material {
   vec4 lightMap;           // factor rgb, w light map rotation
   vec4 specularColor;      // KHR_materials_specular colour factor (rgb), w its texture's rotation
   vec4 specularColorTransform;
+  vec4 transmissionTransform;
+  vec4 thicknessTransform;
+  vec4 transmissionMaps;   // transmission and thickness map rotations
 };
 
 // Bits of classic1.w: a material samples only the textures it has.
 const uint kHasBaseColor = 1u, kHasMetallicRoughness = 2u, kHasOcclusion = 4u, kHasEmissive = 8u;
 const uint kHasNormal = 16u, kHasHeight = 32u, kHasSpecular = 64u, kHasLightMap = 128u, kHasVolume = 256u;
-const uint kHasSpecularColor = 512u;
+const uint kHasSpecularColor = 512u, kHasTransmission = 1024u, kHasThickness = 2048u;
 
 bool hasTexture(Material m, uint bit) { return (uint(m.classic1.w) & bit) != 0u; }
 

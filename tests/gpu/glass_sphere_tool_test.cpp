@@ -36,9 +36,9 @@ fs::path outputDir() {
 
 // A float equirect NAME.exr whose every pixel holds radiance(its direction).
 template <typename Radiance>
-fs::path writeSky(const std::string& name, Radiance radiance) {
+fs::path writeSky(const std::string& name, Radiance radiance, uint32_t width = 2048) {
   const fs::path path = outputDir() / (name + ".exr");
-  ImageRgba32f sky = ImageRgba32f::filled(2048, 1024, 0, 0, 0, 1);
+  ImageRgba32f sky = ImageRgba32f::filled(width, width / 2, 0, 0, 0, 1);
   for (uint32_t y = 0; y < sky.height; ++y) {
     for (uint32_t x = 0; x < sky.width; ++x) {
       const glm::vec3 value =
@@ -54,13 +54,13 @@ glm::vec3 encodedDirection(const glm::vec3& d) { return 0.5f + 0.5f * d; }
 fs::path directionCodedSky() { return writeSky("directions", encodedDirection); }
 
 // prism-render's image of `gltf` from kEye looking at the origin, linear radiance.
-std::optional<ImageRgba32f> renderSphere(const fs::path& gltf, const fs::path& sky) {
+std::optional<ImageRgba32f> renderSphere(const fs::path& gltf, const fs::path& sky, const std::string& more = "") {
   const fs::path out = fs::path(gltf).replace_extension(".exr");
   fs::remove(out);
   const test::ToolRun run = test::runTool(
       PRISM_RENDER_PATH, "--scene " + gltf.string() + " --env " + sky.string() +
-                             " --look-from 0,0,-4 --look-at 0,0,0 --fov 40 --size 256x256 --tonemap none --out " +
-                             out.string());
+                             " --look-from 0,0,-4 --look-at 0,0,0 --fov 40 --size 256x256 --tonemap none" + more +
+                             " --out " + out.string());
   EXPECT_EQ(run.exitCode, 0) << run.output;
   auto image = loadImage(out);
   if (!image.ok()) {
@@ -208,6 +208,104 @@ TEST(GlassSphereTool, EnergyMatchesTheInternalBounceReferenceAndTheFurnaceStaysW
               furnaceWorst);
   EXPECT_LT(worst, 0.01f) << "relative, at " << worstImpact << " radii";
   EXPECT_LT(furnaceWorst, 1e-3f);
+}
+
+// The largest relative difference between two renders over the pixels of the sphere.
+float sphereDifference(const ImageRgba32f& a, const ImageRgba32f& b) {
+  const math::ViewCamera camera =
+      math::lookAtCamera(kEye, glm::vec3(0.0f), kFovDegrees * kDegrees, 1.0f, 4e-3f, 400.0f);
+  float worst = 0.0f;
+  for (uint32_t y = 0; y < kSize; ++y) {
+    for (uint32_t x = 0; x < kSize; ++x) {
+      if (glm::length(glm::cross(-kEye, test::pixelRay(camera, x, y, kSize, kSize))) > 0.95f) continue;
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::abs(a.at(x, y)[c] - b.at(x, y)[c]) / std::max(b.at(x, y)[c], 1e-3f));
+      }
+    }
+  }
+  return worst;
+}
+
+// A glTF sphere with `material` (and, with `texture`, a 4 x 4 PNG of that colour as
+// image 0 / texture 0 beside it), rendered under `sky`.
+std::optional<ImageRgba32f> renderMaterial(const std::string& name, const std::string& material, const fs::path& sky,
+                                           const std::optional<glm::vec3>& texture = std::nullopt) {
+  const fs::path gltf = outputDir() / (name + ".gltf");
+  test::GltfSphere sphere{.materialJson = material};
+  if (texture) {
+    const fs::path png = outputDir() / (name + ".png");
+    EXPECT_TRUE(writePng(png, ImageRgba32f::filled(4, 4, srgbToLinear(texture->x), srgbToLinear(texture->y),
+                                                   srgbToLinear(texture->z)))
+                    .ok());
+    sphere.moreJson = R"("images": [{"uri": ")" + png.filename().string() + R"("}], "textures": [{"source": 0}])";
+  }
+  EXPECT_TRUE(test::writeSphereGltf(gltf, sphere));
+  return renderSphere(gltf, sky, " --cube-size 64");
+}
+
+std::string transmissive(const std::string& transmission, const std::string& volume, float roughness = 0.0f,
+                         float ior = 1.5f, const std::string& more = "") {
+  return R"({"pbrMetallicRoughness": {"metallicFactor": 0, "roughnessFactor": )" + std::to_string(roughness) +
+         R"(}, "extensions": {"KHR_materials_transmission": {)" + transmission +
+         R"(}, "KHR_materials_ior": {"ior": )" + std::to_string(ior) + "}" +
+         (volume.empty() ? "" : R"(, "KHR_materials_volume": {)" + volume + "}") + more + "}}";
+}
+
+// 128 / 255: what a PNG byte of 128 reads as (transmission and thickness maps are data).
+constexpr float kHalfByte = 128.0f / 255.0f;
+
+TEST(GlassSphereTool, TransmissionTextureScalesTheTransmissionFactor) {
+  // Its red channel multiplies transmissionFactor (before, the texture was ignored).
+  const fs::path sky = writeSky("two_tone_small", twoToneRadiance, 512);
+  const auto textured = renderMaterial("transmission_map", transmissive(R"("transmissionFactor": 1,
+      "transmissionTexture": {"index": 0})", R"("thicknessFactor": 2)"), sky, glm::vec3(kHalfByte, 1.0f, 1.0f));
+  const auto factor = renderMaterial(
+      "transmission_half", transmissive(R"("transmissionFactor": )" + std::to_string(kHalfByte), R"("thicknessFactor": 2)"), sky);
+  const auto full = renderMaterial("transmission_full", transmissive(R"("transmissionFactor": 1)", R"("thicknessFactor": 2)"), sky);
+  ASSERT_TRUE(textured && factor && full);
+  EXPECT_LT(sphereDifference(*textured, *factor), 1e-3f);
+  EXPECT_GT(sphereDifference(*textured, *full), 0.05f) << "the texture changes the image";
+}
+
+TEST(GlassSphereTool, ThicknessTextureScalesTheThicknessFactor) {
+  // Its green channel multiplies thicknessFactor: the path through the volume, and with it
+  // the absorption, halves (before, the texture was ignored). (Without absorption a
+  // distant environment seen through a sphere does not depend on its size.)
+  const fs::path sky = writeSky("two_tone_small", twoToneRadiance, 512);
+  const std::string absorbing = R"(, "attenuationColor": [0.5, 0.8, 0.9], "attenuationDistance": 1)";
+  const std::string on = R"("transmissionFactor": 1)";
+  const auto textured = renderMaterial(
+      "thickness_map", transmissive(on, R"("thicknessFactor": 2, "thicknessTexture": {"index": 0})" + absorbing), sky,
+      glm::vec3(1.0f, kHalfByte, 1.0f));
+  const auto factor = renderMaterial(
+      "thickness_half", transmissive(on, R"("thicknessFactor": )" + std::to_string(2.0f * kHalfByte) + absorbing), sky);
+  const auto full = renderMaterial("thickness_full", transmissive(on, R"("thicknessFactor": 2)" + absorbing), sky);
+  ASSERT_TRUE(textured && factor && full);
+  EXPECT_LT(sphereDifference(*textured, *factor), 1e-3f);
+  EXPECT_GT(sphereDifference(*textured, *full), 0.05f) << "the texture changes the image";
+}
+
+// Stripes of longitude: a blur shows.
+glm::vec3 stripedRadiance(const glm::vec3& d) {
+  return glm::vec3(std::sin(24.0f * std::atan2(d.x, -d.z)) > 0.0f ? 2.0f : 0.2f);
+}
+
+TEST(GlassSphereTool, RoughTransmissionBlursByRoughnessScaledWithTheIor) {
+  // Thin-walled, no reflection (specularFactor 0): every pixel is the environment behind,
+  // blurred by roughness x clamp(2 ior - 2, 0, 1) (KHR_materials_volume's reference, as
+  // Filament and the glTF sample viewer do it). Before, the IOR did not scale the blur.
+  const fs::path sky = writeSky("stripes", stripedRadiance, 512);
+  const std::string noReflection = R"(, "KHR_materials_specular": {"specularFactor": 0})";
+  const std::string on = R"("transmissionFactor": 1)";
+  const auto ior125 = renderMaterial("rough_ior125", transmissive(on, "", 0.6f, 1.25f, noReflection), sky);
+  const auto equivalent = renderMaterial("rough_equivalent", transmissive(on, "", 0.3f, 1.5f, noReflection), sky);
+  const auto ior15 = renderMaterial("rough_ior15", transmissive(on, "", 0.6f, 1.5f, noReflection), sky);
+  const auto ior1 = renderMaterial("rough_ior1", transmissive(on, "", 0.6f, 1.0f, noReflection), sky);
+  const auto sharp = renderMaterial("rough_sharp", transmissive(on, "", 0.0f, 1.5f, noReflection), sky);
+  ASSERT_TRUE(ior125 && equivalent && ior15 && ior1 && sharp);
+  EXPECT_LT(sphereDifference(*ior125, *equivalent), 1e-3f) << "0.6 at IOR 1.25 blurs as 0.3 at 1.5";
+  EXPECT_LT(sphereDifference(*ior1, *sharp), 1e-3f) << "IOR 1 does not blur";
+  EXPECT_GT(sphereDifference(*ior125, *ior15), 0.05f) << "the IOR changes the blur";
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 namespace prism::test {
 
 bool writeSphereGltf(const std::filesystem::path& path, const GltfSphere& sphere) {
-  std::vector<float> positions, normals;
+  std::vector<float> positions, normals, uvs;
   std::vector<uint32_t> indices;
   const double pi = 3.14159265358979323846;
   for (unsigned ring = 0; ring <= sphere.rings; ++ring) {
@@ -21,6 +21,7 @@ bool writeSphereGltf(const std::filesystem::path& path, const GltfSphere& sphere
         normals.push_back(float(n[c]));
         positions.push_back(float(sphere.radius * n[c]));
       }
+      uvs.insert(uvs.end(), {float(segment) / sphere.segments, float(ring) / sphere.rings});
     }
   }
   const unsigned row = sphere.segments + 1;
@@ -31,6 +32,7 @@ bool writeSphereGltf(const std::filesystem::path& path, const GltfSphere& sphere
     }
   }
   const size_t vertexBytes = positions.size() * sizeof(float), indexBytes = indices.size() * sizeof(uint32_t);
+  const size_t uvBytes = uvs.size() * sizeof(float);
   std::filesystem::path bin = path;
   bin.replace_extension(".bin");
   {
@@ -38,6 +40,7 @@ bool writeSphereGltf(const std::filesystem::path& path, const GltfSphere& sphere
     out.write(reinterpret_cast<const char*>(positions.data()), std::streamsize(vertexBytes));
     out.write(reinterpret_cast<const char*>(normals.data()), std::streamsize(vertexBytes));
     out.write(reinterpret_cast<const char*>(indices.data()), std::streamsize(indexBytes));
+    out.write(reinterpret_cast<const char*>(uvs.data()), std::streamsize(uvBytes));
     if (!out) return false;
   }
   const float r = sphere.radius;
@@ -55,19 +58,21 @@ bool writeSphereGltf(const std::filesystem::path& path, const GltfSphere& sphere
   }
   gltf << R"(],
   "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
-  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": 0}]}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 3}, "indices": 2, "material": 0}]}],
   "materials": [)" << sphere.materialJson << R"(],
-  "buffers": [{"uri": ")" << bin.filename().string() << R"(", "byteLength": )" << 2 * vertexBytes + indexBytes << R"(}],
+  "buffers": [{"uri": ")" << bin.filename().string() << R"(", "byteLength": )" << 2 * vertexBytes + indexBytes + uvBytes << R"(}],
   "bufferViews": [
     {"buffer": 0, "byteOffset": 0, "byteLength": )" << vertexBytes << R"(},
     {"buffer": 0, "byteOffset": )" << vertexBytes << R"(, "byteLength": )" << vertexBytes << R"(},
-    {"buffer": 0, "byteOffset": )" << 2 * vertexBytes << R"(, "byteLength": )" << indexBytes << R"(}],
+    {"buffer": 0, "byteOffset": )" << 2 * vertexBytes << R"(, "byteLength": )" << indexBytes << R"(},
+    {"buffer": 0, "byteOffset": )" << 2 * vertexBytes + indexBytes << R"(, "byteLength": )" << uvBytes << R"(}],
   "accessors": [
     {"bufferView": 0, "componentType": 5126, "count": )" << vertices << R"(, "type": "VEC3",
      "min": [)" << -r << ", " << -r << ", " << -r << R"(], "max": [)" << r << ", " << r << ", " << r << R"(]},
     {"bufferView": 1, "componentType": 5126, "count": )" << vertices << R"(, "type": "VEC3"},
-    {"bufferView": 2, "componentType": 5125, "count": )" << indices.size() << R"(, "type": "SCALAR"}]}
-)";
+    {"bufferView": 2, "componentType": 5125, "count": )" << indices.size() << R"(, "type": "SCALAR"},
+    {"bufferView": 3, "componentType": 5126, "count": )" << vertices << R"(, "type": "VEC2"}])"
+       << (sphere.moreJson.empty() ? "" : ",\n  " + sphere.moreJson) << "}\n";
   return bool(gltf);
 }
 

@@ -46,7 +46,8 @@ const Layout kCppLayout = {PRISM_MEMBER(baseColor),
                            PRISM_MEMBER(lightMapTransform),
                            PRISM_MEMBER(lightMap),
                            PRISM_MEMBER(specularColor),
-                           PRISM_MEMBER(specularColorTransform)};
+                           PRISM_MEMBER(specularColorTransform), PRISM_MEMBER(transmissionTransform),
+                           PRISM_MEMBER(thicknessTransform),     PRISM_MEMBER(transmissionMaps)};
 #undef PRISM_MEMBER
 
 std::string literal(std::span<const uint32_t> words) {

@@ -70,7 +70,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const bool multisampled = (variant >> 4) & 1;
   const uint32_t detail = (variant >> 5) & 7;
   const uint32_t alpha = (variant >> 8) & 3;
-  const uint32_t surfaceTextures = (variant >> 10) & 15;
+  const uint32_t surfaceTextures = (variant >> 10) & 31;
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = displacement == Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
   if (displacement == Displacement::Tessellation) {
@@ -104,6 +104,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
                                    : "") +
       ((surfaceTextures & 1) ? ".procedural" : "") + ((surfaceTextures & 2) ? ".volume" : "") +
       ((surfaceTextures & 4) ? ".light_map" : "") + ((surfaceTextures & 8) ? ".specular_color_map" : "") +
+      ((surfaceTextures & 16) ? ".transmission_maps" : "") +
       (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
                    vk::createGraphicsPipeline(*impl_->state, impl_->pipelineLayout.get(), desc, name));
@@ -138,7 +139,9 @@ Result<ForwardPass> ForwardPass::create(Context& context) {
       {14, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // specular map
       {15, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // light map
       {16, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // volume texture (3D)
-      {17, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};  // specular colour map
+      {17, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // specular colour map
+      {18, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // transmission map
+      {19, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};  // thickness map
   PRISM_TRY_ASSIGN(pass.impl_->setLayout,
                    vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.impl_->setLayout.get();
@@ -249,6 +252,8 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
         .sampledImage(15, textures.lightMap, textures.lightMapSampler)
         .sampledImage(16, textures.volume, textures.volumeSampler)
         .sampledImage(17, textures.specularColor, textures.specularColorSampler)
+        .sampledImage(18, textures.transmission, textures.transmissionSampler)
+        .sampledImage(19, textures.thickness, textures.thicknessSampler)
         .push(*impl_->state, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelineLayout.get());
     const ForwardPush push{i};
     vk.vkCmdPushConstants(commands, impl_->pipelineLayout.get(), kGraphicsStages, 0, sizeof(push), &push);

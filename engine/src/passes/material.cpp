@@ -18,7 +18,8 @@ uint32_t textureBits(const Material& m) {
          (m.occlusionTexture.texture >= 0 ? 4u : 0u) | (m.emissiveTexture.texture >= 0 ? 8u : 0u) |
          (m.normalTexture.texture >= 0 ? 16u : 0u) | (m.heightTexture.texture >= 0 ? 32u : 0u) |
          (m.specularTexture.texture >= 0 ? 64u : 0u) | (m.lightMapTexture.texture >= 0 ? 128u : 0u) |
-         (m.volumeTexture.volume >= 0 ? 256u : 0u) | (m.specularColorTexture.texture >= 0 ? 512u : 0u);
+         (m.volumeTexture.volume >= 0 ? 256u : 0u) | (m.specularColorTexture.texture >= 0 ? 512u : 0u) |
+         (m.transmissionTexture.texture >= 0 ? 1024u : 0u) | (m.thicknessTexture.texture >= 0 ? 2048u : 0u);
 }
 
 }  // namespace
@@ -51,7 +52,10 @@ GpuMaterial packMaterial(const Material& m) {
           offsetScale(m.lightMapTexture),
           glm::vec4(m.lightMapFactor, m.lightMapTexture.rotation),
           glm::vec4(m.specularColor, m.specularColorTexture.rotation),
-          offsetScale(m.specularColorTexture)};
+          offsetScale(m.specularColorTexture),
+          offsetScale(m.transmissionTexture),
+          offsetScale(m.thicknessTexture),
+          glm::vec4(m.transmissionTexture.rotation, m.thicknessTexture.rotation, 0.0f, 0.0f)};
 }
 
 // KHR_lights_punctual's spot falloff: smoothstep-like (cd * scale + offset)^2 over the
@@ -74,7 +78,8 @@ MaterialInfo materialInfo(const Material& m) {
           parallax ? m.parallax : Parallax::None,
           m.alphaMode,
           (m.procedural.pattern != Pattern::None ? 1u : 0u) | (m.volumeTexture.volume >= 0 ? 2u : 0u) |
-              (m.lightMapTexture.texture >= 0 ? 4u : 0u) | (m.specularColorTexture.texture >= 0 ? 8u : 0u)};
+              (m.lightMapTexture.texture >= 0 ? 4u : 0u) | (m.specularColorTexture.texture >= 0 ? 8u : 0u) |
+              (m.transmissionTexture.texture >= 0 || m.thicknessTexture.texture >= 0 ? 16u : 0u)};
 }
 
 GpuDrawTransform drawTransform(const glm::mat4& world) {

@@ -374,8 +374,8 @@ Status Loader::loadMaterials() {
   return {};
 }
 
-// KHR_materials_ior, _transmission, _volume and _dispersion (factors; their textures are
-// not read).
+// KHR_materials_ior, _transmission (and its texture), _volume (thickness texture too; its
+// thickness is taken in world units) and _dispersion.
 Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, const std::string& what,
                                       Material& material) const {
   const std::string where = path_ + ": " + what;
@@ -385,13 +385,16 @@ Status Loader::readMaterialExtensions(const tinygltf::ExtensionMap& extensions, 
                      extensionNumber(*ior, "ior", 1.5f, 1.0f, 10.0f, where + " KHR_materials_ior"));
   }
   if (const tinygltf::Value* transmission = findExtension(extensions, "KHR_materials_transmission")) {
-    PRISM_TRY_ASSIGN(material.transmission, extensionNumber(*transmission, "transmissionFactor", 0.0f, 0.0f,
-                                                            1.0f, where + " KHR_materials_transmission"));
+    const std::string context = where + " KHR_materials_transmission";
+    PRISM_TRY_ASSIGN(material.transmission,
+                     extensionNumber(*transmission, "transmissionFactor", 0.0f, 0.0f, 1.0f, context));
+    PRISM_TRY_ASSIGN(material.transmissionTexture, extensionTexture(*transmission, "transmissionTexture", context, 0));
   }
   if (const tinygltf::Value* volume = findExtension(extensions, "KHR_materials_volume")) {
     const std::string context = where + " KHR_materials_volume";
     PRISM_TRY_ASSIGN(material.thickness,
                      extensionNumber(*volume, "thicknessFactor", 0.0f, 0.0f, kHuge, context));
+    PRISM_TRY_ASSIGN(material.thicknessTexture, extensionTexture(*volume, "thicknessTexture", context, 0));
     PRISM_TRY_ASSIGN(const float distance,
                      extensionNumber(*volume, "attenuationDistance", 0.0f, 0.0f, kHuge, context));
     material.attenuationDistance = distance;  // absent: +infinity, stored as 0 (no absorption)

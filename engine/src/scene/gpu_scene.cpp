@@ -265,6 +265,8 @@ Result<GpuScene> GpuScene::create(Context& context, const Scene& scene, VkComman
     bind(m.specularTexture, bound.specular, bound.specularSampler);
     bind(m.lightMapTexture, bound.lightMap, bound.lightMapSampler);
     bind(m.specularColorTexture, bound.specularColor, bound.specularColorSampler);
+    bind(m.transmissionTexture, bound.transmission, bound.transmissionSampler);
+    bind(m.thicknessTexture, bound.thickness, bound.thicknessSampler);
     const bool hasVolume =
         m.volumeTexture.volume >= 0 && size_t(m.volumeTexture.volume) < scene.volumes.size();
     bound.volume = gpu.volumeViews[hasVolume ? size_t(m.volumeTexture.volume) : scene.volumes.size()].get();

@@ -95,7 +95,9 @@ struct Material {
   // KHR_materials_ior, _transmission, _volume and _dispersion.
   float ior = 1.5f;
   float transmission = 0.0f;
+  TextureRef transmissionTexture;  // red channel x transmission
   float thickness = 0.0f;  // 0: thin-walled; else the object is solid, modelled as a sphere this wide
+  TextureRef thicknessTexture;  // green channel x thickness
   glm::vec3 attenuationColor{1.0f};
   float attenuationDistance = 0.0f;  // 0: no absorption (glTF's +infinity)
   float dispersion = 0.0f;           // 20 / Abbe number

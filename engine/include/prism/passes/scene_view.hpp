@@ -86,8 +86,11 @@ struct GpuMaterial {
   glm::vec4 lightMap;       // factor, rotation
   glm::vec4 specularColor;  // rgb, w specular colour map rotation
   glm::vec4 specularColorTransform;
+  glm::vec4 transmissionTransform;  // KHR_materials_transmission's texture
+  glm::vec4 thicknessTransform;     // KHR_materials_volume's texture
+  glm::vec4 transmissionMaps;       // transmission and thickness map rotations, 0, 0
 };
-static_assert(sizeof(GpuMaterial) == 416);
+static_assert(sizeof(GpuMaterial) == 464);
 
 // One indexed draw of the view's index buffer.
 struct Draw {
@@ -134,6 +137,10 @@ struct MaterialTextures {
   VkSampler volumeSampler;
   VkImageView specularColor;
   VkSampler specularColorSampler;
+  VkImageView transmission;  // red: KHR_materials_transmission
+  VkSampler transmissionSampler;
+  VkImageView thickness;  // green: KHR_materials_volume
+  VkSampler thicknessSampler;
 };
 
 // What draw recording needs to know of a material on the CPU (pipeline and cull mode).
@@ -145,8 +152,9 @@ struct MaterialInfo {
   bool surfaceDetail = false;  // a normal or height texture tilts the shading normal
   Parallax parallax = Parallax::None;
   AlphaMode alphaMode = AlphaMode::Opaque;
-  uint32_t surfaceTextures =
-      0;  // bits: 1 procedural pattern, 2 volume texture, 4 light map, 8 specular colour map
+  // Bits: 1 procedural pattern, 2 volume texture, 4 light map, 8 specular colour map,
+  // 16 transmission or thickness map.
+  uint32_t surfaceTextures = 0;
 };
 
 // A buffer the passes read: the handle and the bytes of it in use.
