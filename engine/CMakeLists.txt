@@ -126,6 +126,7 @@ prism_add_layer(scene
   SOURCES
     src/scene/bounds.cpp
     src/scene/default_scene.cpp
+    src/scene/confined_files.cpp
     src/scene/gltf_loader.cpp
     src/scene/gpu_scene.cpp
     src/scene/mesh_builder.cpp

@@ -31,14 +31,15 @@ constexpr const char* kUsage =
     "usage: prism-bake [--env FILE --layout equirect|sphere] [--faces px,nx,py,ny,pz,nz]\n"
     "                  [--scene default|FILE.gltf|FILE.glb] [--probe X,Y,Z] [--size N]\n"
     "                  [--irradiance-size N] [--samples N] [--non-finite error|zero] [--out DIR]\n"
-    "                  [--device NAME] [--validation]\n"
+    "                  [--asset-root DIR] [--device NAME] [--validation]\n"
     "  With no source, bakes the built-in scene's probe. Writes into DIR (default: out):\n"
     "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, sh9.json,\n"
     "  brdf_lut.exr, bake.json and tonemapped previews (preview_*.png). Exit code 0 only on\n"
     "  success; on failure DIR is untouched. --samples: FIS samples at specular level 1\n"
     "  (default 256; each sampled level doubles them, up to 4x; rough levels use no samples).\n"
     "  Source texels: negative radiance is clamped to 0 (counted); NaN or infinity is an error\n"
-    "  unless --non-finite zero replaces them with 0 (counted). Radiance is float32 throughout.\n";
+    "  unless --non-finite zero replaces them with 0 (counted). Radiance is float32 throughout.\n"
+    "  glTF uris must stay inside the glTF's folder, or inside --asset-root DIR.\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-bake: %s\n", message.c_str());
@@ -114,6 +115,8 @@ prism::Result<Options> parse(int argc, char** argv) {
       auto policy = prism::cli::nonFinitePolicy(flag, value);
       if (!policy) return policy.error();
       options.settings.nonFinite = *policy;
+    } else if (flag == "--asset-root") {
+      options.settings.assetRoot = value;
     } else if (flag == "--out") {
       options.out = value;
     } else if (flag == "--device") {

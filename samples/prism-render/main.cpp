@@ -33,7 +33,7 @@ constexpr const char* kUsage =
     "                    [--camera NAME | --look-from X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
     "                    [--size WxH] [--exposure EV] [--tonemap none|aces|reinhard|neutral]\n"
     "                    [--diffuse sh9|cube] [--cube-size N] [--skybox-lod L] [--msaa 1|4]\n"
-    "                    [--no-multiscatter] [--non-finite error|zero]\n"
+    "                    [--no-multiscatter] [--non-finite error|zero] [--asset-root DIR]\n"
     "                    [--box MINX,MINY,MINZ MAXX,MAXY,MAXZ] [--device NAME] [--validation]\n"
     "                    --out FILE.exr|FILE.png\n"
     "  --scene default is the showcase (spheres: gold and red plastic over roughness, mirror,\n"
@@ -47,7 +47,8 @@ constexpr const char* kUsage =
     "  Defaults: 1280x720, 0 EV, aces, sh9, cube 256, no MSAA. --box: parallax-correct the\n"
     "  probe lookups for a probe inside that box. --env texels: negative radiance is clamped\n"
     "  to 0 (counted); NaN or infinity is an error unless --non-finite zero replaces them with\n"
-    "  0. Exit code 0 only on success; on failure no output file is left.\n";
+    "  0. glTF uris must stay inside the glTF's folder, or inside --asset-root DIR. Exit code 0\n"
+    "  only on success; on failure no output file is left.\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-render: %s\n", message.c_str());
@@ -60,6 +61,7 @@ struct Options {
   passes::EnvironmentLayout layout = passes::EnvironmentLayout::Equirect;
   std::optional<glm::vec3> probeFromScene;
   NonFinitePixels nonFinite = NonFinitePixels::Error;
+  std::optional<fs::path> assetRoot;
   std::string camera;
   std::optional<glm::vec3> lookFrom, lookAt;
   float fovDegrees = 45.0f;
@@ -147,6 +149,8 @@ Result<Options> parse(int argc, char** argv) {
       if (!glm::all(glm::lessThan(o.frame.forward.boxMin, o.frame.forward.boxMax)))
         return Error{"--box: the first corner must be below the second on every axis"};
       o.frame.forward.boxProjection = true;
+    } else if (flag == "--asset-root") {
+      o.assetRoot = fs::path(value);
     } else if (flag == "--non-finite") {
       PRISM_TRY_ASSIGN(o.nonFinite, cli::nonFinitePolicy(flag, value));
     } else if (flag == "--out") {
@@ -212,7 +216,7 @@ Status run(Options& o) {
   } else if (o.scene == "techniques") {
     scene = scene::techniquesScene();
   } else {
-    PRISM_TRY_ASSIGN(scene, scene::loadGltf(o.scene));
+    PRISM_TRY_ASSIGN(scene, scene::loadGltf(o.scene, {.allowedRoot = o.assetRoot}));
   }
   PRISM_TRY_ASSIGN(o.frame.forward.camera, chooseCamera(o, scene));
   o.frame.forward.probe = o.probeFromScene.value_or(scene.probe);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "bake_outputs.hpp"
 #include "cube_probe.hpp"
 #include "gpu_fixture.hpp"
 #include "graph/execute_one_shot.hpp"
@@ -312,16 +313,6 @@ CubeRgba32f readCube(vk::ContextState& state, const vk::Image& image, uint32_t s
   return cube;
 }
 
-double cubeIntegral(const CubeRgba32f& cube) {
-  double sum = 0.0;
-  for (const ImageRgba32f& face : cube.faces) {
-    for (uint32_t y = 0; y < cube.size; ++y) {
-      for (uint32_t x = 0; x < cube.size; ++x) sum += face.at(x, y)[1] * math::cubeTexelSolidAngle(x, y, cube.size);
-    }
-  }
-  return sum;
-}
-
 // An equirect pixel's exact solid angle.
 double equirectPixelSolidAngle(uint32_t y, uint32_t width, uint32_t height) {
   const double pi = glm::pi<double>();
@@ -371,7 +362,7 @@ TEST_F(EnvironmentConversion, EquirectToCubeKeepsASmallSunsEnergyAtEverySize) {
       const vk::Image cubeImage = toCube(source, EnvironmentLayout::Equirect, size);
       for (uint32_t mip = 0; mip <= math::fullMipCount(size) - 1; ++mip) {
         const CubeRgba32f cube = readCube(state(), cubeImage, size, mip);
-        const double ratio = cubeIntegral(cube) / expected;
+        const double ratio = test::cubeIntegral(cube) / expected;
         EXPECT_NEAR(ratio, 1.0, 0.002) << "sun at " << sun.x << "," << sun.y << ", cube " << size << " mip " << mip;
         if (mip > 0) continue;
         const math::Sh9 got = math::projectCube(cube);

@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
+#include "gltf_writer.hpp"
 #include "image_diff.hpp"
 #include "prism/image.hpp"
 #include "tool_run.hpp"
@@ -104,6 +108,39 @@ TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
   const test::ToolRun missing = render("--size 16x16");
   EXPECT_NE(missing.exitCode, 0);
   EXPECT_NE(missing.output.find("--out FILE.exr|FILE.png is required"), std::string::npos) << missing.output;
+}
+
+}  // namespace
+}  // namespace prism
+
+namespace prism {
+namespace {
+
+TEST(RenderTool, GltfUrisOutsideTheirFolderAreRefusedUnlessAnAssetRootAllowsThem) {
+  // Before, a buffer uri of ../secret/buf.bin was read and rendered (exit 0).
+  const fs::path top = fs::path(test::testOutputDir()) / "render_tool" / "confined";
+  fs::remove_all(top);
+  fs::create_directories(top / "asset");
+  fs::create_directories(top / "secret");
+  ASSERT_TRUE(test::writeSphereGltf(top / "secret" / "buf.gltf", {.segments = 16, .rings = 8}));
+  std::ofstream(top / "asset" / "scene.gltf") << [&] {
+    std::ifstream in(top / "secret" / "buf.gltf");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string uri = R"("uri": "buf.bin")";
+    text.replace(text.find(uri), uri.size(), R"("uri": "../secret/buf.bin")");
+    return text;
+  }();
+  const fs::path out = outputPath("confined.png");
+  const std::string arguments = "--scene " + (top / "asset" / "scene.gltf").string() +
+                                " --size 32x32 --cube-size 16 --validation --out " + out.string();
+  test::ToolRun run = render(arguments);
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.output.find("../secret/buf.bin"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("leads outside"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(out));
+  run = render(arguments + " --asset-root " + top.string());
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "image_diff.hpp"
 #include "math/cube_map.hpp"
 #include "prism/image.hpp"
+#include "test_cubes.hpp"
 
 namespace prism {
 namespace {
@@ -53,29 +54,11 @@ CubeRgba32f numberedCube(uint32_t size) {
 }
 
 
-// A cube whose every texel holds f(direction through its centre).
-template <typename Radiance>
-CubeRgba32f analyticCube(uint32_t size, Radiance f) {
-  CubeRgba32f cube;
-  cube.size = size;
-  for (uint32_t face = 0; face < 6; ++face) {
-    cube.faces[face] = ImageRgba32f::filled(size, size, 0, 0, 0, 1);
-    for (uint32_t y = 0; y < size; ++y) {
-      for (uint32_t x = 0; x < size; ++x) {
-        const glm::vec3 value = f(math::cubeTexelDirection(math::CubeFace(face), x, y, size));
-        float* p = cube.faces[face].at(x, y);
-        p[0] = value.x, p[1] = value.y, p[2] = value.z;
-      }
-    }
-  }
-  return cube;
-}
-
 glm::vec3 smoothSky(const glm::vec3& d) { return {1.5f + d.x, 2.0f + d.y * d.y, 1.2f + 0.5f * d.z}; }
 
 TEST_F(ExrCube, ARoundTripIsAResampleThatKeepsASmoothEnvironment) {
   // Not a permutation any more: the file holds values at OpenEXR's directions.
-  const CubeRgba32f cube = analyticCube(16, smoothSky);
+  const CubeRgba32f cube = test::cubeFromDirections(16, smoothSky);
   for (const ExrPixelType type : {ExrPixelType::Float, ExrPixelType::Half}) {
     const fs::path path = dir_ / (type == ExrPixelType::Float ? "float.exr" : "half.exr");
     ASSERT_TRUE(writeExrCube(path, cube, type).ok());
@@ -123,7 +106,7 @@ TEST_F(ExrCube, SmallLevelsHoldTheirValuesAtOpenExrsDirections) {
   const auto direction = [](const glm::vec3& d) { return d; };
   for (const uint32_t size : {1u, 2u, 8u}) {
     const fs::path path = dir_ / ("level" + std::to_string(size) + ".exr");
-    ASSERT_TRUE(writeExrCube(path, analyticCube(size, direction), ExrPixelType::Float).ok());
+    ASSERT_TRUE(writeExrCube(path, test::cubeFromDirections(size, direction), ExrPixelType::Float).ok());
     const float worst = worstStoredAngle(path, size);
     std::printf("%u x %u: worst %.3f degrees\n", size, size, worst);
     EXPECT_LT(worst, size == 8 ? 2.0f : 0.05f) << size << " x " << size;

@@ -92,7 +92,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
       if (settings.source == Source::DefaultScene) {
         scene = scene::defaultScene();
       } else {
-        PRISM_TRY_ASSIGN(scene, scene::loadGltf(settings.input));
+        PRISM_TRY_ASSIGN(scene, scene::loadGltf(settings.input, {.allowedRoot = settings.assetRoot}));
       }
       probe = settings.probe.value_or(scene.probe);
       PRISM_TRY_ASSIGN(gpuScene, scene::GpuScene::upload(context, scene));

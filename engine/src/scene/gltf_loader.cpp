@@ -14,6 +14,7 @@
 
 #include "prism/scene/bounds.hpp"
 #include "prism/try.hpp"
+#include "scene/confined_files.hpp"
 #include "scene/tangents.hpp"
 
 namespace prism::scene {
@@ -25,8 +26,9 @@ constexpr int kGlClampToEdge = 33071, kGlMirroredRepeat = 33648;
 
 class Loader {
  public:
-  Loader(const std::filesystem::path& path, const tinygltf::Model& model)
-      : path_(path.string()), model_(model) {}
+  // `files`: what read the uris, which knows why one was refused.
+  Loader(const std::filesystem::path& path, const tinygltf::Model& model, const ConfinedFiles& files)
+      : path_(path.string()), model_(model), files_(files) {}
 
   Result<Scene> load();
 
@@ -65,6 +67,7 @@ class Loader {
 
   std::string path_;
   const tinygltf::Model& model_;
+  const ConfinedFiles& files_;
   Scene scene_;
   std::vector<int> meshOf_;  // glTF mesh -> scene mesh
 };
@@ -187,8 +190,11 @@ Status Loader::loadImages() {
   for (size_t i = 0; i < model_.images.size(); ++i) {
     const tinygltf::Image& image = model_.images[i];
     const std::string what = named("image", int(i), image.name.empty() ? image.uri : image.name);
-    if (image.width <= 0 || image.height <= 0 || image.image.empty())
+    if (image.width <= 0 || image.height <= 0 || image.image.empty()) {
+      if (const std::string why = image.uri.empty() ? "" : files_.refusal(image.uri); !why.empty())
+        return fail(what, "uri '" + image.uri + "' not read: " + why);
       return fail(what, "could not be decoded");
+    }
     if (image.component < 1 || image.component > 4 || (image.bits != 8 && image.bits != 16)) {
       return fail(what, "unsupported pixel layout");
     }
@@ -719,20 +725,30 @@ Result<Scene> Loader::load() {
 
 }  // namespace
 
-Result<Scene> loadGltf(const std::filesystem::path& path) {
+Result<Scene> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options) {
   std::error_code exists;
-  if (!std::filesystem::is_regular_file(path, exists)) return Error{path.string() + ": no such file"};
+  if (!std::filesystem::exists(path, exists)) return Error{path.string() + ": no such file"};
+  const std::filesystem::path folder = std::filesystem::absolute(path).lexically_normal().parent_path();
+  // The glTF itself: a regular file within the size limit (wherever a link to it leads).
+  std::vector<unsigned char> bytes;
+  std::string why;
+  if (!readRegularFile(path, options.maxFileBytes, bytes, why))
+    return Error{path.string() + ": " + why};
+  ConfinedFiles uris(options.allowedRoot.value_or(folder), folder, options.maxFileBytes);
   tinygltf::TinyGLTF gltf;
+  gltf.SetFsCallbacks(uris.callbacks());
   tinygltf::Model model;
   std::string error, warning;
   const bool binary = path.extension() == ".glb";
-  const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &error, &warning, path.string())
-                         : gltf.LoadASCIIFromFile(&model, &error, &warning, path.string());
+  const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
+                                                     unsigned(bytes.size()), folder.string())
+                         : gltf.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
+                                                    unsigned(bytes.size()), folder.string());
   if (!ok) {
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
     return Error{path.string() + ": " + (error.empty() ? std::string("not a readable glTF file") : error)};
   }
-  return Loader(path, model).load();
+  return Loader(path, model, uris).load();
 }
 
 }  // namespace prism::scene

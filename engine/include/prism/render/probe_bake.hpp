@@ -30,6 +30,7 @@ struct Settings {
   uint32_t samples = passes::SpecularSettings::kDefaultSamples;
   uint32_t lutSize = 128;
   NonFinitePixels nonFinite = NonFinitePixels::Error;  // NaN/Inf in an environment image
+  std::optional<std::filesystem::path> assetRoot;       // glTF uris may lead here (default: its folder)
 };
 
 struct Timing {
