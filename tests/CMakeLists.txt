@@ -63,6 +63,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/tangents_test.cpp)
 
 prism_add_test(prism_gpu_tests LABEL gpu SOURCES
+  gpu/bake_folder_tool_test.cpp
   gpu/bake_tool_test.cpp
   gpu/brdf_lut_test.cpp
   gpu/compute_pattern_test.cpp

@@ -2,6 +2,7 @@
 // image) into a cube and bakes what a forward shader needs: the GGX specular chain, the
 // irradiance cube, SH9 coefficients and the BRDF LUT. Every output goes to a temporary
 // folder first and is moved into --out only when all of them were written.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -16,7 +17,9 @@
 #include <thread>
 #include <vector>
 
+#include "bake_folder.hpp"
 #include "cli_args.hpp"
+#include "interrupts.hpp"
 #include "prism/image/cube_faces.hpp"
 #include "prism/image/ktx2.hpp"
 #include "prism/render/probe_bake.hpp"
@@ -169,7 +172,16 @@ prism::Result<std::string> shJson(const prism::math::Sh9& sh) {
   return json.str();
 }
 
-std::string bakeJson(const Options& options, const prism::bake::Results& results, const std::string& device) {
+// The files of the staged set, sorted (bake.json lists them: the set a reader may trust).
+std::vector<std::string> stagedFiles(const fs::path& staging) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(staging)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string bakeJson(const Options& options, const prism::bake::Results& results, const std::string& device,
+                     const std::vector<std::string>& files) {
   const Settings& s = options.settings;
   const char* sources[] = {"default scene", "glTF scene", "equirect", "sphere map", "faces"};
   std::ostringstream json;
@@ -187,7 +199,9 @@ std::string bakeJson(const Options& options, const prism::bake::Results& results
     json << (i ? ", " : "") << jsonString(results.gpuPasses[i].stage) << ": "
          << results.gpuPasses[i].milliseconds;
   }
-  json << "},\n  \"peakDeviceBytes\": " << results.peakDeviceBytes << "\n}\n";
+  json << "},\n  \"peakDeviceBytes\": " << results.peakDeviceBytes << ",\n  \"files\": [";
+  for (size_t i = 0; i < files.size(); ++i) json << (i ? ", " : "") << jsonString(files[i]);
+  json << ", \"bake.json\"]\n}\n";
   return json.str();
 }
 
@@ -201,7 +215,8 @@ prism::Status writeText(const fs::path& path, const std::string& text) {
 
 // Writes every output but bake.json, the files spread over the cores (EXR and PNG
 // compression is most of the time).
-prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& results) {
+prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& results,
+                           const std::atomic<int>& interrupted) {
   using prism::ExrPixelType;
   std::vector<std::function<prism::Status()>> jobs = {
       [&] { return prism::writeExrCube(dir / "environment.exr", results.environment, ExrPixelType::Float); },
@@ -234,10 +249,14 @@ prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& resu
   std::vector<std::thread> workers;
   for (unsigned w = 0; w < std::max(2u, std::thread::hardware_concurrency()); ++w) {
     workers.emplace_back([&] {
-      for (size_t job = next++; job < jobs.size(); job = next++) statuses[job] = jobs[job]();
+      for (size_t job = next++; job < jobs.size() && interrupted == 0; job = next++) statuses[job] = jobs[job]();
     });
   }
   for (std::thread& worker : workers) worker.join();
+  if (interrupted != 0) {
+    return prism::Error{prism::cli::interruption(interrupted) + " while writing the bake into " +
+                        dir.parent_path().string() + ": nothing was moved in"};
+  }
   for (prism::Status& status : statuses) {
     if (!status) return status;
   }
@@ -269,34 +288,28 @@ int main(int argc, char** argv) {
   for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());
   if (report.errors + report.warnings > 0) return fail("validation reported problems; nothing written");
 
-  // Everything into a temporary folder beside DIR, then moved in: a failure leaves DIR as it was.
-  std::error_code error;
-  fs::create_directories(options->out, error);
-  if (error) return fail(options->out.string() + ": cannot create folder: " + error.message());
-  const fs::path staging = options->out / ".prism-bake-staging";
-  fs::remove_all(staging, error);
-  fs::create_directories(staging, error);
-  if (error) return fail(staging.string() + ": cannot create folder: " + error.message());
+  // Everything into this run's staging folder, committed as one set (bake_folder.hpp).
+  const std::atomic<int>& interrupted = prism::cli::catchInterrupts();
+  auto folder = BakeFolder::stage(options->out);
+  if (!folder) return fail(folder.error().message);
   progress("writing " + options->out.string());
   const auto writeStart = std::chrono::steady_clock::now();
-  auto written = writeOutputs(staging, *results);
+  auto written = writeOutputs(folder->staging(), *results, interrupted);
   results->timings.push_back(
       {"write",
        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count()});
-  if (written) written = writeText(staging / "bake.json", bakeJson(*options, *results, device.name));
+  if (written) {
+    written = writeText(folder->staging() / "bake.json", bakeJson(*options, *results, device.name,
+                                                                   stagedFiles(folder->staging())));
+  }
+  if (written) written = folder->commit("bake.json");
   if (!written) {
-    fs::remove_all(staging, error);
-    return fail(written.error().message);
+    // Name the file where it was going, not the staging folder it was written in.
+    std::string message = written.error().message;
+    for (size_t at; (at = message.find(folder->staging().string())) != std::string::npos;)
+      message.replace(at, folder->staging().string().size(), options->out.string());
+    return fail(message);
   }
-  for (const auto& entry : fs::directory_iterator(staging)) {
-    fs::rename(entry.path(), options->out / entry.path().filename(), error);
-    if (error) {
-      fs::remove_all(staging, error);
-      return fail((options->out / entry.path().filename()).string() +
-                  ": cannot move into place: " + error.message());
-    }
-  }
-  fs::remove_all(staging, error);
   const double totalMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   progress("done in " + std::to_string(int(totalMs)) + " ms");

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "cli_args.hpp"
+#include "interrupts.hpp"
 #include "prism/math/tonemap.hpp"
 #include "prism/render/offline_frame.hpp"
 #include "prism/scene/bounds.hpp"
@@ -205,7 +206,7 @@ Result<math::ViewCamera> chooseCamera(const Options& o, const scene::Scene& scen
                             aspect, distance * 0.01f, distance * 10.0f);
 }
 
-Status run(Options& o) {
+Status run(Options& o, const std::atomic<int>& interrupted) {
   scene::Scene scene;
   if (o.scene == "default") {
     scene = scene::showcaseScene();
@@ -250,6 +251,7 @@ Status run(Options& o) {
   }
 
   PRISM_TRY_ASSIGN(const render::Frame frame, renderer.render(context, gpuScene, environment, o.frame));
+  if (interrupted != 0) return Error{cli::interruption(interrupted) + " before writing " + o.out.string() + ": nothing written"};
   const ValidationReport report = context.validationReport();
   for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());
   if (report.errors + report.warnings > 0) return Error{"validation reported problems; nothing written"};
@@ -270,7 +272,8 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   auto options = parse(argc, argv);
   if (!options) return fail(options.error().message);
-  if (const Status status = run(*options); !status) return fail(status.error().message);
+  // An interrupt or a file-size limit during the write fails it (the temporary removed).
+  if (const Status status = run(*options, cli::catchInterrupts()); !status) return fail(status.error().message);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "prism-render: wrote %s in %.0f ms\n", options->out.string().c_str(), ms);

@@ -34,7 +34,8 @@ TEST(BakeTool, BakesTheDefaultSceneIntoEveryOutput) {
   const auto chain = loadKtx2Cube(out / "specular.ktx2");
   ASSERT_TRUE(chain.ok()) << chain.error().message;
   EXPECT_EQ(chain->size(), 5u) << "16, 8, 4, 2, 1";
-  EXPECT_FALSE(fs::exists(out / ".prism-bake-staging"));
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_NE(entry.path().filename().string().rfind(".prism-bake-staging", 0), 0u) << "staging left behind";
   // brdf_lut.exr: (A, B) and, in blue, the row's average albedo, falling with roughness.
   const auto lut = loadImage(out / "brdf_lut.exr");
   ASSERT_TRUE(lut.ok()) << lut.error().message;

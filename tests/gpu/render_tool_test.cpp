@@ -143,5 +143,19 @@ TEST(RenderTool, GltfUrisOutsideTheirFolderAreRefusedUnlessAnAssetRootAllowsThem
   EXPECT_TRUE(fs::exists(out));
 }
 
+TEST(RenderTool, AFileSizeLimitIsANamedErrorAndLeavesNoTemporary) {
+  // Before: killed by SIGXFSZ with nothing said, the temporary left behind.
+  const fs::path dir = fs::path(test::testOutputDir()) / "render_tool" / "file_size_limit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path out = dir / "big.exr";
+  const test::ToolRun run = test::runTool("ulimit -f 10; " + std::string(PRISM_RENDER_PATH),
+                                          "--size 256x256 --cube-size 16 --tonemap none --out " + out.string());
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find(out.string() + ": cannot write"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("File too large"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::is_empty(dir)) << "no output, no temporary";
+}
+
 }  // namespace
 }  // namespace prism
