@@ -10,6 +10,7 @@ option(PRISM_BUILD_TESTS "Build Prism's tests" ON)
 option(PRISM_BUILD_SAMPLES "Build Prism's sample executables" ON)
 option(PRISM_BUILD_BENCHMARKS "Build Prism's benchmarks" ON)
 option(PRISM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PRISM_FUZZ "Build tests/fuzz as libFuzzer targets (clang; the fuzz preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(PrismDependencies)

@@ -24,6 +24,7 @@ target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
   PRISM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   PRISM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  PRISM_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus"
   PRISM_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
   PRISM_LAVAPIPE_ICD="${PRISM_LAVAPIPE_ICD}"
   PRISM_XDG_RUNTIME_DIR="${CMAKE_BINARY_DIR}/xdg-runtime")
@@ -104,6 +105,7 @@ prism_add_test(prism_golden_tests LABEL golden SOURCES
   gpu/triangle_test.cpp)
 
 add_subdirectory(layering)
+add_subdirectory(fuzz)
 
 if(PRISM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -343,3 +343,20 @@ TEST(Srgb, TransferFunctionRoundTrips) {
 
 }  // namespace
 }  // namespace prism
+
+namespace prism {
+namespace {
+
+TEST(ImageIoFuzzFinds, AJpegWhoseHuffmanTableOverflowsIsANamedError) {
+  // Found by tests/fuzz (prism_fuzz_png): Debian's stb_image wrote past a Huffman table
+  // whose code counts sum past 256 (UBSan: index 257 out of bounds).
+  const std::filesystem::path path =
+      std::filesystem::path(PRISM_FUZZ_CORPUS_DIR) / "png" / "regression_jpeg_huffman_overflow.jpg";
+  const auto image = loadImage(path);
+  ASSERT_FALSE(image.ok());
+  EXPECT_NE(image.error().message.find(path.string() + ": corrupt JPEG: a Huffman table claims"), std::string::npos)
+      << image.error().message;
+}
+
+}  // namespace
+}  // namespace prism

@@ -68,6 +68,40 @@ std::string truncation(const std::vector<stbi_uc>& bytes, bool png) {
   return ends ? "" : "truncated JPEG: no end-of-image marker after the image data";
 }
 
+// Debian's stb_image builds a JPEG Huffman table without checking that its 16 code counts
+// sum to at most 256, writing past the table for a corrupt one (found by the fuzzer,
+// tests/fuzz). Every DHT segment before the first scan is checked here first.
+std::string corruptJpegHuffmanTable(const std::vector<stbi_uc>& bytes) {
+  size_t at = 2;  // after SOI
+  while (at + 4 <= bytes.size()) {
+    if (bytes[at] != 0xFF) {  // stb_image skips what is not a marker: so does this
+      ++at;
+      continue;
+    }
+    const stbi_uc marker = bytes[at + 1];
+    if (marker == 0xFF) {  // fill byte
+      ++at;
+      continue;
+    }
+    if (marker == 0xDA || marker == 0xD9) return "";  // start of scan, end of image
+    const size_t length = size_t(bytes[at + 2]) << 8 | bytes[at + 3];
+    if (length < 2) return "";
+    // A segment may claim more than the file holds: stb_image reads what is there.
+    const size_t end = std::min(at + 2 + length, bytes.size());
+    if (marker == 0xC4) {
+      for (size_t table = at + 4; table < end;) {
+        size_t codes = 0;
+        // As stb_image does: the 16 counts are read even where they run past the segment.
+        for (size_t i = table + 1; i <= table + 16 && i < bytes.size(); ++i) codes += bytes[i];
+        if (codes > 256) return "corrupt JPEG: a Huffman table claims " + std::to_string(codes) + " codes (at most 256)";
+        table += 17 + codes;
+      }
+    }
+    at = end;
+  }
+  return "";
+}
+
 // Decodes PNG or JPEG with stb_image: 16 or 8 bits (sRGB colour, linear alpha).
 Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std::vector<stbi_uc>& bytes) {
   const bool png = startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});
@@ -75,6 +109,8 @@ Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std:
     return fileError(path, "not a readable image (Prism reads OpenEXR, Radiance HDR, PNG and JPEG)");
   }
   if (const std::string cut = truncation(bytes, png); !cut.empty()) return fileError(path, cut);
+  if (const std::string corrupt = png ? "" : corruptJpegHuffmanTable(bytes); !corrupt.empty())
+    return fileError(path, corrupt);
   const int length = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {

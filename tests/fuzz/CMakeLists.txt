@@ -1,0 +1,33 @@
+# Fuzz targets for the loaders (seed corpora in corpus/<target>). With PRISM_FUZZ (the
+# fuzz preset, clang) each is a libFuzzer binary under ASan + UBSan; otherwise each
+# replays its corpus under ctest, so the harnesses and seeds are checked on every build.
+#
+# The fuzz build links only the core layer (the image readers) and compiles the glTF
+# loader's sources into its target: clang 14 lacks std::source_location, which the frame
+# graph's headers use, and the loaders need none of it.
+set(PRISM_FUZZ_TARGETS gltf exr hdr ktx2 png)
+set(PRISM_GLTF_LOADER_SOURCES
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/gltf_loader.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/confined_files.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/tangents.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/bounds.cpp)
+foreach(target IN LISTS PRISM_FUZZ_TARGETS)
+  if(PRISM_FUZZ)
+    add_executable(prism_fuzz_${target} fuzz_${target}.cpp fuzz_implementations.cpp)
+    target_link_options(prism_fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(prism_fuzz_${target} PRIVATE prism_core PkgConfig::stb)
+    if(target STREQUAL "gltf")
+      target_sources(prism_fuzz_${target} PRIVATE ${PRISM_GLTF_LOADER_SOURCES})
+      foreach(layer graph passes scene)
+        target_include_directories(prism_fuzz_${target} PRIVATE ${PROJECT_BINARY_DIR}/layers/${layer}/include
+                                                                 ${PROJECT_BINARY_DIR}/layers/${layer}/src)
+      endforeach()
+    endif()
+  else()
+    add_executable(prism_fuzz_${target} fuzz_${target}.cpp replay_main.cpp)
+    target_link_libraries(prism_fuzz_${target} PRIVATE prism_internal)
+    add_test(NAME fuzz.replay.${target} COMMAND prism_fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+    set_tests_properties(fuzz.replay.${target} PROPERTIES LABELS unit)
+  endif()
+  target_include_directories(prism_fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
