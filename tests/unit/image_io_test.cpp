@@ -360,3 +360,20 @@ TEST(ImageIoFuzzFinds, AJpegWhoseHuffmanTableOverflowsIsANamedError) {
 
 }  // namespace
 }  // namespace prism
+
+namespace prism {
+namespace {
+
+TEST(ImageIoFuzzFinds, AFileThatRanTheLoaderOutOfMemoryIsRefused) {
+  // Found by tests/fuzz (prism_fuzz_exr, which reads any format loadImage detects): a
+  // JPEG of a few hundred bytes that made stb_image allocate past 2 GiB. Now refused by
+  // the Huffman table screen; headers claiming more than 2^27 pixels are refused too.
+  const std::filesystem::path path =
+      std::filesystem::path(PRISM_FUZZ_CORPUS_DIR) / "exr" / "regression_out_of_memory.bin";
+  const auto image = loadImage(path);
+  ASSERT_FALSE(image.ok());
+  EXPECT_EQ(image.error().message.rfind(path.string() + ": ", 0), 0u) << image.error().message;
+}
+
+}  // namespace
+}  // namespace prism

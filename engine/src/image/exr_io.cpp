@@ -54,7 +54,8 @@ Result<ExrPixels> readExr(const std::filesystem::path& path, uint32_t maxDimensi
     const Imath::Box2i window = header.dataWindow();
     const int64_t width = int64_t(window.max.x) - window.min.x + 1;
     const int64_t height = int64_t(window.max.y) - window.min.y + 1;
-    if (width <= 0 || height <= 0 || width > maxDimension || height > maxDimension) {
+    if (width <= 0 || height <= 0 || width > maxDimension || height > maxDimension ||
+        uint64_t(width) * uint64_t(height) > kMaxImagePixels) {
       return fileError(path, "unsupported size " + std::to_string(width) + "x" + std::to_string(height));
     }
     const Imf::ChannelList& channels = header.channels();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "image/image_limits.hpp"
 #include "prism/image.hpp"
 
 namespace prism::image {

@@ -116,7 +116,8 @@ Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std:
   if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
     return fileError(path, std::string("not a readable image (") + stbi_failure_reason() + ")");
   }
-  if (width <= 0 || height <= 0 || uint32_t(width) > kMaxDimension || uint32_t(height) > kMaxDimension) {
+  if (width <= 0 || height <= 0 || uint32_t(width) > kMaxDimension || uint32_t(height) > kMaxDimension ||
+      uint64_t(width) * uint64_t(height) > image::kMaxImagePixels) {
     return fileError(path, "unsupported size " + std::to_string(width) + "x" + std::to_string(height));
   }
   const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), length);

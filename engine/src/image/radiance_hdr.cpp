@@ -1,5 +1,7 @@
 #include "image/radiance_hdr.hpp"
 
+#include "image/image_limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -90,7 +92,8 @@ Result<ImageRgba32f> decodeRadianceHdr(std::span<const uint8_t> bytes, uint32_t 
       std::strcmp(yAxis, "-Y") != 0 || std::strcmp(xAxis, "+X") != 0) {
     return Error{"unsupported Radiance HDR orientation '" + line + "' (only '-Y height +X width')"};
   }
-  if (width == 0 || height == 0 || width > maxDimension || height > maxDimension) {
+  if (width == 0 || height == 0 || width > maxDimension || height > maxDimension ||
+      uint64_t(width) * height > kMaxImagePixels) {
     return Error{"unsupported size " + std::to_string(width) + "x" + std::to_string(height)};
   }
 

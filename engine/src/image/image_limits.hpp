@@ -1,0 +1,13 @@
+// What an image file may claim before Prism allocates for it.
+#pragma once
+
+#include <cstdint>
+
+namespace prism::image {
+
+// The most pixels (16384 x 8192, 2 GiB as RGBA32F): a header claiming more is refused
+// before anything is allocated (found by the fuzzer: a tiny EXR claiming 30,000 x 30,000
+// took 14 GiB).
+inline constexpr uint64_t kMaxImagePixels = uint64_t(1) << 27;
+
+}  // namespace prism::image
