@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "image_diff.hpp"
 #include "prism/scene/gltf_loader.hpp"
@@ -394,6 +395,22 @@ TEST_F(Gltf, WrongComponentTypeIsAnError) {
   expectError(variant(R"("byteOffset": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min")",
                       R"("byteOffset": 0, "componentType": 5123, "count": 4, "type": "VEC3", "min")"),
               {"accessor 0", "POSITION", "component type 5123"});
+}
+
+TEST_F(Gltf, NonsenseCamerasAndNanPositionsAreErrorsNamingThem) {
+  // Before, these rendered a uniform or black frame with exit 0.
+  const std::string camera = R"("yfov": 0.7, "aspectRatio": 1.5, "znear": 0.1, "zfar": 50)";
+  expectError(variant(camera, R"("yfov": 0, "aspectRatio": 1.5, "znear": 0.1, "zfar": 50)"),
+              {"camera 0", "yfov 0.000000 is not in (0, pi)"});
+  expectError(variant(camera, R"("yfov": 0.7, "aspectRatio": 1.5, "znear": 0.1, "zfar": 0.05)"),
+              {"camera 0", "zfar 0.050000 must be beyond znear 0.100000"});
+  expectError(variant(camera, R"("yfov": 0.7, "aspectRatio": 1.5, "znear": 0, "zfar": 50)"),
+              {"camera 0", "znear"});
+  std::vector<uint8_t> bin = quadBuffer();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(bin.data() + 4 * 4, &nan, 4);  // vertex 1's y
+  writeBinary(dir_ / "quad.bin", bin);
+  expectError(write(kQuadJson), {"accessor 0", "POSITION of mesh 0 'quad' primitive 0", "element 1 is NaN"});
 }
 
 TEST_F(Gltf, MissingFileAndMissingTextureAreErrors) {

@@ -146,6 +146,8 @@ Status Loader::readFloats(int index, int components, bool allowNormalized, const
       } else {
         value = element[c] / 255.0f;
       }
+      if (!std::isfinite(value))
+        return fail(label, "element " + std::to_string(i) + " is NaN or infinite (vertex data must be finite)");
       out[i * components + c] = value;
     }
   }
@@ -688,6 +690,16 @@ Status Loader::visit(int index, const glm::mat4& parent, int depth) {
     }
     const tinygltf::Camera& camera = model_.cameras[node.camera];
     if (camera.type == "perspective") {
+      const auto& p = camera.perspective;
+      const std::string what = named("camera", node.camera, camera.name);
+      if (!(p.yfov > 0.0 && p.yfov < 3.14159265358979))
+        return fail(what, "yfov " + std::to_string(p.yfov) + " is not in (0, pi)");
+      if (!(p.znear > 0.0) || !std::isfinite(p.znear))
+        return fail(what, "znear " + std::to_string(p.znear) + " must be above 0");
+      if (p.zfar != 0.0 && !(p.zfar > p.znear))
+        return fail(what, "zfar " + std::to_string(p.zfar) + " must be beyond znear " + std::to_string(p.znear));
+      if (p.aspectRatio < 0.0 || !std::isfinite(p.aspectRatio))
+        return fail(what, "aspectRatio " + std::to_string(p.aspectRatio) + " must be above 0");
       Camera out;
       out.name = camera.name;
       out.world = world;
