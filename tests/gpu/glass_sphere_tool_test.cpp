@@ -70,6 +70,11 @@ std::optional<ImageRgba32f> renderSphere(const fs::path& gltf, const fs::path& s
   return std::move(*image);
 }
 
+// prism-render's camera for renderSphere's arguments.
+math::ViewCamera sphereCamera() {
+  return math::lookAtCamera(kEye, glm::vec3(0.0f), kFovDegrees * kDegrees, 1.0f, 4e-3f, 400.0f);
+}
+
 float angleDegrees(const glm::vec3& a, const glm::vec3& b) {
   return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)) / kDegrees;
 }
@@ -93,8 +98,7 @@ struct Deviation {
 // The largest angle between each pixel's looked-up direction and the ray trace's, over the
 // pixels whose ray passes the centre at up to `maxImpact` radii.
 Deviation exitDeviation(const ImageRgba32f& image, float ior, float maxImpact) {
-  const math::ViewCamera camera =
-      math::lookAtCamera(kEye, glm::vec3(0.0f), kFovDegrees * kDegrees, 1.0f, 4e-3f, 400.0f);
+  const math::ViewCamera camera = sphereCamera();
   Deviation d;
   for (uint32_t y = 0; y < image.height; ++y) {
     for (uint32_t x = 0; x < image.width; ++x) {
@@ -148,8 +152,7 @@ TEST(GlassSphereTool, DispersiveExitDirectionsMatchTheRayTracePerChannel) {
   const auto image = renderSphere(gltf, directionCodedSky());
   ASSERT_TRUE(image);
   const glm::vec3 iors = math::dispersionIors(1.5f, 3.0f);
-  const math::ViewCamera camera =
-      math::lookAtCamera(kEye, glm::vec3(0.0f), kFovDegrees * kDegrees, 1.0f, 4e-3f, 400.0f);
+  const math::ViewCamera camera = sphereCamera();
   float worst = 0.0f;
   uint32_t pixels = 0;
   for (uint32_t y = 0; y < kSize; ++y) {
@@ -185,8 +188,7 @@ TEST(GlassSphereTool, EnergyMatchesTheInternalBounceReferenceAndTheFurnaceStaysW
   const auto lit = renderSphere(gltf, writeSky("two_tone", twoToneRadiance));
   const auto furnace = renderSphere(gltf, writeSky("white", [](const glm::vec3&) { return glm::vec3(1.0f); }));
   ASSERT_TRUE(lit && furnace);
-  const math::ViewCamera camera =
-      math::lookAtCamera(kEye, glm::vec3(0.0f), kFovDegrees * kDegrees, 1.0f, 4e-3f, 400.0f);
+  const math::ViewCamera camera = sphereCamera();
   float worst = 0.0f, worstImpact = 0.0f, furnaceWorst = 0.0f;
   for (uint32_t y = 0; y < kSize; ++y) {
     for (uint32_t x = 0; x < kSize; ++x) {
@@ -212,8 +214,7 @@ TEST(GlassSphereTool, EnergyMatchesTheInternalBounceReferenceAndTheFurnaceStaysW
 
 // The largest relative difference between two renders over the pixels of the sphere.
 float sphereDifference(const ImageRgba32f& a, const ImageRgba32f& b) {
-  const math::ViewCamera camera =
-      math::lookAtCamera(kEye, glm::vec3(0.0f), kFovDegrees * kDegrees, 1.0f, 4e-3f, 400.0f);
+  const math::ViewCamera camera = sphereCamera();
   float worst = 0.0f;
   for (uint32_t y = 0; y < kSize; ++y) {
     for (uint32_t x = 0; x < kSize; ++x) {

@@ -50,16 +50,16 @@ ImageRgba32f sky(float value, uint32_t x = 100, uint32_t y = 40) {
 // Written with OpenEXR itself: Prism's writers refuse NaN and infinity.
 fs::path writeSky(const fs::path& dir, const ImageRgba32f& image) {
   const fs::path path = dir / "sky.exr";
-  std::vector<Imf::Rgba> pixels(size_t(image.width) * image.height);
-  for (size_t i = 0; i < pixels.size(); ++i) {
-    const float* p = &image.pixels[i * 4];
-    pixels[i] = Imf::Rgba(p[0], p[1], p[2], p[3]);  // half: 1e9 would overflow, suns use writeExr
-  }
   bool finite = true;
   for (const float value : image.pixels) finite = finite && std::isfinite(value);
   if (finite) {
     EXPECT_TRUE(writeExr(path, image, ExrPixelType::Float).ok());
     return path;
+  }
+  std::vector<Imf::Rgba> pixels(size_t(image.width) * image.height);
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const float* p = &image.pixels[i * 4];
+    pixels[i] = Imf::Rgba(p[0], p[1], p[2], p[3]);  // half is fine: these skies have no sun
   }
   Imf::RgbaOutputFile file(path.c_str(), int(image.width), int(image.height), Imf::WRITE_RGBA);
   file.setFrameBuffer(pixels.data(), 1, image.width);
