@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kFast = " --irradiance-size 4 --samples 16";
+constexpr const char* kFast = " --irradiance-size 4 --samples 16 --validation";
 
 fs::path freshDir(const std::string& name) {
   const fs::path dir = fs::path(test::testOutputDir()) / "bake_folder" / name;

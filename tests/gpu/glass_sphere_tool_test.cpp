@@ -59,7 +59,7 @@ std::optional<ImageRgba32f> renderSphere(const fs::path& gltf, const fs::path& s
   fs::remove(out);
   const test::ToolRun run = test::runTool(
       PRISM_RENDER_PATH, "--scene " + gltf.string() + " --env " + sky.string() +
-                             " --look-from 0,0,-4 --look-at 0,0,0 --fov 40 --size 256x256 --tonemap none" + more +
+                             " --look-from 0,0,-4 --look-at 0,0,0 --fov 40 --size 256x256 --tonemap none --validation" + more +
                              " --out " + out.string());
   EXPECT_EQ(run.exitCode, 0) << run.output;
   auto image = loadImage(out);

@@ -150,7 +150,7 @@ TEST(RenderTool, AFileSizeLimitIsANamedErrorAndLeavesNoTemporary) {
   fs::create_directories(dir);
   const fs::path out = dir / "big.exr";
   const test::ToolRun run = test::runTool("ulimit -f 10; " + std::string(PRISM_RENDER_PATH),
-                                          "--size 256x256 --cube-size 16 --tonemap none --out " + out.string());
+                                          "--size 256x256 --cube-size 16 --tonemap none --validation --out " + out.string());
   EXPECT_EQ(run.exitCode, 1) << run.output;
   EXPECT_NE(run.output.find(out.string() + ": cannot write"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("File too large"), std::string::npos) << run.output;
