@@ -63,6 +63,8 @@ prism_add_layer(core
     src/image/exr_cube.cpp
     src/image/exr_io.cpp
     src/image/image_io.cpp
+    src/image/input_file.cpp
+    src/image/jpeg_screen.cpp
     src/image/ktx2.cpp
     src/image/normal_from_height.cpp
     src/image/png_encode.cpp

@@ -23,6 +23,7 @@
 #include "prism/image/cube_faces.hpp"
 #include "prism/image/ktx2.hpp"
 #include "prism/render/probe_bake.hpp"
+#include "prism/try.hpp"
 
 namespace {
 
@@ -31,11 +32,13 @@ using prism::bake::Settings;
 using prism::bake::Source;
 
 constexpr const char* kUsage =
-    "usage: prism-bake [--env FILE --layout equirect|sphere] [--faces px,nx,py,ny,pz,nz]\n"
-    "                  [--scene default|FILE.gltf|FILE.glb] [--probe X,Y,Z] [--size N]\n"
+    "usage: prism-bake [--env FILE [--layout equirect|sphere] | --faces px,nx,py,ny,pz,nz |\n"
+    "                   --scene default|FILE.gltf|FILE.glb [--probe X,Y,Z]] [--size N]\n"
     "                  [--irradiance-size N] [--samples N] [--non-finite error|zero] [--out DIR]\n"
     "                  [--asset-root DIR] [--device NAME] [--validation]\n"
-    "  With no source, bakes the built-in scene's probe. Writes into DIR (default: out):\n"
+    "  One source: a scene's capture (with no source, the built-in scene's probe), an\n"
+    "  environment image or six face images (their size is the cube's: no --size). Writes\n"
+    "  into DIR (default: out):\n"
     "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, sh9.json,\n"
     "  brdf_lut.exr, bake.json and tonemapped previews (preview_*.png). Exit code 0 only on\n"
     "  success; on failure DIR is untouched. --samples: FIS samples at specular level 1\n"
@@ -58,10 +61,15 @@ struct Options {
 
 prism::Result<Options> parse(int argc, char** argv) {
   Options options;
+  Settings& settings = options.settings;
   std::string layout = "equirect";
-  bool env = false;
+  prism::cli::Flags flags(
+      {"--help", "-h", "--validation"},
+      {"--env", "--layout", "--faces", "--scene", "--probe", "--size", "--irradiance-size", "--samples",
+       "--non-finite", "--asset-root", "--out", "--device"});
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
+    PRISM_TRY(flags.accept(argc, argv, i));
     if (flag == "--help" || flag == "-h") {
       std::fputs(kUsage, stdout);
       std::exit(0);
@@ -70,70 +78,52 @@ prism::Result<Options> parse(int argc, char** argv) {
       options.validation = true;
       continue;
     }
-    if (i + 1 >= argc) return prism::Error{flag + " needs a value (see --help)"};
     const char* value = argv[++i];
     if (flag == "--env") {
-      options.settings.input = value;
-      env = true;
+      settings.input = value;
     } else if (flag == "--layout") {
       layout = value;
-      if (layout != "equirect" && layout != "sphere" && layout != "faces") {
-        return prism::Error{"--layout " + layout + ": expected equirect, sphere or faces"};
-      }
+      if (layout != "equirect" && layout != "sphere")
+        return prism::Error{"--layout " + layout + ": expected equirect or sphere"};
     } else if (flag == "--faces") {
-      std::stringstream list(value);
-      std::string item;
-      int count = 0;
-      while (std::getline(list, item, ',')) {
-        if (count < 6) options.settings.faces[count] = item;
-        ++count;
-      }
-      if (count != 6)
-        return prism::Error{"--faces: expected six comma-separated files, got " + std::to_string(count)};
-      options.settings.source = Source::Faces;
+      PRISM_TRY_ASSIGN(const auto faces, prism::cli::list(flag, value, 6, "files (px,nx,py,ny,pz,nz)"));
+      std::copy(faces.begin(), faces.end(), settings.faces.begin());
+      settings.source = Source::Faces;
     } else if (flag == "--scene") {
-      if (std::string(value) == "default") {
-        options.settings.source = Source::DefaultScene;
-      } else {
-        options.settings.source = Source::GltfScene;
-        options.settings.input = value;
-      }
+      settings.source = std::string(value) == "default" ? Source::DefaultScene : Source::GltfScene;
+      if (settings.source == Source::GltfScene) settings.input = value;
     } else if (flag == "--probe") {
-      auto probe = prism::cli::vector3(flag, value);
-      if (!probe) return probe.error();
-      options.settings.probe = *probe;
+      PRISM_TRY_ASSIGN(settings.probe, prism::cli::vector3(flag, value));
     } else if (flag == "--size") {
-      auto size = prism::cli::wholeNumber(flag, value, 4, 4096);
-      if (!size) return size.error();
-      options.settings.size = *size;
+      PRISM_TRY_ASSIGN(settings.size, prism::cli::wholeNumber(flag, value, 4, 4096));
     } else if (flag == "--irradiance-size") {
-      auto size = prism::cli::wholeNumber(flag, value, 1, 256);
-      if (!size) return size.error();
-      options.settings.irradianceSize = *size;
+      PRISM_TRY_ASSIGN(settings.irradianceSize, prism::cli::wholeNumber(flag, value, 1, 256));
     } else if (flag == "--samples") {
-      auto samples = prism::cli::wholeNumber(flag, value, 1, 65536);
-      if (!samples) return samples.error();
-      options.settings.samples = *samples;
+      PRISM_TRY_ASSIGN(settings.samples, prism::cli::wholeNumber(flag, value, 1, 65536));
     } else if (flag == "--non-finite") {
-      auto policy = prism::cli::nonFinitePolicy(flag, value);
-      if (!policy) return policy.error();
-      options.settings.nonFinite = *policy;
+      PRISM_TRY_ASSIGN(settings.nonFinite, prism::cli::nonFinitePolicy(flag, value));
     } else if (flag == "--asset-root") {
-      options.settings.assetRoot = value;
+      settings.assetRoot = value;
     } else if (flag == "--out") {
       options.out = value;
     } else if (flag == "--device") {
       options.device = value;
-    } else {
-      return prism::Error{"unknown argument '" + flag + "' (see --help)"};
     }
   }
-  if (env) {
-    if (options.settings.source == Source::Faces)
-      return prism::Error{"--env and --faces are two sources: pick one"};
-    if (layout == "faces") return prism::Error{"--layout faces takes its files from --faces"};
-    options.settings.source = layout == "sphere" ? Source::SphereMap : Source::Equirect;
-  }
+  // One source: the scene (default or glTF), an environment image or six faces.
+  PRISM_TRY(flags.exclusive("--env", "--faces", "are two sources: pick one"));
+  PRISM_TRY(flags.exclusive("--scene", "--env", "are two sources: pick one"));
+  PRISM_TRY(flags.exclusive("--scene", "--faces", "are two sources: pick one"));
+  PRISM_TRY(flags.needs("--layout", "--env", "it says how the environment image is laid out"));
+  PRISM_TRY(flags.exclusive("--probe", "--env", "do not go together: --probe places a scene's capture"));
+  PRISM_TRY(flags.exclusive("--probe", "--faces", "do not go together: --probe places a scene's capture"));
+  PRISM_TRY(flags.exclusive("--size", "--faces", "do not go together: the faces' own size is the cube's"));
+  if (flags.given("--non-finite") && !flags.given("--env") && !flags.given("--faces"))
+    return prism::Error{
+        "--non-finite goes with --env or --faces: it says what their NaN and infinite texels do"};
+  if (flags.given("--asset-root") && settings.source != Source::GltfScene)
+    return prism::Error{"--asset-root goes with a glTF --scene: nothing else reads glTF uris"};
+  if (flags.given("--env")) settings.source = layout == "sphere" ? Source::SphereMap : Source::Equirect;
   return options;
 }
 

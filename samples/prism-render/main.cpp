@@ -74,12 +74,22 @@ struct Options {
   bool validation = false;
 };
 
+bool isGltfScene(const std::string& scene) {
+  return scene != "default" && scene != "classic" && scene != "detail" && scene != "techniques";
+}
+
 Result<Options> parse(int argc, char** argv) {
   Options o;
   o.frame.tonemap.mapping = math::Tonemap::Aces;
-  bool fovGiven = false;
+  cli::Flags flags({"--help", "-h", "--validation", "--no-multiscatter"},
+                   {"--scene",      "--env",        "--layout",     "--probe-from-scene",
+                    "--camera",     "--look-from",  "--look-at",    "--fov",
+                    "--size",       "--exposure",   "--tonemap",    "--diffuse",
+                    "--cube-size",  "--msaa",       "--skybox-lod", "--box",
+                    "--asset-root", "--non-finite", "--out",        "--device"});
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
+    PRISM_TRY(flags.accept(argc, argv, i));
     if (flag == "--help" || flag == "-h") {
       std::fputs(kUsage, stdout);
       std::exit(0);
@@ -92,7 +102,6 @@ Result<Options> parse(int argc, char** argv) {
       o.frame.forward.multiScatter = false;
       continue;
     }
-    if (i + 1 >= argc) return Error{flag + " needs a value (see --help)"};
     const char* value = argv[++i];
     if (flag == "--scene") {
       o.scene = value;
@@ -114,14 +123,10 @@ Result<Options> parse(int argc, char** argv) {
       PRISM_TRY_ASSIGN(o.lookAt, cli::vector3(flag, value));
     } else if (flag == "--fov") {
       PRISM_TRY_ASSIGN(o.fovDegrees, cli::number(flag, value, 1.0f, 170.0f));
-      fovGiven = true;
     } else if (flag == "--size") {
-      unsigned w = 0, h = 0;
-      char extra;
-      if (std::sscanf(value, "%ux%u%c", &w, &h, &extra) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
-        return Error{std::string("--size ") + value + ": expected WxH, 1 to 16384 a side"};
-      o.width = w;
-      o.height = h;
+      PRISM_TRY_ASSIGN(const auto size, cli::extent(flag, value, 16384));
+      o.width = size.first;
+      o.height = size.second;
     } else if (flag == "--exposure") {
       PRISM_TRY_ASSIGN(o.frame.tonemap.exposure, cli::number(flag, value, -64.0f, 64.0f));
     } else if (flag == "--tonemap") {
@@ -158,18 +163,21 @@ Result<Options> parse(int argc, char** argv) {
       o.out = value;
     } else if (flag == "--device") {
       o.device = value;
-    } else {
-      return Error{"unknown argument '" + flag + "' (see --help)"};
     }
   }
   if (o.out.empty()) return Error{"--out FILE.exr|FILE.png is required (see --help)"};
   const std::string extension = o.out.extension().string();
   if (extension != ".exr" && extension != ".png")
     return Error{"--out " + o.out.string() + ": expected a .exr or .png file"};
-  if (o.env && o.probeFromScene) return Error{"--env and --probe-from-scene are two probes: pick one"};
+  PRISM_TRY(flags.exclusive("--env", "--probe-from-scene", "are two probes: pick one"));
   if (o.lookFrom.has_value() != o.lookAt.has_value()) return Error{"--look-from and --look-at go together"};
-  if (!o.camera.empty() && o.lookFrom) return Error{"--camera and --look-from are two cameras: pick one"};
-  if (fovGiven && !o.lookFrom) return Error{"--fov goes with --look-from and --look-at"};
+  PRISM_TRY(flags.exclusive("--camera", "--look-from", "are two cameras: pick one"));
+  if (flags.given("--fov") && !o.lookFrom) return Error{"--fov goes with --look-from and --look-at"};
+  PRISM_TRY(flags.needs("--layout", "--env", "it says how the environment image is laid out"));
+  PRISM_TRY(flags.needs("--non-finite", "--env",
+                        "it says what the environment image's NaN and infinite texels do"));
+  if (flags.given("--asset-root") && !isGltfScene(o.scene))
+    return Error{"--asset-root goes with a glTF --scene: the built-in scenes read no files"};
   if (o.lookFrom && glm::all(glm::equal(*o.lookFrom, *o.lookAt)))
     return Error{"--look-from and --look-at are the same point"};
   if (o.frame.tonemap.mapping == math::Tonemap::None && extension == ".png")
@@ -208,16 +216,16 @@ Result<math::ViewCamera> chooseCamera(const Options& o, const scene::Scene& scen
 
 Status run(Options& o, const std::atomic<int>& interrupted) {
   scene::Scene scene;
-  if (o.scene == "default") {
+  if (isGltfScene(o.scene)) {
+    PRISM_TRY_ASSIGN(scene, scene::loadGltf(o.scene, {.allowedRoot = o.assetRoot}));
+  } else if (o.scene == "default") {
     scene = scene::showcaseScene();
   } else if (o.scene == "classic") {
     scene = scene::classicScene();
   } else if (o.scene == "detail") {
     scene = scene::surfaceDetailScene();
-  } else if (o.scene == "techniques") {
-    scene = scene::techniquesScene();
   } else {
-    PRISM_TRY_ASSIGN(scene, scene::loadGltf(o.scene, {.allowedRoot = o.assetRoot}));
+    scene = scene::techniquesScene();
   }
   PRISM_TRY_ASSIGN(o.frame.forward.camera, chooseCamera(o, scene));
   o.frame.forward.probe = o.probeFromScene.value_or(scene.probe);

@@ -2,6 +2,8 @@
 // output folder on bad input.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -60,7 +62,9 @@ TEST(BakeTool, BadInputNamesTheFileAndWritesNothing) {
       << run.output;
   run = bake("--faces a.png,b.png");
   EXPECT_NE(run.exitCode, 0);
-  EXPECT_NE(run.output.find("six comma-separated files"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("--faces: expected 6 comma-separated files (px,nx,py,ny,pz,nz), got 2 items"),
+            std::string::npos)
+      << run.output;
   const fs::path oblong = fs::path(test::testOutputDir()) / "bake_oblong_ball.png";
   ASSERT_TRUE(writePng(oblong, ImageRgba32f::filled(16, 8, 1, 1, 1, 1)).ok());
   run = bake("--env " + oblong.string() + " --layout sphere --out " + out.string());
@@ -102,6 +106,52 @@ TEST(BakeTool, EscapesTheInputPathInBakeJson) {
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(json.find("sky\\\"quote\\\\back.exr\""), std::string::npos) << json;
   EXPECT_EQ(json.find("sky\"quote"), std::string::npos) << "a raw quote ends the string early: " << json;
+}
+
+}  // namespace
+}  // namespace prism
+
+namespace prism {
+namespace {
+
+// Options that would be ignored or that contradict each other are errors naming both,
+// each message saying what is actually wrong; nothing is baked or written.
+TEST(BakeTool, ConflictingOrIgnoredOptionsAreErrorsNamingThem) {
+  const fs::path dir = fs::path(test::testOutputDir()) / "bake_conflicts";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path sky = dir / "sky.exr", out = dir / "out", fifo = dir / "fifo.exr";
+  ASSERT_TRUE(writeExr(sky, ImageRgba32f::filled(16, 8, 0.5f, 0.5f, 0.5f, 1.0f)).ok());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string faces = " --faces " + sky.string() + "," + sky.string() + "," + sky.string() + "," +
+                            sky.string() + "," + sky.string() + "," + sky.string();
+  struct Case {
+    std::string arguments, message;
+  };
+  const Case cases[] = {
+      {"--scene " + std::string(PRISM_TEST_DATA_DIR) + "/materials_scene.gltf --env " + sky.string(),
+       "--scene and --env are two sources: pick one"},
+      {faces + " --scene default", "--scene and --faces are two sources: pick one"},
+      {"--env " + sky.string() + faces, "--env and --faces are two sources: pick one"},
+      {"--layout sphere", "--layout goes with --env"},
+      {"--probe 0,0,0 --env " + sky.string(), "--probe and --env do not go together"},
+      {"--size 16" + faces, "--size and --faces do not go together: the faces' own size is the cube's"},
+      {"--faces ,,,,,", "--faces: expected 6 comma-separated files (px,nx,py,ny,pz,nz), item 1 is empty"},
+      {"--non-finite zero", "--non-finite goes with --env or --faces"},
+      {"--asset-root " + dir.string(), "--asset-root goes with a glTF --scene"},
+      {"--size 16 --size 32", "--size is given twice"},
+      {"--env " + dir.string(), dir.string() + ": is a folder, not a file"},
+      {"--env " + fifo.string(), fifo.string() + ": is a FIFO, not a regular file"},
+      {"--out " + out.string() + " --bogus", "unknown argument '--bogus'"},
+      {"--out " + out.string() + " --size", "--size needs a value"},
+  };
+  for (const Case& c : cases) {
+    const test::ToolRun run =
+        bake(c.arguments + (c.arguments.find("--out") == std::string::npos ? " --out " + out.string() : ""));
+    EXPECT_NE(run.exitCode, 0) << c.arguments;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << c.arguments << " printed: " << run.output;
+    EXPECT_FALSE(fs::exists(out)) << c.arguments << " left an output folder";
+  }
 }
 
 }  // namespace

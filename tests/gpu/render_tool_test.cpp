@@ -75,8 +75,19 @@ TEST(RenderTool, RendersAGltfSceneFromItsCameraAndTheClassicSceneLitByItself) {
   EXPECT_TRUE(fs::exists(classic));
 }
 
+// A PNG whose header claims 65535 x 65535 (a signature, IHDR and IEND, no pixels).
+fs::path writeHugePngHeader(const fs::path& path) {
+  const unsigned char bytes[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0,   0, 0,    13,
+                                 'I',  'H', 'D', 'R', 0,    0,    0xFF, 0xFF, 0,   0, 0xFF, 0xFF,
+                                 8,    2,   0,   0,   0,    0,    0,    0,    0,   0, 0,    0,
+                                 0,    'I', 'E', 'N', 'D',  0xAE, 0x42, 0x60, 0x82};
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes), sizeof(bytes));
+  return path;
+}
+
 TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
   const fs::path out = outputPath("bad.png");
+  const fs::path hugePng = writeHugePngHeader(outputPath("huge_header.png"));
   struct Case {
     std::string arguments, message;
   };
@@ -95,6 +106,13 @@ TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
       {"--msaa 8", "--msaa 8: expected 1 or 4"},
       {"--env /nonexistent/sky.hdr --probe-from-scene 0,0,0", "--env and --probe-from-scene are two probes"},
       {"--frobnicate 1", "unknown argument '--frobnicate'"},
+      {"--size 4294967297x1", "--size 4294967297x1: expected WxH, 1 to 16384 a side"},
+      {"--layout sphere", "--layout goes with --env"},
+      {"--non-finite zero", "--non-finite goes with --env"},
+      {"--asset-root /tmp", "--asset-root goes with a glTF --scene"},
+      {"--exposure 1 --exposure 2", "--exposure is given twice"},
+      {"--env " + out.parent_path().string(), out.parent_path().string() + ": is a folder, not a file"},
+      {"--env " + hugePng.string(), hugePng.string() + ": PNG header claims 65535x65535 pixels"},
   };
   for (const Case& c : cases) {
     const test::ToolRun run = render(c.arguments + " --size 16x16 --cube-size 8 --out " + out.string());
@@ -105,6 +123,9 @@ TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
   const test::ToolRun jpeg = render("--out " + outputPath("frame.jpg").string());
   EXPECT_NE(jpeg.exitCode, 0);
   EXPECT_NE(jpeg.output.find("expected a .exr or .png file"), std::string::npos) << jpeg.output;
+  const test::ToolRun last = render("--out " + out.string() + " --bogus");
+  EXPECT_NE(last.exitCode, 0);
+  EXPECT_NE(last.output.find("unknown argument '--bogus'"), std::string::npos) << last.output;
   const test::ToolRun missing = render("--size 16x16");
   EXPECT_NE(missing.exitCode, 0);
   EXPECT_NE(missing.output.find("--out FILE.exr|FILE.png is required"), std::string::npos) << missing.output;

@@ -225,6 +225,25 @@ TEST_F(ImageIo, ReadsSixteenBitGreyAlphaPngAndJpegAsLinear) {
   EXPECT_EQ(flat->pixels[3], 1.0f);
 }
 
+// Progressive scans use only DC or only AC tables, defined between scans: the JPEG screen
+// (jpeg_screen.cpp) must let a valid progressive file through.
+TEST_F(ImageIo, ReadsProgressiveJpeg) {
+  const fs::path path = dir_ / "progressive.jpg";
+  std::vector<float> rgb(32 * 24 * 3);
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = (i / 3) % 32 < 16 ? 0.2f : 0.8f;
+  auto output = OIIO::ImageOutput::create(path.string());
+  ASSERT_TRUE(output);
+  OIIO::ImageSpec spec(32, 24, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("jpeg:progressive", 1);
+  ASSERT_TRUE(output->open(path.string(), spec)) << output->geterror();
+  ASSERT_TRUE(output->write_image(OIIO::TypeDesc::FLOAT, rgb.data()));
+  ASSERT_TRUE(output->close());
+  const auto loaded = loadImage(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_NEAR(loaded->pixels[0], srgbToLinear(0.2f), 0.02f);
+  EXPECT_NEAR(loaded->pixels[31 * 4], srgbToLinear(0.8f), 0.02f);
+}
+
 TEST_F(ImageIo, TruncatedPngIsAnErrorNamingThePath) {
   const fs::path whole = dir_ / "whole.png";
   ASSERT_TRUE(writePng(whole, hdrRamp(64, 64)).ok());
@@ -373,6 +392,25 @@ TEST(ImageIoFuzzFinds, AFileThatRanTheLoaderOutOfMemoryIsRefused) {
   const auto image = loadImage(path);
   ASSERT_FALSE(image.ok());
   EXPECT_EQ(image.error().message.rfind(path.string() + ": ", 0), 0u) << image.error().message;
+}
+
+}  // namespace
+}  // namespace prism
+
+namespace prism {
+namespace {
+
+TEST(ImageIoFuzzFinds, AJpegScanUsingAnUndefinedHuffmanTableIsANamedError) {
+  // Found by tests/fuzz (prism_fuzz_png): a scan naming DC table 3 and AC table 2, which no
+  // DHT segment defines, made Debian's stb_image decode with an uninitialised table and
+  // index far past its 256 values (UBSan in stbi__jpeg_huff_decode).
+  const std::filesystem::path path = std::filesystem::path(PRISM_FUZZ_CORPUS_DIR) / "png" /
+                                     "regression_jpeg_scan_uses_an_undefined_huffman_table.jpg";
+  const auto image = loadImage(path);
+  ASSERT_FALSE(image.ok());
+  EXPECT_NE(image.error().message.find(path.string() + ": corrupt JPEG: a scan uses DC Huffman table 3"),
+            std::string::npos)
+      << image.error().message;
 }
 
 }  // namespace

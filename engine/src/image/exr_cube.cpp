@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "image/exr_io.hpp"
+#include "image/input_file.hpp"
 #include "math/cube_map.hpp"
 #include "prism/image.hpp"
 #include "prism/try.hpp"
@@ -118,8 +119,8 @@ Status writeExrCube(const std::filesystem::path& path, const CubeRgba32f& cube, 
 }
 
 Result<CubeRgba32f> loadExrCube(const std::filesystem::path& path) {
-  std::error_code exists;
-  if (!std::filesystem::is_regular_file(path, exists)) return fileError(path, "no such file");
+  if (const std::string problem = image::inputFileProblem(path); !problem.empty())
+    return fileError(path, problem);
   PRISM_TRY_ASSIGN(const image::ExrPixels strip, image::readExr(path, 6 * kMaxFaceSize));
   if (!strip.cubeEnvmap) return fileError(path, "not a cube environment map (no envmap attribute ENVMAP_CUBE)");
   const uint32_t width = strip.width;

@@ -7,12 +7,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <string>
 
 #include "image/atomic_write.hpp"
 #include "image/exr_io.hpp"
+#include "image/input_file.hpp"
+#include "image/jpeg_screen.hpp"
 #include "image/png_encode.hpp"
 #include "image/radiance_hdr.hpp"
 #include "prism/image.hpp"
@@ -68,38 +71,25 @@ std::string truncation(const std::vector<stbi_uc>& bytes, bool png) {
   return ends ? "" : "truncated JPEG: no end-of-image marker after the image data";
 }
 
-// Debian's stb_image builds a JPEG Huffman table without checking that its 16 code counts
-// sum to at most 256, writing past the table for a corrupt one (found by the fuzzer,
-// tests/fuzz). Every DHT segment before the first scan is checked here first.
-std::string corruptJpegHuffmanTable(const std::vector<stbi_uc>& bytes) {
-  size_t at = 2;  // after SOI
-  while (at + 4 <= bytes.size()) {
-    if (bytes[at] != 0xFF) {  // stb_image skips what is not a marker: so does this
-      ++at;
-      continue;
-    }
-    const stbi_uc marker = bytes[at + 1];
-    if (marker == 0xFF) {  // fill byte
-      ++at;
-      continue;
-    }
-    if (marker == 0xDA || marker == 0xD9) return "";  // start of scan, end of image
-    const size_t length = size_t(bytes[at + 2]) << 8 | bytes[at + 3];
-    if (length < 2) return "";
-    // A segment may claim more than the file holds: stb_image reads what is there.
-    const size_t end = std::min(at + 2 + length, bytes.size());
-    if (marker == 0xC4) {
-      for (size_t table = at + 4; table < end;) {
-        size_t codes = 0;
-        // As stb_image does: the 16 counts are read even where they run past the segment.
-        for (size_t i = table + 1; i <= table + 16 && i < bytes.size(); ++i) codes += bytes[i];
-        if (codes > 256) return "corrupt JPEG: a Huffman table claims " + std::to_string(codes) + " codes (at most 256)";
-        table += 17 + codes;
-      }
-    }
-    at = end;
-  }
-  return "";
+// Why a header's size is refused ("" if it is not), before anything is allocated for it.
+std::string sizeProblem(const char* format, uint64_t width, uint64_t height) {
+  if (width > 0 && height > 0 && width <= kMaxDimension && height <= kMaxDimension &&
+      width * height <= image::kMaxImagePixels)
+    return "";
+  return std::string(format) + " header claims " + std::to_string(width) + "x" + std::to_string(height) +
+         " pixels: Prism reads up to " + std::to_string(kMaxDimension) + " a side and " +
+         std::to_string(image::kMaxImagePixels) + " pixels";
+}
+
+// The size in a PNG's IHDR chunk, which stb_image only reports as "unknown image type"
+// when it is too large for it.
+std::string pngSizeProblem(const std::vector<stbi_uc>& bytes) {
+  if (bytes.size() < 24 || std::memcmp(&bytes[12], "IHDR", 4) != 0) return "corrupt PNG: no IHDR chunk first";
+  const auto big32 = [&](size_t at) {
+    return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 | uint32_t(bytes[at + 2]) << 8 |
+           bytes[at + 3];
+  };
+  return sizeProblem("PNG", big32(16), big32(20));
 }
 
 // Decodes PNG or JPEG with stb_image: 16 or 8 bits (sRGB colour, linear alpha).
@@ -109,17 +99,18 @@ Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std:
     return fileError(path, "not a readable image (Prism reads OpenEXR, Radiance HDR, PNG and JPEG)");
   }
   if (const std::string cut = truncation(bytes, png); !cut.empty()) return fileError(path, cut);
-  if (const std::string corrupt = png ? "" : corruptJpegHuffmanTable(bytes); !corrupt.empty())
+  if (const std::string corrupt = png ? pngSizeProblem(bytes) : image::unsafeJpegStructure(bytes);
+      !corrupt.empty())
     return fileError(path, corrupt);
   const int length = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
     return fileError(path, std::string("not a readable image (") + stbi_failure_reason() + ")");
   }
-  if (width <= 0 || height <= 0 || uint32_t(width) > kMaxDimension || uint32_t(height) > kMaxDimension ||
-      uint64_t(width) * uint64_t(height) > image::kMaxImagePixels) {
-    return fileError(path, "unsupported size " + std::to_string(width) + "x" + std::to_string(height));
-  }
+  if (const std::string problem =
+          sizeProblem(png ? "PNG" : "JPEG", uint64_t(std::max(width, 0)), uint64_t(std::max(height, 0)));
+      !problem.empty())
+    return fileError(path, problem);
   const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), length);
   void* decoded =
       sixteen
@@ -169,8 +160,8 @@ float linearToSrgb(float linear) {
 }
 
 Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) return fileError(path, "no such file");
+  if (const std::string problem = image::inputFileProblem(path); !problem.empty())
+    return fileError(path, problem);
   if (image::isExrFile(path)) {
     PRISM_TRY_ASSIGN(image::ExrPixels exr, image::readExr(path, kMaxDimension));
     return ImageRgba32f{exr.width, exr.height, std::move(exr.rgba)};

@@ -12,6 +12,7 @@
 #include <limits>
 #include <string>
 
+#include "image/input_file.hpp"
 #include "prism/scene/bounds.hpp"
 #include "prism/try.hpp"
 #include "scene/confined_files.hpp"
@@ -738,8 +739,8 @@ Result<Scene> Loader::load() {
 }  // namespace
 
 Result<Scene> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options) {
-  std::error_code exists;
-  if (!std::filesystem::exists(path, exists)) return Error{path.string() + ": no such file"};
+  if (const std::string problem = image::inputFileProblem(path); !problem.empty())
+    return Error{path.string() + ": " + problem};
   const std::filesystem::path folder = std::filesystem::absolute(path).lexically_normal().parent_path();
   // The glTF itself: a regular file within the size limit (wherever a link to it leads).
   std::vector<unsigned char> bytes;

@@ -1,0 +1,79 @@
+#include "image/jpeg_screen.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace prism::image {
+namespace {
+
+constexpr uint8_t kStartOfProgressiveFrame = 0xC2, kHuffmanTables = 0xC4, kStartOfScan = 0xDA,
+                  kEndOfImage = 0xD9;
+
+bool isRestartMarker(uint8_t marker) { return marker >= 0xD0 && marker <= 0xD7; }
+
+// Offset of the first marker after the entropy-coded data starting at `at` (0xFF 0x00 is
+// an escaped byte, restart markers and fill bytes belong to the data).
+size_t skipEntropyCodedData(std::span<const uint8_t> bytes, size_t at) {
+  for (; at + 1 < bytes.size(); ++at) {
+    const uint8_t next = bytes[at + 1];
+    if (bytes[at] == 0xFF && next != 0x00 && next != 0xFF && !isRestartMarker(next)) return at;
+  }
+  return bytes.size();
+}
+
+}  // namespace
+
+std::string unsafeJpegStructure(std::span<const uint8_t> bytes) {
+  std::array<bool, 8> defined{};  // [table class (0 DC, 1 AC) * 4 + table id]
+  bool progressive = false;
+  size_t at = 2;  // after SOI
+  while (at + 4 <= bytes.size()) {
+    if (bytes[at] != 0xFF || bytes[at + 1] == 0xFF) {  // stb_image skips non-marker and fill bytes
+      ++at;
+      continue;
+    }
+    const uint8_t marker = bytes[at + 1];
+    if (marker == kEndOfImage) return "";
+    const size_t length = size_t(bytes[at + 2]) << 8 | bytes[at + 3];
+    if (length < 2) return "";
+    // A segment may claim more than the file holds: stb_image reads what is there.
+    const size_t end = std::min(at + 2 + length, bytes.size());
+    if (marker == kStartOfProgressiveFrame) progressive = true;
+    if (marker == kHuffmanTables) {
+      for (size_t table = at + 4; table < end;) {
+        const uint8_t tableClass = bytes[table] >> 4, tableId = bytes[table] & 15;
+        size_t codes = 0;
+        // As stb_image does: the 16 counts are read even where they run past the segment.
+        for (size_t i = table + 1; i <= table + 16 && i < bytes.size(); ++i) codes += bytes[i];
+        if (codes > 256)
+          return "corrupt JPEG: a Huffman table claims " + std::to_string(codes) + " codes (at most 256)";
+        if (tableClass <= 1 && tableId <= 3) defined[tableClass * 4 + tableId] = true;
+        table += 17 + codes;
+      }
+    }
+    if (marker == kStartOfScan) {
+      const size_t components = at + 4 < bytes.size() ? bytes[at + 4] : 0;
+      const size_t spectral = at + 5 + 2 * components;  // Ss, Se, Ah|Al follow the components
+      if (spectral + 2 >= bytes.size()) return "";
+      // A progressive scan decodes DC (first pass only) or AC coefficients, a baseline one both.
+      const bool dcPass = spectral < bytes.size() && bytes[spectral] == 0;
+      const bool usesDc = !progressive || (dcPass && (bytes[spectral + 2] >> 4) == 0);
+      const bool usesAc = !progressive || !dcPass;
+      for (size_t c = 0; c < components; ++c) {
+        const uint8_t tables = bytes[at + 6 + 2 * c], dc = tables >> 4, ac = tables & 15;
+        if (usesDc && dc <= 3 && !defined[dc])
+          return "corrupt JPEG: a scan uses DC Huffman table " + std::to_string(dc) +
+                 ", which no DHT segment defines";
+        if (usesAc && ac <= 3 && !defined[4 + ac])
+          return "corrupt JPEG: a scan uses AC Huffman table " + std::to_string(ac) +
+                 ", which no DHT segment defines";
+      }
+      at = skipEntropyCodedData(bytes, end);
+      continue;
+    }
+    at = end;
+  }
+  return "";
+}
+
+}  // namespace prism::image
