@@ -64,12 +64,12 @@ prism_add_layer(core
     src/image/exr_io.cpp
     src/image/image_io.cpp
     src/image/input_file.cpp
-    src/image/jpeg_screen.cpp
     src/image/ktx2.cpp
     src/image/normal_from_height.cpp
     src/image/png_encode.cpp
     src/image/radiance_hdr.cpp
     src/image/radiance_policy.cpp
+    src/image/stb_input_screen.cpp
     src/math/capture_camera.cpp
     src/math/cube_map.cpp
     src/math/environment_mapping.cpp

@@ -11,6 +11,7 @@ list(GET PRISM_LAVAPIPE_ICD 0 PRISM_LAVAPIPE_ICD)
 
 add_library(prism_test_support STATIC
   support/bake_outputs.cpp
+  support/counting_allocator.cpp
   support/gpu_fixture.cpp
   support/host_engine.cpp
   support/cube_probe.cpp
@@ -18,6 +19,7 @@ add_library(prism_test_support STATIC
   support/gltf_writer.cpp
   support/image_diff.cpp
   support/mock_graph_device.cpp
+  support/pattern_frame.cpp
   support/specular_study.cpp
   support/tool_run.cpp)
 target_include_directories(prism_test_support PUBLIC support)
@@ -68,6 +70,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/bake_tool_test.cpp
   gpu/brdf_lut_test.cpp
   gpu/compute_pattern_test.cpp
+  gpu/context_lifetime_test.cpp
   gpu/context_test.cpp
   gpu/displacement_test.cpp
   gpu/environment_conversion_test.cpp
@@ -82,6 +85,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/render_tool_test.cpp
   gpu/irradiance_cube_test.cpp
   gpu/irradiance_sh_test.cpp
+  gpu/memory_budget_test.cpp
   gpu/memory_test.cpp
   gpu/specular_prefilter_test.cpp
   gpu/surface_detail_test.cpp

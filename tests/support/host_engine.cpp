@@ -35,7 +35,7 @@ void HostEngine::SetUp() {
   unsetenv("VK_LAYER_ENABLES");
   ASSERT_EQ(created, VK_SUCCESS);
   ASSERT_TRUE(vk_.loadInstance(instance_, true).ok());
-  ASSERT_TRUE(messenger_.attach(instance_, vk_.vkGetInstanceProcAddr).ok());
+  ASSERT_TRUE(messenger_.attach(instance_, vk_.vkGetInstanceProcAddr, nullptr).ok());
 
   uint32_t count = 0;
   vk_.vkEnumeratePhysicalDevices(instance_, &count, nullptr);

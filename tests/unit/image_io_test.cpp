@@ -191,12 +191,12 @@ TEST_F(ImageIo, ReadsRunLengthRadianceHdrAndRefusesCorruptRuns) {
   }
 
   // One 8-pixel scanline whose red channel starts with a run of 0 and one that runs past
-  // the scanline's end.
+  // the scanline's end (padded to the fewest bytes an 8-pixel scanline can take).
   for (const uint8_t badCount : {uint8_t(0), uint8_t(128 + 9)}) {
     const fs::path corrupt = dir_ / "corrupt.hdr";
     std::ofstream file(corrupt, std::ios::binary);
     file << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 8\n";
-    const uint8_t scanline[] = {2, 2, 0, 8, badCount, 1};
+    const uint8_t scanline[] = {2, 2, 0, 8, badCount, 1, 136, 1, 136, 1, 136, 1};
     file.write(reinterpret_cast<const char*>(scanline), sizeof(scanline));
     file.close();
     const auto refused = loadImage(corrupt);
@@ -226,7 +226,7 @@ TEST_F(ImageIo, ReadsSixteenBitGreyAlphaPngAndJpegAsLinear) {
 }
 
 // Progressive scans use only DC or only AC tables, defined between scans: the JPEG screen
-// (jpeg_screen.cpp) must let a valid progressive file through.
+// (stb_input_screen.cpp) must let a valid progressive file through.
 TEST_F(ImageIo, ReadsProgressiveJpeg) {
   const fs::path path = dir_ / "progressive.jpg";
   std::vector<float> rgb(32 * 24 * 3);
@@ -411,6 +411,59 @@ TEST(ImageIoFuzzFinds, AJpegScanUsingAnUndefinedHuffmanTableIsANamedError) {
   EXPECT_NE(image.error().message.find(path.string() + ": corrupt JPEG: a scan uses DC Huffman table 3"),
             std::string::npos)
       << image.error().message;
+}
+
+}  // namespace
+}  // namespace prism
+
+namespace prism {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ImageIoFuzzFinds, AnEmptyFirstPngDataChunkIsDroppedAndTheImageReadsTheSame) {
+  // Found by tests/fuzz (prism_fuzz_png): a zero-length IDAT chunk first made stb_image
+  // memcpy into a null buffer (UBSan). Such chunks are legal and empty: they are dropped.
+  const fs::path found = fs::path(PRISM_FUZZ_CORPUS_DIR) / "png" / "regression_png_empty_first_idat.png";
+  EXPECT_EQ(loadImage(found).ok(), loadImage(found).ok()) << "reads the same twice, without crashing";
+
+  const fs::path dir = fs::path(test::testOutputDir()) / "image_io_fuzz";
+  fs::create_directories(dir);
+  const fs::path plain = dir / "plain.png", padded = dir / "empty_idat.png";
+  ImageRgba32f image = ImageRgba32f::filled(5, 3, 0.1f, 0.5f, 0.9f, 1.0f);
+  image.at(2, 1)[0] = 1.0f;
+  ASSERT_TRUE(writePng(plain, image).ok());
+  std::ifstream in(plain, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // After the signature (8) and IHDR (25): a zero-length IDAT with its CRC.
+  const char empty[12] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', char(0x35), char(0xAF), char(0x06), char(0x1E)};
+  bytes.insert(bytes.begin() + 33, std::begin(empty), std::end(empty));
+  std::ofstream(padded, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  const auto want = loadImage(plain), got = loadImage(padded);
+  ASSERT_TRUE(want.ok() && got.ok()) << (got.ok() ? "" : got.error().message);
+  EXPECT_EQ(got->pixels, want->pixels);
+}
+
+TEST(ImageIoFuzzFinds, TinyFilesClaimingLargeImagesAreRefusedBeforeFillingThem) {
+  // Found by tests/fuzz as timeouts: a 65-byte Radiance HDR claiming 402 x 21222 took
+  // seconds zeroing memory for it, a 143-byte EXR whose header claims an 825 MB attribute
+  // made OpenEXR allocate it.
+  const fs::path hdr =
+      fs::path(PRISM_FUZZ_CORPUS_DIR) / "hdr" / "regression_claims_more_rows_than_it_holds.hdr";
+  const auto refusedHdr = loadImage(hdr);
+  ASSERT_FALSE(refusedHdr.ok());
+  EXPECT_NE(
+      refusedHdr.error().message.find(hdr.string() + ": truncated Radiance HDR: 402x21222 needs at least"),
+      std::string::npos)
+      << refusedHdr.error().message;
+  const fs::path exr =
+      fs::path(PRISM_FUZZ_CORPUS_DIR) / "exr" / "regression_attribute_larger_than_the_file.exr";
+  const auto refusedExr = loadImage(exr);
+  ASSERT_FALSE(refusedExr.ok());
+  EXPECT_NE(refusedExr.error().message.find(
+                exr.string() + ": corrupt OpenEXR header: attribute 'tware' claims 825194081 bytes"),
+            std::string::npos)
+      << refusedExr.error().message;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,9 +38,19 @@ struct HeadlessContextOptions {
   // VK_LAYER_KHRONOS_validation with synchronization validation, counted by a
   // messenger (see Context::validationReport).
   bool validation = false;
+  // Each validation message as it arrives ("[ERROR] VUID-...: text"), also those of the
+  // context's destruction (the object tracker names any object left alive then), which
+  // validationReport() can no longer show. Called from any thread.
+  std::function<void(const std::string&)> onValidationMessage;
   // Device choice: "lavapipe" or a substring of the device name; empty means the
   // PRISM_DEVICE environment variable, and failing that the first suitable device.
   std::string device;
+  // Host memory for the instance, the device and every object Prism creates on them.
+  const VkAllocationCallbacks* allocationCallbacks = nullptr;
+  // The most device memory Prism may reserve, in bytes (0: no cap). An allocation past it
+  // fails the call that needed it (compile, execute, an upload) with an error naming the
+  // resource and the budget; the context stays usable for smaller work.
+  uint64_t deviceMemoryBudget = 0;
 };
 
 struct HostContextInfo {
@@ -53,6 +64,7 @@ struct HostContextInfo {
   const VkAllocationCallbacks* allocationCallbacks = nullptr;
   VkPipelineCache pipelineCache = VK_NULL_HANDLE;
   bool debugUtilsEnabled = false;  // VK_EXT_debug_utils enabled on the instance
+  uint64_t deviceMemoryBudget = 0;  // as HeadlessContextOptions::deviceMemoryBudget
 };
 
 struct DeviceInfo {

@@ -194,12 +194,15 @@ Status GraphResources::Impl::prepareHeaps(const CompiledGraph& plan) {
     };
     retireBoundToHeap(images);
     retireBoundToHeap(buffers);
-    if (i < heaps.size()) retireHeapMemory(heaps[i].memory, frame);
+    // The slot is emptied first: if the new heap cannot be allocated, nothing refers to
+    // the retired one (the next execute tries again).
+    if (i < heaps.size()) retireHeapMemory(std::exchange(heaps[i], Heap{}).memory, frame);
     const VkMemoryRequirements requirements{wanted.size, wanted.alignment, wanted.memoryTypeBits};
     PRISM_TRY_ASSIGN(
         vk::MemoryAllocation memory,
         state.memory->allocate(requirements, vk::MemoryUsage::DeviceLocal,
-                               wanted.images ? vk::ResourceTiling::Optimal : vk::ResourceTiling::Linear));
+                               wanted.images ? vk::ResourceTiling::Optimal : vk::ResourceTiling::Linear,
+                               "frame graph transient heap " + std::to_string(i)));
     if (i >= heaps.size()) heaps.resize(i + 1);
     heaps[i] = {memory, wanted};
     stats.heapsAllocated++;

@@ -10,6 +10,7 @@
 #include <ImfVersion.h>
 #include <half.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <fstream>
@@ -39,6 +40,48 @@ void insertSlices(Imf::FrameBuffer& frameBuffer, Imf::PixelType type, T* pixels,
 
 constexpr const char* kRgba[4] = {"R", "G", "B", "A"};
 
+// Why the file's header must not reach OpenEXR, or "": OpenEXR allocates what an
+// attribute's size field claims before reading it (found by the fuzzer: a 143-byte file
+// claiming an 825 MB string took seconds), so each size is checked against the bytes left.
+std::string corruptHeader(const std::filesystem::path& path) {
+  std::error_code error;
+  const uint64_t fileSize = std::filesystem::file_size(path, error);
+  std::ifstream in(path, std::ios::binary);
+  if (error || !in) return "cannot open for reading";
+  char start[8];
+  if (!in.read(start, 8)) return "truncated OpenEXR file: no header";
+  const bool multipart = (uint8_t(start[5]) & 0x10) != 0;  // version flags, bit 12
+  const auto text = [&](std::string& out) {                // a null-terminated name, at most 255 characters
+    out.clear();
+    for (char c; in.get(c);) {
+      if (c == '\0') return true;
+      if (out.size() == 255) return false;
+      out += c;
+    }
+    return false;
+  };
+  for (std::string name, type;;) {
+    if (!text(name)) return "corrupt OpenEXR header: an attribute name does not end";
+    if (name.empty()) {
+      // The end of a header; a multi-part file's headers end with an empty one.
+      if (!multipart || in.peek() == 0) return "";
+      continue;
+    }
+    if (!text(type)) return "corrupt OpenEXR header: attribute '" + name + "' has no type";
+    uint8_t size[4];
+    if (!in.read(reinterpret_cast<char*>(size), 4))
+      return "truncated OpenEXR header: attribute '" + name + "'";
+    const uint64_t claimed =
+        uint64_t(size[0]) | uint64_t(size[1]) << 8 | uint64_t(size[2]) << 16 | uint64_t(size[3]) << 24;
+    const uint64_t left = fileSize - std::min<uint64_t>(fileSize, uint64_t(in.tellg()));
+    if (claimed > left) {
+      return "corrupt OpenEXR header: attribute '" + name + "' claims " + std::to_string(claimed) +
+             " bytes, the file has " + std::to_string(left) + " left";
+    }
+    in.seekg(std::streamoff(claimed), std::ios::cur);
+  }
+}
+
 }  // namespace
 
 bool isExrFile(const std::filesystem::path& path) {
@@ -48,6 +91,7 @@ bool isExrFile(const std::filesystem::path& path) {
 }
 
 Result<ExrPixels> readExr(const std::filesystem::path& path, uint32_t maxDimension) {
+  if (const std::string corrupt = corruptHeader(path); !corrupt.empty()) return fileError(path, corrupt);
   try {
     Imf::InputFile file(path.string().c_str());
     const Imf::Header& header = file.header();
@@ -67,14 +111,22 @@ Result<ExrPixels> readExr(const std::filesystem::path& path, uint32_t maxDimensi
     pixels.width = uint32_t(width);
     pixels.height = uint32_t(height);
     pixels.cubeEnvmap = Imf::hasEnvmap(header) && Imf::envmap(header) == Imf::ENVMAP_CUBE;
-    pixels.rgba.resize(size_t(width) * size_t(height) * 4);
+    // Reserved, then filled band by band: memory is touched only as the file proves to
+    // hold the rows (a tiny corrupt file claiming 2^27 pixels fails in its first band,
+    // not after zeroing 2 GiB). Within the reservation the data never moves.
+    pixels.rgba.reserve(size_t(width) * size_t(height) * 4);
     Imf::FrameBuffer frameBuffer;
     // Slices are addressed in data-window coordinates: shift the base to the window's origin.
     float* origin = pixels.rgba.data() - (ptrdiff_t(window.min.y) * width + window.min.x) * 4;
     constexpr const char* kGrey[4] = {"Y", "", "", "A"};
     insertSlices(frameBuffer, Imf::FLOAT, origin, size_t(width), grey ? kGrey : kRgba);
     file.setFrameBuffer(frameBuffer);
-    file.readPixels(window.min.y, window.max.y);
+    constexpr int64_t kBandRows = 64;
+    for (int64_t first = window.min.y; first <= window.max.y; first += kBandRows) {
+      const int64_t last = std::min<int64_t>(first + kBandRows - 1, window.max.y);
+      pixels.rgba.resize(size_t(last - window.min.y + 1) * size_t(width) * 4);
+      file.readPixels(int(first), int(last));
+    }
     if (grey) {
       for (size_t i = 0; i < pixels.rgba.size(); i += 4)
         pixels.rgba[i + 1] = pixels.rgba[i + 2] = pixels.rgba[i];

@@ -15,9 +15,9 @@
 #include "image/atomic_write.hpp"
 #include "image/exr_io.hpp"
 #include "image/input_file.hpp"
-#include "image/jpeg_screen.hpp"
 #include "image/png_encode.hpp"
 #include "image/radiance_hdr.hpp"
+#include "image/stb_input_screen.hpp"
 #include "prism/image.hpp"
 #include "prism/try.hpp"
 
@@ -93,7 +93,7 @@ std::string pngSizeProblem(const std::vector<stbi_uc>& bytes) {
 }
 
 // Decodes PNG or JPEG with stb_image: 16 or 8 bits (sRGB colour, linear alpha).
-Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std::vector<stbi_uc>& bytes) {
+Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, std::vector<stbi_uc> bytes) {
   const bool png = startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});
   if (!png && !startsWith(bytes, {0xFF, 0xD8, 0xFF})) {
     return fileError(path, "not a readable image (Prism reads OpenEXR, Radiance HDR, PNG and JPEG)");
@@ -102,6 +102,7 @@ Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, const std:
   if (const std::string corrupt = png ? pngSizeProblem(bytes) : image::unsafeJpegStructure(bytes);
       !corrupt.empty())
     return fileError(path, corrupt);
+  if (png) image::dropEmptyPngDataChunks(bytes);
   const int length = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
@@ -166,13 +167,13 @@ Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
     PRISM_TRY_ASSIGN(image::ExrPixels exr, image::readExr(path, kMaxDimension));
     return ImageRgba32f{exr.width, exr.height, std::move(exr.rgba)};
   }
-  PRISM_TRY_ASSIGN(const std::vector<stbi_uc> bytes, readBytes(path));
+  PRISM_TRY_ASSIGN(std::vector<stbi_uc> bytes, readBytes(path));
   if (image::looksLikeRadianceHdr(bytes)) {
     auto decoded = image::decodeRadianceHdr(bytes, kMaxDimension);
     if (!decoded) return fileError(path, decoded.error().message);
     return decoded;
   }
-  return decodeWithStb(path, bytes);
+  return decodeWithStb(path, std::move(bytes));
 }
 
 Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image, ExrPixelType pixelType) {

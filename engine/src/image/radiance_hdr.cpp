@@ -97,12 +97,6 @@ Result<ImageRgba32f> decodeRadianceHdr(std::span<const uint8_t> bytes, uint32_t 
     return Error{"unsupported size " + std::to_string(width) + "x" + std::to_string(height)};
   }
 
-  ImageRgba32f image{width, height, std::vector<float>(size_t(width) * height * 4)};
-  std::vector<uint8_t> scanline(size_t(width) * 4);
-  const auto scanlineError = [&](uint32_t y, const char* what) {
-    return Error{std::string(what) + " in scanline " + std::to_string(y + 1) + " of " +
-                 std::to_string(height)};
-  };
   // New-style run length is marked per scanline by (2, 2, width); a first scanline
   // without the mark means the whole image is flat RGBE.
   const auto marked = [&] {
@@ -110,6 +104,21 @@ Result<ImageRgba32f> decodeRadianceHdr(std::span<const uint8_t> bytes, uint32_t 
            ((uint32_t(in.bytes[in.at + 2]) << 8) | in.bytes[in.at + 3]) == width;
   };
   const bool runLength = width >= 8 && width < 32768 && marked();
+  // The fewest bytes the claimed size can take (a run codes at most 127 texels in 2 bytes),
+  // checked before anything is allocated for it.
+  const uint64_t leastBytes =
+      runLength ? uint64_t(height) * (4 + 4 * 2 * ((width + 126) / 127)) : uint64_t(height) * width * 4;
+  if (in.left() < leastBytes) {
+    return Error{"truncated Radiance HDR: " + std::to_string(width) + "x" + std::to_string(height) +
+                 " needs at least " + std::to_string(leastBytes) + " bytes of pixels, the file has " +
+                 std::to_string(in.left())};
+  }
+  ImageRgba32f image{width, height, std::vector<float>(size_t(width) * height * 4)};
+  std::vector<uint8_t> scanline(size_t(width) * 4);
+  const auto scanlineError = [&](uint32_t y, const char* what) {
+    return Error{std::string(what) + " in scanline " + std::to_string(y + 1) + " of " +
+                 std::to_string(height)};
+  };
   for (uint32_t y = 0; y < height; ++y) {
     if (runLength) {
       if (!marked()) {

@@ -123,6 +123,7 @@ Status finishState(vk::ContextState& state) {
   state.vk.vkGetDeviceQueue(state.device, state.queueFamilyIndex, state.queueIndex, &state.queue);
   state.memory =
       std::make_unique<vk::DeviceMemory>(state.vk, state.device, state.memoryProperties, state.callbacks);
+  state.memory->setBudget(state.memoryBudget);
   vk::setName(state, state.device, "prism.device");
   vk::setName(state, state.queue, "prism.queue");
   return {};
@@ -159,6 +160,8 @@ DeviceRequirements Context::requirements() { return DeviceRequirements{}; }
 Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
   auto state = std::make_unique<vk::ContextState>();
   state->ownsDevice = true;
+  state->callbacks = options.allocationCallbacks;
+  state->memoryBudget = options.deviceMemoryBudget;
   vk::Dispatch& vk = state->vk;
   PRISM_TRY(vk.loadLoader(&::vkGetInstanceProcAddr));
 
@@ -191,6 +194,7 @@ Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
     validationFeatures.enabledValidationFeatureCount = 1;
     validationFeatures.pEnabledValidationFeatures = enabledValidation;
     state->messenger = std::make_unique<vk::ValidationMessenger>();
+    state->messenger->forwardTo(options.onValidationMessage);
     state->messenger->fillCreateInfo(messengerInfo);
     messengerInfo.pNext = &validationFeatures;
     instanceInfo.pNext = &messengerInfo;
@@ -199,9 +203,11 @@ Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
   instanceInfo.ppEnabledLayerNames = layers.data();
   instanceInfo.enabledExtensionCount = uint32_t(extensions.size());
   instanceInfo.ppEnabledExtensionNames = extensions.data();
-  PRISM_TRY(vk::check(vk.vkCreateInstance(&instanceInfo, nullptr, &state->instance), "vkCreateInstance"));
+  PRISM_TRY(
+      vk::check(vk.vkCreateInstance(&instanceInfo, state->callbacks, &state->instance), "vkCreateInstance"));
   PRISM_TRY(vk.loadInstance(state->instance, state->debugUtils));
-  if (state->messenger) PRISM_TRY(state->messenger->attach(state->instance, vk.vkGetInstanceProcAddr));
+  if (state->messenger)
+    PRISM_TRY(state->messenger->attach(state->instance, vk.vkGetInstanceProcAddr, state->callbacks));
 
   // Physical device: the first one that matches the request and has what Prism needs.
   std::string request = options.device;
@@ -256,7 +262,7 @@ Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
   deviceInfo.pQueueCreateInfos = &queueInfo;
   deviceInfo.enabledExtensionCount = uint32_t(requirements.deviceExtensions.size());
   deviceInfo.ppEnabledExtensionNames = requirements.deviceExtensions.data();
-  PRISM_TRY(vk::check(vk.vkCreateDevice(state->physicalDevice, &deviceInfo, nullptr, &state->device),
+  PRISM_TRY(vk::check(vk.vkCreateDevice(state->physicalDevice, &deviceInfo, state->callbacks, &state->device),
                       "vkCreateDevice", state->info.name));
   PRISM_TRY(vk.loadDevice(state->device));
   PRISM_TRY(finishState(*state));
@@ -264,7 +270,7 @@ Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
   poolInfo.queueFamilyIndex = state->queueFamilyIndex;
-  PRISM_TRY(vk::check(vk.vkCreateCommandPool(state->device, &poolInfo, nullptr, &state->oneShotPool),
+  PRISM_TRY(vk::check(vk.vkCreateCommandPool(state->device, &poolInfo, state->callbacks, &state->oneShotPool),
                       "vkCreateCommandPool"));
   vk::setName(*state, state->oneShotPool, "prism.one_shot_pool");
   return Context(std::move(state));
@@ -286,6 +292,7 @@ Result<Context> Context::createFromHost(const HostContextInfo& host) {
   state->queueFamilyIndex = host.queueFamilyIndex;
   state->queueIndex = host.queueIndex;
   state->callbacks = host.allocationCallbacks;
+  state->memoryBudget = host.deviceMemoryBudget;
   state->pipelineCache = host.pipelineCache;
   state->debugUtils = host.debugUtilsEnabled;
 

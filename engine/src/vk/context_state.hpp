@@ -24,6 +24,7 @@ struct ContextState {
   uint32_t queueIndex = 0;
   const VkAllocationCallbacks* callbacks = nullptr;
   VkPipelineCache pipelineCache = VK_NULL_HANDLE;
+  uint64_t memoryBudget = 0;  // bytes; 0: no cap
 
   bool ownsDevice = false;  // headless: Prism created instance and device
   bool debugUtils = false;  // names and labels are emitted only when true

@@ -1,5 +1,6 @@
 #include "vk/device_memory.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <string>
 
@@ -66,8 +67,12 @@ Result<uint32_t> DeviceMemory::newBlock(uint32_t memoryType, ResourceTiling tili
   info.allocationSize = size;
   info.memoryTypeIndex = memoryType;
   Block block;
-  PRISM_TRY(check(vk_.vkAllocateMemory(device_, &info, callbacks_, &block.memory), "vkAllocateMemory",
-                  std::to_string(size) + " bytes, type " + std::to_string(memoryType)));
+  const bool injectedFailure = failAfter_ && *failAfter_ == 0;
+  if (failAfter_) failAfter_ = injectedFailure ? std::nullopt : std::optional(*failAfter_ - 1);
+  const VkResult result = injectedFailure ? VK_ERROR_OUT_OF_DEVICE_MEMORY
+                                          : vk_.vkAllocateMemory(device_, &info, callbacks_, &block.memory);
+  PRISM_TRY(
+      check(result, "vkAllocateMemory", std::to_string(size) + " bytes, type " + std::to_string(memoryType)));
   if (properties_.memoryTypes[memoryType].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
     void* mapped = nullptr;
     if (auto status =
@@ -94,10 +99,10 @@ Result<uint32_t> DeviceMemory::newBlock(uint32_t memoryType, ResourceTiling tili
 }
 
 Result<MemoryAllocation> DeviceMemory::allocate(const VkMemoryRequirements& requirements, MemoryUsage usage,
-                                                ResourceTiling tiling) {
+                                                ResourceTiling tiling, std::string_view what) {
   const auto memoryType = chooseMemoryType(properties_, requirements.memoryTypeBits, usage);
   if (!memoryType) {
-    return Error{"no memory type fits the resource (allowed type mask " +
+    return Error{std::string(what) + ": no memory type fits it (allowed type mask " +
                  std::to_string(requirements.memoryTypeBits) + ")"};
   }
   // Large resources get a block of their own, so they never strand a shared block.
@@ -122,9 +127,23 @@ Result<MemoryAllocation> DeviceMemory::allocate(const VkMemoryRequirements& requ
       if (auto allocation = place(index)) return *allocation;
     }
   }
-  PRISM_TRY_ASSIGN(const uint32_t index,
-                   newBlock(*memoryType, tiling, dedicated ? requirements.size : blockSize_, dedicated));
-  if (auto allocation = place(index)) return *allocation;
+  VkDeviceSize blockSize = dedicated ? requirements.size : blockSize_;
+  if (budget_ != 0) {
+    const uint64_t left = budget_ - std::min(budget_, bytesReserved());
+    if (requirements.size > left) {
+      return Error{std::string(what) + ": " + std::to_string(requirements.size) +
+                   " bytes of device memory would exceed the budget of " + std::to_string(budget_) +
+                   " bytes (" + std::to_string(bytesReserved()) + " reserved, " +
+                   std::to_string(bytesInUse_) + " in use)"};
+    }
+    // Under a budget a shared block takes at most a quarter of it, so that one memory
+    // type's first block does not take what the others need.
+    blockSize =
+        std::min<VkDeviceSize>({blockSize, std::max<VkDeviceSize>(requirements.size, budget_ / 4), left});
+  }
+  auto index = newBlock(*memoryType, tiling, blockSize, dedicated);
+  if (!index) return Error{std::string(what) + ": " + index.error().message};
+  if (auto allocation = place(*index)) return *allocation;
   return Error{"device memory: a fresh block could not hold " + std::to_string(requirements.size) + " bytes"};
 }
 

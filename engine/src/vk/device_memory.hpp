@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "prism/result.hpp"
@@ -49,13 +50,23 @@ class DeviceMemory {
   DeviceMemory(const DeviceMemory&) = delete;
   DeviceMemory& operator=(const DeviceMemory&) = delete;
 
+  // `what` names the resource in errors ("image 'probe.specular'").
   Result<MemoryAllocation> allocate(const VkMemoryRequirements& requirements, MemoryUsage usage,
-                                    ResourceTiling tiling);
+                                    ResourceTiling tiling, std::string_view what);
   void free(const MemoryAllocation& allocation);
 
   uint64_t bytesInUse() const { return bytesInUse_; }
   uint64_t bytesReserved() const;
   size_t blockCount() const;
+
+  // At most `bytes` of device memory reserved in blocks (0: no cap). Under a budget a new
+  // shared block is at most a quarter of it (or what is left); an allocation that does not
+  // fit is an error naming the resource and the budget.
+  void setBudget(uint64_t bytes) { budget_ = bytes; }
+  uint64_t budget() const { return budget_; }
+  // Testing: the vkAllocateMemory call after `calls` more succeeds fails as if the device
+  // were out of memory (VK_ERROR_OUT_OF_DEVICE_MEMORY); lavapipe itself never fails.
+  void failAllocationAfter(uint32_t calls) { failAfter_ = calls; }
 
  private:
   struct Block {
@@ -75,6 +86,8 @@ class DeviceMemory {
   VkDeviceSize blockSize_;
   std::vector<Block> blocks_;  // freed blocks stay as empty slots (indices are stable)
   uint64_t bytesInUse_ = 0;
+  uint64_t budget_ = 0;
+  std::optional<uint32_t> failAfter_;
 };
 
 }  // namespace prism::vk

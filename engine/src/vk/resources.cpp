@@ -106,8 +106,9 @@ struct ResourceFactory {
     } else {
       VkMemoryRequirements requirements;
       state.vk.vkGetBufferMemoryRequirements(state.device, buffer.buffer_, &requirements);
-      PRISM_TRY_ASSIGN(buffer.allocation_,
-                       state.memory->allocate(requirements, desc.memory, ResourceTiling::Linear));
+      PRISM_TRY_ASSIGN(
+          buffer.allocation_,
+          state.memory->allocate(requirements, desc.memory, ResourceTiling::Linear, label("buffer", name)));
       memory = buffer.allocation_;
     }
     PRISM_TRY(check(state.vk.vkBindBufferMemory(state.device, buffer.buffer_, memory.memory, memory.offset),
@@ -130,8 +131,9 @@ struct ResourceFactory {
     } else {
       VkMemoryRequirements requirements;
       state.vk.vkGetImageMemoryRequirements(state.device, image.image_, &requirements);
-      PRISM_TRY_ASSIGN(image.allocation_, state.memory->allocate(requirements, MemoryUsage::DeviceLocal,
-                                                                 ResourceTiling::Optimal));
+      PRISM_TRY_ASSIGN(image.allocation_,
+                       state.memory->allocate(requirements, MemoryUsage::DeviceLocal, ResourceTiling::Optimal,
+                                              label("image", name)));
       memory = image.allocation_;
     }
     PRISM_TRY(check(state.vk.vkBindImageMemory(state.device, image.image_, memory.memory, memory.offset),

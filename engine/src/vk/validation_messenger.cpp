@@ -17,7 +17,8 @@ void ValidationMessenger::fillCreateInfo(VkDebugUtilsMessengerCreateInfoEXT& inf
   info.pUserData = this;
 }
 
-Status ValidationMessenger::attach(VkInstance instance, PFN_vkGetInstanceProcAddr getInstanceProcAddr) {
+Status ValidationMessenger::attach(VkInstance instance, PFN_vkGetInstanceProcAddr getInstanceProcAddr,
+                                   const VkAllocationCallbacks* callbacks) {
   auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
       getInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
   destroy_ = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
@@ -27,13 +28,14 @@ Status ValidationMessenger::attach(VkInstance instance, PFN_vkGetInstanceProcAdd
   }
   VkDebugUtilsMessengerCreateInfoEXT info;
   fillCreateInfo(info);
-  PRISM_TRY(check(create(instance, &info, nullptr, &messenger_), "vkCreateDebugUtilsMessengerEXT"));
+  PRISM_TRY(check(create(instance, &info, callbacks, &messenger_), "vkCreateDebugUtilsMessengerEXT"));
   instance_ = instance;
+  callbacks_ = callbacks;
   return {};
 }
 
 void ValidationMessenger::detach() {
-  if (messenger_ != VK_NULL_HANDLE) destroy_(instance_, messenger_, nullptr);
+  if (messenger_ != VK_NULL_HANDLE) destroy_(instance_, messenger_, callbacks_);
   messenger_ = VK_NULL_HANDLE;
   instance_ = VK_NULL_HANDLE;
 }
@@ -57,6 +59,7 @@ VkBool32 ValidationMessenger::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT s
   if (data->pMessageIdName != nullptr) text += std::string(data->pMessageIdName) + ": ";
   if (data->pMessage != nullptr) text += data->pMessage;
 
+  if (messenger.forward_) messenger.forward_(text);
   std::lock_guard lock(messenger.mutex_);
   (error ? messenger.report_.errors : messenger.report_.warnings)++;
   messenger.report_.messages.push_back(std::move(text));

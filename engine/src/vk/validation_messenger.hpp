@@ -4,8 +4,10 @@
 
 #include <vulkan/vulkan.h>
 
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <string>
 
 #include "prism/context.hpp"
 
@@ -17,12 +19,15 @@ class ValidationMessenger {
   // instance creation itself) or passed to vkCreateDebugUtilsMessengerEXT.
   void fillCreateInfo(VkDebugUtilsMessengerCreateInfoEXT& info);
 
-  Status attach(VkInstance instance, PFN_vkGetInstanceProcAddr getInstanceProcAddr);
+  Status attach(VkInstance instance, PFN_vkGetInstanceProcAddr getInstanceProcAddr,
+                const VkAllocationCallbacks* callbacks);
   void detach();
   ~ValidationMessenger() { detach(); }
 
   ValidationReport report() const;
   void clear();
+  // Also hands each message to `forward` as it arrives (outside the messenger's lock).
+  void forwardTo(std::function<void(const std::string&)> forward) { forward_ = std::move(forward); }
 
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -32,8 +37,10 @@ class ValidationMessenger {
 
   mutable std::mutex mutex_;  // the layer may call back from driver threads
   ValidationReport report_;
+  std::function<void(const std::string&)> forward_;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  const VkAllocationCallbacks* callbacks_ = nullptr;
   PFN_vkDestroyDebugUtilsMessengerEXT destroy_ = nullptr;
 };
 
