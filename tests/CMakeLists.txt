@@ -41,7 +41,12 @@ function(prism_add_test name)
   target_link_libraries(${name} PRIVATE prism_test_support GTest::gtest_main)
   prism_set_warnings(${name})
   # One label a binary: gtest_discover_tests cannot pass a list-valued property.
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${ARG_LABEL})
+  set(leaks "")
+  if(PRISM_SANITIZE AND ARG_LABEL STREQUAL "unit")
+    # LeakSanitizer on the CPU suites; GPU processes run without it (see PrismSanitizers.cmake).
+    set(leaks ENVIRONMENT ASAN_OPTIONS=detect_leaks=1)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${ARG_LABEL} ${leaks})
 endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES

@@ -5,10 +5,9 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <csignal>
 #include <cstdlib>
-#include <regex>
+#include <cstring>
 #include <set>
 #include <system_error>
 
@@ -34,15 +33,29 @@ bool isDeadStaging(const std::string& name) {
 }  // namespace
 
 bool BakeFolder::isBakeOutput(const std::string& name) {
-  static const std::regex outputs(
-      R"((environment|irradiance|brdf_lut)\.exr|specular\.ktx2|specular_mip[0-9]+\.exr|sh9\.json|bake\.json|)"
-      R"(preview_(environment|specular|irradiance)\.png)");
-  return std::regex_match(name, outputs);
+  static const std::set<std::string> fixed = {"environment.exr",
+                                              "irradiance.exr",
+                                              "brdf_lut.exr",
+                                              "specular.ktx2",
+                                              "sh9.json",
+                                              "bake.json",
+                                              "preview_environment.png",
+                                              "preview_specular.png",
+                                              "preview_irradiance.png"};
+  if (fixed.count(name)) return true;
+  // specular_mip<N>.exr
+  const std::string prefix = "specular_mip", suffix = ".exr";
+  if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  const std::string level = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  return level.find_first_not_of("0123456789") == std::string::npos;
 }
 
 BakeFolder::BakeFolder(fs::path out, fs::path staging) : out_(std::move(out)), staging_(std::move(staging)) {}
 
-BakeFolder::BakeFolder(BakeFolder&& other) noexcept : out_(std::move(other.out_)), staging_(std::move(other.staging_)) {
+BakeFolder::BakeFolder(BakeFolder&& other) noexcept
+    : out_(std::move(other.out_)), staging_(std::move(other.staging_)) {
   other.staging_.clear();
 }
 
@@ -76,7 +89,8 @@ prism::Status BakeFolder::commit(const std::string& manifest) {
   }
   std::error_code error;
   std::set<std::string> staged;
-  for (const auto& entry : fs::directory_iterator(staging_, error)) staged.insert(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(staging_, error))
+    staged.insert(entry.path().filename().string());
   prism::Status status;
   fs::remove(out_ / manifest, error);  // from here until the end, no complete bake is claimed
   for (const std::string& name : staged) {

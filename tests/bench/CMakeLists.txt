@@ -10,3 +10,7 @@ prism_set_warnings(prism_specular_bench)
 add_executable(prism_forward_bench forward_bench.cpp)
 target_link_libraries(prism_forward_bench PRIVATE prism_test_support)
 prism_set_warnings(prism_forward_bench)
+
+add_executable(prism_soak_bench soak_bench.cpp)
+target_link_libraries(prism_soak_bench PRIVATE prism_test_support)
+prism_set_warnings(prism_soak_bench)

@@ -29,8 +29,11 @@ uint64_t CountingAllocator::totalAllocations() const {
 }
 
 void* CountingAllocator::allocate(void* self, size_t size, size_t alignment, VkSystemAllocationScope) {
+  // Drivers may ask for 0 bytes (lavapipe records empty command payloads so) and take a
+  // null answer as out of memory: they get a real, minimal block.
   void* memory = nullptr;
-  if (size == 0 || posix_memalign(&memory, std::max(alignment, sizeof(void*)), size) != 0) return nullptr;
+  if (posix_memalign(&memory, std::max(alignment, sizeof(void*)), std::max<size_t>(size, 1)) != 0)
+    return nullptr;
   auto& counter = *static_cast<CountingAllocator*>(self);
   std::lock_guard lock(counter.mutex_);
   counter.live_[memory] = size;

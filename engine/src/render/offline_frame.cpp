@@ -60,6 +60,14 @@ Result<OfflineRenderer> OfflineRenderer::create(Context& context) {
 Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& scene,
                                       const EnvironmentSource& environment,
                                       const FrameSettings& settings) const {
+  graph::GraphResources resources(context);
+  resources.enableTimestamps(true);
+  return render(context, resources, scene, environment, settings);
+}
+
+Result<Frame> OfflineRenderer::render(Context& context, graph::GraphResources& resources,
+                                      const scene::GpuScene& scene, const EnvironmentSource& environment,
+                                      const FrameSettings& settings) const {
   vk::ContextState& state = vk::stateOf(context);
   graph::FrameGraph graph;
   std::optional<vk::Image> uploaded;  // outlive the graph's execution
@@ -70,8 +78,8 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
         return Error{"frame: no environment cube"};
       const TextureDesc desc = TextureDesc::cube(graph::kRadianceFormat, environment.cube->size,
                                                  TextureDesc::fullMipCount(environment.cube->size));
-      PRISM_TRY_ASSIGN(
-          uploaded, graph::createFloatTexture(state, desc, environment.cube->faces, "frame.environment"));
+      PRISM_TRY_ASSIGN(uploaded,
+                       graph::createFloatTexture(state, desc, environment.cube->faces, "frame.environment"));
       cube = graph.importTexture("environment", graph::importRested(*uploaded, desc));
       break;
     }
@@ -134,12 +142,10 @@ Result<Frame> OfflineRenderer::render(Context& context, const scene::GpuScene& s
   }
   tonemap_.add(graph, composed.color, graph.importTexture("output", outputImport), settings.tonemap);
 
-  graph::GraphResources resources(context);
-  resources.enableTimestamps(true);
   PRISM_TRY(graph.compile(resources));
   PRISM_TRY(graph::executeOneShot(state, graph, resources, "frame"));
   Frame frame;
-  PRISM_TRY_ASSIGN(frame.passTimes, resources.passTimings());
+  if (auto timings = resources.passTimings()) frame.passTimes = std::move(*timings);
   frame.peakTransientBytes = graph.compiled().peakTransientBytes;
   frame.unaliasedTransientBytes = graph.compiled().unaliasedTransientBytes;
   PRISM_TRY_ASSIGN(frame.image, readOutput(state, output, settings));

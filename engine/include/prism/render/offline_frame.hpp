@@ -64,6 +64,11 @@ class OfflineRenderer {
 
   Result<Frame> render(Context& context, const scene::GpuScene& scene, const EnvironmentSource& environment,
                        const FrameSettings& settings) const;
+  // The same frame on graph resources kept across frames (after the first frame of a
+  // given shape, rebuilding it creates no Vulkan objects): turn timestamps on in them for
+  // Frame::passTimes.
+  Result<Frame> render(Context& context, graph::GraphResources& resources, const scene::GpuScene& scene,
+                       const EnvironmentSource& environment, const FrameSettings& settings) const;
   const passes::ForwardPass& forwardPass() const { return forward_; }
 
  private:
