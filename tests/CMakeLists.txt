@@ -100,11 +100,15 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/transfer_test.cpp
   gpu/validation_fixture_test.cpp)
 
-# The tool tests run the real prism-bake and prism-render.
+# The tool tests run the real prism-bake and prism-render (and kill them mid-commit with
+# an LD_PRELOAD fault injector).
+add_library(prism_kill_at_rename MODULE support/kill_at_rename.cpp)
+target_link_libraries(prism_kill_at_rename PRIVATE ${CMAKE_DL_LIBS})
 if(TARGET prism-bake AND TARGET prism-render)
-  add_dependencies(prism_gpu_tests prism-bake prism-render)
+  add_dependencies(prism_gpu_tests prism-bake prism-render prism_kill_at_rename)
   target_compile_definitions(prism_gpu_tests PRIVATE PRISM_BAKE_PATH="$<TARGET_FILE:prism-bake>"
-                                                     PRISM_RENDER_PATH="$<TARGET_FILE:prism-render>")
+                                                     PRISM_RENDER_PATH="$<TARGET_FILE:prism-render>"
+                                                     PRISM_KILL_AT_RENAME="$<TARGET_FILE:prism_kill_at_rename>")
 endif()
 
 # Golden-image tests run on lavapipe too; `ctest -L 'gpu|golden'` runs every GPU test.

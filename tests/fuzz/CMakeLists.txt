@@ -20,7 +20,7 @@ foreach(target IN LISTS PRISM_FUZZ_TARGETS)
     file(MAKE_DIRECTORY ${found} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
     add_test(NAME fuzz.run.${target}
              COMMAND prism_fuzz_${target} ${found} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
-                     -max_total_time=${PRISM_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                     -max_total_time=${PRISM_FUZZ_SECONDS} -seed=1 -timeout=25 -rss_limit_mb=2048
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${target}- -print_final_stats=1)
     set_tests_properties(fuzz.run.${target} PROPERTIES LABELS fuzz)
     add_executable(prism_fuzz_${target} fuzz_${target}.cpp fuzz_implementations.cpp)

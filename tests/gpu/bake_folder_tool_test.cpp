@@ -102,8 +102,10 @@ TEST(BakeFolderTool, ConcurrentBakesLeaveOneCompleteSet) {
   std::string script;
   for (int i = 0; i < 4; ++i) {
     script += "(" + std::string(PRISM_BAKE_PATH) + " --size " + (i % 2 ? "32" : "16") + kFast + " --out " +
-              dir.string() + " > " + (dir.parent_path() / ("concurrent" + std::to_string(i) + ".log")).string() +
-              " 2>&1; echo $? > " + (dir.parent_path() / ("concurrent" + std::to_string(i) + ".rc")).string() + ") & ";
+              dir.string() + " > " +
+              (dir.parent_path() / ("concurrent" + std::to_string(i) + ".log")).string() +
+              " 2>&1; echo $? > " +
+              (dir.parent_path() / ("concurrent" + std::to_string(i) + ".rc")).string() + ") & ";
   }
   const test::ToolRun run = test::runTool("sh -c '" + script + "wait'", "");
   ASSERT_EQ(run.exitCode, 0) << run.output;
@@ -113,6 +115,36 @@ TEST(BakeFolderTool, ConcurrentBakesLeaveOneCompleteSet) {
   }
   const std::string json = test::readText(dir / "bake.json");
   expectOneBake(dir, json.find("\"size\": 32") != std::string::npos ? 32 : 16);
+}
+
+TEST(BakeFolderTool, AKillAtAnyRenameNeverLeavesAMixedSetClaimedComplete) {
+  // Before: SIGKILL at the 13th rename left 10 new files, 5 old ones and the new bake.json.
+  const fs::path dir = freshDir("killed");
+  ASSERT_EQ(bake(dir, 32).exitCode, 0);
+  bool killedInCommit = false;
+  // The staged writes rename their temporaries first, then the commit renames the set.
+  for (int at = 1; at <= 40; at += 3) {
+    const std::string inject = "LD_PRELOAD=" + std::string(PRISM_KILL_AT_RENAME) +
+                               " PRISM_KILL_AT_RENAME=" + std::to_string(at) +
+                               " ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0 ";
+    const test::ToolRun run = bake(dir, 16, inject);
+    std::set<std::string> left;
+    for (const std::string& name : entries(dir)) {
+      if (name.rfind(".prism-bake-staging-", 0) != 0) left.insert(name);  // a dead run's, removed next time
+    }
+    if (fs::exists(dir / "bake.json")) {
+      // Whatever bake.json claims is exactly what is there: the old set whole, or the new one.
+      EXPECT_EQ(left, manifest(dir)) << "killed at rename " << at;
+      if (run.exitCode == 0) break;  // past the last rename: nothing was killed
+    } else {
+      killedInCommit = true;  // mid-commit: no complete bake is claimed
+      EXPECT_NE(run.exitCode, 0) << "killed at rename " << at;
+    }
+  }
+  EXPECT_TRUE(killedInCommit) << "no kill landed inside the commit";
+  ASSERT_EQ(bake(dir, 16).exitCode, 0);  // the next run replaces the set and cleans up
+  expectOneBake(dir, 16);
+  for (const std::string& name : entries(dir)) EXPECT_EQ(name.find("staging"), std::string::npos) << name;
 }
 
 TEST(BakeFolderTool, AFileSizeLimitIsANamedErrorAndTheFolderKeepsItsBake) {

@@ -373,7 +373,8 @@ TEST(ImageIoFuzzFinds, AJpegWhoseHuffmanTableOverflowsIsANamedError) {
       std::filesystem::path(PRISM_FUZZ_CORPUS_DIR) / "png" / "regression_jpeg_huffman_overflow.jpg";
   const auto image = loadImage(path);
   ASSERT_FALSE(image.ok());
-  EXPECT_NE(image.error().message.find(path.string() + ": corrupt JPEG: a Huffman table claims"), std::string::npos)
+  EXPECT_NE(image.error().message.find(path.string() + ": corrupt JPEG: a Huffman table claims"),
+            std::string::npos)
       << image.error().message;
 }
 
@@ -442,6 +443,30 @@ TEST(ImageIoFuzzFinds, AnEmptyFirstPngDataChunkIsDroppedAndTheImageReadsTheSame)
   const auto want = loadImage(plain), got = loadImage(padded);
   ASSERT_TRUE(want.ok() && got.ok()) << (got.ok() ? "" : got.error().message);
   EXPECT_EQ(got->pixels, want->pixels);
+}
+
+TEST(ImageIoFuzzFinds, APngChunkLongerThanTheFileIsANamedError) {
+  // Found by tests/fuzz (prism_fuzz_png, out of memory): an IDAT chunk claiming ~2 GiB made
+  // stb_image allocate that much for a file of a few hundred bytes.
+  const fs::path path =
+      fs::path(PRISM_FUZZ_CORPUS_DIR) / "png" / "regression_png_chunk_longer_than_the_file.png";
+  const auto refused = loadImage(path);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find(path.string() + ": corrupt PNG: chunk 'IDAT' claims"),
+            std::string::npos)
+      << refused.error().message;
+}
+
+TEST(ImageIoFuzzFinds, AJpegFrameLargerThanTheFileCanEncodeIsANamedError) {
+  // Found by tests/fuzz (prism_fuzz_png, timeout): 653 bytes claiming 16400 x 2064, which
+  // stb_image decoded for seconds from nothing.
+  const fs::path path =
+      fs::path(PRISM_FUZZ_CORPUS_DIR) / "png" / "regression_jpeg_frame_larger_than_the_file.jpg";
+  const auto refused = loadImage(path);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find(path.string() + ": truncated JPEG: 16400x2064 needs at least"),
+            std::string::npos)
+      << refused.error().message;
 }
 
 TEST(ImageIoFuzzFinds, TinyFilesClaimingLargeImagesAreRefusedBeforeFillingThem) {

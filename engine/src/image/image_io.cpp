@@ -102,7 +102,8 @@ Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, std::vecto
   if (const std::string corrupt = png ? pngSizeProblem(bytes) : image::unsafeJpegStructure(bytes);
       !corrupt.empty())
     return fileError(path, corrupt);
-  if (png) image::dropEmptyPngDataChunks(bytes);
+  if (const std::string corrupt = png ? image::screenPng(bytes) : ""; !corrupt.empty())
+    return fileError(path, corrupt);
   const int length = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
