@@ -61,6 +61,7 @@ prism_add_layer(core
     src/image/atomic_write.cpp
     src/image/cube_faces.cpp
     src/image/exr_cube.cpp
+    src/image/exr_header_screen.cpp
     src/image/exr_io.cpp
     src/image/image_io.cpp
     src/image/input_file.cpp

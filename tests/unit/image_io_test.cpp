@@ -469,6 +469,19 @@ TEST(ImageIoFuzzFinds, AJpegFrameLargerThanTheFileCanEncodeIsANamedError) {
       << refused.error().message;
 }
 
+TEST(ImageIoFuzzFinds, ExrTypedAttributesAreWalkedAsOpenExrReadsThem) {
+  // Found by tests/fuzz (prism_fuzz_exr, timeout): a channel list whose size field says 73
+  // bytes while OpenEXR reads it up to its empty name, so OpenEXR went on into bytes that
+  // claimed a 2 GiB attribute. The screen reads typed attributes as OpenEXR does.
+  const fs::path path =
+      fs::path(PRISM_FUZZ_CORPUS_DIR) / "exr" / "regression_typed_attributes_read_past_their_size.exr";
+  const auto refused = loadImage(path);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find(path.string() + ": corrupt OpenEXR header: attribute"),
+            std::string::npos)
+      << refused.error().message;
+}
+
 TEST(ImageIoFuzzFinds, TinyFilesClaimingLargeImagesAreRefusedBeforeFillingThem) {
   // Found by tests/fuzz as timeouts: a 65-byte Radiance HDR claiming 402 x 21222 took
   // seconds zeroing memory for it, a 143-byte EXR whose header claims an 825 MB attribute

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "image/atomic_write.hpp"
+#include "image/exr_header_screen.hpp"
 #include "prism/image/radiance_policy.hpp"
 
 namespace prism::image {
@@ -40,48 +41,6 @@ void insertSlices(Imf::FrameBuffer& frameBuffer, Imf::PixelType type, T* pixels,
 
 constexpr const char* kRgba[4] = {"R", "G", "B", "A"};
 
-// Why the file's header must not reach OpenEXR, or "": OpenEXR allocates what an
-// attribute's size field claims before reading it (found by the fuzzer: a 143-byte file
-// claiming an 825 MB string took seconds), so each size is checked against the bytes left.
-std::string corruptHeader(const std::filesystem::path& path) {
-  std::error_code error;
-  const uint64_t fileSize = std::filesystem::file_size(path, error);
-  std::ifstream in(path, std::ios::binary);
-  if (error || !in) return "cannot open for reading";
-  char start[8];
-  if (!in.read(start, 8)) return "truncated OpenEXR file: no header";
-  const bool multipart = (uint8_t(start[5]) & 0x10) != 0;  // version flags, bit 12
-  const auto text = [&](std::string& out) {                // a null-terminated name, at most 255 characters
-    out.clear();
-    for (char c; in.get(c);) {
-      if (c == '\0') return true;
-      if (out.size() == 255) return false;
-      out += c;
-    }
-    return false;
-  };
-  for (std::string name, type;;) {
-    if (!text(name)) return "corrupt OpenEXR header: an attribute name does not end";
-    if (name.empty()) {
-      // The end of a header; a multi-part file's headers end with an empty one.
-      if (!multipart || in.peek() == 0) return "";
-      continue;
-    }
-    if (!text(type)) return "corrupt OpenEXR header: attribute '" + name + "' has no type";
-    uint8_t size[4];
-    if (!in.read(reinterpret_cast<char*>(size), 4))
-      return "truncated OpenEXR header: attribute '" + name + "'";
-    const uint64_t claimed =
-        uint64_t(size[0]) | uint64_t(size[1]) << 8 | uint64_t(size[2]) << 16 | uint64_t(size[3]) << 24;
-    const uint64_t left = fileSize - std::min<uint64_t>(fileSize, uint64_t(in.tellg()));
-    if (claimed > left) {
-      return "corrupt OpenEXR header: attribute '" + name + "' claims " + std::to_string(claimed) +
-             " bytes, the file has " + std::to_string(left) + " left";
-    }
-    in.seekg(std::streamoff(claimed), std::ios::cur);
-  }
-}
-
 }  // namespace
 
 bool isExrFile(const std::filesystem::path& path) {
@@ -91,7 +50,7 @@ bool isExrFile(const std::filesystem::path& path) {
 }
 
 Result<ExrPixels> readExr(const std::filesystem::path& path, uint32_t maxDimension) {
-  if (const std::string corrupt = corruptHeader(path); !corrupt.empty()) return fileError(path, corrupt);
+  if (const std::string corrupt = corruptExrHeader(path); !corrupt.empty()) return fileError(path, corrupt);
   try {
     Imf::InputFile file(path.string().c_str());
     const Imf::Header& header = file.header();
