@@ -147,6 +147,28 @@ TEST(BakeFolderTool, AKillAtAnyRenameNeverLeavesAMixedSetClaimedComplete) {
   for (const std::string& name : entries(dir)) EXPECT_EQ(name.find("staging"), std::string::npos) << name;
 }
 
+TEST(BakeFolderTool, SigtermWhileWritingIsNamedAndTheFolderKeepsItsBake) {
+  // SIGTERM delivered at the 3rd rename (a staged file's temporary moving into place).
+  const fs::path dir = freshDir("sigterm");
+  ASSERT_EQ(bake(dir, 16).exitCode, 0);
+  const std::string before = test::readText(dir / "bake.json");
+  const test::ToolRun run = bake(dir, 32,
+                                 "LD_PRELOAD=" + std::string(PRISM_KILL_AT_RENAME) +
+                                     " PRISM_KILL_AT_RENAME=3 PRISM_KILL_SIGNAL=15 "
+                                     "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0 ");
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("interrupted by Terminated while writing the bake into " + dir.string() +
+                            ": nothing was moved in"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(test::readText(dir / "bake.json"), before);
+  expectOneBake(dir, 16);
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().string().find("prism-tmp"), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().string().find("staging"), std::string::npos) << entry.path();
+  }
+}
+
 TEST(BakeFolderTool, AFileSizeLimitIsANamedErrorAndTheFolderKeepsItsBake) {
   // Before: killed by SIGXFSZ (exit 153), .prism-tmp files left behind.
   const fs::path dir = freshDir("file_size_limit");
