@@ -52,6 +52,7 @@ endfunction()
 prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/cube_map_test.cpp
   unit/exr_cube_test.cpp
+  unit/fuzz_finds_test.cpp
   unit/gltf_confinement_test.cpp
   unit/gltf_loader_test.cpp
   unit/graph_barrier_test.cpp
