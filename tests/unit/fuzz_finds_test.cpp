@@ -96,5 +96,12 @@ TEST(ImageIoFuzzFinds, ExrTypedAttributesAreWalkedAsOpenExrReadsThem) {
                 "corrupt OpenEXR header: attribute");
 }
 
+TEST(ImageIoFuzzFinds, AnExrDataWindowPastTheLimitIsRefusedBeforeOpenExrSizesItsBuffers) {
+  // Timeout: a data window 2,162,944 pixels wide, for which OpenEXR sized its line buffers
+  // on open (before Prism's own size check).
+  expectRefused("exr", "regression_data_window_too_wide.exr",
+                "corrupt OpenEXR header: a data window of 2162944x257 (Prism reads up to 134217728 pixels)");
+}
+
 }  // namespace
 }  // namespace prism

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <map>
 
+#include "image/image_limits.hpp"
+
 namespace prism::image {
 namespace {
 
@@ -74,28 +76,52 @@ class HeaderReader {
   uint64_t size_ = 0;
 };
 
+// A name from the file as it may appear in a message: bytes outside printable ASCII as '?'.
+std::string printable(std::string name) {
+  for (char& c : name) {
+    if (c < 0x20 || c > 0x7e) c = '?';
+  }
+  return name;
+}
+
 std::string claimTooLarge(const std::string& attribute, uint64_t claimed, uint64_t left) {
-  return "corrupt OpenEXR header: attribute '" + attribute + "' claims " + std::to_string(claimed) +
-         " bytes, the file has " + std::to_string(left) + " left";
+  return "corrupt OpenEXR header: attribute '" + printable(attribute) + "' claims " +
+         std::to_string(claimed) + " bytes, the file has " + std::to_string(left) + " left";
 }
 
 // Reads one attribute's value as OpenEXR does; "" when it fits the file.
 std::string readValue(HeaderReader& in, const std::string& attribute, const std::string& type,
                       uint64_t size) {
+  if (type == "box2i" && attribute == "dataWindow") {
+    // OpenEXR sizes its line buffers by the data window when the file is opened: a window
+    // past what Prism reads is refused first (found by the fuzzer: 2,162,944 wide).
+    uint64_t corners[4];
+    for (uint64_t& corner : corners) {
+      if (!in.u32(corner)) return "truncated OpenEXR header: attribute 'dataWindow'";
+    }
+    const int64_t width = int64_t(int32_t(corners[2])) - int32_t(corners[0]) + 1;
+    const int64_t height = int64_t(int32_t(corners[3])) - int32_t(corners[1]) + 1;
+    if (width <= 0 || height <= 0 || uint64_t(width) * uint64_t(height) > kMaxImagePixels) {
+      return "corrupt OpenEXR header: a data window of " + std::to_string(width) + "x" +
+             std::to_string(height) + " (Prism reads up to " + std::to_string(kMaxImagePixels) + " pixels)";
+    }
+    return "";
+  }
   if (const auto fixed = fixedSizes().find(type); fixed != fixedSizes().end()) {
     return in.skip(fixed->second) ? "" : claimTooLarge(attribute, fixed->second, in.left());
   }
   if (type == "chlist") {  // channels up to an empty name, each a name and 16 bytes
     for (std::string channel;;) {
       if (!in.name(channel))
-        return "corrupt OpenEXR header: a channel name in '" + attribute + "' does not end";
+        return "corrupt OpenEXR header: a channel name in '" + printable(attribute) + "' does not end";
       if (channel.empty()) return "";
-      if (!in.skip(16)) return "truncated OpenEXR header: channel '" + channel + "'";
+      if (!in.skip(16)) return "truncated OpenEXR header: channel '" + printable(channel) + "'";
     }
   }
   if (type == "preview") {  // width, height, then RGBA8 pixels
     uint64_t width = 0, height = 0;
-    if (!in.u32(width) || !in.u32(height)) return "truncated OpenEXR header: attribute '" + attribute + "'";
+    if (!in.u32(width) || !in.u32(height))
+      return "truncated OpenEXR header: attribute '" + printable(attribute) + "'";
     const uint64_t pixels = width * height * 4;
     return in.skip(pixels) ? "" : claimTooLarge(attribute, pixels, in.left());
   }
@@ -119,8 +145,8 @@ std::string corruptExrHeader(const std::filesystem::path& path) {
       continue;
     }
     uint64_t size = 0;
-    if (!in.name(type)) return "corrupt OpenEXR header: attribute '" + attribute + "' has no type";
-    if (!in.u32(size)) return "truncated OpenEXR header: attribute '" + attribute + "'";
+    if (!in.name(type)) return "corrupt OpenEXR header: attribute '" + printable(attribute) + "' has no type";
+    if (!in.u32(size)) return "truncated OpenEXR header: attribute '" + printable(attribute) + "'";
     if (const std::string problem = readValue(in, attribute, type, size); !problem.empty()) return problem;
   }
 }
