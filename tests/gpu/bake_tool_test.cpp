@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 
 #include "gpu_fixture.hpp"
@@ -106,6 +107,22 @@ TEST(BakeTool, EscapesTheInputPathInBakeJson) {
   const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(json.find("sky\\\"quote\\\\back.exr\""), std::string::npos) << json;
   EXPECT_EQ(json.find("sky\"quote"), std::string::npos) << "a raw quote ends the string early: " << json;
+  // Every pass time has a key of its own (the source image's mip chain and the cube's once
+  // shared "mipgen.1"...: a JSON reader kept only one of each).
+  const size_t passes = json.find("\"gpuPassMs\"");
+  ASSERT_NE(passes, std::string::npos) << json;
+  const std::string times = json.substr(passes, json.find('}', passes) - passes);
+  std::set<std::string> keys;
+  size_t mipgen = 0;
+  for (size_t at = times.find("{\"") + 1; at != std::string::npos && at < times.size();) {
+    const size_t end = times.find('"', at + 1);
+    const std::string key = times.substr(at + 1, end - at - 1);
+    EXPECT_TRUE(keys.insert(key).second) << "repeated key " << key;
+    mipgen += key.rfind("mipgen.", 0) == 0;
+    at = times.find(", \"", end);
+    if (at != std::string::npos) at += 2;
+  }
+  EXPECT_GT(mipgen, 4u) << times;
 }
 
 }  // namespace

@@ -22,8 +22,8 @@ Result<MipChain> MipChain::create(Context& context) {
   pass.impl_ = std::make_shared<Impl>();
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                        VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
-  PRISM_TRY_ASSIGN(pass.impl_->program,
-                   vk::ComputeProgram::create(state, "downsample.comp", bindings, sizeof(uint32_t), "mipgen"));
+  PRISM_TRY_ASSIGN(pass.impl_->program, vk::ComputeProgram::create(state, "downsample.comp", bindings,
+                                                                   sizeof(uint32_t), "mipgen"));
   PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "mipgen.sampler"));
   return pass;
 }
@@ -33,12 +33,14 @@ graph::Texture MipChain::add(graph::FrameGraph& graph, graph::Texture texture) c
     graph::Texture texture;
   };
   const graph::TextureDesc desc = graph.textureDesc(texture);
+  // Named after the texture: a frame may build several chains, and timings go by name.
+  const std::string prefix = "mipgen." + std::string(graph.resourceName(graph.resourceOf(texture))) + ".";
   for (uint32_t mip = 1; mip < desc.mipLevels; ++mip) {
     const uint32_t width = std::max(1u, desc.width >> mip), height = std::max(1u, desc.height >> mip);
     texture =
         graph
             .addPass<Data>(
-                "mipgen." + std::to_string(mip),
+                prefix + std::to_string(mip),
                 [&](graph::Builder& b, Data& d) {
                   d.texture =
                       b.read(texture, graph::Access::SampledCompute, graph::Subresource::mip(mip - 1));
@@ -46,7 +48,8 @@ graph::Texture MipChain::add(graph::FrameGraph& graph, graph::Texture texture) c
                       b.write(d.texture, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
                 },
                 [this, mip, width, height, layers = desc.layers,
-                 cube = uint32_t(desc.type == graph::TextureType::Cube)](const Data& d, graph::PassContext& pass) {
+                 cube = uint32_t(desc.type == graph::TextureType::Cube)](const Data& d,
+                                                                         graph::PassContext& pass) {
                   impl_->program.bind(pass.commands(),
                                       vk::PushDescriptors()
                                           .sampledImage(0,
