@@ -23,12 +23,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kFast = " --irradiance-size 4 --samples 16 --validation";
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(test::testOutputDir()) / "bake_folder" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path freshDir(const std::string& name) { return test::freshOutputDir(fs::path("bake_folder") / name); }
 
 test::ToolRun bake(const fs::path& out, uint32_t size, const std::string& prefix = "") {
   return test::runTool(prefix + PRISM_BAKE_PATH,

@@ -6,11 +6,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 
+#include "bake_outputs.hpp"
 #include "gpu_fixture.hpp"
 #include "image_diff.hpp"
 #include "prism/image.hpp"
@@ -93,9 +92,7 @@ namespace {
 // bake.json stays valid JSON for any input path: a quote and a backslash in the file name
 // are escaped, never written raw.
 TEST(BakeTool, EscapesTheInputPathInBakeJson) {
-  const fs::path dir = fs::path(test::testOutputDir()) / "bake_json_escape";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::freshOutputDir("bake_json_escape");
   const fs::path sky = dir / "sky\"quote\\back.exr";
   ASSERT_TRUE(writeExr(sky, ImageRgba32f::filled(16, 8, 0.5f, 0.5f, 0.5f, 1.0f)).ok());
   const fs::path out = dir / "out";
@@ -103,8 +100,7 @@ TEST(BakeTool, EscapesTheInputPathInBakeJson) {
   const test::ToolRun run =
       bake("--env '" + sky.string() + "' --size 8 --irradiance-size 4 --samples 8 --out " + out.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
-  std::ifstream in(out / "bake.json");
-  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string json = test::readText(out / "bake.json");
   EXPECT_NE(json.find("sky\\\"quote\\\\back.exr\""), std::string::npos) << json;
   EXPECT_EQ(json.find("sky\"quote"), std::string::npos) << "a raw quote ends the string early: " << json;
   // Every pass time has a key of its own (the source image's mip chain and the cube's once
@@ -134,9 +130,7 @@ namespace {
 // Options that would be ignored or that contradict each other are errors naming both,
 // each message saying what is actually wrong; nothing is baked or written.
 TEST(BakeTool, ConflictingOrIgnoredOptionsAreErrorsNamingThem) {
-  const fs::path dir = fs::path(test::testOutputDir()) / "bake_conflicts";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::freshOutputDir("bake_conflicts");
   const fs::path sky = dir / "sky.exr", out = dir / "out", fifo = dir / "fifo.exr";
   ASSERT_TRUE(writeExr(sky, ImageRgba32f::filled(16, 8, 0.5f, 0.5f, 0.5f, 1.0f)).ok());
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);

@@ -24,10 +24,7 @@ namespace fs = std::filesystem;
 constexpr uint32_t kWidth = 256, kHeight = 128;
 
 fs::path outputDir(const std::string& name) {
-  const fs::path dir = fs::path(test::testOutputDir()) / "hostile_pixels" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test::freshOutputDir(fs::path("hostile_pixels") / name);
 }
 
 // A smooth sky (brighter up), with `texel` at (x, y) set to `value` in every channel.
@@ -77,8 +74,8 @@ TEST(HostilePixelsTool, NanAndInfinityAreANamedErrorAndNothingIsWritten) {
     const fs::path dir = outputDir("non_finite");
     const fs::path source = writeSky(dir, sky(bad, 17, 9));
     const fs::path out = dir / "bake";
-    test::ToolRun run = test::runTool(PRISM_BAKE_PATH, "--env " + source.string() + kBakeSettings +
-                                                            " --out " + out.string());
+    test::ToolRun run =
+        test::runTool(PRISM_BAKE_PATH, "--env " + source.string() + kBakeSettings + " --out " + out.string());
     EXPECT_NE(run.exitCode, 0) << bad;
     EXPECT_NE(run.output.find(source.string() + ": 1 NaN or infinite texels, the first at x 17, y 9"),
               std::string::npos)
@@ -101,7 +98,7 @@ TEST(HostilePixelsTool, NonFiniteZeroReplacesThemAndEveryOutputIsFinite) {
     const fs::path source = writeSky(dir, sky(bad));
     const fs::path out = dir / "bake";
     test::ToolRun run = test::runTool(PRISM_BAKE_PATH, "--env " + source.string() + kBakeSettings +
-                                                            " --non-finite zero --out " + out.string());
+                                                           " --non-finite zero --out " + out.string());
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("warning: " + source.string() + ": 1 NaN or infinite texels replaced with 0"),
               std::string::npos)
@@ -134,7 +131,8 @@ TEST(HostilePixelsTool, NegativeRadianceIsClampedWithACount) {
   test::expectFiniteOutputs(out, true);
 
   const fs::path render = dir / "render.exr";
-  run = test::runTool(PRISM_RENDER_PATH, "--env " + source.string() + kRenderSettings + " --out " + render.string());
+  run = test::runTool(PRISM_RENDER_PATH,
+                      "--env " + source.string() + kRenderSettings + " --out " + render.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_NE(run.output.find("2 texels with negative radiance clamped to 0"), std::string::npos) << run.output;
   const auto rendered = loadImage(render);
@@ -148,9 +146,10 @@ TEST(SunBakeTool, SunsPastHalfFloatKeepTheirEnergyInSh9AndTheRoughLevels) {
     const ImageRgba32f image = sky(sun);
     const fs::path source = writeSky(dir, image);
     const fs::path out = dir / "bake";
-    const test::ToolRun run = test::runTool(
-        PRISM_BAKE_PATH, "--env " + source.string() + " --size 64 --irradiance-size 8 --samples 32 --validation --out " +
-                             out.string());
+    const test::ToolRun run =
+        test::runTool(PRISM_BAKE_PATH, "--env " + source.string() +
+                                           " --size 64 --irradiance-size 8 --samples 32 --validation --out " +
+                                           out.string());
     ASSERT_EQ(run.exitCode, 0) << run.output;
     test::expectFiniteOutputs(out, true);
     const double expected = test::equirectIntegral(image);
@@ -163,10 +162,12 @@ TEST(SunBakeTool, SunsPastHalfFloatKeepTheirEnergyInSh9AndTheRoughLevels) {
     // At 1 x 1 that quadrature is six points (measured 12.5-15% high under a sun): not a
     // statement about energy, left out.
     for (size_t level = chain->size() / 2; level + 1 < chain->size(); ++level) {
-      EXPECT_NEAR(test::cubeIntegral((*chain)[level]) / expected, 1.0, 0.01) << "level " << level << ", sun " << sun;
+      EXPECT_NEAR(test::cubeIntegral((*chain)[level]) / expected, 1.0, 0.01)
+          << "level " << level << ", sun " << sun;
     }
     std::printf("sun %g: SH9 %.5f, levels", sun, fromSh9 / expected);
-    for (size_t level = 0; level < chain->size(); ++level) std::printf(" %.4f", test::cubeIntegral((*chain)[level]) / expected);
+    for (size_t level = 0; level < chain->size(); ++level)
+      std::printf(" %.4f", test::cubeIntegral((*chain)[level]) / expected);
     std::printf("\n");
   }
 }

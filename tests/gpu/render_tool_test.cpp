@@ -166,12 +166,11 @@ TEST(RenderTool, GltfUrisOutsideTheirFolderAreRefusedUnlessAnAssetRootAllowsThem
 
 TEST(RenderTool, AFileSizeLimitIsANamedErrorAndLeavesNoTemporary) {
   // Before: killed by SIGXFSZ with nothing said, the temporary left behind.
-  const fs::path dir = fs::path(test::testOutputDir()) / "render_tool" / "file_size_limit";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::freshOutputDir("render_tool/file_size_limit");
   const fs::path out = dir / "big.exr";
-  const test::ToolRun run = test::runTool("ulimit -f 10; " + std::string(PRISM_RENDER_PATH),
-                                          "--size 256x256 --cube-size 16 --tonemap none --validation --out " + out.string());
+  const test::ToolRun run =
+      test::runTool("ulimit -f 10; " + std::string(PRISM_RENDER_PATH),
+                    "--size 256x256 --cube-size 16 --tonemap none --validation --out " + out.string());
   EXPECT_EQ(run.exitCode, 1) << run.output;
   EXPECT_NE(run.output.find(out.string() + ": cannot write"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("File too large"), std::string::npos) << run.output;

@@ -15,6 +15,13 @@ std::string testOutputDir() {
   return dir;
 }
 
+std::filesystem::path freshOutputDir(const std::filesystem::path& relative) {
+  const std::filesystem::path dir = std::filesystem::path(testOutputDir()) / relative;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 ::testing::AssertionResult matchesGolden(const ImageRgba32f& actual, const std::string& name,
                                          const DiffThresholds& thresholds) {
   namespace fs = std::filesystem;

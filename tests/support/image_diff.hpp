@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "prism/image.hpp"
@@ -26,5 +27,7 @@ struct DiffThresholds {
 
 // Where tests write what they produce (inside the build folder).
 std::string testOutputDir();
+// An empty folder at testOutputDir()/relative (what an earlier run left there removed).
+std::filesystem::path freshOutputDir(const std::filesystem::path& relative);
 
 }  // namespace prism::test

@@ -99,11 +99,11 @@ Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, std::vecto
     return fileError(path, "not a readable image (Prism reads OpenEXR, Radiance HDR, PNG and JPEG)");
   }
   if (const std::string cut = truncation(bytes, png); !cut.empty()) return fileError(path, cut);
-  if (const std::string corrupt = png ? pngSizeProblem(bytes) : image::unsafeJpegStructure(bytes);
+  if (const std::string corrupt = png ? image::screenPng(bytes) : image::unsafeJpegStructure(bytes);
       !corrupt.empty())
     return fileError(path, corrupt);
-  if (const std::string corrupt = png ? image::screenPng(bytes) : ""; !corrupt.empty())
-    return fileError(path, corrupt);
+  if (const std::string problem = png ? pngSizeProblem(bytes) : ""; !problem.empty())
+    return fileError(path, problem);
   const int length = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
