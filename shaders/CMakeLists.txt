@@ -28,6 +28,7 @@ prism_add_shaders(
     sh9_reduce.comp
     skybox.frag
     skybox.vert
+    specular_lobe.comp
     specular_prefilter.comp
     specular_tiles.comp
     test_downsample.comp

@@ -41,8 +41,10 @@ constexpr const char* kUsage =
     "  into DIR (default: out):\n"
     "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, sh9.json,\n"
     "  brdf_lut.exr, bake.json and tonemapped previews (preview_*.png). Exit code 0 only on\n"
-    "  success; on failure DIR is untouched. --samples: FIS samples at specular level 1\n"
-    "  (default 256; each sampled level doubles them, up to 4x; rough levels use no samples).\n"
+    "  success; on failure DIR is untouched. Every specular level is an exact-where-it-matters\n"
+    "  quadrature over the environment's tiles; --samples N: the smooth levels by filtered\n"
+    "  importance sampling instead, N samples at level 1 (each level after doubles them, up\n"
+    "  to 4x): faster, noisier.\n"
     "  Source texels: negative radiance is clamped to 0 (counted); NaN or infinity is an error\n"
     "  unless --non-finite zero replaces them with 0 (counted). Radiance is float32 throughout.\n"
     "  glTF uris must stay inside the glTF's folder, or inside --asset-root DIR.\n";
@@ -178,8 +180,10 @@ std::string bakeJson(const Options& options, const prism::bake::Results& results
   json << "{\n  \"device\": " << jsonString(device) << ",\n  \"settings\": {\"source\": \""
        << sources[int(s.source)] << "\", \"input\": " << jsonString(s.input.string())
        << ", \"size\": " << results.environment.size << ", \"irradianceSize\": " << s.irradianceSize
-       << ", \"samples\": " << s.samples << ", \"specularLevels\": " << results.specular.size()
-       << "},\n  \"timingsMs\": {";
+       << ", \"smoothLevels\": "
+       << (s.samples ? "\"filtered importance sampling\", \"samples\": " + std::to_string(*s.samples)
+                     : "\"tile quadrature\"")
+       << ", \"specularLevels\": " << results.specular.size() << "},\n  \"timingsMs\": {";
   for (size_t i = 0; i < results.timings.size(); ++i) {
     json << (i ? ", " : "") << jsonString(results.timings[i].stage) << ": "
          << results.timings[i].milliseconds;
@@ -239,7 +243,8 @@ prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& resu
   std::vector<std::thread> workers;
   for (unsigned w = 0; w < std::max(2u, std::thread::hardware_concurrency()); ++w) {
     workers.emplace_back([&] {
-      for (size_t job = next++; job < jobs.size() && interrupted == 0; job = next++) statuses[job] = jobs[job]();
+      for (size_t job = next++; job < jobs.size() && interrupted == 0; job = next++)
+        statuses[job] = jobs[job]();
     });
   }
   for (std::thread& worker : workers) worker.join();
@@ -289,8 +294,8 @@ int main(int argc, char** argv) {
       {"write",
        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count()});
   if (written) {
-    written = writeText(folder->staging() / "bake.json", bakeJson(*options, *results, device.name,
-                                                                   stagedFiles(folder->staging())));
+    written = writeText(folder->staging() / "bake.json",
+                        bakeJson(*options, *results, device.name, stagedFiles(folder->staging())));
   }
   if (written) written = folder->commit("bake.json");
   if (!written) {

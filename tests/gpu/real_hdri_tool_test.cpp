@@ -170,9 +170,8 @@ double specularError(const CubeRgba32f& cube, uint32_t level, uint32_t levels,
 
 // A default bake of the photograph against brute-force integrals of its full-resolution
 // pixels (the hostile-pixel policy applied to the CPU copy too). Irradiance: under 0.5%
-// relative RMS. Specular: regression bounds at what the default bake holds today; issue 18
-// aims at under 2% at level 1 and 1% from level 2, where the smooth levels near a sun and
-// fine detail (courtyard) are the weak ones.
+// relative RMS. Specular: under 2% at level 1 and 1% from level 2 (the smooth levels near a
+// sun and on fine detail, courtyard, were 3-6% by filtered importance sampling).
 TEST_P(RealHdriTool, DefaultBakeMatchesTheBruteForceIntegralsOfThePhotograph) {
   const test::ToolRun run = test::runTool(
       PRISM_BAKE_PATH, "--env " + source_.string() + " --validation --out " + (out_ / "bake").string());
@@ -196,7 +195,7 @@ TEST_P(RealHdriTool, DefaultBakeMatchesTheBruteForceIntegralsOfThePhotograph) {
   for (uint32_t level = 1; level < levels; ++level) {
     const double error = specularError((*chain)[level], level, levels, pixels);
     std::printf(" L%u %.2f%%", level, 100.0 * error);
-    const double bound = level == 1 ? 0.08 : level == 2 ? 0.06 : level == 3 ? 0.015 : 0.006;
+    const double bound = level == 1 ? 0.02 : 0.01;
     EXPECT_LT(error, bound) << "level " << level;
   }
   std::printf("\n");

@@ -17,10 +17,13 @@ struct Push {
   uint32_t filtered;
   float lodBias;
 };
-struct TilePush {
+// specular_tiles.comp reads the first three; specular_lobe.comp all, `level` being the roots'.
+struct TreePush {
   float roughness;
   uint32_t sourceSize;
   uint32_t level;
+  float lobeOpening;
+  float peakOpening;
 };
 }  // namespace
 
@@ -35,7 +38,9 @@ Result<SpecularPrefilter> SpecularPrefilter::create(vk::ContextState& state) {
                                            VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                            VK_DESCRIPTOR_TYPE_STORAGE_IMAGE};
   PRISM_TRY_ASSIGN(pass.tileProgram_, vk::ComputeProgram::create(state, "specular_tiles.comp", tileBindings,
-                                                                 sizeof(TilePush), "specular_tiles"));
+                                                                 sizeof(TreePush), "specular_tiles"));
+  PRISM_TRY_ASSIGN(pass.lobeProgram_, vk::ComputeProgram::create(state, "specular_lobe.comp", tileBindings,
+                                                                 sizeof(TreePush), "specular_lobe"));
   // FIS reads the nearest mip (bilinear): trilinear doubles the taps for a little less
   // error (the benchmark's level 1 with a bright sun: 1.06% instead of 1.31%, 28% slower).
   PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "specular_prefilter.sampler",
@@ -56,6 +61,9 @@ std::string SpecularSettings::problem() const {
   if (!std::isfinite(lodBias)) return "lodBias is not finite";
   if (std::isnan(tileRoughness)) return "tileRoughness is NaN";
   if (!(tileRadius > 0.0f) || !std::isfinite(tileRadius)) return "tileRadius must be finite and above 0";
+  if (!(lobeOpening >= 0.0f && lobeOpening <= kMaxOpening) ||
+      !(peakOpening > 0.0f && peakOpening <= kMaxOpening))
+    return "lobeOpening must be from 0 to 4 and peakOpening above 0 and at most 4";
   return {};
 }
 
@@ -97,10 +105,15 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
     const uint32_t size = std::max(1u, desc.width >> mip);
     const float roughness = math::roughnessForMip(mip, desc.mipLevels);
     const std::string name = "specular.level" + std::to_string(mip);
-    if (settings.filtered && roughness >= settings.tileRoughness) {
-      const TilePush push{
-          roughness, tiles.tree.size,
-          tiles.tree.levelWithRadius(std::min(settings.tileRadius * roughness * roughness, kMaxTileRadius))};
+    const bool rough = roughness >= settings.tileRoughness;
+    if (settings.filtered && (rough || settings.lobeOpening > 0.0f)) {
+      const TreePush push = rough
+                                ? TreePush{roughness, tiles.tree.size,
+                                           tiles.tree.levelWithRadius(std::min(
+                                               settings.tileRadius * roughness * roughness, kMaxTileRadius))}
+                                : TreePush{roughness, tiles.tree.size, tiles.tree.levels,
+                                           settings.lobeOpening, settings.peakOpening};
+      const vk::ComputeProgram* program = rough ? &tileProgram_ : &lobeProgram_;
       const uint32_t treeMip = tiles.tree.mip;
       chain =
           graph
@@ -113,19 +126,18 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
                     d.chain =
                         b.write(chain, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
                   },
-                  [this, mip, size, push, treeMip](const TileLevel& d, graph::PassContext& pass) {
-                    tileProgram_.bind(
-                        pass.commands(),
-                        vk::PushDescriptors()
-                            .storageBuffer(0, pass.buffer(d.tiles))
-                            .sampledImage(1,
-                                          pass.view(d.environment, graph::Subresource::mip(treeMip),
-                                                    VK_IMAGE_VIEW_TYPE_2D_ARRAY),
-                                          sampler_.get())
-                            .storageImage(2, pass.view(d.chain, graph::Subresource::mip(mip),
-                                                       VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
-                        &push);
-                    tileProgram_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+                  [this, program, mip, size, push, treeMip](const TileLevel& d, graph::PassContext& pass) {
+                    program->bind(pass.commands(),
+                                  vk::PushDescriptors()
+                                      .storageBuffer(0, pass.buffer(d.tiles))
+                                      .sampledImage(1,
+                                                    pass.view(d.environment, graph::Subresource::mip(treeMip),
+                                                              VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                                                    sampler_.get())
+                                      .storageImage(2, pass.view(d.chain, graph::Subresource::mip(mip),
+                                                                 VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                                  &push);
+                    program->dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
                   })
               .chain;
       continue;

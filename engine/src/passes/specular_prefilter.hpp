@@ -36,6 +36,7 @@ class SpecularPrefilter {
   vk::ContextState* state_ = nullptr;
   vk::ComputeProgram program_;
   vk::ComputeProgram tileProgram_;
+  vk::ComputeProgram lobeProgram_;
   vk::Sampler sampler_;
 };
 

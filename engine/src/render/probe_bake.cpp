@@ -109,15 +109,15 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
         return Error{settings.input.string() + ": " + problem};
       sourceDesc = TextureDesc::image2D(graph::kRadianceFormat, image.width, image.height,
                                         TextureDesc::fullMipCount(std::max(image.width, image.height)));
-      PRISM_TRY_ASSIGN(sourceImage,
-                       graph::createFloatTexture(state, sourceDesc, {&image, 1}, "bake.source"));
+      PRISM_TRY_ASSIGN(sourceImage, graph::createFloatTexture(state, sourceDesc, {&image, 1}, "bake.source"));
       break;
     }
     case Source::Faces: {
       PRISM_TRY_ASSIGN(faces, loadCubeFaces(settings.faces));
       for (int face = 0; face < 6; ++face) {
         const std::string name = settings.faces[face].string();
-        PRISM_TRY_ASSIGN(const PixelRepairs repairs, applyRadiancePolicy(faces->faces[face], name, settings.nonFinite));
+        PRISM_TRY_ASSIGN(const PixelRepairs repairs,
+                         applyRadiancePolicy(faces->faces[face], name, settings.nonFinite));
         results.repairs += repairs.summary(name);
       }
       size = faces->size;
@@ -128,14 +128,12 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
 
   const TextureDesc cubeDesc =
       TextureDesc::cube(graph::kRadianceFormat, size, TextureDesc::fullMipCount(size));
-  const TextureDesc irradianceDesc =
-      TextureDesc::cube(graph::kRadianceFormat, settings.irradianceSize);
+  const TextureDesc irradianceDesc = TextureDesc::cube(graph::kRadianceFormat, settings.irradianceSize);
   const std::span<const ImageRgba32f> faceImages =
       faces ? std::span<const ImageRgba32f>(faces->faces) : std::span<const ImageRgba32f>();
   PRISM_TRY_ASSIGN(vk::Image environmentImage,
                    graph::createFloatTexture(state, cubeDesc, faceImages, "bake.environment"));
-  PRISM_TRY_ASSIGN(vk::Image specularImage,
-                   graph::createFloatTexture(state, cubeDesc, {}, "bake.specular"));
+  PRISM_TRY_ASSIGN(vk::Image specularImage, graph::createFloatTexture(state, cubeDesc, {}, "bake.specular"));
   PRISM_TRY_ASSIGN(vk::Image irradianceImage,
                    graph::createFloatTexture(state, irradianceDesc, {}, "bake.irradiance"));
   vk::ImageDesc lutDesc;
@@ -192,7 +190,10 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   targets.brdfLut = graph.importTexture("brdf_lut", lutHost);
   targets.averageAlbedo = graph.importTexture("brdf_lut.average_albedo", albedoHost);
   ibl::ProbeSettings probeSettings;
-  probeSettings.specular.samples = settings.samples;
+  if (settings.samples) {
+    probeSettings.specular.samples = *settings.samples;
+    probeSettings.specular.lobeOpening = 0.0f;
+  }
   probeSettings.irradianceSize = settings.irradianceSize;
   probeSettings.lutSize = settings.lutSize;
   probePasses.add(graph, environment, probeSettings, targets);

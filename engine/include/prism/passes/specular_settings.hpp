@@ -1,7 +1,8 @@
 // How the GGX specular chain is prefiltered (ibl::ProbePasses; the defaults are what the
 // bake tool and the renderer use). Level m >= 1 of the chain is prefiltered for
-// roughness m / (levels - 1); smooth levels use filtered importance sampling (FIS) from
-// the environment's mip chain, rough ones a quadrature over the environment's tiles.
+// roughness m / (levels - 1), every level by a quadrature over the environment's tiles:
+// smooth ones adaptive, down to the texels, rough ones over one level of tiles. Filtered
+// importance sampling (FIS) from the environment's mip chain remains as an option.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +29,15 @@ struct SpecularSettings {
   // most kMaxTileRadius): a quarter of the taps per step up. Smaller is more exact and
   // slower; 0.7 keeps the tests' tile levels within 0.1-0.8% of the brute force.
   float tileRadius = 0.7f;
+  // Levels smoother than tileRoughness: an adaptive quadrature over the tile tree, exact
+  // under the lobe's peak (shaders/specular_lobe.comp). From the roots, a tile is opened
+  // into its children where its radius (radians) exceeds lobeOpening x its distance from
+  // the texels' directions + peakOpening x roughness, down to the texels (Barnes-Hut).
+  // Smaller is more exact and slower (BENCHMARKS.md); lobeOpening 0: filtered importance
+  // sampling instead, with `samples`.
+  float lobeOpening = 0.25f;
+  float peakOpening = 0.125f;
+  static constexpr float kMaxOpening = 4.0f;
 
   static constexpr uint32_t kMaxSamples = 65536;  // the most samples a setting may ask for
 

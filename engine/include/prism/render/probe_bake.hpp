@@ -27,7 +27,9 @@ struct Settings {
   std::optional<glm::vec3> probe;              // scenes: default is the scene's own probe
   uint32_t size = 256;
   uint32_t irradianceSize = 32;
-  uint32_t samples = passes::SpecularSettings::kDefaultSamples;
+  // The smooth specular levels by filtered importance sampling with this many samples at
+  // level 1 (faster, noisier); none: the adaptive tile quadrature (SpecularSettings).
+  std::optional<uint32_t> samples;
   uint32_t lutSize = 128;
   NonFinitePixels nonFinite = NonFinitePixels::Error;  // NaN/Inf in an environment image
   std::optional<std::filesystem::path> assetRoot;       // glTF uris may lead here (default: its folder)
