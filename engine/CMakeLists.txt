@@ -70,6 +70,7 @@ prism_add_layer(core
     src/image/png_encode.cpp
     src/image/radiance_hdr.cpp
     src/image/radiance_policy.cpp
+    src/image/sun_extraction.cpp
     src/image/stb_input_screen.cpp
     src/math/capture_camera.cpp
     src/math/cube_map.cpp

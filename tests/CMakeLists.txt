@@ -21,6 +21,7 @@ add_library(prism_test_support STATIC
   support/mock_graph_device.cpp
   support/pattern_frame.cpp
   support/specular_study.cpp
+  support/sun_sky.cpp
   support/tool_run.cpp)
 target_include_directories(prism_test_support PUBLIC support)
 target_compile_definitions(prism_test_support PUBLIC
@@ -69,6 +70,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/range_allocator_test.cpp
   unit/result_test.cpp
   unit/shader_registry_test.cpp
+  unit/sun_extraction_test.cpp
   unit/tangents_test.cpp)
 
 prism_add_test(prism_gpu_tests LABEL gpu SOURCES
@@ -94,6 +96,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/memory_budget_test.cpp
   gpu/memory_test.cpp
   gpu/specular_prefilter_test.cpp
+  gpu/sun_render_tool_test.cpp
   gpu/surface_detail_test.cpp
   gpu/texture_mapping_test.cpp
   gpu/parallax_block_test.cpp

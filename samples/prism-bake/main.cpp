@@ -35,7 +35,7 @@ constexpr const char* kUsage =
     "usage: prism-bake [--env FILE [--layout equirect|sphere] | --faces px,nx,py,ny,pz,nz |\n"
     "                   --scene default|FILE.gltf|FILE.glb [--probe X,Y,Z]] [--size N]\n"
     "                  [--irradiance-size N] [--samples N] [--non-finite error|zero] [--out DIR]\n"
-    "                  [--asset-root DIR] [--device NAME] [--validation]\n"
+    "                  [--extract-sun] [--asset-root DIR] [--device NAME] [--validation]\n"
     "  One source: a scene's capture (with no source, the built-in scene's probe), an\n"
     "  environment image or six face images (their size is the cube's: no --size). Writes\n"
     "  into DIR (default: out):\n"
@@ -47,7 +47,10 @@ constexpr const char* kUsage =
     "  to 4x): faster, noisier.\n"
     "  Source texels: negative radiance is clamped to 0 (counted); NaN or infinity is an error\n"
     "  unless --non-finite zero replaces them with 0 (counted). Radiance is float32 throughout.\n"
-    "  glTF uris must stay inside the glTF's folder, or inside --asset-root DIR.\n";
+    "  glTF uris must stay inside the glTF's folder, or inside --asset-root DIR.\n"
+    "  --extract-sun (equirect --env): the sun becomes a directional light of its angular size\n"
+    "  (sun.json, with a KHR_lights_punctual light), the environment is the rest, prefiltered;\n"
+    "  an environment with no sun is an error naming why.\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism-bake: %s\n", message.c_str());
@@ -66,7 +69,7 @@ prism::Result<Options> parse(int argc, char** argv) {
   Settings& settings = options.settings;
   std::string layout = "equirect";
   prism::cli::Flags flags(
-      {"--help", "-h", "--validation"},
+      {"--help", "-h", "--validation", "--extract-sun"},
       {"--env", "--layout", "--faces", "--scene", "--probe", "--size", "--irradiance-size", "--samples",
        "--non-finite", "--asset-root", "--out", "--device"});
   for (int i = 1; i < argc; ++i) {
@@ -78,6 +81,10 @@ prism::Result<Options> parse(int argc, char** argv) {
     }
     if (flag == "--validation") {
       options.validation = true;
+      continue;
+    }
+    if (flag == "--extract-sun") {
+      settings.extractSun = prism::SunExtraction{};
       continue;
     }
     const char* value = argv[++i];
@@ -125,6 +132,8 @@ prism::Result<Options> parse(int argc, char** argv) {
         "--non-finite goes with --env or --faces: it says what their NaN and infinite texels do"};
   if (flags.given("--asset-root") && settings.source != Source::GltfScene)
     return prism::Error{"--asset-root goes with a glTF --scene: nothing else reads glTF uris"};
+  if (flags.given("--extract-sun") && (!flags.given("--env") || layout != "equirect"))
+    return prism::Error{"--extract-sun goes with an equirect --env: the sun is found in its texels"};
   if (flags.given("--env")) settings.source = layout == "sphere" ? Source::SphereMap : Source::Equirect;
   return options;
 }
@@ -221,6 +230,9 @@ prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& resu
         return json ? writeText(dir / "sh9.json", *json) : prism::Status(json.error());
       },
       [&] { return prism::writeExr(dir / "brdf_lut.exr", results.brdfLut, ExrPixelType::Half); },
+      [&] {
+        return results.sun ? writeText(dir / "sun.json", prism::sunJson(*results.sun)) : prism::Status();
+      },
       // Previews for people: tonemapped PNGs.
       [&] {
         return prism::writePng(dir / "preview_environment.png", prism::cubeCrossPreview(results.environment));

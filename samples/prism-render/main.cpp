@@ -14,6 +14,7 @@
 
 #include "cli_args.hpp"
 #include "interrupts.hpp"
+#include "prism/image/sun_extraction.hpp"
 #include "prism/math/tonemap.hpp"
 #include "prism/render/offline_frame.hpp"
 #include "prism/scene/bounds.hpp"
@@ -34,7 +35,8 @@ constexpr const char* kUsage =
     "                    [--camera NAME | --look-from X,Y,Z --look-at X,Y,Z [--fov DEG]]\n"
     "                    [--size WxH] [--exposure EV] [--tonemap none|aces|reinhard|neutral]\n"
     "                    [--diffuse sh9|cube] [--cube-size N] [--skybox-lod L] [--msaa 1|4]\n"
-    "                    [--no-multiscatter] [--non-finite error|zero] [--asset-root DIR]\n"
+    "                    [--no-multiscatter] [--non-finite error|zero] [--extract-sun]\n"
+    "                    [--asset-root DIR]\n"
     "                    [--box MINX,MINY,MINZ MAXX,MAXY,MAXZ] [--device NAME] [--validation]\n"
     "                    --out FILE.exr|FILE.png\n"
     "  --scene default is the showcase (spheres: gold and red plastic over roughness, mirror,\n"
@@ -48,7 +50,9 @@ constexpr const char* kUsage =
     "  Defaults: 1280x720, 0 EV, aces, sh9, cube 256, no MSAA. --box: parallax-correct the\n"
     "  probe lookups for a probe inside that box. --env texels: negative radiance is clamped\n"
     "  to 0 (counted); NaN or infinity is an error unless --non-finite zero replaces them with\n"
-    "  0. glTF uris must stay inside the glTF's folder, or inside --asset-root DIR. Exit code 0\n"
+    "  0. --extract-sun: the --env's sun lights the scene as a directional light of its angular\n"
+    "  size, the probe is the rest of the environment (prism-bake --extract-sun). glTF uris must stay inside "
+    "the glTF's folder, or inside --asset-root DIR. Exit code 0\n"
     "  only on success; on failure no output file is left.\n";
 
 int fail(const std::string& message) {
@@ -72,6 +76,7 @@ struct Options {
   fs::path out;
   std::string device;
   bool validation = false;
+  bool extractSun = false;
 };
 
 bool isGltfScene(const std::string& scene) {
@@ -81,7 +86,7 @@ bool isGltfScene(const std::string& scene) {
 Result<Options> parse(int argc, char** argv) {
   Options o;
   o.frame.tonemap.mapping = math::Tonemap::Aces;
-  cli::Flags flags({"--help", "-h", "--validation", "--no-multiscatter"},
+  cli::Flags flags({"--help", "-h", "--validation", "--no-multiscatter", "--extract-sun"},
                    {"--scene",      "--env",        "--layout",     "--probe-from-scene",
                     "--camera",     "--look-from",  "--look-at",    "--fov",
                     "--size",       "--exposure",   "--tonemap",    "--diffuse",
@@ -96,6 +101,10 @@ Result<Options> parse(int argc, char** argv) {
     }
     if (flag == "--validation") {
       o.validation = true;
+      continue;
+    }
+    if (flag == "--extract-sun") {
+      o.extractSun = true;
       continue;
     }
     if (flag == "--no-multiscatter") {
@@ -174,6 +183,8 @@ Result<Options> parse(int argc, char** argv) {
   PRISM_TRY(flags.exclusive("--camera", "--look-from", "are two cameras: pick one"));
   if (flags.given("--fov") && !o.lookFrom) return Error{"--fov goes with --look-from and --look-at"};
   PRISM_TRY(flags.needs("--layout", "--env", "it says how the environment image is laid out"));
+  if (o.extractSun && (!o.env || o.layout != passes::EnvironmentLayout::Equirect))
+    return Error{"--extract-sun goes with an equirect --env: the sun is found in its texels"};
   PRISM_TRY(flags.needs("--non-finite", "--env",
                         "it says what the environment image's NaN and infinite texels do"));
   if (flags.given("--asset-root") && !isGltfScene(o.scene))
@@ -234,12 +245,8 @@ Status run(Options& o, const std::atomic<int>& interrupted) {
                    Context::createHeadless({.validation = o.validation, .device = o.device}));
   std::fprintf(stderr, "prism-render: device %s\n", context.deviceInfo().name.c_str());
   PRISM_TRY_ASSIGN(const render::OfflineRenderer renderer, render::OfflineRenderer::create(context));
-  PRISM_TRY_ASSIGN(const scene::GpuScene gpuScene, scene::GpuScene::upload(context, scene));
 
-  render::EnvironmentSource environment;
-  environment.size = o.cubeSize;
   std::optional<ImageRgba32f> image;
-  std::optional<scene::GpuScene> room;
   if (o.env) {
     PRISM_TRY_ASSIGN(image, loadImage(*o.env));
     PRISM_TRY_ASSIGN(const PixelRepairs repairs, applyRadiancePolicy(*image, o.env->string(), o.nonFinite));
@@ -247,6 +254,17 @@ Status run(Options& o, const std::atomic<int>& interrupted) {
     if (const std::string problem = passes::layoutProblem(o.layout, image->width, image->height);
         !problem.empty())
       return Error{o.env->string() + ": " + problem};
+    if (o.extractSun) {
+      PRISM_TRY_ASSIGN(const SunLight sun, extractSun(*image, o.env->string()));
+      scene.lights.push_back(lightFromSun(sun));
+    }
+  }
+  PRISM_TRY_ASSIGN(const scene::GpuScene gpuScene, scene::GpuScene::upload(context, scene));
+
+  render::EnvironmentSource environment;
+  environment.size = o.cubeSize;
+  std::optional<scene::GpuScene> room;
+  if (image) {
     environment.kind = render::EnvironmentSource::Kind::Image;
     environment.image = &*image;
     environment.layout = o.layout;
@@ -259,7 +277,8 @@ Status run(Options& o, const std::atomic<int>& interrupted) {
   }
 
   PRISM_TRY_ASSIGN(const render::Frame frame, renderer.render(context, gpuScene, environment, o.frame));
-  if (interrupted != 0) return Error{cli::interruption(interrupted) + " before writing " + o.out.string() + ": nothing written"};
+  if (interrupted != 0)
+    return Error{cli::interruption(interrupted) + " before writing " + o.out.string() + ": nothing written"};
   const ValidationReport report = context.validationReport();
   for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());
   if (report.errors + report.warnings > 0) return Error{"validation reported problems; nothing written"};
@@ -281,7 +300,8 @@ int main(int argc, char** argv) {
   auto options = parse(argc, argv);
   if (!options) return fail(options.error().message);
   // An interrupt or a file-size limit during the write fails it (the temporary removed).
-  if (const Status status = run(*options, cli::catchInterrupts()); !status) return fail(status.error().message);
+  if (const Status status = run(*options, cli::catchInterrupts()); !status)
+    return fail(status.error().message);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "prism-render: wrote %s in %.0f ms\n", options->out.string().c_str(), ms);

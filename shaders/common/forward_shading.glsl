@@ -229,12 +229,17 @@ vec3 punctualPbr(Material m, vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float r
     const vec3 incoming = lightIncoming(lights[i], worldPosition, l) * heightFieldShadow(m, l);
     const float nol = dot(n, l);
     if (nol <= 0.0) continue;
-    const vec3 h = normalize(l + v);
+    // A disc light (a sun): specular from its point nearest the mirror direction, with the
+    // lobe's peak lowered by the energy the disc spreads it over (lightDiscSpecular).
+    vec3 ls = l;
+    const float discNormalization = lightDiscSpecular(lights[i], n, v, alpha, ls);
+    const float nols = max(dot(n, ls), 1e-4);
+    const vec3 h = normalize(ls + v);
     const float voh = max(dot(v, h), 0.0);
     const vec3 f = (f0 + (1.0 - f0) * pow(1.0 - voh, 5.0)) * mix(dielectricWeight, 1.0, metallic);
-    const vec3 specular = ggxDistribution(max(dot(n, h), 0.0), alpha) *
-                          smithGgxCorrelatedVisibility(nov, nol, alpha) * f;
-    sum += (diffuseColor * (1.0 - maxComponent(f)) / kPi + specular) * incoming * nol;
+    const vec3 specular = discNormalization * ggxDistribution(max(dot(n, h), 0.0), alpha) *
+                          smithGgxCorrelatedVisibility(nov, nols, alpha) * f * nols;
+    sum += (diffuseColor * (1.0 - maxComponent(f)) / kPi * nol + specular) * incoming;
   }
   return sum;
 }

@@ -65,7 +65,20 @@ GpuLight packLight(const Light& light) {
   const float scale = 1.0f / std::max(1e-4f, std::cos(light.innerConeAngle) - cosOuter);
   return {glm::vec4(light.position, float(light.type)),
           glm::vec4(glm::normalize(light.direction), light.range),
-          glm::vec4(light.color * light.intensity, 0.0f), glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f)};
+          glm::vec4(light.color * light.intensity, 0.0f),
+          glm::vec4(scale, -cosOuter * scale,
+                    light.type == LightType::Directional ? light.angularRadius : 0.0f, 0.0f)};
+}
+
+Light lightFromSun(const SunLight& sun) {
+  Light light;
+  light.name = "sun";
+  light.type = LightType::Directional;
+  light.color = sun.color;
+  light.intensity = sun.intensity;
+  light.direction = -sun.direction;
+  light.angularRadius = sun.angularRadius;
+  return light;
 }
 
 MaterialInfo materialInfo(const Material& m) {

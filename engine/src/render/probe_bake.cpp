@@ -85,6 +85,8 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   std::optional<CubeRgba32f> faces;
   const auto imageLayout = settings.source == Source::Equirect ? passes::EnvironmentLayout::Equirect
                                                                : passes::EnvironmentLayout::SphereMap;
+  if (settings.extractSun && settings.source != Source::Equirect)
+    return Error{"the sun is taken out of an equirect environment image, not of a scene or faces"};
   switch (settings.source) {
     case Source::DefaultScene:
     case Source::GltfScene: {
@@ -107,6 +109,9 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
       if (const std::string problem = passes::layoutProblem(imageLayout, image.width, image.height);
           !problem.empty())
         return Error{settings.input.string() + ": " + problem};
+      if (settings.extractSun) {
+        PRISM_TRY_ASSIGN(results.sun, extractSun(image, settings.input.string(), *settings.extractSun));
+      }
       sourceDesc = TextureDesc::image2D(graph::kRadianceFormat, image.width, image.height,
                                         TextureDesc::fullMipCount(std::max(image.width, image.height)));
       PRISM_TRY_ASSIGN(sourceImage, graph::createFloatTexture(state, sourceDesc, {&image, 1}, "bake.source"));

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <string>
 
+#include "prism/image/sun_extraction.hpp"
 #include "prism/passes/scene_view.hpp"
 
 namespace prism {
@@ -134,6 +135,9 @@ struct Light {
   float range = 0.0f;                      // 0: unlimited
   float innerConeAngle = 0.0f;
   float outerConeAngle = 0.7853982f;
+  // Directional: the angular radius of its disc (a sun, radians); its specular highlight
+  // is that disc's, not a point's (shaders/common/lights.glsl). 0: a point.
+  float angularRadius = 0.0f;
 };
 
 // The GPU layouts. packMaterial writes the texture transforms and which textures are
@@ -143,6 +147,8 @@ GpuMaterial packMaterial(const Material& material);
 // What draw recording needs to know of it on the CPU.
 MaterialInfo materialInfo(const Material& material);
 GpuLight packLight(const Light& light);
+// The sun extractSun found, as the directional light that replaces it.
+Light lightFromSun(const SunLight& sun);
 // World and normal matrix of a draw.
 GpuDrawTransform drawTransform(const glm::mat4& world);
 

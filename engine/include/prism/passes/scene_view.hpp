@@ -112,7 +112,7 @@ struct GpuLight {
   glm::vec4 positionType;    // xyz position, w type (0 directional, 1 point, 2 spot)
   glm::vec4 directionRange;  // xyz where it shines, w range (0: unlimited)
   glm::vec4 color;           // rgb colour x intensity
-  glm::vec4 cone;            // spot: angle scale and offset (KHR_lights_punctual), 0, 0
+  glm::vec4 cone;            // spot: angle scale and offset (KHR_lights_punctual); directional: z angular radius
 };
 
 // What a material's textures bind to (a white texel where it has none).

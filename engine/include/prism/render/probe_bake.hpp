@@ -13,6 +13,7 @@
 #include "prism/context.hpp"
 #include "prism/image.hpp"
 #include "prism/image/radiance_policy.hpp"
+#include "prism/image/sun_extraction.hpp"
 #include "prism/math/sh9.hpp"
 #include "prism/passes/specular_settings.hpp"
 
@@ -33,6 +34,8 @@ struct Settings {
   uint32_t lutSize = 128;
   NonFinitePixels nonFinite = NonFinitePixels::Error;  // NaN/Inf in an environment image
   std::optional<std::filesystem::path> assetRoot;       // glTF uris may lead here (default: its folder)
+  // Equirect sources: take the sun out as a light (Results::sun) and prefilter the rest.
+  std::optional<SunExtraction> extractSun;
 };
 
 struct Timing {
@@ -50,6 +53,7 @@ struct Results {
   std::vector<Timing> gpuPasses;  // GPU time per frame graph pass (timestamp queries)
   uint64_t peakDeviceBytes = 0;
   std::string repairs;  // what the hostile-pixel policy changed in the source, one line each
+  std::optional<SunLight> sun;  // Settings::extractSun: the sun, taken out of `environment`
 };
 
 // Runs the whole bake on `context` (headless). `progress` gets one line per stage.

@@ -1,0 +1,100 @@
+// The sun as a light through the tools, as a user runs them: prism-render of the showcase
+// lit by a sky with a known disc sun, once from the whole environment and once with
+// --extract-sun (the residual probe plus the sun as a disc light), must agree on the
+// spheres; prism-bake --extract-sun writes sun.json beside the residual's bake.
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "bake_outputs.hpp"
+#include "forward_scenes.hpp"
+#include "image_diff.hpp"
+#include "prism/image.hpp"
+#include "prism/scene/showcase_scene.hpp"
+#include "sun_sky.hpp"
+#include "tool_run.hpp"
+
+namespace prism {
+namespace {
+
+namespace fs = std::filesystem;
+
+const test::DiscSun kSun{glm::normalize(glm::vec3(0.3f, 0.8f, 0.5f)), 0.0262f,
+                         glm::vec3(2400.0f, 2200.0f, 1800.0f)};
+constexpr uint32_t kWidth = 320, kHeight = 180;
+
+double luminance(const float* rgb) { return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]; }
+
+// Mean luminance of a 5 x 5 block at the centre of each showcase sphere (the rows: gold
+// over roughness 0..1, red plastic over roughness 0..1, then the transmissive row).
+std::vector<double> sphereCentres(const ImageRgba32f& image) {
+  const scene::Scene showcase = scene::showcaseScene();
+  const math::ViewCamera camera = showcase.cameras.front().viewCamera(float(kWidth) / kHeight);
+  std::vector<double> means;
+  for (const scene::Primitive& sphere : showcase.meshes.front().primitives) {
+    glm::vec3 centre(0.0f);
+    for (uint32_t i = sphere.firstIndex; i < sphere.firstIndex + sphere.indexCount; ++i)
+      centre += showcase.vertices[showcase.indices[i]].position;
+    centre /= float(sphere.indexCount);
+    const glm::vec2 pixel = test::projectToPixel(camera, centre, kWidth, kHeight);
+    double sum = 0.0;
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx)
+        sum += luminance(image.at(uint32_t(pixel.x) + dx, uint32_t(pixel.y) + dy));
+    means.push_back(sum / 25.0);
+  }
+  return means;
+}
+
+TEST(SunRenderTool, ResidualProbePlusTheSunLightsLikeTheWholeEnvironment) {
+  const fs::path dir = test::freshOutputDir("sun_render");
+  const fs::path sky = dir / "sun_sky.exr";
+  ASSERT_TRUE(writeExr(sky, test::sunSky(1024, kSun), ExrPixelType::Float).ok());
+  const std::string common = "--env " + sky.string() + " --scene default --size " + std::to_string(kWidth) +
+                             "x" + std::to_string(kHeight) + " --cube-size 256 --tonemap none --validation";
+  const test::ToolRun whole =
+      test::runTool(PRISM_RENDER_PATH, common + " --out " + (dir / "whole.exr").string());
+  ASSERT_EQ(whole.exitCode, 0) << whole.output;
+  const test::ToolRun split =
+      test::runTool(PRISM_RENDER_PATH, common + " --extract-sun --out " + (dir / "split.exr").string());
+  ASSERT_EQ(split.exitCode, 0) << split.output;
+  const auto reference = loadImage(dir / "whole.exr");
+  const auto got = loadImage(dir / "split.exr");
+  ASSERT_TRUE(reference.ok() && got.ok());
+  const std::vector<double> a = sphereCentres(*reference), b = sphereCentres(*got);
+  std::printf("sphere centres, split / whole:");
+  for (size_t i = 0; i < a.size(); ++i) std::printf(" %.4f", b[i] / a[i]);
+  std::printf("\n");
+  // A smooth and a rough sphere: gold at roughness 0.25 and 0.75. Not yet the others: the
+  // punctual path has no multiple-scattering compensation (gold at roughness 1 is 0.52 of
+  // the whole environment's) and weighs diffuse by 1 - F(v.h), where the probe path uses
+  // the split sum's average (red plastic 2-7% brighter).
+  for (const size_t sphere : {1u, 3u}) EXPECT_NEAR(b[sphere] / a[sphere], 1.0, 0.02) << "sphere " << sphere;
+}
+
+TEST(SunRenderTool, BakeWritesSunJsonAndTheResidualsBake) {
+  const fs::path dir = test::freshOutputDir("sun_bake");
+  const fs::path sky = dir / "sun_sky.exr";
+  ASSERT_TRUE(writeExr(sky, test::sunSky(512, kSun), ExrPixelType::Float).ok());
+  const test::ToolRun run = test::runTool(
+      PRISM_BAKE_PATH, "--env " + sky.string() + " --size 64 --samples 64 --extract-sun --validation --out " +
+                           (dir / "bake").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const std::string json = test::readText(dir / "bake" / "sun.json");
+  EXPECT_NE(json.find("\"KHR_lights_punctual\""), std::string::npos) << json;
+  const std::string manifest = test::readText(dir / "bake" / "bake.json");
+  EXPECT_NE(manifest.find("sun.json"), std::string::npos) << manifest;
+
+  const test::ToolRun overcast = test::runTool(
+      PRISM_BAKE_PATH, "--env " + sky.string() + " --size 64 --extract-sun --faces a,b,c,d,e,f --out " +
+                           (dir / "bad").string());
+  EXPECT_NE(overcast.exitCode, 0);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
+}  // namespace
+}  // namespace prism
