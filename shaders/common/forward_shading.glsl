@@ -219,10 +219,15 @@ vec3 specularTint(Material m) {
 }
 
 // `dielectricWeight` scales the Fresnel term of the dielectric part (the specular map).
+// The energy bookkeeping is the probe path's: the lobe gains the multiple-scattering
+// share (reflectedShare's compensation) and diffuse keeps what the lobe does not reflect
+// on average from v, so a light and the same light in the probe shade alike.
 vec3 punctualPbr(Material m, vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float roughness, float metallic,
-                 float dielectricWeight) {
+                 float dielectricWeight, vec2 ab) {
   const float alpha = max(roughness * roughness, 1e-3);
   const float nov = max(dot(n, v), 1e-4);
+  const vec3 compensation = frame.options.y == 0u ? vec3(1.0) : 1.0 + f0 * (1.0 / max(ab.x + ab.y, 1e-4) - 1.0);
+  const float diffuseShare = 1.0 - maxComponent(reflectedShare(f0, ab) * mix(dielectricWeight, 1.0, metallic));
   vec3 sum = vec3(0.0);
   for (uint i = 0u; i < frame.options.z; ++i) {
     vec3 l;
@@ -238,8 +243,8 @@ vec3 punctualPbr(Material m, vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float r
     const float voh = max(dot(v, h), 0.0);
     const vec3 f = (f0 + (1.0 - f0) * pow(1.0 - voh, 5.0)) * mix(dielectricWeight, 1.0, metallic);
     const vec3 specular = discNormalization * ggxDistribution(max(dot(n, h), 0.0), alpha) *
-                          smithGgxCorrelatedVisibility(nov, nols, alpha) * f * nols;
-    sum += (diffuseColor * (1.0 - maxComponent(f)) / kPi * nol + specular) * incoming;
+                          smithGgxCorrelatedVisibility(nov, nols, alpha) * f * compensation * nols;
+    sum += (diffuseColor * diffuseShare / kPi * nol + specular) * incoming;
   }
   return sum;
 }
@@ -456,6 +461,6 @@ void main() {
   }
   vec3 lit = mix(dielectric, metal, metallic) * occlusion;
   lit += punctualPbr(m, n, v, base * lightMap * (1.0 - metallic), mix(dielectricF0, base, metallic), roughness, metallic,
-                     dielectricWeight);
+                     dielectricWeight, ab);
   color = vec4(lit + emissive, coverage);
 }

@@ -55,7 +55,8 @@ TEST(SunRenderTool, ResidualProbePlusTheSunLightsLikeTheWholeEnvironment) {
   const fs::path sky = dir / "sun_sky.exr";
   ASSERT_TRUE(writeExr(sky, test::sunSky(1024, kSun), ExrPixelType::Float).ok());
   const std::string common = "--env " + sky.string() + " --scene default --size " + std::to_string(kWidth) +
-                             "x" + std::to_string(kHeight) + " --cube-size 256 --tonemap none --validation";
+                             "x" + std::to_string(kHeight) +
+                             " --cube-size 256 --diffuse cube --tonemap none --validation";
   const test::ToolRun whole =
       test::runTool(PRISM_RENDER_PATH, common + " --out " + (dir / "whole.exr").string());
   ASSERT_EQ(whole.exitCode, 0) << whole.output;
@@ -69,11 +70,13 @@ TEST(SunRenderTool, ResidualProbePlusTheSunLightsLikeTheWholeEnvironment) {
   std::printf("sphere centres, split / whole:");
   for (size_t i = 0; i < a.size(); ++i) std::printf(" %.4f", b[i] / a[i]);
   std::printf("\n");
-  // A smooth and a rough sphere: gold at roughness 0.25 and 0.75. Not yet the others: the
-  // punctual path has no multiple-scattering compensation (gold at roughness 1 is 0.52 of
-  // the whole environment's) and weighs diffuse by 1 - F(v.h), where the probe path uses
-  // the split sum's average (red plastic 2-7% brighter).
-  for (const size_t sphere : {1u, 3u}) EXPECT_NEAR(b[sphere] / a[sphere], 1.0, 0.02) << "sphere " << sphere;
+  // Smooth spheres (gold and red plastic at roughness 0.25) and rough ones (red plastic
+  // at 0.75 and 1). Rough gold differs by the split sum's own error: at the sphere's centre
+  // the sun is 60 degrees off the lobe's axis, where the probe path weighs the lobe by D n.l
+  // alone and the light by D, the visibility and Fresnel (gold at 0.5 and 0.75: the sun
+  // as a light is 23% brighter than the same sun in the probe).
+  for (const size_t sphere : {1u, 6u, 8u, 9u})
+    EXPECT_NEAR(b[sphere] / a[sphere], 1.0, 0.02) << "sphere " << sphere;
 }
 
 TEST(SunRenderTool, BakeWritesSunJsonAndTheResidualsBake) {
