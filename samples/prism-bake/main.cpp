@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -279,11 +280,12 @@ int main(int argc, char** argv) {
   auto options = parse(argc, argv);
   if (!options) return fail(options.error().message);
 
-  auto context =
+  auto created =
       prism::Context::createHeadless({.validation = options->validation, .device = options->device});
-  if (!context) return fail(context.error().message);
-  const prism::DeviceInfo& device = context->deviceInfo();
-  progress("device " + device.name);
+  if (!created) return fail(created.error().message);
+  std::optional<prism::Context> context(std::move(*created));
+  const std::string deviceName = context->deviceInfo().name;
+  progress("device " + deviceName);
   const double contextMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
@@ -294,6 +296,9 @@ int main(int argc, char** argv) {
   const prism::ValidationReport report = context->validationReport();
   for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());
   if (report.errors + report.warnings > 0) return fail("validation reported problems; nothing written");
+  // The results are on the CPU: the device's memory and the driver go before the files
+X
+  context.reset();
 
   // Everything into this run's staging folder, committed as one set (bake_folder.hpp).
   const std::atomic<int>& interrupted = prism::cli::catchInterrupts();
@@ -307,7 +312,7 @@ int main(int argc, char** argv) {
        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count()});
   if (written) {
     written = writeText(folder->staging() / "bake.json",
-                        bakeJson(*options, *results, device.name, stagedFiles(folder->staging())));
+                        bakeJson(*options, *results, deviceName, stagedFiles(folder->staging())));
   }
   if (written) written = folder->commit("bake.json");
   if (!written) {
