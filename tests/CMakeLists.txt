@@ -20,6 +20,7 @@ add_library(prism_test_support STATIC
   support/image_diff.cpp
   support/mock_graph_device.cpp
   support/pattern_frame.cpp
+  support/photo_reference.cpp
   support/specular_study.cpp
   support/sun_sky.cpp
   support/tool_run.cpp)

@@ -297,7 +297,7 @@ int main(int argc, char** argv) {
   for (const std::string& message : report.messages) std::fprintf(stderr, "%s\n", message.c_str());
   if (report.errors + report.warnings > 0) return fail("validation reported problems; nothing written");
   // The results are on the CPU: the device's memory and the driver go before the files
-X
+  // are written, so their peaks do not add up (a 256 bake's peak RSS: 189 -> 155 MB).
   context.reset();
 
   // Everything into this run's staging folder, committed as one set (bake_folder.hpp).

@@ -1,11 +1,15 @@
 // The specular chain's methods against plain importance sampling at 1,024 samples: GPU
 // time (timestamp queries, whole chain and per level) and RMS relative error per level
 // against the brute-force integral, on the environments of the specular tests and a
-// stress case. "FIS, all levels" samples every level; the defaults sample the smooth
-// levels and sum the tile tree at the rough ones. Prints markdown tables for
-// BENCHMARKS.md.
+// stress case. "FIS, all levels" samples every level; the defaults are the adaptive tile
+// quadrature at the smooth levels and the tile sum at the rough ones. Prints markdown
+// tables for BENCHMARKS.md.
 //
-// Usage: prism_specular_bench [size=128] [probes=200]
+// --photos: the same methods on blender-data's city, courtyard and sunset, each made into
+// a cube as prism-bake makes it, judged against a brute force over the photograph's own
+// pixels (luminance, 64 random texels a level).
+//
+// Usage: prism_specular_bench [size=128] [probes=200] | --photos [size=256]
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -13,7 +17,11 @@
 
 #include "math/ggx.hpp"
 #include "passes/specular_prefilter.hpp"
+#include "photo_reference.hpp"
 #include "prism/graph/frame_graph.hpp"
+#include "prism/image.hpp"
+#include "prism/image/radiance_policy.hpp"
+#include "prism/render/probe_bake.hpp"
 #include "specular_study.hpp"
 #include "vk/context_state.hpp"
 
@@ -35,10 +43,66 @@ passes::SpecularSettings sampled(uint32_t samples, bool filtered, float tileRoug
   return settings;
 }
 
-passes::SpecularSettings defaultsAt(uint32_t samples) {
+// The smooth levels by FIS with `samples` at level 1 (the default before the quadrature).
+passes::SpecularSettings fisAt(uint32_t samples) {
   passes::SpecularSettings settings;
   settings.samples = samples;
+  settings.lobeOpening = 0.0f;
   return settings;
+}
+
+const char* const kPhotos[] = {"city", "courtyard", "sunset"};
+const char* const kWorlds = "/usr/share/blender/datafiles/studiolights/world/";
+
+int runPhotos(uint32_t size) {
+  auto context = Context::createHeadless();
+  if (!context.ok()) {
+    std::fprintf(stderr, "prism_specular_bench: %s\n", context.error().message.c_str());
+    return 1;
+  }
+  const uint32_t levels = graph::TextureDesc::fullMipCount(size);
+  const std::vector<Config> configs = {{"plain IS 1024, all levels", sampled(1024, false)},
+                                       {"FIS 256 + tiles (the default before)", fisAt(256)},
+                                       {"defaults (quadrature + tiles)", {}}};
+  std::printf("%u cube, %u levels, 64 texels a level against the photograph's pixels, device %s\n\n", size,
+              levels, context->deviceInfo().name.c_str());
+  for (const char* photo : kPhotos) {
+    bake::Settings bakeSettings;
+    bakeSettings.source = bake::Source::Equirect;
+    bakeSettings.input = std::string(kWorlds) + photo + ".exr";
+    bakeSettings.size = size;
+    auto image = loadImage(bakeSettings.input);
+    auto baked = image.ok() ? bake::run(*context, bakeSettings, [](const std::string&) {})
+                            : Result<bake::Results>(image.error());
+    if (!baked.ok() || !applyRadiancePolicy(*image, photo).ok()) {
+      std::fprintf(stderr, "prism_specular_bench: %s\n",
+                   baked.ok() ? "policy" : baked.error().message.c_str());
+      return 1;
+    }
+    const std::vector<test::PhotoPixel> pixels = test::photoPixels(*image);
+    std::printf("### %s\n\n| method | GPU ms (all levels) |", photo);
+    for (uint32_t level = 1; level < levels; ++level) std::printf(" L%u |", level);
+    std::printf("\n|---|---|");
+    for (uint32_t level = 1; level < levels; ++level) std::printf("---|");
+    std::printf("\n");
+    for (const Config& config : configs) {
+      auto chain = test::runSpecularChain(*context, baked->environment, levels, config.settings);
+      if (!chain.ok()) {
+        std::fprintf(stderr, "prism_specular_bench: %s\n", chain.error().message.c_str());
+        return 1;
+      }
+      std::printf("| %s | %.0f |", config.name.c_str(), chain->totalGpuMs);
+      for (uint32_t level = 1; level < levels; ++level) {
+        auto cube = test::readCubeLevel(vk::stateOf(*context), chain->chain, level);
+        if (!cube.ok()) return 1;
+        std::printf(" %.2f%% |", 100.0 * test::photoSpecularError(*cube, level, levels, pixels));
+      }
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+    std::printf("\n");
+  }
+  return 0;
 }
 
 int run(uint32_t size, int probes) {
@@ -48,10 +112,11 @@ int run(uint32_t size, int probes) {
     return 1;
   }
   const uint32_t levels = graph::TextureDesc::fullMipCount(size);
-  const std::vector<Config> configs = {
-      {"plain IS 1024, all levels", sampled(1024, false)}, {"FIS 256, all levels", sampled(256, true)},
-      {"FIS 1024, all levels", sampled(1024, true)},       {"defaults at 64 samples", defaultsAt(64)},
-      {"defaults at 128 samples", defaultsAt(128)},        {"defaults (FIS 256 + tiles)", {}}};
+  const std::vector<Config> configs = {{"plain IS 1024, all levels", sampled(1024, false)},
+                                       {"FIS 256, all levels", sampled(256, true)},
+                                       {"FIS 1024, all levels", sampled(1024, true)},
+                                       {"FIS 256 + tiles (the default before)", fisAt(256)},
+                                       {"defaults (quadrature + tiles)", {}}};
   struct Environment {
     const char* name;
     CubeRgba32f cube;
@@ -105,6 +170,9 @@ int run(uint32_t size, int probes) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--photos") {
+    return runPhotos(argc > 2 ? uint32_t(std::strtoul(argv[2], nullptr, 10)) : 256);
+  }
   const uint32_t size = argc > 1 ? uint32_t(std::strtoul(argv[1], nullptr, 10)) : 128;
   const int probes = argc > 2 ? std::atoi(argv[2]) : 200;
   if (size < 8 || size > 1024 || probes < 1) {

@@ -6,20 +6,15 @@
 // from outside.
 #include <gtest/gtest.h>
 
-#include <glm/geometric.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "bake_outputs.hpp"
 #include "image_diff.hpp"
-#include "math/cube_map.hpp"
-#include "math/environment_mapping.hpp"
-#include "math/ggx.hpp"
+#include "photo_reference.hpp"
 #include "prism/image.hpp"
 #include "prism/image/ktx2.hpp"
 #include "prism/image/radiance_policy.hpp"
@@ -99,75 +94,6 @@ TEST_P(RealHdriTool, RenderIsFiniteAndNonNegative) {
   EXPECT_LT(black, image->pixels.size() / 4 / 100) << "pixels with no green at all";
 }
 
-// Every pixel of an equirect photograph: its direction, exact solid angle and luminance.
-struct SourcePixel {
-  glm::vec3 direction;
-  double solidAngle, luminance;
-};
-
-double luminance(const float* rgb) { return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]; }
-
-std::vector<SourcePixel> sourcePixels(const ImageRgba32f& image) {
-  std::vector<SourcePixel> pixels;
-  for (uint32_t y = 0; y < image.height; ++y) {
-    const double omega = 2.0 * M_PI / image.width *
-                         (std::cos(M_PI * y / image.height) - std::cos(M_PI * (y + 1) / image.height));
-    for (uint32_t x = 0; x < image.width; ++x) {
-      const glm::vec3 d = math::directionFromEquirect({(x + 0.5f) / image.width, (y + 0.5f) / image.height});
-      pixels.push_back({d, omega, luminance(image.at(x, y))});
-    }
-  }
-  return pixels;
-}
-
-// Irradiance at 384 random texels against a brute-force cosine convolution of the pixels,
-// on luminance: the relative RMS and the worst texel.
-std::pair<double, double> irradianceError(const CubeRgba32f& irradiance,
-                                          const std::vector<SourcePixel>& pixels) {
-  std::mt19937 random(17);
-  double sumSquares = 0.0, worst = 0.0;
-  constexpr int kSamples = 384;
-  for (int i = 0; i < kSamples; ++i) {
-    const uint32_t face = random() % 6, x = random() % irradiance.size, y = random() % irradiance.size;
-    const glm::vec3 n = math::cubeTexelDirection(math::CubeFace(face), x, y, irradiance.size);
-    double reference = 0.0;
-    for (const SourcePixel& p : pixels)
-      reference += p.luminance * p.solidAngle * std::max(0.0f, glm::dot(n, p.direction));
-    const double error = (luminance(irradiance.faces[face].at(x, y)) - reference) / reference;
-    sumSquares += error * error;
-    worst = std::max(worst, std::abs(error));
-  }
-  return {std::sqrt(sumSquares / kSamples), worst};
-}
-
-// Specular level `level` of `levels` at 64 random texels against the brute-force GGX
-// integral of the pixels (n = v = r, D times n.l, normalised by the weights' sum), on
-// luminance: the relative RMS.
-double specularError(const CubeRgba32f& cube, uint32_t level, uint32_t levels,
-                     const std::vector<SourcePixel>& pixels) {
-  const float roughness = math::roughnessForMip(level, levels);
-  const float alpha = std::max(roughness * roughness, 1e-4f);
-  std::mt19937 random(23 + level);
-  double sumSquares = 0.0;
-  constexpr int kSamples = 64;
-  for (int i = 0; i < kSamples; ++i) {
-    const uint32_t face = random() % 6, x = random() % cube.size, y = random() % cube.size;
-    const glm::vec3 n = math::cubeTexelDirection(math::CubeFace(face), x, y, cube.size);
-    double sum = 0.0, weights = 0.0;
-    for (const SourcePixel& p : pixels) {
-      const float nol = glm::dot(n, p.direction);
-      if (nol <= 0.0f) continue;
-      const double w =
-          math::ggxDistribution(glm::dot(n, glm::normalize(n + p.direction)), alpha) * nol * p.solidAngle;
-      sum += w * p.luminance;
-      weights += w;
-    }
-    const double error = (luminance(cube.faces[face].at(x, y)) - sum / weights) / (sum / weights);
-    sumSquares += error * error;
-  }
-  return std::sqrt(sumSquares / kSamples);
-}
-
 // A default bake of the photograph against brute-force integrals of its full-resolution
 // pixels (the hostile-pixel policy applied to the CPU copy too). Irradiance: under 0.5%
 // relative RMS. Specular: under 2% at level 1 and 1% from level 2 (the smooth levels near a
@@ -179,11 +105,11 @@ TEST_P(RealHdriTool, DefaultBakeMatchesTheBruteForceIntegralsOfThePhotograph) {
   auto image = loadImage(source_);
   ASSERT_TRUE(image.ok()) << image.error().message;
   ASSERT_TRUE(applyRadiancePolicy(*image, source_.string()).ok());
-  const std::vector<SourcePixel> pixels = sourcePixels(*image);
+  const std::vector<test::PhotoPixel> pixels = test::photoPixels(*image);
 
   const auto irradiance = loadExrCube(out_ / "bake" / "irradiance.exr");
   ASSERT_TRUE(irradiance.ok()) << irradiance.error().message;
-  const auto [rms, worst] = irradianceError(*irradiance, pixels);
+  const auto [rms, worst] = test::photoIrradianceError(*irradiance, pixels);
   std::printf("%s: irradiance %u^2 a face, relative RMS %.3f%%, worst texel %.3f%%\n", GetParam(),
               irradiance->size, 100.0 * rms, 100.0 * worst);
   EXPECT_LT(rms, 0.005) << "irradiance";
@@ -193,7 +119,7 @@ TEST_P(RealHdriTool, DefaultBakeMatchesTheBruteForceIntegralsOfThePhotograph) {
   const uint32_t levels = uint32_t(chain->size());
   std::printf("%s: specular relative RMS per level:", GetParam());
   for (uint32_t level = 1; level < levels; ++level) {
-    const double error = specularError((*chain)[level], level, levels, pixels);
+    const double error = test::photoSpecularError((*chain)[level], level, levels, pixels);
     std::printf(" L%u %.2f%%", level, 100.0 * error);
     const double bound = level == 1 ? 0.02 : 0.01;
     EXPECT_LT(error, bound) << "level " << level;
