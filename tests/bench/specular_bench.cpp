@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "graph/texture_io.hpp"
 #include "math/ggx.hpp"
 #include "passes/specular_prefilter.hpp"
 #include "photo_reference.hpp"
@@ -51,28 +52,34 @@ passes::SpecularSettings fisAt(uint32_t samples) {
   return settings;
 }
 
+// A markdown table's title and head: the method, its GPU time, the error per level.
+void printErrorTableHead(const char* title, uint32_t levels) {
+  std::printf("### %s\n\n| method | GPU ms (all levels) |", title);
+  for (uint32_t level = 1; level < levels; ++level) {
+    std::printf(" level %u (r %.2f) |", level, math::roughnessForMip(level, levels));
+  }
+  std::printf("\n|---|---|");
+  for (uint32_t level = 1; level < levels; ++level) std::printf("---|");
+  std::printf("\n");
+}
+
 const char* const kPhotos[] = {"city", "courtyard", "sunset"};
 const char* const kWorlds = "/usr/share/blender/datafiles/studiolights/world/";
 
-int runPhotos(uint32_t size) {
-  auto context = Context::createHeadless();
-  if (!context.ok()) {
-    std::fprintf(stderr, "prism_specular_bench: %s\n", context.error().message.c_str());
-    return 1;
-  }
+int runPhotos(Context& context, uint32_t size) {
   const uint32_t levels = graph::TextureDesc::fullMipCount(size);
   const std::vector<Config> configs = {{"plain IS 1024, all levels", sampled(1024, false)},
                                        {"FIS 256 + tiles (the default before)", fisAt(256)},
                                        {"defaults (quadrature + tiles)", {}}};
   std::printf("%u cube, %u levels, 64 texels a level against the photograph's pixels, device %s\n\n", size,
-              levels, context->deviceInfo().name.c_str());
+              levels, context.deviceInfo().name.c_str());
   for (const char* photo : kPhotos) {
     bake::Settings bakeSettings;
     bakeSettings.source = bake::Source::Equirect;
     bakeSettings.input = std::string(kWorlds) + photo + ".exr";
     bakeSettings.size = size;
     auto image = loadImage(bakeSettings.input);
-    auto baked = image.ok() ? bake::run(*context, bakeSettings, [](const std::string&) {})
+    auto baked = image.ok() ? bake::run(context, bakeSettings, [](const std::string&) {})
                             : Result<bake::Results>(image.error());
     if (!baked.ok() || !applyRadiancePolicy(*image, photo).ok()) {
       std::fprintf(stderr, "prism_specular_bench: %s\n",
@@ -80,20 +87,16 @@ int runPhotos(uint32_t size) {
       return 1;
     }
     const std::vector<test::PhotoPixel> pixels = test::photoPixels(*image);
-    std::printf("### %s\n\n| method | GPU ms (all levels) |", photo);
-    for (uint32_t level = 1; level < levels; ++level) std::printf(" L%u |", level);
-    std::printf("\n|---|---|");
-    for (uint32_t level = 1; level < levels; ++level) std::printf("---|");
-    std::printf("\n");
+    printErrorTableHead(photo, levels);
     for (const Config& config : configs) {
-      auto chain = test::runSpecularChain(*context, baked->environment, levels, config.settings);
+      auto chain = test::runSpecularChain(context, baked->environment, levels, config.settings);
       if (!chain.ok()) {
         std::fprintf(stderr, "prism_specular_bench: %s\n", chain.error().message.c_str());
         return 1;
       }
       std::printf("| %s | %.0f |", config.name.c_str(), chain->totalGpuMs);
       for (uint32_t level = 1; level < levels; ++level) {
-        auto cube = test::readCubeLevel(vk::stateOf(*context), chain->chain, level);
+        auto cube = graph::readFloatCube(vk::stateOf(context), chain->chain, level);
         if (!cube.ok()) return 1;
         std::printf(" %.2f%% |", 100.0 * test::photoSpecularError(*cube, level, levels, pixels));
       }
@@ -105,12 +108,7 @@ int runPhotos(uint32_t size) {
   return 0;
 }
 
-int run(uint32_t size, int probes) {
-  auto context = Context::createHeadless();
-  if (!context.ok()) {
-    std::fprintf(stderr, "prism_specular_bench: %s\n", context.error().message.c_str());
-    return 1;
-  }
+int run(Context& context, uint32_t size, int probes) {
   const uint32_t levels = graph::TextureDesc::fullMipCount(size);
   const std::vector<Config> configs = {{"plain IS 1024, all levels", sampled(1024, false)},
                                        {"FIS 256, all levels", sampled(256, true)},
@@ -125,23 +123,17 @@ int run(uint32_t size, int probes) {
                                       {"high-frequency checker", test::highFrequencyChecker(size)},
                                       {"sky with a tiny 2,000x sun (stress)", test::skyWithTinySun(size)}};
   std::printf("%u cube, %u levels, %d probes per level, device %s\n\n", size, levels, probes,
-              context->deviceInfo().name.c_str());
+              context.deviceInfo().name.c_str());
   for (const Environment& environment : environments) {
-    std::printf("### %s\n\n| method | GPU ms (all levels) |", environment.name);
-    for (uint32_t level = 1; level < levels; ++level) {
-      std::printf(" level %u (r %.2f) |", level, math::roughnessForMip(level, levels));
-    }
-    std::printf("\n|---|---|");
-    for (uint32_t level = 1; level < levels; ++level) std::printf("---|");
-    std::printf("\n");
+    printErrorTableHead(environment.name, levels);
     std::vector<std::vector<double>> levelMs;  // per config, for the second table
     for (const Config& config : configs) {
-      auto chain = test::runSpecularChain(*context, environment.cube, levels, config.settings);
+      auto chain = test::runSpecularChain(context, environment.cube, levels, config.settings);
       if (!chain.ok()) {
         std::fprintf(stderr, "prism_specular_bench: %s\n", chain.error().message.c_str());
         return 1;
       }
-      auto rms = test::levelErrors(vk::stateOf(*context), environment.cube, chain->chain, levels, probes);
+      auto rms = test::levelErrors(vk::stateOf(context), environment.cube, chain->chain, levels, probes);
       if (!rms.ok()) {
         std::fprintf(stderr, "prism_specular_bench: %s\n", rms.error().message.c_str());
         return 1;
@@ -170,8 +162,13 @@ int run(uint32_t size, int probes) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  auto context = Context::createHeadless();
+  if (!context.ok()) {
+    std::fprintf(stderr, "prism_specular_bench: %s\n", context.error().message.c_str());
+    return 1;
+  }
   if (argc > 1 && std::string(argv[1]) == "--photos") {
-    return runPhotos(argc > 2 ? uint32_t(std::strtoul(argv[2], nullptr, 10)) : 256);
+    return runPhotos(*context, argc > 2 ? uint32_t(std::strtoul(argv[2], nullptr, 10)) : 256);
   }
   const uint32_t size = argc > 1 ? uint32_t(std::strtoul(argv[1], nullptr, 10)) : 128;
   const int probes = argc > 2 ? std::atoi(argv[2]) : 200;
@@ -179,5 +176,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: prism_specular_bench [size 8..1024] [probes >= 1]\n");
     return 2;
   }
-  return run(size, probes);
+  return run(*context, size, probes);
 }

@@ -302,17 +302,6 @@ TEST_F(EnvironmentConversion, EquirectRoundTripKeepsMeanRadiance) {
 }
 
 
-CubeRgba32f readCube(vk::ContextState& state, const vk::Image& image, uint32_t size, uint32_t mip) {
-  CubeRgba32f cube;
-  cube.size = std::max(1u, size >> mip);
-  for (uint32_t face = 0; face < 6; ++face) {
-    auto texels = graph::readFloatTexture(state, image, mip, face);
-    EXPECT_TRUE(texels.ok()) << texels.error().message;
-    if (texels.ok()) cube.faces[face] = std::move(*texels);
-  }
-  return cube;
-}
-
 // An equirect pixel's exact solid angle.
 double equirectPixelSolidAngle(uint32_t y, uint32_t width, uint32_t height) {
   const double pi = glm::pi<double>();
@@ -361,7 +350,9 @@ TEST_F(EnvironmentConversion, EquirectToCubeKeepsASmallSunsEnergyAtEverySize) {
     for (const uint32_t size : sun.width > 1 ? std::vector<uint32_t>{64, 128, 256, 512} : std::vector<uint32_t>{64, 128}) {
       const vk::Image cubeImage = toCube(source, EnvironmentLayout::Equirect, size);
       for (uint32_t mip = 0; mip <= math::fullMipCount(size) - 1; ++mip) {
-        const CubeRgba32f cube = readCube(state(), cubeImage, size, mip);
+        auto read = graph::readFloatCube(state(), cubeImage, mip);
+        ASSERT_TRUE(read.ok()) << read.error().message;
+        const CubeRgba32f& cube = *read;
         const double ratio = test::cubeIntegral(cube) / expected;
         EXPECT_NEAR(ratio, 1.0, 0.002) << "sun at " << sun.x << "," << sun.y << ", cube " << size << " mip " << mip;
         if (mip > 0) continue;

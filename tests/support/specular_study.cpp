@@ -118,22 +118,13 @@ Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source
   return run;
 }
 
-Result<CubeRgba32f> readCubeLevel(vk::ContextState& state, const vk::Image& cube, uint32_t level) {
-  CubeRgba32f result;
-  result.size = std::max(1u, cube.desc().extent.width >> level);
-  for (uint32_t face = 0; face < 6; ++face) {
-    PRISM_TRY_ASSIGN(result.faces[face], graph::readFloatTexture(state, cube, level, face));
-  }
-  return result;
-}
-
 Result<std::vector<double>> levelErrors(vk::ContextState& state, const CubeRgba32f& source,
                                         const vk::Image& chain, uint32_t levels, int probes, Probes where) {
   std::vector<double> rms(levels, 0.0);
   std::mt19937 random(5);
   for (uint32_t level = 1; level < levels; ++level) {
     const uint32_t size = std::max(1u, source.size >> level);
-    PRISM_TRY_ASSIGN(const CubeRgba32f cube, readCubeLevel(state, chain, level));
+    PRISM_TRY_ASSIGN(const CubeRgba32f cube, graph::readFloatCube(state, chain, level));
     const auto& faces = cube.faces;
     struct Probe {
       uint32_t face, x, y;

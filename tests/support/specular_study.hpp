@@ -35,9 +35,6 @@ struct SpecularRun {
 Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source, uint32_t levels,
                                      const passes::SpecularSettings& settings);
 
-// Level `level` of a cube image, read back.
-Result<CubeRgba32f> readCubeLevel(vk::ContextState& state, const vk::Image& cube, uint32_t level);
-
 // Where levelErrors looks: anywhere, or only on the texels along the faces' edges (where
 // a seam would show).
 enum class Probes { Anywhere, FaceEdges };

@@ -76,6 +76,15 @@ Result<ImageRgba32f> readFloatTexture(vk::ContextState& state, const vk::Image& 
   return result;
 }
 
+Result<CubeRgba32f> readFloatCube(vk::ContextState& state, const vk::Image& image, uint32_t mip) {
+  CubeRgba32f cube;
+  cube.size = std::max(1u, image.desc().extent.width >> mip);
+  for (uint32_t face = 0; face < 6; ++face) {
+    PRISM_TRY_ASSIGN(cube.faces[face], readFloatTexture(state, image, mip, face));
+  }
+  return cube;
+}
+
 ImportedTexture importRested(const vk::Image& image, const TextureDesc& desc) {
   ImportedTexture imported;
   imported.image = image.get();

@@ -31,6 +31,9 @@ Result<vk::Image> recordFloatTexture(vk::ContextState& state, VkCommandBuffer co
 Result<ImageRgba32f> readFloatTexture(vk::ContextState& state, const vk::Image& image, uint32_t mip,
                                       uint32_t layer);
 
+// Mip `mip` of all six faces of a cube image, decoded to float (kSampledRest).
+Result<CubeRgba32f> readFloatCube(vk::ContextState& state, const vk::Image& image, uint32_t mip);
+
 // The image as a frame graph import that starts and ends in kSampledRest.
 ImportedTexture importRested(const vk::Image& image, const TextureDesc& desc);
 

@@ -40,15 +40,6 @@ class Stopwatch {
   Clock::time_point last_ = Clock::now();
 };
 
-Result<CubeRgba32f> readCube(vk::ContextState& state, const vk::Image& image, uint32_t mip) {
-  CubeRgba32f cube;
-  cube.size = std::max(1u, image.desc().extent.width >> mip);
-  for (uint32_t face = 0; face < 6; ++face) {
-    PRISM_TRY_ASSIGN(cube.faces[face], graph::readFloatTexture(state, image, mip, face));
-  }
-  return cube;
-}
-
 }  // namespace
 
 Result<Results> run(Context& context, const Settings& settings, void (*progress)(const std::string&)) {
@@ -212,12 +203,12 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
     results.gpuPasses.push_back({timing.pass, timing.milliseconds});
 
   progress("reading results back");
-  PRISM_TRY_ASSIGN(results.environment, readCube(state, environmentImage, 0));
+  PRISM_TRY_ASSIGN(results.environment, graph::readFloatCube(state, environmentImage, 0));
   for (uint32_t level = 0; level < cubeDesc.mipLevels; ++level) {
-    PRISM_TRY_ASSIGN(CubeRgba32f cube, readCube(state, specularImage, level));
+    PRISM_TRY_ASSIGN(CubeRgba32f cube, graph::readFloatCube(state, specularImage, level));
     results.specular.push_back(std::move(cube));
   }
-  PRISM_TRY_ASSIGN(results.irradiance, readCube(state, irradianceImage, 0));
+  PRISM_TRY_ASSIGN(results.irradiance, graph::readFloatCube(state, irradianceImage, 0));
   float coefficients[36];
   std::memcpy(coefficients, shBuffer.mapped(), sizeof(coefficients));
   for (int i = 0; i < 9; ++i) {
