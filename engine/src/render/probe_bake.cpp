@@ -149,8 +149,8 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   stopwatch.lap("allocation");
 
   progress("recording the frame graph");
-  graph::GraphResources resources(context);
-  resources.enableTimestamps(true);
+  std::optional<graph::GraphResources> resources(std::in_place, context);
+  resources->enableTimestamps(true);
   graph::FrameGraph graph;
   graph::Texture environment =
       graph.importTexture("environment", graph::importRested(environmentImage, cubeDesc));
@@ -193,12 +193,15 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   probeSettings.irradianceSize = settings.irradianceSize;
   probeSettings.lutSize = settings.lutSize;
   probePasses.add(graph, environment, probeSettings, targets);
-  PRISM_TRY(graph.compile(resources));
+  PRISM_TRY(graph.compile(*resources));
 
   progress("running " + std::to_string(graph.compiled().passes.size()) + " passes");
-  PRISM_TRY(graph::executeOneShot(state, graph, resources, "prism-bake"));
+  PRISM_TRY(graph::executeOneShot(state, graph, *resources, "prism-bake"));
   stopwatch.lap("gpu");
-  PRISM_TRY_ASSIGN(const std::vector<graph::PassTiming> passTimes, resources.passTimings());
+  PRISM_TRY_ASSIGN(const std::vector<graph::PassTiming> passTimes, resources->passTimings());
+  // The transients (the tile tree, mip chains) go before the results are read back.
+  resources.reset();
+  sourceImage.reset();
   for (const graph::PassTiming& timing : passTimes)
     results.gpuPasses.push_back({timing.pass, timing.milliseconds});
 
