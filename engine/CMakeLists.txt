@@ -77,6 +77,7 @@ prism_add_layer(core
     src/math/environment_mapping.cpp
     src/math/ggx.cpp
     src/math/optics.cpp
+    src/math/probe_blend.cpp
     src/math/procedural.cpp
     src/math/sh9.cpp
     src/math/tonemap.cpp
@@ -120,7 +121,8 @@ prism_add_layer(passes
     src/passes/skybox.cpp
     src/passes/specular_prefilter.cpp
     src/passes/tonemap.cpp
-    src/ibl/probe_passes.cpp)
+    src/ibl/probe_passes.cpp
+    src/ibl/probe_scheduler.cpp)
 
 prism_add_layer(scene
   DIRS scene

@@ -68,6 +68,8 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/memory_type_test.cpp
   unit/optics_test.cpp
   unit/procedural_test.cpp
+  unit/probe_blend_test.cpp
+  unit/probe_scheduler_test.cpp
   unit/range_allocator_test.cpp
   unit/result_test.cpp
   unit/shader_registry_test.cpp

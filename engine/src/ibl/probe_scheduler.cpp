@@ -1,0 +1,137 @@
+#include "prism/ibl/probe_scheduler.hpp"
+
+#include <algorithm>
+
+namespace prism::ibl {
+
+ProbeScheduler::ProbeScheduler(ProbeCycleShape shape) : shape_(shape) {}
+
+uint32_t ProbeScheduler::addProbe(const ProbeSchedule& schedule) {
+  Probe probe;
+  probe.schedule = schedule;
+  probe.schedule.everyFrames = std::max(1u, schedule.everyFrames);
+  probe.dueSince = frame_;
+  probes_.push_back(probe);
+  return uint32_t(probes_.size() - 1);
+}
+
+void ProbeScheduler::markDirty(uint32_t probe) {
+  Probe& p = probes_[probe];
+  if (p.next > 0 || p.completing) {
+    p.again = true;  // after the running cycle; never a restart
+  } else if (!p.due) {
+    p.due = true;
+    p.dueSince = frame_;
+  }
+}
+
+void ProbeScheduler::updateNow(uint32_t probe) {
+  markDirty(probe);
+  probes_[probe].now = true;
+}
+
+void ProbeScheduler::setCost(ProbeWork kind, double milliseconds) {
+  if (!measuredOnce_[size_t(kind)]) cost_[size_t(kind)] = milliseconds;
+}
+
+void ProbeScheduler::measured(ProbeWork kind, double milliseconds) {
+  double& cost = cost_[size_t(kind)];
+  cost = measuredOnce_[size_t(kind)] ? cost + (milliseconds - cost) / 8.0 : milliseconds;
+  measuredOnce_[size_t(kind)] = true;
+}
+
+ProbeState ProbeScheduler::state(uint32_t probe) const {
+  const Probe& p = probes_[probe];
+  if (p.next > 0 || p.completing) return ProbeState::Updating;
+  if (p.generation == 0) return ProbeState::Stale;
+  return p.due ? ProbeState::Waiting : ProbeState::Live;
+}
+
+ProbeWorkItem ProbeScheduler::item(uint32_t probe, uint32_t step) const {
+  ProbeWorkItem item;
+  item.probe = probe;
+  item.slot = 1 - probes_[probe].live;
+  item.startsCycle = step == 0;
+  item.completesCycle = step + 1 == shape_.items();
+  if (step < shape_.faces) {
+    item.kind = ProbeWork::CaptureFace;
+    item.index = step;
+  } else if (step == shape_.faces) {
+    item.kind = ProbeWork::MipChain;
+  } else if (step <= shape_.faces + shape_.prefilterLevels) {
+    item.kind = ProbeWork::PrefilterLevel;
+    item.index = step - shape_.faces;
+  } else {
+    item.kind = ProbeWork::Irradiance;
+  }
+  return item;
+}
+
+void ProbeScheduler::settle(uint64_t frame) {
+  frame_ = frame;
+  for (Probe& p : probes_) {
+    if (p.completing) {  // its last item ran with the previous frame: the new version goes live
+      p.completing = false;
+      p.next = 0;
+      p.live = 1 - p.live;
+      ++p.generation;
+      if (p.again) {
+        p.again = false;
+        p.due = true;
+        p.dueSince = frame;
+      }
+    }
+    const uint64_t nextStart = p.cycleStart + p.schedule.everyFrames;
+    if (p.schedule.update == ProbeUpdate::EveryNFrames && p.started && !p.due && p.next == 0 &&
+        frame >= nextStart) {
+      p.due = true;
+      p.dueSince = nextStart;
+    }
+  }
+}
+
+std::vector<ProbeWorkItem> ProbeScheduler::plan(uint64_t frame, double budgetMs) {
+  settle(frame);
+  std::vector<uint32_t> order;
+  for (uint32_t i = 0; i < probes_.size(); ++i) {
+    const Probe& p = probes_[i];
+    if (!p.completing && (p.next > 0 || p.due)) order.push_back(i);
+  }
+  const auto urgency = [&](uint32_t i) {
+    const Probe& p = probes_[i];
+    return double(p.schedule.priority) * double(1 + frame - std::min(frame, p.dueSince));
+  };
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    const bool nowA = probes_[a].now, nowB = probes_[b].now;
+    return nowA != nowB ? nowA : urgency(a) > urgency(b);
+  });
+
+  std::vector<ProbeWorkItem> items;
+  double planned = 0.0;
+  const auto take = [&](uint32_t i) {
+    Probe& p = probes_[i];
+    const ProbeWorkItem next = item(i, p.next);
+    if (next.startsCycle) {
+      p.due = false;
+      p.started = true;
+      p.cycleStart = frame;
+      p.snapshot = frame;
+    }
+    planned += cost(next.kind);
+    items.push_back(next);
+    if (++p.next == shape_.items()) p.completing = true;
+  };
+  for (const uint32_t i : order) {
+    Probe& p = probes_[i];
+    if (p.now) {  // the whole cycle, budget or not
+      while (!p.completing) take(i);
+      p.now = false;
+      continue;
+    }
+    while (!p.completing && planned + cost(item(i, p.next).kind) <= budgetMs) take(i);
+  }
+  if (items.empty() && !order.empty()) take(order.front());  // one item over the budget
+  return items;
+}
+
+}  // namespace prism::ibl
