@@ -6,10 +6,6 @@
 //
 // With N = V every texel uses the same samples in its own tangent frame, so each work
 // group builds the sample table (direction, source lod) once in shared memory, in chunks.
-//
-// Incremental (runtime probes): `source` is the chain's previous level alone and the
-// lobe is the one that widens it to this level's (its alpha comes pushed); every sample
-// reads that level.
 #extension GL_GOOGLE_include_directive : require
 #include "cube_map.glsl"
 #include "ggx.glsl"
@@ -20,7 +16,7 @@ layout(set = 0, binding = 1, rgba32f) uniform writeonly image2DArray target;  //
 layout(push_constant) uniform Push {
   float roughness;
   uint samples;
-  uint filtered;  // 1: filtered importance sampling; 0: plain (always mip 0); 2: incremental
+  uint filtered;  // 1: filtered importance sampling; 0: plain (always mip 0)
   float lodBias;   // added to the lod that matches a sample's solid angle
 } push;
 
@@ -33,7 +29,7 @@ vec4 tableEntry(uint i, float alpha, float texelSolidAngle, float maxLod) {
   const vec3 l = vec3(2.0 * h.z * h.xy, 2.0 * h.z * h.z - 1.0);
   if (l.z <= 0.0) return vec4(0.0);
   float lod = 0.0;
-  if (push.filtered == 1u) {
+  if (push.filtered != 0u) {
     // pdf(l) = D (n.h) / (4 v.h) = D / 4 with n = v.
     const float pdf = ggxDistribution(h.z, alpha) * 0.25;
     const float sampleSolidAngle = 1.0 / (float(push.samples) * pdf + 1e-6);

@@ -63,14 +63,6 @@ void printErrorTableHead(const char* title, uint32_t levels) {
   std::printf("\n");
 }
 
-// The fast filter for runtime probes, `samples` a level.
-passes::SpecularSettings incrementalAt(uint32_t samples) {
-  passes::SpecularSettings settings;
-  settings.incremental = true;
-  settings.incrementalSamples = samples;
-  return settings;
-}
-
 const char* const kPhotos[] = {"city", "courtyard", "sunset"};
 const char* const kWorlds = "/usr/share/blender/datafiles/studiolights/world/";
 
@@ -79,9 +71,7 @@ int runPhotos(Context& context, uint32_t size) {
   const std::vector<Config> configs = {{"plain IS 1024, all levels", sampled(1024, false)},
                                        {"FIS 256 + tiles (the default before)", fisAt(256)},
                                        {"defaults (quadrature + tiles)", {}},
-                                       {"FIS 32 + tiles (runtime)", fisAt(32)},
-                                       {"incremental 16 + tiles (runtime)", incrementalAt(16)},
-                                       {"incremental 32 + tiles (runtime)", incrementalAt(32)}};
+                                       {"FIS 32 + tiles (a runtime candidate)", fisAt(32)}};
   std::printf("%u cube, %u levels, 64 texels a level against the photograph's pixels, device %s\n\n", size,
               levels, context.deviceInfo().name.c_str());
   for (const char* photo : kPhotos) {
@@ -125,9 +115,7 @@ int run(Context& context, uint32_t size, int probes) {
                                        {"FIS 256, all levels", sampled(256, true)},
                                        {"FIS 1024, all levels", sampled(1024, true)},
                                        {"FIS 256 + tiles (the default before)", fisAt(256)},
-                                       {"defaults (quadrature + tiles)", {}},
-                                       {"FIS 32 + tiles (runtime)", fisAt(32)},
-                                       {"incremental 32 + tiles (runtime)", incrementalAt(32)}};
+                                       {"defaults (quadrature + tiles)", {}}};
   struct Environment {
     const char* name;
     CubeRgba32f cube;

@@ -64,15 +64,6 @@ TEST_F(SpecularPrefilterTest, FaceEdgesMatchTheBruteForceIntegral) {
   expectLevelsMatch(test::skyWithSun(kSize), {}, 0.02, test::Probes::FaceEdges);
 }
 
-// The runtime probes' fast filter: each level from the one before it. Less exact than the
-// defaults, within bounds that catch a wrong widening lobe (alpha instead of the
-// difference doubles the error) or a wrong level read.
-TEST_F(SpecularPrefilterTest, IncrementalFilterStaysNearTheBruteForceIntegral) {
-  passes::SpecularSettings incremental;
-  incremental.incremental = true;
-  expectLevelsMatch(test::skyWithSun(kSize), incremental, 0.06);
-}
-
 TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral) {
   // Checks the estimator and the reference against each other on a smooth sky: 4,096
   // samples, mip 0 only.

@@ -56,8 +56,7 @@ uint32_t SpecularSettings::samplesFor(uint32_t mip) const {
 
 std::string SpecularSettings::problem() const {
   const auto badCount = [](uint32_t count) { return count == 0 || count > kMaxSamples; };
-  if (badCount(samples) || badCount(incrementalSamples) ||
-      std::any_of(samplesPerLevel.begin(), samplesPerLevel.end(), badCount))
+  if (badCount(samples) || std::any_of(samplesPerLevel.begin(), samplesPerLevel.end(), badCount))
     return "sample counts must be from 1 to " + std::to_string(kMaxSamples);
   if (!std::isfinite(lodBias)) return "lodBias is not finite";
   if (std::isnan(tileRoughness)) return "tileRoughness is NaN";
@@ -107,10 +106,6 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
     const float roughness = math::roughnessForMip(mip, desc.mipLevels);
     const std::string name = "specular.level" + std::to_string(mip);
     const bool rough = roughness >= settings.tileRoughness;
-    if (settings.incremental && !rough) {
-      chain = addIncrementalLevel(graph, chain, mip, desc.mipLevels, settings.incrementalSamples);
-      continue;
-    }
     if (settings.filtered && (rough || settings.lobeOpening > 0.0f)) {
       const TreePush push = rough
                                 ? TreePush{roughness, tiles.tree.size,
@@ -169,39 +164,6 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
             .chain;
   }
   return chain;
-}
-
-graph::Texture SpecularPrefilter::addIncrementalLevel(graph::FrameGraph& graph, graph::Texture chain,
-                                                      uint32_t mip, uint32_t levels, uint32_t samples) const {
-  const float alpha = math::roughnessForMip(mip, levels) * math::roughnessForMip(mip, levels);
-  const float previous = math::roughnessForMip(mip - 1, levels) * math::roughnessForMip(mip - 1, levels);
-  // The shader squares what it is pushed: the root of the widening lobe's alpha.
-  const Push push{std::sqrt(std::sqrt(std::max(alpha * alpha - previous * previous, 0.0f))), samples, 2u,
-                  0.0f};
-  const uint32_t size = std::max(1u, graph.textureDesc(chain).width >> mip);
-  struct Level {
-    graph::Texture chain;
-  };
-  return graph
-      .addPass<Level>(
-          "specular.level" + std::to_string(mip),
-          [&](graph::Builder& b, Level& d) {
-            d.chain = b.read(chain, graph::Access::SampledCompute, graph::Subresource::mip(mip - 1));
-            d.chain = b.write(d.chain, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
-          },
-          [this, mip, size, push](const Level& d, graph::PassContext& pass) {
-            program_.bind(
-                pass.commands(),
-                vk::PushDescriptors()
-                    .sampledImage(
-                        0, pass.view(d.chain, graph::Subresource::mip(mip - 1), VK_IMAGE_VIEW_TYPE_CUBE),
-                        sampler_.get())
-                    .storageImage(
-                        1, pass.view(d.chain, graph::Subresource::mip(mip), VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
-                &push);
-            program_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
-          })
-      .chain;
 }
 
 }  // namespace prism::passes

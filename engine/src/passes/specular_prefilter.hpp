@@ -33,10 +33,6 @@ class SpecularPrefilter {
                      const SpecularSettings& settings = {}) const;
 
  private:
-  // SpecularSettings::incremental: level `mip` of `levels` from level mip - 1.
-  graph::Texture addIncrementalLevel(graph::FrameGraph& graph, graph::Texture chain, uint32_t mip,
-                                     uint32_t levels, uint32_t samples) const;
-
   vk::ContextState* state_ = nullptr;
   vk::ComputeProgram program_;
   vk::ComputeProgram tileProgram_;

@@ -38,14 +38,6 @@ struct SpecularSettings {
   float lobeOpening = 0.25f;
   float peakOpening = 0.125f;
   static constexpr float kMaxOpening = 4.0f;
-  // A fast filter for runtime probes: each level smoother than tileRoughness from the
-  // one before it, by incrementalSamples GGX samples of the lobe that widens alpha(m - 1)
-  // to alpha(m) (alpha_d^2 = alpha(m)^2 - alpha(m - 1)^2, as for Gaussians), read from
-  // that level (a quarter of the texels, already smooth); rough levels stay the tile sum
-  // (applied level after level, the clipped hemisphere and GGX's tails compound: 60% off
-  // at roughness 1). Far cheaper than the defaults, less exact (BENCHMARKS.md).
-  bool incremental = false;
-  uint32_t incrementalSamples = 32;
 
   static constexpr uint32_t kMaxSamples = 65536;  // the most samples a setting may ask for
 
