@@ -9,7 +9,7 @@
 // roughness, so the lobe is nearly constant over every tile kept (Barnes-Hut), down to
 // the texels under the lobe's peak. A kept tile is one light at its luminance-weighted
 // mean direction; a texel is itself. Then every invocation sums the list: coherent work,
-// no walk per invocation (on lavapipe 5x faster than one).
+// no walk per invocation (on lavapipe 2.4x faster than one at the same settings).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_ballot : require

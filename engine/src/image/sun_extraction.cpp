@@ -14,7 +14,7 @@ namespace prism {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr uint32_t kRingWidth = 2;  // texels around the region that are its surroundings
+constexpr int64_t kRingWidth = 2;  // texels around the region that are its surroundings
 
 double luminance(const float* rgb) { return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]; }
 
@@ -25,6 +25,18 @@ double rowSolidAngle(uint32_t y, uint32_t width, uint32_t height) {
 
 glm::dvec3 texelDirection(uint32_t x, uint32_t y, uint32_t width, uint32_t height) {
   return glm::dvec3(math::directionFromEquirect({(x + 0.5f) / width, (y + 0.5f) / height}));
+}
+
+// Calls visit(index) for every texel within `radius` texels of texel `at` (itself too),
+// u wrapping around, v clamped at the poles.
+template <typename Visit>
+void forNeighbours(size_t at, int64_t radius, uint32_t width, uint32_t height, Visit visit) {
+  const int64_t x0 = int64_t(at % width), y0 = int64_t(at / width);
+  for (int64_t y = std::max<int64_t>(0, y0 - radius); y <= std::min<int64_t>(height - 1, y0 + radius); ++y) {
+    for (int64_t dx = -radius; dx <= radius; ++dx) {
+      visit(size_t(y) * width + size_t((x0 + dx + 2 * int64_t(width)) % width));
+    }
+  }
 }
 
 std::string format(const char* pattern, double value) {
@@ -73,52 +85,34 @@ Result<SunLight> extractSun(ImageRgba32f& image, const std::string& name, const 
   while (!stack.empty()) {
     const size_t at = stack.back();
     stack.pop_back();
-    const int64_t x0 = int64_t(at % width), y0 = int64_t(at / width);
-    for (int64_t dy = -1; dy <= 1; ++dy) {
-      for (int64_t dx = -1; dx <= 1; ++dx) {
-        const int64_t y = y0 + dy;
-        if (y < 0 || y >= int64_t(height)) continue;
-        const size_t next = size_t(y) * width + size_t((x0 + dx + width) % width);
-        if (mark[next] != kOutside || luminance(image.at(next % width, next / width)) <= cut) continue;
-        mark[next] = kRegion;
-        region.push_back(next);
-        stack.push_back(next);
-      }
-    }
+    forNeighbours(at, 1, width, height, [&](size_t next) {
+      if (mark[next] != kOutside || luminance(image.at(next % width, next / width)) <= cut) return;
+      mark[next] = kRegion;
+      region.push_back(next);
+      stack.push_back(next);
+    });
   }
   // Texels next to it hold the disc's edge below the cut: they are the sun's too.
   for (size_t i = 0, inner = region.size(); i < inner; ++i) {
-    const int64_t x0 = int64_t(region[i] % width), y0 = int64_t(region[i] / width);
-    for (int64_t dy = -1; dy <= 1; ++dy) {
-      for (int64_t dx = -1; dx <= 1; ++dx) {
-        const int64_t y = y0 + dy;
-        if (y < 0 || y >= int64_t(height)) continue;
-        const size_t next = size_t(y) * width + size_t((x0 + dx + width) % width);
-        if (mark[next] != kOutside) continue;
-        mark[next] = kRegion;
-        region.push_back(next);
-      }
-    }
+    forNeighbours(region[i], 1, width, height, [&](size_t next) {
+      if (mark[next] != kOutside) return;
+      mark[next] = kRegion;
+      region.push_back(next);
+    });
   }
   // Its surroundings: a ring kRingWidth texels wide, their mean radiance per channel.
   glm::dvec3 ring(0.0);
   double ringOmega = 0.0;
   for (const size_t at : region) {
-    const int64_t x0 = int64_t(at % width), y0 = int64_t(at / width);
-    for (int64_t dy = -int64_t(kRingWidth); dy <= int64_t(kRingWidth); ++dy) {
-      for (int64_t dx = -int64_t(kRingWidth); dx <= int64_t(kRingWidth); ++dx) {
-        const int64_t y = y0 + dy;
-        if (y < 0 || y >= int64_t(height)) continue;
-        const uint32_t x = uint32_t((x0 + dx + 2 * int64_t(width)) % width);
-        const size_t next = size_t(y) * width + x;
-        if (mark[next] != kOutside) continue;
-        mark[next] = kRing;
-        const double omega = rowSolidAngle(uint32_t(y), width, height);
-        const float* rgb = image.at(x, uint32_t(y));
-        ring += omega * glm::dvec3(rgb[0], rgb[1], rgb[2]);
-        ringOmega += omega;
-      }
-    }
+    forNeighbours(at, kRingWidth, width, height, [&](size_t next) {
+      if (mark[next] != kOutside) return;
+      mark[next] = kRing;
+      const uint32_t x = uint32_t(next % width), y = uint32_t(next / width);
+      const double omega = rowSolidAngle(y, width, height);
+      const float* rgb = image.at(x, y);
+      ring += omega * glm::dvec3(rgb[0], rgb[1], rgb[2]);
+      ringOmega += omega;
+    });
   }
   ring /= std::max(ringOmega, 1e-30);
   const double ringLuminance = 0.2126 * ring.r + 0.7152 * ring.g + 0.0722 * ring.b;
