@@ -1,9 +1,12 @@
 #version 460
 // The environment cube behind the scene: the view ray through each pixel, looked up at
-// `lod` (0 sharp; higher mips of the specular chain blur it).
+// `lod` (0 sharp; higher mips of the specular chain blur it), plus the disc of a sun that
+// was taken out of the environment as a light.
 layout(push_constant) uniform SkyboxPush {
   mat4 inverseViewProjection;
-  vec4 eyeLod;  // xyz camera position, w lod
+  vec4 eyeLod;      // xyz camera position, w lod
+  vec4 sunDisc;     // xyz towards the sun, w cos(its angular radius); > 1: no sun
+  vec4 sunRadiance; // rgb: illuminance over the disc's solid angle
 } push;
 layout(set = 0, binding = 0) uniform samplerCube environment;
 
@@ -13,5 +16,6 @@ layout(location = 0) out vec4 color;
 void main() {
   const vec4 far = push.inverseViewProjection * vec4(ndc, 1.0, 1.0);
   const vec3 direction = far.xyz / far.w - push.eyeLod.xyz;
-  color = vec4(textureLod(environment, direction, push.eyeLod.w).rgb, 1.0);
+  const bool sun = dot(normalize(direction), push.sunDisc.xyz) >= push.sunDisc.w;
+  color = vec4(textureLod(environment, direction, push.eyeLod.w).rgb + (sun ? push.sunRadiance.rgb : vec3(0.0)), 1.0);
 }

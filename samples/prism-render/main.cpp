@@ -257,6 +257,7 @@ Status run(Options& o, const std::atomic<int>& interrupted) {
     if (o.extractSun) {
       PRISM_TRY_ASSIGN(const SunLight sun, extractSun(*image, o.env->string()));
       scene.lights.push_back(lightFromSun(sun));
+      o.frame.skyboxSun = sun;
     }
   }
   PRISM_TRY_ASSIGN(const scene::GpuScene gpuScene, scene::GpuScene::upload(context, scene));

@@ -79,6 +79,35 @@ TEST(SunRenderTool, ResidualProbePlusTheSunLightsLikeTheWholeEnvironment) {
     EXPECT_NEAR(b[sphere] / a[sphere], 1.0, 0.02) << "sphere " << sphere;
 }
 
+// Looking at the sun: with --extract-sun the skybox draws the sun's disc back, so the sky
+// shows what the whole environment shows, on the disc and off it.
+TEST(SunRenderTool, TheSkyShowsTheExtractedSunsDisc) {
+  const fs::path dir = test::freshOutputDir("sun_sky_view");
+  const fs::path sky = dir / "sun_sky.exr";
+  ASSERT_TRUE(writeExr(sky, test::sunSky(1024, kSun), ExrPixelType::Float).ok());
+  const glm::vec3 from(0.0f, 0.0f, 6.0f), at = from + 10.0f * kSun.direction;
+  const std::string common = "--env " + sky.string() +
+                             " --scene default --size 65x65 --fov 10 --look-from 0,0,6 " + "--look-at " +
+                             std::to_string(at.x) + "," + std::to_string(at.y) + "," + std::to_string(at.z) +
+                             " --cube-size 256 --tonemap none --validation";
+  const test::ToolRun whole =
+      test::runTool(PRISM_RENDER_PATH, common + " --out " + (dir / "whole.exr").string());
+  ASSERT_EQ(whole.exitCode, 0) << whole.output;
+  const test::ToolRun split =
+      test::runTool(PRISM_RENDER_PATH, common + " --extract-sun --out " + (dir / "split.exr").string());
+  ASSERT_EQ(split.exitCode, 0) << split.output;
+  const auto reference = loadImage(dir / "whole.exr");
+  const auto got = loadImage(dir / "split.exr");
+  ASSERT_TRUE(reference.ok() && got.ok());
+  const double onDisc = luminance(got->at(32, 32)) / luminance(reference->at(32, 32));
+  const double offDisc = luminance(got->at(4, 4)) / luminance(reference->at(4, 4));
+  std::printf("sky, split / whole: on the disc %.4f, off it %.4f\n", onDisc, offDisc);
+  EXPECT_GT(luminance(reference->at(32, 32)), 100.0 * luminance(reference->at(4, 4)))
+      << "the view holds the sun";
+  EXPECT_NEAR(onDisc, 1.0, 0.03);
+  EXPECT_NEAR(offDisc, 1.0, 0.01);
+}
+
 TEST(SunRenderTool, BakeWritesSunJsonAndTheResidualsBake) {
   const fs::path dir = test::freshOutputDir("sun_bake");
   const fs::path sky = dir / "sun_sky.exr";

@@ -67,8 +67,8 @@ ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environme
         TextureDesc::cube(graph::kRadianceFormat, environmentDesc.width, environmentDesc.mipLevels));
   }
   if (!targets.irradiance.valid()) {
-    targets.irradiance = graph.create(
-        "probe.irradiance", TextureDesc::cube(graph::kRadianceFormat, settings.irradianceSize));
+    targets.irradiance =
+        graph.create("probe.irradiance", TextureDesc::cube(graph::kRadianceFormat, settings.irradianceSize));
   }
   if (!targets.sh.valid()) targets.sh = graph.create("probe.sh9", graph::BufferDesc{ProbeTargets::kShBytes});
   if (!targets.brdfLut.valid()) {
@@ -82,7 +82,11 @@ ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environme
   }
 
   ProbeResults results;
-  results.environment = impl_->mips.add(graph, environment);
+  const passes::SpecularSettings& specular = settings.specular;
+  const bool mipsRead = (specular.filtered && specular.lobeOpening == 0.0f) ||
+                        environmentDesc.width > passes::EnvironmentTiles::kMaxLeafSize;
+  results.environment =
+      settings.environmentMips || mipsRead ? impl_->mips.add(graph, environment) : environment;
   // One tile tree for the irradiance cube and the rough specular levels.
   const passes::EnvironmentTiles::Tiles tiles = impl_->tiles.add(graph, results.environment, "environment");
   results.lighting.specular =

@@ -17,6 +17,8 @@ namespace {
 struct SkyboxPush {
   glm::mat4 inverseViewProjection;
   glm::vec4 eyeLod;
+  glm::vec4 sunDisc{0.0f, 0.0f, 0.0f, 2.0f};  // w > 1: no sun
+  glm::vec4 sunRadiance{0.0f};
 };
 
 }  // namespace
@@ -62,8 +64,14 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
   struct Data {
     graph::Texture cube, color, depth, resolved;
   };
-  const SkyboxPush push{glm::inverse(settings.camera.viewProjection()),
-                        glm::vec4(settings.camera.eye, settings.lod)};
+  SkyboxPush push{glm::inverse(settings.camera.viewProjection()),
+                  glm::vec4(settings.camera.eye, settings.lod)};
+  if (settings.sun && settings.sun->angularRadius > 0.0f) {
+    const float cosRadius = std::cos(settings.sun->angularRadius);
+    const float solidAngle = 2.0f * 3.14159265f * (1.0f - cosRadius);
+    push.sunDisc = glm::vec4(settings.sun->direction, cosRadius);
+    push.sunRadiance = glm::vec4(settings.sun->color * (settings.sun->intensity / solidAngle), 0.0f);
+  }
   const graph::TextureDesc target = graph.textureDesc(color);
   const Data& data = graph.addPass<Data>(
       "skybox",

@@ -124,8 +124,9 @@ Result<Frame> OfflineRenderer::render(Context& context, graph::GraphResources& r
   const bool blended = std::any_of(scene.draws().begin(), scene.draws().end(), [&](const Draw& draw) {
     return scene.info(draw.material).alphaMode == AlphaMode::Blend;
   });
-  const passes::Skybox::Targets sky = skybox_.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
-                                                  {settings.forward.camera, settings.skyboxLod, !blended});
+  const passes::Skybox::Targets sky =
+      skybox_.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
+                  {settings.forward.camera, settings.skyboxLod, !blended, settings.skyboxSun});
   // Alpha-blended surfaces go over the sky; they resolve the targets instead.
   const passes::ForwardPass::Targets composed = forward_.addBlended(
       graph, scene.view(), probe.lighting, forward, {sky.color, sky.depth, drawn.frame}, true);

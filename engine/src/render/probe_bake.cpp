@@ -192,6 +192,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   }
   probeSettings.irradianceSize = settings.irradianceSize;
   probeSettings.lutSize = settings.lutSize;
+  probeSettings.environmentMips = false;  // the bake keeps mip 0 of the environment
   probePasses.add(graph, environment, probeSettings, targets);
   PRISM_TRY(graph.compile(*resources));
 

@@ -22,6 +22,10 @@ struct ProbeSettings {
   passes::SpecularSettings specular;
   uint32_t irradianceSize = kDefaultIrradianceSize;  // per face
   uint32_t lutSize = kDefaultLutSize;
+  // false: the environment's mip chain is built only if a probe pass reads it (FIS, or a
+  // cube above EnvironmentTiles::kMaxLeafSize whose tile tree starts at a smaller mip);
+  // a bake that keeps only mip 0 saves its memory. true: always (a skybox reads its LODs).
+  bool environmentMips = true;
 };
 
 // Where the results go. Invalid handles become transient textures and buffers the graph
@@ -38,7 +42,7 @@ struct ProbeTargets {
 };
 
 struct ProbeResults {
-  graph::Texture environment;  // with its full mip chain
+  graph::Texture environment;  // with its full mip chain (unless ProbeSettings::environmentMips said so)
   passes::ProbeLighting lighting;
   graph::Texture averageAlbedo;
 };

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
+#include "prism/image/sun_extraction.hpp"
 #include "prism/math/view_camera.hpp"
 
 namespace prism::passes {
@@ -15,6 +17,9 @@ struct SkyboxSettings {
   math::ViewCamera camera;
   float lod = 0.0f;     // > 0 blurs: mip `lod` of the cube (of the specular chain: roughness lod / last mip)
   bool resolve = true;  // multisampled targets: resolve them (false: a later pass will)
+  // A sun taken out of the environment (extractSun) is drawn back as its disc, of uniform
+  // radiance: its illuminance over the disc's solid angle.
+  std::optional<SunLight> sun;
 };
 
 class Skybox {

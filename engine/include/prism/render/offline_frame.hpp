@@ -46,6 +46,7 @@ struct FrameSettings {
   uint32_t width = 1280, height = 720;
   passes::ForwardSettings forward;  // its camera is the frame's
   float skyboxLod = 0.0f;
+  std::optional<SunLight> skyboxSun;  // a sun taken out of the environment, drawn back in the sky
   passes::TonemapSettings tonemap;
   bool linearOutput = false;  // RGBA32F radiance x exposure (use Tonemap::None) instead of 8-bit sRGB
   ibl::ProbeSettings probe;
