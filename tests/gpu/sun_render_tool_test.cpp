@@ -13,6 +13,7 @@
 #include "bake_outputs.hpp"
 #include "forward_scenes.hpp"
 #include "image_diff.hpp"
+#include "math/luminance.hpp"
 #include "prism/image.hpp"
 #include "prism/scene/showcase_scene.hpp"
 #include "sun_sky.hpp"
@@ -22,12 +23,10 @@ namespace prism {
 namespace {
 
 namespace fs = std::filesystem;
+using math::luminance;
 
-const test::DiscSun kSun{glm::normalize(glm::vec3(0.3f, 0.8f, 0.5f)), 0.0262f,
-                         glm::vec3(2400.0f, 2200.0f, 1800.0f)};
+const test::DiscSun kSun = test::daylightSun();
 constexpr uint32_t kWidth = 320, kHeight = 180;
-
-double luminance(const float* rgb) { return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]; }
 
 // Mean luminance of a 5 x 5 block at the centre of each showcase sphere (the rows: gold
 // over roughness 0..1, red plastic over roughness 0..1, then the transmissive row).
@@ -50,23 +49,35 @@ std::vector<double> sphereCentres(const ImageRgba32f& image) {
   return means;
 }
 
-TEST(SunRenderTool, ResidualProbePlusTheSunLightsLikeTheWholeEnvironment) {
-  const fs::path dir = test::freshOutputDir("sun_render");
+// The same prism-render view of a sky with kSun, from the whole environment and with
+// --extract-sun: (whole, split), linear radiance.
+struct WholeAndSplit {
+  ImageRgba32f whole, split;
+};
+void renderWholeAndSplit(const char* name, const std::string& view, WholeAndSplit& images) {
+  const fs::path dir = test::freshOutputDir(name);
   const fs::path sky = dir / "sun_sky.exr";
   ASSERT_TRUE(writeExr(sky, test::sunSky(1024, kSun), ExrPixelType::Float).ok());
-  const std::string common = "--env " + sky.string() + " --scene default --size " + std::to_string(kWidth) +
-                             "x" + std::to_string(kHeight) +
-                             " --cube-size 256 --diffuse cube --tonemap none --validation";
+  const std::string common =
+      "--env " + sky.string() + " --scene default " + view + " --cube-size 256 --tonemap none --validation";
   const test::ToolRun whole =
       test::runTool(PRISM_RENDER_PATH, common + " --out " + (dir / "whole.exr").string());
   ASSERT_EQ(whole.exitCode, 0) << whole.output;
   const test::ToolRun split =
       test::runTool(PRISM_RENDER_PATH, common + " --extract-sun --out " + (dir / "split.exr").string());
   ASSERT_EQ(split.exitCode, 0) << split.output;
-  const auto reference = loadImage(dir / "whole.exr");
-  const auto got = loadImage(dir / "split.exr");
-  ASSERT_TRUE(reference.ok() && got.ok());
-  const std::vector<double> a = sphereCentres(*reference), b = sphereCentres(*got);
+  auto wholeImage = loadImage(dir / "whole.exr");
+  auto splitImage = loadImage(dir / "split.exr");
+  ASSERT_TRUE(wholeImage.ok() && splitImage.ok());
+  images = {std::move(*wholeImage), std::move(*splitImage)};
+}
+
+TEST(SunRenderTool, ResidualProbePlusTheSunLightsLikeTheWholeEnvironment) {
+  WholeAndSplit images;
+  ASSERT_NO_FATAL_FAILURE(renderWholeAndSplit(
+      "sun_render", "--size " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + " --diffuse cube",
+      images));
+  const std::vector<double> a = sphereCentres(images.whole), b = sphereCentres(images.split);
   std::printf("sphere centres, split / whole:");
   for (size_t i = 0; i < a.size(); ++i) std::printf(" %.4f", b[i] / a[i]);
   std::printf("\n");
@@ -82,27 +93,18 @@ TEST(SunRenderTool, ResidualProbePlusTheSunLightsLikeTheWholeEnvironment) {
 // Looking at the sun: with --extract-sun the skybox draws the sun's disc back, so the sky
 // shows what the whole environment shows, on the disc and off it.
 TEST(SunRenderTool, TheSkyShowsTheExtractedSunsDisc) {
-  const fs::path dir = test::freshOutputDir("sun_sky_view");
-  const fs::path sky = dir / "sun_sky.exr";
-  ASSERT_TRUE(writeExr(sky, test::sunSky(1024, kSun), ExrPixelType::Float).ok());
-  const glm::vec3 from(0.0f, 0.0f, 6.0f), at = from + 10.0f * kSun.direction;
-  const std::string common = "--env " + sky.string() +
-                             " --scene default --size 65x65 --fov 10 --look-from 0,0,6 " + "--look-at " +
-                             std::to_string(at.x) + "," + std::to_string(at.y) + "," + std::to_string(at.z) +
-                             " --cube-size 256 --tonemap none --validation";
-  const test::ToolRun whole =
-      test::runTool(PRISM_RENDER_PATH, common + " --out " + (dir / "whole.exr").string());
-  ASSERT_EQ(whole.exitCode, 0) << whole.output;
-  const test::ToolRun split =
-      test::runTool(PRISM_RENDER_PATH, common + " --extract-sun --out " + (dir / "split.exr").string());
-  ASSERT_EQ(split.exitCode, 0) << split.output;
-  const auto reference = loadImage(dir / "whole.exr");
-  const auto got = loadImage(dir / "split.exr");
-  ASSERT_TRUE(reference.ok() && got.ok());
-  const double onDisc = luminance(got->at(32, 32)) / luminance(reference->at(32, 32));
-  const double offDisc = luminance(got->at(4, 4)) / luminance(reference->at(4, 4));
+  const glm::vec3 at = glm::vec3(0.0f, 0.0f, 6.0f) + 10.0f * kSun.direction;
+  WholeAndSplit images;
+  ASSERT_NO_FATAL_FAILURE(renderWholeAndSplit("sun_sky_view",
+                                              "--size 65x65 --fov 10 --look-from 0,0,6 --look-at " +
+                                                  std::to_string(at.x) + "," + std::to_string(at.y) + "," +
+                                                  std::to_string(at.z),
+                                              images));
+  const ImageRgba32f &reference = images.whole, &got = images.split;
+  const double onDisc = luminance(got.at(32, 32)) / luminance(reference.at(32, 32));
+  const double offDisc = luminance(got.at(4, 4)) / luminance(reference.at(4, 4));
   std::printf("sky, split / whole: on the disc %.4f, off it %.4f\n", onDisc, offDisc);
-  EXPECT_GT(luminance(reference->at(32, 32)), 100.0 * luminance(reference->at(4, 4)))
+  EXPECT_GT(luminance(reference.at(32, 32)), 100.0 * luminance(reference.at(4, 4)))
       << "the view holds the sun";
   EXPECT_NEAR(onDisc, 1.0, 0.03);
   EXPECT_NEAR(offDisc, 1.0, 0.01);

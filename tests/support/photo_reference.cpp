@@ -10,11 +10,12 @@
 #include "math/cube_map.hpp"
 #include "math/environment_mapping.hpp"
 #include "math/ggx.hpp"
+#include "math/luminance.hpp"
 
 namespace prism::test {
 namespace {
 
-double luminance(const float* rgb) { return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]; }
+using math::luminance;
 
 struct Probe {
   uint32_t face, x, y;

@@ -5,12 +5,17 @@
 #include <cmath>
 
 #include "math/environment_mapping.hpp"
+#include "math/luminance.hpp"
 
 namespace prism::test {
 
 float DiscSun::illuminance() const {
-  const float luminance = 0.2126f * radiance.r + 0.7152f * radiance.g + 0.0722f * radiance.b;
-  return luminance * 2.0f * 3.14159265f * (1.0f - std::cos(angularRadius));
+  return float(math::luminance(glm::dvec3(radiance)) * 2.0 * 3.14159265358979 *
+               (1.0 - std::cos(angularRadius)));
+}
+
+DiscSun daylightSun() {
+  return {glm::normalize(glm::vec3(0.3f, 0.8f, 0.5f)), 0.0262f, glm::vec3(2400.0f, 2200.0f, 1800.0f)};
 }
 
 glm::vec3 smoothSky(const glm::vec3& d) {

@@ -16,6 +16,10 @@ struct DiscSun {
   float illuminance() const;  // luminance of radiance x the disc's solid angle
 };
 
+// The tests' sun: 1.5 degrees in radius, ~2,000x the sky, high in the +Z half of the sky
+// (behind the showcase camera, lighting the spheres' fronts).
+DiscSun daylightSun();
+
 // The sky alone at `direction`: brighter and bluer towards the zenith, dim ground.
 glm::vec3 smoothSky(const glm::vec3& direction);
 

@@ -14,8 +14,7 @@
 namespace prism {
 namespace {
 
-const test::DiscSun kSun{glm::normalize(glm::vec3(0.3f, 0.8f, 0.5f)), 0.0262f,
-                         glm::vec3(2400.0f, 2200.0f, 1800.0f)};
+const test::DiscSun kSun = test::daylightSun();
 
 float degreesBetween(const glm::vec3& a, const glm::vec3& b) {
   return glm::degrees(std::acos(std::min(1.0f, glm::dot(a, b))));

@@ -9,14 +9,15 @@
 #include <vector>
 
 #include "math/environment_mapping.hpp"
+#include "math/luminance.hpp"
 
 namespace prism {
 namespace {
 
+using math::luminance;
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr int64_t kRingWidth = 2;  // texels around the region that are its surroundings
-
-double luminance(const float* rgb) { return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]; }
 
 // An equirect texel's exact solid angle: a band of the sphere split into columns.
 double rowSolidAngle(uint32_t y, uint32_t width, uint32_t height) {
@@ -115,7 +116,7 @@ Result<SunLight> extractSun(ImageRgba32f& image, const std::string& name, const 
     });
   }
   ring /= std::max(ringOmega, 1e-30);
-  const double ringLuminance = 0.2126 * ring.r + 0.7152 * ring.g + 0.0722 * ring.b;
+  const double ringLuminance = luminance(ring);
 
   // The sun: what the region holds above its surroundings.
   glm::dvec3 power(0.0), moment(0.0);
@@ -128,7 +129,7 @@ Result<SunLight> extractSun(ImageRgba32f& image, const std::string& name, const 
     moment += omega * (luminance(rgb) - ringLuminance) * texelDirection(x, y, width, height);
   }
   power = glm::max(power, glm::dvec3(0.0));
-  const double powerLuminance = 0.2126 * power.r + 0.7152 * power.g + 0.0722 * power.b;
+  const double powerLuminance = luminance(power);
   if (!(glm::length(moment) > 0.0)) return Error{name + ": no sun: the brightest region holds no energy"};
   const glm::dvec3 direction = glm::normalize(moment);
   double extent = 0.0;
@@ -164,6 +165,11 @@ Result<SunLight> extractSun(ImageRgba32f& image, const std::string& name, const 
   sun.energyShare = float(share);
   sun.texels = uint32_t(region.size());
   return sun;
+}
+
+glm::vec3 SunLight::discRadiance() const {
+  const double solidAngle = 2.0 * kPi * (1.0 - std::cos(double(angularRadius)));
+  return solidAngle > 0.0 ? color * float(intensity / solidAngle) : glm::vec3(0.0f);
 }
 
 std::string sunJson(const SunLight& sun) {

@@ -67,10 +67,8 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
   SkyboxPush push{glm::inverse(settings.camera.viewProjection()),
                   glm::vec4(settings.camera.eye, settings.lod)};
   if (settings.sun && settings.sun->angularRadius > 0.0f) {
-    const float cosRadius = std::cos(settings.sun->angularRadius);
-    const float solidAngle = 2.0f * 3.14159265f * (1.0f - cosRadius);
-    push.sunDisc = glm::vec4(settings.sun->direction, cosRadius);
-    push.sunRadiance = glm::vec4(settings.sun->color * (settings.sun->intensity / solidAngle), 0.0f);
+    push.sunDisc = glm::vec4(settings.sun->direction, std::cos(settings.sun->angularRadius));
+    push.sunRadiance = glm::vec4(settings.sun->discRadiance(), 0.0f);
   }
   const graph::TextureDesc target = graph.textureDesc(color);
   const Data& data = graph.addPass<Data>(

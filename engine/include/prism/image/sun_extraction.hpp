@@ -34,6 +34,10 @@ struct SunLight {
   float illuminance = 0.0f;               // luminance of color x intensity (photometric weights)
   float energyShare = 0.0f;               // of the environment's total (sum L dOmega, luminance)
   uint32_t texels = 0;                    // the region's size
+
+  // The radiance the sun adds in the directions of its disc: color x intensity over the
+  // disc's solid angle (0 for a sun of no size).
+  glm::vec3 discRadiance() const;
 };
 
 // Finds the sun of `equirect` (2:1, linear radiance), removes it (the region filled with
