@@ -130,5 +130,33 @@ TEST(SunRenderTool, BakeWritesSunJsonAndTheResidualsBake) {
   EXPECT_FALSE(fs::exists(dir / "bad"));
 }
 
+// The photographs through prism-bake: city's small sun (30,000x its mean) is found and
+// taken out; courtyard (soft daylight) has none, which is an error naming the file and
+// why, and no bake folder is made.
+TEST(SunRenderTool, FindsCitysSunAndNamesWhyCourtyardHasNone) {
+  const fs::path worlds = "/usr/share/blender/datafiles/studiolights/world";
+  const fs::path dir = test::freshOutputDir("sun_photos");
+  const test::ToolRun city =
+      test::runTool(PRISM_BAKE_PATH, "--env " + (worlds / "city.exr").string() +
+                                         " --size 64 --samples 32 --extract-sun --validation --out " +
+                                         (dir / "city").string());
+  ASSERT_EQ(city.exitCode, 0) << city.output;
+  const std::string json = test::readText(dir / "city" / "sun.json");
+  const size_t share = json.find("\"energyShare\": ");
+  ASSERT_NE(share, std::string::npos) << json;
+  const double energyShare = std::stod(json.substr(share + 15));
+  std::printf("city.exr: the sun holds %.1f%% of the energy\n", 100.0 * energyShare);
+  EXPECT_GT(energyShare, 0.15) << json;
+  EXPECT_LT(energyShare, 0.35) << json;
+
+  const fs::path courtyard = worlds / "courtyard.exr";
+  const test::ToolRun none =
+      test::runTool(PRISM_BAKE_PATH, "--env " + courtyard.string() + " --size 64 --extract-sun --out " +
+                                         (dir / "courtyard").string());
+  EXPECT_NE(none.exitCode, 0);
+  EXPECT_NE(none.output.find(courtyard.string() + ": no sun"), std::string::npos) << none.output;
+  EXPECT_FALSE(fs::exists(dir / "courtyard"));
+}
+
 }  // namespace
 }  // namespace prism
