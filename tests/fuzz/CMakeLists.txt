@@ -12,6 +12,11 @@ set(PRISM_GLTF_LOADER_SOURCES
   ${PROJECT_SOURCE_DIR}/engine/src/scene/confined_files.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/tangents.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/bounds.cpp)
+if(PRISM_FUZZ)
+  # stb_image and tinygltf compile once (a minute each under the sanitizers), not per target.
+  add_library(prism_fuzz_implementations OBJECT fuzz_implementations.cpp)
+  target_link_libraries(prism_fuzz_implementations PRIVATE PkgConfig::stb)
+endif()
 foreach(target IN LISTS PRISM_FUZZ_TARGETS)
   if(PRISM_FUZZ)
     # `ctest -L fuzz` (the fuzz workflow, in CI): a short run of each target. New inputs go
@@ -23,7 +28,7 @@ foreach(target IN LISTS PRISM_FUZZ_TARGETS)
                      -max_total_time=${PRISM_FUZZ_SECONDS} -seed=1 -timeout=25 -rss_limit_mb=2048
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${target}- -print_final_stats=1)
     set_tests_properties(fuzz.run.${target} PROPERTIES LABELS fuzz)
-    add_executable(prism_fuzz_${target} fuzz_${target}.cpp fuzz_implementations.cpp)
+    add_executable(prism_fuzz_${target} fuzz_${target}.cpp $<TARGET_OBJECTS:prism_fuzz_implementations>)
     target_link_options(prism_fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(prism_fuzz_${target} PRIVATE prism_core PkgConfig::stb)
     if(target STREQUAL "gltf")
