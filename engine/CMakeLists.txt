@@ -122,7 +122,8 @@ prism_add_layer(passes
     src/passes/specular_prefilter.cpp
     src/passes/tonemap.cpp
     src/ibl/probe_passes.cpp
-    src/ibl/probe_scheduler.cpp)
+    src/ibl/probe_scheduler.cpp
+    src/ibl/probe_set.cpp)
 
 prism_add_layer(scene
   DIRS scene

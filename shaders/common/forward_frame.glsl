@@ -9,8 +9,9 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 boxMin;   // box-projected lookups: xyz, w 1 when on
   vec4 boxMax;
   vec4 probe;    // xyz where the probe was captured
-  uvec4 options; // x diffuse source (0 SH9, 1 irradiance cube), y multi-scatter (0/1), z light count
-  vec4 viewport; // xy the target's size in pixels
+  uvec4 options; // x diffuse source (0 SH9, 1 irradiance cube), y multi-scatter (0/1), z light count,
+                 // w local probe count (probe_blend.glsl)
+  vec4 viewport; // xy the target's size in pixels, z the local specular chain's last mip
 } frame;
 
 layout(push_constant) uniform ForwardPush {

@@ -58,6 +58,19 @@ layout(set = 0, binding = 16) uniform sampler3D volumeTexture;
 layout(set = 0, binding = 17) uniform sampler2D specularColorTexture;
 layout(set = 0, binding = 18) uniform sampler2D transmissionTexture;
 layout(set = 0, binding = 19) uniform sampler2D thicknessTexture;
+layout(set = 0, binding = 20) uniform samplerCubeArray localSpecular;
+layout(set = 0, binding = 21) uniform samplerCubeArray localIrradiance;
+struct LocalProbe {
+  vec4 influenceMin;   // xyz, w blend distance
+  vec4 influenceMax;   // xyz, w priority
+  vec4 projectionMin;  // xyz, w 1: box-projected lookups
+  vec4 projectionMax;  // xyz, w the cube of its live version
+  vec4 position;       // xyz where it was captured
+};
+layout(set = 0, binding = 22, std430) readonly buffer LocalProbes {
+  LocalProbe localProbes[];  // frame.options.w of them
+};
+#include "probe_blend.glsl"
 
 layout(location = 0) in vec3 worldPosition;
 layout(location = 1) in vec3 worldNormal;
@@ -82,25 +95,55 @@ vec3 lightMapFactor(Material m) {
 // (1 without parallax or with self-shadowing off).
 float heightFieldShadow(Material m, vec3 l);
 
-// The probe's direction for a lookup from `position`: the direction itself, or with a
-// box, where the ray hits the box as seen from the probe (parallax correction).
+// A probe's direction for a lookup from `position`: where the ray hits the box
+// [boxMin, boxMax] as seen from the probe at `probe` (parallax correction).
+vec3 boxProjected(vec3 direction, vec3 position, vec3 boxMin, vec3 boxMax, vec3 probe) {
+  const vec3 far = max((boxMax - position) / direction, (boxMin - position) / direction);
+  const float t = min(min(far.x, far.y), far.z);
+  return position + direction * t - probe;
+}
+
+// The global probe's direction: the direction itself, or box-projected.
 vec3 probeDirection(vec3 direction, vec3 position) {
   if (frame.boxMin.w < 0.5) return direction;
-  const vec3 toMax = (frame.boxMax.xyz - position) / direction;
-  const vec3 toMin = (frame.boxMin.xyz - position) / direction;
-  const vec3 far = max(toMax, toMin);
-  const float t = min(min(far.x, far.y), far.z);
-  return position + direction * t - frame.probe.xyz;
+  return boxProjected(direction, position, frame.boxMin.xyz, frame.boxMax.xyz, frame.probe.xyz);
+}
+
+vec3 localDirection(LocalProbe p, vec3 direction, vec3 position) {
+  if (p.projectionMin.w < 0.5) return direction;
+  return boxProjected(direction, position, p.projectionMin.xyz, p.projectionMax.xyz, p.position.xyz);
 }
 
 // Prefiltered radiance: the chain's mip for `roughness` is roughness x last mip
-// (math/ggx.hpp mipForRoughness).
+// (math/ggx.hpp mipForRoughness), blended over the local probes around `position`.
 vec3 prefiltered(vec3 direction, vec3 position, float roughness) {
-  return textureLod(specularCube, probeDirection(direction, position), roughness * frame.eye.w).rgb;
+  const vec3 global = textureLod(specularCube, probeDirection(direction, position), roughness * frame.eye.w).rgb;
+  if (frame.options.w == 0u) return global;
+  const ProbeBlend blend = blendProbes(position);
+  vec3 sum = blend.environment * global;
+  for (uint i = 0u; i < blend.count; ++i) {
+    const LocalProbe p = localProbes[blend.probe[i]];
+    const vec4 lookup = vec4(localDirection(p, direction, position), p.projectionMax.w);
+    sum += blend.weight[i] * textureLod(localSpecular, lookup, roughness * frame.viewport.z).rgb;
+  }
+  return sum;
 }
 
-// Irradiance E(n); a white furnace (L = 1) gives pi.
+vec3 globalIrradiance(vec3 n);
+
+// Irradiance E(n) at the shaded point; a white furnace (L = 1) gives pi.
 vec3 irradiance(vec3 n) {
+  if (frame.options.w == 0u) return globalIrradiance(n);
+  const ProbeBlend blend = blendProbes(worldPosition);
+  vec3 sum = blend.environment > 0.0 ? blend.environment * globalIrradiance(n) : vec3(0.0);
+  for (uint i = 0u; i < blend.count; ++i) {
+    const vec4 lookup = vec4(n, localProbes[blend.probe[i]].projectionMax.w);
+    sum += blend.weight[i] * textureLod(localIrradiance, lookup, 0.0).rgb;
+  }
+  return sum;
+}
+
+vec3 globalIrradiance(vec3 n) {
   if (frame.options.x == 1u) return textureLod(irradianceCube, n, 0.0).rgb;
   const float a0 = kPi, a1 = 2.0 * kPi / 3.0, a2 = kPi / 4.0;
   vec3 e = a0 * 0.282095 * sh[0].rgb;

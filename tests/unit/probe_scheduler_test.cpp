@@ -22,7 +22,7 @@ ProbeScheduler withCosts(double face, double mips, double level, double irradian
 
 double costOf(const ProbeScheduler& scheduler, const std::vector<ProbeWorkItem>& items) {
   double sum = 0.0;
-  for (const ProbeWorkItem& item : items) sum += scheduler.cost(item.kind);
+  for (const ProbeWorkItem& item : items) sum += scheduler.cost(item);
   return sum;
 }
 
@@ -140,12 +140,18 @@ TEST(ProbeScheduler, UpdateNowRunsAWholeCycleInOneFrame) {
 
 TEST(ProbeScheduler, MeasuredCostsReplaceTheSetOnesAsARunningMean) {
   ProbeScheduler scheduler = withCosts(1.0, 1.0, 1.0, 1.0);
-  scheduler.measured(ProbeWork::CaptureFace, 4.0);
-  EXPECT_DOUBLE_EQ(scheduler.cost(ProbeWork::CaptureFace), 4.0);
-  scheduler.measured(ProbeWork::CaptureFace, 12.0);
-  EXPECT_DOUBLE_EQ(scheduler.cost(ProbeWork::CaptureFace), 5.0);
+  const ProbeWorkItem face2{0, ProbeWork::CaptureFace, 2}, face5{0, ProbeWork::CaptureFace, 5};
+  scheduler.measured(face2, 4.0);
+  EXPECT_DOUBLE_EQ(scheduler.cost(face2), 4.0);
+  scheduler.measured(face5, 12.0);
+  EXPECT_DOUBLE_EQ(scheduler.cost(face2), 5.0) << "the faces share one cost";
   scheduler.setCost(ProbeWork::CaptureFace, 1.0);
-  EXPECT_DOUBLE_EQ(scheduler.cost(ProbeWork::CaptureFace), 5.0) << "a measurement wins over a set cost";
+  EXPECT_DOUBLE_EQ(scheduler.cost(face5), 5.0) << "a measurement wins over a set cost";
+  // Each prefiltered level keeps its own.
+  const ProbeWorkItem level1{0, ProbeWork::PrefilterLevel, 1}, level3{0, ProbeWork::PrefilterLevel, 3};
+  scheduler.measured(level1, 3.0);
+  EXPECT_DOUBLE_EQ(scheduler.cost(level1), 3.0);
+  EXPECT_DOUBLE_EQ(scheduler.cost(level3), 1.0);
   // The plan follows: 5 ms faces under a 6 ms budget go one a frame.
   scheduler.addProbe({});
   EXPECT_EQ(scheduler.plan(0, 6.0).size(), 1u);

@@ -257,16 +257,27 @@ Buffer FrameGraph::create(std::string_view name, const BufferDesc& desc, std::so
   return detail::createBuffer(*state_, "", name, desc, at);
 }
 
-Texture Builder::persistent(std::string_view name, const TextureDesc& desc, Location at) {
-  for (const ResourceRecord& existing : graph_.resources) {
+namespace {
+Texture createPersistent(GraphState& graph, std::string_view passName, std::string_view name,
+                         const TextureDesc& desc, const std::source_location& at) {
+  for (const ResourceRecord& existing : graph.resources) {
     if (existing.kind == ResourceKind::Persistent && existing.name == name) {
-      graph_.addError(graph_.passes[pass_].name, name, at, "persistent texture declared twice in one frame");
+      graph.addError(passName, name, at, "persistent texture declared twice in one frame");
       return {};
     }
   }
-  Texture texture = create(name, desc, at);
-  if (texture.valid()) graph_.resources.back().kind = ResourceKind::Persistent;
+  Texture texture = detail::createTexture(graph, passName, name, desc, at);
+  if (texture.valid()) graph.resources.back().kind = ResourceKind::Persistent;
   return texture;
+}
+}  // namespace
+
+Texture Builder::persistent(std::string_view name, const TextureDesc& desc, Location at) {
+  return createPersistent(graph_, graph_.passes[pass_].name, name, desc, at);
+}
+
+Texture FrameGraph::persistent(std::string_view name, const TextureDesc& desc, std::source_location at) {
+  return createPersistent(*state_, "", name, desc, at);
 }
 
 // read() takes only reading accesses and write() only writing ones, so the returned
@@ -389,7 +400,8 @@ Builder FrameGraph::beginPass(std::string_view name, std::unique_ptr<detail::Pas
   GraphState& graph = *state_;
   graph.compiledOk = false;
   detail::PassRecord pass;
-  pass.name = name;
+  pass.name = graph.passPrefix;
+  pass.name += name;
   pass.node = std::move(node);
   pass.firstAccess = uint32_t(graph.accesses.size());
   pass.declaredAt = at;
@@ -425,7 +437,10 @@ void FrameGraph::reset() {
   graph.accesses.clear();
   graph.errors.clear();
   graph.compiledOk = false;
+  graph.passPrefix.clear();
 }
+
+void FrameGraph::setPassPrefix(std::string_view prefix) { state_->passPrefix = prefix; }
 
 uint32_t FrameGraph::passCount() const { return uint32_t(state_->passes.size()); }
 uint32_t FrameGraph::resourceCount() const { return uint32_t(state_->resources.size()); }

@@ -62,6 +62,7 @@ struct PassRecord {
 };
 
 struct GraphState {
+  std::string passPrefix;  // FrameGraph::setPassPrefix
   std::vector<PassRecord> passes;
   std::vector<ResourceRecord> resources;
   std::vector<VersionNode> nodes;

@@ -4,7 +4,7 @@
 
 namespace prism::ibl {
 
-ProbeScheduler::ProbeScheduler(ProbeCycleShape shape) : shape_(shape) {}
+ProbeScheduler::ProbeScheduler(ProbeCycleShape shape) : shape_(shape), costs_(3 + shape.prefilterLevels) {}
 
 uint32_t ProbeScheduler::addProbe(const ProbeSchedule& schedule) {
   Probe probe;
@@ -30,14 +30,29 @@ void ProbeScheduler::updateNow(uint32_t probe) {
   probes_[probe].now = true;
 }
 
-void ProbeScheduler::setCost(ProbeWork kind, double milliseconds) {
-  if (!measuredOnce_[size_t(kind)]) cost_[size_t(kind)] = milliseconds;
+std::size_t ProbeScheduler::costSlot(const ProbeWorkItem& item) const {
+  switch (item.kind) {
+    case ProbeWork::CaptureFace: return 0;
+    case ProbeWork::MipChain: return 1;
+    case ProbeWork::Irradiance: return 2;
+    case ProbeWork::PrefilterLevel: break;
+  }
+  return 2 + std::clamp<std::size_t>(item.index, 1, shape_.prefilterLevels);
 }
 
-void ProbeScheduler::measured(ProbeWork kind, double milliseconds) {
-  double& cost = cost_[size_t(kind)];
-  cost = measuredOnce_[size_t(kind)] ? cost + (milliseconds - cost) / 8.0 : milliseconds;
-  measuredOnce_[size_t(kind)] = true;
+void ProbeScheduler::setCost(ProbeWork kind, double milliseconds) {
+  ProbeWorkItem item{0, kind, 1};
+  const uint32_t items = kind == ProbeWork::PrefilterLevel ? shape_.prefilterLevels : 1;
+  for (item.index = 1; item.index <= items; ++item.index) {
+    Cost& cost = costs_[costSlot(item)];
+    if (!cost.measured) cost.milliseconds = milliseconds;
+  }
+}
+
+void ProbeScheduler::measured(const ProbeWorkItem& item, double milliseconds) {
+  Cost& cost = costs_[costSlot(item)];
+  cost.milliseconds = cost.measured ? cost.milliseconds + (milliseconds - cost.milliseconds) / 8.0 : milliseconds;
+  cost.measured = true;
 }
 
 ProbeState ProbeScheduler::state(uint32_t probe) const {
@@ -117,7 +132,7 @@ std::vector<ProbeWorkItem> ProbeScheduler::plan(uint64_t frame, double budgetMs)
       p.cycleStart = frame;
       p.snapshot = frame;
     }
-    planned += cost(next.kind);
+    planned += cost(next);
     items.push_back(next);
     if (++p.next == shape_.items()) p.completing = true;
   };
@@ -128,7 +143,7 @@ std::vector<ProbeWorkItem> ProbeScheduler::plan(uint64_t frame, double budgetMs)
       p.now = false;
       continue;
     }
-    while (!p.completing && planned + cost(item(i, p.next).kind) <= budgetMs) take(i);
+    while (!p.completing && planned + cost(item(i, p.next)) <= budgetMs) take(i);
   }
   if (items.empty() && !order.empty()) take(order.front());  // one item over the budget
   return items;

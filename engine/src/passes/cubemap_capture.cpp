@@ -43,6 +43,28 @@ std::string settingsProblem(const CaptureSettings& settings) {
   return {};
 }
 
+struct CaptureData {
+  graph::Texture cube, depth;
+  SceneBuffers buffers;
+};
+
+// The view with the buffers the graph resolved (the same ones, barriered).
+SceneView resolvedView(const SceneView& scene, const CaptureData& d, graph::PassContext& pass) {
+  SceneView view = scene;
+  if (view.draws.empty()) return view;
+  view.vertices.buffer = pass.buffer(d.buffers.vertices);
+  view.indices.buffer = pass.buffer(d.buffers.indices);
+  view.materials.buffer = pass.buffer(d.buffers.materials);
+  return view;
+}
+
+void setViewport(const vk::Dispatch& vk, VkCommandBuffer commands, uint32_t size) {
+  const VkViewport viewport{0, 0, float(size), float(size), 0, 1};
+  const VkRect2D scissor{{0, 0}, {size, size}};
+  vk.vkCmdSetViewport(commands, 0, 1, &viewport);
+  vk.vkCmdSetScissor(commands, 0, 1, &scissor);
+}
+
 }  // namespace
 
 struct CubemapCapture::Impl {
@@ -147,67 +169,61 @@ void CubemapCapture::record(VkCommandBuffer commands, const SceneView& scene, co
 
 graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const SceneView& scene,
                                    const CaptureSettings& settings, graph::Texture cube) const {
-  struct Data {
-    graph::Texture cube, depth;
-    SceneBuffers buffers;
-  };
-  // The view with the buffers the graph resolved (the same ones, barriered).
-  auto resolved = [scene](const Data& d, graph::PassContext& pass) {
-    SceneView view = scene;
-    if (view.draws.empty()) return view;
-    view.vertices.buffer = pass.buffer(d.buffers.vertices);
-    view.indices.buffer = pass.buffer(d.buffers.indices);
-    view.materials.buffer = pass.buffer(d.buffers.materials);
-    return view;
-  };
-  const uint32_t size = graph.textureDesc(cube).width;
-  auto viewportAndScissor = [this, size](VkCommandBuffer commands) {
-    const VkViewport viewport{0, 0, float(size), float(size), 0, 1};
-    const VkRect2D scissor{{0, 0}, {size, size}};
-    impl_->state->vk.vkCmdSetViewport(commands, 0, 1, &viewport);
-    impl_->state->vk.vkCmdSetScissor(commands, 0, 1, &scissor);
-  };
-  const graph::TextureDesc depthDesc{graph::TextureType::Array2D, kDepthFormat, size, size, 1, 1, 6};
-  const graph::ColorAttachment clear{graph::AttachmentLoad::Clear, {}};
   const std::string problem = settingsProblem(settings);
+  if (settings.mode == CaptureMode::PerFace) {  // the problem once, on the first face
+    for (uint32_t face = 0; face < 6; ++face)
+      cube = addFace(graph, scene, settings, cube, face, face == 0 ? problem : std::string());
+    return cube;
+  }
+  const uint32_t size = graph.textureDesc(cube).width;
+  const graph::TextureDesc depthDesc{graph::TextureType::Array2D, kDepthFormat, size, size, 1, 1, 6};
+  const bool multiview = settings.mode == CaptureMode::Multiview;
+  return graph
+      .addPass<CaptureData>(
+          multiview ? "capture.multiview" : "capture.layered",
+          [&](graph::Builder& b, CaptureData& d) {
+            if (!problem.empty()) b.fail(problem);
+            d.cube = b.colorAttachment(cube, {graph::AttachmentLoad::Clear, {}}, {0, 1, 0, 6});
+            d.depth = b.depthAttachment(b.create("capture.depth", depthDesc), {}, {0, 1, 0, 6});
+            d.buffers = readSceneBuffers(b, scene, false);
+            if (multiview) b.multiview(kAllFaces);
+          },
+          [this, scene, settings, size](const CaptureData& d, graph::PassContext& pass) {
+            setViewport(impl_->state->vk, pass.commands(), size);
+            record(pass.commands(), resolvedView(scene, d, pass), settings, 0);
+          })
+      .cube;
+}
 
-  if (settings.mode != CaptureMode::PerFace) {
-    const bool multiview = settings.mode == CaptureMode::Multiview;
-    return graph
-        .addPass<Data>(
-            multiview ? "capture.multiview" : "capture.layered",
-            [&](graph::Builder& b, Data& d) {
-              if (!problem.empty()) b.fail(problem);
-              d.cube = b.colorAttachment(cube, clear, {0, 1, 0, 6});
-              d.depth = b.depthAttachment(b.create("capture.depth", depthDesc), {}, {0, 1, 0, 6});
-              d.buffers = readSceneBuffers(b, scene, false);
-              if (multiview) b.multiview(kAllFaces);
-            },
-            [this, resolved, settings, viewportAndScissor](const Data& d, graph::PassContext& pass) {
-              viewportAndScissor(pass.commands());
-              record(pass.commands(), resolved(d, pass), settings, 0);
-            })
-        .cube;
-  }
-  graph::Texture depth;
-  for (uint32_t face = 0; face < 6; ++face) {
-    const Data& data = graph.addPass<Data>(
-        "capture.face" + std::to_string(face),
-        [&](graph::Builder& b, Data& d) {
-          if (face == 0 && !problem.empty()) b.fail(problem);
-          d.cube = b.colorAttachment(cube, clear, graph::Subresource::mipLayer(0, face));
-          if (!depth.valid()) depth = b.create("capture.depth", depthDesc);
-          d.depth = b.depthAttachment(depth, {}, graph::Subresource::mipLayer(0, face));
-          d.buffers = readSceneBuffers(b, scene, false);
-        },
-        [this, resolved, settings, face, viewportAndScissor](const Data& d, graph::PassContext& pass) {
-          viewportAndScissor(pass.commands());
-          record(pass.commands(), resolved(d, pass), settings, face);
-        });
-    cube = data.cube;
-    depth = data.depth;
-  }
-  return cube;
+graph::Texture CubemapCapture::addFace(graph::FrameGraph& graph, const SceneView& scene,
+                                       const CaptureSettings& settings, graph::Texture cube,
+                                       uint32_t face) const {
+  return addFace(graph, scene, settings, cube, face,
+                 face < 6 ? settingsProblem(settings) : "face " + std::to_string(face) + " of 6");
+}
+
+graph::Texture CubemapCapture::addFace(graph::FrameGraph& graph, const SceneView& scene,
+                                       const CaptureSettings& settings, graph::Texture cube, uint32_t face,
+                                       const std::string& problem) const {
+  const uint32_t size = graph.textureDesc(cube).width;
+  const graph::TextureDesc depthDesc = graph::TextureDesc::image2D(kDepthFormat, size, size);
+  CaptureSettings perFace = settings;
+  perFace.mode = CaptureMode::PerFace;
+  return graph
+      .addPass<CaptureData>(
+          "capture.face" + std::to_string(face),
+          [&](graph::Builder& b, CaptureData& d) {
+            if (!problem.empty()) b.fail(problem);
+            d.cube = b.colorAttachment(cube, {graph::AttachmentLoad::Clear, {}},
+                                       graph::Subresource::mipLayer(0, face));
+            d.depth = b.depthAttachment(b.create("capture.depth", depthDesc));
+            d.buffers = readSceneBuffers(b, scene, false);
+          },
+          [this, scene, perFace, face, size](const CaptureData& d, graph::PassContext& pass) {
+            setViewport(impl_->state->vk, pass.commands(), size);
+            record(pass.commands(), resolvedView(scene, d, pass), perFace, face);
+          })
+      .cube;
 }
 
 }  // namespace prism::passes

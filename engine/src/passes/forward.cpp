@@ -23,10 +23,48 @@ struct FrameConstants {
   glm::vec4 boxMin;
   glm::vec4 boxMax;
   glm::vec4 probe;
-  uint32_t options[4];  // diffuse source, multi-scatter, light count, 0
-  glm::vec4 viewport;   // width, height, 0, 0
+  uint32_t options[4];  // diffuse source, multi-scatter, light count, local probe count
+  glm::vec4 viewport;   // width, height, the local specular chain's last mip, 0
 };
 static_assert(sizeof(FrameConstants) == 160);
+
+// shaders/common/probe_blend.glsl's LocalProbe (std430).
+struct GpuLocalProbe {
+  glm::vec4 influenceMin;   // w: blend distance
+  glm::vec4 influenceMax;   // w: priority
+  glm::vec4 projectionMin;  // w: 1 box-projected
+  glm::vec4 projectionMax;  // w: the cube of its live version
+  glm::vec4 position;
+};
+static_assert(sizeof(GpuLocalProbe) == 80);
+
+std::vector<GpuLocalProbe> packLocalProbes(const LocalProbes& local) {
+  std::vector<GpuLocalProbe> packed;
+  for (const LocalProbe& probe : local.probes) {
+    const math::ProbeInfluence& influence = probe.influence;
+    packed.push_back({glm::vec4(influence.boxMin, influence.blendDistance),
+                      glm::vec4(influence.boxMax, influence.priority),
+                      glm::vec4(probe.projectionMin, probe.boxProjection ? 1.0f : 0.0f),
+                      glm::vec4(probe.projectionMax, float(probe.cube)), glm::vec4(probe.position, 0.0f)});
+  }
+  if (packed.empty()) packed.emplace_back();  // the buffer is bound either way
+  return packed;
+}
+
+// Why the local probes cannot be drawn with; empty when they can.
+std::string localProbesProblem(const LocalProbes& local, const graph::FrameGraph& graph) {
+  if (local.probes.empty()) return {};
+  if (local.probes.size() > LocalProbes::kMaxProbes)
+    return std::to_string(local.probes.size()) + " local probes: at most " + std::to_string(LocalProbes::kMaxProbes);
+  if (!local.specular.valid() || !local.irradiance.valid()) return "local probes without their cube arrays";
+  const uint32_t cubes = std::min(graph.textureDesc(local.specular).layers, graph.textureDesc(local.irradiance).layers) / 6;
+  for (const LocalProbe& probe : local.probes) {
+    if (probe.cube >= cubes)
+      return "local probe cube " + std::to_string(probe.cube) + " past the arrays' " + std::to_string(cubes);
+    if (!(probe.influence.blendDistance >= 0.0f)) return "a local probe's blend distance is negative or NaN";
+  }
+  return {};
+}
 
 struct ForwardPush {
   uint32_t draw;
@@ -141,7 +179,10 @@ Result<ForwardPass> ForwardPass::create(Context& context) {
       {16, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // volume texture (3D)
       {17, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // specular colour map
       {18, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // transmission map
-      {19, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr}};  // thickness map
+      {19, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // thickness map
+      {20, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // local specular cube array
+      {21, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fragment, nullptr},   // local irradiance cube array
+      {22, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fragment, nullptr}};          // local probe table
   PRISM_TRY_ASSIGN(pass.impl_->setLayout,
                    vk::createDescriptorSetLayout(state, bindings, "forward.set_layout", true));
   const VkDescriptorSetLayout setLayout = pass.impl_->setLayout.get();
@@ -167,16 +208,25 @@ std::vector<uint32_t> ForwardPass::blendedBackToFront(const SceneView& scene, co
 }
 
 struct ForwardPass::Bindings {
-  graph::Buffer frame, sh;
+  graph::Buffer frame, sh, localProbes;
   graph::Texture specular, irradiance, brdfLut;
+  graph::Texture localSpecular, localIrradiance;  // invalid without local probes
   SceneBuffers scene;
 };
 
 ForwardPass::Bindings ForwardPass::readBindings(graph::Builder& b, graph::Buffer frame,
-                                                const ProbeLighting& lighting, const SceneView& scene) const {
+                                                graph::Buffer localProbes, const ProbeLighting& lighting,
+                                                const SceneView& scene) const {
   Bindings bindings;
   bindings.scene = readSceneBuffers(b, scene, true);
   bindings.frame = b.read(frame, graph::Access::UniformGraphics);
+  bindings.localProbes = b.read(localProbes, graph::Access::StorageBufferReadGraphics);
+  if (!lighting.local.probes.empty()) {
+    // Every cube of the arrays: one view serves every probe (the frame reads only the live ones).
+    bindings.localSpecular = b.read(lighting.local.specular, graph::Access::SampledFragment);
+    bindings.localIrradiance =
+        b.read(lighting.local.irradiance, graph::Access::SampledFragment, graph::Subresource::mip(0));
+  }
   bindings.sh = b.read(lighting.sh, graph::Access::UniformGraphics);
   bindings.specular = b.read(lighting.specular, graph::Access::SampledFragment);
   bindings.irradiance =
@@ -222,6 +272,12 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
   const VkImageView specular = pass.view(d.specular, {}, VK_IMAGE_VIEW_TYPE_CUBE);
   const VkImageView irradiance = pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE);
   const VkImageView lut = pass.view(d.brdfLut, graph::Subresource::mip(0));
+  // Without local probes the global cubes stand in (as one-cube arrays) for the unused bindings.
+  const bool local = d.localSpecular.valid();
+  const VkImageView localSpecular =
+      pass.view(local ? d.localSpecular : d.specular, {}, VK_IMAGE_VIEW_TYPE_CUBE_ARRAY);
+  const VkImageView localIrradiance = pass.view(local ? d.localIrradiance : d.irradiance,
+                                                graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE_ARRAY);
   uint32_t bound = ~0u;
   for (const uint32_t i : draws) {
     const Draw& draw = scene.draws[i];
@@ -254,6 +310,9 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
         .sampledImage(17, textures.specularColor, textures.specularColorSampler)
         .sampledImage(18, textures.transmission, textures.transmissionSampler)
         .sampledImage(19, textures.thickness, textures.thicknessSampler)
+        .sampledImage(20, localSpecular, sampler)
+        .sampledImage(21, localIrradiance, sampler)
+        .storageBuffer(22, pass.buffer(d.localProbes))
         .push(*impl_->state, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelineLayout.get());
     const ForwardPush push{i};
     vk.vkCmdPushConstants(commands, impl_->pipelineLayout.get(), kGraphicsStages, 0, sizeof(push), &push);
@@ -287,24 +346,34 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
   constants.options[0] = uint32_t(settings.diffuse);
   constants.options[1] = settings.multiScatter ? 1 : 0;
   constants.options[2] = scene.lightCount;
-  constants.viewport = glm::vec4(float(width), float(height), 0.0f, 0.0f);
+  const LocalProbes& local = lighting.local;
+  constants.options[3] = uint32_t(local.probes.size());
+  const float localLastMip = local.probes.empty() ? 0.0f : float(graph.textureDesc(local.specular).mipLevels - 1);
+  constants.viewport = glm::vec4(float(width), float(height), localLastMip, 0.0f);
+  const std::string localProblem = localProbesProblem(local, graph);
+  const std::vector<GpuLocalProbe> localTable = localProblem.empty() ? packLocalProbes(local) : packLocalProbes({});
 
   struct FrameData {
-    graph::Buffer frame;
+    graph::Buffer frame, localProbes;
   };
-  const graph::Buffer frame =
-      graph
-          .addPass<FrameData>(
-              "forward.frame",
-              [&](graph::Builder& b, FrameData& d) {
-                d.frame = b.write(b.create("forward.frame", graph::BufferDesc{sizeof(FrameConstants)}),
-                                  graph::Access::TransferDst);
-              },
-              [this, constants](const FrameData& d, graph::PassContext& pass) {
-                impl_->state->vk.vkCmdUpdateBuffer(pass.commands(), pass.buffer(d.frame), 0,
-                                                   sizeof(constants), &constants);
-              })
-          .frame;
+  const FrameData& frameData = graph.addPass<FrameData>(
+      "forward.frame",
+      [&](graph::Builder& b, FrameData& d) {
+        if (!localProblem.empty()) b.fail(localProblem);
+        d.frame =
+            b.write(b.create("forward.frame", graph::BufferDesc{sizeof(FrameConstants)}), graph::Access::TransferDst);
+        d.localProbes = b.write(
+            b.create("forward.local_probes", graph::BufferDesc{localTable.size() * sizeof(GpuLocalProbe)}),
+            graph::Access::TransferDst);
+      },
+      [this, constants, localTable](const FrameData& d, graph::PassContext& pass) {
+        const vk::Dispatch& vk = impl_->state->vk;
+        vk.vkCmdUpdateBuffer(pass.commands(), pass.buffer(d.frame), 0, sizeof(constants), &constants);
+        vk.vkCmdUpdateBuffer(pass.commands(), pass.buffer(d.localProbes), 0,
+                             localTable.size() * sizeof(GpuLocalProbe), localTable.data());
+      });
+  const graph::Buffer frame = frameData.frame;
+  const graph::Buffer localProbes = frameData.localProbes;
 
   std::vector<uint32_t> surfaces;  // opaque and masked, in scene order
   for (uint32_t i = 0; i < scene.draws.size(); ++i) {
@@ -327,7 +396,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
             colorDesc.samples != (multisampled ? kMsaaSamples : 1))
           b.fail("colour and depth targets differ in size or sample count, or from settings.samples");
         prepare(b, scene, settings, surfaces);
-        d.bindings = readBindings(b, frame, lighting, scene);
+        d.bindings = readBindings(b, frame, localProbes, lighting, scene);
         const glm::vec4 c = settings.clearColor.value_or(glm::vec4(0.0f));
         const graph::ColorAttachment target{
             settings.clearColor ? graph::AttachmentLoad::Clear : graph::AttachmentLoad::Discard,
@@ -339,7 +408,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
       [this, scene, surfaces, width, height, multisampled](const Data& d, graph::PassContext& pass) {
         record(pass, d.bindings, scene, surfaces, multisampled, width, height);
       });
-  return {data.color, data.depth, frame};
+  return {data.color, data.depth, frame, localProbes};
 }
 
 ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const SceneView& scene,
@@ -359,7 +428,7 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const Sce
         prepare(b, scene, settings, blended);
         if (multisampled != (settings.samples == kMsaaSamples))
           b.fail("the targets' sample count differs from the settings'");
-        d.bindings = readBindings(b, targets.frame, lighting, scene);
+        d.bindings = readBindings(b, targets.frame, targets.localProbes, lighting, scene);
         d.color = b.colorAttachment(targets.color);
         d.depth = b.depthAttachment(targets.depth, {graph::AttachmentLoad::Preserve});
         if (multisampled && resolve) {
@@ -371,7 +440,7 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const Sce
       [this, scene, blended, target, multisampled](const Data& d, graph::PassContext& pass) {
         record(pass, d.bindings, scene, blended, multisampled, target.width, target.height);
       });
-  return {data.resolved.valid() ? data.resolved : data.color, data.depth, targets.frame};
+  return {data.resolved.valid() ? data.resolved : data.color, data.depth, targets.frame, targets.localProbes};
 }
 
 }  // namespace prism::passes

@@ -24,7 +24,9 @@ Result<IrradianceCube> IrradianceCube::create(vk::ContextState& state) {
 }
 
 graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture source,
-                                   const EnvironmentTiles::Tiles& tiles, graph::Texture irradiance) const {
+                                   const EnvironmentTiles::Tiles& tiles, graph::Texture irradiance,
+                                   uint32_t baseLayer) const {
+  const graph::Subresource faces{0, 1, baseLayer, 6};
   const Push push{kHorizonRadius, tiles.tree.size, tiles.tree.levels};
   struct Convolve {
     graph::Buffer tiles;
@@ -38,9 +40,9 @@ graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture sour
             d.tiles = b.read(tiles.buffer, graph::Access::StorageBufferReadCompute);
             d.source = b.read(source, graph::Access::SampledCompute, graph::Subresource::mip(tiles.tree.mip));
             d.irradiance =
-                b.write(irradiance, graph::Access::StorageWriteCompute, graph::Subresource::mip(0));
+                b.write(irradiance, graph::Access::StorageWriteCompute, faces);
           },
-          [this, size, push, mip = tiles.tree.mip](const Convolve& d, graph::PassContext& pass) {
+          [this, size, push, faces, mip = tiles.tree.mip](const Convolve& d, graph::PassContext& pass) {
             convolve_.bind(
                 pass.commands(),
                 vk::PushDescriptors()
@@ -49,7 +51,7 @@ graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture sour
                         1, pass.view(d.source, graph::Subresource::mip(mip), VK_IMAGE_VIEW_TYPE_2D_ARRAY),
                         sampler_.get())
                     .storageImage(
-                        2, pass.view(d.irradiance, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                        2, pass.view(d.irradiance, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
                 &push);
             convolve_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
           })

@@ -23,12 +23,13 @@ class IrradianceCube {
 
   static Result<IrradianceCube> create(vk::ContextState& state);
 
-  // Writes mip 0 of `irradiance`; returns its new version. The pass object must outlive
+  // Writes mip 0 of the cube at layers [baseLayer, baseLayer + 6) of `irradiance` (a cube
+  // array: a runtime probe set); returns its new version. The pass object must outlive
   // the graph's execution.
   // `tiles`: the source's tile tree (EnvironmentTiles::add; one tree can serve several
   // passes).
   graph::Texture add(graph::FrameGraph& graph, graph::Texture source, const EnvironmentTiles::Tiles& tiles,
-                     graph::Texture irradiance) const;
+                     graph::Texture irradiance, uint32_t baseLayer = 0) const;
 
  private:
   vk::ComputeProgram convolve_;

@@ -67,103 +67,107 @@ std::string SpecularSettings::problem() const {
   return {};
 }
 
+bool SpecularPrefilter::readsTiles(uint32_t mip, uint32_t levels, const SpecularSettings& settings) {
+  if (mip == 0 || !settings.filtered) return false;
+  return math::roughnessForMip(mip, levels) >= settings.tileRoughness || settings.lobeOpening > 0.0f;
+}
+
 graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture environment,
                                       const EnvironmentTiles::Tiles& tiles, graph::Texture chain,
                                       const SpecularSettings& settings) const {
+  const uint32_t levels = graph.textureDesc(chain).mipLevels;
+  for (uint32_t mip = 0; mip < levels; ++mip) chain = addLevel(graph, environment, &tiles, chain, mip, settings);
+  return chain;
+}
+
+graph::Texture SpecularPrefilter::addLevel(graph::FrameGraph& graph, graph::Texture environment,
+                                           const EnvironmentTiles::Tiles* tiles, graph::Texture chain,
+                                           uint32_t mip, const SpecularSettings& settings,
+                                           uint32_t baseLayer) const {
   const graph::TextureDesc desc = graph.textureDesc(chain);
-  struct Copy {
-    graph::Texture environment, chain;
-  };
-  // Level 0: the unfiltered environment.
-  chain = graph
-              .addPass<Copy>(
-                  "specular.level0",
-                  [&](graph::Builder& b, Copy& d) {
-                    if (const std::string problem = settings.problem(); !problem.empty()) b.fail(problem);
-                    d.environment =
-                        b.read(environment, graph::Access::TransferSrc, graph::Subresource::mip(0));
-                    d.chain = b.write(chain, graph::Access::TransferDst, graph::Subresource::mip(0));
-                  },
-                  [this, desc](const Copy& d, graph::PassContext& pass) {
-                    VkImageCopy region{};
-                    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
-                    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
-                    region.extent = {desc.width, desc.height, 1};
-                    state_->vk.vkCmdCopyImage(pass.commands(), pass.image(d.environment),
-                                              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pass.image(d.chain),
-                                              VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-                  })
-              .chain;
+  const graph::Subresource faces{mip, 1, baseLayer, 6};
+  const std::string name = "specular.level" + std::to_string(mip);
+  if (mip == 0) {
+    // Level 0: the unfiltered environment.
+    struct Copy {
+      graph::Texture environment, chain;
+    };
+    return graph
+        .addPass<Copy>(
+            name,
+            [&](graph::Builder& b, Copy& d) {
+              if (const std::string problem = settings.problem(); !problem.empty()) b.fail(problem);
+              d.environment = b.read(environment, graph::Access::TransferSrc, graph::Subresource::mip(0));
+              d.chain = b.write(chain, graph::Access::TransferDst, faces);
+            },
+            [this, desc, baseLayer](const Copy& d, graph::PassContext& pass) {
+              VkImageCopy region{};
+              region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
+              region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, baseLayer, 6};
+              region.extent = {desc.width, desc.height, 1};
+              state_->vk.vkCmdCopyImage(pass.commands(), pass.image(d.environment),
+                                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, pass.image(d.chain),
+                                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+            })
+        .chain;
+  }
+  const uint32_t size = std::max(1u, desc.width >> mip);
+  const float roughness = math::roughnessForMip(mip, desc.mipLevels);
+  if (readsTiles(mip, desc.mipLevels, settings)) {
+    struct TileLevel {
+      graph::Buffer tiles;
+      graph::Texture environment, chain;
+    };
+    const bool rough = roughness >= settings.tileRoughness;
+    const TreePush push = rough ? TreePush{roughness, tiles->tree.size,
+                                           tiles->tree.levelWithRadius(std::min(
+                                               settings.tileRadius * roughness * roughness, kMaxTileRadius))}
+                                : TreePush{roughness, tiles->tree.size, tiles->tree.levels, settings.lobeOpening,
+                                           settings.peakOpening};
+    const vk::ComputeProgram* program = rough ? &tileProgram_ : &lobeProgram_;
+    const uint32_t treeMip = tiles->tree.mip;
+    return graph
+        .addPass<TileLevel>(
+            name,
+            [&](graph::Builder& b, TileLevel& d) {
+              d.tiles = b.read(tiles->buffer, graph::Access::StorageBufferReadCompute);
+              d.environment = b.read(environment, graph::Access::SampledCompute, graph::Subresource::mip(treeMip));
+              d.chain = b.write(chain, graph::Access::StorageWriteCompute, faces);
+            },
+            [this, program, faces, size, push, treeMip](const TileLevel& d, graph::PassContext& pass) {
+              program->bind(pass.commands(),
+                            vk::PushDescriptors()
+                                .storageBuffer(0, pass.buffer(d.tiles))
+                                .sampledImage(1,
+                                              pass.view(d.environment, graph::Subresource::mip(treeMip),
+                                                        VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                                              sampler_.get())
+                                .storageImage(2, pass.view(d.chain, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                            &push);
+              program->dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+            })
+        .chain;
+  }
   struct Level {
     graph::Texture environment, chain;
   };
-  struct TileLevel {
-    graph::Buffer tiles;
-    graph::Texture environment, chain;
-  };
-  for (uint32_t mip = 1; mip < desc.mipLevels; ++mip) {
-    const uint32_t size = std::max(1u, desc.width >> mip);
-    const float roughness = math::roughnessForMip(mip, desc.mipLevels);
-    const std::string name = "specular.level" + std::to_string(mip);
-    const bool rough = roughness >= settings.tileRoughness;
-    if (settings.filtered && (rough || settings.lobeOpening > 0.0f)) {
-      const TreePush push = rough
-                                ? TreePush{roughness, tiles.tree.size,
-                                           tiles.tree.levelWithRadius(std::min(
-                                               settings.tileRadius * roughness * roughness, kMaxTileRadius))}
-                                : TreePush{roughness, tiles.tree.size, tiles.tree.levels,
-                                           settings.lobeOpening, settings.peakOpening};
-      const vk::ComputeProgram* program = rough ? &tileProgram_ : &lobeProgram_;
-      const uint32_t treeMip = tiles.tree.mip;
-      chain =
-          graph
-              .addPass<TileLevel>(
-                  name,
-                  [&](graph::Builder& b, TileLevel& d) {
-                    d.tiles = b.read(tiles.buffer, graph::Access::StorageBufferReadCompute);
-                    d.environment =
-                        b.read(environment, graph::Access::SampledCompute, graph::Subresource::mip(treeMip));
-                    d.chain =
-                        b.write(chain, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
-                  },
-                  [this, program, mip, size, push, treeMip](const TileLevel& d, graph::PassContext& pass) {
-                    program->bind(pass.commands(),
-                                  vk::PushDescriptors()
-                                      .storageBuffer(0, pass.buffer(d.tiles))
-                                      .sampledImage(1,
-                                                    pass.view(d.environment, graph::Subresource::mip(treeMip),
-                                                              VK_IMAGE_VIEW_TYPE_2D_ARRAY),
-                                                    sampler_.get())
-                                      .storageImage(2, pass.view(d.chain, graph::Subresource::mip(mip),
-                                                                 VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
-                                  &push);
-                    program->dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
-                  })
-              .chain;
-      continue;
-    }
-    const Push push{roughness, settings.samplesFor(mip), settings.filtered ? 1u : 0u, settings.lodBias};
-    chain =
-        graph
-            .addPass<Level>(
-                name,
-                [&](graph::Builder& b, Level& d) {
-                  d.environment = b.read(environment, graph::Access::SampledCompute);
-                  d.chain = b.write(chain, graph::Access::StorageWriteCompute, graph::Subresource::mip(mip));
-                },
-                [this, mip, size, push](const Level& d, graph::PassContext& pass) {
-                  program_.bind(pass.commands(),
-                                vk::PushDescriptors()
-                                    .sampledImage(0, pass.view(d.environment, {}, VK_IMAGE_VIEW_TYPE_CUBE),
-                                                  sampler_.get())
-                                    .storageImage(1, pass.view(d.chain, graph::Subresource::mip(mip),
-                                                               VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
-                                &push);
-                  program_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
-                })
-            .chain;
-  }
-  return chain;
+  const Push push{roughness, settings.samplesFor(mip), settings.filtered ? 1u : 0u, settings.lodBias};
+  return graph
+      .addPass<Level>(
+          name,
+          [&](graph::Builder& b, Level& d) {
+            d.environment = b.read(environment, graph::Access::SampledCompute);
+            d.chain = b.write(chain, graph::Access::StorageWriteCompute, faces);
+          },
+          [this, faces, size, push](const Level& d, graph::PassContext& pass) {
+            program_.bind(pass.commands(),
+                          vk::PushDescriptors()
+                              .sampledImage(0, pass.view(d.environment, {}, VK_IMAGE_VIEW_TYPE_CUBE), sampler_.get())
+                              .storageImage(1, pass.view(d.chain, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY)),
+                          &push);
+            program_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+          })
+      .chain;
 }
 
 }  // namespace prism::passes

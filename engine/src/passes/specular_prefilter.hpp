@@ -31,6 +31,13 @@ class SpecularPrefilter {
   graph::Texture add(graph::FrameGraph& graph, graph::Texture environment,
                      const EnvironmentTiles::Tiles& tiles, graph::Texture chain,
                      const SpecularSettings& settings = {}) const;
+  // One level of it (what add() does per level), into the cube at layers [baseLayer,
+  // baseLayer + 6) of `chain` (a cube array: a runtime probe set). `tiles` may be null
+  // when readsTiles says the level does not read them.
+  graph::Texture addLevel(graph::FrameGraph& graph, graph::Texture environment, const EnvironmentTiles::Tiles* tiles,
+                          graph::Texture chain, uint32_t mip, const SpecularSettings& settings,
+                          uint32_t baseLayer = 0) const;
+  static bool readsTiles(uint32_t mip, uint32_t levels, const SpecularSettings& settings);
 
  private:
   vk::ContextState* state_ = nullptr;

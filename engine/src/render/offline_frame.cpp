@@ -113,11 +113,13 @@ Result<Frame> OfflineRenderer::render(Context& context, graph::GraphResources& r
     }
   }
   const ibl::ProbeResults probe = probe_.add(graph, cube, settings.probe);
+  passes::ProbeLighting lighting = probe.lighting;
+  if (settings.localProbes) lighting.local = settings.localProbes(graph);
 
   passes::ForwardSettings forward = settings.forward;
   forward.clearColor.reset();  // the skybox fills every pixel the scene leaves
   const passes::ForwardPass::Targets drawn =
-      forward_.add(graph, scene.view(), probe.lighting, forward, settings.width, settings.height);
+      forward_.add(graph, scene.view(), lighting, forward, settings.width, settings.height);
   // The sky from the specular chain: level 0 is the environment, higher levels blur it
   // (lod = roughness x last level), and the environment's own memory is free once the
   // chain is built.
@@ -129,7 +131,7 @@ Result<Frame> OfflineRenderer::render(Context& context, graph::GraphResources& r
                   {settings.forward.camera, settings.skyboxLod, !blended, settings.skyboxSun});
   // Alpha-blended surfaces go over the sky; they resolve the targets instead.
   const passes::ForwardPass::Targets composed = forward_.addBlended(
-      graph, scene.view(), probe.lighting, forward, {sky.color, sky.depth, drawn.frame}, true);
+      graph, scene.view(), lighting, forward, {sky.color, sky.depth, drawn.frame, drawn.localProbes}, true);
   PRISM_TRY_ASSIGN(const vk::Image output, createOutput(state, settings));
   graph::ImportedTexture outputImport;
   outputImport.image = output.get();

@@ -72,6 +72,7 @@ Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, co
       {"samplerAnisotropy", features.features.samplerAnisotropy},
       {"tessellationShader", features.features.tessellationShader},  // displacement mapping
       {"shaderStorageImageExtendedFormats", features.features.shaderStorageImageExtendedFormats},  // rg16f
+      {"imageCubeArray", features.features.imageCubeArray},  // runtime probe sets (ibl::ProbeSet)
   };
   for (const auto& [name, supported] : required) {
     if (!supported) return Error{deviceName + ": missing device feature " + name};
@@ -148,6 +149,7 @@ void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
   features.features.samplerAnisotropy = VK_TRUE;
   features.features.shaderStorageImageExtendedFormats = VK_TRUE;
   features.features.tessellationShader = VK_TRUE;
+  features.features.imageCubeArray = VK_TRUE;
   vulkan11.multiview = VK_TRUE;
   vulkan12.shaderOutputLayer = VK_TRUE;
   vulkan13.dynamicRendering = VK_TRUE;

@@ -31,9 +31,10 @@ PushDescriptors& PushDescriptors::sampledImage(uint32_t binding, VkImageView vie
   return *this;
 }
 
-PushDescriptors& PushDescriptors::storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size) {
+PushDescriptors& PushDescriptors::storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                                                VkDeviceSize size) {
   add(binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  buffers_[count_ - 1] = {buffer, 0, size};
+  buffers_[count_ - 1] = {buffer, offset, size};
   return *this;
 }
 

@@ -17,7 +17,8 @@ class PushDescriptors {
 
   PushDescriptors& storageImage(uint32_t binding, VkImageView view);
   PushDescriptors& sampledImage(uint32_t binding, VkImageView view, VkSampler sampler);
-  PushDescriptors& storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize size = VK_WHOLE_SIZE);
+  PushDescriptors& storageBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset = 0,
+                                 VkDeviceSize size = VK_WHOLE_SIZE);
   PushDescriptors& uniformBuffer(uint32_t binding, VkBuffer buffer, VkDeviceSize offset = 0,
                                  VkDeviceSize size = VK_WHOLE_SIZE);
 

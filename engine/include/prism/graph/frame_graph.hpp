@@ -159,6 +159,9 @@ class FrameGraph {
                  std::source_location at = std::source_location::current());
   Buffer create(std::string_view name, const BufferDesc& desc,
                 std::source_location at = std::source_location::current());
+  // A persistent texture outside any pass (as Builder::persistent).
+  Texture persistent(std::string_view name, const TextureDesc& desc,
+                     std::source_location at = std::source_location::current());
 
   // Validates, culls, places memory and plans barriers. Every declaration error found
   // is in the message, each naming pass, resource and source location.
@@ -175,6 +178,10 @@ class FrameGraph {
 
   // Forgets every pass and resource (keeps allocated capacity) for the next frame.
   void reset();
+  // The names of the passes declared from now on start with `prefix` (empty: none), so
+  // the work one caller adds through shared passes is told apart in timings and labels
+  // ("probe3.face2/capture.face2"). reset() clears it.
+  void setPassPrefix(std::string_view prefix);
 
   uint32_t passCount() const;
   uint32_t resourceCount() const;

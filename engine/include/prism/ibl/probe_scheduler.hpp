@@ -17,7 +17,6 @@
 // the running one.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -77,11 +76,12 @@ class ProbeScheduler {
   // The work of frame `frame` (frames count up by one), in recording order.
   std::vector<ProbeWorkItem> plan(uint64_t frame, double budgetMs);
 
-  // The cost model: each kind's GPU time, set (until measured) or measured (timestamp
-  // queries of the items that ran; a running mean over the last ~8).
+  // The cost model: each item's GPU time, set per kind (until measured) or measured
+  // (timestamp queries of the items that ran; a running mean over the last ~8). Faces
+  // share one cost, each prefiltered level has its own (they differ by 10x and more).
   void setCost(ProbeWork kind, double milliseconds);
-  void measured(ProbeWork kind, double milliseconds);
-  double cost(ProbeWork kind) const { return cost_[std::size_t(kind)]; }
+  void measured(const ProbeWorkItem& item, double milliseconds);
+  double cost(const ProbeWorkItem& item) const { return costs_[costSlot(item)].milliseconds; }
 
   uint32_t liveSlot(uint32_t probe) const { return probes_[probe].live; }
   uint64_t generation(uint32_t probe) const { return probes_[probe].generation; }
@@ -101,13 +101,18 @@ class ProbeScheduler {
     bool started = false;     // a cycle ever started (EveryNFrames timing)
   };
   ProbeWorkItem item(uint32_t probe, uint32_t step) const;
+  // Where an item's cost is kept: faces, mip chain, irradiance, then one per level.
+  std::size_t costSlot(const ProbeWorkItem& item) const;
   void settle(uint64_t frame);  // completions and due cycles, at the start of a frame
 
   ProbeCycleShape shape_;
   std::vector<Probe> probes_;
   uint64_t frame_ = 0;  // of the last plan
-  std::array<double, kProbeWorkKinds> cost_{1.0, 1.0, 1.0, 1.0};
-  std::array<bool, kProbeWorkKinds> measuredOnce_{};
+  struct Cost {
+    double milliseconds = 1.0;
+    bool measured = false;
+  };
+  std::vector<Cost> costs_;
 };
 
 }  // namespace prism::ibl

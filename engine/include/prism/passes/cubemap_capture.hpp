@@ -8,6 +8,7 @@
 #include <glm/vec4.hpp>
 
 #include <memory>
+#include <string>
 
 #include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
@@ -50,8 +51,14 @@ class CubemapCapture {
   // object and what the scene view points at must outlive the graph's execution.
   graph::Texture add(graph::FrameGraph& graph, const SceneView& scene, const CaptureSettings& settings,
                      graph::Texture cube) const;
+  // Face `face` (0..5 = +X..-Z) alone, as one pass "capture.face<face>" (settings.mode is
+  // not used): a time-sliced probe update captures one face a work item.
+  graph::Texture addFace(graph::FrameGraph& graph, const SceneView& scene, const CaptureSettings& settings,
+                         graph::Texture cube, uint32_t face) const;
 
  private:
+  graph::Texture addFace(graph::FrameGraph& graph, const SceneView& scene, const CaptureSettings& settings,
+                         graph::Texture cube, uint32_t face, const std::string& problem) const;
   void record(VkCommandBuffer commands, const SceneView& scene, const CaptureSettings& settings,
               uint32_t faceBase) const;
 

@@ -56,7 +56,8 @@ class ForwardPass {
   struct Targets {
     graph::Texture color;  // linear radiance (multisampled with ForwardSettings::samples > 1)
     graph::Texture depth;  // 0 near .. 1 far, cleared to 1
-    graph::Buffer frame;   // the frame constants, for addBlended
+    graph::Buffer frame;        // the frame constants, for addBlended
+    graph::Buffer localProbes;  // the frame's local probe table, for addBlended
   };
   // Draws the scene's opaque and alpha-masked draws into `color` (kColorFormat) and
   // `depth` (kDepthFormat), of one size and settings.samples: a host's imported images or
@@ -81,8 +82,8 @@ class ForwardPass {
   enum Shading : uint32_t { kMetalRough = 0, kTransmissive = 1, kClassic = 2 };
   enum Alpha : uint32_t { kOpaque = 0, kMask = 1, kAlphaToCoverage = 2, kBlend = 3 };
   struct Bindings;  // what the draws read: frame constants, the probe, the scene's buffers
-  Bindings readBindings(graph::Builder& b, graph::Buffer frame, const ProbeLighting& lighting,
-                        const SceneView& scene) const;
+  Bindings readBindings(graph::Builder& b, graph::Buffer frame, graph::Buffer localProbes,
+                        const ProbeLighting& lighting, const SceneView& scene) const;
   // Checks the settings and makes the pipelines of `draws`, failing the pass on a problem.
   void prepare(graph::Builder& b, const SceneView& scene, const ForwardSettings& settings,
                const std::vector<uint32_t>& draws) const;

@@ -4,6 +4,7 @@
 // read back to the CPU. What prism-render and the forward-pass tests run.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,9 @@ struct FrameSettings {
   passes::TonemapSettings tonemap;
   bool linearOutput = false;  // RGBA32F radiance x exposure (use Tonemap::None) instead of 8-bit sRGB
   ibl::ProbeSettings probe;
+  // Local probes blended over the frame's probe (ProbeLighting::local), added to the
+  // frame's graph while it is declared: a runtime probe set's add (ibl::ProbeSet), say.
+  std::function<passes::LocalProbes(graph::FrameGraph&)> localProbes;
 };
 
 struct Frame {

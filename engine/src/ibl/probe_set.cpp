@@ -1,0 +1,226 @@
+#include "prism/ibl/probe_set.hpp"
+
+#include <glm/common.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <tuple>
+
+#include "passes/environment_tiles.hpp"
+#include "passes/irradiance_cube.hpp"
+#include "passes/specular_prefilter.hpp"
+#include "prism/passes/cubemap_capture.hpp"
+#include "prism/passes/mipgen.hpp"
+#include "prism/try.hpp"
+#include "vk/context_state.hpp"
+
+namespace prism::ibl {
+namespace {
+
+constexpr const char* kItemNames[kProbeWorkKinds] = {"face", "mips", "level", "irradiance"};
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+bool isBox(const glm::vec3& lo, const glm::vec3& hi) {
+  return finite(lo) && finite(hi) && lo.x < hi.x && lo.y < hi.y && lo.z < hi.z;
+}
+
+// Why `probe` cannot join a set; empty when it can.
+std::string probeProblem(const ProbeDesc& probe) {
+  const math::ProbeInfluence& influence = probe.influence;
+  if (!finite(probe.position)) return "its position is not finite";
+  if (!isBox(influence.boxMin, influence.boxMax)) return "its influence box is not a finite box with min < max";
+  if (!(influence.blendDistance >= 0.0f) || !std::isfinite(influence.blendDistance))
+    return "its blend distance must be finite and >= 0";
+  if (!std::isfinite(influence.priority)) return "its priority is not finite";
+  if (probe.boxProjection && !isBox(probe.projectionMin, probe.projectionMax))
+    return "its projection box is not a finite box with min < max";
+  if (!(probe.schedule.priority > 0.0f) || !std::isfinite(probe.schedule.priority))
+    return "its schedule priority must be finite and above 0";
+  return {};
+}
+
+std::string descProblem(const ProbeSetDesc& desc) {
+  const auto powerOfTwo = [](uint32_t v) { return v != 0 && (v & (v - 1)) == 0; };
+  if (desc.name.empty()) return "no name";
+  if (desc.capacity == 0 || desc.capacity > passes::LocalProbes::kMaxProbes)
+    return "capacity " + std::to_string(desc.capacity) + ": expected 1 to " +
+           std::to_string(passes::LocalProbes::kMaxProbes);
+  if (!powerOfTwo(desc.size) || desc.size < 4 || desc.size > 512)
+    return "size " + std::to_string(desc.size) + ": expected a power of two from 4 to 512";
+  if (desc.irradianceSize == 0 || desc.irradianceSize > 256)
+    return "irradiance size " + std::to_string(desc.irradianceSize) + ": expected 1 to 256";
+  if (!(desc.near > 0.0f) || !(desc.far > desc.near) || !std::isfinite(desc.far))
+    return "near and far must be finite with 0 < near < far";
+  if (const std::string problem = desc.filter.problem(); !problem.empty()) return "filter: " + problem;
+  return {};
+}
+
+}  // namespace
+
+passes::SpecularSettings runtimeSpecularFilter() {
+  passes::SpecularSettings filter;
+  filter.samples = 32;
+  filter.lobeOpening = 0.0f;   // filtered importance sampling for the smooth levels...
+  filter.tileRoughness = 2.0f;  // ...and the rough ones: no tile tree a level
+  return filter;
+}
+
+struct ProbeSet::Impl {
+  ProbeSetDesc desc;
+  uint32_t levels = 1;
+  passes::CubemapCapture capture;
+  passes::MipChain mips;
+  passes::SpecularPrefilter specular;
+  passes::EnvironmentTiles tiles;
+  passes::IrradianceCube irradiance;
+  std::optional<ProbeScheduler> scheduler;
+  std::vector<ProbeDesc> probes;
+  std::vector<std::vector<Draw>> snapshots;  // each probe's cycle's scene state
+  std::vector<ProbeWorkItem> planned;
+
+  uint32_t baseLayer(const ProbeWorkItem& item) const { return 6 * (2 * item.probe + item.slot); }
+  std::string passPrefix(const ProbeWorkItem& item) const {
+    return desc.name + "." + kItemNames[uint32_t(item.kind)] + ".p" + std::to_string(item.probe) + "." +
+           std::to_string(item.index) + "/";
+  }
+};
+
+Result<ProbeSet> ProbeSet::create(Context& context, const ProbeSetDesc& desc) {
+  if (const std::string problem = descProblem(desc); !problem.empty())
+    return Error{"probe set \"" + desc.name + "\": " + problem};
+  vk::ContextState& state = vk::stateOf(context);
+  auto impl = std::make_shared<Impl>();
+  impl->desc = desc;
+  impl->levels = graph::TextureDesc::fullMipCount(desc.size);
+  PRISM_TRY_ASSIGN(impl->capture, passes::CubemapCapture::create(context));
+  PRISM_TRY_ASSIGN(impl->mips, passes::MipChain::create(context));
+  PRISM_TRY_ASSIGN(impl->specular, passes::SpecularPrefilter::create(state));
+  PRISM_TRY_ASSIGN(impl->tiles, passes::EnvironmentTiles::create(state));
+  PRISM_TRY_ASSIGN(impl->irradiance, passes::IrradianceCube::create(state));
+  impl->scheduler.emplace(ProbeCycleShape{6, impl->levels - 1, true});
+  ProbeSet set;
+  set.impl_ = std::move(impl);
+  return set;
+}
+
+Result<uint32_t> ProbeSet::addProbe(const ProbeDesc& probe) {
+  Impl& impl = *impl_;
+  const std::string where = "probe set \"" + impl.desc.name + "\": probe " + std::to_string(impl.probes.size());
+  if (impl.probes.size() == impl.desc.capacity)
+    return Error{where + ": the set is full (capacity " + std::to_string(impl.desc.capacity) + ")"};
+  if (const std::string problem = probeProblem(probe); !problem.empty()) return Error{where + ": " + problem};
+  impl.probes.push_back(probe);
+  impl.snapshots.emplace_back();
+  return impl.scheduler->addProbe(probe.schedule);
+}
+
+uint32_t ProbeSet::probeCount() const { return uint32_t(impl_->probes.size()); }
+const ProbeDesc& ProbeSet::probe(uint32_t probe) const { return impl_->probes[probe]; }
+const ProbeSetDesc& ProbeSet::desc() const { return impl_->desc; }
+void ProbeSet::markDirty(uint32_t probe) { impl_->scheduler->markDirty(probe); }
+void ProbeSet::updateNow(uint32_t probe) { impl_->scheduler->updateNow(probe); }
+uint64_t ProbeSet::generation(uint32_t probe) const { return impl_->scheduler->generation(probe); }
+ProbeState ProbeSet::state(uint32_t probe) const { return impl_->scheduler->state(probe); }
+ProbeScheduler& ProbeSet::scheduler() { return *impl_->scheduler; }
+const ProbeScheduler& ProbeSet::scheduler() const { return *impl_->scheduler; }
+const std::vector<ProbeWorkItem>& ProbeSet::planned() const { return impl_->planned; }
+
+passes::LocalProbes ProbeSet::add(graph::FrameGraph& graph, uint64_t frame, const SceneView& scene,
+                                  double budgetMs) {
+  Impl& impl = *impl_;
+  const ProbeSetDesc& desc = impl.desc;
+  impl.planned = impl.scheduler->plan(frame, budgetMs);
+
+  passes::LocalProbes local;
+  const uint32_t cubes = 2 * desc.capacity;
+  graph::TextureDesc specularDesc = graph::TextureDesc::cube(graph::kRadianceFormat, desc.size, impl.levels);
+  specularDesc.layers = 6 * cubes;
+  graph::TextureDesc irradianceDesc = graph::TextureDesc::cube(graph::kRadianceFormat, desc.irradianceSize);
+  irradianceDesc.layers = 6 * cubes;
+  local.specular = graph.persistent(desc.name + ".specular", specularDesc);
+  local.irradiance = graph.persistent(desc.name + ".irradiance", irradianceDesc);
+
+  std::map<uint32_t, graph::Texture> captures;  // the probes this frame works on
+  const auto captureOf = [&](uint32_t probe) -> graph::Texture& {
+    auto [it, added] = captures.try_emplace(probe);
+    if (added) {
+      it->second = graph.persistent(desc.name + ".capture" + std::to_string(probe),
+                                    graph::TextureDesc::cube(graph::kRadianceFormat, desc.size, impl.levels));
+    }
+    return it->second;
+  };
+  for (const ProbeWorkItem& item : impl.planned) {
+    const ProbeDesc& probe = impl.probes[item.probe];
+    graph::Texture& capture = captureOf(item.probe);
+    graph.setPassPrefix(impl.passPrefix(item));
+    switch (item.kind) {
+      case ProbeWork::CaptureFace: {
+        std::vector<Draw>& snapshot = impl.snapshots[item.probe];
+        if (item.startsCycle) snapshot.assign(scene.draws.begin(), scene.draws.end());
+        SceneView view = scene;
+        view.draws = snapshot;
+        passes::CaptureSettings settings;
+        settings.probe = probe.position;
+        settings.near = desc.near;
+        settings.far = desc.far;
+        settings.skyColor = desc.skyColor;
+        capture = impl.capture.addFace(graph, view, settings, capture, item.index);
+        break;
+      }
+      case ProbeWork::MipChain:
+        capture = impl.mips.add(graph, capture);
+        local.specular =
+            impl.specular.addLevel(graph, capture, nullptr, local.specular, 0, desc.filter, impl.baseLayer(item));
+        break;
+      case ProbeWork::PrefilterLevel: {
+        std::optional<passes::EnvironmentTiles::Tiles> tiles;
+        if (passes::SpecularPrefilter::readsTiles(item.index, impl.levels, desc.filter))
+          tiles = impl.tiles.add(graph, capture, "capture");
+        local.specular = impl.specular.addLevel(graph, capture, tiles ? &*tiles : nullptr, local.specular,
+                                                item.index, desc.filter, impl.baseLayer(item));
+        break;
+      }
+      case ProbeWork::Irradiance: {
+        const passes::EnvironmentTiles::Tiles tiles = impl.tiles.add(graph, capture, "capture");
+        local.irradiance = impl.irradiance.add(graph, capture, tiles, local.irradiance, impl.baseLayer(item));
+        break;
+      }
+    }
+  }
+  graph.setPassPrefix("");
+
+  // The probes with a complete version, each at its live cube.
+  for (uint32_t i = 0; i < impl.probes.size(); ++i) {
+    if (impl.scheduler->generation(i) == 0) continue;
+    const ProbeDesc& probe = impl.probes[i];
+    local.probes.push_back({probe.influence, probe.position, probe.boxProjection, probe.projectionMin,
+                            probe.projectionMax, 2 * i + impl.scheduler->liveSlot(i)});
+  }
+  return local;
+}
+
+void ProbeSet::measured(std::span<const graph::PassTiming> timings) {
+  const Impl& impl = *impl_;
+  // "<name>.<item>.p<probe>.<index>/<pass>": sum each item's passes.
+  std::map<std::tuple<uint32_t, uint32_t, uint32_t>, double> items;
+  const std::string prefix = impl.desc.name + ".";
+  for (const graph::PassTiming& timing : timings) {
+    if (timing.pass.rfind(prefix, 0) != 0) continue;
+    for (uint32_t kind = 0; kind < kProbeWorkKinds; ++kind) {
+      const std::string head = prefix + kItemNames[kind] + ".p";
+      if (timing.pass.rfind(head, 0) != 0) continue;
+      unsigned probe = 0, index = 0;
+      if (std::sscanf(timing.pass.c_str() + head.size(), "%u.%u/", &probe, &index) == 2)
+        items[{kind, probe, index}] += timing.milliseconds;
+    }
+  }
+  for (const auto& [key, milliseconds] : items) {
+    const auto [kind, probe, index] = key;
+    impl_->scheduler->measured({probe, ProbeWork(kind), index}, milliseconds);
+  }
+}
+
+}  // namespace prism::ibl
