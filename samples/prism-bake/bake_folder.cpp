@@ -35,6 +35,7 @@ bool isDeadStaging(const std::string& name) {
 bool BakeFolder::isBakeOutput(const std::string& name) {
   static const std::set<std::string> fixed = {"environment.exr",
                                               "irradiance.exr",
+                                              "irradiance.ktx2",
                                               "brdf_lut.exr",
                                               "specular.ktx2",
                                               "sh9.json",

@@ -40,9 +40,9 @@ constexpr const char* kUsage =
     "  One source: a scene's capture (with no source, the built-in scene's probe), an\n"
     "  environment image or six face images (their size is the cube's: no --size). Writes\n"
     "  into DIR (default: out):\n"
-    "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, sh9.json,\n"
-    "  brdf_lut.exr, bake.json and tonemapped previews (preview_*.png). Exit code 0 only on\n"
-    "  success; on failure DIR is untouched. Every specular level is an exact-where-it-matters\n"
+    "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, irradiance.ktx2,\n"
+    "  sh9.json, brdf_lut.exr, bake.json and tonemapped previews (preview_*.png). Exit code 0\n"
+    "  only on success; on failure DIR is untouched. Every specular level is an exact-where-it-matters\n"
     "  quadrature over the environment's tiles; --samples N: the smooth levels by filtered\n"
     "  importance sampling instead, N samples at level 1 (each level after doubles them, up\n"
     "  to 4x): faster, noisier.\n"
@@ -226,6 +226,7 @@ prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& resu
       [&] { return prism::writeExrCube(dir / "environment.exr", results.environment, ExrPixelType::Float); },
       [&] { return prism::writeKtx2Cube(dir / "specular.ktx2", results.specular); },
       [&] { return prism::writeExrCube(dir / "irradiance.exr", results.irradiance, ExrPixelType::Float); },
+      [&] { return prism::writeKtx2Cube(dir / "irradiance.ktx2", {results.irradiance}); },
       [&] {
         auto json = shJson(results.sh);
         return json ? writeText(dir / "sh9.json", *json) : prism::Status(json.error());

@@ -30,7 +30,7 @@ TEST(BakeTool, BakesTheDefaultSceneIntoEveryOutput) {
       bake("--size 16 --irradiance-size 4 --samples 16 --validation --out " + out.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   for (const char* name : {"environment.exr", "specular.ktx2", "specular_mip0.exr", "specular_mip4.exr",
-                           "irradiance.exr", "sh9.json", "brdf_lut.exr", "bake.json"}) {
+                           "irradiance.exr", "irradiance.ktx2", "sh9.json", "brdf_lut.exr", "bake.json"}) {
     EXPECT_TRUE(fs::exists(out / name)) << name;
   }
   const auto chain = loadKtx2Cube(out / "specular.ktx2");

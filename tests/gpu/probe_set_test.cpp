@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
@@ -18,6 +19,7 @@
 #include "scene/mesh_builder.hpp"
 #include "forward_scenes.hpp"
 #include "test_cubes.hpp"
+#include "tool_run.hpp"
 #include "vk/context_state.hpp"
 #include "vk/resources.hpp"
 
@@ -343,6 +345,87 @@ TEST_F(ProbeSetTest, TheForwardPassBlendsLocalProbesByTheDocumentedWeights) {
   EXPECT_GT(outside, 20u);
   std::printf("blend: worst weight difference %.4f (%u pixels in probe 0 alone, %u in the overlap, %u outside)\n",
               worst, onlyFirst, overlap, outside);
+}
+
+// prism-bake's folder loaded as a static local probe lights a scene as the bake's own
+// environment does as the global probe (the renderer prefilters it with the bake's passes
+// and defaults).
+TEST_F(ProbeSetTest, AStaticProbeFromABakeFolderShadesLikeTheBakeThatWroteIt) {
+  const std::filesystem::path city = "/usr/share/blender/datafiles/studiolights/world/city.exr";
+  ASSERT_TRUE(std::filesystem::exists(city)) << city << " is missing: third_party/install-deps.sh installs blender-data";
+  const std::filesystem::path folder = std::filesystem::path(testing::TempDir()) / "probe_set_static_bake";
+  std::filesystem::remove_all(folder);
+  const test::ToolRun baked = test::runTool(PRISM_BAKE_PATH, "--env " + city.string() + " --size 32 --out " +
+                                                                 folder.string());
+  ASSERT_EQ(baked.exitCode, 0) << baked.output;
+  auto probe = ibl::loadBakedProbe(folder);
+  ASSERT_TRUE(probe.ok()) << probe.error().message;
+
+  ibl::ProbeSetDesc desc = testSet("static");
+  desc.size = 32;
+  desc.irradianceSize = 32;
+  auto set = ProbeSet::create(context(), desc);
+  ASSERT_TRUE(set.ok()) << set.error().message;
+  ibl::ProbeDesc everywhere;
+  everywhere.influence = {glm::vec3(-50.0f), glm::vec3(50.0f), 0.0f, 0.0f};
+  auto tooSmall = set->addStaticProbe(everywhere, {{probe->specular.begin() + 1, probe->specular.end()}, {}});
+  ASSERT_FALSE(tooSmall.ok());
+  EXPECT_NE(tooSmall.error().message.find("16 wide with 5 levels; the set's is 32 with 6 (bake it at --size 32)"),
+            std::string::npos)
+      << tooSmall.error().message;
+  ASSERT_TRUE(set->addStaticProbe(everywhere, *probe).ok());
+  EXPECT_EQ(set->state(0), ibl::ProbeState::Live);
+
+  scene::Scene spheres;
+  scene::MeshBuilder builder(spheres);
+  const float roughness[] = {0.0f, 0.4f, 0.9f};
+  for (uint32_t i = 0; i < 3; ++i) {
+    scene::Material material;
+    material.baseColor = glm::vec4(0.9f, 0.7f, 0.5f, 1.0f);
+    material.metallic = i == 2 ? 0.0f : 1.0f;  // the last one mostly diffuse: the irradiance
+    material.roughness = roughness[i];
+    spheres.materials.push_back(material);
+    builder.sphere({1.1f * (float(i) - 1.0f), 0.0f, 0.0f}, 0.5f, 24, 48, i);
+  }
+  builder.finish("spheres");
+  auto gpu = scene::GpuScene::upload(context(), spheres);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  render::FrameSettings frame;
+  frame.width = 96;
+  frame.height = 40;
+  frame.forward.camera = math::lookAtCamera({0.0f, 0.3f, 3.0f}, glm::vec3(0.0f), 0.8f, 2.4f, 0.1f, 20.0f);
+  frame.forward.diffuse = passes::DiffuseSource::IrradianceCube;
+  frame.tonemap.mapping = math::Tonemap::None;
+  frame.linearOutput = true;
+  // The bake's own environment: level 0 of its chain, float32 in the KTX2 file (its
+  // environment.exr is resampled into OpenEXR's cube layout, whose texel centres differ).
+  render::EnvironmentSource bakedEnvironment;
+  bakedEnvironment.cube = &probe->specular[0];
+  auto asBaked = renderer().render(context(), *gpu, bakedEnvironment, frame);
+  ASSERT_TRUE(asBaked.ok()) << asBaked.error().message;
+
+  const CubeRgba32f black = test::uniformCube(32, glm::vec3(0.0f));
+  render::EnvironmentSource none;
+  none.cube = &black;
+  frame.localProbes = [&](FrameGraph& graph) { return set->add(graph, 1, gpu->view(), 0.0); };
+  auto asStatic = renderer().render(context(), *gpu, none, frame);
+  ASSERT_TRUE(asStatic.ok()) << asStatic.error().message;
+
+  uint32_t compared = 0;
+  double worst = 0.0;
+  for (uint32_t y = 0; y < frame.height; ++y) {
+    for (uint32_t x = 0; x < frame.width; ++x) {
+      const float* sky = asStatic->image.at(x, y);
+      if (sky[0] + sky[1] + sky[2] == 0.0f) continue;  // the black sky, not a sphere
+      const float* want = asBaked->image.at(x, y);
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(double(sky[c]) - want[c]) / std::max(1e-3, double(want[c])));
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 600u);
+  EXPECT_LT(worst, 1e-4) << "over " << compared << " sphere pixels";
+  std::printf("static probe: %u sphere pixels, worst relative difference %.2e\n", compared, worst);
 }
 
 TEST_F(ProbeSetTest, BadDescriptionsAndProbesAreNamedErrors) {

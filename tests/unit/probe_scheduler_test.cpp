@@ -138,6 +138,18 @@ TEST(ProbeScheduler, UpdateNowRunsAWholeCycleInOneFrame) {
   EXPECT_EQ(scheduler.generation(a), 0u);
 }
 
+TEST(ProbeScheduler, AStaticProbeIsLiveAtOnceAndNeverPlanned) {
+  ProbeScheduler scheduler = withCosts(1.0, 1.0, 1.0, 1.0);
+  const uint32_t baked = scheduler.addStaticProbe();
+  EXPECT_EQ(scheduler.state(baked), ProbeState::Live);
+  EXPECT_EQ(scheduler.generation(baked), 1u);
+  scheduler.markDirty(baked);
+  scheduler.updateNow(baked);
+  for (uint64_t frame = 1; frame <= 20; ++frame) EXPECT_TRUE(scheduler.plan(frame, 100.0).empty());
+  EXPECT_EQ(scheduler.liveSlot(baked), 0u);
+  EXPECT_EQ(scheduler.generation(baked), 1u);
+}
+
 TEST(ProbeScheduler, MeasuredCostsReplaceTheSetOnesAsARunningMean) {
   ProbeScheduler scheduler = withCosts(1.0, 1.0, 1.0, 1.0);
   const ProbeWorkItem face2{0, ProbeWork::CaptureFace, 2}, face5{0, ProbeWork::CaptureFace, 5};

@@ -15,8 +15,18 @@ uint32_t ProbeScheduler::addProbe(const ProbeSchedule& schedule) {
   return uint32_t(probes_.size() - 1);
 }
 
+uint32_t ProbeScheduler::addStaticProbe() {
+  Probe probe;
+  probe.generation = 1;
+  probe.due = false;
+  probe.fixed = true;
+  probes_.push_back(probe);
+  return uint32_t(probes_.size() - 1);
+}
+
 void ProbeScheduler::markDirty(uint32_t probe) {
   Probe& p = probes_[probe];
+  if (p.fixed) return;
   if (p.next > 0 || p.completing) {
     p.again = true;  // after the running cycle; never a restart
   } else if (!p.due) {
@@ -26,6 +36,7 @@ void ProbeScheduler::markDirty(uint32_t probe) {
 }
 
 void ProbeScheduler::updateNow(uint32_t probe) {
+  if (probes_[probe].fixed) return;
   markDirty(probe);
   probes_[probe].now = true;
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -12,9 +13,11 @@
 #include "passes/irradiance_cube.hpp"
 #include "passes/specular_prefilter.hpp"
 #include "prism/passes/cubemap_capture.hpp"
+#include "prism/image/ktx2.hpp"
 #include "prism/passes/mipgen.hpp"
 #include "prism/try.hpp"
 #include "vk/context_state.hpp"
+#include "vk/resources.hpp"
 
 namespace prism::ibl {
 namespace {
@@ -58,7 +61,52 @@ std::string descProblem(const ProbeSetDesc& desc) {
   return {};
 }
 
+// Why `baked` does not fit a set of `desc` with `levels` levels; empty when it does.
+std::string bakedProblem(const BakedProbe& baked, const ProbeSetDesc& desc, uint32_t levels) {
+  const auto cubeSize = [](const CubeRgba32f& cube) { return std::to_string(cube.size); };
+  if (baked.specular.size() != levels || baked.specular.empty() || baked.specular[0].size != desc.size) {
+    return "its specular chain is " + (baked.specular.empty() ? std::string("empty") : cubeSize(baked.specular[0])) +
+           " wide with " + std::to_string(baked.specular.size()) + " levels; the set's is " +
+           std::to_string(desc.size) + " with " + std::to_string(levels) + " (bake it at --size " +
+           std::to_string(desc.size) + ")";
+  }
+  for (uint32_t level = 0; level < levels; ++level) {
+    const CubeRgba32f& cube = baked.specular[level];
+    const uint32_t size = std::max(1u, desc.size >> level);
+    for (const ImageRgba32f& face : cube.faces) {
+      if (cube.size != size || face.width != size || face.height != size || face.pixels.size() != size * size * 4u)
+        return "its specular level " + std::to_string(level) + " is not " + std::to_string(size) + " wide";
+    }
+  }
+  for (const ImageRgba32f& face : baked.irradiance.faces) {
+    const uint32_t size = desc.irradianceSize;
+    if (baked.irradiance.size != size || face.width != size || face.height != size ||
+        face.pixels.size() != size * size * 4u) {
+      return "its irradiance cube is " + cubeSize(baked.irradiance) + " wide; the set's is " + std::to_string(size) +
+             " (bake it at --irradiance-size " + std::to_string(size) + ")";
+    }
+  }
+  return {};
+}
+
+// The six faces of each cube, one after another: what one copy region per level reads.
+void appendFaces(const CubeRgba32f& cube, std::vector<float>& floats) {
+  for (const ImageRgba32f& face : cube.faces) floats.insert(floats.end(), face.pixels.begin(), face.pixels.end());
+}
+
 }  // namespace
+
+Result<BakedProbe> loadBakedProbe(const std::filesystem::path& folder) {
+  BakedProbe baked;
+  PRISM_TRY_ASSIGN(baked.specular, loadKtx2Cube(folder / "specular.ktx2"));
+  PRISM_TRY_ASSIGN(std::vector<CubeRgba32f> irradiance, loadKtx2Cube(folder / "irradiance.ktx2"));
+  if (irradiance.size() != 1) {
+    return Error{(folder / "irradiance.ktx2").string() + ": " + std::to_string(irradiance.size()) +
+                 " levels; expected the irradiance cube alone"};
+  }
+  baked.irradiance = std::move(irradiance[0]);
+  return baked;
+}
 
 passes::SpecularSettings runtimeSpecularFilter() {
   passes::SpecularSettings filter;
@@ -80,6 +128,13 @@ struct ProbeSet::Impl {
   std::vector<ProbeDesc> probes;
   std::vector<std::vector<Draw>> snapshots;  // each probe's cycle's scene state
   std::vector<ProbeWorkItem> planned;
+  std::vector<std::pair<uint32_t, BakedProbe>> uploads;  // static probes the next add() uploads
+  vk::ContextState* state = nullptr;
+  // Kept while the set lives: a frame still in flight may be reading them.
+  std::vector<vk::Buffer> staging;
+
+  // Records the copy of a static probe's cubes into its cube of the arrays.
+  void upload(graph::FrameGraph& graph, uint32_t probe, const BakedProbe& baked, passes::LocalProbes& arrays);
 
   uint32_t baseLayer(const ProbeWorkItem& item) const { return 6 * (2 * item.probe + item.slot); }
   std::string passPrefix(const ProbeWorkItem& item) const {
@@ -94,6 +149,7 @@ Result<ProbeSet> ProbeSet::create(Context& context, const ProbeSetDesc& desc) {
   vk::ContextState& state = vk::stateOf(context);
   auto impl = std::make_shared<Impl>();
   impl->desc = desc;
+  impl->state = &state;
   impl->levels = graph::TextureDesc::fullMipCount(desc.size);
   PRISM_TRY_ASSIGN(impl->capture, passes::CubemapCapture::create(context));
   PRISM_TRY_ASSIGN(impl->mips, passes::MipChain::create(context));
@@ -115,6 +171,73 @@ Result<uint32_t> ProbeSet::addProbe(const ProbeDesc& probe) {
   impl.probes.push_back(probe);
   impl.snapshots.emplace_back();
   return impl.scheduler->addProbe(probe.schedule);
+}
+
+Result<uint32_t> ProbeSet::addStaticProbe(const ProbeDesc& probe, BakedProbe baked) {
+  Impl& impl = *impl_;
+  const std::string where =
+      "probe set \"" + impl.desc.name + "\": static probe " + std::to_string(impl.probes.size());
+  if (impl.probes.size() == impl.desc.capacity)
+    return Error{where + ": the set is full (capacity " + std::to_string(impl.desc.capacity) + ")"};
+  ProbeDesc fixed = probe;
+  fixed.schedule = {};
+  if (std::string problem = probeProblem(fixed); !problem.empty()) return Error{where + ": " + problem};
+  if (std::string problem = bakedProblem(baked, impl.desc, impl.levels); !problem.empty())
+    return Error{where + ": " + problem};
+  impl.probes.push_back(fixed);
+  impl.snapshots.emplace_back();
+  const uint32_t index = impl.scheduler->addStaticProbe();
+  impl.uploads.emplace_back(index, std::move(baked));
+  return index;
+}
+
+void ProbeSet::Impl::upload(graph::FrameGraph& graph, uint32_t probe, const BakedProbe& baked,
+                            passes::LocalProbes& arrays) {
+  std::vector<float> floats;
+  std::vector<VkBufferImageCopy> specularRegions;
+  const uint32_t baseLayer = 6 * 2 * probe;  // slot 0: the static probe's one version
+  for (uint32_t level = 0; level < baked.specular.size(); ++level) {
+    VkBufferImageCopy region{};
+    region.bufferOffset = floats.size() * sizeof(float);
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, baseLayer, 6};
+    region.imageExtent = {baked.specular[level].size, baked.specular[level].size, 1};
+    specularRegions.push_back(region);
+    appendFaces(baked.specular[level], floats);
+  }
+  VkBufferImageCopy irradianceRegion{};
+  irradianceRegion.bufferOffset = floats.size() * sizeof(float);
+  irradianceRegion.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, baseLayer, 6};
+  irradianceRegion.imageExtent = {baked.irradiance.size, baked.irradiance.size, 1};
+  appendFaces(baked.irradiance, floats);
+
+  const std::string name = desc.name + ".static" + std::to_string(probe);
+  auto buffer = vk::createBuffer(
+      *state, {floats.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryUsage::Upload},
+      name + ".staging");
+  struct Upload {
+    graph::Texture specular, irradiance;
+  };
+  const VkBuffer source = buffer ? buffer->get() : VK_NULL_HANDLE;
+  const Upload& uploaded = graph.addPass<Upload>(
+      name + ".upload",
+      [&](graph::Builder& b, Upload& d) {
+        if (!buffer) b.fail(buffer.error().message);
+        d.specular =
+            b.write(arrays.specular, graph::Access::TransferDst, {0, graph::Subresource::kAll, baseLayer, 6});
+        d.irradiance = b.write(arrays.irradiance, graph::Access::TransferDst, {0, 1, baseLayer, 6});
+      },
+      [this, source, specularRegions, irradianceRegion](const Upload& d, graph::PassContext& pass) {
+        state->vk.vkCmdCopyBufferToImage(pass.commands(), source, pass.image(d.specular),
+                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(specularRegions.size()),
+                                         specularRegions.data());
+        state->vk.vkCmdCopyBufferToImage(pass.commands(), source, pass.image(d.irradiance),
+                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &irradianceRegion);
+      });
+  arrays.specular = uploaded.specular;
+  arrays.irradiance = uploaded.irradiance;
+  if (!buffer) return;
+  std::memcpy(buffer->mapped(), floats.data(), floats.size() * sizeof(float));
+  staging.push_back(std::move(*buffer));
 }
 
 uint32_t ProbeSet::probeCount() const { return uint32_t(impl_->probes.size()); }
@@ -142,6 +265,9 @@ passes::LocalProbes ProbeSet::add(graph::FrameGraph& graph, uint64_t frame, cons
   irradianceDesc.layers = 6 * cubes;
   local.specular = graph.persistent(desc.name + ".specular", specularDesc);
   local.irradiance = graph.persistent(desc.name + ".irradiance", irradianceDesc);
+
+  for (const auto& [probe, baked] : impl.uploads) impl.upload(graph, probe, baked, local);
+  impl.uploads.clear();
 
   std::map<uint32_t, graph::Texture> captures;  // the probes this frame works on
   const auto captureOf = [&](uint32_t probe) -> graph::Texture& {

@@ -67,6 +67,9 @@ class ProbeScheduler {
   explicit ProbeScheduler(ProbeCycleShape shape = {});
 
   uint32_t addProbe(const ProbeSchedule& schedule);  // due at once: it needs a first version
+  // A probe whose one version (slot 0, generation 1) comes from elsewhere (a bake): never
+  // planned; markDirty and updateNow leave it alone.
+  uint32_t addStaticProbe();
   uint32_t probeCount() const { return uint32_t(probes_.size()); }
   void markDirty(uint32_t probe);
   // The next plan() runs this probe's whole cycle (from where it is), budget or not:
@@ -99,6 +102,7 @@ class ProbeScheduler {
     uint64_t dueSince = 0, cycleStart = 0, snapshot = 0;
     bool completing = false;  // the last item was planned: goes live at the next plan
     bool started = false;     // a cycle ever started (EveryNFrames timing)
+    bool fixed = false;       // a static probe
   };
   ProbeWorkItem item(uint32_t probe, uint32_t step) const;
   // Where an item's cost is kept: faces, mip chain, irradiance, then one per level.

@@ -22,6 +22,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <filesystem>
 #include <memory>
 #include <span>
 #include <string>
@@ -30,6 +31,7 @@
 #include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
 #include "prism/graph/graph_resources.hpp"
+#include "prism/image.hpp"
 #include "prism/ibl/probe_scheduler.hpp"
 #include "prism/passes/probe_lighting.hpp"
 #include "prism/passes/scene_view.hpp"
@@ -61,6 +63,16 @@ struct ProbeDesc {
   ProbeSchedule schedule;
 };
 
+// A probe baked elsewhere: its specular chain (level 0 first) and irradiance cube.
+struct BakedProbe {
+  std::vector<CubeRgba32f> specular;
+  CubeRgba32f irradiance;
+};
+
+// The probe of a prism-bake folder: specular.ktx2 and irradiance.ktx2 (float32, Vulkan's
+// texels exactly; the folder's EXR cubes are resampled into OpenEXR's layout).
+Result<BakedProbe> loadBakedProbe(const std::filesystem::path& folder);
+
 class ProbeSet {
  public:
   static Result<ProbeSet> create(Context& context, const ProbeSetDesc& desc);
@@ -68,6 +80,10 @@ class ProbeSet {
   // A probe, due at once (it needs a first version). An error past capacity or for a
   // box that is not a box.
   Result<uint32_t> addProbe(const ProbeDesc& probe);
+  // A static probe: `baked` is uploaded by the next add() and never re-captured (its
+  // schedule is not used). Its sizes must be the set's (size, the full chain of levels,
+  // irradianceSize): another size is an error naming both (bake it at the set's size).
+  Result<uint32_t> addStaticProbe(const ProbeDesc& probe, BakedProbe baked);
   uint32_t probeCount() const;
   const ProbeDesc& probe(uint32_t probe) const;
   const ProbeSetDesc& desc() const;
