@@ -231,6 +231,36 @@ TEST_F(ProbeSetTest, ASlicedCycleEqualsAOneShotUpdateAndFramesBetweenReadThePrev
   expectClose(*second, oneShot("one_shot"), "sliced against one-shot");
 }
 
+TEST_F(ProbeSetTest, TimestampsOfEveryWorkItemFeedTheCostModel) {
+  std::unique_ptr<ProbeSet> set = makeSet(testSet("timed"), ibl::ProbeUpdate::OnDemand);
+  ASSERT_TRUE(set);
+  resources_->enableTimestamps(true);
+  set->updateNow(0);
+  runFrame(*set, 1, 0.0);
+  ASSERT_EQ(set->planned().size(), kCycleItems);
+  auto timings = resources_->passTimings();
+  ASSERT_TRUE(timings.ok()) << timings.error().message;
+  set->measured(*timings);
+  const ibl::ProbeScheduler& scheduler = set->scheduler();
+  for (const ibl::ProbeWorkItem& item : set->planned()) {
+    // Each item's passes are named for it; their sum is now its cost (it was set to 1 ms).
+    double sum = 0.0;
+    const std::string prefix = "timed." + std::string(item.kind == ProbeWork::CaptureFace      ? "face"
+                                                      : item.kind == ProbeWork::MipChain       ? "mips"
+                                                      : item.kind == ProbeWork::PrefilterLevel ? "level"
+                                                                                               : "irradiance") +
+                               ".p0." + std::to_string(item.index) + "/";
+    for (const graph::PassTiming& timing : *timings) {
+      if (timing.pass.rfind(prefix, 0) == 0) sum += timing.milliseconds;
+    }
+    EXPECT_GT(sum, 0.0) << prefix << " has no timed pass";
+    if (item.kind != ProbeWork::CaptureFace) {  // the faces share one cost: a mean over them
+      EXPECT_DOUBLE_EQ(scheduler.cost(item), sum) << prefix;
+    }
+    EXPECT_NE(scheduler.cost(item), 1.0) << prefix << " kept its set cost";
+  }
+}
+
 TEST_F(ProbeSetTest, AMovingSceneCompletesACycleEveryKFramesFromTheStateAtItsStart) {
   std::unique_ptr<ProbeSet> set = makeSet(testSet("moving"), ibl::ProbeUpdate::EveryNFrames);
   ASSERT_TRUE(set);
