@@ -14,3 +14,7 @@ prism_set_warnings(prism_forward_bench)
 add_executable(prism_soak_bench soak_bench.cpp)
 target_link_libraries(prism_soak_bench PRIVATE prism_test_support)
 prism_set_warnings(prism_soak_bench)
+
+add_executable(prism_probe_bench probe_bench.cpp)
+target_link_libraries(prism_probe_bench PRIVATE prism_test_support)
+prism_set_warnings(prism_probe_bench)

@@ -20,6 +20,7 @@
 #include "passes/specular_prefilter.hpp"
 #include "photo_reference.hpp"
 #include "prism/graph/frame_graph.hpp"
+#include "prism/ibl/probe_set.hpp"
 #include "prism/image.hpp"
 #include "prism/image/radiance_policy.hpp"
 #include "prism/render/probe_bake.hpp"
@@ -71,7 +72,9 @@ int runPhotos(Context& context, uint32_t size) {
   const std::vector<Config> configs = {{"plain IS 1024, all levels", sampled(1024, false)},
                                        {"FIS 256 + tiles (the default before)", fisAt(256)},
                                        {"defaults (quadrature + tiles)", {}},
-                                       {"FIS 32 + tiles (a runtime candidate)", fisAt(32)}};
+                                       {"FIS 32 + tiles (a runtime candidate)", fisAt(32)},
+                                       {"runtime probes (ibl::runtimeSpecularFilter: FIS 32, no tiles)",
+                                        ibl::runtimeSpecularFilter()}};
   std::printf("%u cube, %u levels, 64 texels a level against the photograph's pixels, device %s\n\n", size,
               levels, context.deviceInfo().name.c_str());
   for (const char* photo : kPhotos) {

@@ -138,6 +138,21 @@ TEST(ProbeScheduler, UpdateNowRunsAWholeCycleInOneFrame) {
   EXPECT_EQ(scheduler.generation(a), 0u);
 }
 
+TEST(ProbeScheduler, ABlockedCycleKeepsNewCyclesFromStartingInTheBudgetLeft) {
+  // 16 probes always due, costs as measured on lavapipe (BENCHMARKS.md): the budget
+  // finishes cycles under way before it starts others, so few are ever half done.
+  ProbeScheduler scheduler = withCosts(1.4, 1.0, 4.3, 6.2);
+  for (uint32_t i = 0; i < 16; ++i) scheduler.addProbe({.update = ProbeUpdate::EveryNFrames, .everyFrames = 1});
+  uint32_t mostUnderWay = 0;
+  for (uint64_t frame = 1; frame <= 300; ++frame) {
+    scheduler.plan(frame, 9.5);
+    uint32_t underWay = 0;
+    for (uint32_t i = 0; i < 16; ++i) underWay += scheduler.state(i) == ProbeState::Updating ? 1 : 0;
+    mostUnderWay = std::max(mostUnderWay, underWay);
+  }
+  EXPECT_LE(mostUnderWay, 2u);
+}
+
 TEST(ProbeScheduler, AStaticProbeIsLiveAtOnceAndNeverPlanned) {
   ProbeScheduler scheduler = withCosts(1.0, 1.0, 1.0, 1.0);
   const uint32_t baked = scheduler.addStaticProbe();
@@ -150,15 +165,19 @@ TEST(ProbeScheduler, AStaticProbeIsLiveAtOnceAndNeverPlanned) {
   EXPECT_EQ(scheduler.generation(baked), 1u);
 }
 
-TEST(ProbeScheduler, MeasuredCostsReplaceTheSetOnesAsARunningMean) {
+TEST(ProbeScheduler, MeasuredCostsReplaceTheSetOnesAsTheMedianOfTheLastEight) {
   ProbeScheduler scheduler = withCosts(1.0, 1.0, 1.0, 1.0);
   const ProbeWorkItem face2{0, ProbeWork::CaptureFace, 2}, face5{0, ProbeWork::CaptureFace, 5};
+  scheduler.measured(face2, 550.0);  // a first use that compiled the shader
+  EXPECT_DOUBLE_EQ(scheduler.cost(face2), 550.0);
+  scheduler.measured(face5, 5.0);
   scheduler.measured(face2, 4.0);
-  EXPECT_DOUBLE_EQ(scheduler.cost(face2), 4.0);
-  scheduler.measured(face5, 12.0);
-  EXPECT_DOUBLE_EQ(scheduler.cost(face2), 5.0) << "the faces share one cost";
+  EXPECT_DOUBLE_EQ(scheduler.cost(face2), 5.0) << "the faces share one cost; the outlier is outvoted";
   scheduler.setCost(ProbeWork::CaptureFace, 1.0);
   EXPECT_DOUBLE_EQ(scheduler.cost(face5), 5.0) << "a measurement wins over a set cost";
+  for (int i = 0; i < 8; ++i) scheduler.measured(face2, 5.0);
+  scheduler.measured(face2, 550.0);
+  EXPECT_DOUBLE_EQ(scheduler.cost(face2), 5.0) << "an outlier among the last eight moves nothing";
   // Each prefiltered level keeps its own.
   const ProbeWorkItem level1{0, ProbeWork::PrefilterLevel, 1}, level3{0, ProbeWork::PrefilterLevel, 3};
   scheduler.measured(level1, 3.0);

@@ -56,14 +56,18 @@ void ProbeScheduler::setCost(ProbeWork kind, double milliseconds) {
   const uint32_t items = kind == ProbeWork::PrefilterLevel ? shape_.prefilterLevels : 1;
   for (item.index = 1; item.index <= items; ++item.index) {
     Cost& cost = costs_[costSlot(item)];
-    if (!cost.measured) cost.milliseconds = milliseconds;
+    if (cost.samples.empty()) cost.milliseconds = milliseconds;
   }
 }
 
 void ProbeScheduler::measured(const ProbeWorkItem& item, double milliseconds) {
   Cost& cost = costs_[costSlot(item)];
-  cost.milliseconds = cost.measured ? cost.milliseconds + (milliseconds - cost.milliseconds) / 8.0 : milliseconds;
-  cost.measured = true;
+  if (cost.samples.size() == kCostSamples) cost.samples.erase(cost.samples.begin());
+  cost.samples.push_back(milliseconds);
+  std::vector<double> sorted = cost.samples;
+  std::sort(sorted.begin(), sorted.end());
+  const size_t middle = sorted.size() / 2;
+  cost.milliseconds = sorted.size() % 2 ? sorted[middle] : 0.5 * (sorted[middle - 1] + sorted[middle]);
 }
 
 ProbeState ProbeScheduler::state(uint32_t probe) const {
@@ -147,6 +151,10 @@ std::vector<ProbeWorkItem> ProbeScheduler::plan(uint64_t frame, double budgetMs)
     items.push_back(next);
     if (++p.next == shape_.items()) p.completing = true;
   };
+  // Once a more urgent probe's next item does not fit, the rest of the budget goes only to
+  // cycles already under way: starting new ones there would spread the budget over many
+  // half-done cycles and delay every one of them.
+  bool blocked = false;
   for (const uint32_t i : order) {
     Probe& p = probes_[i];
     if (p.now) {  // the whole cycle, budget or not
@@ -154,7 +162,9 @@ std::vector<ProbeWorkItem> ProbeScheduler::plan(uint64_t frame, double budgetMs)
       p.now = false;
       continue;
     }
+    if (blocked && p.next == 0) continue;
     while (!p.completing && planned + cost(item(i, p.next)) <= budgetMs) take(i);
+    if (!p.completing) blocked = true;
   }
   if (items.empty() && !order.empty()) take(order.front());  // one item over the budget
   return items;

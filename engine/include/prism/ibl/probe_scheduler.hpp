@@ -7,7 +7,8 @@
 // host's budget (GPU milliseconds, by the cost model) across every probe that needs
 // work, most urgent first: urgency is priority x (1 + frames waited), so a long-waiting
 // low-priority probe is served in the end. The one exception to the budget: when its
-// first item alone exceeds it, a frame plans that item alone (every cycle ends).
+// first item alone exceeds it, a frame plans that item alone (every cycle ends). Once a
+// probe's next item does not fit, what is left of the budget goes only to cycles under way.
 //
 // Each probe has two versions (slots). A cycle writes the one not live; the frame after
 // its last item was planned (recorded), that version goes live and the probe's
@@ -80,8 +81,10 @@ class ProbeScheduler {
   std::vector<ProbeWorkItem> plan(uint64_t frame, double budgetMs);
 
   // The cost model: each item's GPU time, set per kind (until measured) or measured
-  // (timestamp queries of the items that ran; a running mean over the last ~8). Faces
-  // share one cost, each prefiltered level has its own (they differ by 10x and more).
+  // (timestamp queries of the items that ran: the median of the last kCostSamples, so one
+  // outlier, such as a driver compiling a shader on first use, does not skew the plan for
+  // long). Faces share one cost; each prefiltered level has its own (they differ by 10x).
+  static constexpr uint32_t kCostSamples = 8;
   void setCost(ProbeWork kind, double milliseconds);
   void measured(const ProbeWorkItem& item, double milliseconds);
   double cost(const ProbeWorkItem& item) const { return costs_[costSlot(item)].milliseconds; }
@@ -113,8 +116,8 @@ class ProbeScheduler {
   std::vector<Probe> probes_;
   uint64_t frame_ = 0;  // of the last plan
   struct Cost {
-    double milliseconds = 1.0;
-    bool measured = false;
+    double milliseconds = 1.0;        // the estimate
+    std::vector<double> samples;      // the last kCostSamples measurements, oldest first
   };
   std::vector<Cost> costs_;
 };

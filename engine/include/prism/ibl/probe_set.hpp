@@ -48,7 +48,9 @@ struct ProbeSetDesc {
   std::string name = "probes";  // prefix of its persistent textures and pass names
   uint32_t capacity = 16;       // probes it can hold
   uint32_t size = 64;           // face size of each capture and specular chain (power of two, 4..512)
-  uint32_t irradianceSize = 16;
+  // Irradiance is smooth, and its tile quadrature costs per texel (on lavapipe, a 64
+  // capture: 23 ms at 16 a side, 9 at 8): 8 is the runtime default.
+  uint32_t irradianceSize = 8;
   passes::SpecularSettings filter = runtimeSpecularFilter();
   // The capture's depth range and what it shows behind the scene.
   float near = 0.05f, far = 100.0f;
