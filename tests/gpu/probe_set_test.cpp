@@ -196,6 +196,18 @@ double relativeDifference(const std::vector<float>& a, const std::vector<float>&
   return worst;
 }
 
+// A frame of linear radiance, diffuse from the irradiance cubes (what local probes hold).
+render::FrameSettings linearFrame(uint32_t width, uint32_t height, const math::ViewCamera& camera) {
+  render::FrameSettings frame;
+  frame.width = width;
+  frame.height = height;
+  frame.forward.camera = camera;
+  frame.forward.diffuse = passes::DiffuseSource::IrradianceCube;
+  frame.tonemap.mapping = math::Tonemap::None;
+  frame.linearOutput = true;
+  return frame;
+}
+
 void expectClose(const ProbeContents& got, const ProbeContents& want, const std::string& what) {
   ASSERT_EQ(got.specular.size(), want.specular.size()) << what;
   for (size_t level = 0; level < got.specular.size(); ++level)
@@ -318,13 +330,8 @@ TEST_F(ProbeSetTest, TheForwardPassBlendsLocalProbesByTheDocumentedWeights) {
   auto irradianceArray = graph::createFloatTexture(state(), arrayDesc, irradiance, "test.local_irradiance");
   ASSERT_TRUE(specularArray.ok() && irradianceArray.ok());
 
-  render::FrameSettings frame;
-  frame.width = 96;
-  frame.height = 48;
-  frame.forward.camera = math::lookAtCamera({0.0f, 3.0f, 2.0f}, glm::vec3(0.0f), 1.1f, 2.0f, 0.1f, 20.0f);
-  frame.forward.diffuse = passes::DiffuseSource::IrradianceCube;
-  frame.tonemap.mapping = math::Tonemap::None;
-  frame.linearOutput = true;
+  render::FrameSettings frame =
+      linearFrame(96, 48, math::lookAtCamera({0.0f, 3.0f, 2.0f}, glm::vec3(0.0f), 1.1f, 2.0f, 0.1f, 20.0f));
   frame.localProbes = [&](FrameGraph& graph) {
     passes::LocalProbes local;
     local.specular = graph.importTexture("local_specular", graph::importRested(*specularArray, arrayDesc));
@@ -420,13 +427,8 @@ TEST_F(ProbeSetTest, AStaticProbeFromABakeFolderShadesLikeTheBakeThatWroteIt) {
   builder.finish("spheres");
   auto gpu = scene::GpuScene::upload(context(), spheres);
   ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-  render::FrameSettings frame;
-  frame.width = 96;
-  frame.height = 40;
-  frame.forward.camera = math::lookAtCamera({0.0f, 0.3f, 3.0f}, glm::vec3(0.0f), 0.8f, 2.4f, 0.1f, 20.0f);
-  frame.forward.diffuse = passes::DiffuseSource::IrradianceCube;
-  frame.tonemap.mapping = math::Tonemap::None;
-  frame.linearOutput = true;
+  render::FrameSettings frame =
+      linearFrame(96, 40, math::lookAtCamera({0.0f, 0.3f, 3.0f}, glm::vec3(0.0f), 0.8f, 2.4f, 0.1f, 20.0f));
   // The bake's own environment: level 0 of its chain, float32 in the KTX2 file (its
   // environment.exr is resampled into OpenEXR's cube layout, whose texel centres differ).
   render::EnvironmentSource bakedEnvironment;

@@ -16,7 +16,7 @@
 // "<name>.<item>.p<probe>.<index>/<pass>", so measured() can feed the scheduler's cost
 // model from GraphResources::passTimings().
 //
-// Needs the imageCubeArray device feature (Context::requirements enables it).
+// Needs the imageCubeArray device feature (DeviceRequirements::enableFeatures sets it).
 #pragma once
 
 #include <glm/vec3.hpp>
