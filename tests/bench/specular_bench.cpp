@@ -73,7 +73,7 @@ int runPhotos(Context& context, uint32_t size) {
                                        {"FIS 256 + tiles (the default before)", fisAt(256)},
                                        {"defaults (quadrature + tiles)", {}},
                                        {"FIS 32 + tiles (a runtime candidate)", fisAt(32)},
-                                       {"runtime probes (ibl::runtimeSpecularFilter: FIS 32, no tiles)",
+                                       {"runtime probes (ibl::runtimeSpecularFilter: FIS 32 doubling a level, no tiles)",
                                         ibl::runtimeSpecularFilter()}};
   std::printf("%u cube, %u levels, 64 texels a level against the photograph's pixels, device %s\n\n", size,
               levels, context.deviceInfo().name.c_str());

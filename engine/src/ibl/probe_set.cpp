@@ -110,7 +110,10 @@ Result<BakedProbe> loadBakedProbe(const std::filesystem::path& folder) {
 
 passes::SpecularSettings runtimeSpecularFilter() {
   passes::SpecularSettings filter;
-  filter.samples = 32;
+  // Doubling every level: the rough levels have few texels, and with few samples FIS
+  // reads mips too coarse for small bright lights (on the photographs, 32 samples a level
+  // past the third: 2-4x the error at level 5 and 6, for half the chain's cost).
+  filter.samplesPerLevel = {32, 64, 128, 256, 512, 1024};
   filter.lobeOpening = 0.0f;   // filtered importance sampling for the smooth levels...
   filter.tileRoughness = 2.0f;  // ...and the rough ones: no tile tree a level
   return filter;

@@ -39,9 +39,9 @@
 
 namespace prism::ibl {
 
-// The runtime prefilter: filtered importance sampling at every level with few samples
-// (no tile tree to rebuild per update). BENCHMARKS.md has its error per level beside the
-// bake's defaults.
+// The runtime prefilter: filtered importance sampling at every level, 32 samples at level
+// 1 doubling each level (no tile tree to rebuild per update). BENCHMARKS.md has its
+// error per level beside the bake's defaults.
 passes::SpecularSettings runtimeSpecularFilter();
 
 struct ProbeSetDesc {
