@@ -114,13 +114,28 @@ vec3 localDirection(LocalProbe p, vec3 direction, vec3 position) {
   return boxProjected(direction, position, p.projectionMin.xyz, p.projectionMax.xyz, p.position.xyz);
 }
 
+// The local probes' blend at `position`; the shaded point's is found once a fragment
+// (specular and diffuse both ask for it).
+ProbeBlend shadedPointBlend;
+bool shadedPointBlendFound = false;
+ProbeBlend blendAt(vec3 position) {
+  if (position != worldPosition) return blendProbes(position);  // refraction's exit points
+  if (!shadedPointBlendFound) {
+    shadedPointBlend = blendProbes(worldPosition);
+    shadedPointBlendFound = true;
+  }
+  return shadedPointBlend;
+}
+
 // Prefiltered radiance: the chain's mip for `roughness` is roughness x last mip
 // (math/ggx.hpp mipForRoughness), blended over the local probes around `position`.
 vec3 prefiltered(vec3 direction, vec3 position, float roughness) {
-  const vec3 global = textureLod(specularCube, probeDirection(direction, position), roughness * frame.eye.w).rgb;
-  if (frame.options.w == 0u) return global;
-  const ProbeBlend blend = blendProbes(position);
-  vec3 sum = blend.environment * global;
+  const float lod = roughness * frame.eye.w;
+  if (frame.options.w == 0u) return textureLod(specularCube, probeDirection(direction, position), lod).rgb;
+  const ProbeBlend blend = blendAt(position);
+  vec3 sum = vec3(0.0);
+  if (blend.environment > 0.0)
+    sum = blend.environment * textureLod(specularCube, probeDirection(direction, position), lod).rgb;
   for (uint i = 0u; i < blend.count; ++i) {
     const LocalProbe p = localProbes[blend.probe[i]];
     const vec4 lookup = vec4(localDirection(p, direction, position), p.projectionMax.w);
@@ -134,7 +149,7 @@ vec3 globalIrradiance(vec3 n);
 // Irradiance E(n) at the shaded point; a white furnace (L = 1) gives pi.
 vec3 irradiance(vec3 n) {
   if (frame.options.w == 0u) return globalIrradiance(n);
-  const ProbeBlend blend = blendProbes(worldPosition);
+  const ProbeBlend blend = blendAt(worldPosition);
   vec3 sum = blend.environment > 0.0 ? blend.environment * globalIrradiance(n) : vec3(0.0);
   for (uint i = 0u; i < blend.count; ++i) {
     const vec4 lookup = vec4(n, localProbes[blend.probe[i]].projectionMax.w);

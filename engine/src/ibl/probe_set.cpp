@@ -2,6 +2,8 @@
 
 #include <glm/common.hpp>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -46,12 +48,11 @@ std::string probeProblem(const ProbeDesc& probe) {
 }
 
 std::string descProblem(const ProbeSetDesc& desc) {
-  const auto powerOfTwo = [](uint32_t v) { return v != 0 && (v & (v - 1)) == 0; };
   if (desc.name.empty()) return "no name";
   if (desc.capacity == 0 || desc.capacity > passes::LocalProbes::kMaxProbes)
     return "capacity " + std::to_string(desc.capacity) + ": expected 1 to " +
            std::to_string(passes::LocalProbes::kMaxProbes);
-  if (!powerOfTwo(desc.size) || desc.size < 4 || desc.size > 512)
+  if (!std::has_single_bit(desc.size) || desc.size < 4 || desc.size > 512)
     return "size " + std::to_string(desc.size) + ": expected a power of two from 4 to 512";
   if (desc.irradianceSize == 0 || desc.irradianceSize > 256)
     return "irradiance size " + std::to_string(desc.irradianceSize) + ": expected 1 to 256";
@@ -61,30 +62,31 @@ std::string descProblem(const ProbeSetDesc& desc) {
   return {};
 }
 
+// Whether `cube` and each of its faces are `size` x `size` texels.
+bool cubeOfSize(const CubeRgba32f& cube, uint32_t size) {
+  return cube.size == size && std::all_of(std::begin(cube.faces), std::end(cube.faces), [&](const ImageRgba32f& f) {
+           return f.width == size && f.height == size && f.pixels.size() == size_t(size) * size * 4;
+         });
+}
+
 // Why `baked` does not fit a set of `desc` with `levels` levels; empty when it does.
 std::string bakedProblem(const BakedProbe& baked, const ProbeSetDesc& desc, uint32_t levels) {
-  const auto cubeSize = [](const CubeRgba32f& cube) { return std::to_string(cube.size); };
-  if (baked.specular.size() != levels || baked.specular.empty() || baked.specular[0].size != desc.size) {
-    return "its specular chain is " + (baked.specular.empty() ? std::string("empty") : cubeSize(baked.specular[0])) +
+  if (baked.specular.size() != levels || baked.specular[0].size != desc.size) {
+    return "its specular chain is " +
+           (baked.specular.empty() ? std::string("empty") : std::to_string(baked.specular[0].size)) +
            " wide with " + std::to_string(baked.specular.size()) + " levels; the set's is " +
            std::to_string(desc.size) + " with " + std::to_string(levels) + " (bake it at --size " +
            std::to_string(desc.size) + ")";
   }
   for (uint32_t level = 0; level < levels; ++level) {
-    const CubeRgba32f& cube = baked.specular[level];
     const uint32_t size = std::max(1u, desc.size >> level);
-    for (const ImageRgba32f& face : cube.faces) {
-      if (cube.size != size || face.width != size || face.height != size || face.pixels.size() != size * size * 4u)
-        return "its specular level " + std::to_string(level) + " is not " + std::to_string(size) + " wide";
-    }
+    if (!cubeOfSize(baked.specular[level], size))
+      return "its specular level " + std::to_string(level) + " is not " + std::to_string(size) + " wide";
   }
-  for (const ImageRgba32f& face : baked.irradiance.faces) {
-    const uint32_t size = desc.irradianceSize;
-    if (baked.irradiance.size != size || face.width != size || face.height != size ||
-        face.pixels.size() != size * size * 4u) {
-      return "its irradiance cube is " + cubeSize(baked.irradiance) + " wide; the set's is " + std::to_string(size) +
-             " (bake it at --irradiance-size " + std::to_string(size) + ")";
-    }
+  if (!cubeOfSize(baked.irradiance, desc.irradianceSize)) {
+    return "its irradiance cube is " + std::to_string(baked.irradiance.size) + " wide; the set's is " +
+           std::to_string(desc.irradianceSize) + " (bake it at --irradiance-size " +
+           std::to_string(desc.irradianceSize) + ")";
   }
   return {};
 }
@@ -138,6 +140,8 @@ struct ProbeSet::Impl {
 
   // Records the copy of a static probe's cubes into its cube of the arrays.
   void upload(graph::FrameGraph& graph, uint32_t probe, const BakedProbe& baked, passes::LocalProbes& arrays);
+  // Checks `probe` (and `baked`, for a static one) and takes it in; returns its index.
+  Result<uint32_t> admit(const ProbeDesc& probe, const BakedProbe* baked);
 
   uint32_t baseLayer(const ProbeWorkItem& item) const { return 6 * (2 * item.probe + item.slot); }
   std::string passPrefix(const ProbeWorkItem& item) const {
@@ -165,32 +169,26 @@ Result<ProbeSet> ProbeSet::create(Context& context, const ProbeSetDesc& desc) {
   return set;
 }
 
-Result<uint32_t> ProbeSet::addProbe(const ProbeDesc& probe) {
-  Impl& impl = *impl_;
-  const std::string where = "probe set \"" + impl.desc.name + "\": probe " + std::to_string(impl.probes.size());
-  if (impl.probes.size() == impl.desc.capacity)
-    return Error{where + ": the set is full (capacity " + std::to_string(impl.desc.capacity) + ")"};
-  if (const std::string problem = probeProblem(probe); !problem.empty()) return Error{where + ": " + problem};
-  impl.probes.push_back(probe);
-  impl.snapshots.emplace_back();
-  return impl.scheduler->addProbe(probe.schedule);
+Result<uint32_t> ProbeSet::Impl::admit(const ProbeDesc& probe, const BakedProbe* baked) {
+  const std::string where = "probe set \"" + desc.name + "\": " + (baked ? "static probe " : "probe ") +
+                            std::to_string(probes.size());
+  if (probes.size() == desc.capacity)
+    return Error{where + ": the set is full (capacity " + std::to_string(desc.capacity) + ")"};
+  std::string problem = probeProblem(probe);
+  if (problem.empty() && baked) problem = bakedProblem(*baked, desc, levels);
+  if (!problem.empty()) return Error{where + ": " + problem};
+  probes.push_back(probe);
+  snapshots.emplace_back();
+  return baked ? scheduler->addStaticProbe() : scheduler->addProbe(probe.schedule);
 }
 
+Result<uint32_t> ProbeSet::addProbe(const ProbeDesc& probe) { return impl_->admit(probe, nullptr); }
+
 Result<uint32_t> ProbeSet::addStaticProbe(const ProbeDesc& probe, BakedProbe baked) {
-  Impl& impl = *impl_;
-  const std::string where =
-      "probe set \"" + impl.desc.name + "\": static probe " + std::to_string(impl.probes.size());
-  if (impl.probes.size() == impl.desc.capacity)
-    return Error{where + ": the set is full (capacity " + std::to_string(impl.desc.capacity) + ")"};
   ProbeDesc fixed = probe;
-  fixed.schedule = {};
-  if (std::string problem = probeProblem(fixed); !problem.empty()) return Error{where + ": " + problem};
-  if (std::string problem = bakedProblem(baked, impl.desc, impl.levels); !problem.empty())
-    return Error{where + ": " + problem};
-  impl.probes.push_back(fixed);
-  impl.snapshots.emplace_back();
-  const uint32_t index = impl.scheduler->addStaticProbe();
-  impl.uploads.emplace_back(index, std::move(baked));
+  fixed.schedule = {};  // never planned
+  PRISM_TRY_ASSIGN(const uint32_t index, impl_->admit(fixed, &baked));
+  impl_->uploads.emplace_back(index, std::move(baked));
   return index;
 }
 
