@@ -14,6 +14,7 @@
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
 #include "prism/ibl/probe_set.hpp"
+#include "prism/image/ktx2.hpp"
 #include "prism/math/probe_blend.hpp"
 #include "prism/scene/gpu_scene.hpp"
 #include "scene/mesh_builder.hpp"
@@ -458,6 +459,26 @@ TEST_F(ProbeSetTest, AStaticProbeFromABakeFolderShadesLikeTheBakeThatWroteIt) {
   EXPECT_GT(compared, 600u);
   EXPECT_LT(worst, 1e-4) << "over " << compared << " sphere pixels";
   std::printf("static probe: %u sphere pixels, worst relative difference %.2e\n", compared, worst);
+}
+
+TEST(BakedProbeFiles, AMissingOrMisshapenFileIsAnErrorNamingIt) {
+  const std::filesystem::path folder = std::filesystem::path(testing::TempDir()) / "baked_probe_files";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const std::vector<CubeRgba32f> chain = {test::uniformCube(4, glm::vec3(1.0f)), test::uniformCube(2, glm::vec3(1.0f)),
+                                          test::uniformCube(1, glm::vec3(1.0f))};
+  ASSERT_TRUE(writeKtx2Cube(folder / "specular.ktx2", chain).ok());
+  auto missing = ibl::loadBakedProbe(folder);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("irradiance.ktx2"), std::string::npos) << missing.error().message;
+  ASSERT_TRUE(writeKtx2Cube(folder / "irradiance.ktx2", chain).ok());  // a chain where one cube belongs
+  auto misshapen = ibl::loadBakedProbe(folder);
+  ASSERT_FALSE(misshapen.ok());
+  EXPECT_NE(misshapen.error().message.find("irradiance.ktx2: 3 levels; expected the irradiance cube alone"),
+            std::string::npos)
+      << misshapen.error().message;
+  ASSERT_TRUE(writeKtx2Cube(folder / "irradiance.ktx2", {chain[0]}).ok());
+  EXPECT_TRUE(ibl::loadBakedProbe(folder).ok());
 }
 
 TEST_F(ProbeSetTest, BadDescriptionsAndProbesAreNamedErrors) {
