@@ -28,6 +28,14 @@ if(NOT TARGET PkgConfig::stb)
 endif()
 prism_require(TinyGLTF libtinygltf-dev CONFIG)
 prism_require(glfw3 libglfw3-dev CONFIG)
+# The viewer's UI: Dear ImGui with its GLFW and Vulkan backends, a static library with a
+# pkg-config file.
+if(PRISM_BUILD_SAMPLES)
+  pkg_check_modules(imgui QUIET IMPORTED_TARGET imgui)
+  if(NOT TARGET PkgConfig::imgui)
+    message(FATAL_ERROR "prism-viewer needs Dear ImGui: install the Debian package 'libimgui-dev'.")
+  endif()
+endif()
 if(PRISM_BUILD_TESTS)
   prism_require(GTest libgtest-dev CONFIG)
   # Golden-image comparison in the tests only: the library does not link it.

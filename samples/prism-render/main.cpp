@@ -13,15 +13,12 @@
 #include <string>
 
 #include "cli_args.hpp"
+#include "scene_choice.hpp"
 #include "interrupts.hpp"
 #include "prism/image/sun_extraction.hpp"
 #include "prism/math/tonemap.hpp"
 #include "prism/render/offline_frame.hpp"
-#include "prism/scene/bounds.hpp"
 #include "prism/scene/default_scene.hpp"
-#include "prism/scene/gltf_loader.hpp"
-#include "prism/scene/showcase_scene.hpp"
-#include "prism/scene/techniques_scene.hpp"
 #include "prism/try.hpp"
 
 namespace {
@@ -78,10 +75,6 @@ struct Options {
   bool validation = false;
   bool extractSun = false;
 };
-
-bool isGltfScene(const std::string& scene) {
-  return scene != "default" && scene != "classic" && scene != "detail" && scene != "techniques";
-}
 
 Result<Options> parse(int argc, char** argv) {
   Options o;
@@ -187,7 +180,7 @@ Result<Options> parse(int argc, char** argv) {
     return Error{"--extract-sun goes with an equirect --env: the sun is found in its texels"};
   PRISM_TRY(flags.needs("--non-finite", "--env",
                         "it says what the environment image's NaN and infinite texels do"));
-  if (flags.given("--asset-root") && !isGltfScene(o.scene))
+  if (flags.given("--asset-root") && !cli::isGltfScene(o.scene))
     return Error{"--asset-root goes with a glTF --scene: the built-in scenes read no files"};
   if (o.lookFrom && glm::all(glm::equal(*o.lookFrom, *o.lookAt)))
     return Error{"--look-from and --look-at are the same point"};
@@ -215,29 +208,11 @@ Result<math::ViewCamera> chooseCamera(const Options& o, const scene::Scene& scen
     return Error{"--camera " + o.camera + ": the scene has no such camera (" +
                  (names.empty() ? std::string("it has none") : "it has " + names) + ")"};
   }
-  if (!scene.cameras.empty()) return scene.cameras.front().viewCamera(aspect);
-  const scene::Bounds bounds = scene::worldBounds(scene);
-  const glm::vec3 centre = bounds.centre();
-  const float radius = std::max(1e-3f, 0.5f * glm::length(bounds.hi - bounds.lo));
-  const float fov = glm::radians(45.0f);
-  const float distance = radius / std::sin(0.5f * fov) * 1.1f;
-  return math::lookAtCamera(centre + glm::vec3(0.0f, 0.3f, 1.0f) * (distance / std::sqrt(1.09f)), centre, fov,
-                            aspect, distance * 0.01f, distance * 10.0f);
+  return cli::openingCamera(scene, aspect);
 }
 
 Status run(Options& o, const std::atomic<int>& interrupted) {
-  scene::Scene scene;
-  if (isGltfScene(o.scene)) {
-    PRISM_TRY_ASSIGN(scene, scene::loadGltf(o.scene, {.allowedRoot = o.assetRoot}));
-  } else if (o.scene == "default") {
-    scene = scene::showcaseScene();
-  } else if (o.scene == "classic") {
-    scene = scene::classicScene();
-  } else if (o.scene == "detail") {
-    scene = scene::surfaceDetailScene();
-  } else {
-    scene = scene::techniquesScene();
-  }
+  PRISM_TRY_ASSIGN(scene::Scene scene, cli::loadScene(o.scene, o.assetRoot));
   PRISM_TRY_ASSIGN(o.frame.forward.camera, chooseCamera(o, scene));
   o.frame.forward.probe = o.probeFromScene.value_or(scene.probe);
 

@@ -11,7 +11,8 @@ layout(set = 0, binding = 0, std140) uniform Frame {
   vec4 probe;    // xyz where the probe was captured
   uvec4 options; // x diffuse source (0 SH9, 1 irradiance cube), y multi-scatter (0/1), z light count,
                  // w local probe count (probe_blend.glsl)
-  vec4 viewport; // xy the target's size in pixels, z the local specular chain's last mip
+  vec4 viewport; // xy the target's size in pixels, z the local specular chain's last mip, w the debug view
+                 // (ForwardDebugView: 0 none)
 } frame;
 
 layout(push_constant) uniform ForwardPush {

@@ -422,6 +422,18 @@ vec3 shadingNormal(Material m) {
   return tiltedNormal(m, geometric, worldTangent, shadingUv, slope, normalTexture, heightTexture);
 }
 
+// ForwardDebugView (passes/forward.hpp): what the pass shows instead of shading.
+vec3 debugView(uint view, vec3 n, Material m) {
+  if (view == 1u) return n * 0.5 + 0.5;
+  if (view == 2u) return normalize(worldTangent.xyz) * 0.5 + 0.5;
+  if (view == 3u) return vec3(fract(shadingUv), 0.0);
+  if (view == 4u) {
+    const float level = clamp(textureQueryLod(baseColorTexture, transformedUv(shadingUv, m.baseTransform, m.rotations.x)).y / 8.0, 0.0, 1.0);
+    return vec3(level, 1.0 - abs(2.0 * level - 1.0), 1.0 - level);
+  }
+  return irradiance(n) / kPi;
+}
+
 void main() {
   const Material m = material;
   const bool entering = gl_FrontFacing;
@@ -447,6 +459,10 @@ void main() {
   vec3 n = shadingNormal(m);
   if (!entering) n = -n;
   const vec3 v = normalize(frame.eye.xyz - worldPosition);
+  if (frame.viewport.w > 0.5) {
+    color = vec4(debugView(uint(frame.viewport.w + 0.5), n, m), 1.0);
+    return;
+  }
 
   vec3 base = m.baseColor.rgb;
   float alpha = m.baseColor.a;

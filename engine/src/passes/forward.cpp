@@ -24,7 +24,7 @@ struct FrameConstants {
   glm::vec4 boxMax;
   glm::vec4 probe;
   uint32_t options[4];  // diffuse source, multi-scatter, light count, local probe count
-  glm::vec4 viewport;   // width, height, the local specular chain's last mip, 0
+  glm::vec4 viewport;   // width, height, the local specular chain's last mip, ForwardDebugView
 };
 static_assert(sizeof(FrameConstants) == 160);
 
@@ -349,7 +349,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
   const LocalProbes& local = lighting.local;
   constants.options[3] = uint32_t(local.probes.size());
   const float localLastMip = local.probes.empty() ? 0.0f : float(graph.textureDesc(local.specular).mipLevels - 1);
-  constants.viewport = glm::vec4(float(width), float(height), localLastMip, 0.0f);
+  constants.viewport = glm::vec4(float(width), float(height), localLastMip, float(settings.debugView));
   const std::string localProblem = localProbesProblem(local, graph);
   const std::vector<GpuLocalProbe> localTable = localProblem.empty() ? packLocalProbes(local) : packLocalProbes({});
 

@@ -23,6 +23,17 @@
 
 namespace prism::passes {
 
+// What the forward pass writes instead of shading, to look inside it (viewers, checks):
+// values in [0, 1], meant for display without a tonemap curve.
+enum class ForwardDebugView : uint32_t {
+  None = 0,
+  Normals = 1,       // the shading normal n (after normal, bump and parallax detail): n / 2 + 1/2
+  Tangents = 2,      // the tangent frame's tangent: t / 2 + 1/2
+  Uvs = 3,           // fract of the shading uv in red and green
+  MipLevel = 4,      // the base colour texture's mip level read here, / 8 (a ramp: blue 0 .. red 8)
+  DiffuseLight = 5,  // E(n) / pi from ForwardSettings::diffuse (SH9 or the irradiance cube), blended with local probes
+};
+
 struct ForwardSettings {
   math::ViewCamera camera;
   DiffuseSource diffuse = DiffuseSource::Sh9;
@@ -37,6 +48,7 @@ struct ForwardSettings {
   std::optional<glm::vec4> clearColor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   // The depth target starts cleared to 1 (far); false keeps it (a host's depth pre-pass).
   bool clearDepth = true;
+  ForwardDebugView debugView = ForwardDebugView::None;
 };
 
 class ForwardPass {

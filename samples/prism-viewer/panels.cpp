@@ -1,0 +1,199 @@
+#include "panels.hpp"
+
+#include <imgui.h>
+
+#include <array>
+#include <cstdio>
+
+namespace {
+
+using namespace prism;
+
+// The classic IOR table.
+struct IorPreset {
+  const char* name;
+  float ior;
+};
+constexpr std::array<IorPreset, 8> kIorPresets{{{"air", 1.0003f},
+                                                {"water", 1.33f},
+                                                {"crown glass", 1.5f},
+                                                {"flint glass", 1.62f},
+                                                {"dense flint", 1.9f},
+                                                {"sapphire", 1.77f},
+                                                {"diamond", 2.42f},
+                                                {"custom", 0.0f}}};
+
+const char* const kDisplacements[] = {"none", "tessellation", "vertex"};
+const char* const kParallax[] = {"none", "offset", "occlusion", "relief"};
+
+}  // namespace
+
+void drawMaterialPanel(ViewerScene& scene, int& selected) {
+  std::vector<Material>& materials = scene.cpu().materials;
+  if (materials.empty()) return;
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(320, 270), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Material")) {
+    ImGui::End();
+    return;
+  }
+  selected = std::clamp(selected, 0, int(materials.size()) - 1);
+  if (ImGui::BeginCombo("material", materials[size_t(selected)].name.c_str())) {
+    for (int i = 0; i < int(materials.size()); ++i) {
+      if (ImGui::Selectable(materials[size_t(i)].name.c_str(), i == selected)) selected = i;
+    }
+    ImGui::EndCombo();
+  }
+  Material& m = materials[size_t(selected)];
+  bool edited = ImGui::ColorEdit3("base colour", &m.baseColor.x);
+  edited |= ImGui::SliderFloat("metallic", &m.metallic, 0.0f, 1.0f);
+  edited |= ImGui::SliderFloat("roughness", &m.roughness, 0.0f, 1.0f);
+  edited |= ImGui::SliderFloat("transmission", &m.transmission, 0.0f, 1.0f);
+  edited |= ImGui::SliderFloat("IOR", &m.ior, 1.0f, 3.0f, "%.4f");
+  const char* preset = "custom";
+  for (const IorPreset& p : kIorPresets) {
+    if (p.ior == m.ior) preset = p.name;
+  }
+  if (ImGui::BeginCombo("IOR preset", preset)) {
+    for (const IorPreset& p : kIorPresets) {
+      if (p.ior > 0.0f && ImGui::Selectable(p.name, p.ior == m.ior)) {
+        m.ior = p.ior;
+        edited = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  edited |= ImGui::SliderFloat("thickness", &m.thickness, 0.0f, 2.0f);
+  edited |= ImGui::SliderFloat("dispersion", &m.dispersion, 0.0f, 10.0f);
+  int displacement = int(m.displacement);
+  if (ImGui::Combo("displacement", &displacement, kDisplacements, 3)) {
+    m.displacement = Displacement(displacement);
+    edited = true;
+  }
+  int parallax = int(m.parallax);
+  if (ImGui::Combo("parallax", &parallax, kParallax, 4)) {
+    m.parallax = Parallax(parallax);
+    edited = true;
+  }
+  edited |= ImGui::SliderFloat("displacement scale", &m.displacementScale, 0.0f, 0.3f);
+  if (m.heightTexture.texture < 0) ImGui::TextDisabled("(no height map: displacement and parallax show nothing)");
+  if (edited) scene.materialEdited(uint32_t(selected));
+  ImGui::End();
+}
+
+EnvironmentRequest drawEnvironmentPanel(ViewSettings& settings, EnvironmentState& environment,
+                                        const FrameRenderer& renderer) {
+  EnvironmentRequest request;
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 34), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(320, 230), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Environment")) {
+    ImGui::End();
+    return request;
+  }
+  ImGui::SliderFloat("exposure (EV)", &settings.tonemap.exposure, -8.0f, 8.0f);
+  const char* const mappings[] = {"none", "aces", "reinhard", "neutral"};
+  int mapping = int(settings.tonemap.mapping);
+  if (ImGui::Combo("tonemap", &mapping, mappings, 4)) settings.tonemap.mapping = math::Tonemap(mapping);
+  ImGui::SliderFloat("skybox level", &settings.skyboxLevel, 0.0f, float(prism::graph::TextureDesc::fullMipCount(renderer.cubeSize()) - 1));
+  int diffuse = int(settings.diffuse);
+  const char* const sources[] = {"SH9", "irradiance cube"};
+  if (ImGui::Combo("diffuse", &diffuse, sources, 2)) settings.diffuse = passes::DiffuseSource(diffuse);
+  ImGui::Checkbox("multi-scatter GGX", &settings.multiScatter);
+  if (renderer.hasImageEnvironment()) {
+    ImGui::SliderFloat("rotation", &environment.rotationDegrees, -180.0f, 180.0f, "%.0f deg");
+    request.rotate = ImGui::IsItemDeactivatedAfterEdit();  // re-bakes once, on release
+    bool sun = environment.sunExtracted;
+    if (ImGui::Checkbox("extract the sun", &sun)) request.toggleSun = true;
+    if (!environment.sunProblem.empty()) ImGui::TextWrapped("%s", environment.sunProblem.c_str());
+  } else {
+    ImGui::TextDisabled("the room, captured: rotation and sun need --env");
+  }
+  if (renderer.bakes()) ImGui::TextUnformatted("baking the probe...");
+  ImGui::End();
+  return request;
+}
+
+void drawDebugPanel(ViewSettings& settings, uint32_t specularLevels, bool& influenceBoxes) {
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 58), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(320, 170), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Debug views")) {
+    ImGui::End();
+    return;
+  }
+  const char* const modes[] = {"shaded", "specular chain cross", "irradiance cube cross"};
+  int mode = int(settings.mode);
+  if (ImGui::Combo("view", &mode, modes, 3)) settings.mode = ViewMode(mode);
+  if (settings.mode == ViewMode::SpecularCross) {
+    int level = int(settings.crossLevel);
+    if (ImGui::SliderInt("level", &level, 0, int(specularLevels) - 1)) settings.crossLevel = uint32_t(level);
+  }
+  const char* const views[] = {"none", "normals", "tangents", "uvs", "mip level read", "diffuse light (SH9 / cube)"};
+  int view = int(settings.debugView);
+  if (ImGui::Combo("shading", &view, views, 6)) settings.debugView = passes::ForwardDebugView(view);
+  ImGui::Checkbox("probe influence boxes", &influenceBoxes);
+  ImGui::End();
+}
+
+void drawProbePanel(ibl::ProbeSet* probes, ProbeControls& controls, bool deterministic) {
+  if (probes == nullptr) return;
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 82), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(320, 200), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Live probes")) {
+    ImGui::End();
+    return;
+  }
+  ImGui::Checkbox("frozen", &controls.frozen);
+  ImGui::SliderFloat(deterministic ? "budget (items)" : "budget (ms)", &controls.budget, 0.0f, 16.0f);
+  const char* const states[] = {"stale", "live", "waiting", "updating"};
+  if (ImGui::BeginTable("probes", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableSetupColumn("probe");
+    ImGui::TableSetupColumn("state");
+    ImGui::TableSetupColumn("generation");
+    ImGui::TableSetupColumn("");
+    ImGui::TableHeadersRow();
+    for (uint32_t p = 0; p < probes->probeCount(); ++p) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%u", p);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(states[size_t(probes->state(p))]);
+      ImGui::TableNextColumn();
+      ImGui::Text("%llu", (unsigned long long)probes->generation(p));
+      ImGui::TableNextColumn();
+      ImGui::PushID(int(p));
+      if (ImGui::SmallButton("update now")) probes->updateNow(p);
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+void drawInfluenceBoxes(const ibl::ProbeSet& probes, const math::ViewCamera& camera, VkExtent2D extent) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const glm::mat4 clip = camera.viewProjection();
+  for (uint32_t p = 0; p < probes.probeCount(); ++p) {
+    const math::ProbeInfluence& box = probes.probe(p).influence;
+    glm::vec4 corners[8];
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner((c & 1) ? box.boxMax.x : box.boxMin.x, (c & 2) ? box.boxMax.y : box.boxMin.y,
+                             (c & 4) ? box.boxMax.z : box.boxMin.z);
+      corners[c] = clip * glm::vec4(corner, 1.0f);
+    }
+    const ImU32 color = IM_COL32(255, 220, 60, 200);
+    for (int a = 0; a < 8; ++a) {
+      for (const int bit : {1, 2, 4}) {
+        const int b = a | bit;
+        if (b == a || corners[a].w <= 0.0f || corners[b].w <= 0.0f) continue;  // behind the eye: skipped
+        const auto screen = [&](const glm::vec4& c) {
+          return ImVec2((c.x / c.w * 0.5f + 0.5f) * float(extent.width), (c.y / c.w * 0.5f + 0.5f) * float(extent.height));
+        };
+        draw->AddLine(screen(corners[a]), screen(corners[b]), color, 1.5f);
+      }
+    }
+  }
+}
