@@ -125,6 +125,14 @@ prism_add_test(prism_golden_tests LABEL golden SOURCES
   gpu/forward_golden_test.cpp
   gpu/triangle_test.cpp)
 
+# prism-viewer in a window on a virtual display (xvfb-run), as a user runs it.
+if(TARGET prism-viewer AND TARGET prism-render)
+  prism_add_test(prism_window_tests LABEL window SOURCES window/viewer_window_test.cpp)
+  add_dependencies(prism_window_tests prism-viewer prism-render)
+  target_compile_definitions(prism_window_tests PRIVATE PRISM_VIEWER_PATH="$<TARGET_FILE:prism-viewer>"
+                                                        PRISM_RENDER_PATH="$<TARGET_FILE:prism-render>")
+endif()
+
 add_subdirectory(layering)
 add_subdirectory(fuzz)
 

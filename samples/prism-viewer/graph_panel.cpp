@@ -52,8 +52,10 @@ double PassTimes::milliseconds(const std::string& pass) const {
 }
 
 void drawGraphPanel(const GraphSnapshot& graph, const PassTimes& times, bool deterministic, bool* open) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(560, 440), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(std::min(560.0f, 0.5f * display.x), std::min(440.0f, 0.6f * display.y)),
+                           ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Frame graph", open)) {
     ImGui::End();
     return;

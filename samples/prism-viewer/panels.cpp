@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 
@@ -23,6 +24,13 @@ constexpr std::array<IorPreset, 8> kIorPresets{{{"air", 1.0003f},
                                                 {"diamond", 2.42f},
                                                 {"custom", 0.0f}}};
 
+// The panels stack, collapsed, down the right edge.
+void placeRightPanel(float y, float height) {
+  const float width = std::min(320.0f, 0.4f * ImGui::GetIO().DisplaySize.x);
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - width - 10.0f, y), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_FirstUseEver);
+}
+
 const char* const kDisplacements[] = {"none", "tessellation", "vertex"};
 const char* const kParallax[] = {"none", "offset", "occlusion", "relief"};
 
@@ -31,8 +39,7 @@ const char* const kParallax[] = {"none", "offset", "occlusion", "relief"};
 void drawMaterialPanel(ViewerScene& scene, int& selected) {
   std::vector<Material>& materials = scene.cpu().materials;
   if (materials.empty()) return;
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 270), ImGuiCond_FirstUseEver);
+  placeRightPanel(10, 270);
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Material")) {
     ImGui::End();
@@ -85,8 +92,7 @@ void drawMaterialPanel(ViewerScene& scene, int& selected) {
 EnvironmentRequest drawEnvironmentPanel(ViewSettings& settings, EnvironmentState& environment,
                                         const FrameRenderer& renderer) {
   EnvironmentRequest request;
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 34), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 230), ImGuiCond_FirstUseEver);
+  placeRightPanel(34, 230);
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Environment")) {
     ImGui::End();
@@ -116,8 +122,7 @@ EnvironmentRequest drawEnvironmentPanel(ViewSettings& settings, EnvironmentState
 }
 
 void drawDebugPanel(ViewSettings& settings, uint32_t specularLevels, bool& influenceBoxes) {
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 58), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 170), ImGuiCond_FirstUseEver);
+  placeRightPanel(58, 170);
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Debug views")) {
     ImGui::End();
@@ -139,8 +144,7 @@ void drawDebugPanel(ViewSettings& settings, uint32_t specularLevels, bool& influ
 
 void drawProbePanel(ibl::ProbeSet* probes, ProbeControls& controls, bool deterministic) {
   if (probes == nullptr) return;
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 330, 82), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(320, 200), ImGuiCond_FirstUseEver);
+  placeRightPanel(82, 200);
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Live probes")) {
     ImGui::End();

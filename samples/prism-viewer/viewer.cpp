@@ -170,11 +170,15 @@ bool Viewer::start() {
   }
   if (!o_.camera.empty()) {
     const auto& cameras = scene_->cpu().cameras;
+    sceneCamera_ = -1;
+    std::string names;
     for (size_t i = 0; i < cameras.size(); ++i) {
       if (cameras[i].name == o_.camera) sceneCamera_ = int(i);
+      names += (names.empty() ? "" : ", ") + cameras[i].name;
     }
     if (sceneCamera_ < 0) {
-      error_ = "--camera " + o_.camera + ": the scene has no such camera";
+      error_ = "--camera " + o_.camera + ": the scene has no such camera (" +
+               (names.empty() ? std::string("it has none") : "it has " + names) + ")";
       return false;
     }
     camera_.open(scene_->cpu(), sceneCamera_);

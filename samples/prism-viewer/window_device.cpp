@@ -87,6 +87,11 @@ std::string WindowDevice::create(GLFWwindow* window, bool withValidation, const 
   if (glfwCreateWindowSurface(instance, window, nullptr, &surface) != VK_SUCCESS)
     return "glfwCreateWindowSurface: the window has no Vulkan surface";
 
+  // As Prism's headless contexts: --device, else PRISM_DEVICE; "lavapipe" is Mesa's llvmpipe.
+  std::string wanted = deviceName;
+  if (const char* environment = std::getenv("PRISM_DEVICE"); wanted.empty() && environment != nullptr)
+    wanted = environment;
+  if (wanted == "lavapipe") wanted = "llvmpipe";
   uint32_t count = 0;
   vkEnumeratePhysicalDevices(instance, &count, nullptr);
   std::vector<VkPhysicalDevice> devices(count);
@@ -94,14 +99,14 @@ std::string WindowDevice::create(GLFWwindow* window, bool withValidation, const 
   for (VkPhysicalDevice candidate : devices) {
     VkPhysicalDeviceProperties properties;
     vkGetPhysicalDeviceProperties(candidate, &properties);
-    const bool named = deviceName.empty() || std::strstr(properties.deviceName, deviceName.c_str()) != nullptr;
+    const bool named = wanted.empty() || std::strstr(properties.deviceName, wanted.c_str()) != nullptr;
     if (named && properties.apiVersion >= VK_API_VERSION_1_3 && canPresent(candidate, surface, queueFamily)) {
       physicalDevice = candidate;
       break;
     }
   }
   if (physicalDevice == VK_NULL_HANDLE)
-    return "no Vulkan 1.3 device" + (deviceName.empty() ? "" : " named like '" + deviceName + "'") +
+    return "no Vulkan 1.3 device" + (wanted.empty() ? "" : " named like '" + wanted + "'") +
            " can present to this window";
 
   // The viewer's own features are none: Prism's set on top.

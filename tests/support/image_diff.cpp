@@ -22,27 +22,14 @@ std::filesystem::path freshOutputDir(const std::filesystem::path& relative) {
   return dir;
 }
 
-::testing::AssertionResult matchesGolden(const ImageRgba32f& actual, const std::string& name,
-                                         const DiffThresholds& thresholds) {
-  namespace fs = std::filesystem;
-  const fs::path actualPath = fs::path(testOutputDir()) / (name + ".actual.png");
-  const fs::path diffPath = fs::path(testOutputDir()) / (name + ".diff.png");
-  const fs::path goldenPath = fs::path(PRISM_GOLDEN_DIR) / (name + ".png");
-  if (auto written = writePng(actualPath, actual); !written) {
-    return ::testing::AssertionFailure() << written.error().message;
-  }
+namespace {
 
-  const char* update = std::getenv("PRISM_UPDATE_GOLDENS");
-  if (update != nullptr && std::string(update) == "1") {
-    fs::copy_file(actualPath, goldenPath, fs::copy_options::overwrite_existing);
-    std::cout << "[ prism    ] golden updated: " << goldenPath << "\n";
-    return ::testing::AssertionSuccess();
-  }
-  if (!fs::exists(goldenPath)) {
-    return ::testing::AssertionFailure() << "no golden " << goldenPath << "; review " << actualPath
-                                         << " and run with PRISM_UPDATE_GOLDENS=1 to accept it";
-  }
-
+// Compares two PNG files by the thresholds; on failure writes the difference (x16) beside
+// the actual and names both.
+::testing::AssertionResult compareFiles(const std::filesystem::path& actualPath,
+                                        const std::filesystem::path& goldenPath, const std::string& name,
+                                        const DiffThresholds& thresholds) {
+  const std::filesystem::path diffPath = std::filesystem::path(testOutputDir()) / (name + ".diff.png");
   OIIO::ImageBuf actualBuffer(actualPath.string());
   OIIO::ImageBuf goldenBuffer(goldenPath.string());
   if (!actualBuffer.read() || !goldenBuffer.read()) {
@@ -75,6 +62,42 @@ std::filesystem::path freshOutputDir(const std::filesystem::path& relative) {
   difference.write(diffPath.string());
   return ::testing::AssertionFailure()
          << summary.str() << "\n  actual:     " << actualPath << "\n  difference: " << diffPath << " (x16)";
+}
+
+}  // namespace
+
+::testing::AssertionResult matchesGolden(const ImageRgba32f& actual, const std::string& name,
+                                         const DiffThresholds& thresholds) {
+  namespace fs = std::filesystem;
+  const fs::path actualPath = fs::path(testOutputDir()) / (name + ".actual.png");
+  const fs::path goldenPath = fs::path(PRISM_GOLDEN_DIR) / (name + ".png");
+  if (auto written = writePng(actualPath, actual); !written) {
+    return ::testing::AssertionFailure() << written.error().message;
+  }
+
+  const char* update = std::getenv("PRISM_UPDATE_GOLDENS");
+  if (update != nullptr && std::string(update) == "1") {
+    fs::copy_file(actualPath, goldenPath, fs::copy_options::overwrite_existing);
+    std::cout << "[ prism    ] golden updated: " << goldenPath << "\n";
+    return ::testing::AssertionSuccess();
+  }
+  if (!fs::exists(goldenPath)) {
+    return ::testing::AssertionFailure() << "no golden " << goldenPath << "; review " << actualPath
+                                         << " and run with PRISM_UPDATE_GOLDENS=1 to accept it";
+  }
+
+  return compareFiles(actualPath, goldenPath, name, thresholds);
+}
+
+::testing::AssertionResult matchesImage(const ImageRgba32f& actual, const ImageRgba32f& expected,
+                                        const std::string& name, const DiffThresholds& thresholds) {
+  namespace fs = std::filesystem;
+  const fs::path actualPath = fs::path(testOutputDir()) / (name + ".actual.png");
+  const fs::path expectedPath = fs::path(testOutputDir()) / (name + ".expected.png");
+  for (const auto& [image, path] : {std::pair{&actual, actualPath}, std::pair{&expected, expectedPath}}) {
+    if (auto written = writePng(path, *image); !written) return ::testing::AssertionFailure() << written.error().message;
+  }
+  return compareFiles(actualPath, expectedPath, name, thresholds);
 }
 
 }  // namespace prism::test

@@ -25,6 +25,11 @@ struct DiffThresholds {
 ::testing::AssertionResult matchesGolden(const ImageRgba32f& actual, const std::string& name,
                                          const DiffThresholds& thresholds = {});
 
+// The same comparison between two images made by the test (a tool's output against
+// another's); both are written under the build folder as <name>.actual/.expected.png.
+::testing::AssertionResult matchesImage(const ImageRgba32f& actual, const ImageRgba32f& expected,
+                                        const std::string& name, const DiffThresholds& thresholds = {});
+
 // Where tests write what they produce (inside the build folder).
 std::string testOutputDir();
 // An empty folder at testOutputDir()/relative (what an earlier run left there removed).

@@ -1,0 +1,141 @@
+// prism-viewer as a user runs it, in a window on a virtual X display (xvfb-run), with
+// validation and synchronization validation on: its automation flags drive resize,
+// minimise and the screenshot; what it shows is checked against a golden, against
+// prism-render's picture of the same scene and camera, and against analytic cases.
+#include <glm/vec3.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "image_diff.hpp"
+#include "prism/image.hpp"
+#include "tool_run.hpp"
+
+namespace prism {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A screen larger than every window the tests open.
+test::ToolRun runViewer(const std::string& arguments) {
+  return test::runTool("xvfb-run -a -s '-screen 0 1600x1000x24' " PRISM_VIEWER_PATH, arguments);
+}
+
+ImageRgba32f load(const fs::path& path) {
+  Result<ImageRgba32f> image = loadImage(path);
+  EXPECT_TRUE(image.ok()) << path << ": " << (image.ok() ? "" : image.error().message);
+  return image.ok() ? std::move(*image) : ImageRgba32f{};
+}
+
+glm::vec3 pixel(const ImageRgba32f& image, uint32_t x, uint32_t y) {
+  const float* texel = &image.pixels[(size_t(y) * image.width + x) * 4];
+  return {texel[0], texel[1], texel[2]};
+}
+
+// What a value in [0, 1] reads back as after the 8-bit sRGB swapchain and the PNG.
+float displayed(float linear) { return srgbToLinear(std::round(linearToSrgb(linear) * 255.0f) / 255.0f); }
+
+TEST(ViewerWindow, ADeterministicRunThroughAResizeAndAMinimiseIsValidationCleanAndMatchesItsGolden) {
+  const fs::path dir = test::freshOutputDir("viewer_window/default");
+  const fs::path shot = dir / "viewer.png";
+  const test::ToolRun run = runViewer("--frames 120 --size 640x360 --resize-at 40 480x270 --minimize-at 80 "
+                                      "--deterministic --validation --screenshot " + shot.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_EQ(run.output.find("validation"), std::string::npos) << run.output;
+  // Frames 80-84 are minimised: no swapchain, nothing rendered.
+  EXPECT_NE(run.output.find("115 frames rendered"), std::string::npos) << run.output;
+  const ImageRgba32f image = load(shot);
+  ASSERT_EQ(image.width, 480u);
+  ASSERT_EQ(image.height, 270u);
+  EXPECT_TRUE(test::matchesGolden(image, "viewer_default"));
+}
+
+TEST(ViewerWindow, WithTheUiHiddenItShowsWhatPrismRenderRendersOfTheSameSceneAndCamera) {
+  const fs::path dir = test::freshOutputDir("viewer_window/classic");
+  const test::ToolRun render =
+      test::runTool(PRISM_RENDER_PATH, "--scene classic --size 480x270 --out " + (dir / "render.png").string());
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  const ImageRgba32f expected = load(dir / "render.png");
+  const test::ToolRun viewer = runViewer("--scene classic --size 480x270 --frames 3 --no-ui --validation "
+                                         "--screenshot " + (dir / "viewer.png").string());
+  ASSERT_EQ(viewer.exitCode, 0) << viewer.output;
+  EXPECT_TRUE(test::matchesImage(load(dir / "viewer.png"), expected, "viewer_classic_vs_render"));
+
+  // The same camera as a --camera-path keyframe (the showcase camera: from +Z 5.2 at the origin).
+  const fs::path path = dir / "camera.path";
+  std::ofstream(path) << "# frame, eye, target\n1 0 0 5.2 0 0 0\n";
+  const test::ToolRun pathed = runViewer("--scene classic --size 480x270 --frames 3 --no-ui --camera-path " +
+                                         path.string() + " --screenshot " + (dir / "pathed.png").string());
+  ASSERT_EQ(pathed.exitCode, 0) << pathed.output;
+  EXPECT_TRUE(test::matchesImage(load(dir / "pathed.png"), expected, "viewer_camera_path_vs_render"));
+}
+
+// The classic scene's middle sphere sits at the origin, seen head on from +Z: at the
+// centre of the picture its normal is +Z (within a pixel's tilt, an 8-bit step), left of
+// it the normal turns to -X.
+TEST(ViewerWindow, TheNormalsDebugViewShowsTheShadingNormal) {
+  const fs::path dir = test::freshOutputDir("viewer_window/normals");
+  const test::ToolRun run = runViewer("--scene classic --size 480x270 --frames 2 --no-ui --validation "
+                                      "--debug-view normals --screenshot " + (dir / "normals.png").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const ImageRgba32f image = load(dir / "normals.png");
+  ASSERT_EQ(image.width, 480u);
+  const glm::vec3 centre = pixel(image, 240, 135);
+  EXPECT_NEAR(centre.r, displayed(0.5f), 0.015f);
+  EXPECT_NEAR(centre.g, displayed(0.5f), 0.015f);
+  EXPECT_NEAR(centre.b, displayed(1.0f), 0.015f);
+  const glm::vec3 left = pixel(image, 226, 135);  // on the sphere, left of its centre
+  EXPECT_LT(left.r, displayed(0.45f));
+  EXPECT_NEAR(left.g, displayed(0.5f), 0.015f);
+}
+
+// A constant environment's specular chain is that constant at every level, so every
+// texel of the cross's six cells is; the six other cells of the 4 x 3 grid stay black.
+TEST(ViewerWindow, TheSpecularCrossOfAConstantEnvironmentIsTheConstantOnSixCells) {
+  const fs::path dir = test::freshOutputDir("viewer_window/cross");
+  const fs::path env = dir / "constant.exr";
+  ASSERT_TRUE(writeExr(env, ImageRgba32f::filled(64, 32, 0.25f, 0.25f, 0.25f), ExrPixelType::Float).ok());
+  const test::ToolRun run =
+      runViewer("--env " + env.string() + " --scene classic --cube-size 32 --size 400x300 --frames 2 --no-ui "
+                "--validation --view specular-cross --cross-level 2 --tonemap none --screenshot " +
+                (dir / "cross.png").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const ImageRgba32f image = load(dir / "cross.png");
+  ASSERT_EQ(image.width, 400u);
+  const auto cell = [&](int column, int row) { return pixel(image, uint32_t(50 + 100 * column), uint32_t(50 + 100 * row)); };
+  for (const auto& [column, row] : {std::pair{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}})
+    EXPECT_NEAR(cell(column, row).g, displayed(0.25f), 0.01f) << "cell " << column << ", " << row;
+  for (const auto& [column, row] : {std::pair{0, 0}, {2, 0}, {3, 0}, {0, 2}, {2, 2}, {3, 2}})
+    EXPECT_EQ(cell(column, row).g, 0.0f) << "cell " << column << ", " << row;
+}
+
+TEST(ViewerWindow, BadInputIsAnErrorNamingTheFileWithNoScreenshotLeft) {
+  const fs::path dir = test::freshOutputDir("viewer_window/bad");
+  const fs::path shot = dir / "shot.png";
+  const fs::path corrupt = dir / "corrupt.hdr";
+  std::ofstream(corrupt) << "#?RADIANCE\nnot an image";
+  const fs::path badPath = dir / "bad.path";
+  std::ofstream(badPath) << "1 0 0 5\n";
+  const struct {
+    std::string arguments, named;
+  } cases[] = {
+      {"--scene " + (dir / "missing.gltf").string(), "missing.gltf"},
+      {"--env " + corrupt.string(), "corrupt.hdr"},
+      {"--camera-path " + badPath.string(), "bad.path:1"},
+      {"--scene classic --camera nowhere", "nowhere"},
+      {"--size 0x10", "--size"},
+      {"--resize-at 5", "--resize-at"},
+  };
+  for (const auto& c : cases) {
+    const test::ToolRun run = runViewer(c.arguments + " --frames 2 --no-ui --screenshot " + shot.string());
+    EXPECT_NE(run.exitCode, 0) << c.arguments << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.named), std::string::npos) << c.arguments << "\n" << run.output;
+    EXPECT_FALSE(fs::exists(shot)) << c.arguments;
+  }
+}
+
+}  // namespace
+}  // namespace prism
