@@ -109,9 +109,8 @@ EnvironmentRequest drawEnvironmentPanel(ViewSettings& settings, EnvironmentState
   ImGui::Checkbox("multi-scatter GGX", &settings.multiScatter);
   if (renderer.hasImageEnvironment()) {
     ImGui::SliderFloat("rotation", &environment.rotationDegrees, -180.0f, 180.0f, "%.0f deg");
-    request.rotate = ImGui::IsItemDeactivatedAfterEdit();  // re-bakes once, on release
-    bool sun = environment.sunExtracted;
-    if (ImGui::Checkbox("extract the sun", &sun)) request.toggleSun = true;
+    request.rebake = ImGui::IsItemDeactivatedAfterEdit();  // re-bakes once, on release
+    if (ImGui::Checkbox("extract the sun", &environment.sunExtracted)) request.rebake = true;
     if (!environment.sunProblem.empty()) ImGui::TextWrapped("%s", environment.sunProblem.c_str());
   } else {
     ImGui::TextDisabled("the room, captured: rotation and sun need --env");
@@ -142,7 +141,7 @@ void drawDebugPanel(ViewSettings& settings, uint32_t specularLevels, bool& influ
   ImGui::End();
 }
 
-void drawProbePanel(ibl::ProbeSet* probes, ProbeControls& controls, bool deterministic) {
+void drawProbePanel(ibl::ProbeSet* probes, ProbeControls& controls, bool& blended, bool deterministic) {
   if (probes == nullptr) return;
   placeRightPanel(82, 200);
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
@@ -150,6 +149,7 @@ void drawProbePanel(ibl::ProbeSet* probes, ProbeControls& controls, bool determi
     ImGui::End();
     return;
   }
+  ImGui::Checkbox("blended into shading", &blended);
   ImGui::Checkbox("frozen", &controls.frozen);
   ImGui::SliderFloat(deterministic ? "budget (items)" : "budget (ms)", &controls.budget, 0.0f, 16.0f);
   const char* const states[] = {"stale", "live", "waiting", "updating"};
@@ -175,6 +175,31 @@ void drawProbePanel(ibl::ProbeSet* probes, ProbeControls& controls, bool determi
     ImGui::EndTable();
   }
   ImGui::End();
+}
+
+ViewRequest drawViewPanel(const std::vector<scene::Camera>& cameras, int& camera, bool& vsync) {
+  ViewRequest request;
+  placeRightPanel(106, 120);
+  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("View")) {
+    ImGui::End();
+    return request;
+  }
+  const char* current = camera >= 0 && camera < int(cameras.size()) ? cameras[size_t(camera)].name.c_str() : "free";
+  if (ImGui::BeginCombo("camera", current)) {
+    for (int i = 0; i < int(cameras.size()); ++i) {
+      if (ImGui::Selectable(cameras[size_t(i)].name.c_str(), i == camera)) {
+        camera = i;
+        request.openCamera = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  request.frameScene = ImGui::Button("frame the scene (F)");
+  request.vsyncChanged = ImGui::Checkbox("vsync", &vsync);
+  ImGui::TextDisabled("H hides the UI");
+  ImGui::End();
+  return request;
 }
 
 void drawInfluenceBoxes(const ibl::ProbeSet& probes, const math::ViewCamera& camera, VkExtent2D extent) {

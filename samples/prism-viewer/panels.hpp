@@ -12,8 +12,7 @@
 void drawMaterialPanel(ViewerScene& scene, int& selected);
 
 struct EnvironmentRequest {
-  bool rotate = false;       // re-bake with ViewSettings' rotation (it was released)
-  bool toggleSun = false;    // take the sun out of the environment, or put it back
+  bool rebake = false;  // the rotation (once released) or the sun changed
 };
 struct EnvironmentState {
   float rotationDegrees = 0.0f;
@@ -29,7 +28,14 @@ struct ProbeControls {
   bool frozen = false;   // no probe work: every probe keeps its version
   float budget = 4.0f;   // ms of GPU a frame (work items a frame with --deterministic)
 };
-void drawProbePanel(prism::ibl::ProbeSet* probes, ProbeControls& controls, bool deterministic);
+void drawProbePanel(prism::ibl::ProbeSet* probes, ProbeControls& controls, bool& blended, bool deterministic);
+
+struct ViewRequest {
+  bool openCamera = false;  // the scene camera `camera` was chosen
+  bool frameScene = false;
+  bool vsyncChanged = false;  // remake the swapchain
+};
+ViewRequest drawViewPanel(const std::vector<prism::scene::Camera>& cameras, int& camera, bool& vsync);
 
 // The influence boxes of `probes`, as lines over the picture.
 void drawInfluenceBoxes(const prism::ibl::ProbeSet& probes, const prism::math::ViewCamera& camera,

@@ -16,6 +16,7 @@
 #include "prism/graph/graph_resources.hpp"
 #include "prism/image/radiance_policy.hpp"
 #include "prism/image/sun_extraction.hpp"
+#include "prism/try.hpp"
 #include "swapchain.hpp"
 #include "ui_layer.hpp"
 #include "viewer_scene.hpp"
@@ -59,6 +60,8 @@ class Viewer {
   void stop();
   Status loadScene(const std::string& name);
   Status loadEnvironment(const std::optional<std::filesystem::path>& path);
+  // Re-bakes the global probe from the loaded image, its rotation and its sun.
+  Status applyEnvironment();
   void remakeSwapchain();
   void dropSwapchain();
   bool minimized(uint64_t tick) const;
@@ -85,10 +88,11 @@ class Viewer {
   ProbeControls probeControls_;
   std::optional<SunLight> sun_;
   std::optional<ImageRgba32f> environmentImage_;  // as loaded (the sun still in it)
+  std::string environmentName_;
   GraphSnapshot graph_;
   PassTimes times_;
   FrameStats stats_;
-  bool showUi_ = true, graphPanel_ = true, influenceBoxes_ = false;
+  bool showUi_ = true, graphPanel_ = true, influenceBoxes_ = false, vsync_ = true;
   int material_ = 0;
   uint64_t frame_ = 0, completed_ = 0;
   bool remake_ = false;
@@ -160,8 +164,14 @@ bool Viewer::start() {
     nameObject(device_, VK_OBJECT_TYPE_SEMAPHORE, uint64_t(slot.acquired), (name + ".acquired").c_str());
     slots_.push_back(slot);
   }
+  environment_.rotationDegrees = o_.environmentRotation;
+  environment_.sunExtracted = o_.extractSun;
   if (const Status loaded = loadEnvironment(o_.env); !loaded) {
     error_ = loaded.error().message;
+    return false;
+  }
+  if (o_.extractSun && !environment_.sunExtracted) {
+    error_ = "--extract-sun: " + environment_.sunProblem;
     return false;
   }
   if (const Status loaded = loadScene(o_.scene); !loaded) {
@@ -185,13 +195,14 @@ bool Viewer::start() {
   }
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
-  swapchain_.create(device_, {uint32_t(width), uint32_t(height)}, o_.vsync, o_.framesInFlight);
+  swapchain_.create(device_, {uint32_t(width), uint32_t(height)}, vsync_, o_.framesInFlight);
   if (!swapchain_.valid()) {
     error_ = "the window has no size to make a swapchain for";
     return false;
   }
   ui_.create(device_, window_, swapchain_, o_.framesInFlight);
   showUi_ = o_.ui;
+  vsync_ = o_.vsync;
   settings_ = o_.view;
   graphPanel_ = o_.graphPanel;
   return true;
@@ -217,21 +228,46 @@ Status Viewer::loadScene(const std::string& name) {
 }
 
 Status Viewer::loadEnvironment(const std::optional<std::filesystem::path>& path) {
-  if (device_.device != VK_NULL_HANDLE) vkDeviceWaitIdle(device_.device);
   environmentImage_.reset();
-  sun_.reset();
-  environment_ = {};
-  renderer_->setSkyboxSun(std::nullopt);
-  if (!path) return renderer_->setEnvironment(std::nullopt, 0.0f);
-  Result<ImageRgba32f> image = loadImage(*path);
-  if (!image) return image.error();
-  Result<PixelRepairs> repairs = applyRadiancePolicy(*image, path->string(), NonFinitePixels::Zero);
-  if (!repairs) return repairs.error();
-  if (const std::string problem = passes::layoutProblem(passes::EnvironmentLayout::Equirect, image->width, image->height);
-      !problem.empty())
-    return Error{path->string() + ": " + problem};
-  environmentImage_ = std::move(*image);
-  return renderer_->setEnvironment(*environmentImage_, 0.0f);
+  environmentName_.clear();
+  if (path) {
+    Result<ImageRgba32f> image = loadImage(*path);
+    if (!image) return image.error();
+    Result<PixelRepairs> repairs = applyRadiancePolicy(*image, path->string(), NonFinitePixels::Zero);
+    if (!repairs) return repairs.error();
+    if (const std::string problem =
+            passes::layoutProblem(passes::EnvironmentLayout::Equirect, image->width, image->height);
+        !problem.empty())
+      return Error{path->string() + ": " + problem};
+    environmentImage_ = std::move(*image);
+    environmentName_ = path->string();
+  }
+  return applyEnvironment();
+}
+
+Status Viewer::applyEnvironment() {
+  if (device_.device != VK_NULL_HANDLE) vkDeviceWaitIdle(device_.device);
+  std::optional<SunLight> sun;
+  std::optional<ImageRgba32f> source = environmentImage_;
+  environment_.sunProblem.clear();
+  if (source && environment_.sunExtracted) {
+    Result<SunLight> found = extractSun(*source, environmentName_);
+    if (found) {
+      sun = *found;
+    } else {
+      environment_.sunProblem = found.error().message;
+      environment_.sunExtracted = false;
+    }
+  }
+  const bool lightsChanged = sun.has_value() != sun_.has_value();
+  sun_ = sun;
+  renderer_->setSkyboxSun(sun_);
+  if (lightsChanged && scene_) {  // the sun is one of the scene's lights; the camera stays
+    const CameraControl camera = camera_;
+    PRISM_TRY(loadScene(scene_->name()));
+    camera_ = camera;
+  }
+  return renderer_->setEnvironment(std::move(source), environment_.rotationDegrees);
 }
 
 void Viewer::dropSwapchain() {
@@ -247,7 +283,7 @@ void Viewer::remakeSwapchain() {
   for (VkImage image : swapchain_.images) resources_->forgetImage(image);
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
-  swapchain_.create(device_, {uint32_t(width), uint32_t(height)}, o_.vsync, o_.framesInFlight);
+  swapchain_.create(device_, {uint32_t(width), uint32_t(height)}, vsync_, o_.framesInFlight);
   ui_.swapchainChanged(swapchain_);
   remake_ = false;
 }
@@ -313,28 +349,14 @@ void Viewer::drawUi(const math::ViewCamera& camera) {
     drawMaterialPanel(*scene_, material_);
     const EnvironmentRequest request = drawEnvironmentPanel(settings_, environment_, *renderer_);
     drawDebugPanel(settings_, graph::TextureDesc::fullMipCount(renderer_->cubeSize()), influenceBoxes_);
-    drawProbePanel(scene_->probes(), probeControls_, o_.deterministic);
+    drawProbePanel(scene_->probes(), probeControls_, settings_.localProbes, o_.deterministic);
+    const ViewRequest view = drawViewPanel(scene_->cpu().cameras, sceneCamera_, vsync_);
+    if (view.openCamera) camera_.open(scene_->cpu(), sceneCamera_);
+    if (view.frameScene) camera_.frameScene();
+    if (view.vsyncChanged) remake_ = true;
     if (influenceBoxes_ && scene_->probes()) drawInfluenceBoxes(*scene_->probes(), camera, swapchain_.extent);
-    if (request.rotate || request.toggleSun) {
-      vkDeviceWaitIdle(device_.device);
-      if (request.toggleSun) {
-        environment_.sunProblem.clear();
-        if (sun_) {
-          sun_.reset();
-        } else {
-          ImageRgba32f copy = *environmentImage_;
-          Result<SunLight> sun = extractSun(copy, "the environment");
-          if (sun) sun_ = *sun;
-          else environment_.sunProblem = sun.error().message;
-        }
-        environment_.sunExtracted = sun_.has_value();
-        renderer_->setSkyboxSun(sun_);
-        if (const Status reloaded = loadScene(scene_->name()); !reloaded)
-          std::fprintf(stderr, "prism-viewer: %s\n", reloaded.error().message.c_str());
-      }
-      ImageRgba32f source = *environmentImage_;
-      if (sun_) (void)extractSun(source, "the environment");
-      if (const Status baked = renderer_->setEnvironment(std::move(source), environment_.rotationDegrees); !baked)
+    if (request.rebake) {
+      if (const Status baked = applyEnvironment(); !baked)
         std::fprintf(stderr, "prism-viewer: %s\n", baked.error().message.c_str());
     }
   }

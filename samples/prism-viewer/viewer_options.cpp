@@ -14,7 +14,8 @@ using prism::Error;
 using prism::Result;
 
 const char* const kViewerUsage =
-    "usage: prism-viewer [--scene default|classic|detail|techniques|FILE.gltf|FILE.glb] [--env FILE]\n"
+    "usage: prism-viewer [--scene default|classic|detail|techniques|FILE.gltf|FILE.glb]\n"
+    "                    [--env FILE [--env-rotation DEG] [--extract-sun]]\n"
     "                    [--asset-root DIR] [--camera NAME] [--size WxH] [--cube-size N]\n"
     "                    [--frames-in-flight 2|3] [--no-vsync] [--no-ui] [--no-graph-panel]\n"
     "                    [--device NAME] [--validation]\n"
@@ -82,8 +83,8 @@ Result<uint32_t> pick(const std::string& flag, const char* value, std::initializ
 Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
   ViewerOptions o;
   prism::cli::Flags flags(
-      {"--help", "-h", "--validation", "--no-vsync", "--no-ui", "--no-graph-panel", "--deterministic", "--stats"},
-      {"--scene", "--env", "--asset-root", "--camera", "--size", "--cube-size", "--frames-in-flight", "--device",
+      {"--help", "-h", "--validation", "--extract-sun", "--no-vsync", "--no-ui", "--no-graph-panel", "--deterministic", "--stats"},
+      {"--scene", "--env", "--env-rotation", "--asset-root", "--camera", "--size", "--cube-size", "--frames-in-flight", "--device",
        "--frames", "--screenshot", "--orbit", "--camera-path", "--resize-at", "--minimize-at",
        "--exposure", "--tonemap", "--diffuse", "--view", "--cross-level", "--debug-view"});
   for (int i = 1; i < argc; ++i) {
@@ -94,6 +95,7 @@ Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
       std::exit(0);
     }
     if (flag == "--validation") o.validation = true;
+    if (flag == "--extract-sun") o.extractSun = true;
     if (flag == "--no-vsync") o.vsync = false;
     if (flag == "--no-ui") o.ui = false;
     if (flag == "--no-graph-panel") o.graphPanel = false;
@@ -105,6 +107,8 @@ Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
       o.scene = value;
     } else if (flag == "--env") {
       o.env = value;
+    } else if (flag == "--env-rotation") {
+      PRISM_TRY_ASSIGN(o.environmentRotation, prism::cli::number(flag, value, -360.0f, 360.0f));
     } else if (flag == "--asset-root") {
       o.assetRoot = value;
     } else if (flag == "--camera") {
@@ -155,6 +159,8 @@ Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
     }
   }
   PRISM_TRY(flags.needs("--cross-level", "--view", "it is the specular chain's level a cross shows"));
+  PRISM_TRY(flags.needs("--env-rotation", "--env", "it turns the environment image"));
+  PRISM_TRY(flags.needs("--extract-sun", "--env", "the sun is found in the environment image's texels"));
   PRISM_TRY(flags.exclusive("--orbit", "--camera-path", "both move the camera: pick one"));
   PRISM_TRY(flags.exclusive("--camera", "--camera-path", "both place the camera: pick one"));
   if (o.screenshot && o.frames == 0) return Error{"--screenshot needs --frames N: it is the last frame's image"};

@@ -24,6 +24,8 @@ struct ViewerOptions {
   std::string scene = "default";
   std::optional<std::filesystem::path> env;
   std::optional<std::filesystem::path> assetRoot;
+  float environmentRotation = 0.0f;  // degrees about +Y
+  bool extractSun = false;
   uint32_t width = 1280, height = 720;
   uint32_t cubeSize = 256;
   uint32_t framesInFlight = 2;

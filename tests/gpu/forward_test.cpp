@@ -425,6 +425,42 @@ TEST_F(ForwardTest, DiffuseSourcesMatchTheCosineConvolvedEnvironment) {
   }
 }
 
+// The debug views replace the shading of any material (a gold metal here, which
+// reflects and diffuses nothing like them): the normals view shows the unit sphere's
+// normal n / 2 + 1/2 (the hit point itself), the diffuse-light view E(n) / pi.
+TEST_F(ForwardTest, DebugViewsShowTheNormalAndTheDiffuseLight) {
+  scene::Material gold = whiteMaterial(1.0f, 0.3f);
+  gold.baseColor = {1.0f, 0.78f, 0.34f, 1.0f};
+  const CubeRgba32f environment = test::cubeFromDirections(32, skyRadiance, test::Precision::Half);
+  const math::ViewCamera camera =
+      math::lookAtCamera({0.0f, 1.5f, 2.8f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+  constexpr uint32_t kSize = 48;
+  for (const auto view : {passes::ForwardDebugView::Normals, passes::ForwardDebugView::DiffuseLight}) {
+    passes::ForwardSettings settings;
+    settings.debugView = view;
+    auto frame = renderLinear(oneSphere(gold, 32), environment, camera, kSize, kSize, settings);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    double worst = 0.0;
+    uint32_t checked = 0;
+    for (uint32_t y = 0; y < kSize; y += 3) {
+      for (uint32_t x = 0; x < kSize; x += 3) {
+        const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+        const auto hit = hitUnitSphere(camera.eye, ray);
+        if (!hit || glm::dot(*hit, -ray) < 0.3f) continue;
+        const glm::dvec3 expected = view == passes::ForwardDebugView::Normals
+                                        ? glm::dvec3(*hit) * 0.5 + 0.5
+                                        : math::cosineIrradiance(environment, glm::dvec3(*hit)) / 3.14159265358979;
+        const float* p = frame->image.at(x, y);
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(p[c] - expected[c]));
+        ++checked;
+      }
+    }
+    ASSERT_GT(checked, 50u);
+    // The mesh's interpolated normals are within a few thousandths of the sphere's.
+    EXPECT_LT(worst, 0.02) << (view == passes::ForwardDebugView::Normals ? "normals" : "diffuse light");
+  }
+}
+
 TEST_F(ForwardTest, DirectionalLightGivesLambertOnTheClassicDiffuseTerm) {
   scene::Scene scene;
   scene::Material material;

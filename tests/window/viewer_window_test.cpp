@@ -5,6 +5,8 @@
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,9 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A screen larger than every window the tests open.
+// A screen larger than every window the tests open. xvfb-run -a takes the first free
+// display from -n on; tests run two at a time, so each starts its search elsewhere.
 test::ToolRun runViewer(const std::string& arguments) {
-  return test::runTool("xvfb-run -a -s '-screen 0 1600x1000x24' " PRISM_VIEWER_PATH, arguments);
+  const std::string display = std::to_string(100 + getpid() % 800);
+  return test::runTool("xvfb-run -a -n " + display + " -s '-screen 0 1600x1000x24' " PRISM_VIEWER_PATH, arguments);
 }
 
 ImageRgba32f load(const fs::path& path) {
@@ -112,11 +116,44 @@ TEST(ViewerWindow, TheSpecularCrossOfAConstantEnvironmentIsTheConstantOnSixCells
     EXPECT_EQ(cell(column, row).g, 0.0f) << "cell " << column << ", " << row;
 }
 
+// An environment red on its left half (u < 1/2) and blue on its right: turned half a
+// turn about +Y, what the +X face showed the -X face shows, and the other way round.
+TEST(ViewerWindow, TurningTheEnvironmentHalfATurnSwapsTheCrossesOppositeFaces) {
+  const fs::path dir = test::freshOutputDir("viewer_window/rotation");
+  ImageRgba32f halves = ImageRgba32f::filled(64, 32, 0.0f, 0.0f, 0.0f);
+  for (uint32_t y = 0; y < 32; ++y) {
+    for (uint32_t x = 0; x < 64; ++x) halves.pixels[(size_t(y) * 64 + x) * 4 + (x < 32 ? 0 : 2)] = 0.5f;
+  }
+  const fs::path env = dir / "halves.exr";
+  ASSERT_TRUE(writeExr(env, halves, ExrPixelType::Float).ok());
+  const auto crossAt = [&](const char* degrees) {
+    const fs::path shot = dir / (std::string("cross_") + degrees + ".png");
+    const test::ToolRun run = runViewer("--env " + env.string() + " --env-rotation " + degrees +
+                                        " --scene classic --cube-size 32 --size 400x300 --frames 2 --no-ui "
+                                        "--validation --view specular-cross --tonemap none --screenshot " +
+                                        shot.string());
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    return load(shot);
+  };
+  const ImageRgba32f turned0 = crossAt("0"), turned180 = crossAt("180");
+  ASSERT_EQ(turned0.width, 400u);
+  ASSERT_EQ(turned180.width, 400u);
+  const glm::vec3 plusX0 = pixel(turned0, 250, 150), minusX0 = pixel(turned0, 50, 150);
+  const glm::vec3 plusX180 = pixel(turned180, 250, 150), minusX180 = pixel(turned180, 50, 150);
+  EXPECT_GT(std::abs(plusX0.r - minusX0.r), 0.1f) << "the halves face +X and -X";
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(plusX180[c], minusX0[c], 0.01f) << c;
+    EXPECT_NEAR(minusX180[c], plusX0[c], 0.01f) << c;
+  }
+}
+
 TEST(ViewerWindow, BadInputIsAnErrorNamingTheFileWithNoScreenshotLeft) {
   const fs::path dir = test::freshOutputDir("viewer_window/bad");
   const fs::path shot = dir / "shot.png";
   const fs::path corrupt = dir / "corrupt.hdr";
   std::ofstream(corrupt) << "#?RADIANCE\nnot an image";
+  const fs::path constant = dir / "constant.exr";  // no sun in it
+  ASSERT_TRUE(writeExr(constant, ImageRgba32f::filled(64, 32, 1.0f, 1.0f, 1.0f), ExrPixelType::Float).ok());
   const fs::path badPath = dir / "bad.path";
   std::ofstream(badPath) << "1 0 0 5\n";
   const struct {
@@ -128,6 +165,7 @@ TEST(ViewerWindow, BadInputIsAnErrorNamingTheFileWithNoScreenshotLeft) {
       {"--scene classic --camera nowhere", "nowhere"},
       {"--size 0x10", "--size"},
       {"--resize-at 5", "--resize-at"},
+      {"--env " + constant.string() + " --extract-sun", "--extract-sun"},
   };
   for (const auto& c : cases) {
     const test::ToolRun run = runViewer(c.arguments + " --frames 2 --no-ui --screenshot " + shot.string());
