@@ -43,11 +43,16 @@ struct FrameSlot {
   uint64_t frame = 0;  // the frame it last ran (0: none)
 };
 
-// The frame statistics --stats prints (BENCHMARKS.md).
+// What --stats measures (BENCHMARKS.md): the run's two halves, the second with the UI
+// hidden, each after a warm-up, so the UI's cost is a ratio within one run.
 struct FrameStats {
-  std::vector<double> cpuMs;  // wall time from one frame's start to the next
-  double gpuMs = 0.0, uiMs = 0.0;
-  uint64_t timedFrames = 0;
+  static constexpr uint64_t kWarmUpFrames = 10;
+  struct Half {
+    double wallMs = 0.0, gpuMs = 0.0, uiMs = 0.0;
+    uint64_t frames = 0, seen = 0;
+  };
+  Half halves[2];
+  bool ui[2] = {false, false};
 };
 
 class Viewer {
@@ -96,6 +101,7 @@ class Viewer {
   int material_ = 0;
   uint64_t frame_ = 0, completed_ = 0;
   bool remake_ = false;
+  double lastGpuMs_ = 0.0, lastUiMs_ = 0.0;  // the newest timed frame's
   MappedBuffer screenshot_;
   double lastX_ = 0.0, lastY_ = 0.0;
   bool dragging_ = false;
@@ -389,6 +395,13 @@ bool Viewer::renderFrame(uint64_t tick, bool last) {
   }
   if (Result<std::vector<graph::PassTiming>> timings = resources_->passTimings(); timings) {
     times_.add(*timings);
+    if (!timings->empty()) {
+      lastGpuMs_ = lastUiMs_ = 0.0;
+      for (const graph::PassTiming& timing : *timings) {
+        lastGpuMs_ += timing.milliseconds;
+        if (timing.pass == "viewer.ui") lastUiMs_ += timing.milliseconds;
+      }
+    }
     if (scene_->probes() && !o_.deterministic) scene_->probes()->measured(*timings);
   }
   const float seconds = o_.deterministic ? float(tick) * kDeterministicStep : float(glfwGetTime());
@@ -529,7 +542,18 @@ int Viewer::run() {
       continue;
     }
     ++rendered;
-    if (o_.printStats && rendered > 10) stats_.cpuMs.push_back(seconds * 1000.0);
+    if (o_.printStats) {
+      const int half = o_.frames != 0 && tick > o_.frames / 2 ? 1 : 0;
+      if (half == 1 && stats_.halves[1].seen == 0) showUi_ = false;
+      stats_.ui[half] = showUi_;
+      FrameStats::Half& measured = stats_.halves[half];
+      if (++measured.seen > FrameStats::kWarmUpFrames) {
+        measured.wallMs += seconds * 1000.0;
+        measured.gpuMs += lastGpuMs_;
+        measured.uiMs += lastUiMs_;
+        ++measured.frames;
+      }
+    }
   }
   if (ok && o_.screenshot) {
     if (const Status written = writeScreenshot(); !written) {
@@ -538,14 +562,19 @@ int Viewer::run() {
     }
   }
   if (o_.printStats) {
-    double cpu = 0.0;
-    for (const double ms : stats_.cpuMs) cpu += ms;
-    std::fprintf(stderr,
-                 "prism-viewer: %llu frames at %ux%u, UI %s: %.2f ms a frame (mean of %zu, wall), GPU %.2f ms "
-                 "(smoothed), of it the UI pass %.3f ms\n",
-                 (unsigned long long)rendered, swapchain_.extent.width, swapchain_.extent.height,
-                 showUi_ ? "on" : "off", stats_.cpuMs.empty() ? 0.0 : cpu / double(stats_.cpuMs.size()),
-                 stats_.cpuMs.size(), times_.total(), std::max(0.0, times_.milliseconds("viewer.ui")));
+    for (int half = 0; half < 2; ++half) {
+      const FrameStats::Half& h = stats_.halves[half];
+      if (h.frames == 0) continue;
+      const double n = double(h.frames);
+      std::fprintf(stderr,
+                   "prism-viewer: stats: UI %s, %llu frames at %ux%u: %.2f ms a frame (wall), %.2f ms GPU, of it "
+                   "the UI pass %.3f ms\n",
+                   stats_.ui[half] ? "on" : "off", (unsigned long long)h.frames, swapchain_.extent.width,
+                   swapchain_.extent.height, h.wallMs / n, h.gpuMs / n, h.uiMs / n);
+    }
+    for (const GraphSnapshot::Pass& pass : graph_.passes)
+      std::fprintf(stderr, "prism-viewer: stats: %-44s %8.3f ms GPU (smoothed)\n", pass.name.c_str(),
+                   std::max(0.0, times_.milliseconds(pass.name)));
   }
   stop();
   if (!error_.empty()) std::fprintf(stderr, "prism-viewer: %s\n", error_.c_str());

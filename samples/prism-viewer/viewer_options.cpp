@@ -21,7 +21,7 @@ const char* const kViewerUsage =
     "                    [--device NAME] [--validation]\n"
     "                    [--frames N] [--screenshot FILE.png] [--orbit DEG_PER_FRAME | --camera-path FILE]\n"
     "                    [--resize-at FRAME WxH] [--minimize-at FRAME] [--deterministic] [--stats]\n"
-    "                    [--exposure EV] [--tonemap none|aces|reinhard|neutral] [--diffuse sh9|cube]\n"
+    "                    [--no-local-probes] [--exposure EV] [--tonemap none|aces|reinhard|neutral] [--diffuse sh9|cube]\n"
     "                    [--view shaded|specular-cross|irradiance-cross] [--cross-level L]\n"
     "                    [--debug-view none|normals|tangents|uvs|mip-level|diffuse-light]\n"
     "  An interactive viewer: the scene lit by a probe of --env (an equirect .hdr/.exr) or, without\n"
@@ -36,7 +36,9 @@ const char* const kViewerUsage =
     "  validation message appeared); --screenshot writes the last frame's swapchain image;\n"
     "  --resize-at resizes the window at a frame; --minimize-at iconifies it (0 x 0) for 5 frames,\n"
     "  then restores it; --deterministic makes animation, probe scheduling and the numbers the UI\n"
-    "  shows follow the frame index, not the clock; --stats prints frame times at exit.\n"
+    "  shows follow the frame index, not the clock; --stats (with --frames) hides the UI for\n"
+    "  the second half of the frames and prints each half's mean frame time, wall and GPU, and\n"
+    "  the UI pass's GPU time.\n"
     "  --camera-path: a keyframe a line, \"FRAME EX EY EZ TX TY TZ\" (eye and target).\n";
 
 Result<std::vector<CameraKey>> loadCameraPath(const std::filesystem::path& path) {
@@ -83,7 +85,7 @@ Result<uint32_t> pick(const std::string& flag, const char* value, std::initializ
 Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
   ViewerOptions o;
   prism::cli::Flags flags(
-      {"--help", "-h", "--validation", "--extract-sun", "--no-vsync", "--no-ui", "--no-graph-panel", "--deterministic", "--stats"},
+      {"--help", "-h", "--validation", "--extract-sun", "--no-local-probes", "--no-vsync", "--no-ui", "--no-graph-panel", "--deterministic", "--stats"},
       {"--scene", "--env", "--env-rotation", "--asset-root", "--camera", "--size", "--cube-size", "--frames-in-flight", "--device",
        "--frames", "--screenshot", "--orbit", "--camera-path", "--resize-at", "--minimize-at",
        "--exposure", "--tonemap", "--diffuse", "--view", "--cross-level", "--debug-view"});
@@ -96,6 +98,7 @@ Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
     }
     if (flag == "--validation") o.validation = true;
     if (flag == "--extract-sun") o.extractSun = true;
+    if (flag == "--no-local-probes") o.view.localProbes = false;
     if (flag == "--no-vsync") o.vsync = false;
     if (flag == "--no-ui") o.ui = false;
     if (flag == "--no-graph-panel") o.graphPanel = false;
@@ -164,6 +167,7 @@ Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
   PRISM_TRY(flags.exclusive("--orbit", "--camera-path", "both move the camera: pick one"));
   PRISM_TRY(flags.exclusive("--camera", "--camera-path", "both place the camera: pick one"));
   if (o.screenshot && o.frames == 0) return Error{"--screenshot needs --frames N: it is the last frame's image"};
+  if (o.printStats && o.frames == 0) return Error{"--stats needs --frames N: it measures both halves of them"};
   if (flags.given("--asset-root") && !prism::cli::isGltfScene(o.scene))
     return Error{"--asset-root goes with a glTF --scene: the built-in scenes read no files"};
   return o;

@@ -61,9 +61,9 @@ scene::Scene defaultViewerScene(uint32_t& orbiterMaterial) {
   }
   scene::Camera camera;
   camera.name = "viewer";
-  camera.world = glm::inverse(glm::lookAtRH(glm::vec3(-2.6f, -0.2f, 2.7f), glm::vec3(0.6f, -2.2f, -0.7f),
+  camera.world = glm::inverse(glm::lookAtRH(glm::vec3(-2.8f, -0.3f, 2.8f), glm::vec3(0.4f, -2.2f, -0.4f),
                                             glm::vec3(0.0f, 1.0f, 0.0f)));
-  camera.yfov = glm::radians(55.0f);
+  camera.yfov = glm::radians(48.0f);
   camera.znear = 0.05f;
   camera.zfar = 30.0f;
   scene.cameras.push_back(camera);
