@@ -89,6 +89,23 @@ void CameraControl::place(const glm::vec3& eyePoint, const glm::vec3& targetPoin
   fromEyeAndForward(eyePoint, targetPoint - eyePoint, glm::length(targetPoint - eyePoint));
 }
 
+void CameraControl::followPath(const std::vector<CameraKey>& path, uint64_t frame) {
+  const CameraKey* before = &path.front();
+  const CameraKey* after = &path.back();
+  for (const CameraKey& key : path) {
+    if (key.frame <= frame) before = &key;
+    if (key.frame >= frame) {
+      after = &key;
+      break;
+    }
+  }
+  if (after->frame < before->frame) after = before;
+  const float t = after->frame == before->frame
+                      ? 0.0f
+                      : float(frame - before->frame) / float(after->frame - before->frame);
+  place(glm::mix(before->eye, after->eye, t), glm::mix(before->target, after->target, t));
+}
+
 prism::math::ViewCamera CameraControl::camera(float aspect) const {
   if (exact_) return exact_->viewCamera(aspect);
   if (exactFraming_) return framing_.camera(aspect);

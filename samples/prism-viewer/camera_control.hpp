@@ -8,6 +8,7 @@
 #include "prism/math/view_camera.hpp"
 #include "prism/scene/scene.hpp"
 #include "scene_choice.hpp"
+#include "viewer_options.hpp"
 
 class CameraControl {
  public:
@@ -23,6 +24,9 @@ class CameraControl {
   // Moves the eye along its own axes by `amount` of the scene's size.
   void fly(float forward, float right, float up);
   void place(const glm::vec3& eye, const glm::vec3& target);
+  // Where --camera-path puts the camera at `frame`: linear between the keyframes around
+  // it, held before the first and after the last.
+  void followPath(const std::vector<CameraKey>& path, uint64_t frame);
 
   prism::math::ViewCamera camera(float aspect) const;
   glm::vec3 eye() const { return target_ - forward() * distance_; }

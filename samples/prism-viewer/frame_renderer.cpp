@@ -18,6 +18,19 @@ constexpr const char* kBrdfLut = "viewer.probe.brdf_lut";
 constexpr ResourceState kShWritten{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
 
+// Orders the transfers after it behind the transfer writes before it (a clear, then
+// copies or a blit into the same image within one pass).
+void transferWritesDone(VkCommandBuffer commands) {
+  VkMemoryBarrier2 done{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  done.srcStageMask = done.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+  done.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  done.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.memoryBarrierCount = 1;
+  dependency.pMemoryBarriers = &done;
+  vkCmdPipelineBarrier2(commands, &dependency);
+}
+
 }  // namespace
 
 ImageRgba32f rotateEquirect(const ImageRgba32f& equirect, float degrees) {
@@ -42,8 +55,10 @@ ImageRgba32f rotateEquirect(const ImageRgba32f& equirect, float degrees) {
   return rotated;
 }
 
-Result<FrameRenderer> FrameRenderer::create(Context& context, const WindowDevice& device, uint32_t cubeSize) {
-  FrameRenderer renderer(device);
+Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(Context& context, const WindowDevice& device,
+                                                             uint32_t cubeSize) {
+  std::unique_ptr<FrameRenderer> made(new FrameRenderer(device));
+  FrameRenderer& renderer = *made;
   renderer.context_ = &context;
   renderer.cubeSize_ = cubeSize;
   PRISM_TRY_ASSIGN(renderer.probe_, ibl::ProbePasses::create(context));
@@ -62,17 +77,7 @@ Result<FrameRenderer> FrameRenderer::create(Context& context, const WindowDevice
   renderer.sh_ = createMappedBuffer(device, ibl::ProbeTargets::kShBytes,
                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                     "viewer.probe.sh9");
-  return renderer;
-}
-
-FrameRenderer::FrameRenderer(FrameRenderer&& other) noexcept
-    : device_(other.device_), context_(other.context_), probe_(std::move(other.probe_)),
-      capture_(std::move(other.capture_)), toCube_(std::move(other.toCube_)), mips_(std::move(other.mips_)),
-      forward_(std::move(other.forward_)), skybox_(std::move(other.skybox_)),
-      tonemap_(std::move(other.tonemap_)), room_(std::move(other.room_)), source_(std::move(other.source_)),
-      uploaded_(std::move(other.uploaded_)), sun_(other.sun_), rotation_(other.rotation_),
-      cubeSize_(other.cubeSize_), bake_(other.bake_), sh_(other.sh_) {
-  other.sh_ = {};
+  return made;
 }
 
 FrameRenderer::~FrameRenderer() { destroyBuffer(*device_, sh_); }
@@ -135,8 +140,8 @@ graph::Texture FrameRenderer::cross(graph::FrameGraph& graph, graph::Texture cub
     graph::Texture cube, cross;
     uint32_t level, face;
   };
-  // The horizontal cross: +Y above -Z... as faces sit around +Z seen from inside:
-  // row 1 is -X, +Z, +X, -Z; +Y over +Z, -Y under it.
+  // The horizontal cross, as prism-bake's preview: -X, +Z, +X, -Z across, +Y above +Z,
+  // -Y below it; the other six cells stay black.
   return graph
       .addPass<Cross>(
           "viewer.cross",
@@ -151,14 +156,7 @@ graph::Texture FrameRenderer::cross(graph::FrameGraph& graph, graph::Texture cub
             const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
             vkCmdClearColorImage(pass.commands(), pass.image(d.cross), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1,
                                  &range);
-            // Without this barrier the copies would race the clear (both transfer writes).
-            VkMemoryBarrier2 clearDone{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-            clearDone.srcStageMask = clearDone.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-            clearDone.srcAccessMask = clearDone.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-            VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-            dependency.memoryBarrierCount = 1;
-            dependency.pMemoryBarriers = &clearDone;
-            vkCmdPipelineBarrier2(pass.commands(), &dependency);
+            transferWritesDone(pass.commands());
             const int32_t cells[6][2] = {{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}};  // +X -X +Y -Y +Z -Z
             VkImageCopy regions[6]{};
             for (uint32_t f = 0; f < 6; ++f) {
@@ -241,13 +239,7 @@ graph::Texture FrameRenderer::add(graph::FrameGraph& graph, const SceneView& sce
               const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
               vkCmdClearColorImage(pass.commands(), pass.image(d.swapchain), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                    &grey, 1, &range);
-              VkMemoryBarrier2 cleared{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-              cleared.srcStageMask = cleared.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-              cleared.srcAccessMask = cleared.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-              VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-              dependency.memoryBarrierCount = 1;
-              dependency.pMemoryBarriers = &cleared;
-              vkCmdPipelineBarrier2(pass.commands(), &dependency);
+              transferWritesDone(pass.commands());
             }
             VkImageBlit blit{};
             blit.srcSubresource = blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};

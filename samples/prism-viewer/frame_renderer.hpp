@@ -5,6 +5,7 @@
 // the shading for a forward debug view, or the scene for a cross of the probe's cubes.
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "prism/context.hpp"
@@ -33,11 +34,11 @@ struct FrameTarget {
 
 class FrameRenderer {
  public:
-  static prism::Result<FrameRenderer> create(prism::Context& context, const WindowDevice& device,
-                                             uint32_t cubeSize);
+  static prism::Result<std::unique_ptr<FrameRenderer>> create(prism::Context& context, const WindowDevice& device,
+                                                              uint32_t cubeSize);
   ~FrameRenderer();
-  FrameRenderer(FrameRenderer&&) noexcept;
-  FrameRenderer& operator=(FrameRenderer&&) = delete;
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   // The environment the global probe is baked from: an equirect image, rotated about +Y by
   // `rotationDegrees`; none: the built-in room captured at its centre. Re-bakes at the

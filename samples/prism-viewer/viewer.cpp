@@ -80,7 +80,7 @@ class Viewer {
   WindowDevice device_;
   std::optional<Context> context_;
   std::optional<graph::GraphResources> resources_;
-  std::optional<FrameRenderer> renderer_;
+  std::unique_ptr<FrameRenderer> renderer_;
   std::unique_ptr<ViewerScene> scene_;
   Swapchain swapchain_;
   UiLayer ui_;
@@ -147,12 +147,12 @@ bool Viewer::start() {
   context_ = std::move(*context);
   resources_.emplace(*context_);
   resources_->enableTimestamps(true);
-  Result<FrameRenderer> renderer = FrameRenderer::create(*context_, device_, o_.cubeSize);
+  Result<std::unique_ptr<FrameRenderer>> renderer = FrameRenderer::create(*context_, device_, o_.cubeSize);
   if (!renderer) {
     error_ = renderer.error().message;
     return false;
   }
-  renderer_.emplace(std::move(*renderer));
+  renderer_ = std::move(*renderer);
   for (uint32_t i = 0; i < o_.framesInFlight; ++i) {
     FrameSlot slot;
     VkCommandBufferAllocateInfo allocate{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -524,18 +524,7 @@ int Viewer::run() {
     previous = now;
     handleInput(o_.deterministic ? kDeterministicStep : seconds);
     if (o_.orbitDegreesPerFrame != 0.0f) camera_.orbit(o_.orbitDegreesPerFrame / 0.2865f, 0.0f);
-    if (!o_.cameraPath.empty()) {
-      const CameraKey* before = &o_.cameraPath.front();
-      const CameraKey* after = before;
-      for (const CameraKey& key : o_.cameraPath) {
-        if (key.frame <= tick) before = &key;
-        if (key.frame >= tick) { after = &key; break; }
-        after = &key;
-      }
-      const float t = after->frame == before->frame ? 0.0f
-                                                    : float(tick - before->frame) / float(after->frame - before->frame);
-      camera_.place(glm::mix(before->eye, after->eye, t), glm::mix(before->target, after->target, t));
-    }
+    if (!o_.cameraPath.empty()) camera_.followPath(o_.cameraPath, tick);
     const bool last = o_.frames != 0 && tick == o_.frames;
     if (!renderFrame(tick, last)) {
       ok = error_.empty();
