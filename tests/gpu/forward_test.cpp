@@ -392,33 +392,48 @@ TEST_F(ForwardTest, WhiteFurnaceSpheresMatchTheEnvironment) {
   }
 }
 
+// The sphere test views: the unit sphere from above and in front, 48 x 48, every third
+// pixel that sees it well (not grazing) compared with `expected` at its hit point.
+struct SphereView {
+  static constexpr uint32_t kSize = 48;
+  math::ViewCamera camera = math::lookAtCamera({0.0f, 1.5f, 2.8f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+
+  // The worst error over those pixels (relative to the expected value, or absolute).
+  template <typename Expected>
+  double worst(const ImageRgba32f& image, Expected&& expected, bool relative, uint32_t& checked) const {
+    double worst = 0.0;
+    for (uint32_t y = 0; y < kSize; y += 3) {
+      for (uint32_t x = 0; x < kSize; x += 3) {
+        const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+        const auto hit = hitUnitSphere(camera.eye, ray);
+        if (!hit || glm::dot(*hit, -ray) < 0.3f) continue;
+        const glm::dvec3 want = expected(*hit);
+        const float* p = image.at(x, y);
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(p[c] - want[c]) / (relative ? want[c] : 1.0));
+        ++checked;
+      }
+    }
+    return worst;
+  }
+};
+
 TEST_F(ForwardTest, DiffuseSourcesMatchTheCosineConvolvedEnvironment) {
   // The classic model with only its ambient term: I = base E(n) / pi.
   scene::Material material;
   material.model = scene::ShadingModel::Classic;
   material.classic = {.ambient = 1.0f, .diffuse = 0.0f, .specular = 0.0f};
   const CubeRgba32f environment = test::cubeFromDirections(32, skyRadiance, test::Precision::Half);
-  const math::ViewCamera camera =
-      math::lookAtCamera({0.0f, 1.5f, 2.8f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
-  constexpr uint32_t kSize = 48;
+  const SphereView view;
   for (const auto source : {passes::DiffuseSource::Sh9, passes::DiffuseSource::IrradianceCube}) {
     passes::ForwardSettings settings;
     settings.diffuse = source;
-    auto frame = renderLinear(oneSphere(material, 32), environment, camera, kSize, kSize, settings);
+    auto frame = renderLinear(oneSphere(material, 32), environment, view.camera, view.kSize, view.kSize, settings);
     ASSERT_TRUE(frame.ok()) << frame.error().message;
-    double worst = 0.0;
     uint32_t checked = 0;
-    for (uint32_t y = 0; y < kSize; y += 3) {
-      for (uint32_t x = 0; x < kSize; x += 3) {
-        const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
-        const auto hit = hitUnitSphere(camera.eye, ray);
-        if (!hit || glm::dot(*hit, -ray) < 0.3f) continue;
-        const glm::dvec3 expected = math::cosineIrradiance(environment, glm::dvec3(*hit)) / 3.14159265358979;
-        const float* p = frame->image.at(x, y);
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(p[c] - expected[c]) / expected[c]);
-        ++checked;
-      }
-    }
+    const double worst = view.worst(
+        frame->image,
+        [&](const glm::vec3& n) { return math::cosineIrradiance(environment, glm::dvec3(n)) / 3.14159265358979; },
+        true, checked);
     ASSERT_GT(checked, 50u);
     // SH9 is exact for this smooth, low-order sky up to its band-3 residue.
     EXPECT_LT(worst, 0.01) << (source == passes::DiffuseSource::Sh9 ? "SH9" : "irradiance cube");
@@ -432,29 +447,21 @@ TEST_F(ForwardTest, DebugViewsShowTheNormalAndTheDiffuseLight) {
   scene::Material gold = whiteMaterial(1.0f, 0.3f);
   gold.baseColor = {1.0f, 0.78f, 0.34f, 1.0f};
   const CubeRgba32f environment = test::cubeFromDirections(32, skyRadiance, test::Precision::Half);
-  const math::ViewCamera camera =
-      math::lookAtCamera({0.0f, 1.5f, 2.8f}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
-  constexpr uint32_t kSize = 48;
+  const SphereView sphere;
   for (const auto view : {passes::ForwardDebugView::Normals, passes::ForwardDebugView::DiffuseLight}) {
     passes::ForwardSettings settings;
     settings.debugView = view;
-    auto frame = renderLinear(oneSphere(gold, 32), environment, camera, kSize, kSize, settings);
+    auto frame = renderLinear(oneSphere(gold, 32), environment, sphere.camera, sphere.kSize, sphere.kSize, settings);
     ASSERT_TRUE(frame.ok()) << frame.error().message;
-    double worst = 0.0;
     uint32_t checked = 0;
-    for (uint32_t y = 0; y < kSize; y += 3) {
-      for (uint32_t x = 0; x < kSize; x += 3) {
-        const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
-        const auto hit = hitUnitSphere(camera.eye, ray);
-        if (!hit || glm::dot(*hit, -ray) < 0.3f) continue;
-        const glm::dvec3 expected = view == passes::ForwardDebugView::Normals
-                                        ? glm::dvec3(*hit) * 0.5 + 0.5
-                                        : math::cosineIrradiance(environment, glm::dvec3(*hit)) / 3.14159265358979;
-        const float* p = frame->image.at(x, y);
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(p[c] - expected[c]));
-        ++checked;
-      }
-    }
+    const double worst = sphere.worst(
+        frame->image,
+        [&](const glm::vec3& n) {
+          return view == passes::ForwardDebugView::Normals
+                     ? glm::dvec3(n) * 0.5 + 0.5
+                     : math::cosineIrradiance(environment, glm::dvec3(n)) / 3.14159265358979;
+        },
+        false, checked);
     ASSERT_GT(checked, 50u);
     // The mesh's interpolated normals are within a few thousandths of the sphere's.
     EXPECT_LT(worst, 0.02) << (view == passes::ForwardDebugView::Normals ? "normals" : "diffuse light");
