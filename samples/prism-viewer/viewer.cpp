@@ -43,16 +43,17 @@ struct FrameSlot {
   uint64_t frame = 0;  // the frame it last ran (0: none)
 };
 
-// What --stats measures (BENCHMARKS.md): the run's two halves, the second with the UI
-// hidden, each after a warm-up, so the UI's cost is a ratio within one run.
+// What --stats measures (BENCHMARKS.md): the UI shown and hidden in alternating blocks of
+// frames, so the machine's drift lands on both alike and the UI's cost is a ratio within
+// one run. The first frames of each block are left out: the pass timings come from a
+// frame that completed one or two frames earlier.
 struct FrameStats {
-  static constexpr uint64_t kWarmUpFrames = 10;
+  static constexpr uint64_t kWarmUpFrames = 10, kBlockFrames = 10, kBlockSettle = 3;
   struct Half {
     double wallMs = 0.0, gpuMs = 0.0, uiMs = 0.0;
-    uint64_t frames = 0, seen = 0;
+    uint64_t frames = 0;
   };
-  Half halves[2];
-  bool ui[2] = {false, false};
+  Half shown, hidden;
 };
 
 class Viewer {
@@ -113,6 +114,10 @@ class Viewer {
 WindowInput& inputOf(GLFWwindow* window) { return *static_cast<WindowInput*>(glfwGetWindowUserPointer(window)); }
 
 bool Viewer::start() {
+  showUi_ = o_.ui;
+  vsync_ = o_.vsync;
+  settings_ = o_.view;
+  graphPanel_ = o_.graphPanel;
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   window_ = glfwCreateWindow(int(o_.width), int(o_.height), "prism-viewer", nullptr, nullptr);
   if (window_ == nullptr) {
@@ -207,10 +212,6 @@ bool Viewer::start() {
     return false;
   }
   ui_.create(device_, window_, swapchain_, o_.framesInFlight);
-  showUi_ = o_.ui;
-  vsync_ = o_.vsync;
-  settings_ = o_.view;
-  graphPanel_ = o_.graphPanel;
   return true;
 }
 
@@ -234,8 +235,8 @@ Status Viewer::loadScene(const std::string& name) {
 }
 
 Status Viewer::loadEnvironment(const std::optional<std::filesystem::path>& path) {
-  environmentImage_.reset();
-  environmentName_.clear();
+  // A file that fails to load leaves the environment as it was.
+  std::optional<ImageRgba32f> loaded;
   if (path) {
     Result<ImageRgba32f> image = loadImage(*path);
     if (!image) return image.error();
@@ -245,9 +246,10 @@ Status Viewer::loadEnvironment(const std::optional<std::filesystem::path>& path)
             passes::layoutProblem(passes::EnvironmentLayout::Equirect, image->width, image->height);
         !problem.empty())
       return Error{path->string() + ": " + problem};
-    environmentImage_ = std::move(*image);
-    environmentName_ = path->string();
+    loaded = std::move(*image);
   }
+  environmentImage_ = std::move(loaded);
+  environmentName_ = path ? path->string() : std::string();
   return applyEnvironment();
 }
 
@@ -531,17 +533,15 @@ int Viewer::run() {
       continue;
     }
     ++rendered;
-    if (o_.printStats) {
-      const int half = o_.frames != 0 && tick > o_.frames / 2 ? 1 : 0;
-      if (half == 1 && stats_.halves[1].seen == 0) showUi_ = false;
-      stats_.ui[half] = showUi_;
-      FrameStats::Half& measured = stats_.halves[half];
-      if (++measured.seen > FrameStats::kWarmUpFrames) {
+    if (o_.printStats && o_.ui) {
+      FrameStats::Half& measured = showUi_ ? stats_.shown : stats_.hidden;
+      if (tick > FrameStats::kWarmUpFrames && tick % FrameStats::kBlockFrames >= FrameStats::kBlockSettle) {
         measured.wallMs += seconds * 1000.0;
         measured.gpuMs += lastGpuMs_;
         measured.uiMs += lastUiMs_;
         ++measured.frames;
       }
+      if (tick % FrameStats::kBlockFrames == 0) showUi_ = !showUi_;
     }
   }
   if (ok && o_.screenshot) {
@@ -551,15 +551,14 @@ int Viewer::run() {
     }
   }
   if (o_.printStats) {
-    for (int half = 0; half < 2; ++half) {
-      const FrameStats::Half& h = stats_.halves[half];
-      if (h.frames == 0) continue;
-      const double n = double(h.frames);
+    for (const FrameStats::Half* h : {&stats_.shown, &stats_.hidden}) {
+      if (h->frames == 0) continue;
+      const double n = double(h->frames);
       std::fprintf(stderr,
                    "prism-viewer: stats: UI %s, %llu frames at %ux%u: %.2f ms a frame (wall), %.2f ms GPU, of it "
                    "the UI pass %.3f ms\n",
-                   stats_.ui[half] ? "on" : "off", (unsigned long long)h.frames, swapchain_.extent.width,
-                   swapchain_.extent.height, h.wallMs / n, h.gpuMs / n, h.uiMs / n);
+                   h == &stats_.shown ? "on" : "off", (unsigned long long)h->frames, swapchain_.extent.width,
+                   swapchain_.extent.height, h->wallMs / n, h->gpuMs / n, h->uiMs / n);
     }
     for (const GraphSnapshot::Pass& pass : graph_.passes)
       std::fprintf(stderr, "prism-viewer: stats: %-44s %8.3f ms GPU (smoothed)\n", pass.name.c_str(),

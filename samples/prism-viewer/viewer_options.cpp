@@ -36,9 +36,9 @@ const char* const kViewerUsage =
     "  validation message appeared); --screenshot writes the last frame's swapchain image;\n"
     "  --resize-at resizes the window at a frame; --minimize-at iconifies it (0 x 0) for 5 frames,\n"
     "  then restores it; --deterministic makes animation, probe scheduling and the numbers the UI\n"
-    "  shows follow the frame index, not the clock; --stats (with --frames) hides the UI for\n"
-    "  the second half of the frames and prints each half's mean frame time, wall and GPU, and\n"
-    "  the UI pass's GPU time.\n"
+    "  shows follow the frame index, not the clock; --stats (with --frames) shows and hides\n"
+    "  the UI in alternating blocks of 10 frames and prints the mean frame time of each, wall\n"
+    "  and GPU, the UI pass's GPU time and every pass's.\n"
     "  --camera-path: a keyframe a line, \"FRAME EX EY EZ TX TY TZ\" (eye and target).\n";
 
 Result<std::vector<CameraKey>> loadCameraPath(const std::filesystem::path& path) {
@@ -167,7 +167,7 @@ Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
   PRISM_TRY(flags.exclusive("--orbit", "--camera-path", "both move the camera: pick one"));
   PRISM_TRY(flags.exclusive("--camera", "--camera-path", "both place the camera: pick one"));
   if (o.screenshot && o.frames == 0) return Error{"--screenshot needs --frames N: it is the last frame's image"};
-  if (o.printStats && o.frames == 0) return Error{"--stats needs --frames N: it measures both halves of them"};
+  if (o.printStats && o.frames == 0) return Error{"--stats needs --frames N: it measures over them"};
   if (flags.given("--asset-root") && !prism::cli::isGltfScene(o.scene))
     return Error{"--asset-root goes with a glTF --scene: the built-in scenes read no files"};
   return o;

@@ -44,7 +44,7 @@ struct ViewerOptions {
   uint32_t resizeWidth = 0, resizeHeight = 0;
   std::optional<uint64_t> minimizeAt;
   uint32_t minimizedFrames = 5;  // how long --minimize-at keeps the window at 0 x 0
-  bool printStats = false;       // frame times, UI on then off (BENCHMARKS.md)
+  bool printStats = false;       // frame times, UI shown and hidden (BENCHMARKS.md)
   ViewSettings view;             // the panels' starting values
 };
 
