@@ -45,25 +45,25 @@ float displayed(float linear) { return srgbToLinear(std::round(linearToSrgb(line
 TEST(ViewerWindow, ADeterministicRunThroughAResizeAndAMinimiseIsValidationCleanAndMatchesItsGolden) {
   const fs::path dir = test::freshOutputDir("viewer_window/default");
   const fs::path shot = dir / "viewer.png";
-  const test::ToolRun run = runViewer("--frames 120 --size 640x360 --resize-at 40 480x270 --minimize-at 80 "
-                                      "--deterministic --validation --screenshot " + shot.string());
+  const test::ToolRun run = runViewer("--frames 120 --size 480x270 --resize-at 40 400x225 --minimize-at 80 "
+                                      "--cube-size 64 --deterministic --validation --screenshot " + shot.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_EQ(run.output.find("validation"), std::string::npos) << run.output;
   // Frames 80-84 are minimised: no swapchain, nothing rendered.
   EXPECT_NE(run.output.find("115 frames rendered"), std::string::npos) << run.output;
   const ImageRgba32f image = load(shot);
-  ASSERT_EQ(image.width, 480u);
-  ASSERT_EQ(image.height, 270u);
+  ASSERT_EQ(image.width, 400u);
+  ASSERT_EQ(image.height, 225u);
   EXPECT_TRUE(test::matchesGolden(image, "viewer_default"));
 }
 
 TEST(ViewerWindow, WithTheUiHiddenItShowsWhatPrismRenderRendersOfTheSameSceneAndCamera) {
   const fs::path dir = test::freshOutputDir("viewer_window/classic");
   const test::ToolRun render =
-      test::runTool(PRISM_RENDER_PATH, "--scene classic --size 480x270 --out " + (dir / "render.png").string());
+      test::runTool(PRISM_RENDER_PATH, "--scene classic --size 480x270 --cube-size 64 --out " + (dir / "render.png").string());
   ASSERT_EQ(render.exitCode, 0) << render.output;
   const ImageRgba32f expected = load(dir / "render.png");
-  const test::ToolRun viewer = runViewer("--scene classic --size 480x270 --frames 3 --no-ui --validation "
+  const test::ToolRun viewer = runViewer("--scene classic --size 480x270 --cube-size 64 --frames 3 --no-ui --validation "
                                          "--screenshot " + (dir / "viewer.png").string());
   ASSERT_EQ(viewer.exitCode, 0) << viewer.output;
   EXPECT_TRUE(test::matchesImage(load(dir / "viewer.png"), expected, "viewer_classic_vs_render"));
@@ -71,7 +71,7 @@ TEST(ViewerWindow, WithTheUiHiddenItShowsWhatPrismRenderRendersOfTheSameSceneAnd
   // The same camera as a --camera-path keyframe (the showcase camera: from +Z 5.2 at the origin).
   const fs::path path = dir / "camera.path";
   std::ofstream(path) << "# frame, eye, target\n1 0 0 5.2 0 0 0\n";
-  const test::ToolRun pathed = runViewer("--scene classic --size 480x270 --frames 3 --no-ui --camera-path " +
+  const test::ToolRun pathed = runViewer("--scene classic --size 480x270 --cube-size 64 --frames 3 --no-ui --camera-path " +
                                          path.string() + " --screenshot " + (dir / "pathed.png").string());
   ASSERT_EQ(pathed.exitCode, 0) << pathed.output;
   EXPECT_TRUE(test::matchesImage(load(dir / "pathed.png"), expected, "viewer_camera_path_vs_render"));
@@ -82,7 +82,7 @@ TEST(ViewerWindow, WithTheUiHiddenItShowsWhatPrismRenderRendersOfTheSameSceneAnd
 // it the normal turns to -X.
 TEST(ViewerWindow, TheNormalsDebugViewShowsTheShadingNormal) {
   const fs::path dir = test::freshOutputDir("viewer_window/normals");
-  const test::ToolRun run = runViewer("--scene classic --size 480x270 --frames 2 --no-ui --validation "
+  const test::ToolRun run = runViewer("--scene classic --size 480x270 --cube-size 32 --frames 2 --no-ui --validation "
                                       "--debug-view normals --screenshot " + (dir / "normals.png").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const ImageRgba32f image = load(dir / "normals.png");
