@@ -120,7 +120,7 @@ EnvironmentRequest drawEnvironmentPanel(ViewSettings& settings, EnvironmentState
   return request;
 }
 
-void drawDebugPanel(ViewSettings& settings, uint32_t specularLevels, bool& influenceBoxes) {
+void drawDebugPanel(ViewSettings& settings, uint32_t specularLevels, Overlays& overlays) {
   placeRightPanel(58, 170);
   ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Debug views")) {
@@ -137,7 +137,8 @@ void drawDebugPanel(ViewSettings& settings, uint32_t specularLevels, bool& influ
   const char* const views[] = {"none", "normals", "tangents", "uvs", "mip level read", "diffuse light (SH9 / cube)"};
   int view = int(settings.debugView);
   if (ImGui::Combo("shading", &view, views, 6)) settings.debugView = passes::ForwardDebugView(view);
-  ImGui::Checkbox("probe influence boxes", &influenceBoxes);
+  ImGui::Checkbox("tangent frames", &overlays.tangentFrames);
+  ImGui::Checkbox("probe influence boxes", &overlays.influenceBoxes);
   ImGui::End();
 }
 
@@ -202,6 +203,46 @@ ViewRequest drawViewPanel(const std::vector<scene::Camera>& cameras, int& camera
   return request;
 }
 
+namespace {
+
+// Where a clip-space point lands in the window (false behind the eye).
+bool onScreen(const glm::vec4& clip, VkExtent2D extent, ImVec2& at) {
+  if (clip.w <= 0.0f) return false;
+  at = ImVec2((clip.x / clip.w * 0.5f + 0.5f) * float(extent.width), (clip.y / clip.w * 0.5f + 0.5f) * float(extent.height));
+  return true;
+}
+
+}  // namespace
+
+void drawTangentFrames(const scene::Scene& scene, std::span<const Draw> draws, const math::ViewCamera& camera,
+                       VkExtent2D extent, float length, uint32_t most) {
+  uint64_t indices = 0;
+  for (const Draw& draw : draws) indices += draw.indexCount;
+  if (indices == 0) return;
+  const uint64_t stride = std::max<uint64_t>(1, indices / most);
+  ImDrawList* lines = ImGui::GetBackgroundDrawList();
+  const glm::mat4 clip = camera.viewProjection();
+  for (const Draw& draw : draws) {
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(draw.world)));
+    for (uint64_t i = 0; i < draw.indexCount; i += stride) {
+      const Vertex& v = scene.vertices[scene.indices[draw.firstIndex + i]];
+      const glm::vec3 p(draw.world * glm::vec4(v.position, 1.0f));
+      const glm::vec3 n = glm::normalize(normalMatrix * v.normal);
+      const glm::vec3 t = glm::normalize(glm::mat3(draw.world) * glm::vec3(v.tangent));
+      const glm::vec3 b = v.tangent.w * glm::cross(n, t);
+      if (glm::dot(n, camera.eye - p) <= 0.0f) continue;  // the far side: no depth test to hide it
+      ImVec2 from, to;
+      if (!onScreen(clip * glm::vec4(p, 1.0f), extent, from)) continue;
+      const std::pair<glm::vec3, ImU32> axes[] = {{t, IM_COL32(240, 60, 60, 255)},
+                                                  {b, IM_COL32(60, 220, 60, 255)},
+                                                  {n, IM_COL32(70, 110, 255, 255)}};
+      for (const auto& [axis, color] : axes) {
+        if (onScreen(clip * glm::vec4(p + axis * length, 1.0f), extent, to)) lines->AddLine(from, to, color);
+      }
+    }
+  }
+}
+
 void drawInfluenceBoxes(const ibl::ProbeSet& probes, const math::ViewCamera& camera, VkExtent2D extent) {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const glm::mat4 clip = camera.viewProjection();
@@ -217,11 +258,9 @@ void drawInfluenceBoxes(const ibl::ProbeSet& probes, const math::ViewCamera& cam
     for (int a = 0; a < 8; ++a) {
       for (const int bit : {1, 2, 4}) {
         const int b = a | bit;
-        if (b == a || corners[a].w <= 0.0f || corners[b].w <= 0.0f) continue;  // behind the eye: skipped
-        const auto screen = [&](const glm::vec4& c) {
-          return ImVec2((c.x / c.w * 0.5f + 0.5f) * float(extent.width), (c.y / c.w * 0.5f + 0.5f) * float(extent.height));
-        };
-        draw->AddLine(screen(corners[a]), screen(corners[b]), color, 1.5f);
+        ImVec2 from, to;  // an edge with a corner behind the eye is skipped
+        if (b != a && onScreen(corners[a], extent, from) && onScreen(corners[b], extent, to))
+          draw->AddLine(from, to, color, 1.5f);
       }
     }
   }

@@ -3,6 +3,8 @@
 // what the viewer loop must do about a change it cannot apply in place.
 #pragma once
 
+#include <span>
+
 #include "frame_renderer.hpp"
 #include "prism/ibl/probe_set.hpp"
 #include "prism/math/view_camera.hpp"
@@ -22,7 +24,7 @@ struct EnvironmentState {
 EnvironmentRequest drawEnvironmentPanel(ViewSettings& settings, EnvironmentState& environment,
                                         const FrameRenderer& renderer);
 
-void drawDebugPanel(ViewSettings& settings, uint32_t specularLevels, bool& influenceBoxes);
+void drawDebugPanel(ViewSettings& settings, uint32_t specularLevels, Overlays& overlays);
 
 struct ProbeControls {
   bool frozen = false;   // no probe work: every probe keeps its version
@@ -36,6 +38,11 @@ struct ViewRequest {
   bool vsyncChanged = false;  // remake the swapchain
 };
 ViewRequest drawViewPanel(const std::vector<prism::scene::Camera>& cameras, int& camera, bool& vsync);
+
+// Tangent frames at up to `most` of the scene's vertices, spread over its draws: the
+// tangent red, the bitangent (w (N x T)) green, the normal blue, each `length` long.
+void drawTangentFrames(const prism::scene::Scene& scene, std::span<const prism::Draw> draws,
+                       const prism::math::ViewCamera& camera, VkExtent2D extent, float length, uint32_t most);
 
 // The influence boxes of `probes`, as lines over the picture.
 void drawInfluenceBoxes(const prism::ibl::ProbeSet& probes, const prism::math::ViewCamera& camera,

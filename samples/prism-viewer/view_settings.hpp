@@ -20,3 +20,9 @@ struct ViewSettings {
   uint32_t crossLevel = 0;  // which level of the specular chain the cross shows
   bool localProbes = true;
 };
+
+// Lines the Debug panel draws over the picture with the UI (not depth tested).
+struct Overlays {
+  bool influenceBoxes = false;
+  bool tangentFrames = false;
+};

@@ -98,7 +98,9 @@ class Viewer {
   GraphSnapshot graph_;
   PassTimes times_;
   FrameStats stats_;
-  bool showUi_ = true, graphPanel_ = true, influenceBoxes_ = false, vsync_ = true;
+  bool showUi_ = true, graphPanel_ = true, vsync_ = true;
+  Overlays overlays_;
+  float tangentLength_ = 0.1f;  // the tangent frames' lines: 2.5% of the scene's framing distance
   int material_ = 0;
   uint64_t frame_ = 0, completed_ = 0;
   bool remake_ = false;
@@ -118,6 +120,7 @@ bool Viewer::start() {
   vsync_ = o_.vsync;
   settings_ = o_.view;
   graphPanel_ = o_.graphPanel;
+  overlays_ = o_.overlays;
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   window_ = glfwCreateWindow(int(o_.width), int(o_.height), "prism-viewer", nullptr, nullptr);
   if (window_ == nullptr) {
@@ -228,6 +231,7 @@ Status Viewer::loadScene(const std::string& name) {
       scene_->probes()->scheduler().setCost(ibl::ProbeWork(kind), 1.0);
     probeControls_.budget = 2.0f;
   }
+  tangentLength_ = 0.025f * cli::frameScene(scene_->cpu()).distance;
   sceneCamera_ = scene_->cpu().cameras.empty() ? -1 : 0;
   camera_.open(scene_->cpu(), sceneCamera_);
   material_ = 0;
@@ -356,13 +360,17 @@ void Viewer::drawUi(const math::ViewCamera& camera) {
     if (graphPanel_) drawGraphPanel(graph_, times_, o_.deterministic, &graphPanel_);
     drawMaterialPanel(*scene_, material_);
     const EnvironmentRequest request = drawEnvironmentPanel(settings_, environment_, *renderer_);
-    drawDebugPanel(settings_, graph::TextureDesc::fullMipCount(renderer_->cubeSize()), influenceBoxes_);
+    drawDebugPanel(settings_, graph::TextureDesc::fullMipCount(renderer_->cubeSize()), overlays_);
     drawProbePanel(scene_->probes(), probeControls_, settings_.localProbes, o_.deterministic);
     const ViewRequest view = drawViewPanel(scene_->cpu().cameras, sceneCamera_, vsync_);
     if (view.openCamera) camera_.open(scene_->cpu(), sceneCamera_);
     if (view.frameScene) camera_.frameScene();
     if (view.vsyncChanged) remake_ = true;
-    if (influenceBoxes_ && scene_->probes()) drawInfluenceBoxes(*scene_->probes(), camera, swapchain_.extent);
+    if (overlays_.influenceBoxes && scene_->probes())
+      drawInfluenceBoxes(*scene_->probes(), camera, swapchain_.extent);
+    if (overlays_.tangentFrames) {
+      drawTangentFrames(scene_->cpu(), scene_->draws(), camera, swapchain_.extent, tangentLength_, 1500);
+    }
     if (request.rebake) {
       if (const Status baked = applyEnvironment(); !baked)
         std::fprintf(stderr, "prism-viewer: %s\n", baked.error().message.c_str());

@@ -24,6 +24,7 @@ const char* const kViewerUsage =
     "                    [--no-local-probes] [--exposure EV] [--tonemap none|aces|reinhard|neutral] [--diffuse sh9|cube]\n"
     "                    [--view shaded|specular-cross|irradiance-cross] [--cross-level L]\n"
     "                    [--debug-view none|normals|tangents|uvs|mip-level|diffuse-light]\n"
+    "                    [--tangent-frames] [--influence-boxes]\n"
     "  An interactive viewer: the scene lit by a probe of --env (an equirect .hdr/.exr) or, without\n"
     "  it, of the built-in room captured at its centre (as prism-render). --scene default is that\n"
     "  room with an orbiting sphere, lit by four live probes re-captured as it moves; classic,\n"
@@ -85,7 +86,7 @@ Result<uint32_t> pick(const std::string& flag, const char* value, std::initializ
 Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
   ViewerOptions o;
   prism::cli::Flags flags(
-      {"--help", "-h", "--validation", "--extract-sun", "--no-local-probes", "--no-vsync", "--no-ui", "--no-graph-panel", "--deterministic", "--stats"},
+      {"--help", "-h", "--validation", "--extract-sun", "--no-local-probes", "--tangent-frames", "--influence-boxes", "--no-vsync", "--no-ui", "--no-graph-panel", "--deterministic", "--stats"},
       {"--scene", "--env", "--env-rotation", "--asset-root", "--camera", "--size", "--cube-size", "--frames-in-flight", "--device",
        "--frames", "--screenshot", "--orbit", "--camera-path", "--resize-at", "--minimize-at",
        "--exposure", "--tonemap", "--diffuse", "--view", "--cross-level", "--debug-view"});
@@ -99,6 +100,8 @@ Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
     if (flag == "--validation") o.validation = true;
     if (flag == "--extract-sun") o.extractSun = true;
     if (flag == "--no-local-probes") o.view.localProbes = false;
+    if (flag == "--tangent-frames") o.overlays.tangentFrames = true;
+    if (flag == "--influence-boxes") o.overlays.influenceBoxes = true;
     if (flag == "--no-vsync") o.vsync = false;
     if (flag == "--no-ui") o.ui = false;
     if (flag == "--no-graph-panel") o.graphPanel = false;
@@ -162,6 +165,8 @@ Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
     }
   }
   PRISM_TRY(flags.needs("--cross-level", "--view", "it is the specular chain's level a cross shows"));
+  if ((o.overlays.tangentFrames || o.overlays.influenceBoxes) && !o.ui)
+    return Error{"--tangent-frames and --influence-boxes are drawn with the UI: drop --no-ui"};
   PRISM_TRY(flags.needs("--env-rotation", "--env", "it turns the environment image"));
   PRISM_TRY(flags.needs("--extract-sun", "--env", "the sun is found in the environment image's texels"));
   PRISM_TRY(flags.exclusive("--orbit", "--camera-path", "both move the camera: pick one"));

@@ -46,6 +46,7 @@ struct ViewerOptions {
   uint32_t minimizedFrames = 5;  // how long --minimize-at keeps the window at 0 x 0
   bool printStats = false;       // frame times, UI shown and hidden (BENCHMARKS.md)
   ViewSettings view;             // the panels' starting values
+  Overlays overlays;
 };
 
 extern const char* const kViewerUsage;

@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -145,6 +146,45 @@ TEST(ViewerWindow, TurningTheEnvironmentHalfATurnSwapsTheCrossesOppositeFaces) {
     EXPECT_NEAR(plusX180[c], minusX0[c], 0.01f) << c;
     EXPECT_NEAR(minusX180[c], plusX0[c], 0.01f) << c;
   }
+}
+
+// The overlays are lines drawn with the UI: the tangent frames over the classic scene's
+// spheres (their red tangents, green bitangents, blue normals), the live probes' influence
+// boxes over the room. Each changes the picture where it draws, and only there.
+TEST(ViewerWindow, TheTangentFrameAndInfluenceBoxOverlaysDrawOverThePicture) {
+  const fs::path dir = test::freshOutputDir("viewer_window/overlays");
+  const auto shot = [&](const std::string& name, const std::string& arguments) {
+    const fs::path file = dir / (name + ".png");
+    const test::ToolRun run = runViewer(arguments + " --no-graph-panel --size 480x270 --cube-size 32 --frames 2 "
+                                        "--deterministic --validation --screenshot " + file.string());
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    return load(file);
+  };
+  // Pixels that differ by more than 0.1 in a channel, and how many of them lie in `rows`.
+  const auto changed = [](const ImageRgba32f& a, const ImageRgba32f& b, uint32_t firstRow, uint32_t lastRow) {
+    std::pair<uint32_t, uint32_t> count{0, 0};
+    for (uint32_t y = 0; y < std::min(a.height, b.height); ++y) {
+      for (uint32_t x = 0; x < std::min(a.width, b.width); ++x) {
+        const glm::vec3 d = pixel(a, x, y) - pixel(b, x, y);
+        if (std::max({std::abs(d.r), std::abs(d.g), std::abs(d.b)}) <= 0.1f) continue;
+        ++count.first;
+        if (y >= firstRow && y <= lastRow) ++count.second;
+      }
+    }
+    return count;
+  };
+  const ImageRgba32f plain = shot("classic", "--scene classic");
+  const ImageRgba32f frames = shot("classic_frames", "--scene classic --tangent-frames");
+  ASSERT_EQ(plain.width, 480u);
+  ASSERT_EQ(frames.width, 480u);
+  // The spheres' row spans about a third of the picture's height about its middle.
+  const auto [framed, inRow] = changed(plain, frames, 80, 190);
+  EXPECT_GT(framed, 1000u);
+  EXPECT_EQ(inRow, framed) << "tangent frames drawn away from the spheres";
+
+  const ImageRgba32f room = shot("room", "--scene default");
+  const ImageRgba32f boxes = shot("room_boxes", "--scene default --influence-boxes");
+  EXPECT_GT(changed(room, boxes, 0, 269).first, 300u);
 }
 
 TEST(ViewerWindow, BadInputIsAnErrorNamingTheFileWithNoScreenshotLeft) {
