@@ -84,7 +84,6 @@ FrameRenderer::~FrameRenderer() { destroyBuffer(*device_, sh_); }
 
 Status FrameRenderer::setEnvironment(std::optional<ImageRgba32f> equirect, float rotationDegrees) {
   source_ = std::move(equirect);
-  rotation_ = rotationDegrees;
   uploaded_.reset();
   bake_ = true;
   if (!source_) return {};

@@ -45,7 +45,6 @@ class FrameRenderer {
   // next frame; the caller waits for the frames in flight first.
   prism::Status setEnvironment(std::optional<prism::ImageRgba32f> equirect, float rotationDegrees);
   bool hasImageEnvironment() const { return source_.has_value(); }
-  float rotation() const { return rotation_; }
   uint32_t cubeSize() const { return cubeSize_; }
   bool bakes() const { return bake_; }  // the next frame re-bakes the global probe
   void setSkyboxSun(std::optional<prism::SunLight> sun) { sun_ = sun; }
@@ -75,7 +74,6 @@ class FrameRenderer {
   std::optional<prism::ImageRgba32f> source_;    // the equirect as loaded
   std::optional<prism::graph::UploadedTexture> uploaded_;  // it rotated, on the device
   std::optional<prism::SunLight> sun_;
-  float rotation_ = 0.0f;
   uint32_t cubeSize_ = 256;
   bool bake_ = true;
   MappedBuffer sh_;  // SH9 of the global probe (a buffer: persistent resources are textures)

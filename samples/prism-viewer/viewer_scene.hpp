@@ -36,7 +36,6 @@ class ViewerScene {
   prism::SceneView view(uint32_t slot);
   // The live probes (the default scene's), or none.
   prism::ibl::ProbeSet* probes() { return probes_ ? &*probes_ : nullptr; }
-  bool animated() const { return animatedDraw_ >= 0; }
   // The draws as this frame places them (the animated one moved).
   const std::vector<prism::Draw>& draws() const { return draws_; }
 
