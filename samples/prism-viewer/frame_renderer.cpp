@@ -37,14 +37,13 @@ ImageRgba32f rotateEquirect(const ImageRgba32f& equirect, float degrees) {
   if (std::fmod(degrees, 360.0f) == 0.0f) return equirect;
   ImageRgba32f rotated = equirect;
   const float shift = degrees / 360.0f * float(equirect.width);
+  const auto wrap = [w = int64_t(equirect.width)](float column) {
+    return size_t(((int64_t(column) % w) + w) % w);
+  };
   for (uint32_t y = 0; y < equirect.height; ++y) {
     for (uint32_t x = 0; x < equirect.width; ++x) {
       const float from = float(x) + shift;
       const float floor = std::floor(from), t = from - floor;
-      const auto wrap = [&](float column) {
-        const int64_t w = int64_t(equirect.width);
-        return size_t(((int64_t(column) % w) + w) % w);
-      };
       const size_t a = (size_t(y) * equirect.width + wrap(floor)) * 4;
       const size_t b = (size_t(y) * equirect.width + wrap(floor + 1.0f)) * 4;
       for (size_t c = 0; c < 4; ++c)
@@ -70,6 +69,7 @@ Result<std::unique_ptr<FrameRenderer>> FrameRenderer::create(Context& context, c
   PRISM_TRY_ASSIGN(renderer.tonemap_, passes::TonemapPass::create(context));
   Result<scene::GpuScene> room = Error{"not recorded"};
   const scene::Scene defaultRoom = scene::defaultScene();
+  renderer.roomProbe_ = defaultRoom.probe;
   submitAndWait(device, [&](VkCommandBuffer commands) { room = scene::GpuScene::record(context, defaultRoom, commands); });
   if (!room) return Error{"the default room: " + room.error().message};
   room->releaseStaging();
@@ -125,7 +125,7 @@ passes::ProbeLighting FrameRenderer::globalProbe(graph::FrameGraph& graph) {
     cube = toCube_.add(graph, image, passes::EnvironmentLayout::Equirect, graph.create("viewer.environment", cubeDesc));
   } else {
     passes::CaptureSettings capture;
-    capture.probe = scene::defaultScene().probe;
+    capture.probe = roomProbe_;
     cube = capture_.add(graph, room_->view(), capture, graph.create("viewer.environment", cubeDesc));
   }
   return probe_.add(graph, cube, settings, targets).lighting;

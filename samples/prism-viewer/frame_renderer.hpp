@@ -71,6 +71,7 @@ class FrameRenderer {
   prism::passes::Skybox skybox_;
   prism::passes::TonemapPass tonemap_;
   std::optional<prism::scene::GpuScene> room_;   // what the default environment captures
+  glm::vec3 roomProbe_{0.0f};                    // where it captures it
   std::optional<prism::ImageRgba32f> source_;    // the equirect as loaded
   std::optional<prism::graph::UploadedTexture> uploaded_;  // it rotated, on the device
   std::optional<prism::SunLight> sun_;

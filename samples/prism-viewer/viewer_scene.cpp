@@ -90,7 +90,10 @@ Result<std::unique_ptr<ViewerScene>> ViewerScene::load(Context& context, const W
   gpu->releaseStaging();
   loaded->gpu_ = std::move(*gpu);
   loaded->draws_ = loaded->gpu_->draws();
-  for (const Material& material : loaded->cpu_.materials) loaded->infos_.push_back(materialInfo(material));
+  for (const Material& material : loaded->cpu_.materials) {
+    loaded->infos_.push_back(materialInfo(material));
+    loaded->packed_.push_back(packMaterial(material));
+  }
   for (size_t i = 0; i < loaded->draws_.size(); ++i) {
     if (loaded->draws_[i].material != orbiterMaterial) continue;
     loaded->animatedDraw_ = int(i);
@@ -135,17 +138,18 @@ void ViewerScene::animate(double seconds) {
   draw.centre = at;
 }
 
-void ViewerScene::materialEdited(uint32_t material) { infos_[material] = materialInfo(cpu_.materials[material]); }
+void ViewerScene::materialEdited(uint32_t material) {
+  infos_[material] = materialInfo(cpu_.materials[material]);
+  packed_[material] = packMaterial(cpu_.materials[material]);
+}
 
 SceneView ViewerScene::view(uint32_t slot) {
   SceneView view = gpu_->view();
   auto* transforms = static_cast<GpuDrawTransform*>(transforms_[slot].mapped);
   for (size_t i = 0; i < draws_.size(); ++i) transforms[i] = drawTransform(draws_[i].world);
   auto* materials = static_cast<std::byte*>(materials_[slot].mapped);
-  for (size_t i = 0; i < cpu_.materials.size(); ++i) {
-    const GpuMaterial packed = packMaterial(cpu_.materials[i]);
-    std::memcpy(materials + i * view.materialStride, &packed, sizeof(packed));
-  }
+  for (size_t i = 0; i < packed_.size(); ++i)
+    std::memcpy(materials + i * view.materialStride, &packed_[i], sizeof(GpuMaterial));
   view.drawTransforms = {transforms_[slot].buffer, transforms_[slot].size};
   view.materials = {materials_[slot].buffer, materials_[slot].size};
   view.draws = draws_;

@@ -47,6 +47,7 @@ class ViewerScene {
   std::optional<prism::scene::GpuScene> gpu_;
   std::vector<prism::Draw> draws_;
   std::vector<prism::MaterialInfo> infos_;
+  std::vector<prism::GpuMaterial> packed_;  // what the material buffers hold, repacked on edits
   std::vector<MappedBuffer> transforms_, materials_;  // per frame slot
   int animatedDraw_ = -1;
   glm::mat4 animatedBase_{1.0f};  // the orbiting primitive: its mesh to unit size at the origin
