@@ -72,10 +72,26 @@ TEST(ViewerWindow, WithTheUiHiddenItShowsWhatPrismRenderRendersOfTheSameSceneAnd
   // The same camera as a --camera-path keyframe (the showcase camera: from +Z 5.2 at the origin).
   const fs::path path = dir / "camera.path";
   std::ofstream(path) << "# frame, eye, target\n1 0 0 5.2 0 0 0\n";
-  const test::ToolRun pathed = runViewer("--scene classic --size 480x270 --cube-size 64 --frames 3 --no-ui --camera-path " +
+  const test::ToolRun pathed = runViewer("--scene classic --size 480x270 --cube-size 64 --frames 3 --no-ui --validation --camera-path " +
                                          path.string() + " --screenshot " + (dir / "pathed.png").string());
   ASSERT_EQ(pathed.exitCode, 0) << pathed.output;
   EXPECT_TRUE(test::matchesImage(load(dir / "pathed.png"), expected, "viewer_camera_path_vs_render"));
+}
+
+// A photograph with a small sun (Debian's blender-data city.exr: the sun about 30,000x the
+// sky's mean, a few slightly negative texels), its sun taken out into a light, through the
+// viewer as through prism-render: the same picture, and the sun found.
+TEST(ViewerWindow, APhotographedSkyWithItsSunExtractedLooksAsPrismRenderRendersIt) {
+  const fs::path city = "/usr/share/blender/datafiles/studiolights/world/city.exr";
+  ASSERT_TRUE(fs::exists(city)) << city << " is missing: third_party/install-deps.sh installs blender-data";
+  const fs::path dir = test::freshOutputDir("viewer_window/city");
+  const std::string scene = "--scene classic --env " + city.string() + " --extract-sun --size 480x270 --cube-size 64";
+  const test::ToolRun render = test::runTool(PRISM_RENDER_PATH, scene + " --out " + (dir / "render.png").string());
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  const test::ToolRun viewer = runViewer(scene + " --frames 3 --no-ui --validation --screenshot " +
+                                         (dir / "viewer.png").string());
+  ASSERT_EQ(viewer.exitCode, 0) << viewer.output;
+  EXPECT_TRUE(test::matchesImage(load(dir / "viewer.png"), load(dir / "render.png"), "viewer_city_vs_render"));
 }
 
 // The classic scene's middle sphere sits at the origin, seen head on from +Z: at the
