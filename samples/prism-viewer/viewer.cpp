@@ -552,7 +552,10 @@ int Viewer::run() {
       if (tick % FrameStats::kBlockFrames == 0) showUi_ = !showUi_;
     }
   }
-  if (ok && o_.screenshot) {
+  if (ok && o_.screenshot && device_.validationMessages > 0) {
+    error_ = "validation reported problems; no screenshot written";
+    ok = false;
+  } else if (ok && o_.screenshot) {
     if (const Status written = writeScreenshot(); !written) {
       error_ = written.error().message;
       ok = false;

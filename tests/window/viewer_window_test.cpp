@@ -24,9 +24,11 @@ namespace fs = std::filesystem;
 
 // A screen larger than every window the tests open. xvfb-run -a takes the first free
 // display from -n on; tests run two at a time, so each starts its search elsewhere.
-test::ToolRun runViewer(const std::string& arguments) {
+// `environment`: variables for the viewer's process ("NAME=value ...").
+test::ToolRun runViewer(const std::string& arguments, const std::string& environment = "") {
   const std::string display = std::to_string(100 + getpid() % 800);
-  return test::runTool("xvfb-run -a -n " + display + " -s '-screen 0 1600x1000x24' " PRISM_VIEWER_PATH, arguments);
+  return test::runTool(environment + " xvfb-run -a -n " + display + " -s '-screen 0 1600x1000x24' " PRISM_VIEWER_PATH,
+                       arguments);
 }
 
 ImageRgba32f load(const fs::path& path) {
@@ -201,6 +203,21 @@ TEST(ViewerWindow, TheTangentFrameAndInfluenceBoxOverlaysDrawOverThePicture) {
   const ImageRgba32f room = shot("room", "--scene default");
   const ImageRgba32f boxes = shot("room_boxes", "--scene default --influence-boxes");
   EXPECT_GT(changed(room, boxes, 0, 269).first, 300u);
+}
+
+// The exit code the other tests rely on: with the layer's best-practices checks turned on
+// (they warn about things Prism does on purpose), the messages are counted and fail the
+// run, and it leaves no screenshot.
+TEST(ViewerWindow, AValidationMessageFailsTheRun) {
+  const fs::path shot = test::freshOutputDir("viewer_window/messages") / "shot.png";
+  const test::ToolRun run =
+      runViewer("--scene classic --cube-size 16 --size 160x90 --frames 2 --no-ui --validation --screenshot " +
+                    shot.string(),
+                "VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT");
+  EXPECT_NE(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("prism-viewer: validation: "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(" validation messages"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(shot)) << "a failed run left its screenshot";
 }
 
 TEST(ViewerWindow, BadInputIsAnErrorNamingTheFileWithNoScreenshotLeft) {
