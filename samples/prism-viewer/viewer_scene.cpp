@@ -104,7 +104,9 @@ Result<std::unique_ptr<ViewerScene>> ViewerScene::load(Context& context, const W
   }
   const SceneView base = loaded->gpu_->view();
   for (uint32_t slot = 0; slot < frameSlots; ++slot) {
-    const std::string suffix = "." + std::to_string(slot);
+    // Appended, not `"." + to_string(slot)`: GCC 12 at -O3 flags that with a false -Wrestrict.
+    std::string suffix = ".";
+    suffix += std::to_string(slot);
     loaded->transforms_.push_back(createMappedBuffer(
         device, std::max<VkDeviceSize>(1, loaded->draws_.size()) * sizeof(GpuDrawTransform),
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, ("viewer.draw_transforms" + suffix).c_str()));
