@@ -3,6 +3,7 @@ prism_add_shaders(
   TARGET prism_shaders
   INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/common"
   SOURCES
+    bench_one_fetch.frag
     brdf_lut.comp
     capture.frag
     capture.vert

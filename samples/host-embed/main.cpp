@@ -177,7 +177,7 @@ bool run(HostDevice& device, const Options& o) {
       require(prism::ibl::ProbePasses::create(context)), require(prism::passes::ForwardPass::create(context)),
       require(prism::passes::Skybox::create(context)), require(prism::passes::TonemapPass::create(context))};
   // Every pipeline the scene needs, before the first frame (no first-use hitch).
-  require(passes.forward.prewarm(scene.view().materialInfo));
+  require(passes.forward.prewarm(scene.view()));
   prism::graph::GraphResources resources(context);
 
   // The host's frame slots and its HUD: a small gradient it copies into a corner.

@@ -6,13 +6,13 @@
 layout(set = 0, binding = 0, std140) uniform Frame {
   mat4 viewProjection;
   vec4 eye;      // xyz camera position, w the specular chain's last mip
-  vec4 boxMin;   // box-projected lookups: xyz, w 1 when on
+  vec4 boxMin;   // box-projected lookups (forward_shading.glsl kBoxProjection): xyz, w 1 when on
   vec4 boxMax;
   vec4 probe;    // xyz where the probe was captured
-  uvec4 options; // x diffuse source (0 SH9, 1 irradiance cube), y multi-scatter (0/1), z light count,
+  uvec4 options; // x diffuse source (0 SH9, 1 irradiance cube), y multi-scatter (0/1), z light count
+                 // (x and y are the pipelines' kFeatures too: the shaders read those),
                  // w local probe count (probe_blend.glsl)
-  vec4 viewport; // xy the target's size in pixels, z the local specular chain's last mip, w the debug view
-                 // (ForwardDebugView: 0 none)
+  vec4 viewport; // xy the target's size in pixels, z the local specular chain's last mip, w 0 (free)
 } frame;
 
 layout(push_constant) uniform ForwardPush {

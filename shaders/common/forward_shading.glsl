@@ -10,6 +10,9 @@
 #include "forward_frame.glsl"
 #include "ggx.glsl"
 #include "lights.glsl"
+// The material.glsl kHas* textures this pipeline's materials may have (MaterialInfo::textures).
+layout(constant_id = 6) const uint kTextures = 0xFFFu;
+#define PRISM_TEXTURE_VARIANT
 #define PRISM_SURFACE_PATTERNS
 #include "material.glsl"
 #include "optics.glsl"
@@ -31,6 +34,17 @@ layout(constant_id = 2) const uint kAlphaMask = 0;
 // compiled out).
 layout(constant_id = 3) const uint kSurfaceTextures = 0;
 const uint kPatterns = 1u, kVolumes = 2u, kLightMaps = 4u, kSpecularColorMaps = 8u, kTransmissionMaps = 16u;
+// What the frame and the material use beyond the above (ForwardPass's variant key): code a
+// draw does not use is compiled out, not branched over, since a CPU device such as
+// lavapipe pays for every branch's code per fragment whether taken or not. Bits: 0 local
+// probes blended over the global one, 1 punctual lights, 2 disc (sun) lights among them,
+// 3 dispersion (one IOR per colour channel), 4 diffuse from the irradiance cube (else
+// SH9), 5 multi-scatter compensation, 6 box-projected lookups of the global probe.
+layout(constant_id = 4) const uint kFeatures = 0;
+const uint kLocalProbes = 1u, kPunctualLights = 2u, kDiscLights = 4u, kDispersion = 8u;
+const uint kIrradianceCube = 16u, kMultiScatter = 32u, kBoxProjection = 64u;
+// ForwardDebugView (0 none): what the pipeline writes instead of shading.
+layout(constant_id = 5) const uint kDebugView = 0;
 const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
 const float kPi = 3.14159265358979;
 
@@ -105,7 +119,7 @@ vec3 boxProjected(vec3 direction, vec3 position, vec3 boxMin, vec3 boxMax, vec3 
 
 // The global probe's direction: the direction itself, or box-projected.
 vec3 probeDirection(vec3 direction, vec3 position) {
-  if (frame.boxMin.w < 0.5) return direction;
+  if ((kFeatures & kBoxProjection) == 0u) return direction;
   return boxProjected(direction, position, frame.boxMin.xyz, frame.boxMax.xyz, frame.probe.xyz);
 }
 
@@ -131,7 +145,7 @@ ProbeBlend blendAt(vec3 position) {
 // (math/ggx.hpp mipForRoughness), blended over the local probes around `position`.
 vec3 prefiltered(vec3 direction, vec3 position, float roughness) {
   const float lod = roughness * frame.eye.w;
-  if (frame.options.w == 0u) return textureLod(specularCube, probeDirection(direction, position), lod).rgb;
+  if ((kFeatures & kLocalProbes) == 0u) return textureLod(specularCube, probeDirection(direction, position), lod).rgb;
   const ProbeBlend blend = blendAt(position);
   vec3 sum = vec3(0.0);
   if (blend.environment > 0.0)
@@ -148,7 +162,7 @@ vec3 globalIrradiance(vec3 n);
 
 // Irradiance E(n) at the shaded point; a white furnace (L = 1) gives pi.
 vec3 irradiance(vec3 n) {
-  if (frame.options.w == 0u) return globalIrradiance(n);
+  if ((kFeatures & kLocalProbes) == 0u) return globalIrradiance(n);
   const ProbeBlend blend = blendAt(worldPosition);
   vec3 sum = blend.environment > 0.0 ? blend.environment * globalIrradiance(n) : vec3(0.0);
   for (uint i = 0u; i < blend.count; ++i) {
@@ -159,7 +173,7 @@ vec3 irradiance(vec3 n) {
 }
 
 vec3 globalIrradiance(vec3 n) {
-  if (frame.options.x == 1u) return textureLod(irradianceCube, n, 0.0).rgb;
+  if ((kFeatures & kIrradianceCube) != 0u) return textureLod(irradianceCube, n, 0.0).rgb;
   const float a0 = kPi, a1 = 2.0 * kPi / 3.0, a2 = kPi / 4.0;
   vec3 e = a0 * 0.282095 * sh[0].rgb;
   e += a1 * 0.488603 * (n.y * sh[1].rgb + n.z * sh[2].rgb + n.x * sh[3].rgb);
@@ -206,7 +220,7 @@ vec3 solidTransmission(vec3 inside, vec3 position, vec3 n, float ior, float thic
 vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness, float thickness, float weight) {
   const vec3 iors = dispersionIors(m.transmission.y, m.transmission.w);
   const vec3 sigma = m.attenuation.w > 0.0 ? -log(max(m.attenuation.rgb, vec3(1e-4))) / m.attenuation.w : vec3(0.0);
-  const int channels = m.transmission.w > 0.0 ? 3 : 1;
+  const int channels = (kFeatures & kDispersion) != 0u && m.transmission.w > 0.0 ? 3 : 1;
   vec3 result = vec3(0.0);
   for (int c = 0; c < channels; ++c) {
     const float ior = iors[channels == 3 ? c : 1];
@@ -256,7 +270,7 @@ vec2 transmissionAndThickness(Material m) {
 // white lobe loses to single scattering, tinted by f0), so a white metal reflects all.
 vec3 reflectedShare(vec3 f0, vec2 ab) {
   const vec3 single = f0 * ab.x + ab.y;
-  if (frame.options.y == 0u) return single;
+  if ((kFeatures & kMultiScatter) == 0u) return single;
   return single * (1.0 + f0 * (1.0 / max(ab.x + ab.y, 1e-4) - 1.0));
 }
 
@@ -284,9 +298,11 @@ vec3 punctualPbr(Material m, vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float r
                  float dielectricWeight, vec2 ab) {
   const float alpha = max(roughness * roughness, 1e-3);
   const float nov = max(dot(n, v), 1e-4);
-  const vec3 compensation = frame.options.y == 0u ? vec3(1.0) : 1.0 + f0 * (1.0 / max(ab.x + ab.y, 1e-4) - 1.0);
+  const vec3 compensation =
+      (kFeatures & kMultiScatter) == 0u ? vec3(1.0) : 1.0 + f0 * (1.0 / max(ab.x + ab.y, 1e-4) - 1.0);
   const float diffuseShare = 1.0 - maxComponent(reflectedShare(f0, ab) * mix(dielectricWeight, 1.0, metallic));
   vec3 sum = vec3(0.0);
+  if ((kFeatures & kPunctualLights) == 0u) return sum;
   for (uint i = 0u; i < frame.options.z; ++i) {
     vec3 l;
     const vec3 incoming = lightIncoming(lights[i], worldPosition, l) * heightFieldShadow(m, l);
@@ -295,7 +311,7 @@ vec3 punctualPbr(Material m, vec3 n, vec3 v, vec3 diffuseColor, vec3 f0, float r
     // A disc light (a sun): specular from its point nearest the mirror direction, with the
     // lobe's peak lowered by the energy the disc spreads it over (lightDiscSpecular).
     vec3 ls = l;
-    const float discNormalization = lightDiscSpecular(lights[i], n, v, alpha, ls);
+    const float discNormalization = (kFeatures & kDiscLights) != 0u ? lightDiscSpecular(lights[i], n, v, alpha, ls) : 1.0;
     const float nols = max(dot(n, ls), 1e-4);
     const vec3 h = normalize(ls + v);
     const float voh = max(dot(v, h), 0.0);
@@ -312,7 +328,7 @@ vec3 classicShading(Material m, vec3 base, vec3 n, vec3 v, bool entering) {
   const float specular = specularWeight(m);
   const vec3 diffuseColor = base * lightMapFactor(m);
   vec3 result = k.x * diffuseColor * irradiance(n) / kPi;
-  for (uint i = 0u; i < frame.options.z; ++i) {
+  for (uint i = 0u; (kFeatures & kPunctualLights) != 0u && i < frame.options.z; ++i) {
     vec3 l;
     const vec3 incoming = lightIncoming(lights[i], worldPosition, l) * heightFieldShadow(m, l);
     const float nol = max(dot(n, l), 0.0);
@@ -459,8 +475,8 @@ void main() {
   vec3 n = shadingNormal(m);
   if (!entering) n = -n;
   const vec3 v = normalize(frame.eye.xyz - worldPosition);
-  if (frame.viewport.w > 0.5) {
-    color = vec4(debugView(uint(frame.viewport.w + 0.5), n, m), 1.0);
+  if (kDebugView != 0u) {
+    color = vec4(debugView(kDebugView, n, m), 1.0);
     return;
   }
 

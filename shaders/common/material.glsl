@@ -40,7 +40,13 @@ const uint kHasBaseColor = 1u, kHasMetallicRoughness = 2u, kHasOcclusion = 4u, k
 const uint kHasNormal = 16u, kHasHeight = 32u, kHasSpecular = 64u, kHasLightMap = 128u, kHasVolume = 256u;
 const uint kHasSpecularColor = 512u, kHasTransmission = 1024u, kHasThickness = 2048u;
 
+#ifdef PRISM_TEXTURE_VARIANT
+// The forward pipelines name the textures their materials may have (kTextures, a
+// specialization constant declared before this file): the others compile out.
+bool hasTexture(Material m, uint bit) { return (kTextures & bit) != 0u && (uint(m.classic1.w) & bit) != 0u; }
+#else
 bool hasTexture(Material m, uint bit) { return (uint(m.classic1.w) & bit) != 0u; }
+#endif
 
 vec2 transformedUv(vec2 uv, vec4 offsetScale, float rotation) {
   const float c = cos(rotation), s = sin(rotation);

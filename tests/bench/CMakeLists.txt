@@ -7,7 +7,7 @@ add_executable(prism_specular_bench specular_bench.cpp)
 target_link_libraries(prism_specular_bench PRIVATE prism_test_support)
 prism_set_warnings(prism_specular_bench)
 
-add_executable(prism_forward_bench forward_bench.cpp)
+add_executable(prism_forward_bench forward_bench.cpp one_fetch_reference.cpp)
 target_link_libraries(prism_forward_bench PRIVATE prism_test_support)
 prism_set_warnings(prism_forward_bench)
 

@@ -1,9 +1,10 @@
 // The showcase frame as prism-render draws it (room probe captured at 256, the whole
 // capture -> prefilter -> forward -> skybox -> tonemap graph): GPU time per pass
-// (timestamp queries, median of the runs), the forward pass against a fullscreen pass
-// that samples the cube once per pixel (the skybox over an empty scene, same size, same
-// run), texture techniques on every sphere against the plain forward pass, and the
-// graph's transient memory with and without aliasing. Prints markdown for BENCHMARKS.md.
+// (timestamp queries, median of the runs), the forward pass against the fixed one-fetch
+// reference (one_fetch_reference.hpp: one cube textureLod a pixel into the forward
+// pass's colour format, same size, same run), texture techniques on every sphere against
+// the plain forward pass, and the graph's transient memory with and without aliasing.
+// Prints markdown for BENCHMARKS.md.
 //
 // Usage: prism_forward_bench [WIDTHxHEIGHT=1280x720] [runs=5]
 #include <algorithm>
@@ -13,10 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "graph/execute_one_shot.hpp"
+#include "prism/ibl/probe_set.hpp"
 #include "prism/render/offline_frame.hpp"
 #include "prism/scene/default_scene.hpp"
 #include "prism/scene/gpu_scene.hpp"
 #include "prism/scene/showcase_scene.hpp"
+#include "prism/try.hpp"
+#include "one_fetch_reference.hpp"
 #include "scene/volume_texture.hpp"
 #include "vk/context_state.hpp"
 
@@ -32,6 +37,35 @@ double median(std::vector<double> values) {
 int fail(const std::string& message) {
   std::fprintf(stderr, "prism_forward_bench: %s\n", message.c_str());
   return 1;
+}
+
+// prism-viewer's live probes: one a quadrant of the built-in room (a 6 m box), box-projected
+// against the room, captured once before the frames are measured.
+Result<ibl::ProbeSet> roomQuadrantProbes(Context& context, graph::GraphResources& resources, const SceneView& room) {
+  ibl::ProbeSetDesc desc;
+  desc.name = "bench.room_probes";
+  desc.capacity = 4;
+  PRISM_TRY_ASSIGN(ibl::ProbeSet set, ibl::ProbeSet::create(context, desc));
+  constexpr float kHalf = 3.0f;
+  for (const float x : {-1.5f, 1.5f}) {
+    for (const float z : {-1.5f, 1.5f}) {
+      ibl::ProbeDesc probe;
+      probe.position = {x, -1.5f, z};
+      probe.influence.boxMin = {x < 0 ? -kHalf : 0.0f, -kHalf, z < 0 ? -kHalf : 0.0f};
+      probe.influence.boxMax = {x < 0 ? 0.0f : kHalf, kHalf, z < 0 ? 0.0f : kHalf};
+      probe.influence.blendDistance = 0.6f;
+      probe.boxProjection = true;
+      probe.projectionMin = glm::vec3(-kHalf);
+      probe.projectionMax = glm::vec3(kHalf);
+      PRISM_TRY_ASSIGN(const uint32_t index, set.addProbe(probe));
+      set.updateNow(index);
+    }
+  }
+  graph::FrameGraph graph;
+  set.add(graph, 1, room, 0.0);  // every cycle whole: the probes are live from the next frame
+  PRISM_TRY(graph.compile(resources));
+  PRISM_TRY(graph::executeOneShot(vk::stateOf(context), graph, resources, "bench.room_probes"));
+  return set;
 }
 
 }  // namespace
@@ -133,15 +167,38 @@ int main(int argc, char** argv) {
   settings.forward.camera = showcase.cameras.front().viewCamera(float(width) / float(height));
 
   std::map<std::string, std::vector<double>> passTimes;  // showcase frame
+  std::vector<double> oneFetch;                          // the fixed reference pass
   std::vector<double> fullscreenSample;                  // the skybox over the empty scene
   std::vector<double> emptyForward;                      // the forward pass with nothing to draw: its clears
   std::vector<double> opaqueForward;                     // the forward pass with no transmission
   std::vector<double> msaaForward, msaaSkybox;           // the showcase at 4x MSAA
   std::vector<double> tessellatedForward;                // every sphere tessellated and displaced
+  std::vector<double> roomLocal, roomGlobal;             // the viewer's room view with and without its probes
   std::vector<std::vector<double>> techniqueForward(techniques.size());  // forward + forward.blended
   std::vector<std::string> order;
+  std::vector<double> graphTotal;  // the whole showcase graph's GPU ms, per run
   VkDeviceSize peak = 0, unaliased = 0;
+  auto oneFetchReference = bench::OneFetchReference::create(*context);
+  if (!oneFetchReference.ok()) return fail(oneFetchReference.error().message);
+  graph::GraphResources roomResources(*context);
+  roomResources.enableTimestamps(true);
+  auto roomProbes = roomQuadrantProbes(*context, roomResources, roomGpu->view());
+  if (!roomProbes.ok()) return fail(roomProbes.error().message);
+  render::FrameSettings roomView;
+  roomView.width = width;
+  roomView.height = height;
+  roomView.forward.camera =
+      math::lookAtCamera({-2.8f, -0.3f, 2.8f}, {0.4f, -2.2f, -0.4f}, 0.837758f /* 48 degrees */,
+                         float(width) / float(height), 0.05f, 30.0f);  // prism-viewer's opening view
+  const render::EnvironmentSource roomSource = render::EnvironmentSource::capture(*roomGpu, room.probe, 128);
+  uint64_t roomFrame = 2;
+  CubeRgba32f referenceCube{256, {}};
+  for (ImageRgba32f& face : referenceCube.faces) face = ImageRgba32f::filled(256, 256, 0.5f, 0.4f, 0.3f, 1.0f);
   for (int run = 0; run < runs + 1; ++run) {  // the first run warms up
+    auto referenceMs = oneFetchReference->measure(
+        *context, referenceCube, glm::inverse(settings.forward.camera.viewProjection()), width, height);
+    if (!referenceMs.ok()) return fail(referenceMs.error().message);
+    if (run > 0) oneFetch.push_back(*referenceMs);
     auto frame = renderer->render(*context, *showcaseGpu, source, settings);
     auto reference = renderer->render(*context, *emptyGpu, source, settings);
     auto opaqueFrame = renderer->render(*context, *opaqueGpu, source, settings);
@@ -163,13 +220,28 @@ int main(int argc, char** argv) {
       }
       if (run > 0) techniqueForward[t].push_back(ms);
     }
+    for (const bool withProbes : {true, false}) {
+      render::FrameSettings view = roomView;
+      if (withProbes)
+        view.localProbes = [&](graph::FrameGraph& graph) { return roomProbes->add(graph, roomFrame++, roomGpu->view(), 0.0); };
+      auto roomDrawn = renderer->render(*context, roomResources, *roomGpu, roomSource, view);
+      if (!roomDrawn.ok()) return fail("room: " + roomDrawn.error().message);
+      for (const graph::PassTiming& pass : roomDrawn->passTimes) {
+        if (run > 0 && pass.pass == "forward") (withProbes ? roomLocal : roomGlobal).push_back(pass.milliseconds);
+      }
+    }
     if (run == 0) {
       for (const graph::PassTiming& pass : frame->passTimes) order.push_back(pass.pass);
       peak = frame->peakTransientBytes;
       unaliased = frame->unaliasedTransientBytes;
       continue;
     }
-    for (const graph::PassTiming& pass : frame->passTimes) passTimes[pass.pass].push_back(pass.milliseconds);
+    double frameMs = 0.0;
+    for (const graph::PassTiming& pass : frame->passTimes) {
+      passTimes[pass.pass].push_back(pass.milliseconds);
+      frameMs += pass.milliseconds;
+    }
+    graphTotal.push_back(frameMs);
     for (const graph::PassTiming& pass : reference->passTimes) {
       if (pass.pass == "skybox") fullscreenSample.push_back(pass.milliseconds);
       if (pass.pass == "forward") emptyForward.push_back(pass.milliseconds);
@@ -185,8 +257,35 @@ int main(int argc, char** argv) {
       if (pass.pass == "skybox") msaaSkybox.push_back(pass.milliseconds);
     }
   }
-  std::printf("Showcase frame, %ux%u, %s, median of %d runs\n\n", width, height,
-              context->deviceInfo().name.c_str(), runs);
+  std::printf("Forward pass, %ux%u, %s: each run (after a warm-up run), ratios to the one-fetch reference of "
+              "the same run\n\n",
+              width, height, context->deviceInfo().name.c_str());
+  std::printf(
+      "| run | reference ms | showcase ms (x ref) | bottom row opaque ms (x ref) | glass / opaque | room, 4 local "
+      "probes ms (x ref) | room, none ms (x ref) | local / none | whole graph ms |\n"
+      "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  std::vector<double> showcaseRatio, opaqueRatio, glassRatio, roomLocalRatio, roomGlobalRatio, roomRatio;
+  for (int run = 0; run < runs; ++run) {
+    const double ref = oneFetch[run], show = passTimes["forward"][run], flat = opaqueForward[run];
+    const double local = roomLocal[run], global = roomGlobal[run];
+    showcaseRatio.push_back(show / ref);
+    opaqueRatio.push_back(flat / ref);
+    glassRatio.push_back(show / flat);
+    roomLocalRatio.push_back(local / ref);
+    roomGlobalRatio.push_back(global / ref);
+    roomRatio.push_back(local / global);
+    std::printf("| %d | %.2f | %.2f (%.2fx) | %.2f (%.2fx) | %.2f | %.2f (%.2fx) | %.2f (%.2fx) | %.2f | %.1f |\n",
+                run + 1, ref, show, show / ref, flat, flat / ref, show / flat, local, local / ref, global,
+                global / ref, local / global, graphTotal[run]);
+  }
+  std::printf("| **median** | %.2f | %.2fx | %.2fx | %.2f | %.2fx | %.2fx | %.2f | %.1f |\n\n", median(oneFetch),
+              median(showcaseRatio), median(opaqueRatio), median(glassRatio), median(roomLocalRatio),
+              median(roomGlobalRatio), median(roomRatio), median(graphTotal));
+  std::printf("summary: showcase=%.3f opaque=%.3f glass=%.3f room_local=%.3f room_none=%.3f room_ratio=%.3f "
+              "graph_ms=%.1f reference_ms=%.3f\n\n",
+              median(showcaseRatio), median(opaqueRatio), median(glassRatio), median(roomLocalRatio),
+              median(roomGlobalRatio), median(roomRatio), median(graphTotal), median(oneFetch));
+  std::printf("Showcase frame, %ux%u, median of %d runs\n\n", width, height, runs);
   std::printf("| pass | GPU ms |\n| --- | --- |\n");
   double total = 0.0;
   for (const std::string& pass : order) {
@@ -195,14 +294,22 @@ int main(int argc, char** argv) {
     std::printf("| %s | %.2f |\n", pass.c_str(), ms);
   }
   std::printf("| **all %zu passes** | **%.1f** |\n\n", order.size(), total);
-  const double forward = median(passTimes["forward"]), reference = median(fullscreenSample);
-  std::printf(
-      "forward %.2f ms; fullscreen pass sampling the cube once a pixel (skybox, empty scene) %.2f ms; "
-      "ratio %.2f\n",
-      forward, reference, forward / reference);
-  std::printf(
-      "forward with nothing to draw (its depth clear): %.2f ms; with the bottom row opaque: %.2f ms\n",
-      median(emptyForward), median(opaqueForward));
+  const double forward = median(passTimes["forward"]), reference = median(oneFetch);
+  const double opaqueMs = median(opaqueForward);
+  std::printf("one-fetch reference (one cube textureLod a pixel, %ux%u, RGBA32F): %.2f ms\n", width, height,
+              reference);
+  std::printf("| forward pass | ms | x reference |\n| --- | --- | --- |\n");
+  std::printf("| showcase | %.2f | %.2f |\n", forward, forward / reference);
+  std::printf("| showcase, the bottom row opaque | %.2f | %.2f |\n", opaqueMs, opaqueMs / reference);
+  std::printf("| skybox over the empty scene | %.2f | %.2f |\n", median(fullscreenSample),
+              median(fullscreenSample) / reference);
+  std::printf("| the viewer's room, four local probes blended | %.2f | %.2f |\n", median(roomLocal),
+              median(roomLocal) / reference);
+  std::printf("| the viewer's room, no local probes | %.2f | %.2f |\n", median(roomGlobal),
+              median(roomGlobal) / reference);
+  std::printf("glass (the showcase) / the bottom row opaque: %.2f\n", forward / opaqueMs);
+  std::printf("the room with its local probes / without: %.2f\n", median(roomLocal) / median(roomGlobal));
+  std::printf("forward with nothing to draw (its depth clear): %.2f ms\n", median(emptyForward));
   std::printf("4x MSAA: forward %.2f ms, skybox with the resolve %.2f ms\n", median(msaaForward),
               median(msaaSkybox));
   std::printf(

@@ -539,10 +539,12 @@ TEST_F(ForwardPrewarm, LeavesTheFirstFrameNoPipelineToMake) {
 
   auto warm = ForwardPass::create(context());
   ASSERT_TRUE(warm.ok()) << warm.error().message;
-  ASSERT_TRUE(warm->prewarm(view.materialInfo).ok());
+  ASSERT_TRUE(warm->prewarm(view).ok());
   EXPECT_EQ(warm->pipelineCount(), 4u);
   EXPECT_EQ(pipelinesMadeByAFrame(*warm, view), 0u);
-  EXPECT_FALSE(warm->prewarm(view.materialInfo, 2).ok()) << "2 samples is not a variant";
+  ForwardSettings twoSamples;
+  twoSamples.samples = 2;
+  EXPECT_FALSE(warm->prewarm(view, twoSamples).ok()) << "2 samples is not a variant";
 }
 
 }  // namespace

@@ -72,17 +72,33 @@ struct ForwardPush {
 
 constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_ALL_GRAPHICS;  // tessellation reads them too
 
+// shaders/common/forward_shading.glsl's kFeatures bits.
+constexpr uint32_t kLocalProbesFeature = 1, kPunctualLightsFeature = 2, kDiscLightsFeature = 4,
+                   kDispersionFeature = 8, kIrradianceCubeFeature = 16, kMultiScatterFeature = 32,
+                   kBoxProjectionFeature = 64;
+
 }  // namespace
 
 struct ForwardPass::Impl {
   vk::ContextState* state = nullptr;
   vk::DescriptorSetLayout setLayout;
   vk::PipelineLayout pipelineLayout;
-  std::map<uint32_t, vk::Pipeline> pipelines;  // externally synchronized, as the Context
+  std::map<uint64_t, vk::Pipeline> pipelines;  // externally synchronized, as the Context
   vk::Sampler sampler;
 };
 
-uint32_t ForwardPass::variantOf(const MaterialInfo& material, bool multisampled) {
+ForwardPass::FrameVariant ForwardPass::frameVariant(const SceneView& scene, const ForwardSettings& settings,
+                                                    bool localProbes) {
+  uint32_t features = localProbes ? kLocalProbesFeature : 0;
+  if (scene.lightCount > 0) features |= kPunctualLightsFeature | (scene.discLights ? kDiscLightsFeature : 0);
+  if (settings.diffuse == DiffuseSource::IrradianceCube) features |= kIrradianceCubeFeature;
+  if (settings.multiScatter) features |= kMultiScatterFeature;
+  if (settings.boxProjection) features |= kBoxProjectionFeature;
+  return {settings.samples == kMsaaSamples, features, settings.debugView};
+}
+
+uint64_t ForwardPass::variantOf(const MaterialInfo& material, const FrameVariant& frame) {
+  const bool multisampled = frame.multisampled;
   const Shading shading = material.model == ShadingModel::Classic ? kClassic
                           : material.transmissive                 ? kTransmissive
                                                                   : kMetalRough;
@@ -94,13 +110,17 @@ uint32_t ForwardPass::variantOf(const MaterialInfo& material, bool multisampled)
                          : material.alphaMode != AlphaMode::Mask ? kOpaque
                          : multisampled                          ? kAlphaToCoverage
                                                                  : kMask;
-  return shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 | detail << 5 |
-         alpha << 8 | material.surfaceTextures << 10;
+  const uint32_t features =
+      frame.features | (shading == kTransmissive && material.dispersive ? kDispersionFeature : 0);
+  const uint32_t low = shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 |
+                       detail << 5 | alpha << 8 | (material.surfaceTextures & 31u) << 10 | (features & 0xFF) << 16 |
+                       (uint32_t(frame.debugView) & 7u) << 24;
+  return uint64_t(low) | uint64_t(material.textures & 0xFFF) << 32;
 }
 
 size_t ForwardPass::pipelineCount() const { return impl_->pipelines.size(); }
 
-Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
+Result<VkPipeline> ForwardPass::pipeline(uint64_t variant) const {
   if (const auto found = impl_->pipelines.find(variant); found != impl_->pipelines.end())
     return found->second.get();
   const uint32_t shading = variant & 3;
@@ -109,6 +129,9 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
   const uint32_t detail = (variant >> 5) & 7;
   const uint32_t alpha = (variant >> 8) & 3;
   const uint32_t surfaceTextures = (variant >> 10) & 31;
+  const uint32_t features = (variant >> 16) & 0xFF;
+  const uint32_t debugView = (variant >> 24) & 7;
+  const uint32_t textures = uint32_t(variant >> 32) & 0xFFF;
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = displacement == Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
   if (displacement == Displacement::Tessellation) {
@@ -116,7 +139,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
     desc.tessEvaluationShader = "forward.tese";
   }
   desc.fragmentShader = detail >= 3 ? "forward_parallax.frag" : "forward.frag";
-  desc.fragmentConstants = {shading, detail, alpha, surfaceTextures};
+  desc.fragmentConstants = {shading, detail, alpha, surfaceTextures, features, debugView, textures};
   desc.alphaToCoverage = alpha == kAlphaToCoverage;
   desc.alphaBlend = alpha == kBlend;
   desc.samples = multisampled ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
@@ -142,8 +165,14 @@ Result<VkPipeline> ForwardPass::pipeline(uint32_t variant) const {
                                    : "") +
       ((surfaceTextures & 1) ? ".procedural" : "") + ((surfaceTextures & 2) ? ".volume" : "") +
       ((surfaceTextures & 4) ? ".light_map" : "") + ((surfaceTextures & 8) ? ".specular_color_map" : "") +
-      ((surfaceTextures & 16) ? ".transmission_maps" : "") +
-      (multisampled ? ".msaa4" : "");
+      ((surfaceTextures & 16) ? ".transmission_maps" : "") + ((features & kDispersionFeature) ? ".dispersion" : "") +
+      ((features & kLocalProbesFeature) ? ".local_probes" : "") +
+      ((features & kPunctualLightsFeature) ? ".lights" : "") +
+      ((features & kDiscLightsFeature) ? ".disc_lights" : "") +
+      ((features & kIrradianceCubeFeature) ? ".irradiance_cube" : ".sh9") +
+      ((features & kMultiScatterFeature) ? ".multi_scatter" : "") +
+      ((features & kBoxProjectionFeature) ? ".box_projected" : "") + ".textures" + std::to_string(textures) +
+      (debugView ? ".debug_view" + std::to_string(debugView) : "") + (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
                    vk::createGraphicsPipeline(*impl_->state, impl_->pipelineLayout.get(), desc, name));
   const VkPipeline handle = created.get();
@@ -235,27 +264,27 @@ ForwardPass::Bindings ForwardPass::readBindings(graph::Builder& b, graph::Buffer
   return bindings;
 }
 
-Status ForwardPass::prewarm(std::span<const MaterialInfo> materials, uint32_t samples) const {
-  if (samples != 1 && samples != kMsaaSamples)
-    return Error{"forward prewarm: " + std::to_string(samples) + " samples: expected 1 or " +
+Status ForwardPass::prewarm(const SceneView& scene, const ForwardSettings& settings, bool localProbes) const {
+  if (settings.samples != 1 && settings.samples != kMsaaSamples)
+    return Error{"forward prewarm: " + std::to_string(settings.samples) + " samples: expected 1 or " +
                  std::to_string(kMsaaSamples)};
-  for (const MaterialInfo& info : materials) PRISM_TRY(pipeline(variantOf(info, samples == kMsaaSamples)));
+  const FrameVariant frame = frameVariant(scene, settings, localProbes);
+  for (const MaterialInfo& info : scene.materialInfo) PRISM_TRY(pipeline(variantOf(info, frame)));
   return {};
 }
 
 void ForwardPass::prepare(graph::Builder& b, const SceneView& scene, const ForwardSettings& settings,
-                          const std::vector<uint32_t>& draws) const {
+                          const FrameVariant& frame, const std::vector<uint32_t>& draws) const {
   if (settings.samples != 1 && settings.samples != kMsaaSamples)
     b.fail(std::to_string(settings.samples) + " samples: expected 1 or " + std::to_string(kMsaaSamples));
   for (const uint32_t draw : draws) {
     const MaterialInfo& info = scene.info(scene.draws[draw].material);
-    if (auto made = pipeline(variantOf(info, settings.samples == kMsaaSamples)); !made)
-      b.fail(made.error().message);
+    if (auto made = pipeline(variantOf(info, frame)); !made) b.fail(made.error().message);
   }
 }
 
 void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const SceneView& scene,
-                         const std::vector<uint32_t>& draws, bool multisampled, uint32_t width,
+                         const std::vector<uint32_t>& draws, const FrameVariant& frame, uint32_t width,
                          uint32_t height) const {
   const vk::Dispatch& vk = impl_->state->vk;
   const VkCommandBuffer commands = pass.commands();
@@ -278,11 +307,11 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
       pass.view(local ? d.localSpecular : d.specular, {}, VK_IMAGE_VIEW_TYPE_CUBE_ARRAY);
   const VkImageView localIrradiance = pass.view(local ? d.localIrradiance : d.irradiance,
                                                 graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE_ARRAY);
-  uint32_t bound = ~0u;
+  uint64_t bound = ~uint64_t(0);
   for (const uint32_t i : draws) {
     const Draw& draw = scene.draws[i];
     const MaterialInfo& info = scene.info(draw.material);
-    if (const uint32_t variant = variantOf(info, multisampled); variant != bound) {
+    if (const uint64_t variant = variantOf(info, frame); variant != bound) {
       vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelines.at(variant).get());
       bound = variant;
     }
@@ -349,7 +378,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
   const LocalProbes& local = lighting.local;
   constants.options[3] = uint32_t(local.probes.size());
   const float localLastMip = local.probes.empty() ? 0.0f : float(graph.textureDesc(local.specular).mipLevels - 1);
-  constants.viewport = glm::vec4(float(width), float(height), localLastMip, float(settings.debugView));
+  constants.viewport = glm::vec4(float(width), float(height), localLastMip, 0.0f);
   const std::string localProblem = localProbesProblem(local, graph);
   const std::vector<GpuLocalProbe> localTable = localProblem.empty() ? packLocalProbes(local) : packLocalProbes({});
 
@@ -384,6 +413,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
     graph::Texture color, depth;
   };
   const bool multisampled = settings.samples == kMsaaSamples;
+  const FrameVariant frameFeatures = frameVariant(scene, settings, !local.probes.empty() && localProblem.empty());
   const Data& data = graph.addPass<Data>(
       "forward",
       [&](graph::Builder& b, Data& d) {
@@ -395,7 +425,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
         if (depthDesc.width != width || depthDesc.height != height || colorDesc.samples != depthDesc.samples ||
             colorDesc.samples != (multisampled ? kMsaaSamples : 1))
           b.fail("colour and depth targets differ in size or sample count, or from settings.samples");
-        prepare(b, scene, settings, surfaces);
+        prepare(b, scene, settings, frameFeatures, surfaces);
         d.bindings = readBindings(b, frame, localProbes, lighting, scene);
         const glm::vec4 c = settings.clearColor.value_or(glm::vec4(0.0f));
         const graph::ColorAttachment target{
@@ -405,8 +435,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
         d.depth = b.depthAttachment(depth, {settings.clearDepth ? graph::AttachmentLoad::Clear
                                                                 : graph::AttachmentLoad::Preserve});
       },
-      [this, scene, surfaces, width, height, multisampled](const Data& d, graph::PassContext& pass) {
-        record(pass, d.bindings, scene, surfaces, multisampled, width, height);
+      [this, scene, surfaces, width, height, frameFeatures](const Data& d, graph::PassContext& pass) {
+        record(pass, d.bindings, scene, surfaces, frameFeatures, width, height);
       });
   return {data.color, data.depth, frame, localProbes};
 }
@@ -422,10 +452,11 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const Sce
   };
   const graph::TextureDesc target = graph.textureDesc(targets.color);
   const bool multisampled = target.samples > 1;
+  const FrameVariant frameFeatures = frameVariant(scene, settings, !lighting.local.probes.empty());
   const Data& data = graph.addPass<Data>(
       "forward.blended",
       [&](graph::Builder& b, Data& d) {
-        prepare(b, scene, settings, blended);
+        prepare(b, scene, settings, frameFeatures, blended);
         if (multisampled != (settings.samples == kMsaaSamples))
           b.fail("the targets' sample count differs from the settings'");
         d.bindings = readBindings(b, targets.frame, targets.localProbes, lighting, scene);
@@ -437,8 +468,8 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const Sce
                                 graph::TextureDesc::image2D(target.format, target.width, target.height)));
         }
       },
-      [this, scene, blended, target, multisampled](const Data& d, graph::PassContext& pass) {
-        record(pass, d.bindings, scene, blended, multisampled, target.width, target.height);
+      [this, scene, blended, target, frameFeatures](const Data& d, graph::PassContext& pass) {
+        record(pass, d.bindings, scene, blended, frameFeatures, target.width, target.height);
       });
   return {data.resolved.valid() ? data.resolved : data.color, data.depth, targets.frame, targets.localProbes};
 }

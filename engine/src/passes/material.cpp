@@ -92,7 +92,9 @@ MaterialInfo materialInfo(const Material& m) {
           m.alphaMode,
           (m.procedural.pattern != Pattern::None ? 1u : 0u) | (m.volumeTexture.volume >= 0 ? 2u : 0u) |
               (m.lightMapTexture.texture >= 0 ? 4u : 0u) | (m.specularColorTexture.texture >= 0 ? 8u : 0u) |
-              (m.transmissionTexture.texture >= 0 || m.thicknessTexture.texture >= 0 ? 16u : 0u)};
+              (m.transmissionTexture.texture >= 0 || m.thicknessTexture.texture >= 0 ? 16u : 0u),
+          m.transmission > 0.0f && m.dispersion > 0.0f,
+          textureBits(m)};
 }
 
 GpuDrawTransform drawTransform(const glm::mat4& world) {

@@ -113,6 +113,7 @@ glm::vec3 drawCentre(const Scene& scene, const Primitive& primitive, const glm::
 struct GpuScene::Impl {
   vk::Buffer vertices, indices, materials, drawTransforms, lights;
   uint32_t lightCount = 0;
+  bool discLights = false;
   VkDeviceSize materialStride = sizeof(GpuMaterial);
   std::vector<vk::Image> images;
   std::vector<vk::ImageView> views;
@@ -171,6 +172,9 @@ Result<GpuScene> GpuScene::create(Context& context, const Scene& scene, VkComman
   std::vector<GpuLight> lights;
   for (const Light& light : scene.lights) lights.push_back(packLight(light));
   gpu.lightCount = uint32_t(lights.size());
+  gpu.discLights = std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& light) {
+    return light.type == LightType::Directional && light.angularRadius > 0.0f;
+  });
   if (lights.empty()) lights.push_back({});
   PRISM_TRY_ASSIGN(gpu.lights,
                    uploadPool(uploads, lights, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "scene.lights"));
@@ -307,6 +311,7 @@ SceneView GpuScene::view() const {
   view.drawTransforms = whole(gpu.drawTransforms);
   view.lights = whole(gpu.lights);
   view.lightCount = gpu.lightCount;
+  view.discLights = gpu.discLights;
   view.draws = gpu.draws;
   view.materialTextures = gpu.materialTextures;
   view.materialInfo = gpu.materialInfo;

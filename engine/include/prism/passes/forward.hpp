@@ -3,8 +3,11 @@
 // with a D32 depth target, lit by a baked probe (the specular chain, SH9 or the irradiance
 // cube, the BRDF LUT) and the scene's punctual lights. One pipeline per material variant
 // (metal/rough, transmissive or classic shading; plain, vertex-displaced or tessellated
-// geometry; normal detail or parallax mode; alpha mode; 1 or 4 samples), made the first
-// time a frame meets it and kept: steady-state frames create none.
+// geometry; normal detail or parallax mode; alpha mode; dispersion; 1 or 4 samples) and
+// frame (local probes, punctual and disc lights, a debug view), made the first time a frame
+// meets it and kept: steady-state frames create none. A draw's pipeline holds only the code
+// its material and frame use (specialization constants), so a feature costs nothing where
+// it is not used.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -58,10 +61,11 @@ class ForwardPass {
   static constexpr uint32_t kMsaaSamples = 4;
 
   static Result<ForwardPass> create(Context& context);
-  // Makes, now, the pipeline of every material variant in `materials` at `samples` (1 or
-  // kMsaaSamples), so no frame drawing them creates one (a first-use hitch otherwise).
-  // Pass a scene view's materialInfo, or a list of the variants a level will use.
-  Status prewarm(std::span<const MaterialInfo> materials, uint32_t samples = 1) const;
+  // Makes, now, every pipeline a frame drawing `scene` with `settings` needs (its
+  // materials' variants with what the frame adds: `localProbes` blended, the scene's
+  // lights, settings.debugView and settings.samples), so no such frame creates one (a
+  // first-use hitch otherwise). Call it again for each combination a level will use.
+  Status prewarm(const SceneView& scene, const ForwardSettings& settings = {}, bool localProbes = false) const;
   // How many variant pipelines have been made so far (tests: a second frame makes none).
   size_t pipelineCount() const;
 
@@ -96,16 +100,26 @@ class ForwardPass {
   struct Bindings;  // what the draws read: frame constants, the probe, the scene's buffers
   Bindings readBindings(graph::Builder& b, graph::Buffer frame, graph::Buffer localProbes,
                         const ProbeLighting& lighting, const SceneView& scene) const;
+  // What a frame adds to the variant of each of its draws.
+  struct FrameVariant {
+    bool multisampled = false;
+    uint32_t features = 0;  // shaders/common/forward_shading.glsl's kFeatures bits of the frame
+    ForwardDebugView debugView = ForwardDebugView::None;
+  };
+  static FrameVariant frameVariant(const SceneView& scene, const ForwardSettings& settings, bool localProbes);
   // Checks the settings and makes the pipelines of `draws`, failing the pass on a problem.
   void prepare(graph::Builder& b, const SceneView& scene, const ForwardSettings& settings,
-               const std::vector<uint32_t>& draws) const;
+               const FrameVariant& frame, const std::vector<uint32_t>& draws) const;
   void record(graph::PassContext& pass, const Bindings& bindings, const SceneView& scene,
-              const std::vector<uint32_t>& draws, bool multisampled, uint32_t width, uint32_t height) const;
+              const std::vector<uint32_t>& draws, const FrameVariant& frame, uint32_t width,
+              uint32_t height) const;
   // shading | displacement << 2 | multisampled << 4 | normal detail << 5 | alpha mode << 8 |
-  // surface textures << 10 (MaterialInfo::surfaceTextures, 4 bits)
-  static uint32_t variantOf(const MaterialInfo& material, bool multisampled);
+  // surface textures << 10 (MaterialInfo::surfaceTextures, 5 bits) | kFeatures << 16 (the
+  // frame's and the material's dispersion, 8 bits) | debug view << 24 | textures << 32
+  // (MaterialInfo::textures, 12 bits)
+  static uint64_t variantOf(const MaterialInfo& material, const FrameVariant& frame);
   // The pipeline of `variant`, made now if this is its first use.
-  Result<VkPipeline> pipeline(uint32_t variant) const;
+  Result<VkPipeline> pipeline(uint64_t variant) const;
 
   struct Impl;  // pipelines, layouts, samplers
   std::shared_ptr<Impl> impl_;

@@ -155,6 +155,11 @@ struct MaterialInfo {
   // Bits: 1 procedural pattern, 2 volume texture, 4 light map, 8 specular colour map,
   // 16 transmission or thickness map.
   uint32_t surfaceTextures = 0;
+  bool dispersive = false;  // transmissive with KHR_materials_dispersion: one IOR per colour channel
+  // Which textures the material may sample (GpuMaterial::classic1.w's bits, material.glsl
+  // kHas*): the forward pipelines leave the others' code out. All by default; a material
+  // that names its few pays only for those.
+  uint32_t textures = 0xFFF;
 };
 
 // A buffer the passes read: the handle and the bytes of it in use.
@@ -184,6 +189,9 @@ struct SceneView {
   SceneBuffer drawTransforms;  // one GpuDrawTransform per draw, std430 (STORAGE_BUFFER)
   SceneBuffer lights;          // GpuLight records, at least one element (STORAGE_BUFFER)
   uint32_t lightCount = 0;     // how many of them are real
+  // Whether a directional light among them has a disc (GpuLight::cone.z > 0, a sun):
+  // false compiles the disc's specular out of the forward pipelines.
+  bool discLights = true;
   ResourceState bufferState;   // default: nothing pending
   std::span<const Draw> draws;
   std::span<const MaterialTextures> materialTextures;  // per material
