@@ -53,6 +53,7 @@ endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/cube_map_test.cpp
+  unit/draw_probes_test.cpp
   unit/exr_cube_test.cpp
   unit/fuzz_finds_test.cpp
   unit/gltf_confinement_test.cpp
@@ -161,3 +162,11 @@ set_tests_properties(readme.excerpts PROPERTIES LABELS unit)
 add_test(NAME samples.public_only
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/samples_public_only.cmake)
 set_tests_properties(samples.public_only PROPERTIES LABELS unit)
+# BENCHMARKS.md's sections (written by tools/bench.sh) are newer than what they measure.
+add_test(NAME benchmarks.fresh
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/benchmarks_fresh.cmake)
+add_test(NAME benchmarks.fresh_sees_a_stale_section
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSELF_TEST=ON
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/benchmarks_fresh.cmake)
+set_tests_properties(benchmarks.fresh benchmarks.fresh_sees_a_stale_section PROPERTIES LABELS unit
+                     SKIP_REGULAR_EXPRESSION "benchmarks.fresh: skipped")

@@ -16,7 +16,8 @@ layout(set = 0, binding = 0, std140) uniform Frame {
 } frame;
 
 layout(push_constant) uniform ForwardPush {
-  uint draw;  // index into the scene's draw transforms
+  uint draw;         // index into the scene's draw transforms
+  uint localProbes;  // the draw's listed local probes (forward_shading.glsl kDrawProbes), 8 bits each
 } push;
 
 #endif

@@ -39,12 +39,20 @@ const uint kPatterns = 1u, kVolumes = 2u, kLightMaps = 4u, kSpecularColorMaps = 
 // lavapipe pays for every branch's code per fragment whether taken or not. Bits: 0 local
 // probes blended over the global one, 1 punctual lights, 2 disc (sun) lights among them,
 // 3 dispersion (one IOR per colour channel), 4 diffuse from the irradiance cube (else
-// SH9), 5 multi-scatter compensation, 6 box-projected lookups of the global probe.
+// SH9), 5 multi-scatter compensation, 6 box-projected lookups of the global probe, 7 a
+// double-sided material (else every fragment is a front face: back faces are culled), 8 a
+// thin-walled transmissive one (no volume to refract into).
 layout(constant_id = 4) const uint kFeatures = 0;
 const uint kLocalProbes = 1u, kPunctualLights = 2u, kDiscLights = 4u, kDispersion = 8u;
-const uint kIrradianceCube = 16u, kMultiScatter = 32u, kBoxProjection = 64u;
+const uint kIrradianceCube = 16u, kMultiScatter = 32u, kBoxProjection = 64u, kDoubleSided = 128u;
+const uint kThinWalled = 256u;
 // ForwardDebugView (0 none): what the pipeline writes instead of shading.
 layout(constant_id = 5) const uint kDebugView = 0;
+// The local probes this draw blends (ForwardPass's per-draw list, kLocalProbes only): the
+// kDrawProbes whose influence boxes overlap its bounds, indices in push.localProbes, or
+// kSearchEveryProbe (more overlap it): every probe of the frame is searched (probe_blend.glsl).
+layout(constant_id = 7) const uint kDrawProbes = 0;
+const uint kSearchEveryProbe = 5u;
 const uint kMetalRough = 0, kTransmissive = 1, kClassic = 2;
 const float kPi = 3.14159265358979;
 
@@ -128,14 +136,34 @@ vec3 localDirection(LocalProbe p, vec3 direction, vec3 position) {
   return boxProjected(direction, position, p.projectionMin.xyz, p.projectionMax.xyz, p.position.xyz);
 }
 
+// The blend of the draw's listed probes at `point`: with no more than kMaxBlendedProbes of
+// them every one with a weight takes part, so probe_blend.glsl's order decides nothing.
+ProbeBlend listedBlend(vec3 point) {
+  ProbeBlend blend;
+  blend.count = kDrawProbes;
+  float sum = 0.0;
+  for (uint k = 0u; k < kDrawProbes; ++k) {
+    blend.probe[k] = (push.localProbes >> (8u * k)) & 0xFFu;
+    blend.weight[k] = probeInfluenceWeight(localProbes[blend.probe[k]], point);
+    sum += blend.weight[k];
+  }
+  blend.environment = sum > 1.0 ? 0.0 : 1.0 - sum;
+  if (sum > 1.0) {
+    for (uint k = 0u; k < kDrawProbes; ++k) blend.weight[k] /= sum;
+  }
+  return blend;
+}
+
+ProbeBlend drawBlend(vec3 point) { return kDrawProbes == kSearchEveryProbe ? blendProbes(point) : listedBlend(point); }
+
 // The local probes' blend at `position`; the shaded point's is found once a fragment
 // (specular and diffuse both ask for it).
 ProbeBlend shadedPointBlend;
 bool shadedPointBlendFound = false;
 ProbeBlend blendAt(vec3 position) {
-  if (position != worldPosition) return blendProbes(position);  // refraction's exit points
+  if (position != worldPosition) return drawBlend(position);  // refraction's exit points
   if (!shadedPointBlendFound) {
-    shadedPointBlend = blendProbes(worldPosition);
+    shadedPointBlend = drawBlend(worldPosition);
     shadedPointBlendFound = true;
   }
   return shadedPointBlend;
@@ -222,21 +250,27 @@ vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness, flo
   const vec3 sigma = m.attenuation.w > 0.0 ? -log(max(m.attenuation.rgb, vec3(1e-4))) / m.attenuation.w : vec3(0.0);
   const int channels = (kFeatures & kDispersion) != 0u && m.transmission.w > 0.0 ? 3 : 1;
   vec3 result = vec3(0.0);
+  const bool thinWalled = (kFeatures & kThinWalled) != 0u;
   for (int c = 0; c < channels; ++c) {
     const float ior = iors[channels == 3 ? c : 1];
-    vec3 radiance;
-    if (thickness == 0.0 && entering) {
-      radiance = prefiltered(-v, worldPosition, roughness);
-    } else {
-      const vec3 inside = refract(-v, n, entering ? 1.0 / ior : ior);
+    // One lookup when the ray goes straight through (thin-walled), reflects (total internal
+    // reflection) or refracts out (seen from inside); the sphere model's exits when it
+    // enters a solid. One lookup for the three cases, not three: lavapipe runs them all.
+    vec3 single = -v, inside = vec3(0.0);
+    bool solid = false;
+    if (!(thinWalled || thickness == 0.0) || !entering) {
+      inside = refract(-v, n, entering ? 1.0 / ior : ior);
       if (dot(inside, inside) == 0.0) {
-        radiance = prefiltered(reflect(-v, n), worldPosition, roughness);  // total internal reflection
+        single = reflect(-v, n);
       } else if (entering) {
-        radiance = solidTransmission(inside, worldPosition, n, ior, thickness, weight, roughness, sigma);
+        solid = true;
       } else {
-        radiance = prefiltered(inside, worldPosition, roughness);
+        single = inside;
       }
     }
+    vec3 radiance = prefiltered(single, worldPosition, roughness);
+    if (!thinWalled && solid)
+      radiance = solidTransmission(inside, worldPosition, n, ior, thickness, weight, roughness, sigma);
     if (channels == 3) {
       result[c] = radiance[c];
     } else {
@@ -452,7 +486,7 @@ vec3 debugView(uint view, vec3 n, Material m) {
 
 void main() {
   const Material m = material;
-  const bool entering = gl_FrontFacing;
+  const bool entering = (kFeatures & kDoubleSided) == 0u || gl_FrontFacing;
   shadingUv = texCoord;
 #ifdef PRISM_PARALLAX
   uvWorldLength = worldLengthOfUv(worldPosition, texCoord);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -178,8 +179,6 @@ int main(int argc, char** argv) {
   std::vector<std::string> order;
   std::vector<double> graphTotal;  // the whole showcase graph's GPU ms, per run
   VkDeviceSize peak = 0, unaliased = 0;
-  auto oneFetchReference = bench::OneFetchReference::create(*context);
-  if (!oneFetchReference.ok()) return fail(oneFetchReference.error().message);
   graph::GraphResources roomResources(*context);
   roomResources.enableTimestamps(true);
   auto roomProbes = roomQuadrantProbes(*context, roomResources, roomGpu->view());
@@ -194,25 +193,36 @@ int main(int argc, char** argv) {
   uint64_t roomFrame = 2;
   CubeRgba32f referenceCube{256, {}};
   for (ImageRgba32f& face : referenceCube.faces) face = ImageRgba32f::filled(256, 256, 0.5f, 0.4f, 0.3f, 1.0f);
+  auto oneFetchReference = bench::OneFetchReference::create(*context, referenceCube);
+  if (!oneFetchReference.ok()) return fail(oneFetchReference.error().message);
+  // Each frame keeps its graph resources from run to run, as a running game does (and so
+  // no pass is timed touching new memory).
+  std::vector<std::unique_ptr<graph::GraphResources>> frameResources;
+  auto kept = [&](size_t frame) -> graph::GraphResources& {
+    while (frameResources.size() <= frame) {
+      frameResources.push_back(std::make_unique<graph::GraphResources>(*context));
+      frameResources.back()->enableTimestamps(true);
+    }
+    return *frameResources[frame];
+  };
   for (int run = 0; run < runs + 1; ++run) {  // the first run warms up
-    auto referenceMs = oneFetchReference->measure(
-        *context, referenceCube, glm::inverse(settings.forward.camera.viewProjection()), width, height);
+    auto referenceMs = oneFetchReference->measure(glm::inverse(settings.forward.camera.viewProjection()), width, height);
     if (!referenceMs.ok()) return fail(referenceMs.error().message);
     if (run > 0) oneFetch.push_back(*referenceMs);
-    auto frame = renderer->render(*context, *showcaseGpu, source, settings);
-    auto reference = renderer->render(*context, *emptyGpu, source, settings);
-    auto opaqueFrame = renderer->render(*context, *opaqueGpu, source, settings);
+    auto frame = renderer->render(*context, kept(0), *showcaseGpu, source, settings);
+    auto reference = renderer->render(*context, kept(1), *emptyGpu, source, settings);
+    auto opaqueFrame = renderer->render(*context, kept(2), *opaqueGpu, source, settings);
     if (!opaqueFrame.ok()) return fail(opaqueFrame.error().message);
     render::FrameSettings msaa = settings;
     msaa.forward.samples = passes::ForwardPass::kMsaaSamples;
-    auto msaaFrame = renderer->render(*context, *showcaseGpu, source, msaa);
+    auto msaaFrame = renderer->render(*context, kept(3), *showcaseGpu, source, msaa);
     if (!msaaFrame.ok()) return fail(msaaFrame.error().message);
-    auto displacedFrame = renderer->render(*context, *displacedGpu, source, settings);
+    auto displacedFrame = renderer->render(*context, kept(4), *displacedGpu, source, settings);
     if (!displacedFrame.ok()) return fail(displacedFrame.error().message);
     if (!frame.ok()) return fail(frame.error().message);
     if (!reference.ok()) return fail(reference.error().message);
     for (size_t t = 0; t < techniques.size(); ++t) {
-      auto techniqueFrame = renderer->render(*context, techniqueGpu[t], source, settings);
+      auto techniqueFrame = renderer->render(*context, kept(5 + t), techniqueGpu[t], source, settings);
       if (!techniqueFrame.ok()) return fail(techniques[t].first + ": " + techniqueFrame.error().message);
       double ms = 0.0;
       for (const graph::PassTiming& pass : techniqueFrame->passTimes) {

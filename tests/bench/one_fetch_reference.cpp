@@ -12,19 +12,27 @@
 namespace prism::bench {
 
 struct OneFetchReference::Impl {
+  explicit Impl(Context& context) : resources(context) {}
   vk::ContextState* state = nullptr;
+  graph::GraphResources resources;
+  graph::TextureDesc cubeDesc;
+  vk::Image cube;
   vk::DescriptorSetLayout setLayout;
   vk::PipelineLayout pipelineLayout;
   vk::Pipeline pipeline;
   vk::Sampler sampler;
 };
 
-Result<OneFetchReference> OneFetchReference::create(Context& context) {
+Result<OneFetchReference> OneFetchReference::create(Context& context, const CubeRgba32f& environment) {
   vk::ContextState& state = vk::stateOf(context);
   OneFetchReference reference;
-  reference.impl_ = std::make_shared<Impl>();
+  reference.impl_ = std::make_shared<Impl>(context);
   Impl& impl = *reference.impl_;
   impl.state = &state;
+  impl.resources.enableTimestamps(true);
+  impl.cubeDesc = graph::TextureDesc::cube(graph::kRadianceFormat, environment.size, 1);
+  PRISM_TRY_ASSIGN(impl.cube,
+                   graph::createFloatTexture(state, impl.cubeDesc, environment.faces, "bench.one_fetch.environment"));
   const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                              VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   PRISM_TRY_ASSIGN(impl.setLayout,
@@ -43,15 +51,11 @@ Result<OneFetchReference> OneFetchReference::create(Context& context) {
   return reference;
 }
 
-Result<double> OneFetchReference::measure(Context& context, const CubeRgba32f& environment,
-                                          const glm::mat4& inverseViewProjection, uint32_t width,
+Result<double> OneFetchReference::measure(const glm::mat4& inverseViewProjection, uint32_t width,
                                           uint32_t height) const {
-  vk::ContextState& state = vk::stateOf(context);
-  const graph::TextureDesc cubeDesc = graph::TextureDesc::cube(graph::kRadianceFormat, environment.size, 1);
-  PRISM_TRY_ASSIGN(const vk::Image cube,
-                   graph::createFloatTexture(state, cubeDesc, environment.faces, "bench.one_fetch.environment"));
+  Impl& impl = *impl_;
   graph::FrameGraph graph;
-  const graph::Texture imported = graph.importTexture("environment", graph::importRested(cube, cubeDesc));
+  const graph::Texture imported = graph.importTexture("environment", graph::importRested(impl.cube, impl.cubeDesc));
   struct Data {
     graph::Texture environment, color;
   };
@@ -79,11 +83,9 @@ Result<double> OneFetchReference::measure(Context& context, const CubeRgba32f& e
                               sizeof(inverseViewProjection), &inverseViewProjection);
         vk.vkCmdDraw(commands, 3, 1, 0, 0);
       });
-  graph::GraphResources resources(context);
-  resources.enableTimestamps(true);
-  PRISM_TRY(graph.compile(resources));
-  PRISM_TRY(graph::executeOneShot(state, graph, resources, "bench.one_fetch"));
-  if (auto timings = resources.passTimings()) {
+  PRISM_TRY(graph.compile(impl.resources));
+  PRISM_TRY(graph::executeOneShot(*impl.state, graph, impl.resources, "bench.one_fetch"));
+  if (auto timings = impl.resources.passTimings()) {
     for (const graph::PassTiming& timing : *timings) {
       if (timing.pass == "reference.one_fetch") return timing.milliseconds;
     }

@@ -15,14 +15,15 @@ namespace prism::bench {
 
 class OneFetchReference {
  public:
-  static Result<OneFetchReference> create(Context& context);
-  // The reference pass's GPU time (ms) at width x height, sampling `environment` along
-  // the view rays of a camera (its inverse view-projection).
-  Result<double> measure(Context& context, const CubeRgba32f& environment, const glm::mat4& inverseViewProjection,
-                         uint32_t width, uint32_t height) const;
+  // Uploads `environment` once; every measure samples it.
+  static Result<OneFetchReference> create(Context& context, const CubeRgba32f& environment);
+  // The reference pass's GPU time (ms) at width x height along the view rays of a camera
+  // (its inverse view-projection). Its target is kept from one call to the next (the
+  // first call at a size also pays for the memory's first touch: warm up with one).
+  Result<double> measure(const glm::mat4& inverseViewProjection, uint32_t width, uint32_t height) const;
 
  private:
-  struct Impl;  // layout, pipeline, sampler
+  struct Impl;  // layout, pipeline, sampler, the cube, the graph's resources
   std::shared_ptr<Impl> impl_;
 };
 

@@ -86,6 +86,7 @@ class ProbeSetTest : public test::ForwardRenderTest {
     gpu_ = std::make_unique<scene::GpuScene>(std::move(*gpu));
     draws_ = gpu_->draws();
   }
+  void checkBlendWeights(const std::vector<math::ProbeInfluence>& extra);
   void TearDown() override {
     gpu_.reset();
     resources_.reset();
@@ -303,7 +304,8 @@ TEST_F(ProbeSetTest, AMovingSceneCompletesACycleEveryKFramesFromTheStateAtItsSta
 // weights of probe 0, probe 1 and the global probe, whatever the material reflects; a
 // white metal reflects a constant environment whole (the furnace test), so the sum
 // itself is 1 where the weights are normalised.
-TEST_F(ProbeSetTest, TheForwardPassBlendsLocalProbesByTheDocumentedWeights) {
+// `extra` probes beyond the two are black and must weigh nothing on the tested floor.
+void ProbeSetTest::checkBlendWeights(const std::vector<math::ProbeInfluence>& extra) {
   scene::Scene scene;
   scene.materials.push_back({});
   scene.materials[0].baseColor = glm::vec4(1.0f);
@@ -318,11 +320,12 @@ TEST_F(ProbeSetTest, TheForwardPassBlendsLocalProbesByTheDocumentedWeights) {
   std::vector<math::ProbeInfluence> influences = {
       {{-2.5f, -1.0f, -2.0f}, {0.8f, 2.0f, 2.0f}, 0.5f, 0.0f},
       {{-0.8f, -1.0f, -2.0f}, {2.5f, 2.0f, 2.0f}, 0.5f, 0.0f}};
+  influences.insert(influences.end(), extra.begin(), extra.end());
   graph::TextureDesc arrayDesc = graph::TextureDesc::cube(graph::kRadianceFormat, 4);
-  arrayDesc.layers = 12;
+  arrayDesc.layers = 6 * uint32_t(influences.size());
   std::vector<ImageRgba32f> radiance, irradiance;
-  for (uint32_t layer = 0; layer < 12; ++layer) {
-    const glm::vec3 color = layer < 6 ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  for (uint32_t layer = 0; layer < arrayDesc.layers; ++layer) {
+    const glm::vec3 color = layer < 6 ? glm::vec3(1, 0, 0) : layer < 12 ? glm::vec3(0, 1, 0) : glm::vec3(0.0f);
     radiance.push_back(ImageRgba32f::filled(4, 4, color.r, color.g, color.b));
     const glm::vec3 e = float(M_PI) * color;
     irradiance.push_back(ImageRgba32f::filled(4, 4, e.r, e.g, e.b));
@@ -359,7 +362,10 @@ TEST_F(ProbeSetTest, TheForwardPassBlendsLocalProbesByTheDocumentedWeights) {
       ASSERT_NEAR(sum, 1.0f, 0.03f) << "pixel " << x << "," << y << ": weights that do not sum to 1";
       const math::ProbeBlend want = math::blendProbes(influences, point);
       float wantWeight[2] = {0.0f, 0.0f};
-      for (uint32_t i = 0; i < want.count; ++i) wantWeight[want.probe[i]] = want.weight[i];
+      for (uint32_t i = 0; i < want.count; ++i) {
+        ASSERT_LT(want.probe[i], 2u) << "the extra probes reach the tested floor";
+        wantWeight[want.probe[i]] = want.weight[i];
+      }
       const glm::vec3 got(p[0] / sum, p[1] / sum, p[2] / sum);
       const glm::vec3 expected(wantWeight[0], wantWeight[1], want.environment);
       // A pixel's centre and the point its fragment shades differ by under a pixel's
@@ -383,6 +389,15 @@ TEST_F(ProbeSetTest, TheForwardPassBlendsLocalProbesByTheDocumentedWeights) {
   EXPECT_GT(outside, 20u);
   std::printf("blend: worst weight difference %.4f (%u pixels in probe 0 alone, %u in the overlap, %u outside)\n",
               worst, onlyFirst, overlap, outside);
+}
+
+TEST_F(ProbeSetTest, TheForwardPassBlendsLocalProbesByTheDocumentedWeights) { checkBlendWeights({}); }
+
+// Five probes overlap the floor's bounds (three only past the tested part of it): the floor
+// searches every probe of the frame instead of its list, with the same weights.
+TEST_F(ProbeSetTest, ADrawThatMoreThanFourProbesOverlapBlendsByTheSameWeights) {
+  const math::ProbeInfluence edge{{2.95f, -1.0f, -2.0f}, {5.0f, 2.0f, 2.0f}, 0.5f, 0.0f};
+  checkBlendWeights({edge, edge, edge});
 }
 
 // prism-bake's folder loaded as a static local probe lights a scene as the bake's own

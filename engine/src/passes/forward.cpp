@@ -1,8 +1,10 @@
 #include "prism/passes/forward.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
+#include "passes/draw_probes.hpp"
 #include "passes/irradiance_sh.hpp"
 #include "passes/linear_sampler.hpp"
 #include "passes/scene_imports.hpp"
@@ -68,14 +70,16 @@ std::string localProbesProblem(const LocalProbes& local, const graph::FrameGraph
 
 struct ForwardPush {
   uint32_t draw;
+  uint32_t localProbes;  // DrawProbeList::packed
 };
+
 
 constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_ALL_GRAPHICS;  // tessellation reads them too
 
 // shaders/common/forward_shading.glsl's kFeatures bits.
 constexpr uint32_t kLocalProbesFeature = 1, kPunctualLightsFeature = 2, kDiscLightsFeature = 4,
                    kDispersionFeature = 8, kIrradianceCubeFeature = 16, kMultiScatterFeature = 32,
-                   kBoxProjectionFeature = 64;
+                   kBoxProjectionFeature = 64, kDoubleSidedFeature = 128, kThinWalledFeature = 256;
 
 }  // namespace
 
@@ -97,7 +101,7 @@ ForwardPass::FrameVariant ForwardPass::frameVariant(const SceneView& scene, cons
   return {settings.samples == kMsaaSamples, features, settings.debugView};
 }
 
-uint64_t ForwardPass::variantOf(const MaterialInfo& material, const FrameVariant& frame) {
+uint64_t ForwardPass::variantOf(const MaterialInfo& material, const FrameVariant& frame, uint32_t drawProbes) {
   const bool multisampled = frame.multisampled;
   const Shading shading = material.model == ShadingModel::Classic ? kClassic
                           : material.transmissive                 ? kTransmissive
@@ -110,12 +114,16 @@ uint64_t ForwardPass::variantOf(const MaterialInfo& material, const FrameVariant
                          : material.alphaMode != AlphaMode::Mask ? kOpaque
                          : multisampled                          ? kAlphaToCoverage
                                                                  : kMask;
-  const uint32_t features =
-      frame.features | (shading == kTransmissive && material.dispersive ? kDispersionFeature : 0);
+  uint32_t features = frame.features | (material.doubleSided ? kDoubleSidedFeature : 0);
+  if (shading == kTransmissive) {
+    if (material.dispersive) features |= kDispersionFeature;
+    if (material.thinWalled) features |= kThinWalledFeature;
+  }
+  if (drawProbes == 0) features &= ~kLocalProbesFeature;  // the draw overlaps none: the global probe alone
   const uint32_t low = shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 |
-                       detail << 5 | alpha << 8 | (material.surfaceTextures & 31u) << 10 | (features & 0xFF) << 16 |
-                       (uint32_t(frame.debugView) & 7u) << 24;
-  return uint64_t(low) | uint64_t(material.textures & 0xFFF) << 32;
+                       detail << 5 | alpha << 8 | (material.surfaceTextures & 31u) << 10 |
+                       (uint32_t(frame.debugView) & 7u) << 15 | (drawProbes & 7u) << 18;
+  return uint64_t(low) | uint64_t(material.textures & 0xFFF) << 32 | uint64_t(features & 0xFFF) << 44;
 }
 
 size_t ForwardPass::pipelineCount() const { return impl_->pipelines.size(); }
@@ -129,9 +137,10 @@ Result<VkPipeline> ForwardPass::pipeline(uint64_t variant) const {
   const uint32_t detail = (variant >> 5) & 7;
   const uint32_t alpha = (variant >> 8) & 3;
   const uint32_t surfaceTextures = (variant >> 10) & 31;
-  const uint32_t features = (variant >> 16) & 0xFF;
-  const uint32_t debugView = (variant >> 24) & 7;
+  const uint32_t debugView = (variant >> 15) & 7;
+  const uint32_t drawProbes = (variant >> 18) & 7;
   const uint32_t textures = uint32_t(variant >> 32) & 0xFFF;
+  const uint32_t features = uint32_t(variant >> 44) & 0xFFF;
   vk::GraphicsPipelineDesc desc;
   desc.vertexShader = displacement == Displacement::Vertex ? "forward_displaced.vert" : "forward.vert";
   if (displacement == Displacement::Tessellation) {
@@ -139,7 +148,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint64_t variant) const {
     desc.tessEvaluationShader = "forward.tese";
   }
   desc.fragmentShader = detail >= 3 ? "forward_parallax.frag" : "forward.frag";
-  desc.fragmentConstants = {shading, detail, alpha, surfaceTextures, features, debugView, textures};
+  desc.fragmentConstants = {shading, detail, alpha, surfaceTextures, features, debugView, textures, drawProbes};
   desc.alphaToCoverage = alpha == kAlphaToCoverage;
   desc.alphaBlend = alpha == kBlend;
   desc.samples = multisampled ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
@@ -166,12 +175,17 @@ Result<VkPipeline> ForwardPass::pipeline(uint64_t variant) const {
       ((surfaceTextures & 1) ? ".procedural" : "") + ((surfaceTextures & 2) ? ".volume" : "") +
       ((surfaceTextures & 4) ? ".light_map" : "") + ((surfaceTextures & 8) ? ".specular_color_map" : "") +
       ((surfaceTextures & 16) ? ".transmission_maps" : "") + ((features & kDispersionFeature) ? ".dispersion" : "") +
-      ((features & kLocalProbesFeature) ? ".local_probes" : "") +
+      ((features & kLocalProbesFeature)
+           ? (drawProbes == kSearchEveryProbe ? std::string(".local_probes_searched")
+                                              : ".local_probes" + std::to_string(drawProbes))
+           : std::string()) +
       ((features & kPunctualLightsFeature) ? ".lights" : "") +
       ((features & kDiscLightsFeature) ? ".disc_lights" : "") +
       ((features & kIrradianceCubeFeature) ? ".irradiance_cube" : ".sh9") +
       ((features & kMultiScatterFeature) ? ".multi_scatter" : "") +
-      ((features & kBoxProjectionFeature) ? ".box_projected" : "") + ".textures" + std::to_string(textures) +
+      ((features & kBoxProjectionFeature) ? ".box_projected" : "") +
+      ((features & kDoubleSidedFeature) ? ".double_sided" : "") + ((features & kThinWalledFeature) ? ".thin_walled" : "") +
+      ".textures" + std::to_string(textures) +
       (debugView ? ".debug_view" + std::to_string(debugView) : "") + (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
                    vk::createGraphicsPipeline(*impl_->state, impl_->pipelineLayout.get(), desc, name));
@@ -269,23 +283,29 @@ Status ForwardPass::prewarm(const SceneView& scene, const ForwardSettings& setti
     return Error{"forward prewarm: " + std::to_string(settings.samples) + " samples: expected 1 or " +
                  std::to_string(kMsaaSamples)};
   const FrameVariant frame = frameVariant(scene, settings, localProbes);
-  for (const MaterialInfo& info : scene.materialInfo) PRISM_TRY(pipeline(variantOf(info, frame)));
+  for (const MaterialInfo& info : scene.materialInfo) {
+    PRISM_TRY(pipeline(variantOf(info, frame)));
+    if (!localProbes) continue;
+    // Which probes a draw lists depends on where the probes are: make every count.
+    for (uint32_t count = 1; count <= kSearchEveryProbe; ++count) PRISM_TRY(pipeline(variantOf(info, frame, count)));
+  }
   return {};
 }
 
 void ForwardPass::prepare(graph::Builder& b, const SceneView& scene, const ForwardSettings& settings,
-                          const FrameVariant& frame, const std::vector<uint32_t>& draws) const {
+                          const FrameVariant& frame, const std::vector<uint32_t>& draws,
+                          const std::vector<DrawProbeList>& probes) const {
   if (settings.samples != 1 && settings.samples != kMsaaSamples)
     b.fail(std::to_string(settings.samples) + " samples: expected 1 or " + std::to_string(kMsaaSamples));
-  for (const uint32_t draw : draws) {
-    const MaterialInfo& info = scene.info(scene.draws[draw].material);
-    if (auto made = pipeline(variantOf(info, frame)); !made) b.fail(made.error().message);
+  for (size_t d = 0; d < draws.size(); ++d) {
+    const MaterialInfo& info = scene.info(scene.draws[draws[d]].material);
+    if (auto made = pipeline(variantOf(info, frame, probes[d].count)); !made) b.fail(made.error().message);
   }
 }
 
 void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const SceneView& scene,
-                         const std::vector<uint32_t>& draws, const FrameVariant& frame, uint32_t width,
-                         uint32_t height) const {
+                         const std::vector<uint32_t>& draws, const std::vector<DrawProbeList>& probes,
+                         const FrameVariant& frame, uint32_t width, uint32_t height) const {
   const vk::Dispatch& vk = impl_->state->vk;
   const VkCommandBuffer commands = pass.commands();
   const VkViewport viewport{0, 0, float(width), float(height), 0, 1};
@@ -308,10 +328,11 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
   const VkImageView localIrradiance = pass.view(local ? d.localIrradiance : d.irradiance,
                                                 graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_CUBE_ARRAY);
   uint64_t bound = ~uint64_t(0);
-  for (const uint32_t i : draws) {
+  for (size_t n = 0; n < draws.size(); ++n) {
+    const uint32_t i = draws[n];
     const Draw& draw = scene.draws[i];
     const MaterialInfo& info = scene.info(draw.material);
-    if (const uint64_t variant = variantOf(info, frame); variant != bound) {
+    if (const uint64_t variant = variantOf(info, frame, probes[n].count); variant != bound) {
       vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelines.at(variant).get());
       bound = variant;
     }
@@ -343,7 +364,7 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
         .sampledImage(21, localIrradiance, sampler)
         .storageBuffer(22, pass.buffer(d.localProbes))
         .push(*impl_->state, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelineLayout.get());
-    const ForwardPush push{i};
+    const ForwardPush push{i, probes[n].packed};
     vk.vkCmdPushConstants(commands, impl_->pipelineLayout.get(), kGraphicsStages, 0, sizeof(push), &push);
     vk.vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
   }
@@ -408,12 +429,14 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
   for (uint32_t i = 0; i < scene.draws.size(); ++i) {
     if (scene.info(scene.draws[i].material).alphaMode != AlphaMode::Blend) surfaces.push_back(i);
   }
+  const bool blendsLocal = !local.probes.empty() && localProblem.empty();
+  const FrameVariant frameFeatures = frameVariant(scene, settings, blendsLocal);
+  const std::vector<DrawProbeList> surfaceProbes = listDrawProbes(scene, surfaces, local, blendsLocal);
   struct Data {
     Bindings bindings;
     graph::Texture color, depth;
   };
   const bool multisampled = settings.samples == kMsaaSamples;
-  const FrameVariant frameFeatures = frameVariant(scene, settings, !local.probes.empty() && localProblem.empty());
   const Data& data = graph.addPass<Data>(
       "forward",
       [&](graph::Builder& b, Data& d) {
@@ -425,7 +448,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
         if (depthDesc.width != width || depthDesc.height != height || colorDesc.samples != depthDesc.samples ||
             colorDesc.samples != (multisampled ? kMsaaSamples : 1))
           b.fail("colour and depth targets differ in size or sample count, or from settings.samples");
-        prepare(b, scene, settings, frameFeatures, surfaces);
+        prepare(b, scene, settings, frameFeatures, surfaces, surfaceProbes);
         d.bindings = readBindings(b, frame, localProbes, lighting, scene);
         const glm::vec4 c = settings.clearColor.value_or(glm::vec4(0.0f));
         const graph::ColorAttachment target{
@@ -435,8 +458,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
         d.depth = b.depthAttachment(depth, {settings.clearDepth ? graph::AttachmentLoad::Clear
                                                                 : graph::AttachmentLoad::Preserve});
       },
-      [this, scene, surfaces, width, height, frameFeatures](const Data& d, graph::PassContext& pass) {
-        record(pass, d.bindings, scene, surfaces, frameFeatures, width, height);
+      [this, scene, surfaces, surfaceProbes, width, height, frameFeatures](const Data& d, graph::PassContext& pass) {
+        record(pass, d.bindings, scene, surfaces, surfaceProbes, frameFeatures, width, height);
       });
   return {data.color, data.depth, frame, localProbes};
 }
@@ -452,11 +475,13 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const Sce
   };
   const graph::TextureDesc target = graph.textureDesc(targets.color);
   const bool multisampled = target.samples > 1;
-  const FrameVariant frameFeatures = frameVariant(scene, settings, !lighting.local.probes.empty());
+  const bool blendsLocal = !lighting.local.probes.empty();
+  const FrameVariant frameFeatures = frameVariant(scene, settings, blendsLocal);
+  const std::vector<DrawProbeList> blendedProbes = listDrawProbes(scene, blended, lighting.local, blendsLocal);
   const Data& data = graph.addPass<Data>(
       "forward.blended",
       [&](graph::Builder& b, Data& d) {
-        prepare(b, scene, settings, frameFeatures, blended);
+        prepare(b, scene, settings, frameFeatures, blended, blendedProbes);
         if (multisampled != (settings.samples == kMsaaSamples))
           b.fail("the targets' sample count differs from the settings'");
         d.bindings = readBindings(b, targets.frame, targets.localProbes, lighting, scene);
@@ -468,8 +493,8 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const Sce
                                 graph::TextureDesc::image2D(target.format, target.width, target.height)));
         }
       },
-      [this, scene, blended, target, frameFeatures](const Data& d, graph::PassContext& pass) {
-        record(pass, d.bindings, scene, blended, frameFeatures, target.width, target.height);
+      [this, scene, blended, blendedProbes, target, frameFeatures](const Data& d, graph::PassContext& pass) {
+        record(pass, d.bindings, scene, blended, blendedProbes, frameFeatures, target.width, target.height);
       });
   return {data.resolved.valid() ? data.resolved : data.color, data.depth, targets.frame, targets.localProbes};
 }

@@ -94,6 +94,7 @@ MaterialInfo materialInfo(const Material& m) {
               (m.lightMapTexture.texture >= 0 ? 4u : 0u) | (m.specularColorTexture.texture >= 0 ? 8u : 0u) |
               (m.transmissionTexture.texture >= 0 || m.thicknessTexture.texture >= 0 ? 16u : 0u),
           m.transmission > 0.0f && m.dispersion > 0.0f,
+          m.transmission > 0.0f && m.thickness == 0.0f,
           textureBits(m)};
 }
 

@@ -97,15 +97,20 @@ Result<vk::Image> uploadVolume(const Uploads& uploads, const Volume& volume, con
 }
 
 // The world-space centre of a primitive's bounding box.
-glm::vec3 drawCentre(const Scene& scene, const Primitive& primitive, const glm::mat4& world) {
+// The primitive's draw: its object-space bounds and their world centre.
+Draw primitiveDraw(const Scene& scene, const Primitive& primitive, const glm::mat4& world) {
+  Draw draw{world, glm::vec3(world[3]), primitive.firstIndex, primitive.indexCount, primitive.material};
+  if (primitive.indexCount == 0) return draw;
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
   for (uint32_t i = 0; i < primitive.indexCount; ++i) {
     const glm::vec3& p = scene.vertices[scene.indices[primitive.firstIndex + i]].position;
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  return primitive.indexCount == 0 ? glm::vec3(world[3])
-                                   : glm::vec3(world * glm::vec4(0.5f * (lo + hi), 1.0f));
+  draw.centre = glm::vec3(world * glm::vec4(0.5f * (lo + hi), 1.0f));
+  draw.boundsMin = lo;
+  draw.boundsMax = hi;
+  return draw;
 }
 
 }  // namespace
@@ -283,8 +288,7 @@ Result<GpuScene> GpuScene::create(Context& context, const Scene& scene, VkComman
 
   for (const Instance& instance : scene.instances) {
     for (const Primitive& primitive : scene.meshes[instance.mesh].primitives) {
-      gpu.draws.push_back({instance.world, drawCentre(scene, primitive, instance.world), primitive.firstIndex,
-                           primitive.indexCount, primitive.material});
+      gpu.draws.push_back(primitiveDraw(scene, primitive, instance.world));
     }
   }
   std::vector<GpuDrawTransform> transforms;

@@ -26,6 +26,8 @@
 
 namespace prism::passes {
 
+struct DrawProbeList;  // the local probes a draw blends (src/passes/draw_probes.hpp)
+
 // What the forward pass writes instead of shading, to look inside it (viewers, checks):
 // values in [0, 1], meant for display without a tonemap curve.
 enum class ForwardDebugView : uint32_t {
@@ -109,15 +111,16 @@ class ForwardPass {
   static FrameVariant frameVariant(const SceneView& scene, const ForwardSettings& settings, bool localProbes);
   // Checks the settings and makes the pipelines of `draws`, failing the pass on a problem.
   void prepare(graph::Builder& b, const SceneView& scene, const ForwardSettings& settings,
-               const FrameVariant& frame, const std::vector<uint32_t>& draws) const;
+               const FrameVariant& frame, const std::vector<uint32_t>& draws,
+               const std::vector<DrawProbeList>& probes) const;
   void record(graph::PassContext& pass, const Bindings& bindings, const SceneView& scene,
-              const std::vector<uint32_t>& draws, const FrameVariant& frame, uint32_t width,
-              uint32_t height) const;
+              const std::vector<uint32_t>& draws, const std::vector<DrawProbeList>& probes,
+              const FrameVariant& frame, uint32_t width, uint32_t height) const;
   // shading | displacement << 2 | multisampled << 4 | normal detail << 5 | alpha mode << 8 |
-  // surface textures << 10 (MaterialInfo::surfaceTextures, 5 bits) | kFeatures << 16 (the
-  // frame's and the material's dispersion, 8 bits) | debug view << 24 | textures << 32
-  // (MaterialInfo::textures, 12 bits)
-  static uint64_t variantOf(const MaterialInfo& material, const FrameVariant& frame);
+  // surface textures << 10 (MaterialInfo::surfaceTextures, 5 bits) | debug view << 15 | the
+  // draw's DrawProbeList::count << 18 | textures << 32 (MaterialInfo::textures, 12 bits) |
+  // shaders/common/forward_shading.glsl's kFeatures << 44 (the frame's and the material's)
+  static uint64_t variantOf(const MaterialInfo& material, const FrameVariant& frame, uint32_t drawProbes = 0);
   // The pipeline of `variant`, made now if this is its first use.
   Result<VkPipeline> pipeline(uint64_t variant) const;
 

@@ -13,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "prism/access.hpp"
@@ -99,6 +100,11 @@ struct Draw {
   uint32_t firstIndex;
   uint32_t indexCount;
   uint32_t material;
+  // Its vertices' bounds in object space (before `world`): the forward pass blends only the
+  // local probes whose influence boxes overlap them in the world (so they must hold the
+  // refraction exits of a solid transmissive draw too). Unbounded by default: every probe.
+  glm::vec3 boundsMin{-std::numeric_limits<float>::infinity()};
+  glm::vec3 boundsMax{std::numeric_limits<float>::infinity()};
 };
 
 // The std430 layout of shaders/forward.vert's DrawTransform: one per Draw.
@@ -156,6 +162,7 @@ struct MaterialInfo {
   // 16 transmission or thickness map.
   uint32_t surfaceTextures = 0;
   bool dispersive = false;  // transmissive with KHR_materials_dispersion: one IOR per colour channel
+  bool thinWalled = false;  // transmissive without a volume (thickness 0): no refraction into a solid
   // Which textures the material may sample (GpuMaterial::classic1.w's bits, material.glsl
   // kHas*): the forward pipelines leave the others' code out. All by default; a material
   // that names its few pays only for those.
