@@ -114,6 +114,7 @@ prism_add_layer(passes
     src/passes/fill_pattern.cpp
     src/passes/forward.cpp
     src/passes/material.cpp
+    src/passes/radiance_targets.cpp
     src/passes/scene_imports.cpp
     src/passes/irradiance_cube.cpp
     src/passes/irradiance_sh.cpp

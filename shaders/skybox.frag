@@ -1,4 +1,6 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "radiance_target.glsl"
 // The environment cube behind the scene: the view ray through each pixel, looked up at
 // `lod` (0 sharp; higher mips of the specular chain blur it), plus the disc of a sun that
 // was taken out of the environment as a light.
@@ -9,6 +11,7 @@ layout(push_constant) uniform SkyboxPush {
   vec4 sunRadiance; // rgb: illuminance over the disc's solid angle
 } push;
 layout(set = 0, binding = 0) uniform samplerCube environment;
+layout(constant_id = 0) const uint kColorTarget = 0;  // radiance_target.glsl
 
 layout(location = 0) in vec2 ndc;
 layout(location = 0) out vec4 color;
@@ -17,5 +20,6 @@ void main() {
   const vec4 far = push.inverseViewProjection * vec4(ndc, 1.0, 1.0);
   const vec3 direction = far.xyz / far.w - push.eyeLod.xyz;
   const bool sun = dot(normalize(direction), push.sunDisc.xyz) >= push.sunDisc.w;
-  color = vec4(textureLod(environment, direction, push.eyeLod.w).rgb + (sun ? push.sunRadiance.rgb : vec3(0.0)), 1.0);
+  const vec3 radiance = textureLod(environment, direction, push.eyeLod.w).rgb + (sun ? push.sunRadiance.rgb : vec3(0.0));
+  color = vec4(targetRadiance(radiance, kColorTarget), 1.0);
 }

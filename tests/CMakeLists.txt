@@ -100,6 +100,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/memory_budget_test.cpp
   gpu/memory_test.cpp
   gpu/probe_set_test.cpp
+  gpu/radiance_target_test.cpp
   gpu/specular_prefilter_test.cpp
   gpu/sun_render_tool_test.cpp
   gpu/surface_detail_test.cpp

@@ -48,6 +48,9 @@ const uint kIrradianceCube = 16u, kMultiScatter = 32u, kBoxProjection = 64u, kDo
 const uint kThinWalled = 256u;
 // ForwardDebugView (0 none): what the pipeline writes instead of shading.
 layout(constant_id = 5) const uint kDebugView = 0;
+// The colour target's format (radiance_target.glsl).
+layout(constant_id = 8) const uint kColorTarget = 0;
+#include "radiance_target.glsl"
 // The local probes this draw blends (ForwardPass's per-draw list, kLocalProbes only): the
 // kDrawProbes whose influence boxes overlap its bounds, indices in push.localProbes, or
 // kSearchEveryProbe (more overlap it): every probe of the frame is searched (probe_blend.glsl).
@@ -227,7 +230,10 @@ vec3 solidTransmission(vec3 inside, vec3 position, vec3 n, float ior, float thic
   const float reflectance = fresnelDielectric(cosInside, ior) * weight;  // from inside, at every exit
   const vec3 absorbed = exp(-sigma * chord);
   vec3 direction = inside, point = position, carried = vec3(1.0 - reflectance), sum = vec3(0.0);
-  for (int k = 0; k < kInternalExits; ++k) {
+  // Not unrolled (nor are the dispersion channels and parallax's marches): lavapipe keeps
+  // a bounded amount of compiled fragment code a context and compiles again what it drops;
+  // copies of a cube lookup made these the largest shaders.
+  [[dont_unroll]] for (int k = 0; k < kInternalExits; ++k) {
     point += direction * chord;
     carried *= absorbed;
     const vec3 exitNormal = normalize(point - centre);
@@ -251,7 +257,7 @@ vec3 transmitted(Material m, vec3 v, vec3 n, bool entering, float roughness, flo
   const int channels = (kFeatures & kDispersion) != 0u && m.transmission.w > 0.0 ? 3 : 1;
   vec3 result = vec3(0.0);
   const bool thinWalled = (kFeatures & kThinWalled) != 0u;
-  for (int c = 0; c < channels; ++c) {
+  [[dont_unroll]] for (int c = 0; c < channels; ++c) {
     const float ior = iors[channels == 3 ? c : 1];
     // One lookup when the ray goes straight through (thin-walled), reflects (total internal
     // reflection) or refracts out (seen from inside); the sphere model's exits when it
@@ -415,7 +421,7 @@ float parallaxDepth(Material m, vec3 v, vec3 t, vec3 b, vec3 n) {
   }
   if (kNormalDetail == kRelief) {  // binary search between the last two layers
     float lo = previous, hi = d;
-    for (int i = 0; i < 8; ++i) {
+    [[dont_unroll]] for (int i = 0; i < 8; ++i) {
       const float mid = 0.5 * (lo + hi);
       if (mid - (1.0 - heightAt(m, texCoord - offset * mid)) * depth < 0.0) {
         lo = mid;
@@ -442,7 +448,7 @@ float heightFieldShadow(Material m, vec3 l) {
   const float depth = m.displacement.x;
   const vec2 offset = vec2(dot(l, parallaxT), dot(l, parallaxB)) / uvWorldLength / ln;  // uv per unit of rise
   const int kSteps = 24;
-  for (int i = 1; i < kSteps; ++i) {
+  [[dont_unroll]] for (int i = 1; i < kSteps; ++i) {
     const float rise = parallaxHitDepth * float(i) / float(kSteps);
     const float fieldDepth = (1.0 - heightAt(m, shadingUv + offset * rise)) * depth;
     if (fieldDepth < parallaxHitDepth - rise - depth / 64.0) return 0.0;
@@ -472,6 +478,17 @@ vec3 shadingNormal(Material m) {
   return tiltedNormal(m, geometric, worldTangent, shadingUv, slope, normalTexture, heightTexture);
 }
 
+// Exactly 1, through a loop whose count the compiler cannot know. Why: lavapipe (Mesa 22.3)
+// compiled a forward variant without any loop again at every frame it drew (perf: LLVM
+// busy all through steady frames; the showcase's forward pass 340 ms instead of 20 with
+// the shader cache off, BENCHMARKS.md), and a loop anywhere in the shader stops that. The
+// punctual lights' loop was one until variants without lights compiled it out.
+float keepsCompiledCode() {
+  float lights = 0.0;
+  for (uint i = 0u; i < frame.options.z; ++i) lights += 1.0;
+  return 1.0 + 1e-30 * lights;  // 1 in float for any light count
+}
+
 // ForwardDebugView (passes/forward.hpp): what the pass shows instead of shading.
 vec3 debugView(uint view, vec3 n, Material m) {
   if (view == 1u) return n * 0.5 + 0.5;
@@ -484,7 +501,7 @@ vec3 debugView(uint view, vec3 n, Material m) {
   return irradiance(n) / kPi;
 }
 
-void main() {
+void shadeFragment() {
   const Material m = material;
   const bool entering = (kFeatures & kDoubleSided) == 0u || gl_FrontFacing;
   shadingUv = texCoord;
@@ -514,7 +531,7 @@ void main() {
     return;
   }
 
-  vec3 base = m.baseColor.rgb;
+  vec3 base = m.baseColor.rgb * keepsCompiledCode();
   float alpha = m.baseColor.a;
   if (hasTexture(m, kHasBaseColor)) {
     const vec4 texel = texture(baseColorTexture, transformedUv(shadingUv, m.baseTransform, m.rotations.x));
@@ -587,4 +604,9 @@ void main() {
   lit += punctualPbr(m, n, v, base * lightMap * (1.0 - metallic), mix(dielectricF0, base, metallic), roughness, metallic,
                      dielectricWeight, ab);
   color = vec4(lit + emissive, coverage);
+}
+
+void main() {
+  shadeFragment();
+  color.rgb = targetRadiance(color.rgb, kColorTarget);
 }

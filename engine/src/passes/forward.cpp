@@ -5,12 +5,14 @@
 #include <string>
 
 #include "passes/draw_probes.hpp"
+#include "passes/radiance_targets.hpp"
 #include "passes/irradiance_sh.hpp"
 #include "passes/linear_sampler.hpp"
 #include "passes/scene_imports.hpp"
 #include "prism/try.hpp"
 #include "vk/compute_program.hpp"
 #include "vk/context_state.hpp"
+#include "vk/formats.hpp"
 #include "vk/pipelines.hpp"
 #include "vk/push_descriptors.hpp"
 #include "vk/resources.hpp"
@@ -98,7 +100,8 @@ ForwardPass::FrameVariant ForwardPass::frameVariant(const SceneView& scene, cons
   if (settings.diffuse == DiffuseSource::IrradianceCube) features |= kIrradianceCubeFeature;
   if (settings.multiScatter) features |= kMultiScatterFeature;
   if (settings.boxProjection) features |= kBoxProjectionFeature;
-  return {settings.samples == kMsaaSamples, features, settings.debugView};
+  return {settings.samples == kMsaaSamples, features, settings.debugView,
+          radianceTargetCode(settings.colorFormat).value_or(0)};
 }
 
 uint64_t ForwardPass::variantOf(const MaterialInfo& material, const FrameVariant& frame, uint32_t drawProbes) {
@@ -122,7 +125,8 @@ uint64_t ForwardPass::variantOf(const MaterialInfo& material, const FrameVariant
   if (drawProbes == 0) features &= ~kLocalProbesFeature;  // the draw overlaps none: the global probe alone
   const uint32_t low = shading | uint32_t(material.displacement) << 2 | (multisampled ? 1u : 0u) << 4 |
                        detail << 5 | alpha << 8 | (material.surfaceTextures & 31u) << 10 |
-                       (uint32_t(frame.debugView) & 7u) << 15 | (drawProbes & 7u) << 18;
+                       (uint32_t(frame.debugView) & 7u) << 15 | (drawProbes & 7u) << 18 |
+                       (frame.colorTarget & 3u) << 21;
   return uint64_t(low) | uint64_t(material.textures & 0xFFF) << 32 | uint64_t(features & 0xFFF) << 44;
 }
 
@@ -139,6 +143,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint64_t variant) const {
   const uint32_t surfaceTextures = (variant >> 10) & 31;
   const uint32_t debugView = (variant >> 15) & 7;
   const uint32_t drawProbes = (variant >> 18) & 7;
+  const uint32_t colorTarget = (variant >> 21) & 3;
   const uint32_t textures = uint32_t(variant >> 32) & 0xFFF;
   const uint32_t features = uint32_t(variant >> 44) & 0xFFF;
   vk::GraphicsPipelineDesc desc;
@@ -148,11 +153,12 @@ Result<VkPipeline> ForwardPass::pipeline(uint64_t variant) const {
     desc.tessEvaluationShader = "forward.tese";
   }
   desc.fragmentShader = detail >= 3 ? "forward_parallax.frag" : "forward.frag";
-  desc.fragmentConstants = {shading, detail, alpha, surfaceTextures, features, debugView, textures, drawProbes};
+  desc.fragmentConstants = {shading, detail, alpha, surfaceTextures, features, debugView, textures, drawProbes,
+                            colorTarget};
   desc.alphaToCoverage = alpha == kAlphaToCoverage;
   desc.alphaBlend = alpha == kBlend;
   desc.samples = multisampled ? VkSampleCountFlagBits(kMsaaSamples) : VK_SAMPLE_COUNT_1_BIT;
-  desc.colorFormats = {kColorFormat};
+  desc.colorFormats = {radianceTargetFormat(colorTarget)};
   desc.depthFormat = kDepthFormat;
   desc.depthTest = true;
   desc.depthWrite = alpha != kBlend;  // blended surfaces leave what is behind them visible
@@ -186,7 +192,8 @@ Result<VkPipeline> ForwardPass::pipeline(uint64_t variant) const {
       ((features & kBoxProjectionFeature) ? ".box_projected" : "") +
       ((features & kDoubleSidedFeature) ? ".double_sided" : "") + ((features & kThinWalledFeature) ? ".thin_walled" : "") +
       ".textures" + std::to_string(textures) +
-      (debugView ? ".debug_view" + std::to_string(debugView) : "") + (multisampled ? ".msaa4" : "");
+      (debugView ? ".debug_view" + std::to_string(debugView) : "") +
+      (colorTarget == 1 ? ".rgba16f" : colorTarget == 2 ? ".b10g11r11" : "") + (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
                    vk::createGraphicsPipeline(*impl_->state, impl_->pipelineLayout.get(), desc, name));
   const VkPipeline handle = created.get();
@@ -375,7 +382,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
                                       uint32_t width, uint32_t height) const {
   const uint32_t samples = settings.samples == kMsaaSamples ? kMsaaSamples : 1;
   const graph::Texture color =
-      graph.create("forward.color", graph::TextureDesc::multisampled2D(kColorFormat, width, height, samples));
+      graph.create("forward.color", graph::TextureDesc::multisampled2D(settings.colorFormat, width, height, samples));
   const graph::Texture depth =
       graph.create("forward.depth", graph::TextureDesc::multisampled2D(kDepthFormat, width, height, samples));
   return add(graph, scene, lighting, settings, color, depth);
@@ -430,7 +437,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
     if (scene.info(scene.draws[i].material).alphaMode != AlphaMode::Blend) surfaces.push_back(i);
   }
   const bool blendsLocal = !local.probes.empty() && localProblem.empty();
-  const FrameVariant frameFeatures = frameVariant(scene, settings, blendsLocal);
+  FrameVariant frameFeatures = frameVariant(scene, settings, blendsLocal);
+  frameFeatures.colorTarget = radianceTargetCode(colorDesc.format).value_or(0);
   const std::vector<DrawProbeList> surfaceProbes = listDrawProbes(scene, surfaces, local, blendsLocal);
   struct Data {
     Bindings bindings;
@@ -443,8 +451,9 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
         if (width == 0 || height == 0 || width > 16384 || height > 16384)
           b.fail("target " + std::to_string(width) + "x" + std::to_string(height) +
                  ": expected 1 to 16384 a side");
-        if (colorDesc.format != kColorFormat || depthDesc.format != kDepthFormat)
-          b.fail("the targets must be RGBA16F colour and D32 depth");
+        if (const std::string problem = radianceTargetProblem(colorDesc.format); !problem.empty()) b.fail(problem);
+        if (depthDesc.format != kDepthFormat)
+          b.fail("depth target " + vk::formatName(depthDesc.format) + ": expected " + vk::formatName(kDepthFormat));
         if (depthDesc.width != width || depthDesc.height != height || colorDesc.samples != depthDesc.samples ||
             colorDesc.samples != (multisampled ? kMsaaSamples : 1))
           b.fail("colour and depth targets differ in size or sample count, or from settings.samples");
@@ -476,7 +485,8 @@ ForwardPass::Targets ForwardPass::addBlended(graph::FrameGraph& graph, const Sce
   const graph::TextureDesc target = graph.textureDesc(targets.color);
   const bool multisampled = target.samples > 1;
   const bool blendsLocal = !lighting.local.probes.empty();
-  const FrameVariant frameFeatures = frameVariant(scene, settings, blendsLocal);
+  FrameVariant frameFeatures = frameVariant(scene, settings, blendsLocal);
+  frameFeatures.colorTarget = radianceTargetCode(target.format).value_or(0);
   const std::vector<DrawProbeList> blendedProbes = listDrawProbes(scene, blended, lighting.local, blendsLocal);
   const Data& data = graph.addPass<Data>(
       "forward.blended",

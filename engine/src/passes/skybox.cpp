@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "passes/linear_sampler.hpp"
+#include "passes/radiance_targets.hpp"
 #include "prism/passes/forward.hpp"
 #include "prism/try.hpp"
 #include "vk/compute_program.hpp"
@@ -27,8 +28,28 @@ struct Skybox::Impl {
   vk::ContextState* state = nullptr;
   vk::DescriptorSetLayout setLayout;
   vk::PipelineLayout pipelineLayout;
-  vk::Pipeline pipelines[2];  // single-sampled, ForwardPass::kMsaaSamples
+  // By colour target (radiance_targets.hpp) x single-sampled, ForwardPass::kMsaaSamples;
+  // made at first use (externally synchronized, as the Context).
+  vk::Pipeline pipelines[3][2];
   vk::Sampler sampler;
+
+  Result<VkPipeline> pipeline(uint32_t colorTarget, bool multisampled) {
+    vk::Pipeline& made = pipelines[colorTarget][multisampled ? 1 : 0];
+    if (made.get() != VK_NULL_HANDLE) return made.get();
+    vk::GraphicsPipelineDesc desc;
+    desc.vertexShader = "skybox.vert";
+    desc.fragmentShader = "skybox.frag";
+    desc.colorFormats = {radianceTargetFormat(colorTarget)};
+    desc.depthFormat = ForwardPass::kDepthFormat;
+    desc.depthTest = true;  // LESS_OR_EQUAL against the cleared 1.0
+    desc.fragmentConstants = {colorTarget};
+    if (multisampled) desc.samples = VkSampleCountFlagBits(ForwardPass::kMsaaSamples);
+    const char* targets[] = {"", ".rgba16f", ".b10g11r11"};
+    PRISM_TRY_ASSIGN(made, vk::createGraphicsPipeline(*state, pipelineLayout.get(), desc,
+                                                      std::string("skybox") + targets[colorTarget] +
+                                                          (multisampled ? ".msaa4" : "")));
+    return made.get();
+  }
 };
 
 Result<Skybox> Skybox::create(Context& context) {
@@ -44,17 +65,7 @@ Result<Skybox> Skybox::create(Context& context) {
   const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(SkyboxPush)};
   PRISM_TRY_ASSIGN(pass.impl_->pipelineLayout,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "skybox.pipeline_layout"));
-  vk::GraphicsPipelineDesc desc;
-  desc.vertexShader = "skybox.vert";
-  desc.fragmentShader = "skybox.frag";
-  desc.colorFormats = {ForwardPass::kColorFormat};
-  desc.depthFormat = ForwardPass::kDepthFormat;
-  desc.depthTest = true;  // LESS_OR_EQUAL against the cleared 1.0
-  PRISM_TRY_ASSIGN(pass.impl_->pipelines[0],
-                   vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(), desc, "skybox"));
-  desc.samples = VkSampleCountFlagBits(ForwardPass::kMsaaSamples);
-  PRISM_TRY_ASSIGN(pass.impl_->pipelines[1],
-                   vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(), desc, "skybox.msaa4"));
+  PRISM_TRY(pass.impl_->pipeline(0, false));  // Prism's own target, made now as before
   PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "skybox.sampler"));
   return pass;
 }
@@ -71,6 +82,16 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
     push.sunRadiance = glm::vec4(settings.sun->discRadiance(), 0.0f);
   }
   const graph::TextureDesc target = graph.textureDesc(color);
+  // Made before the pass is declared: its execute lambda keeps the handle.
+  std::string problem = radianceTargetProblem(target.format);
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  if (problem.empty()) {
+    if (auto made = impl_->pipeline(*radianceTargetCode(target.format), target.samples > 1); made) {
+      pipeline = *made;
+    } else {
+      problem = made.error().message;
+    }
+  }
   const Data& data = graph.addPass<Data>(
       "skybox",
       [&](graph::Builder& b, Data& d) {
@@ -78,6 +99,7 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
         if (target.samples != 1 && target.samples != ForwardPass::kMsaaSamples)
           b.fail(std::to_string(target.samples) + " samples: expected 1 or " +
                  std::to_string(ForwardPass::kMsaaSamples));
+        if (!problem.empty()) b.fail(problem);
         d.cube = b.read(cube, graph::Access::SampledFragment);
         d.color = b.colorAttachment(color);
         d.depth = b.depthAttachment(depth, {graph::AttachmentLoad::Preserve});
@@ -87,15 +109,14 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
                                 graph::TextureDesc::image2D(target.format, target.width, target.height)));
         }
       },
-      [this, push, target](const Data& d, graph::PassContext& pass) {
+      [this, push, target, pipeline](const Data& d, graph::PassContext& pass) {
         const vk::Dispatch& vk = impl_->state->vk;
         const VkCommandBuffer commands = pass.commands();
         const VkViewport viewport{0, 0, float(target.width), float(target.height), 0, 1};
         const VkRect2D scissor{{0, 0}, {target.width, target.height}};
         vk.vkCmdSetViewport(commands, 0, 1, &viewport);
         vk.vkCmdSetScissor(commands, 0, 1, &scissor);
-        vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                             impl_->pipelines[target.samples > 1 ? 1 : 0].get());
+        vk.vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         vk::PushDescriptors()
             .sampledImage(0, pass.view(d.cube, {}, VK_IMAGE_VIEW_TYPE_CUBE), impl_->sampler.get())
             .push(*impl_->state, commands, VK_PIPELINE_BIND_POINT_GRAPHICS, impl_->pipelineLayout.get());

@@ -54,6 +54,11 @@ struct ForwardSettings {
   // The depth target starts cleared to 1 (far); false keeps it (a host's depth pre-pass).
   bool clearDepth = true;
   ForwardDebugView debugView = ForwardDebugView::None;
+  // The colour target's format: of the target add(..., width, height) makes, and the one
+  // prewarm makes pipelines for (set it to a given target's). R32G32B32A32_SFLOAT (Prism's
+  // tools and files), R16G16B16A16_SFLOAT or B10G11R11_UFLOAT_PACK32 (a host's frame):
+  // radiance past a format's largest finite value is written as that value, never Inf.
+  VkFormat colorFormat = graph::kRadianceFormat;
 };
 
 class ForwardPass {
@@ -77,7 +82,7 @@ class ForwardPass {
     graph::Buffer frame;        // the frame constants, for addBlended
     graph::Buffer localProbes;  // the frame's local probe table, for addBlended
   };
-  // Draws the scene's opaque and alpha-masked draws into `color` (kColorFormat) and
+  // Draws the scene's opaque and alpha-masked draws into `color` (ForwardSettings::colorFormat's formats) and
   // `depth` (kDepthFormat), of one size and settings.samples: a host's imported images or
   // an earlier pass's.
   Targets add(graph::FrameGraph& graph, const SceneView& scene, const ProbeLighting& lighting,
@@ -107,6 +112,7 @@ class ForwardPass {
     bool multisampled = false;
     uint32_t features = 0;  // shaders/common/forward_shading.glsl's kFeatures bits of the frame
     ForwardDebugView debugView = ForwardDebugView::None;
+    uint32_t colorTarget = 0;  // the colour target's format (passes/radiance_targets.hpp)
   };
   static FrameVariant frameVariant(const SceneView& scene, const ForwardSettings& settings, bool localProbes);
   // Checks the settings and makes the pipelines of `draws`, failing the pass on a problem.
@@ -118,7 +124,7 @@ class ForwardPass {
               const FrameVariant& frame, uint32_t width, uint32_t height) const;
   // shading | displacement << 2 | multisampled << 4 | normal detail << 5 | alpha mode << 8 |
   // surface textures << 10 (MaterialInfo::surfaceTextures, 5 bits) | debug view << 15 | the
-  // draw's DrawProbeList::count << 18 | textures << 32 (MaterialInfo::textures, 12 bits) |
+  // draw's DrawProbeList::count << 18 | colour target << 21 | textures << 32 (MaterialInfo::textures, 12 bits) |
   // shaders/common/forward_shading.glsl's kFeatures << 44 (the frame's and the material's)
   static uint64_t variantOf(const MaterialInfo& material, const FrameVariant& frame, uint32_t drawProbes = 0);
   // The pipeline of `variant`, made now if this is its first use.

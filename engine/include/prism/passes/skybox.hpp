@@ -26,7 +26,8 @@ class Skybox {
  public:
   static Result<Skybox> create(Context& context);
 
-  // Draws into `color` (RGBA32F) where `depth` (D32) is still at the far plane; returns
+  // Draws into `color` (RGBA32F, RGBA16F or B10G11R11: ForwardSettings::colorFormat) where
+  // `depth` (D32) is still at the far plane; returns
   // their new versions. Multisampled targets (the forward pass's with MSAA) are resolved
   // (unless settings.resolve is false): `color` is then a new single-sampled texture. The pass object must
   // outlive the graph's execution.
