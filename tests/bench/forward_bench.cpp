@@ -205,70 +205,84 @@ int main(int argc, char** argv) {
     }
     return *frameResources[frame];
   };
-  for (int run = 0; run < runs + 1; ++run) {  // the first run warms up
-    auto referenceMs = oneFetchReference->measure(glm::inverse(settings.forward.camera.viewProjection()), width, height);
-    if (!referenceMs.ok()) return fail(referenceMs.error().message);
-    if (run > 0) oneFetch.push_back(*referenceMs);
-    auto frame = renderer->render(*context, kept(0), *showcaseGpu, source, settings);
-    auto reference = renderer->render(*context, kept(1), *emptyGpu, source, settings);
-    auto opaqueFrame = renderer->render(*context, kept(2), *opaqueGpu, source, settings);
-    if (!opaqueFrame.ok()) return fail(opaqueFrame.error().message);
-    render::FrameSettings msaa = settings;
-    msaa.forward.samples = passes::ForwardPass::kMsaaSamples;
-    auto msaaFrame = renderer->render(*context, kept(3), *showcaseGpu, source, msaa);
-    if (!msaaFrame.ok()) return fail(msaaFrame.error().message);
-    auto displacedFrame = renderer->render(*context, kept(4), *displacedGpu, source, settings);
-    if (!displacedFrame.ok()) return fail(displacedFrame.error().message);
-    if (!frame.ok()) return fail(frame.error().message);
-    if (!reference.ok()) return fail(reference.error().message);
-    for (size_t t = 0; t < techniques.size(); ++t) {
-      auto techniqueFrame = renderer->render(*context, kept(5 + t), techniqueGpu[t], source, settings);
-      if (!techniqueFrame.ok()) return fail(techniques[t].first + ": " + techniqueFrame.error().message);
-      double ms = 0.0;
-      for (const graph::PassTiming& pass : techniqueFrame->passTimes) {
-        if (pass.pass == "forward" || pass.pass == "forward.blended") ms += pass.milliseconds;
-      }
-      if (run > 0) techniqueForward[t].push_back(ms);
+  // Each scenario renders runs + 1 frames in a row, the first a warm-up: lavapipe compiles a
+  // pipeline's fragment code at its first draws and keeps a bounded cache of it, so the
+  // frames of other scenarios in between would have it recompiled inside the timed pass (a
+  // game repeats one frame). The one-fetch reference is measured just before each frame.
+  const glm::mat4 referenceRays = glm::inverse(settings.forward.camera.viewProjection());
+  auto timed = [&](auto draw, auto take) -> Status {
+    for (int run = 0; run <= runs; ++run) {
+      PRISM_TRY_ASSIGN(const double referenceMs, oneFetchReference->measure(referenceRays, width, height));
+      PRISM_TRY_ASSIGN(const render::Frame frame, draw());
+      if (run > 0) take(frame, referenceMs);
     }
-    for (const bool withProbes : {true, false}) {
-      render::FrameSettings view = roomView;
-      if (withProbes)
-        view.localProbes = [&](graph::FrameGraph& graph) { return roomProbes->add(graph, roomFrame++, roomGpu->view(), 0.0); };
-      auto roomDrawn = renderer->render(*context, roomResources, *roomGpu, roomSource, view);
-      if (!roomDrawn.ok()) return fail("room: " + roomDrawn.error().message);
-      for (const graph::PassTiming& pass : roomDrawn->passTimes) {
-        if (run > 0 && pass.pass == "forward") (withProbes ? roomLocal : roomGlobal).push_back(pass.milliseconds);
-      }
-    }
-    if (run == 0) {
-      for (const graph::PassTiming& pass : frame->passTimes) order.push_back(pass.pass);
-      peak = frame->peakTransientBytes;
-      unaliased = frame->unaliasedTransientBytes;
-      continue;
-    }
-    double frameMs = 0.0;
-    for (const graph::PassTiming& pass : frame->passTimes) {
-      passTimes[pass.pass].push_back(pass.milliseconds);
-      frameMs += pass.milliseconds;
-    }
-    graphTotal.push_back(frameMs);
-    for (const graph::PassTiming& pass : reference->passTimes) {
-      if (pass.pass == "skybox") fullscreenSample.push_back(pass.milliseconds);
-      if (pass.pass == "forward") emptyForward.push_back(pass.milliseconds);
-    }
-    for (const graph::PassTiming& pass : opaqueFrame->passTimes) {
-      if (pass.pass == "forward") opaqueForward.push_back(pass.milliseconds);
-    }
-    for (const graph::PassTiming& pass : displacedFrame->passTimes) {
-      if (pass.pass == "forward") tessellatedForward.push_back(pass.milliseconds);
-    }
-    for (const graph::PassTiming& pass : msaaFrame->passTimes) {
-      if (pass.pass == "forward") msaaForward.push_back(pass.milliseconds);
-      if (pass.pass == "skybox") msaaSkybox.push_back(pass.milliseconds);
-    }
+    return {};
+  };
+  auto forwardMs = [](const render::Frame& frame, bool blended = false) {
+    double ms = 0.0;
+    for (const graph::PassTiming& pass : frame.passTimes)
+      if (pass.pass == "forward" || (blended && pass.pass == "forward.blended")) ms += pass.milliseconds;
+    return ms;
+  };
+  std::vector<double> opaqueRef, roomLocalRef, roomGlobalRef;
+  Status measured = timed([&] { return renderer->render(*context, kept(0), *showcaseGpu, source, settings); },
+                          [&](const render::Frame& frame, double referenceMs) {
+                            oneFetch.push_back(referenceMs);
+                            if (order.empty()) {
+                              for (const graph::PassTiming& pass : frame.passTimes) order.push_back(pass.pass);
+                              peak = frame.peakTransientBytes;
+                              unaliased = frame.unaliasedTransientBytes;
+                            }
+                            double frameMs = 0.0;
+                            for (const graph::PassTiming& pass : frame.passTimes) {
+                              passTimes[pass.pass].push_back(pass.milliseconds);
+                              frameMs += pass.milliseconds;
+                            }
+                            graphTotal.push_back(frameMs);
+                          });
+  if (measured.ok())
+    measured = timed([&] { return renderer->render(*context, kept(1), *emptyGpu, source, settings); },
+                     [&](const render::Frame& frame, double) {
+                       for (const graph::PassTiming& pass : frame.passTimes)
+                         if (pass.pass == "skybox") fullscreenSample.push_back(pass.milliseconds);
+                       emptyForward.push_back(forwardMs(frame));
+                     });
+  if (measured.ok())
+    measured = timed([&] { return renderer->render(*context, kept(2), *opaqueGpu, source, settings); },
+                     [&](const render::Frame& frame, double referenceMs) {
+                       opaqueForward.push_back(forwardMs(frame));
+                       opaqueRef.push_back(referenceMs);
+                     });
+  render::FrameSettings msaa = settings;
+  msaa.forward.samples = passes::ForwardPass::kMsaaSamples;
+  if (measured.ok())
+    measured = timed([&] { return renderer->render(*context, kept(3), *showcaseGpu, source, msaa); },
+                     [&](const render::Frame& frame, double) {
+                       msaaForward.push_back(forwardMs(frame));
+                       for (const graph::PassTiming& pass : frame.passTimes)
+                         if (pass.pass == "skybox") msaaSkybox.push_back(pass.milliseconds);
+                     });
+  if (measured.ok())
+    measured = timed([&] { return renderer->render(*context, kept(4), *displacedGpu, source, settings); },
+                     [&](const render::Frame& frame, double) { tessellatedForward.push_back(forwardMs(frame)); });
+  for (size_t t = 0; t < techniques.size() && measured.ok(); ++t) {
+    measured = timed([&] { return renderer->render(*context, kept(5 + t), techniqueGpu[t], source, settings); },
+                     [&](const render::Frame& frame, double) { techniqueForward[t].push_back(forwardMs(frame, true)); });
   }
-  std::printf("Forward pass, %ux%u, %s: each run (after a warm-up run), ratios to the one-fetch reference of "
-              "the same run\n\n",
+  for (const bool withProbes : {true, false}) {
+    if (!measured.ok()) break;
+    render::FrameSettings view = roomView;
+    if (withProbes)
+      view.localProbes = [&](graph::FrameGraph& graph) { return roomProbes->add(graph, roomFrame++, roomGpu->view(), 0.0); };
+    measured = timed([&] { return renderer->render(*context, roomResources, *roomGpu, roomSource, view); },
+                     [&](const render::Frame& frame, double referenceMs) {
+                       (withProbes ? roomLocal : roomGlobal).push_back(forwardMs(frame));
+                       (withProbes ? roomLocalRef : roomGlobalRef).push_back(referenceMs);
+                     });
+  }
+  if (!measured.ok()) return fail(measured.error().message);
+  std::printf("Forward pass, %ux%u, %s: each run (after a warm-up frame of each scenario), ratios to the "
+              "one-fetch reference measured just before each frame (the reference column: the showcase's)\n\n",
               width, height, context->deviceInfo().name.c_str());
   std::printf(
       "| run | reference ms | showcase ms (x ref) | bottom row opaque ms (x ref) | glass / opaque | room, 4 local "
@@ -279,14 +293,14 @@ int main(int argc, char** argv) {
     const double ref = oneFetch[run], show = passTimes["forward"][run], flat = opaqueForward[run];
     const double local = roomLocal[run], global = roomGlobal[run];
     showcaseRatio.push_back(show / ref);
-    opaqueRatio.push_back(flat / ref);
+    opaqueRatio.push_back(flat / opaqueRef[run]);
     glassRatio.push_back(show / flat);
-    roomLocalRatio.push_back(local / ref);
-    roomGlobalRatio.push_back(global / ref);
+    roomLocalRatio.push_back(local / roomLocalRef[run]);
+    roomGlobalRatio.push_back(global / roomGlobalRef[run]);
     roomRatio.push_back(local / global);
     std::printf("| %d | %.2f | %.2f (%.2fx) | %.2f (%.2fx) | %.2f | %.2f (%.2fx) | %.2f (%.2fx) | %.2f | %.1f |\n",
-                run + 1, ref, show, show / ref, flat, flat / ref, show / flat, local, local / ref, global,
-                global / ref, local / global, graphTotal[run]);
+                run + 1, ref, show, show / ref, flat, opaqueRatio.back(), show / flat, local, roomLocalRatio.back(),
+                global, roomGlobalRatio.back(), local / global, graphTotal[run]);
   }
   std::printf("| **median** | %.2f | %.2fx | %.2fx | %.2f | %.2fx | %.2fx | %.2f | %.1f |\n\n", median(oneFetch),
               median(showcaseRatio), median(opaqueRatio), median(glassRatio), median(roomLocalRatio),
