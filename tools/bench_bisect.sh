@@ -15,7 +15,7 @@ commits=("$@")
 
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 export VK_ICD_FILENAMES="${VK_ICD_FILENAMES:-/usr/share/vulkan/icd.d/lvp_icd.x86_64.json}"
-export LP_NATIVE_VECTOR_WIDTH="${LP_NATIVE_VECTOR_WIDTH:-256}" MESA_SHADER_CACHE_DISABLE=true
+export LP_NATIVE_VECTOR_WIDTH="${LP_NATIVE_VECTOR_WIDTH:-256}"
 work=${BISECT_WORK:-build/bisect}
 mkdir -p "$work"
 
@@ -52,18 +52,24 @@ figures() {
 }
 
 table() {
-echo "| commit | forward ms | bottom row opaque ms | skybox (empty scene) ms | forward / skybox | one-fetch reference ms | forward / reference | whole graph ms | whole graph / 0b1d5a6 |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
-baseline_graph=""
+echo "| commit | Mesa shader cache | forward ms | bottom row opaque ms | skybox (empty scene) ms | forward / skybox | one-fetch reference ms | forward / reference | whole graph ms | whole graph / 0b1d5a6's |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+declare -A baseline_graph
 for commit in "${commits[@]}" HEAD; do
-  echo "bench_bisect.sh: running $commit ..." >&2
-  read -r forward opaque sky graph ref < <("${binaries[$commit]}" 1280x720 3 | figures)
-  [[ -n "$baseline_graph" ]] || baseline_graph=$graph
-  label=$([[ $commit == HEAD ]] && git rev-parse --short HEAD || echo "$commit")
-  [[ $commit == HEAD ]] && label="$label (HEAD)"
-  awk -v c="$label" -v f="$forward" -v o="$opaque" -v s="$sky" -v g="$graph" -v r="$ref" -v b="$baseline_graph" \
-    'BEGIN { printf "| %s | %.1f | %.1f | %.2f | %.2f | %s | %s | %.0f | %.2f |\n", c, f, o, s, f / s, r,
-             (r == "-" ? "-" : sprintf("%.2f", f / r)), g, g / b }'
+  for cache in on off; do
+    echo "bench_bisect.sh: running $commit, shader cache $cache ..." >&2
+    if [[ $cache == on ]]; then
+      read -r forward opaque sky graph ref < <(env -u MESA_SHADER_CACHE_DISABLE "${binaries[$commit]}" 1280x720 3 | figures)
+    else
+      read -r forward opaque sky graph ref < <(MESA_SHADER_CACHE_DISABLE=true "${binaries[$commit]}" 1280x720 3 | figures)
+    fi
+    [[ -n "${baseline_graph[$cache]:-}" ]] || baseline_graph[$cache]=$graph
+    label=$([[ $commit == HEAD ]] && echo "$(git rev-parse --short HEAD) (HEAD)" || echo "$commit")
+    awk -v c="$label" -v k="$cache" -v f="$forward" -v o="$opaque" -v s="$sky" -v g="$graph" -v r="$ref" \
+        -v b="${baseline_graph[$cache]}" \
+      'BEGIN { printf "| %s | %s | %.1f | %.1f | %.2f | %.2f | %s | %s | %.0f | %.2f |\n", c, k, f, o, s, f / s, r,
+               (r == "-" ? "-" : sprintf("%.2f", f / r)), g, g / b }'
+  done
 done
 }
 
@@ -71,7 +77,7 @@ head=$(git rev-parse HEAD)
 [[ -z "$(git status --porcelain -- shaders engine tests/bench)" ]] || { echo "bench_bisect.sh: commit first" >&2; exit 1; }
 body=$(table)
 block="<!-- bench:bisect commit=$head paths=tools/bench_bisect.sh -->
-Measured at \`${head:0:7}\` on $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), $(date -u +%F): \`prism_forward_bench 1280x720 3\` of each commit, one after another in one session (medians of 3 runs each).
+Measured at \`${head:0:7}\` on $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo), $(date -u +%F): \`prism_forward_bench 1280x720 3\` of each commit (its own bench: before HEAD they render every scenario within each run), one after another in one session, with Mesa's shader cache on (as earlier figures were taken) and off (no compiled code reloaded from disk). Medians of 3 runs each.
 
 $body
 <!-- /bench:bisect -->"
