@@ -139,26 +139,6 @@ vec3 localDirection(LocalProbe p, vec3 direction, vec3 position) {
   return boxProjected(direction, position, p.projectionMin.xyz, p.projectionMax.xyz, p.position.xyz);
 }
 
-// The blend of the draw's listed probes at `point`: with no more than kMaxBlendedProbes of
-// them every one with a weight takes part, so probe_blend.glsl's order decides nothing.
-ProbeBlend listedBlend(vec3 point) {
-  ProbeBlend blend;
-  blend.count = kDrawProbes;
-  float sum = 0.0;
-  for (uint k = 0u; k < kDrawProbes; ++k) {
-    blend.probe[k] = (push.localProbes >> (8u * k)) & 0xFFu;
-    blend.weight[k] = probeInfluenceWeight(localProbes[blend.probe[k]], point);
-    sum += blend.weight[k];
-  }
-  blend.environment = sum > 1.0 ? 0.0 : 1.0 - sum;
-  if (sum > 1.0) {
-    for (uint k = 0u; k < kDrawProbes; ++k) blend.weight[k] /= sum;
-  }
-  return blend;
-}
-
-ProbeBlend drawBlend(vec3 point) { return kDrawProbes == kSearchEveryProbe ? blendProbes(point) : listedBlend(point); }
-
 // The local probes' blend at `position`; the shaded point's is found once a fragment
 // (specular and diffuse both ask for it).
 ProbeBlend shadedPointBlend;

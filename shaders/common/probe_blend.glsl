@@ -5,7 +5,9 @@
 //   (1 everywhere inside for a blend distance of 0, 0 outside); up to kMaxBlendedProbes
 //   probes, higher priority first, then the larger weight, then the lower index; weights
 //   summing above 1 are normalised, otherwise the global probe takes 1 - their sum.
-// Needs `localProbes[]` and frame.options.w (their count) declared before it.
+// Needs `localProbes[]` and frame.options.w (their count) declared before it; for the
+// per-draw lists (passes/draw_probes.hpp) also kDrawProbes, kSearchEveryProbe and
+// push.localProbes.
 #ifndef PRISM_PROBE_BLEND_GLSL
 #define PRISM_PROBE_BLEND_GLSL
 
@@ -59,5 +61,26 @@ ProbeBlend blendProbes(vec3 point) {
   }
   return blend;
 }
+
+// The blend of the draw's listed probes at `point`: with no more than kMaxBlendedProbes of
+// them, every one with a weight takes part, so the order above decides nothing.
+ProbeBlend listedBlend(vec3 point) {
+  ProbeBlend blend;
+  blend.count = kDrawProbes;
+  float sum = 0.0;
+  for (uint k = 0u; k < kDrawProbes; ++k) {
+    blend.probe[k] = (push.localProbes >> (8u * k)) & 0xFFu;
+    blend.weight[k] = probeInfluenceWeight(localProbes[blend.probe[k]], point);
+    sum += blend.weight[k];
+  }
+  blend.environment = sum > 1.0 ? 0.0 : 1.0 - sum;
+  if (sum > 1.0) {
+    for (uint k = 0u; k < kDrawProbes; ++k) blend.weight[k] /= sum;
+  }
+  return blend;
+}
+
+// The draw's blend at `point`: its list, or the search over every probe of the frame.
+ProbeBlend drawBlend(vec3 point) { return kDrawProbes == kSearchEveryProbe ? blendProbes(point) : listedBlend(point); }
 
 #endif

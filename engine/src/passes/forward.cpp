@@ -1,13 +1,12 @@
 #include "prism/passes/forward.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 #include "passes/draw_probes.hpp"
-#include "passes/radiance_targets.hpp"
 #include "passes/irradiance_sh.hpp"
 #include "passes/linear_sampler.hpp"
+#include "passes/radiance_targets.hpp"
 #include "passes/scene_imports.hpp"
 #include "prism/try.hpp"
 #include "vk/compute_program.hpp"
@@ -74,7 +73,6 @@ struct ForwardPush {
   uint32_t draw;
   uint32_t localProbes;  // DrawProbeList::packed
 };
-
 
 constexpr VkShaderStageFlags kGraphicsStages = VK_SHADER_STAGE_ALL_GRAPHICS;  // tessellation reads them too
 
