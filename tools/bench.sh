@@ -46,7 +46,8 @@ trap 'rm -rf "$work"' EXIT
 photos=/usr/share/blender/datafiles/studiolights/world
 
 now() { date +%s.%N; }
-median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+# The middle value (of an even count the upper middle one, as the benches' own medians).
+median() { sort -g | awk '{ v[NR] = $1 } END { print v[int(NR / 2) + 1] }'; }
 
 # Wall seconds of one command, its output discarded.
 wall() {
