@@ -191,7 +191,7 @@ Result<VkPipeline> ForwardPass::pipeline(uint64_t variant) const {
       ((features & kDoubleSidedFeature) ? ".double_sided" : "") + ((features & kThinWalledFeature) ? ".thin_walled" : "") +
       ".textures" + std::to_string(textures) +
       (debugView ? ".debug_view" + std::to_string(debugView) : "") +
-      (colorTarget == 1 ? ".rgba16f" : colorTarget == 2 ? ".b10g11r11" : "") + (multisampled ? ".msaa4" : "");
+      radianceTargetSuffix(colorTarget) + (multisampled ? ".msaa4" : "");
   PRISM_TRY_ASSIGN(vk::Pipeline created,
                    vk::createGraphicsPipeline(*impl_->state, impl_->pipelineLayout.get(), desc, name));
   const VkPipeline handle = created.get();

@@ -19,6 +19,8 @@ std::optional<uint32_t> radianceTargetCode(VkFormat format) {
 
 VkFormat radianceTargetFormat(uint32_t code) { return code < std::size(kTargets) ? kTargets[code] : kTargets[0]; }
 
+const char* radianceTargetSuffix(uint32_t code) { return code == 1 ? ".rgba16f" : code == 2 ? ".b10g11r11" : ""; }
+
 std::string radianceTargetProblem(VkFormat format) {
   if (radianceTargetCode(format)) return {};
   return "colour target " + vk::formatName(format) + ": expected " + vk::formatName(kTargets[0]) + ", " +

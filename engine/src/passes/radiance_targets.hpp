@@ -16,6 +16,8 @@ namespace prism::passes {
 std::optional<uint32_t> radianceTargetCode(VkFormat format);
 // The format of a code radianceTargetCode gave.
 VkFormat radianceTargetFormat(uint32_t code);
+// The pipeline name's suffix for a code: "" (RGBA32F), ".rgba16f", ".b10g11r11".
+const char* radianceTargetSuffix(uint32_t code);
 // Why `format` cannot be a radiance target, naming it and what is accepted; empty if it can.
 std::string radianceTargetProblem(VkFormat format);
 

@@ -44,9 +44,8 @@ struct Skybox::Impl {
     desc.depthTest = true;  // LESS_OR_EQUAL against the cleared 1.0
     desc.fragmentConstants = {colorTarget};
     if (multisampled) desc.samples = VkSampleCountFlagBits(ForwardPass::kMsaaSamples);
-    const char* targets[] = {"", ".rgba16f", ".b10g11r11"};
     PRISM_TRY_ASSIGN(made, vk::createGraphicsPipeline(*state, pipelineLayout.get(), desc,
-                                                      std::string("skybox") + targets[colorTarget] +
+                                                      std::string("skybox") + radianceTargetSuffix(colorTarget) +
                                                           (multisampled ? ".msaa4" : "")));
     return made.get();
   }
@@ -65,7 +64,9 @@ Result<Skybox> Skybox::create(Context& context) {
   const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(SkyboxPush)};
   PRISM_TRY_ASSIGN(pass.impl_->pipelineLayout,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "skybox.pipeline_layout"));
-  PRISM_TRY(pass.impl_->pipeline(0, false));  // Prism's own target, made now as before
+  // Prism's own target, both sample counts, made now as before: no first-frame hitch.
+  PRISM_TRY(pass.impl_->pipeline(0, false));
+  PRISM_TRY(pass.impl_->pipeline(0, true));
   PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "skybox.sampler"));
   return pass;
 }
