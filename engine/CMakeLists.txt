@@ -114,6 +114,7 @@ prism_add_layer(passes
     src/passes/fill_pattern.cpp
     src/passes/forward.cpp
     src/passes/material.cpp
+    src/passes/radiance_store.cpp
     src/passes/radiance_targets.cpp
     src/passes/scene_imports.cpp
     src/passes/irradiance_cube.cpp
@@ -123,6 +124,7 @@ prism_add_layer(passes
     src/passes/skybox.cpp
     src/passes/specular_prefilter.cpp
     src/passes/tonemap.cpp
+    src/ibl/cube_storage.cpp
     src/ibl/probe_passes.cpp
     src/ibl/probe_scheduler.cpp
     src/ibl/probe_set.cpp)

@@ -12,6 +12,7 @@ prism_add_shaders(
     capture_sky.vert
     capture_sky_layered.vert
     cube_probe.comp
+    cube_store.comp
     cube_to_environment.comp
     downsample.comp
     environment_tiles.comp

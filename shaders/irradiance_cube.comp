@@ -10,7 +10,9 @@ layout(set = 0, binding = 1) uniform sampler2DArray tileTexels;  // the tree's m
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "environment_tiles_sum.glsl"
 
-layout(set = 0, binding = 2, rgba32f) uniform writeonly image2DArray irradiance;
+layout(set = 0, binding = 2) uniform writeonly image2DArray irradiance;
+#define RADIANCE_STORE_BINDING 3
+#include "radiance_store.glsl"
 layout(push_constant) uniform Push {
   float horizonRadius;
   uint sourceSize;
@@ -25,5 +27,5 @@ void main() {
   vec3 sum;
   float weight;
   sumTileTree(kernel, push.sourceSize, push.levels, sum, weight);
-  imageStore(irradiance, ivec3(id), vec4(sum, 1.0));
+  imageStore(irradiance, ivec3(id), storedRadiance(sum));
 }

@@ -21,7 +21,9 @@ layout(set = 0, binding = 0, std430) readonly buffer Tiles {
   vec4 tiles[];
 };
 layout(set = 0, binding = 1) uniform sampler2DArray tileTexels;  // the tree's mip of the environment
-layout(set = 0, binding = 2, rgba32f) uniform writeonly image2DArray target;  // this level
+layout(set = 0, binding = 2) uniform writeonly image2DArray target;  // this level
+#define RADIANCE_STORE_BINDING 3
+#include "radiance_store.glsl"
 layout(push_constant) uniform Push {
   float roughness;
   uint sourceSize;  // of the tree's mip
@@ -182,5 +184,5 @@ void main() {
     current = next;
   }
   flushKept(n, k, sum, weight);
-  if (id.x < size && id.y < size) imageStore(target, ivec3(id), vec4(sum / max(weight, 1e-30), 1.0));
+  if (id.x < size && id.y < size) imageStore(target, ivec3(id), storedRadiance(sum / max(weight, 1e-30)));
 }

@@ -12,7 +12,9 @@
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(set = 0, binding = 0) uniform samplerCube source;  // the environment with its mip chain
-layout(set = 0, binding = 1, rgba32f) uniform writeonly image2DArray target;  // this level
+layout(set = 0, binding = 1) uniform writeonly image2DArray target;  // this level
+#define RADIANCE_STORE_BINDING 2
+#include "radiance_store.glsl"
 layout(push_constant) uniform Push {
   float roughness;
   uint samples;
@@ -69,5 +71,5 @@ void main() {
     }
     barrier();
   }
-  if (inside) imageStore(target, ivec3(id), vec4(sum / max(weight, 1e-6), 1.0));
+  if (inside) imageStore(target, ivec3(id), storedRadiance(sum / max(weight, 1e-6)));
 }

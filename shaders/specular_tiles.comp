@@ -10,7 +10,9 @@ layout(set = 0, binding = 1) uniform sampler2DArray tileTexels;  // the tree's m
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 #include "environment_tiles_sum.glsl"
 
-layout(set = 0, binding = 2, rgba32f) uniform writeonly image2DArray target;  // this level
+layout(set = 0, binding = 2) uniform writeonly image2DArray target;  // this level
+#define RADIANCE_STORE_BINDING 3
+#include "radiance_store.glsl"
 layout(push_constant) uniform Push {
   float roughness;
   uint sourceSize;  // of the tree's mip
@@ -26,5 +28,5 @@ void main() {
   vec3 sum;
   float weight;
   sumTileLevel(kernel, push.sourceSize, push.level, sum, weight);
-  imageStore(target, ivec3(id), vec4(sum / max(weight, 1e-12), 1.0));
+  imageStore(target, ivec3(id), storedRadiance(sum / max(weight, 1e-12)));
 }

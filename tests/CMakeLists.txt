@@ -53,6 +53,7 @@ endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/cube_map_test.cpp
+  unit/cube_storage_test.cpp
   unit/draw_probes_test.cpp
   unit/exr_cube_test.cpp
   unit/fuzz_finds_test.cpp
@@ -101,6 +102,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/memory_test.cpp
   gpu/probe_set_test.cpp
   gpu/radiance_target_test.cpp
+  gpu/cube_storage_test.cpp
   gpu/specular_prefilter_test.cpp
   gpu/sun_render_tool_test.cpp
   gpu/surface_detail_test.cpp

@@ -138,7 +138,8 @@ void addPrismFrame(prism::graph::FrameGraph& graph, const Passes& passes, const 
   const passes::ForwardPass::Targets drawn = passes.forward.add(
       graph, scene.view(), probe.lighting, forward, hdr, graph.importTexture("host.depth", depth));
   const passes::Skybox::Targets sky =
-      passes.skybox.add(graph, probe.lighting.specular, drawn.color, drawn.depth, {forward.camera});
+      passes.skybox.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
+                        {.camera = forward.camera, .cubeScale = probe.lighting.scale});
 
   // The host's colour image rests in TRANSFER_SRC between frames (it reads frames back);
   // Prism leaves it ready for the host's HUD copy.

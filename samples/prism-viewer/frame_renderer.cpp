@@ -86,8 +86,11 @@ Status FrameRenderer::setEnvironment(std::optional<ImageRgba32f> equirect, float
   source_ = std::move(equirect);
   uploaded_.reset();
   bake_ = true;
+  storage_ = {};
   if (!source_) return {};
   const ImageRgba32f rotated = rotateEquirect(*source_, rotationDegrees);
+  // A half probe, pre-exposed down where a sun left in would pass half's range.
+  PRISM_TRY_ASSIGN(storage_, ibl::fitCubeStorage(rotated, {}, "the environment", ibl::Overrange::Rescale));
   const TextureDesc desc = TextureDesc::image2D(graph::kRadianceFormat, rotated.width, rotated.height,
                                                 TextureDesc::fullMipCount(std::max(rotated.width, rotated.height)));
   Result<graph::UploadedTexture> uploaded = Error{"not recorded"};
@@ -102,20 +105,20 @@ Status FrameRenderer::setEnvironment(std::optional<ImageRgba32f> equirect, float
 
 passes::ProbeLighting FrameRenderer::globalProbe(graph::FrameGraph& graph) {
   const uint32_t mips = TextureDesc::fullMipCount(cubeSize_);
-  const ibl::ProbeSettings settings;
+  ibl::ProbeSettings settings;
+  settings.storage = storage_;
   graph::ImportedBuffer sh;
   sh.buffer = sh_.buffer;
   sh.desc = {ibl::ProbeTargets::kShBytes};
   sh.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
   sh.entry = kShWritten;
   ibl::ProbeTargets targets;
-  targets.specular = graph.persistent(kSpecular, TextureDesc::cube(graph::kRadianceFormat, cubeSize_, mips));
-  targets.irradiance =
-      graph.persistent(kIrradiance, TextureDesc::cube(graph::kRadianceFormat, settings.irradianceSize));
+  targets.specular = graph.persistent(kSpecular, TextureDesc::cube(storage_.format, cubeSize_, mips));
+  targets.irradiance = graph.persistent(kIrradiance, TextureDesc::cube(storage_.format, settings.irradianceSize));
   targets.brdfLut = graph.persistent(
       kBrdfLut, TextureDesc::image2D(ibl::ProbeTargets::kLutFormat, settings.lutSize, settings.lutSize));
   targets.sh = graph.importBuffer("viewer.probe.sh9", sh);
-  if (!bake_) return {targets.specular, targets.irradiance, targets.sh, targets.brdfLut, {}};
+  if (!bake_) return {targets.specular, targets.irradiance, storage_.scale, targets.sh, targets.brdfLut, {}};
   bake_ = false;
   // As prism-render: the equirect through its mip chain into a cube, or a capture of the room.
   const TextureDesc cubeDesc = TextureDesc::cube(graph::kRadianceFormat, cubeSize_, mips);
@@ -147,7 +150,7 @@ graph::Texture FrameRenderer::cross(graph::FrameGraph& graph, graph::Texture cub
           [&](graph::Builder& b, Cross& d) {
             d.level = level, d.face = face;
             d.cube = b.read(cube, Access::TransferSrc, graph::Subresource{level, 1, 0, 6});
-            d.cross = b.write(b.create("viewer.cross", TextureDesc::image2D(graph::kRadianceFormat, 4 * face, 3 * face)),
+            d.cross = b.write(b.create("viewer.cross", TextureDesc::image2D(desc.format, 4 * face, 3 * face)),
                               Access::TransferDst);
           },
           [](const Cross& d, graph::PassContext& pass) {
@@ -191,13 +194,15 @@ graph::Texture FrameRenderer::add(graph::FrameGraph& graph, const SceneView& sce
       return scene.info(draw.material).alphaMode == AlphaMode::Blend;
     });
     const passes::Skybox::Targets sky =
-        skybox_.add(graph, lighting.specular, drawn.color, drawn.depth, {camera, settings.skyboxLevel, !blended, sun_});
+        skybox_.add(graph, lighting.specular, drawn.color, drawn.depth,
+                    {camera, settings.skyboxLevel, !blended, sun_, forward.preExposure, lighting.scale});
     hdr = forward_.addBlended(graph, scene, lighting, forward, {sky.color, sky.depth, drawn.frame, drawn.localProbes}, true)
               .color;
     if (settings.debugView != passes::ForwardDebugView::None) tonemap = {0.0f, math::Tonemap::None};  // values as they are
   } else {
     hdr = cross(graph, settings.mode == ViewMode::SpecularCross ? lighting.specular : lighting.irradiance,
                 settings.mode == ViewMode::SpecularCross ? settings.crossLevel : 0);
+    tonemap.exposure -= std::log2(lighting.scale);  // the texels as stored: radiance x the probe's scale
   }
   const TextureDesc hdrDesc = graph.textureDesc(hdr);
   graph::Texture display = tonemap_.add(

@@ -75,6 +75,7 @@ class FrameRenderer {
   std::optional<prism::ImageRgba32f> source_;    // the equirect as loaded
   std::optional<prism::graph::UploadedTexture> uploaded_;  // it rotated, on the device
   std::optional<prism::SunLight> sun_;
+  prism::ibl::CubeStorage storage_;  // the global probe's: half, pre-exposed to fit the environment
   uint32_t cubeSize_ = 256;
   bool bake_ = true;
   MappedBuffer sh_;  // SH9 of the global probe (a buffer: persistent resources are textures)

@@ -13,6 +13,8 @@ layout(set = 0, binding = 0, std140) uniform Frame {
                  // (x and y are the pipelines' kFeatures too: the shaders read those),
                  // w local probe count (probe_blend.glsl)
   vec4 viewport; // xy the target's size in pixels, z the local specular chain's last mip, w 0 (free)
+  vec4 exposure; // x the pre-exposure radiance is written at, y 1 / the global probe's stored scale,
+                 // z 1 / the local probes' (ibl/cube_storage.hpp)
 } frame;
 
 layout(push_constant) uniform ForwardPush {

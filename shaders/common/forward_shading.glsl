@@ -156,15 +156,17 @@ ProbeBlend blendAt(vec3 position) {
 // (math/ggx.hpp mipForRoughness), blended over the local probes around `position`.
 vec3 prefiltered(vec3 direction, vec3 position, float roughness) {
   const float lod = roughness * frame.eye.w;
-  if ((kFeatures & kLocalProbes) == 0u) return textureLod(specularCube, probeDirection(direction, position), lod).rgb;
+  const float global = frame.exposure.y;  // the cubes' stored scales undone
+  if ((kFeatures & kLocalProbes) == 0u)
+    return global * textureLod(specularCube, probeDirection(direction, position), lod).rgb;
   const ProbeBlend blend = blendAt(position);
   vec3 sum = vec3(0.0);
   if (blend.environment > 0.0)
-    sum = blend.environment * textureLod(specularCube, probeDirection(direction, position), lod).rgb;
+    sum = blend.environment * global * textureLod(specularCube, probeDirection(direction, position), lod).rgb;
   for (uint i = 0u; i < blend.count; ++i) {
     const LocalProbe p = localProbes[blend.probe[i]];
     const vec4 lookup = vec4(localDirection(p, direction, position), p.projectionMax.w);
-    sum += blend.weight[i] * textureLod(localSpecular, lookup, roughness * frame.viewport.z).rgb;
+    sum += blend.weight[i] * frame.exposure.z * textureLod(localSpecular, lookup, roughness * frame.viewport.z).rgb;
   }
   return sum;
 }
@@ -178,13 +180,13 @@ vec3 irradiance(vec3 n) {
   vec3 sum = blend.environment > 0.0 ? blend.environment * globalIrradiance(n) : vec3(0.0);
   for (uint i = 0u; i < blend.count; ++i) {
     const vec4 lookup = vec4(n, localProbes[blend.probe[i]].projectionMax.w);
-    sum += blend.weight[i] * textureLod(localIrradiance, lookup, 0.0).rgb;
+    sum += blend.weight[i] * frame.exposure.z * textureLod(localIrradiance, lookup, 0.0).rgb;
   }
   return sum;
 }
 
 vec3 globalIrradiance(vec3 n) {
-  if ((kFeatures & kIrradianceCube) != 0u) return textureLod(irradianceCube, n, 0.0).rgb;
+  if ((kFeatures & kIrradianceCube) != 0u) return frame.exposure.y * textureLod(irradianceCube, n, 0.0).rgb;
   const float a0 = kPi, a1 = 2.0 * kPi / 3.0, a2 = kPi / 4.0;
   vec3 e = a0 * 0.282095 * sh[0].rgb;
   e += a1 * 0.488603 * (n.y * sh[1].rgb + n.z * sh[2].rgb + n.x * sh[3].rgb);
@@ -588,5 +590,6 @@ void shadeFragment() {
 
 void main() {
   shadeFragment();
+  if (kDebugView == 0u) color.rgb *= frame.exposure.x;  // debug views are for display as they are
   color.rgb = targetRadiance(color.rgb, kColorTarget);
 }

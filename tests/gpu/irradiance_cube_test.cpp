@@ -39,8 +39,9 @@ class IrradianceCubeTest : public test::GpuTest {
     graph::FrameGraph graph;
     const graph::Texture chain =
         mips->add(graph, graph.importTexture("source", graph::importRested(*sourceImage, sourceDesc)));
+    passes::RadianceStore store = passes::addRadianceStore(state(), graph, "test", ibl::CubeStorage::float32());
     convolve->add(graph, chain, tileTree->add(graph, chain, "test"),
-                  graph.importTexture("irradiance", graph::importRested(*outputImage, outputDesc)));
+                  graph.importTexture("irradiance", graph::importRested(*outputImage, outputDesc)), store);
     const Status compiled = graph.compile(resources);
     ASSERT_TRUE(compiled.ok()) << compiled.error().message;
     const Status executed = graph::executeOneShot(state(), graph, resources, "test.irradiance");

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -128,10 +129,21 @@ class ProbeSetTest : public test::ForwardRenderTest {
     const Status executed = graph::executeOneShot(state(), graph, *resources_, "probe_set_test.frame");
     EXPECT_TRUE(executed.ok()) << executed.error().message;
     if (buffers.empty() || !executed.ok()) return std::nullopt;
+    // Radiance, as the forward pass reads it: half texels decoded, the stored scale undone.
+    const bool half = graph.textureDesc(local.specular).format == VK_FORMAT_R16G16B16A16_SFLOAT;
     ProbeContents contents;
     for (const vk::Buffer& buffer : buffers) {
-      const auto* floats = reinterpret_cast<const float*>(buffer.mapped());
-      contents.specular.emplace_back(floats, floats + buffer.size() / sizeof(float));
+      std::vector<float>& values = contents.specular.emplace_back();
+      if (half) {
+        const auto* halves = reinterpret_cast<const uint16_t*>(buffer.mapped());
+        // The copy wrote 8 bytes a texel into a buffer sized for 16.
+        for (size_t i = 0; i < buffer.size() / sizeof(float); ++i) values.push_back(glm::unpackHalf1x16(halves[i]));
+      } else {
+        const auto* floats = reinterpret_cast<const float*>(buffer.mapped());
+        values.assign(floats, floats + buffer.size() / sizeof(float));
+      }
+      for (size_t i = 0; i < values.size(); ++i)
+        if (i % 4 != 3) values[i] /= local.scale;
     }
     contents.irradiance = std::move(contents.specular.back());
     contents.specular.pop_back();
@@ -417,6 +429,7 @@ TEST_F(ProbeSetTest, AStaticProbeFromABakeFolderShadesLikeTheBakeThatWroteIt) {
   ibl::ProbeSetDesc desc = testSet("static");
   desc.size = 32;
   desc.irradianceSize = 32;
+  desc.storage = ibl::CubeStorage::float32();  // the bake's texels exactly (a half set below)
   auto set = ProbeSet::create(context(), desc);
   ASSERT_TRUE(set.ok()) << set.error().message;
   ibl::ProbeDesc everywhere;
@@ -455,25 +468,40 @@ TEST_F(ProbeSetTest, AStaticProbeFromABakeFolderShadesLikeTheBakeThatWroteIt) {
   const CubeRgba32f black = test::uniformCube(32, glm::vec3(0.0f));
   render::EnvironmentSource none;
   none.cube = &black;
-  frame.localProbes = [&](FrameGraph& graph) { return set->add(graph, 1, gpu->view(), 0.0); };
-  auto asStatic = renderer().render(context(), *gpu, none, frame);
-  ASSERT_TRUE(asStatic.ok()) << asStatic.error().message;
-
-  uint32_t compared = 0;
-  double worst = 0.0;
-  for (uint32_t y = 0; y < frame.height; ++y) {
-    for (uint32_t x = 0; x < frame.width; ++x) {
-      const float* sky = asStatic->image.at(x, y);
-      if (sky[0] + sky[1] + sky[2] == 0.0f) continue;  // the black sky, not a sphere
-      const float* want = asBaked->image.at(x, y);
-      for (int c = 0; c < 3; ++c)
-        worst = std::max(worst, std::abs(double(sky[c]) - want[c]) / std::max(1e-3, double(want[c])));
-      ++compared;
+  // The float32 set as the bake; a half set pre-exposed at 1/16 within half's precision.
+  desc.name = "static_half";
+  desc.storage = {VK_FORMAT_R16G16B16A16_SFLOAT, 1.0f / 16.0f};
+  auto halfSet = ProbeSet::create(context(), desc);
+  ASSERT_TRUE(halfSet.ok()) << halfSet.error().message;
+  ASSERT_TRUE(halfSet->addStaticProbe(everywhere, *probe).ok());
+  desc.name = "static_too_bright";
+  desc.storage.scale = 1.0e6f;  // the city's sun past 65,504
+  auto brightSet = ProbeSet::create(context(), desc);
+  ASSERT_TRUE(brightSet.ok()) << brightSet.error().message;
+  auto tooBright = brightSet->addStaticProbe(everywhere, *probe);
+  ASSERT_FALSE(tooBright.ok());
+  EXPECT_NE(tooBright.error().message.find("past the set's storage"), std::string::npos) << tooBright.error().message;
+  for (auto [shown, limit] : {std::pair{&*set, 1e-4}, std::pair{&*halfSet, 2e-3}}) {
+    frame.localProbes = [&, shown = shown](FrameGraph& graph) { return shown->add(graph, 1, gpu->view(), 0.0); };
+    auto asStatic = renderer().render(context(), *gpu, none, frame);
+    ASSERT_TRUE(asStatic.ok()) << asStatic.error().message;
+    uint32_t compared = 0;
+    double worst = 0.0;
+    for (uint32_t y = 0; y < frame.height; ++y) {
+      for (uint32_t x = 0; x < frame.width; ++x) {
+        const float* sky = asStatic->image.at(x, y);
+        if (sky[0] + sky[1] + sky[2] == 0.0f) continue;  // the black sky, not a sphere
+        const float* want = asBaked->image.at(x, y);
+        for (int c = 0; c < 3; ++c)
+          worst = std::max(worst, std::abs(double(sky[c]) - want[c]) / std::max(1e-3, double(want[c])));
+        ++compared;
+      }
     }
+    EXPECT_GT(compared, 600u);
+    EXPECT_LT(worst, limit) << shown->desc().name << " over " << compared << " sphere pixels";
+    std::printf("%s: %u sphere pixels, worst relative difference %.2e\n", shown->desc().name.c_str(), compared,
+                worst);
   }
-  EXPECT_GT(compared, 600u);
-  EXPECT_LT(worst, 1e-4) << "over " << compared << " sphere pixels";
-  std::printf("static probe: %u sphere pixels, worst relative difference %.2e\n", compared, worst);
 }
 
 TEST(BakedProbeFiles, AMissingOrMisshapenFileIsAnErrorNamingIt) {

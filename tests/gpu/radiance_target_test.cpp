@@ -2,12 +2,18 @@
 // colorFormat): RGBA16F and B10G11R11 agree with RGBA32F within their precision, glass
 // refraction included (the direction-coded environment stays RGBA32F, since a half cube
 // moves exit directions), and radiance past a format's largest finite value is written
-// as that value, never Inf. A format the passes cannot write is refused by name.
+// as that value, never Inf. A format the passes cannot write is refused by name. A
+// photographed sun through half cubes pre-exposed to fit (ibl/cube_storage.hpp), drawn
+// pre-exposed into each format, agrees with float32 everywhere.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "forward_scenes.hpp"
+#include "prism/ibl/cube_storage.hpp"
+#include "prism/image/sun_extraction.hpp"
+#include "prism/scene/gpu_scene.hpp"
 #include "scene/mesh_builder.hpp"
 #include "test_cubes.hpp"
 
@@ -109,6 +115,83 @@ TEST_F(RadianceTargetTest, RadiancePastAFormatsMaximumIsWrittenAsThatMaximumNeve
     }
     // The sky everywhere but the spheres; the gold sphere reflects it past the maximum too.
     EXPECT_GT(atMaximum, kWidth * kHeight / 2) << "format " << int(target.format);
+  }
+}
+
+// city.exr (Debian's blender-data), exposed 2 stops up: its small sun at 1.4e5 (photographed
+// suns reach 1e5-1e9), past half's range, over a daylight sky.
+TEST_F(RadianceTargetTest, APhotographedSunThroughPreExposedHalfCubesMatchesFloat32InEveryFormat) {
+  const std::filesystem::path city = "/usr/share/blender/datafiles/studiolights/world/city.exr";
+  ASSERT_TRUE(std::filesystem::exists(city)) << city << " is missing: third_party/install-deps.sh installs blender-data";
+  auto photograph = loadImage(city);
+  ASSERT_TRUE(photograph.ok()) << photograph.error().message;
+  for (float& v : photograph->pixels) v = 4.0f * std::max(v, 0.0f);  // less its few negative texels
+  // As it is, the probe does not fit half: refused by name, and fitted by a lower scale.
+  ASSERT_GT(ibl::brightestProbeValue(*photograph), ibl::CubeStorage::kHalfMax);
+  auto refused = ibl::fitCubeStorage(*photograph, {}, city.string());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find(city.string() + ": its probe reaches"), std::string::npos);
+  auto storage = ibl::fitCubeStorage(*photograph, {}, city.string(), ibl::Overrange::Rescale);
+  ASSERT_TRUE(storage.ok()) << storage.error().message;
+  ASSERT_LT(storage->scale, 1.0f);
+
+  auto gpu = scene::GpuScene::upload(context(), metalAndGlass());
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  render::EnvironmentSource source;
+  source.kind = render::EnvironmentSource::Kind::Image;
+  source.image = &*photograph;
+  source.size = 64;
+  // The spheres, and the sun itself in the sky (its direction from a copy it is taken out of).
+  ImageRgba32f withoutSun = *photograph;
+  auto sun = extractSun(withoutSun, city.string());
+  ASSERT_TRUE(sun.ok()) << sun.error().message;
+  const glm::vec3 eye = kCamera.eye;
+  for (const math::ViewCamera& camera :
+       {kCamera, math::lookAtCamera(eye, eye + sun->direction, 0.8f, 1.5f, 0.1f, 20.0f)}) {
+    const auto draw = [&](const ibl::CubeStorage& cubes, VkFormat format) {
+      render::FrameSettings frame;
+      frame.width = kWidth;
+      frame.height = kHeight;
+      frame.forward.camera = camera;
+      frame.forward.colorFormat = format;
+      frame.forward.preExposure = cubes.scale;     // the frame at the cubes' exposure...
+      frame.tonemap.exposure = -std::log2(cubes.scale);  // ...and the tonemap takes it back out
+      frame.tonemap.mapping = math::Tonemap::None;
+      frame.linearOutput = true;
+      frame.probe.storage = cubes;
+      return renderer().render(context(), *gpu, source, frame);
+    };
+    auto reference = draw(ibl::CubeStorage::float32(), VK_FORMAT_R32G32B32A32_SFLOAT);
+    ASSERT_TRUE(reference.ok()) << reference.error().message;
+    // Half cubes at the fitted scale, and one rounding of the target's mantissa.
+    const struct {
+      VkFormat format;
+      float tolerance;
+    } targets[] = {{VK_FORMAT_R32G32B32A32_SFLOAT, 2.0f / 1024.0f},
+                   {VK_FORMAT_R16G16B16A16_SFLOAT, 3.0f / 1024.0f},
+                   {VK_FORMAT_B10G11R11_UFLOAT_PACK32, 2.0f / 32.0f}};
+    for (const auto& target : targets) {
+      auto frame = draw(*storage, target.format);
+      ASSERT_TRUE(frame.ok()) << frame.error().message;
+      double worst = 0.0, brightest = 0.0;
+      for (uint32_t y = 0; y < kHeight; ++y) {
+        for (uint32_t x = 0; x < kWidth; ++x) {
+          const float* want = reference->image.at(x, y);
+          const float* got = frame->image.at(x, y);
+          for (int c = 0; c < 3; ++c) {
+            ASSERT_TRUE(std::isfinite(got[c])) << "pixel " << x << "," << y;
+            const double relative = std::abs(got[c] - want[c]) / std::max(want[c], 1e-2f);
+            worst = std::max(worst, relative);
+            brightest = std::max(brightest, double(want[c]));
+            ASSERT_LE(relative, target.tolerance)
+                << "format " << int(target.format) << " pixel " << x << "," << y << " channel " << c << ": " << got[c]
+                << " vs " << want[c];
+          }
+        }
+      }
+      std::printf("city through half cubes at scale %.3g, format %d: worst relative difference %.2e (brightest %.3g)\n",
+                  storage->scale, int(target.format), worst, brightest);
+    }
   }
 }
 

@@ -101,8 +101,9 @@ Result<SpecularRun> runSpecularChain(Context& context, const CubeRgba32f& source
   graph::FrameGraph graph;
   const graph::Texture env =
       mips.add(graph, graph.importTexture("environment", graph::importRested(environment, environmentDesc)));
+  passes::RadianceStore store = passes::addRadianceStore(state, graph, "study", ibl::CubeStorage::float32());
   specular.add(graph, env, tileTree.add(graph, env, "study"),
-               graph.importTexture("specular", graph::importRested(run.chain, chainDesc)), settings);
+               graph.importTexture("specular", graph::importRested(run.chain, chainDesc)), store, settings);
   PRISM_TRY(graph.compile(resources));
   PRISM_TRY(graph::executeOneShot(state, graph, resources, "study.specular"));
   PRISM_TRY_ASSIGN(const std::vector<graph::PassTiming> timings, resources.passTimings());

@@ -1,16 +1,20 @@
 #include "prism/ibl/probe_passes.hpp"
 
 #include <optional>
+#include <string>
+#include <utility>
 #include <thread>
 
 #include "passes/brdf_lut.hpp"
 #include "passes/environment_tiles.hpp"
 #include "passes/irradiance_cube.hpp"
 #include "passes/irradiance_sh.hpp"
+#include "passes/radiance_store.hpp"
 #include "passes/specular_prefilter.hpp"
 #include "prism/passes/mipgen.hpp"
 #include "prism/try.hpp"
 #include "vk/context_state.hpp"
+#include "vk/formats.hpp"
 
 namespace prism::ibl {
 
@@ -19,6 +23,7 @@ static_assert(ProbeSettings::kDefaultLutSize == passes::BrdfLut::kDefaultSize);
 static_assert(ProbeTargets::kLutFormat == ProbeTargets::kLutFormat);
 static_assert(ProbeTargets::kAverageAlbedoFormat == ProbeTargets::kAverageAlbedoFormat);
 static_assert(ProbeTargets::kShBytes == ProbeTargets::kShBytes);
+static_assert(ProbeTargets::kClampedBytes == passes::kRadianceStoreBytes);
 
 struct ProbePasses::Impl {
   passes::MipChain mips;
@@ -27,6 +32,7 @@ struct ProbePasses::Impl {
   passes::IrradianceCube irradiance;
   passes::IrradianceSh sh;
   passes::BrdfLut lut;
+  vk::ContextState* state = nullptr;
 };
 
 Result<ProbePasses> ProbePasses::create(Context& context) {
@@ -46,6 +52,7 @@ Result<ProbePasses> ProbePasses::create(Context& context) {
   auto specular = passes::SpecularPrefilter::create(state);
   second.join();
   auto impl = std::make_shared<Impl>();
+  impl->state = &state;
   PRISM_TRY_ASSIGN(impl->mips, std::move(mips));
   PRISM_TRY_ASSIGN(impl->specular, std::move(specular));
   PRISM_TRY_ASSIGN(impl->irradiance, std::move(*irradiance));
@@ -64,11 +71,11 @@ ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environme
   if (!targets.specular.valid()) {
     targets.specular = graph.create(
         "probe.specular",
-        TextureDesc::cube(graph::kRadianceFormat, environmentDesc.width, environmentDesc.mipLevels));
+        TextureDesc::cube(settings.storage.format, environmentDesc.width, environmentDesc.mipLevels));
   }
   if (!targets.irradiance.valid()) {
     targets.irradiance =
-        graph.create("probe.irradiance", TextureDesc::cube(graph::kRadianceFormat, settings.irradianceSize));
+        graph.create("probe.irradiance", TextureDesc::cube(settings.storage.format, settings.irradianceSize));
   }
   if (!targets.sh.valid()) targets.sh = graph.create("probe.sh9", graph::BufferDesc{ProbeTargets::kShBytes});
   if (!targets.brdfLut.valid()) {
@@ -81,6 +88,17 @@ ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environme
                      TextureDesc::image2D(ProbeTargets::kAverageAlbedoFormat, settings.lutSize, 1));
   }
 
+  // A target of another format than the storage's would be written past its range.
+  std::string problem;
+  for (const auto& [cube, name] : {std::pair{targets.specular, "specular"}, {targets.irradiance, "irradiance"}}) {
+    if (const VkFormat format = graph.textureDesc(cube).format; format != settings.storage.format) {
+      problem = std::string("the ") + name + " target is " + vk::formatName(format) +
+                ", ProbeSettings::storage is " + vk::formatName(settings.storage.format);
+    }
+  }
+  passes::RadianceStore store =
+      passes::addRadianceStore(*impl_->state, graph, "probe", settings.storage, targets.clamped, problem);
+
   ProbeResults results;
   const passes::SpecularSettings& specular = settings.specular;
   const bool mipsRead = (specular.filtered && specular.lobeOpening == 0.0f) ||
@@ -90,8 +108,11 @@ ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environme
   // One tile tree for the irradiance cube and the rough specular levels.
   const passes::EnvironmentTiles::Tiles tiles = impl_->tiles.add(graph, results.environment, "environment");
   results.lighting.specular =
-      impl_->specular.add(graph, results.environment, tiles, targets.specular, settings.specular);
-  results.lighting.irradiance = impl_->irradiance.add(graph, results.environment, tiles, targets.irradiance);
+      impl_->specular.add(graph, results.environment, tiles, targets.specular, store, settings.specular);
+  results.lighting.irradiance =
+      impl_->irradiance.add(graph, results.environment, tiles, targets.irradiance, store);
+  results.lighting.scale = settings.storage.scale;
+  results.clamped = store.buffer;
   results.lighting.sh = impl_->sh.add(graph, results.environment, targets.sh);
   const passes::BrdfLut::Textures lut = impl_->lut.add(graph, targets.brdfLut, targets.averageAlbedo);
   results.lighting.brdfLut = lut.lut;

@@ -1,6 +1,7 @@
 #include "prism/ibl/probe_set.hpp"
 
 #include <glm/common.hpp>
+#include <glm/gtc/packing.hpp>
 
 #include <algorithm>
 #include <bit>
@@ -13,6 +14,7 @@
 
 #include "passes/environment_tiles.hpp"
 #include "passes/irradiance_cube.hpp"
+#include "passes/radiance_store.hpp"
 #include "passes/specular_prefilter.hpp"
 #include "prism/passes/cubemap_capture.hpp"
 #include "prism/image/ktx2.hpp"
@@ -59,6 +61,7 @@ std::string descProblem(const ProbeSetDesc& desc) {
   if (!(desc.near > 0.0f) || !(desc.far > desc.near) || !std::isfinite(desc.far))
     return "near and far must be finite with 0 < near < far";
   if (const std::string problem = desc.filter.problem(); !problem.empty()) return "filter: " + problem;
+  if (const std::string problem = desc.storage.problem(); !problem.empty()) return "storage: " + problem;
   return {};
 }
 
@@ -67,6 +70,16 @@ bool cubeOfSize(const CubeRgba32f& cube, uint32_t size) {
   return cube.size == size && std::all_of(std::begin(cube.faces), std::end(cube.faces), [&](const ImageRgba32f& f) {
            return f.width == size && f.height == size && f.pixels.size() == size_t(size) * size * 4;
          });
+}
+
+// The brightest radiance channel of `cube`.
+float brightest(const CubeRgba32f& cube) {
+  float peak = 0.0f;
+  for (const ImageRgba32f& face : cube.faces) {
+    for (size_t i = 0; i < face.pixels.size(); ++i)
+      if (i % 4 != 3) peak = std::max(peak, face.pixels[i]);
+  }
+  return peak;
 }
 
 // Why `baked` does not fit a set of `desc` with `levels` levels; empty when it does.
@@ -88,12 +101,30 @@ std::string bakedProblem(const BakedProbe& baked, const ProbeSetDesc& desc, uint
            std::to_string(desc.irradianceSize) + " (bake it at --irradiance-size " +
            std::to_string(desc.irradianceSize) + ")";
   }
+  float peak = brightest(baked.irradiance);
+  for (const CubeRgba32f& level : baked.specular) peak = std::max(peak, brightest(level));
+  if (!(peak * desc.storage.scale <= desc.storage.largest())) {
+    return "it reaches " + std::to_string(peak) + ", past the set's storage (" +
+           std::to_string(desc.storage.largest()) + " at scale " + std::to_string(desc.storage.scale) +
+           "): lower ProbeSetDesc::storage.scale or store the set as float32";
+  }
   return {};
 }
 
-// The six faces of each cube, one after another: what one copy region per level reads.
-void appendFaces(const CubeRgba32f& cube, std::vector<float>& floats) {
-  for (const ImageRgba32f& face : cube.faces) floats.insert(floats.end(), face.pixels.begin(), face.pixels.end());
+// The six faces of each cube, one after another as `storage` holds them: what one copy
+// region per level reads. (bakedProblem has checked that they fit.)
+void appendFaces(const CubeRgba32f& cube, const CubeStorage& storage, std::vector<uint8_t>& bytes) {
+  for (const ImageRgba32f& face : cube.faces) {
+    for (size_t i = 0; i < face.pixels.size(); ++i) {
+      const float value = i % 4 == 3 ? face.pixels[i] : face.pixels[i] * storage.scale;
+      if (storage.format == VK_FORMAT_R16G16B16A16_SFLOAT) {
+        const uint16_t half = glm::packHalf1x16(value);
+        bytes.insert(bytes.end(), reinterpret_cast<const uint8_t*>(&half), reinterpret_cast<const uint8_t*>(&half + 1));
+      } else {
+        bytes.insert(bytes.end(), reinterpret_cast<const uint8_t*>(&value), reinterpret_cast<const uint8_t*>(&value + 1));
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -194,26 +225,26 @@ Result<uint32_t> ProbeSet::addStaticProbe(const ProbeDesc& probe, BakedProbe bak
 
 void ProbeSet::Impl::upload(graph::FrameGraph& graph, uint32_t probe, const BakedProbe& baked,
                             passes::LocalProbes& arrays) {
-  std::vector<float> floats;
+  std::vector<uint8_t> bytes;
   std::vector<VkBufferImageCopy> specularRegions;
   const uint32_t baseLayer = 6 * 2 * probe;  // slot 0: the static probe's one version
   for (uint32_t level = 0; level < baked.specular.size(); ++level) {
     VkBufferImageCopy region{};
-    region.bufferOffset = floats.size() * sizeof(float);
+    region.bufferOffset = bytes.size();
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, baseLayer, 6};
     region.imageExtent = {baked.specular[level].size, baked.specular[level].size, 1};
     specularRegions.push_back(region);
-    appendFaces(baked.specular[level], floats);
+    appendFaces(baked.specular[level], desc.storage, bytes);
   }
   VkBufferImageCopy irradianceRegion{};
-  irradianceRegion.bufferOffset = floats.size() * sizeof(float);
+  irradianceRegion.bufferOffset = bytes.size();
   irradianceRegion.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, baseLayer, 6};
   irradianceRegion.imageExtent = {baked.irradiance.size, baked.irradiance.size, 1};
-  appendFaces(baked.irradiance, floats);
+  appendFaces(baked.irradiance, desc.storage, bytes);
 
   const std::string name = desc.name + ".static" + std::to_string(probe);
   auto buffer = vk::createBuffer(
-      *state, {floats.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryUsage::Upload},
+      *state, {bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryUsage::Upload},
       name + ".staging");
   struct Upload {
     graph::Texture specular, irradiance;
@@ -237,7 +268,7 @@ void ProbeSet::Impl::upload(graph::FrameGraph& graph, uint32_t probe, const Bake
   arrays.specular = uploaded.specular;
   arrays.irradiance = uploaded.irradiance;
   if (!buffer) return;
-  std::memcpy(buffer->mapped(), floats.data(), floats.size() * sizeof(float));
+  std::memcpy(buffer->mapped(), bytes.data(), bytes.size());
   staging.push_back(std::move(*buffer));
 }
 
@@ -260,16 +291,23 @@ passes::LocalProbes ProbeSet::add(graph::FrameGraph& graph, uint64_t frame, cons
 
   passes::LocalProbes local;
   const uint32_t cubes = 2 * desc.capacity;
-  graph::TextureDesc specularDesc = graph::TextureDesc::cube(graph::kRadianceFormat, desc.size, impl.levels);
+  graph::TextureDesc specularDesc = graph::TextureDesc::cube(desc.storage.format, desc.size, impl.levels);
   specularDesc.layers = 6 * cubes;
-  graph::TextureDesc irradianceDesc = graph::TextureDesc::cube(graph::kRadianceFormat, desc.irradianceSize);
+  graph::TextureDesc irradianceDesc = graph::TextureDesc::cube(desc.storage.format, desc.irradianceSize);
   irradianceDesc.layers = 6 * cubes;
   local.specular = graph.persistent(desc.name + ".specular", specularDesc);
   local.irradiance = graph.persistent(desc.name + ".irradiance", irradianceDesc);
+  local.scale = desc.storage.scale;
 
   for (const auto& [probe, baked] : impl.uploads) impl.upload(graph, probe, baked, local);
   impl.uploads.clear();
 
+  // The arrays' writes this frame go through one store (its count the frame's).
+  std::optional<passes::RadianceStore> store;
+  const auto storeOf = [&]() -> passes::RadianceStore& {
+    if (!store) store = passes::addRadianceStore(*impl.state, graph, desc.name, desc.storage);
+    return *store;
+  };
   std::map<uint32_t, graph::Texture> captures;  // the probes this frame works on
   const auto captureOf = [&](uint32_t probe) -> graph::Texture& {
     auto [it, added] = captures.try_emplace(probe);
@@ -299,25 +337,27 @@ passes::LocalProbes ProbeSet::add(graph::FrameGraph& graph, uint64_t frame, cons
       }
       case ProbeWork::MipChain:
         capture = impl.mips.add(graph, capture);
-        local.specular =
-            impl.specular.addLevel(graph, capture, nullptr, local.specular, 0, desc.filter, impl.baseLayer(item));
+        local.specular = impl.specular.addLevel(graph, capture, nullptr, local.specular, storeOf(), 0, desc.filter,
+                                                impl.baseLayer(item));
         break;
       case ProbeWork::PrefilterLevel: {
         std::optional<passes::EnvironmentTiles::Tiles> tiles;
         if (passes::SpecularPrefilter::readsTiles(item.index, impl.levels, desc.filter))
           tiles = impl.tiles.add(graph, capture, "capture");
         local.specular = impl.specular.addLevel(graph, capture, tiles ? &*tiles : nullptr, local.specular,
-                                                item.index, desc.filter, impl.baseLayer(item));
+                                                storeOf(), item.index, desc.filter, impl.baseLayer(item));
         break;
       }
       case ProbeWork::Irradiance: {
         const passes::EnvironmentTiles::Tiles tiles = impl.tiles.add(graph, capture, "capture");
-        local.irradiance = impl.irradiance.add(graph, capture, tiles, local.irradiance, impl.baseLayer(item));
+        local.irradiance =
+            impl.irradiance.add(graph, capture, tiles, local.irradiance, storeOf(), impl.baseLayer(item));
         break;
       }
     }
   }
   graph.setPassPrefix("");
+  if (store) local.clamped = store->buffer;
 
   // The probes with a complete version, each at its live cube.
   for (uint32_t i = 0; i < impl.probes.size(); ++i) {

@@ -28,8 +28,9 @@ struct FrameConstants {
   glm::vec4 probe;
   uint32_t options[4];  // diffuse source, multi-scatter, light count, local probe count
   glm::vec4 viewport;   // width, height, the local specular chain's last mip, ForwardDebugView
+  glm::vec4 exposure;   // pre-exposure, 1 / the global probe's scale, 1 / the local probes'
 };
-static_assert(sizeof(FrameConstants) == 160);
+static_assert(sizeof(FrameConstants) == 176);
 
 // shaders/common/probe_blend.glsl's LocalProbe (std430).
 struct GpuLocalProbe {
@@ -302,6 +303,8 @@ void ForwardPass::prepare(graph::Builder& b, const SceneView& scene, const Forwa
                           const std::vector<DrawProbeList>& probes) const {
   if (settings.samples != 1 && settings.samples != kMsaaSamples)
     b.fail(std::to_string(settings.samples) + " samples: expected 1 or " + std::to_string(kMsaaSamples));
+  if (!(settings.preExposure > 0.0f) || !std::isfinite(settings.preExposure))
+    b.fail("preExposure " + std::to_string(settings.preExposure) + ": expected finite and above 0");
   for (size_t d = 0; d < draws.size(); ++d) {
     const MaterialInfo& info = scene.info(scene.draws[draws[d]].material);
     if (auto made = pipeline(variantOf(info, frame, probes[d].count)); !made) b.fail(made.error().message);
@@ -405,7 +408,11 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
   constants.options[3] = uint32_t(local.probes.size());
   const float localLastMip = local.probes.empty() ? 0.0f : float(graph.textureDesc(local.specular).mipLevels - 1);
   constants.viewport = glm::vec4(float(width), float(height), localLastMip, 0.0f);
-  const std::string localProblem = localProbesProblem(local, graph);
+  constants.exposure = glm::vec4(settings.preExposure, 1.0f / lighting.scale, 1.0f / local.scale, 0.0f);
+  std::string localProblem = localProbesProblem(local, graph);
+  const auto badScale = [](float scale) { return !(scale > 0.0f) || !std::isfinite(scale); };
+  if (badScale(lighting.scale) || badScale(local.scale))
+    localProblem = "a probe's stored scale (ProbeLighting::scale, LocalProbes::scale) must be finite and above 0";
   const std::vector<GpuLocalProbe> localTable = localProblem.empty() ? packLocalProbes(local) : packLocalProbes({});
 
   struct FrameData {

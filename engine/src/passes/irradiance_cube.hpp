@@ -1,6 +1,6 @@
 // Irradiance cube (frame graph passes) by direct cosine convolution of the source cube:
-// E(n) = integral of L(d) max(0, n.d) dOmega, stored per texel (RGBA16F, default 32 x
-// 32 per face); a white furnace (L = 1) gives pi.
+// E(n) = integral of L(d) max(0, n.d) dOmega, stored per texel (default 32 x 32 per
+// face); a white furnace (L = 1) gives pi.
 //
 // "irradiance_cube.convolve" sums the roots of the source's tile tree
 // (environment_tiles.hpp) per output texel: exact (n.M per channel) for roots above the
@@ -9,6 +9,7 @@
 #pragma once
 
 #include "passes/environment_tiles.hpp"
+#include "passes/radiance_store.hpp"
 #include "prism/graph/frame_graph.hpp"
 #include "vk/compute_program.hpp"
 
@@ -24,12 +25,13 @@ class IrradianceCube {
   static Result<IrradianceCube> create(vk::ContextState& state);
 
   // Writes mip 0 of the cube at layers [baseLayer, baseLayer + 6) of `irradiance` (a cube
-  // array: a runtime probe set); returns its new version. The pass object must outlive
+  // array: a runtime probe set) through `store` (scaled, clamped, counted); returns its
+  // new version. The pass object must outlive
   // the graph's execution.
   // `tiles`: the source's tile tree (EnvironmentTiles::add; one tree can serve several
   // passes).
   graph::Texture add(graph::FrameGraph& graph, graph::Texture source, const EnvironmentTiles::Tiles& tiles,
-                     graph::Texture irradiance, uint32_t baseLayer = 0) const;
+                     graph::Texture irradiance, RadianceStore& store, uint32_t baseLayer = 0) const;
 
  private:
   vk::ComputeProgram convolve_;

@@ -19,7 +19,7 @@ struct SkyboxPush {
   glm::mat4 inverseViewProjection;
   glm::vec4 eyeLod;
   glm::vec4 sunDisc{0.0f, 0.0f, 0.0f, 2.0f};  // w > 1: no sun
-  glm::vec4 sunRadiance{0.0f};
+  glm::vec4 sunRadiance{0.0f};  // w: what the cube's texels are multiplied by (pre-exposure / its scale)
 };
 
 }  // namespace
@@ -80,8 +80,9 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
                   glm::vec4(settings.camera.eye, settings.lod)};
   if (settings.sun && settings.sun->angularRadius > 0.0f) {
     push.sunDisc = glm::vec4(settings.sun->direction, std::cos(settings.sun->angularRadius));
-    push.sunRadiance = glm::vec4(settings.sun->discRadiance(), 0.0f);
+    push.sunRadiance = glm::vec4(settings.sun->discRadiance() * settings.preExposure, 0.0f);
   }
+  push.sunRadiance.w = settings.preExposure / settings.cubeScale;
   const graph::TextureDesc target = graph.textureDesc(color);
   // Made before the pass is declared: its execute lambda keeps the handle.
   std::string problem = radianceTargetProblem(target.format);
@@ -97,6 +98,8 @@ Skybox::Targets Skybox::add(graph::FrameGraph& graph, graph::Texture cube, graph
       "skybox",
       [&](graph::Builder& b, Data& d) {
         if (!(settings.lod >= 0.0f) || !std::isfinite(settings.lod)) b.fail("lod must be finite and >= 0");
+        if (!(push.sunRadiance.w > 0.0f) || !std::isfinite(push.sunRadiance.w))
+          b.fail("preExposure and cubeScale must be finite and above 0");
         if (target.samples != 1 && target.samples != ForwardPass::kMsaaSamples)
           b.fail(std::to_string(target.samples) + " samples: expected 1 or " +
                  std::to_string(ForwardPass::kMsaaSamples));

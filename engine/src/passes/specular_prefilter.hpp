@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "passes/environment_tiles.hpp"
+#include "passes/radiance_store.hpp"
 #include "prism/graph/frame_graph.hpp"
 #include "prism/passes/specular_settings.hpp"
 #include "vk/compute_program.hpp"
@@ -23,19 +24,21 @@ class SpecularPrefilter {
   static constexpr float kMaxTileRadius = 0.1f;
   static Result<SpecularPrefilter> create(vk::ContextState& state);
 
-  // `environment`: RGBA16F cube with a full mip chain; `chain`: RGBA16F cube of the same
-  // size (any mip count). Returns the chain's final version. The pass object must
-  // outlive the graph's execution.
+  // `environment`: RGBA32F cube with a full mip chain; `chain`: a cube of the same size
+  // (any mip count) of `store`'s storage, which every level is written through (scaled,
+  // clamped, counted). Returns the chain's final version. The pass object must outlive
+  // the graph's execution.
   // `tiles`: the environment's tile tree (EnvironmentTiles::add; one tree can serve
   // several passes), read by the rough levels.
   graph::Texture add(graph::FrameGraph& graph, graph::Texture environment,
-                     const EnvironmentTiles::Tiles& tiles, graph::Texture chain,
+                     const EnvironmentTiles::Tiles& tiles, graph::Texture chain, RadianceStore& store,
                      const SpecularSettings& settings = {}) const;
   // One level of it (what add() does per level), into the cube at layers [baseLayer,
   // baseLayer + 6) of `chain` (a cube array: a runtime probe set). `tiles` may be null
   // when readsTiles says the level does not read them.
   graph::Texture addLevel(graph::FrameGraph& graph, graph::Texture environment, const EnvironmentTiles::Tiles* tiles,
-                          graph::Texture chain, uint32_t mip, const SpecularSettings& settings,
+                          graph::Texture chain, RadianceStore& store, uint32_t mip,
+                          const SpecularSettings& settings,
                           uint32_t baseLayer = 0) const;
   static bool readsTiles(uint32_t mip, uint32_t levels, const SpecularSettings& settings);
 
@@ -44,6 +47,7 @@ class SpecularPrefilter {
   vk::ComputeProgram program_;
   vk::ComputeProgram tileProgram_;
   vk::ComputeProgram lobeProgram_;
+  vk::ComputeProgram storeProgram_;  // level 0 into another format or scale
   vk::Sampler sampler_;
 };
 

@@ -128,7 +128,8 @@ Result<Frame> OfflineRenderer::render(Context& context, graph::GraphResources& r
   });
   const passes::Skybox::Targets sky =
       skybox_.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
-                  {settings.forward.camera, settings.skyboxLod, !blended, settings.skyboxSun});
+                  {settings.forward.camera, settings.skyboxLod, !blended, settings.skyboxSun,
+                   settings.forward.preExposure, probe.lighting.scale});
   // Alpha-blended surfaces go over the sky; they resolve the targets instead.
   const passes::ForwardPass::Targets composed = forward_.addBlended(
       graph, scene.view(), lighting, forward, {sky.color, sky.depth, drawn.frame, drawn.localProbes}, true);

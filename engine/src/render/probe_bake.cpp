@@ -185,7 +185,7 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   albedoHost.desc = TextureDesc::image2D(albedoDesc.format, settings.lutSize, 1);
   targets.brdfLut = graph.importTexture("brdf_lut", lutHost);
   targets.averageAlbedo = graph.importTexture("brdf_lut.average_albedo", albedoHost);
-  ibl::ProbeSettings probeSettings;
+  ibl::ProbeSettings probeSettings = ibl::ProbeSettings::offline();
   if (settings.samples) {
     probeSettings.specular.samples = *settings.samples;
     probeSettings.specular.lobeOpening = 0.0f;

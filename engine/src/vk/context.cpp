@@ -73,6 +73,8 @@ Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, co
       {"tessellationShader", features.features.tessellationShader},  // displacement mapping
       {"shaderStorageImageExtendedFormats", features.features.shaderStorageImageExtendedFormats},  // rg16f
       {"imageCubeArray", features.features.imageCubeArray},  // runtime probe sets (ibl::ProbeSet)
+      // one prefilter pipeline writes float32 and half cubes (ibl/cube_storage.hpp)
+      {"shaderStorageImageWriteWithoutFormat", features.features.shaderStorageImageWriteWithoutFormat},
   };
   for (const auto& [name, supported] : required) {
     if (!supported) return Error{deviceName + ": missing device feature " + name};
@@ -150,6 +152,7 @@ void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
   features.features.shaderStorageImageExtendedFormats = VK_TRUE;
   features.features.tessellationShader = VK_TRUE;
   features.features.imageCubeArray = VK_TRUE;
+  features.features.shaderStorageImageWriteWithoutFormat = VK_TRUE;
   vulkan11.multiview = VK_TRUE;
   vulkan12.shaderOutputLayer = VK_TRUE;
   vulkan13.dynamicRendering = VK_TRUE;

@@ -11,6 +11,7 @@
 
 #include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
+#include "prism/ibl/cube_storage.hpp"
 #include "prism/passes/probe_lighting.hpp"
 #include "prism/passes/specular_settings.hpp"
 
@@ -26,6 +27,17 @@ struct ProbeSettings {
   // cube above EnvironmentTiles::kMaxLeafSize whose tile tree starts at a smaller mip);
   // a bake that keeps only mip 0 saves its memory. true: always (a skybox reads its LODs).
   bool environmentMips = true;
+  // The specular chain's and irradiance cube's format and pre-exposure: half by default
+  // (a host's runtime probe); CubeStorage::float32() for files. fitCubeStorage picks a
+  // storage an environment fits.
+  CubeStorage storage;
+
+  // Prism's tools and files: float32 cubes at scale 1.
+  static ProbeSettings offline() {
+    ProbeSettings settings;
+    settings.storage = CubeStorage::float32();
+    return settings;
+  }
 };
 
 // Where the results go. Invalid handles become transient textures and buffers the graph
@@ -34,17 +46,22 @@ struct ProbeTargets {
   static constexpr VkFormat kLutFormat = VK_FORMAT_R16G16_SFLOAT;         // (A, B)
   static constexpr VkFormat kAverageAlbedoFormat = VK_FORMAT_R32_SFLOAT;  // E_avg per LUT row
   static constexpr VkDeviceSize kShBytes = 9 * 4 * sizeof(float);         // 9 vec4
-  graph::Texture specular;       // RGBA32F cube, the environment's size, any mip count
-  graph::Texture irradiance;     // RGBA32F cube
+  graph::Texture specular;       // cube of ProbeSettings::storage's format, the environment's size, any mip count
+  graph::Texture irradiance;     // cube of ProbeSettings::storage's format
   graph::Buffer sh;              // at least kShBytes
   graph::Texture brdfLut;        // kLutFormat
   graph::Texture averageAlbedo;  // kAverageAlbedoFormat, lutSize x 1
+  graph::Buffer clamped;         // at least kClampedBytes
+  static constexpr VkDeviceSize kClampedBytes = 16;
 };
 
 struct ProbeResults {
   graph::Texture environment;  // with its full mip chain (unless ProbeSettings::environmentMips said so)
   passes::ProbeLighting lighting;
   graph::Texture averageAlbedo;
+  // A uint32 at offset 0: the texels of the two cubes clamped to the storage's largest
+  // value (0 when the environment fit).
+  graph::Buffer clamped;
 };
 
 class ProbePasses {

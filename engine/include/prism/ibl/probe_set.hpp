@@ -2,7 +2,7 @@
 // re-captured while it runs, time-sliced under one GPU budget a frame (ProbeScheduler),
 // and blended by the forward pass (passes::LocalProbes, math/probe_blend.hpp).
 //
-// Storage: one RGBA32F cube array per kind, two cubes per probe (its two versions):
+// Storage: one cube array per kind (ProbeSetDesc::storage: half by default, pre-exposed), two cubes per probe (its two versions):
 // the specular chain (size x size, every level) and the irradiance (irradianceSize).
 // Cube 2 probe + slot holds version `slot` of probe `probe`. A cycle writes the version
 // that is not live; the forward pass reads the live one, named in the frame's own probe
@@ -32,6 +32,7 @@
 #include "prism/graph/frame_graph.hpp"
 #include "prism/graph/graph_resources.hpp"
 #include "prism/image.hpp"
+#include "prism/ibl/cube_storage.hpp"
 #include "prism/ibl/probe_scheduler.hpp"
 #include "prism/passes/probe_lighting.hpp"
 #include "prism/passes/scene_view.hpp"
@@ -55,6 +56,10 @@ struct ProbeSetDesc {
   // The capture's depth range and what it shows behind the scene.
   float near = 0.05f, far = 100.0f;
   glm::vec4 skyColor{0.0f, 0.0f, 0.0f, 1.0f};
+  // The arrays' format and pre-exposure (the captures stay float32): what the set writes
+  // past the format's range is clamped and counted (LocalProbes::clamped); a static probe
+  // that does not fit is refused.
+  CubeStorage storage;
 };
 
 struct ProbeDesc {
@@ -84,7 +89,8 @@ class ProbeSet {
   Result<uint32_t> addProbe(const ProbeDesc& probe);
   // A static probe: `baked` is uploaded by the next add() and never re-captured (its
   // schedule is not used). Its sizes must be the set's (size, the full chain of levels,
-  // irradianceSize): another size is an error naming both (bake it at the set's size).
+  // irradianceSize): another size is an error naming both (bake it at the set's size), as
+  // is a value past the set's storage at its scale.
   Result<uint32_t> addStaticProbe(const ProbeDesc& probe, BakedProbe baked);
   uint32_t probeCount() const;
   const ProbeDesc& probe(uint32_t probe) const;

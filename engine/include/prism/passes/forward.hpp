@@ -59,6 +59,10 @@ struct ForwardSettings {
   // tools and files), R16G16B16A16_SFLOAT or B10G11R11_UFLOAT_PACK32 (a host's frame):
   // radiance past a format's largest finite value is written as that value, never Inf.
   VkFormat colorFormat = graph::kRadianceFormat;
+  // Radiance is written x preExposure (the frame's exposure, so that a half target holds
+  // bright scenes; the tonemap's exposure then applies what is left of it). The probe's
+  // cubes are read at their own stored scales (ProbeLighting::scale, LocalProbes::scale).
+  float preExposure = 1.0f;
 };
 
 class ForwardPass {

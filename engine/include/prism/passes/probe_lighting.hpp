@@ -30,15 +30,18 @@ struct LocalProbe {
 // so a later change to it never reaches a frame already recorded.
 struct LocalProbes {
   static constexpr uint32_t kMaxProbes = 64;
-  graph::Texture specular;    // RGBA32F cube array: cube i level m prefiltered for roughness m / (levels - 1)
-  graph::Texture irradiance;  // RGBA32F cube array: E(n)
+  graph::Texture specular;    // cube array: cube i level m prefiltered for roughness m / (levels - 1)
+  graph::Texture irradiance;  // cube array: E(n)
+  float scale = 1.0f;         // the arrays hold radiance x scale (ibl/cube_storage.hpp)
   std::vector<LocalProbe> probes;  // none: the global probe alone
+  graph::Buffer clamped;  // the frame's writes to the arrays: a uint32 at offset 0, the texels clamped (invalid: none)
 };
 
 // Both diffuse sources must be given; the one ForwardSettings::diffuse names is used.
 struct ProbeLighting {
-  graph::Texture specular;    // RGBA32F cube, level m prefiltered for roughness m / (levels - 1)
-  graph::Texture irradiance;  // RGBA32F cube: E(n)
+  graph::Texture specular;    // cube (RGBA16F or RGBA32F), level m prefiltered for roughness m / (levels - 1)
+  graph::Texture irradiance;  // cube: E(n)
+  float scale = 1.0f;         // both cubes hold radiance x scale (pre-exposure, ibl/cube_storage.hpp)
   graph::Buffer sh;        // 9 vec4: SH9 radiance coefficients (math/sh9.hpp order), read as a uniform buffer
   graph::Texture brdfLut;  // RG16F split-sum (A, B)
   LocalProbes local;       // optional

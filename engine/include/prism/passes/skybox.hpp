@@ -20,6 +20,8 @@ struct SkyboxSettings {
   // A sun taken out of the environment (extractSun) is drawn back as its disc, of uniform
   // radiance: its illuminance over the disc's solid angle.
   std::optional<SunLight> sun;
+  float preExposure = 1.0f;  // as ForwardSettings::preExposure: radiance is written x this
+  float cubeScale = 1.0f;    // the scale `cube` stores radiance at (ProbeLighting::scale)
 };
 
 class Skybox {

@@ -50,7 +50,7 @@ struct FrameSettings {
   std::optional<SunLight> skyboxSun;  // a sun taken out of the environment, drawn back in the sky
   passes::TonemapSettings tonemap;
   bool linearOutput = false;  // RGBA32F radiance x exposure (use Tonemap::None) instead of 8-bit sRGB
-  ibl::ProbeSettings probe;
+  ibl::ProbeSettings probe = ibl::ProbeSettings::offline();
   // Local probes blended over the frame's probe (ProbeLighting::local), added to the
   // frame's graph while it is declared: a runtime probe set's add (ibl::ProbeSet), say.
   std::function<passes::LocalProbes(graph::FrameGraph&)> localProbes;
