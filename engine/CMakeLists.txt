@@ -70,6 +70,7 @@ prism_add_layer(core
     src/image/png_encode.cpp
     src/image/radiance_hdr.cpp
     src/image/radiance_policy.cpp
+    src/image/screened_decode.cpp
     src/image/sun_extraction.cpp
     src/image/stb_input_screen.cpp
     src/math/capture_camera.cpp
@@ -135,10 +136,12 @@ prism_add_layer(scene
   LINK prism_passes
   PRIVATE_LINK TinyGLTF::TinyGLTF
   SOURCES
+    src/scene/accessor_span.cpp
     src/scene/bounds.cpp
     src/scene/default_scene.cpp
     src/scene/confined_files.cpp
     src/scene/gltf_loader.cpp
+    src/scene/gltf_screen.cpp
     src/scene/gpu_scene.cpp
     src/scene/mesh_builder.cpp
     src/scene/showcase_scene.cpp

@@ -52,12 +52,14 @@ function(prism_add_test name)
 endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES
+  unit/accessor_span_test.cpp
   unit/cube_map_test.cpp
   unit/cube_storage_test.cpp
   unit/draw_probes_test.cpp
   unit/exr_cube_test.cpp
   unit/fuzz_finds_test.cpp
   unit/gltf_confinement_test.cpp
+  unit/gltf_hostile_test.cpp
   unit/gltf_loader_test.cpp
   unit/graph_barrier_test.cpp
   unit/graph_dot_test.cpp

@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "prism/image.hpp"
+#include "prism/scene/accessor_span.hpp"
 #include "prism/passes/material.hpp"
 
 namespace {
@@ -86,12 +87,17 @@ const unsigned char* accessorData(const tinygltf::Model& model, int index, size_
     return nullptr;
   }
   const tinygltf::BufferView& view = model.bufferViews[accessor.bufferView];
-  stride = view.byteStride ? view.byteStride : elementBytes;
-  const size_t span =
-      accessor.count == 0 ? 0 : accessor.byteOffset + (accessor.count - 1) * stride + elementBytes;
-  if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size() || stride < elementBytes ||
-      span > view.byteLength || view.byteOffset + view.byteLength > model.buffers[view.buffer].data.size()) {
-    problem = "accessor " + std::to_string(index) + " runs past its buffer";
+  if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size() ||
+      !prism::scene::rangeFits(view.byteOffset, view.byteLength, model.buffers[view.buffer].data.size())) {
+    problem = "accessor " + std::to_string(index) + ": its buffer view runs past its buffer";
+    return nullptr;
+  }
+  std::string why;
+  stride = prism::scene::accessorSpan(accessor.byteOffset, accessor.count, view.byteStride, elementBytes,
+                                      view.byteLength, why)
+               .stride;
+  if (!why.empty()) {
+    problem = "accessor " + std::to_string(index) + ": " + why;
     return nullptr;
   }
   return model.buffers[view.buffer].data.data() + view.byteOffset + accessor.byteOffset;

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "guarded_main.hpp"
 #include "bake_folder.hpp"
 #include "cli_args.hpp"
 #include "interrupts.hpp"
@@ -276,7 +277,8 @@ void progress(const std::string& line) { std::fprintf(stderr, "prism-bake: %s\n"
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int toolMain(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   auto options = parse(argc, argv);
   if (!options) return fail(options.error().message);
@@ -328,3 +330,6 @@ int main(int argc, char** argv) {
   progress("done in " + std::to_string(int(totalMs)) + " ms");
   return 0;
 }
+}  // namespace
+
+int main(int argc, char** argv) { return prism::cli::guardedMain("prism-bake", argc, argv, toolMain); }

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "guarded_main.hpp"
 #include "cli_args.hpp"
 #include "scene_choice.hpp"
 #include "interrupts.hpp"
@@ -271,7 +272,8 @@ Status run(Options& o, const std::atomic<int>& interrupted) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+int toolMain(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   auto options = parse(argc, argv);
   if (!options) return fail(options.error().message);
@@ -283,3 +285,6 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "prism-render: wrote %s in %.0f ms\n", options->out.string().c_str(), ms);
   return 0;
 }
+}  // namespace
+
+int main(int argc, char** argv) { return prism::cli::guardedMain("prism-render", argc, argv, toolMain); }

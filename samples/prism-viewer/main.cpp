@@ -4,9 +4,11 @@
 // the usage, README.md for the controls.
 #include <cstdio>
 
+#include "guarded_main.hpp"
 #include "viewer.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+int toolMain(int argc, char** argv) {
   const prism::Result<ViewerOptions> options = parseViewerOptions(argc, argv);
   if (!options) {
     std::fprintf(stderr, "prism-viewer: %s\n", options.error().message.c_str());
@@ -14,3 +16,6 @@ int main(int argc, char** argv) {
   }
   return runViewer(*options);
 }
+}  // namespace
+
+int main(int argc, char** argv) { return prism::cli::guardedMain("prism-viewer", argc, argv, toolMain); }

@@ -88,6 +88,10 @@ fs::path writeHugePngHeader(const fs::path& path) {
 TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
   const fs::path out = outputPath("bad.png");
   const fs::path hugePng = writeHugePngHeader(outputPath("huge_header.png"));
+  // A sphere that requires an extension Prism does not implement (issue 29, finding 6).
+  const fs::path draco = outputPath("draco.gltf");
+  ASSERT_TRUE(test::writeSphereGltf(
+      draco, {.segments = 8, .rings = 4, .moreJson = R"("extensionsRequired": ["KHR_draco_mesh_compression"])"}));
   struct Case {
     std::string arguments, message;
   };
@@ -113,6 +117,11 @@ TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
       {"--exposure 1 --exposure 2", "--exposure is given twice"},
       {"--env " + out.parent_path().string(), out.parent_path().string() + ": is a folder, not a file"},
       {"--env " + hugePng.string(), hugePng.string() + ": PNG header claims 65535x65535 pixels"},
+      // Issue 29: an I/O error reading (it aborted), an empty asset root (it aborted), a
+      // required extension (it was ignored).
+      {"--env /proc/self/mem", "/proc/self/mem: read failed"},
+      {"--scene " + draco.string() + " --asset-root ''", "the allowed root (--asset-root) is an empty path"},
+      {"--scene " + draco.string(), "requires the extension KHR_draco_mesh_compression"},
   };
   for (const Case& c : cases) {
     const test::ToolRun run = render(c.arguments + " --size 16x16 --cube-size 8 --out " + out.string());

@@ -17,14 +17,14 @@
 #include "image/input_file.hpp"
 #include "image/png_encode.hpp"
 #include "image/radiance_hdr.hpp"
-#include "image/stb_input_screen.hpp"
+#include "image/screened_decode.hpp"
 #include "prism/image.hpp"
 #include "prism/try.hpp"
 
 namespace prism {
 namespace {
 
-constexpr uint32_t kMaxDimension = 32768;  // anything larger is a corrupt header, not an image
+using image::kMaxDimension;
 
 Error fileError(const std::filesystem::path& path, const std::string& problem) {
   return Error{path.string() + ": " + problem};
@@ -40,85 +40,14 @@ Status checkWritable(const std::filesystem::path& path, const ImageRgba32f& imag
   return {};
 }
 
-Result<std::vector<stbi_uc>> readBytes(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return fileError(path, "cannot open for reading");
-  std::vector<stbi_uc> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (file.bad()) return fileError(path, "read failed");
-  if (bytes.empty()) return fileError(path, "empty file");
-  return bytes;
-}
-
-bool startsWith(const std::vector<stbi_uc>& bytes, std::initializer_list<stbi_uc> prefix) {
-  return bytes.size() >= prefix.size() && std::equal(prefix.begin(), prefix.end(), bytes.begin());
-}
-
-// Why a PNG or JPEG file is cut short, or empty: stb_image decodes what is there and
-// fills the rest, so the end of the file is checked first.
-std::string truncation(const std::vector<stbi_uc>& bytes, bool png) {
-  if (png) {
-    static constexpr stbi_uc kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-    const bool ends = bytes.size() >= 8 + sizeof(kIend) &&
-                      std::equal(std::begin(kIend), std::end(kIend), bytes.end() - sizeof(kIend));
-    return ends ? "" : "truncated PNG: it does not end with an IEND chunk";
-  }
-  // The last start of scan (0xFFDA; entropy-coded data escapes 0xFF) needs an end of
-  // image (0xFFD9) after it.
-  const stbi_uc sos[2] = {0xFF, 0xDA}, eoi[2] = {0xFF, 0xD9};
-  const auto scan = std::find_end(bytes.begin(), bytes.end(), std::begin(sos), std::end(sos));
-  if (scan == bytes.end()) return "truncated JPEG: no image data";
-  const bool ends = std::search(scan, bytes.end(), std::begin(eoi), std::end(eoi)) != bytes.end();
-  return ends ? "" : "truncated JPEG: no end-of-image marker after the image data";
-}
-
-// Why a header's size is refused ("" if it is not), before anything is allocated for it.
-std::string sizeProblem(const char* format, uint64_t width, uint64_t height) {
-  if (width > 0 && height > 0 && width <= kMaxDimension && height <= kMaxDimension &&
-      width * height <= image::kMaxImagePixels)
-    return "";
-  return std::string(format) + " header claims " + std::to_string(width) + "x" + std::to_string(height) +
-         " pixels: Prism reads up to " + std::to_string(kMaxDimension) + " a side and " +
-         std::to_string(image::kMaxImagePixels) + " pixels";
-}
-
-// The size in a PNG's IHDR chunk, which stb_image only reports as "unknown image type"
-// when it is too large for it.
-std::string pngSizeProblem(const std::vector<stbi_uc>& bytes) {
-  if (bytes.size() < 24 || std::memcmp(&bytes[12], "IHDR", 4) != 0) return "corrupt PNG: no IHDR chunk first";
-  const auto big32 = [&](size_t at) {
-    return uint32_t(bytes[at]) << 24 | uint32_t(bytes[at + 1]) << 16 | uint32_t(bytes[at + 2]) << 8 |
-           bytes[at + 3];
-  };
-  return sizeProblem("PNG", big32(16), big32(20));
-}
-
-// Decodes PNG or JPEG with stb_image: 16 or 8 bits (sRGB colour, linear alpha).
+// Decodes PNG or JPEG through the screen every decode takes: 16 or 8 bits (sRGB colour,
+// linear alpha).
 Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, std::vector<stbi_uc> bytes) {
-  const bool png = startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});
-  if (!png && !startsWith(bytes, {0xFF, 0xD8, 0xFF})) {
-    return fileError(path, "not a readable image (Prism reads OpenEXR, Radiance HDR, PNG and JPEG)");
-  }
-  if (const std::string cut = truncation(bytes, png); !cut.empty()) return fileError(path, cut);
-  if (const std::string corrupt = png ? image::screenPng(bytes) : image::unsafeJpegStructure(bytes);
-      !corrupt.empty())
-    return fileError(path, corrupt);
-  if (const std::string problem = png ? pngSizeProblem(bytes) : ""; !problem.empty())
-    return fileError(path, problem);
-  const int length = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
-  int width = 0, height = 0, channels = 0;
-  if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
-    return fileError(path, std::string("not a readable image (") + stbi_failure_reason() + ")");
-  }
-  if (const std::string problem =
-          sizeProblem(png ? "PNG" : "JPEG", uint64_t(std::max(width, 0)), uint64_t(std::max(height, 0)));
-      !problem.empty())
-    return fileError(path, problem);
-  const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), length);
-  void* decoded =
-      sixteen
-          ? static_cast<void*>(stbi_load_16_from_memory(bytes.data(), length, &width, &height, &channels, 0))
-          : static_cast<void*>(stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 0));
-  if (!decoded) return fileError(path, std::string("cannot decode pixels (") + stbi_failure_reason() + ")");
+  auto pixels = image::decodePngOrJpeg(std::move(bytes));
+  if (!pixels) return fileError(path, pixels.error().message);
+  const int width = pixels->width, height = pixels->height, channels = pixels->channels;
+  const bool sixteen = pixels->bits == 16;
+  const void* decoded = pixels->bytes.data();
   auto stored = [&](size_t index) -> float {
     if (sixteen) return static_cast<const stbi_us*>(decoded)[index] / 65535.0f;
     return static_cast<const stbi_uc*>(decoded)[index] / 255.0f;
@@ -136,7 +65,6 @@ Result<ImageRgba32f> decodeWithStb(const std::filesystem::path& path, std::vecto
       target[3] = channels >= 4 ? stored(source + 3) : 1.0f;  // alpha is never sRGB-encoded
     }
   }
-  stbi_image_free(decoded);
   return image;
 }
 
@@ -168,7 +96,7 @@ Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
     PRISM_TRY_ASSIGN(image::ExrPixels exr, image::readExr(path, kMaxDimension));
     return ImageRgba32f{exr.width, exr.height, std::move(exr.rgba)};
   }
-  PRISM_TRY_ASSIGN(std::vector<stbi_uc> bytes, readBytes(path));
+  PRISM_TRY_ASSIGN(std::vector<stbi_uc> bytes, image::readInputFile(path));
   if (image::looksLikeRadianceHdr(bytes)) {
     auto decoded = image::decodeRadianceHdr(bytes, kMaxDimension);
     if (!decoded) return fileError(path, decoded.error().message);

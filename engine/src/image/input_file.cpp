@@ -1,5 +1,8 @@
 #include "image/input_file.hpp"
 
+#include <fstream>
+#include <iterator>
+
 namespace prism::image {
 
 std::string inputFileProblem(const std::filesystem::path& path) {
@@ -22,6 +25,22 @@ std::string inputFileProblem(const std::filesystem::path& path) {
     default:
       return error ? "cannot be read: " + error.message() : "is not a regular file";
   }
+}
+
+Result<std::vector<uint8_t>> readInputFile(const std::filesystem::path& path) {
+  const auto fail = [&](const std::string& problem) { return Error{path.string() + ": " + problem}; };
+  if (const std::string problem = inputFileProblem(path); !problem.empty()) return fail(problem);
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return fail("cannot open for reading");
+  std::vector<uint8_t> bytes;
+  try {
+    bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  } catch (const std::exception& error) {
+    return fail(std::string("read failed (") + error.what() + ")");
+  }
+  if (file.bad()) return fail("read failed");
+  if (bytes.empty()) return fail("empty file");
+  return bytes;
 }
 
 }  // namespace prism::image

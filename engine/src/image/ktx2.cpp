@@ -157,11 +157,7 @@ Status writeKtx2Cube(const std::filesystem::path& path, const std::vector<CubeRg
 }
 
 Result<std::vector<CubeRgba32f>> loadKtx2Cube(const std::filesystem::path& path) {
-  if (const std::string problem = image::inputFileProblem(path); !problem.empty())
-    return fileError(path, problem);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fileError(path, "cannot open for reading");
-  const std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  PRISM_TRY_ASSIGN(const std::vector<uint8_t> file, image::readInputFile(path));
   if (file.size() < kHeaderBytes || std::memcmp(file.data(), kIdentifier.data(), kIdentifier.size()) != 0) {
     return fileError(path, "not a KTX 2.0 file");
   }

@@ -14,7 +14,7 @@ ConfinedFiles::ConfinedFiles(const fs::path& root, const fs::path& base, uint64_
     : base_(base.string()), maxBytes_(maxBytes) {
   std::error_code error;
   root_ = fs::canonical(root, error);
-  if (error) root_ = fs::absolute(root).lexically_normal();
+  if (error) root_ = fs::absolute(root, error).lexically_normal();  // empty on an error: nothing is inside
 }
 
 namespace {

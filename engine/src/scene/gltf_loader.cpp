@@ -12,10 +12,13 @@
 #include <limits>
 #include <string>
 
+#include "image/image_limits.hpp"
 #include "image/input_file.hpp"
+#include "prism/scene/accessor_span.hpp"
 #include "prism/scene/bounds.hpp"
 #include "prism/try.hpp"
 #include "scene/confined_files.hpp"
+#include "scene/gltf_screen.hpp"
 #include "scene/tangents.hpp"
 
 namespace prism::scene {
@@ -88,22 +91,15 @@ Result<const uint8_t*> Loader::elementData(const tinygltf::Accessor& accessor, s
     return fail(what, "buffer " + std::to_string(view.buffer) + " does not exist");
   }
   const tinygltf::Buffer& buffer = model_.buffers[view.buffer];
-  if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset) {
+  if (!rangeFits(view.byteOffset, view.byteLength, buffer.data.size())) {
     return fail(what, "buffer view " + std::to_string(accessor.bufferView) + " (bytes " +
                           std::to_string(view.byteOffset) + "+" + std::to_string(view.byteLength) +
                           ") runs past buffer " + std::to_string(view.buffer) + " of " +
                           std::to_string(buffer.data.size()) + " bytes");
   }
-  const size_t stride = view.byteStride != 0 ? view.byteStride : elementSize;
-  if (accessor.count == 0) return fail(what, "accessor has no elements");
-  const size_t end = accessor.byteOffset + stride * (accessor.count - 1) + elementSize;
-  if (stride < elementSize || end > view.byteLength) {
-    return fail(what, std::to_string(accessor.count) + " elements of " + std::to_string(elementSize) +
-                          " bytes (stride " + std::to_string(stride) + ") from offset " +
-                          std::to_string(accessor.byteOffset) + " need " + std::to_string(end) +
-                          " bytes, buffer view " + std::to_string(accessor.bufferView) + " has " +
-                          std::to_string(view.byteLength));
-  }
+  std::string problem;
+  accessorSpan(accessor.byteOffset, accessor.count, view.byteStride, elementSize, view.byteLength, problem);
+  if (!problem.empty()) return fail(what, problem + " (buffer view " + std::to_string(accessor.bufferView) + ")");
   return buffer.data.data() + view.byteOffset + accessor.byteOffset;
 }
 
@@ -682,6 +678,8 @@ Status Loader::visit(int index, const glm::mat4& parent, int depth) {
     if (size_t(node.mesh) >= model_.meshes.size()) {
       return fail(named("node", index, node.name), "mesh " + std::to_string(node.mesh) + " does not exist");
     }
+    if (scene_.instances.size() == kMaxInstances)
+      return fail("scene", "more than " + std::to_string(kMaxInstances) + " mesh instances");
     scene_.instances.push_back({uint32_t(meshOf_[node.mesh]), world});
   }
   if (node.camera >= 0) {
@@ -747,12 +745,20 @@ Result<Scene> loadGltf(const std::filesystem::path& path, const GltfLoadOptions&
   std::string why;
   if (!readRegularFile(path, options.maxFileBytes, bytes, why))
     return Error{path.string() + ": " + why};
+  if (options.allowedRoot && options.allowedRoot->empty())
+    return Error{path.string() + ": the allowed root (--asset-root) is an empty path"};
+  const bool binary = path.extension() == ".glb";
+  const std::string_view json =
+      binary ? glbJson(bytes) : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (const std::string problem = jsonNestingProblem(json); !problem.empty())
+    return Error{path.string() + ": " + problem};
   ConfinedFiles uris(options.allowedRoot.value_or(folder), folder, options.maxFileBytes);
   tinygltf::TinyGLTF gltf;
   gltf.SetFsCallbacks(uris.callbacks());
+  uint64_t pixelBudget = image::kMaxImagePixels;  // for all the file's images together
+  gltf.SetImageLoader(decodeScreenedImage, &pixelBudget);
   tinygltf::Model model;
   std::string error, warning;
-  const bool binary = path.extension() == ".glb";
   const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
                                                      unsigned(bytes.size()), folder.string())
                          : gltf.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
@@ -761,6 +767,8 @@ Result<Scene> loadGltf(const std::filesystem::path& path, const GltfLoadOptions&
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
     return Error{path.string() + ": " + (error.empty() ? std::string("not a readable glTF file") : error)};
   }
+  for (const std::string& problem : {requiredExtensionsProblem(model), nodeForestProblem(model)})
+    if (!problem.empty()) return Error{path.string() + ": " + problem};
   return Loader(path, model, uris).load();
 }
 
