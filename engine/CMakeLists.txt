@@ -140,6 +140,7 @@ prism_add_layer(scene
     src/scene/bounds.cpp
     src/scene/default_scene.cpp
     src/scene/confined_files.cpp
+    src/scene/gltf_checks.cpp
     src/scene/gltf_loader.cpp
     src/scene/gltf_screen.cpp
     src/scene/gpu_scene.cpp

@@ -8,7 +8,10 @@
 set(PRISM_FUZZ_TARGETS gltf exr hdr ktx2 png)
 set(PRISM_FUZZ_SECONDS 30 CACHE STRING "How long each fuzz.run test fuzzes its target")
 set(PRISM_GLTF_LOADER_SOURCES
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/accessor_span.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/gltf_checks.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/gltf_loader.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/gltf_screen.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/confined_files.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/tangents.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/bounds.cpp)
@@ -23,8 +26,12 @@ foreach(target IN LISTS PRISM_FUZZ_TARGETS)
     # to found/<target> in the build tree; the seed corpus is only read.
     set(found ${CMAKE_CURRENT_BINARY_DIR}/found/${target})
     file(MAKE_DIRECTORY ${found} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
+    set(dictionary "")
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${target}.dict)
+      set(dictionary -dict=${CMAKE_CURRENT_SOURCE_DIR}/${target}.dict)
+    endif()
     add_test(NAME fuzz.run.${target}
-             COMMAND prism_fuzz_${target} ${found} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
+             COMMAND prism_fuzz_${target} ${found} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${dictionary}
                      -max_total_time=${PRISM_FUZZ_SECONDS} -seed=1 -timeout=25 -rss_limit_mb=2048
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/artifacts/${target}- -print_final_stats=1)
     set_tests_properties(fuzz.run.${target} PROPERTIES LABELS fuzz)

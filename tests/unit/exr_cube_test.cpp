@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <ImfEnvmap.h>
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfOutputFile.h>
 #include <ImfRgbaFile.h>
 #include <ImfStandardAttributes.h>
 #include <glm/geometric.hpp>
@@ -13,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "image/exr_io.hpp"
 #include "image_diff.hpp"
 #include "math/cube_map.hpp"
 #include "prism/image.hpp"
@@ -78,9 +82,10 @@ TEST_F(ExrCube, ARoundTripIsAResampleThatKeepsASmoothEnvironment) {
 // Each pixel of a written cube EXR, read as a plain strip, against f at OpenEXR's own
 // direction for that pixel: the worst angle between the stored direction and it.
 float worstStoredAngle(const fs::path& path, uint32_t size) {
-  const auto strip = loadImage(path);
-  EXPECT_TRUE(strip.ok()) << strip.error().message;
-  if (!strip.ok()) return 180.0f;
+  const auto exr = image::readExr(path, 32768);  // the strip's pixels (loadImage refuses a cube)
+  EXPECT_TRUE(exr.ok()) << exr.error().message;
+  if (!exr.ok()) return 180.0f;
+  const ImageRgba32f strip{exr->width, exr->height, exr->rgba};
   const Imath::Box2i window(Imath::V2i(0, 0), Imath::V2i(int(size) - 1, 6 * int(size) - 1));
   float worst = 0.0f;
   for (int face = 0; face < 6; ++face) {
@@ -89,7 +94,7 @@ float worstStoredAngle(const fs::path& path, uint32_t size) {
         const Imath::V2f pif{float(px), float(py)};
         const Imath::V2f at = Imf::CubeMap::pixelPosition(Imf::CubeMapFace(face), window, pif);
         const Imath::V3f expected = Imf::CubeMap::direction(Imf::CubeMapFace(face), window, pif).normalized();
-        const float* stored = strip->at(uint32_t(at.x), uint32_t(at.y));
+        const float* stored = strip.at(uint32_t(at.x), uint32_t(at.y));
         const float cosine = glm::dot(glm::normalize(glm::vec3(stored[0], stored[1], stored[2])),
                                       glm::vec3(expected.x, expected.y, expected.z));
         worst = std::max(worst, std::acos(std::clamp(cosine, -1.0f, 1.0f)) * 180.0f / 3.14159265f);
@@ -193,6 +198,42 @@ TEST_F(ExrCube, BadInputsAreErrorsNamingTheFile) {
   EXPECT_NE(loaded.error().message.find(text.string()), std::string::npos);
 
   EXPECT_FALSE(loadExrCube(dir_ / "missing.exr").ok());
+}
+
+// Issue 29, finding 22: a cube EXR given where an equirect is read was baked as one (a
+// garbage probe, exit 0). It is refused naming what it is.
+TEST_F(ExrCube, LoadImageRefusesACubeNamingWhatItIs) {
+  const fs::path cube = dir_ / "environment.exr";
+  ASSERT_TRUE(writeExrCube(cube, numberedCube(8)).ok());
+  const auto loaded = loadImage(cube);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.error().message.find(cube.string() + ": is a cube environment map"), std::string::npos)
+      << loaded.error().message;
+}
+
+// Finding 23: a grey (Y only) EXR was refused with OpenEXR's "Frame buffer slice name
+// cannot be an empty string". Its Y lands in red, green and blue.
+TEST_F(ExrCube, AGreyExrIsReadAsGrey) {
+  const fs::path grey = dir_ / "grey.exr";
+  {
+    Imf::Header header(3, 2);
+    header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile file(grey.string().c_str(), header);
+    const float values[6] = {0.5f, 1.0f, 2.0f, 4.0f, 8.0f, 16.0f};
+    Imf::FrameBuffer frame;
+    frame.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(values)), sizeof(float),
+                                 3 * sizeof(float)));
+    file.setFrameBuffer(frame);
+    file.writePixels(2);
+  }
+  const auto loaded = loadImage(grey);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  ASSERT_EQ(loaded->width, 3u);
+  const float* p = loaded->at(2, 1);
+  EXPECT_EQ(p[0], 16.0f);
+  EXPECT_EQ(p[1], 16.0f);
+  EXPECT_EQ(p[2], 16.0f);
+  EXPECT_EQ(p[3], 1.0f);
 }
 
 TEST_F(ExrCube, MismatchedFacesAreRefusedAndNothingIsWritten) {

@@ -3,6 +3,7 @@
 // A one-triangle scene is varied one member at a time.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "image_diff.hpp"
 #include "prism/image.hpp"
 #include "prism/scene/gltf_loader.hpp"
+#include "prism/image/radiance_policy.hpp"
 
 namespace prism::scene {
 namespace {
@@ -150,6 +152,79 @@ TEST_F(HostileGltf, TextureImagesTakeTheImageScreenFromAFileOrADataUri) {
   expectError(write("0", "3", R"(, "images": [{"uri": "data:image/png;base64,)" + base64(pngClaiming(16384, 16384)) +
                                   "\"}]"),
               "PNG header claims 16384x16384 pixels");
+}
+
+// Findings 16-20: numbers that are not a scene. A camera below the triangle's node.
+std::string withCamera(const std::string& camera, const std::string& node = R"("translation": [0, 0, 5])") {
+  return R"("nodes": [{"mesh": 0, "children": [1]}, {"camera": 0, )" + node + R"(}], "cameras": [)" + camera + "],";
+}
+
+TEST_F(HostileGltf, ACameraWithoutZfarHasAnInfiniteProjection) {
+  auto scene = loadGltf(write("0", "3", "", withCamera(R"({"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}})")));
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_EQ(scene->cameras.size(), 1u);
+  EXPECT_TRUE(std::isinf(scene->cameras[0].zfar));
+  // A point 1500 in front of the camera (past the old far plane of 1000) lies inside the depth range.
+  const math::ViewCamera camera = scene->cameras[0].viewCamera(1.0f);
+  const glm::vec4 clip = camera.projection * camera.view * glm::vec4(0.0f, 0.0f, 5.0f - 1500.0f, 1.0f);
+  EXPECT_GT(clip.z / clip.w, 0.99f);
+  EXPECT_LT(clip.z / clip.w, 1.0f);
+}
+
+TEST_F(HostileGltf, ANearPlaneBeyondTheWholeSceneIsRefused) {
+  expectError(write("0", "3", "", withCamera(R"({"type": "perspective", "perspective": {"yfov": 0.8, "znear": 2000}})")),
+              "znear 2000.000000 lies beyond everything in the scene");
+}
+
+TEST_F(HostileGltf, ACameraOrLightOnASingularTransformIsRefused) {
+  const std::string camera = R"({"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}})";
+  expectError(write("0", "3", "", withCamera(camera, R"("scale": [0, 0, 0])")), "camera: its world transform is singular");
+  expectError(write("0", "3", "", withCamera(camera, R"("matrix": [0,0,0,0, 0,0,0,0, 0,0,0,0, 0,0,0,0])")),
+              "camera: its world transform is singular");
+  expectError(write("0", "3", R"(, "extensions": {"KHR_lights_punctual": {"lights": [{"type": "directional"}]}})",
+                    R"("nodes": [{"mesh": 0, "children": [1]}, {"scale": [0, 0, 0],
+                        "extensions": {"KHR_lights_punctual": {"light": 0}}}],)"),
+              "KHR_lights_punctual: its world transform is singular");
+}
+
+TEST_F(HostileGltf, GeometryPastTheLargestWorldCoordinateIsRefused) {
+  expectError(write("0", "3", "", R"("nodes": [{"mesh": 0, "scale": [1e30, 1e30, 1e30]}],)"), "in world space, past the");
+  const float huge[9] = {-3e38f, 0, 0, 3e38f, 0, 0, 0, 3e38f, 0};
+  std::ofstream(dir_ / "triangle.bin", std::ios::binary).write(reinterpret_cast<const char*>(huge), 36);
+  expectError(write(), "in world space, past the");
+}
+
+TEST_F(HostileGltf, AMeshWithNoPrimitivesIsRefused) {
+  std::string json = write().string(), text;
+  std::getline(std::ifstream(json), text, '\0');
+  text.replace(text.find("\"meshes\": ["), 11, R"("meshes": [{"name": "empty", "primitives": []}, )");
+  text.replace(text.find(R"({"mesh": 0})"), 11, R"({"mesh": 1})");
+  std::ofstream(json) << text;
+  expectError(json, "mesh 0 'empty': has no primitives");
+}
+
+TEST_F(HostileGltf, MaterialFactorsOutsideGltfsRangesAreRefused) {
+  for (const char* material : {R"({"pbrMetallicRoughness": {"baseColorFactor": [1e38, 1, 1, 1]}})",
+                               R"({"emissiveFactor": [1e38, 0, 0]})", R"({"pbrMetallicRoughness": {"roughnessFactor": -1}})"}) {
+    expectError(write("0", "3", std::string(R"(, "materials": [)") + material + "]"), "must be in [0, 1]");
+  }
+  expectError(write("0", "3", R"(, "materials": [{"emissiveFactor": [1, 1, 1],
+      "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 1e38}}}])"),
+              "emissiveStrength must be from 0 to");
+}
+
+// Finding 21: a texel of 3e38 overflowed every sum into black.
+TEST(RadiancePolicy, RadiancePastTheLargestPrismIntegratesIsClampedAndCounted) {
+  ImageRgba32f image = ImageRgba32f::filled(4, 2, 1.0f, 1.0f, 1.0f);
+  image.at(1, 1)[0] = 3e38f;
+  image.at(2, 0)[2] = 2e12f;
+  auto repairs = applyRadiancePolicy(image, "sun.exr");
+  ASSERT_TRUE(repairs.ok()) << repairs.error().message;
+  EXPECT_EQ(repairs->tooBright, 2u);
+  EXPECT_EQ(image.at(1, 1)[0], kMaxRadiance);
+  EXPECT_EQ(image.at(2, 0)[2], kMaxRadiance);
+  EXPECT_EQ(image.at(1, 1)[1], 1.0f);
+  EXPECT_NE(repairs->summary("sun.exr").find("sun.exr: 2 texels brighter than"), std::string::npos);
 }
 
 // One pixel budget for all of a file's images: an image past what is left is refused

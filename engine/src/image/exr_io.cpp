@@ -29,11 +29,13 @@ Error fileError(const std::filesystem::path& path, const std::string& problem) {
 
 // RGBA slices over interleaved texels of type T (float, or half: OpenEXR converts on
 // read but not on write, so written data must already have the file's type). `names`
-// lets a grey file's Y land in R.
+// lets a grey file's Y land in R; an empty name leaves its channel to the caller (OpenEXR
+// refuses a slice without a name: a grey file once failed to read).
 template <typename T>
 void insertSlices(Imf::FrameBuffer& frameBuffer, Imf::PixelType type, T* pixels, size_t width,
                   const char* const (&names)[4]) {
   for (int c = 0; c < 4; ++c) {
+    if (names[c][0] == '\0') continue;
     frameBuffer.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(pixels + c), sizeof(T) * 4,
                                             sizeof(T) * 4 * width, 1, 1, c == 3 ? 1.0 : 0.0));
   }

@@ -94,6 +94,10 @@ Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
     return fileError(path, problem);
   if (image::isExrFile(path)) {
     PRISM_TRY_ASSIGN(image::ExrPixels exr, image::readExr(path, kMaxDimension));
+    if (exr.cubeEnvmap) {
+      return fileError(path, "is a cube environment map (envmap ENVMAP_CUBE, as a bake's environment.exr), not "
+                             "an equirect or sphere-map image: read it with loadExrCube");
+    }
     return ImageRgba32f{exr.width, exr.height, std::move(exr.rgba)};
   }
   PRISM_TRY_ASSIGN(std::vector<stbi_uc> bytes, image::readInputFile(path));

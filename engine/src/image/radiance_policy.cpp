@@ -1,5 +1,6 @@
 #include "prism/image/radiance_policy.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace prism {
@@ -9,6 +10,10 @@ std::string PixelRepairs::summary(const std::string& source) const {
   if (negative > 0)
     lines += source + ": " + std::to_string(negative) + " texels with negative radiance clamped to 0\n";
   if (nonFinite > 0) lines += source + ": " + std::to_string(nonFinite) + " NaN or infinite texels replaced with 0\n";
+  if (tooBright > 0) {
+    lines += source + ": " + std::to_string(tooBright) + " texels brighter than " + std::to_string(kMaxRadiance) +
+             " clamped to it (the largest radiance Prism integrates)\n";
+  }
   return lines;
 }
 
@@ -33,6 +38,10 @@ Result<PixelRepairs> applyRadiancePolicy(ImageRgba32f& image, const std::string&
     if (negative) {
       ++repairs.negative;
       for (int c = 0; c < 3; ++c) p[c] = std::max(p[c], 0.0f);
+    }
+    if (p[0] > kMaxRadiance || p[1] > kMaxRadiance || p[2] > kMaxRadiance) {
+      ++repairs.tooBright;
+      for (int c = 0; c < 3; ++c) p[c] = std::min(p[c], kMaxRadiance);
     }
   }
   if (repairs.nonFinite > 0 && nonFinite == NonFinitePixels::Error) {

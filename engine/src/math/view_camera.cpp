@@ -8,7 +8,11 @@ namespace prism::math {
 namespace {
 
 glm::mat4 vulkanPerspective(float yfov, float aspect, float near, float far) {
-  glm::mat4 projection = glm::perspectiveRH_ZO(yfov, aspect, near, far);
+  glm::mat4 projection = glm::perspectiveRH_ZO(yfov, aspect, near, std::isinf(far) ? 2.0f * near : far);
+  if (std::isinf(far)) {  // the limit as far goes to infinity: depth 1 - near / distance
+    projection[2][2] = -1.0f;
+    projection[3][2] = -near;
+  }
   projection[1][1] = -projection[1][1];  // Vulkan's clip y runs down the image
   return projection;
 }

@@ -18,6 +18,7 @@
 #include "prism/scene/bounds.hpp"
 #include "prism/try.hpp"
 #include "scene/confined_files.hpp"
+#include "scene/gltf_checks.hpp"
 #include "scene/gltf_screen.hpp"
 #include "scene/tangents.hpp"
 
@@ -340,11 +341,14 @@ Status Loader::loadMaterials() {
     for (int c = 0; c < 4; ++c) material.baseColor[c] = float(pbr.baseColorFactor[c]);
     material.metallic = float(pbr.metallicFactor);
     material.roughness = float(pbr.roughnessFactor);
-    for (int c = 0; c < 3; ++c) material.emissive[c] = float(source.emissiveFactor[c]);
+    float emissiveStrength = 1.0f;
     if (const auto it = source.extensions.find("KHR_materials_emissive_strength");
         it != source.extensions.end() && it->second.Has("emissiveStrength")) {
-      material.emissive *= float(it->second.Get("emissiveStrength").GetNumberAsDouble());
+      emissiveStrength = float(it->second.Get("emissiveStrength").GetNumberAsDouble());
     }
+    for (int c = 0; c < 3; ++c) material.emissive[c] = float(source.emissiveFactor[c]) * emissiveStrength;
+    if (const std::string problem = materialFactorsProblem(material, emissiveStrength); !problem.empty())
+      return fail(what, problem);
     PRISM_TRY_ASSIGN(material.baseColorTexture,
                      textureRef(pbr.baseColorTexture, what + " base colour", true));
     PRISM_TRY_ASSIGN(material.metallicRoughnessTexture,
@@ -556,7 +560,8 @@ Status Loader::addLight(int index, const glm::mat4& world, const std::string& no
   light.range = float(source.range);
   light.innerConeAngle = float(source.spot.innerConeAngle);
   light.outerConeAngle = float(source.spot.outerConeAngle);
-  if (!std::isfinite(light.intensity) || light.intensity < 0.0f) return fail(what, "intensity must be >= 0");
+  if (!(light.intensity >= 0.0f && light.intensity <= kMaxEmission))
+    return fail(what, "intensity must be from 0 to " + std::to_string(kMaxEmission));
   if (!std::isfinite(light.range) || light.range < 0.0f) return fail(what, "range must be >= 0");
   if (!glm::all(glm::greaterThanEqual(light.color, glm::vec3(0.0f))) ||
       !std::isfinite(light.color.r + light.color.g + light.color.b))
@@ -566,6 +571,8 @@ Status Loader::addLight(int index, const glm::mat4& world, const std::string& no
         light.outerConeAngle <= 1.5707964f)) {
     return fail(what, "spot cone angles must satisfy 0 <= inner < outer <= pi/2");
   }
+  if (const std::string problem = orientingTransformProblem(world); !problem.empty())
+    return fail(node, "KHR_lights_punctual: " + problem);
   light.position = glm::vec3(world[3]);
   light.direction = glm::normalize(glm::mat3(world) * glm::vec3(0.0f, 0.0f, -1.0f));
   scene_.lights.push_back(light);
@@ -578,6 +585,7 @@ Status Loader::loadMeshes() {
     const tinygltf::Mesh& source = model_.meshes[m];
     Mesh mesh;
     mesh.name = source.name;
+    if (source.primitives.empty()) return fail(named("mesh", int(m), source.name), "has no primitives");
     for (size_t p = 0; p < source.primitives.size(); ++p) {
       const tinygltf::Primitive& primitive = source.primitives[p];
       const std::string where = "mesh " + std::to_string(m) +
@@ -699,13 +707,16 @@ Status Loader::visit(int index, const glm::mat4& parent, int depth) {
         return fail(what, "zfar " + std::to_string(p.zfar) + " must be beyond znear " + std::to_string(p.znear));
       if (p.aspectRatio < 0.0 || !std::isfinite(p.aspectRatio))
         return fail(what, "aspectRatio " + std::to_string(p.aspectRatio) + " must be above 0");
+      if (const std::string problem = orientingTransformProblem(world); !problem.empty())
+        return fail(named("node", index, node.name), "camera: " + problem);
       Camera out;
       out.name = camera.name;
       out.world = world;
       out.yfov = float(camera.perspective.yfov);
       out.aspect = float(camera.perspective.aspectRatio);
       out.znear = float(camera.perspective.znear);
-      out.zfar = camera.perspective.zfar > 0 ? float(camera.perspective.zfar) : 1000.0f;
+      // No zfar: glTF's infinite projection.
+      out.zfar = camera.perspective.zfar > 0 ? float(camera.perspective.zfar) : std::numeric_limits<float>::infinity();
       scene_.cameras.push_back(out);
     }
   }
@@ -730,6 +741,7 @@ Result<Scene> Loader::load() {
     for (int node : model_.scenes[sceneIndex].nodes) PRISM_TRY(visit(node, glm::mat4(1.0f), 0));
   }
   if (scene_.instances.empty()) return fail("scene", "has no mesh instances");
+  if (const std::string problem = sceneExtentProblem(scene_); !problem.empty()) return fail("scene", problem);
   scene_.probe = worldBounds(scene_).centre();  // the probe: the centre of the scene's bounds
   return std::move(scene_);
 }

@@ -73,7 +73,7 @@ struct Camera {
   float yfov = 0.8f;
   float aspect = 0.0f;  // 0: the viewport's
   float znear = 0.05f;
-  float zfar = 100.0f;
+  float zfar = 100.0f;  // infinity: an infinite projection (glTF's, when zfar is absent)
   // As the forward pass's camera: its own aspect ratio when it has one, else the viewport's.
   math::ViewCamera viewCamera(float viewportAspect) const {
     return math::cameraFromWorld(world, yfov, aspect > 0.0f ? aspect : viewportAspect, znear, zfar);
