@@ -1,36 +1,45 @@
-// prism-bake's output folder as one bake's set of files. Each run stages its files in a
-// folder of its own inside DIR (.prism-bake-staging-<pid>-XXXXXX), so concurrent runs
-// never mix. Committing holds an exclusive lock on DIR: bake.json, the manifest readers
-// trust, is removed first, the staged files move in, bake outputs the new set does not
-// have (specular_mip7.exr after a smaller bake) are removed, and bake.json comes last. A
-// run killed mid-commit leaves no bake.json (no complete bake claimed) and the next run
-// replaces the set; staging folders of runs that are gone are removed. Files in DIR that
-// are not bake outputs (a render beside it) are left alone.
+// prism-bake's output folder DIR as one bake's set of files, swapped in one atomic step:
+// the old complete set or the new one, after any signal, crash or failed call.
+//
+//   DIR/.prism-bake/sets/<set>/   each set's files (a run stages into a new set)
+//   DIR/.prism-bake/sets/<set>.lock  held (flock) by the run writing <set> while it runs
+//   DIR/.prism-bake/current -> sets/<set>   the committed set
+//   DIR/<output> -> .prism-bake/current/<output>   what readers open (bake.json, ...)
+//
+// Committing (under an exclusive lock on DIR, one commit at a time) fsyncs the new set,
+// makes DIR's links for its files (a new name's link dangles until the swap: the old set
+// has no such file), then replaces `current` with one rename and fsyncs: that rename is
+// the commit. Links of outputs the new set lacks then dangle (no such file, as in the
+// new set) and are removed; so are sets that are neither current nor locked by a live
+// run (a lock, not a PID: a run in another PID namespace sharing DIR is live). A bake of
+// an older version (regular files in DIR) is first hard-linked into a set of its own, so
+// each name keeps its content while it becomes a link. Files in DIR that are not bake
+// outputs are left alone, and DIR itself is never renamed (it may be a mount point).
 #pragma once
 
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include "prism/result.hpp"
 
 class BakeFolder {
  public:
-  // Creates DIR if needed, removes dead runs' staging, makes this run's.
+  // Creates DIR if needed and this run's set (locked while the object lives).
   static prism::Result<BakeFolder> stage(const std::filesystem::path& out);
   BakeFolder(BakeFolder&& other) noexcept;
   BakeFolder& operator=(BakeFolder&&) = delete;
-  ~BakeFolder();  // removes the staging folder (after commit it is empty)
+  ~BakeFolder();  // an uncommitted set is removed; the lock is released
 
-  const std::filesystem::path& staging() const { return staging_; }
-  // Moves every staged file into DIR as described above; `manifest` (in the staging
-  // folder) goes last.
-  prism::Status commit(const std::string& manifest);
+  const std::filesystem::path& staging() const { return set_; }
+  // Swaps the staged set in as described above. On failure DIR shows the old set.
+  prism::Status commit();
 
   // Whether `name` is one of prism-bake's outputs.
   static bool isBakeOutput(const std::string& name);
 
  private:
-  BakeFolder(std::filesystem::path out, std::filesystem::path staging);
-  std::filesystem::path out_, staging_;
+  BakeFolder(std::filesystem::path out, std::filesystem::path set, int lock);
+  std::filesystem::path out_, set_;
+  int lock_ = -1;  // the set's lock file, held with flock
+  bool committed_ = false;
 };

@@ -43,7 +43,9 @@ constexpr const char* kUsage =
     "  into DIR (default: out):\n"
     "  environment.exr, specular.ktx2, specular_mip<N>.exr, irradiance.exr, irradiance.ktx2,\n"
     "  sh9.json, brdf_lut.exr, bake.json and tonemapped previews (preview_*.png). Exit code 0\n"
-    "  only on success; on failure DIR is untouched. Every specular level is an exact-where-it-matters\n"
+    "  only on success. DIR shows the old complete bake or the new one, whatever happens: each\n"
+    "  output is a link into DIR/.prism-bake/current, one set swapped in by one rename;\n"
+    "  on failure or a signal DIR keeps its old bake. Every specular level is an exact-where-it-matters\n"
     "  quadrature over the environment's tiles; --samples N: the smooth levels by filtered\n"
     "  importance sampling instead, N samples at level 1 (each level after doubles them, up\n"
     "  to 4x): faster, noisier.\n"
@@ -220,7 +222,7 @@ prism::Status writeText(const fs::path& path, const std::string& text) {
 
 // Writes every output but bake.json, the files spread over the cores (EXR and PNG
 // compression is most of the time).
-prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& results,
+prism::Status writeOutputs(const fs::path& dir, const fs::path& out, const prism::bake::Results& results,
                            const std::atomic<int>& interrupted) {
   using prism::ExrPixelType;
   std::vector<std::function<prism::Status()>> jobs = {
@@ -264,8 +266,8 @@ prism::Status writeOutputs(const fs::path& dir, const prism::bake::Results& resu
   }
   for (std::thread& worker : workers) worker.join();
   if (interrupted != 0) {
-    return prism::Error{prism::cli::interruption(interrupted) + " while writing the bake into " +
-                        dir.parent_path().string() + ": nothing was moved in"};
+    return prism::Error{prism::cli::interruption(interrupted) + " while writing the bake into " + out.string() +
+                        ": nothing was moved in"};
   }
   for (prism::Status& status : statuses) {
     if (!status) return status;
@@ -309,7 +311,7 @@ int toolMain(int argc, char** argv) {
   if (!folder) return fail(folder.error().message);
   progress("writing " + options->out.string());
   const auto writeStart = std::chrono::steady_clock::now();
-  auto written = writeOutputs(folder->staging(), *results, interrupted);
+  auto written = writeOutputs(folder->staging(), options->out, *results, interrupted);
   results->timings.push_back(
       {"write",
        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - writeStart).count()});
@@ -317,7 +319,7 @@ int toolMain(int argc, char** argv) {
     written = writeText(folder->staging() / "bake.json",
                         bakeJson(*options, *results, deviceName, stagedFiles(folder->staging())));
   }
-  if (written) written = folder->commit("bake.json");
+  if (written) written = folder->commit();
   if (!written) {
     // Name the file where it was going, not the staging folder it was written in.
     std::string message = written.error().message;

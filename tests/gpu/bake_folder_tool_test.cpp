@@ -1,8 +1,13 @@
-// prism-bake's output folder holds exactly one bake's files: a smaller bake leaves no
-// stale levels, concurrent bakes leave one complete set, a killed run's staging is
-// cleaned up, and a file-size limit is a named error that leaves the folder as it was.
+// prism-bake's output folder shows exactly one bake's files, the old set or the new one
+// whatever happens (bake_folder.hpp): a smaller bake leaves no stale levels or sun.json,
+// concurrent bakes leave one complete set, a kill at any rename leaves one complete set,
+// sets of runs that are gone are removed but a locked one stays (whatever its PID), an
+// older version's bake is adopted, and a file-size limit is a named error that leaves
+// the folder as it was.
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +18,7 @@
 
 #include "bake_outputs.hpp"
 #include "image_diff.hpp"
+#include "prism/image.hpp"
 #include "prism/image/ktx2.hpp"
 #include "tool_run.hpp"
 
@@ -30,9 +36,22 @@ test::ToolRun bake(const fs::path& out, uint32_t size, const std::string& prefix
                        "--size " + std::to_string(size) + kFast + " --out " + out.string());
 }
 
+// What a reader of DIR finds: the names that open (a link to an output the current set
+// lacks opens nothing), less the bake's own bookkeeping folder.
 std::set<std::string> entries(const fs::path& dir) {
   std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name != ".prism-bake" && fs::exists(entry.path())) names.insert(name);
+  }
+  return names;
+}
+
+// The sets in DIR/.prism-bake/sets (lock files aside).
+std::set<std::string> sets(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir / ".prism-bake" / "sets"))
+    if (entry.is_directory()) names.insert(entry.path().filename().string());
   return names;
 }
 
@@ -76,18 +95,32 @@ TEST(BakeFolderTool, ASmallerBakeLeavesNoStaleLevelsAndOtherFilesAlone) {
   expectOneBake(dir, 16, {"showcase.png"});
 }
 
-TEST(BakeFolderTool, StagingOfARunThatIsGoneIsRemoved) {
+TEST(BakeFolderTool, SetsOfRunsThatAreGoneAreRemovedButALockedOneStays) {
   const fs::path dir = freshDir("stale_staging");
-  fs::create_directories(dir / ".prism-bake-staging-999999999-abcdef");  // no such process
-  std::ofstream(dir / ".prism-bake-staging-999999999-abcdef" / "environment.exr") << "half written";
-  fs::create_directories(dir / ".prism-bake-staging");  // the fixed name of older versions
-  const fs::path live = dir / (".prism-bake-staging-" + std::to_string(::getpid()) + "-ghijkl");
-  fs::create_directories(live);  // a run still going (this test)
   ASSERT_EQ(bake(dir, 16).exitCode, 0);
+  const fs::path setsDir = dir / ".prism-bake" / "sets";
+  fs::create_directories(setsDir / "set-dead00");  // a killed run's: no lock held
+  std::ofstream(setsDir / "set-dead00" / "environment.exr") << "half written";
+  // A run in another PID namespace: its lock is held (here by flock(1)) whatever its PID.
+  // Before, liveness was a PID check, and such a run's staging was deleted as dead.
+  fs::create_directories(setsDir / "set-other0");
+  std::ofstream(setsDir / "set-other0.lock") << "";
+  const fs::path held = dir.parent_path() / "stale_staging.held";
+  fs::remove(held);
+  const std::string holder = "flock " + (setsDir / "set-other0.lock").string() + " sh -c 'touch " + held.string() +
+                             "; sleep 30' > /dev/null 2>&1 &";
+  ASSERT_EQ(std::system(holder.c_str()), 0);
+  for (int i = 0; i < 100 && !fs::exists(held); ++i) ::usleep(50000);
+  ASSERT_TRUE(fs::exists(held)) << "flock(1) did not take the lock";
+  fs::create_directories(dir / ".prism-bake-staging-999999999-abcdef");  // an older version's, dead
+  fs::create_directories(dir / ".prism-bake-staging");                   // its fixed name
+  ASSERT_EQ(bake(dir, 16).exitCode, 0);
+  EXPECT_FALSE(fs::exists(setsDir / "set-dead00"));
+  EXPECT_TRUE(fs::exists(setsDir / "set-other0")) << "a locked set was removed";
   EXPECT_FALSE(fs::exists(dir / ".prism-bake-staging-999999999-abcdef"));
   EXPECT_FALSE(fs::exists(dir / ".prism-bake-staging"));
-  EXPECT_TRUE(fs::exists(live));
-  fs::remove_all(live);
+  EXPECT_EQ(sets(dir).size(), 2u) << "the current set and the locked one";
+  std::system(("pkill -f 'set-other0.lock' > /dev/null 2>&1"));
   expectOneBake(dir, 16);
 }
 
@@ -112,34 +145,66 @@ TEST(BakeFolderTool, ConcurrentBakesLeaveOneCompleteSet) {
   expectOneBake(dir, json.find("\"size\": 32") != std::string::npos ? 32 : 16);
 }
 
-TEST(BakeFolderTool, AKillAtAnyRenameNeverLeavesAMixedSetClaimedComplete) {
-  // Before: SIGKILL at the 13th rename left 10 new files, 5 old ones and the new bake.json.
+TEST(BakeFolderTool, AKillAtAnyRenameLeavesTheOldSetOrTheNewOneWhole) {
+  // Before: SIGKILL in the commit's rename loop left no bake.json and a mix of old and new
+  // files (the old bake lost). Now the commit is one rename of the `current` link.
   const fs::path dir = freshDir("killed");
   ASSERT_EQ(bake(dir, 32).exitCode, 0);
-  bool killedInCommit = false;
-  // The staged writes rename their temporaries first, then the commit renames the set.
-  for (int at = 1; at <= 40; at += 3) {
+  int oldSeen = 0, newSeen = 0;
+  for (int at = 1; at <= 60; at += 2) {
     const std::string inject = "LD_PRELOAD=" + std::string(PRISM_KILL_AT_RENAME) +
                                " PRISM_KILL_AT_RENAME=" + std::to_string(at) +
                                " ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0 ";
     const test::ToolRun run = bake(dir, 16, inject);
-    std::set<std::string> left;
-    for (const std::string& name : entries(dir)) {
-      if (name.rfind(".prism-bake-staging-", 0) != 0) left.insert(name);  // a dead run's, removed next time
-    }
-    if (fs::exists(dir / "bake.json")) {
-      // Whatever bake.json claims is exactly what is there: the old set whole, or the new one.
-      EXPECT_EQ(left, manifest(dir)) << "killed at rename " << at;
-      if (run.exitCode == 0) break;  // past the last rename: nothing was killed
-    } else {
-      killedInCommit = true;  // mid-commit: no complete bake is claimed
-      EXPECT_NE(run.exitCode, 0) << "killed at rename " << at;
+    ASSERT_TRUE(fs::exists(dir / "bake.json")) << "killed at rename " << at << ": no complete bake shown";
+    const bool isNew = test::readText(dir / "bake.json").find("\"size\": 16") != std::string::npos;
+    expectOneBake(dir, isNew ? 16 : 32);
+    (isNew ? newSeen : oldSeen)++;
+    if (run.exitCode == 0) break;  // past the last rename: nothing was killed
+    if (isNew) {  // the new set went live; start over from a 32 bake
+      ASSERT_EQ(bake(dir, 32).exitCode, 0);
     }
   }
-  EXPECT_TRUE(killedInCommit) << "no kill landed inside the commit";
+  EXPECT_GT(oldSeen, 0) << "no kill landed before the swap";
   ASSERT_EQ(bake(dir, 16).exitCode, 0);  // the next run replaces the set and cleans up
   expectOneBake(dir, 16);
-  for (const std::string& name : entries(dir)) EXPECT_EQ(name.find("staging"), std::string::npos) << name;
+  EXPECT_EQ(sets(dir).size(), 1u) << "dead sets were left";
+}
+
+// Finding 13: a sun.json of an earlier bake with --extract-sun stayed beside a bake
+// without it, unlisted.
+TEST(BakeFolderTool, ARebakeWithoutTheSunLeavesNoSunJson) {
+  const fs::path dir = freshDir("sun");
+  const fs::path sky = dir.parent_path() / "sun_sky.exr";
+  ImageRgba32f image = ImageRgba32f::filled(256, 128, 1.0f, 1.0f, 1.0f);
+  for (uint32_t y = 30; y < 32; ++y)
+    for (uint32_t x = 80; x < 82; ++x) image.at(x, y)[0] = image.at(x, y)[1] = image.at(x, y)[2] = 1e6f;
+  ASSERT_TRUE(writeExr(sky, image, ExrPixelType::Float).ok());
+  test::ToolRun run = test::runTool(PRISM_BAKE_PATH, "--env " + sky.string() + " --extract-sun --size 16" +
+                                                         std::string(kFast) + " --out " + dir.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  ASSERT_TRUE(fs::exists(dir / "sun.json"));
+  EXPECT_TRUE(manifest(dir).count("sun.json"));
+  run = test::runTool(PRISM_BAKE_PATH, "--env " + sky.string() + " --size 16" + std::string(kFast) + " --out " +
+                                           dir.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "sun.json"));
+  expectOneBake(dir, 16);
+}
+
+// A bake an older Prism wrote (regular files in DIR) is adopted, then replaced whole.
+TEST(BakeFolderTool, AnOlderVersionsBakeIsAdoptedAndReplaced) {
+  const fs::path dir = freshDir("legacy");
+  const fs::path source = freshDir("legacy_source");
+  ASSERT_EQ(bake(source, 32).exitCode, 0);
+  for (const std::string& name : entries(source)) fs::copy_file(source / name, dir / name);  // through the links
+  std::ofstream(dir / "showcase.png") << "a render beside the bake";
+  ASSERT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "bake.json")));
+  const test::ToolRun run = bake(dir, 16);
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  expectOneBake(dir, 16, {"showcase.png"});
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "bake.json")));
+  EXPECT_EQ(sets(dir).size(), 1u);
 }
 
 TEST(BakeFolderTool, SigtermWhileWritingIsNamedAndTheFolderKeepsItsBake) {

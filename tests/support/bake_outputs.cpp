@@ -1,3 +1,4 @@
+#include "image/exr_io.hpp"
 #include "bake_outputs.hpp"
 
 #include <gtest/gtest.h>
@@ -50,9 +51,9 @@ void expectFiniteOutputs(const fs::path& out, bool nonNegative) {
   for (const auto& entry : fs::directory_iterator(out)) {
     const fs::path& path = entry.path();
     if (path.extension() == ".exr") {
-      const auto image = loadImage(path);
+      const auto image = image::readExr(path, 32768);  // the raw pixels, cube strips included
       ASSERT_TRUE(image.ok()) << image.error().message;
-      check(image->pixels, path.filename().string());
+      check(image->rgba, path.filename().string());
       ++files;
     } else if (path.extension() == ".ktx2") {
       const auto chain = loadKtx2Cube(path);

@@ -130,6 +130,15 @@ void appendFaces(const CubeRgba32f& cube, const CubeStorage& storage, std::vecto
 }  // namespace
 
 Result<BakedProbe> loadBakedProbe(const std::filesystem::path& folder) {
+  // Read through one resolution of prism-bake's current set, so both files come from the
+  // same bake even while another is being committed.
+  std::error_code error;
+  const std::filesystem::path set = std::filesystem::canonical(folder / ".prism-bake" / "current", error);
+  if (!error) {
+    auto baked = loadBakedProbe(set);
+    if (!baked) return Error{baked.error().message + " (the current bake of " + folder.string() + ")"};
+    return baked;
+  }
   BakedProbe baked;
   PRISM_TRY_ASSIGN(baked.specular, loadKtx2Cube(folder / "specular.ktx2"));
   PRISM_TRY_ASSIGN(std::vector<CubeRgba32f> irradiance, loadKtx2Cube(folder / "irradiance.ktx2"));
