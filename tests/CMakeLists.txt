@@ -53,6 +53,7 @@ endfunction()
 
 prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/accessor_span_test.cpp
+  unit/atomic_write_test.cpp
   unit/cube_map_test.cpp
   unit/cube_storage_test.cpp
   unit/draw_probes_test.cpp

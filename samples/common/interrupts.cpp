@@ -18,6 +18,7 @@ const std::atomic<int>& catchInterrupts() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGHUP, &action, nullptr);  // a closed terminal: the same clean stop
   std::signal(SIGXFSZ, SIG_IGN);
   return gInterrupt;
 }

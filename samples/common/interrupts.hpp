@@ -1,4 +1,4 @@
-// Signals the sample tools turn into errors: SIGINT and SIGTERM set a flag the tool checks
+// Signals the sample tools turn into errors: SIGINT, SIGTERM and SIGHUP set a flag the tool checks
 // (it then removes what it was writing and says so), and SIGXFSZ is ignored, so a write
 // past a file-size limit fails with EFBIG and is reported with its file instead of
 // killing the tool with nothing explained and temporaries left.

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -101,7 +102,10 @@ void removeDeadSets(const fs::path& out) {
     const fs::path set = lockFile ? entry.path().parent_path() / entry.path().stem() : entry.path();
     if (set.filename() == current || lockHeld(fs::path(set).concat(".lock"))) continue;
     std::error_code ignored;
-    if (lockFile && !fs::exists(set, ignored)) fs::remove(entry.path(), ignored);  // a lock left alone
+    // A lock without its set: a run between making its lock and its set (moments), or one
+    // killed there. Only an old one is dead.
+    const auto age = fs::file_time_type::clock::now() - fs::last_write_time(entry.path(), ignored);
+    if (lockFile && !fs::exists(set, ignored) && age > std::chrono::minutes(1)) fs::remove(entry.path(), ignored);
     if (!lockFile) {
       fs::remove_all(set, ignored);
       fs::remove(fs::path(set).concat(".lock"), ignored);

@@ -142,11 +142,43 @@ prism::Result<Options> parse(int argc, char** argv) {
   return options;
 }
 
+// The length of the valid UTF-8 sequence at text[at], 0 if none starts there.
+size_t utf8Length(std::string_view text, size_t at) {
+  const auto byte = [&](size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0u; };
+  const unsigned lead = byte(at);
+  if (lead < 0x80) return 1;
+  // The second byte's range per lead (overlongs, surrogates and past U+10FFFF excluded).
+  unsigned length = 0, low = 0x80, high = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    low = lead == 0xE0 ? 0xA0 : 0x80;
+    high = lead == 0xED ? 0x9F : 0xBF;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    low = lead == 0xF0 ? 0x90 : 0x80;
+    high = lead == 0xF4 ? 0x8F : 0xBF;
+  }
+  if (length == 0 || byte(at + 1) < low || byte(at + 1) > high) return 0;
+  for (unsigned i = 2; i < length; ++i)
+    if (byte(at + i) < 0x80 || byte(at + i) > 0xBF) return 0;
+  return length;
+}
+
 // A JSON string literal of `text`: quotes, backslashes and control characters escaped
-// (paths and device names may hold any of them).
+// (paths and device names may hold any of them), and bytes that are not UTF-8 (a path
+// may hold any byte; JSON is UTF-8) written as U+FFFD.
 std::string jsonString(std::string_view text) {
   std::string quoted = "\"";
-  for (const char c : text) {
+  for (size_t at = 0; at < text.size();) {
+    const char c = text[at];
+    const size_t length = utf8Length(text, at);
+    if (length == 0) {
+      quoted += "\\ufffd";
+      ++at;
+      continue;
+    }
     if (c == '"' || c == '\\') {
       quoted += '\\';
       quoted += c;
@@ -155,8 +187,9 @@ std::string jsonString(std::string_view text) {
       std::snprintf(escaped, sizeof(escaped), "\\u%04x", unsigned(static_cast<unsigned char>(c)));
       quoted += escaped;
     } else {
-      quoted += c;
+      quoted.append(text.substr(at, length));
     }
+    at += length;
   }
   return quoted + '"';
 }

@@ -172,6 +172,8 @@ Result<Options> parse(int argc, char** argv) {
   const std::string extension = o.out.extension().string();
   if (extension != ".exr" && extension != ".png")
     return Error{"--out " + o.out.string() + ": expected a .exr or .png file"};
+  if (const std::string problem = outputFileProblem(o.out); !problem.empty())
+    return Error{"--out " + o.out.string() + ": " + problem};  // before the work, not after it
   PRISM_TRY(flags.exclusive("--env", "--probe-from-scene", "are two probes: pick one"));
   if (o.lookFrom.has_value() != o.lookAt.has_value()) return Error{"--look-from and --look-at go together"};
   PRISM_TRY(flags.exclusive("--camera", "--look-from", "are two cameras: pick one"));

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli_args.hpp"
+#include "prism/image.hpp"
 #include "prism/math/tonemap.hpp"
 #include "scene_choice.hpp"
 #include "prism/try.hpp"
@@ -43,8 +44,8 @@ const char* const kViewerUsage =
     "  --camera-path: a keyframe a line, \"FRAME EX EY EZ TX TY TZ\" (eye and target).\n";
 
 Result<std::vector<CameraKey>> loadCameraPath(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  if (!file) return Error{path.string() + ": cannot open the camera path"};
+  PRISM_TRY_ASSIGN(const std::vector<uint8_t> bytes, prism::readInputFile(path));  // a FIFO once blocked it
+  std::istringstream file(std::string(bytes.begin(), bytes.end()));
   std::vector<CameraKey> keys;
   std::string line;
   for (uint32_t number = 1; std::getline(file, line); ++number) {
@@ -133,6 +134,8 @@ Result<ViewerOptions> parseViewerOptions(int argc, char** argv) {
     } else if (flag == "--screenshot") {
       o.screenshot = value;
       if (o.screenshot->extension() != ".png") return Error{"--screenshot " + std::string(value) + ": expected a .png file"};
+      if (const std::string problem = prism::outputFileProblem(*o.screenshot); !problem.empty())
+        return Error{"--screenshot " + std::string(value) + ": " + problem};
     } else if (flag == "--orbit") {
       PRISM_TRY_ASSIGN(o.orbitDegreesPerFrame, prism::cli::number(flag, value, -90.0f, 90.0f));
     } else if (flag == "--camera-path") {

@@ -91,6 +91,20 @@ namespace {
 
 // bake.json stays valid JSON for any input path: a quote and a backslash in the file name
 // are escaped, never written raw.
+// Finding 15: a path that is not UTF-8 (any byte is a valid Linux path) made bake.json
+// invalid JSON; its bytes are written as U+FFFD.
+TEST(BakeTool, BakeJsonIsUtf8WhateverBytesTheInputPathHolds) {
+  const fs::path dir = test::freshOutputDir("bake_json_utf8");
+  const fs::path sky = dir / "sky\xff\xc3(\xe2\x82.exr";  // a lone byte, a bad continuation, a cut sequence
+  ASSERT_TRUE(writeExr(sky, ImageRgba32f::filled(16, 8, 0.5f, 0.5f, 0.5f, 1.0f)).ok());
+  const test::ToolRun run =
+      bake("--env '" + sky.string() + "' --size 8 --irradiance-size 4 --samples 8 --out " + (dir / "out").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const std::string json = test::readText(dir / "out" / "bake.json");
+  EXPECT_NE(json.find("sky\\ufffd\\ufffd(\\ufffd\\ufffd.exr"), std::string::npos) << json;
+  for (const char c : json) EXPECT_LT(static_cast<unsigned char>(c), 0x80) << "a raw byte in: " << json;
+}
+
 TEST(BakeTool, EscapesTheInputPathInBakeJson) {
   const fs::path dir = test::freshOutputDir("bake_json_escape");
   const fs::path sky = dir / "sky\"quote\\back.exr";

@@ -23,7 +23,8 @@ test::ToolRun render(const std::string& arguments) { return test::runTool(PRISM_
 fs::path outputPath(const std::string& name) {
   const fs::path dir = fs::path(test::testOutputDir()) / "render_tool";
   fs::create_directories(dir);
-  fs::remove(dir / name);
+  std::error_code ignored;  // a name too long for the folder is a test case
+  fs::remove(dir / name, ignored);
   return dir / name;
 }
 
@@ -135,6 +136,13 @@ TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
   const test::ToolRun last = render("--out " + out.string() + " --bogus");
   EXPECT_NE(last.exitCode, 0);
   EXPECT_NE(last.output.find("unknown argument '--bogus'"), std::string::npos) << last.output;
+  // Finding 14: a name too long for the folder is refused before the render, not after.
+  const fs::path tooLong = outputPath(std::string(300, 'n') + ".png");
+  const test::ToolRun longName = render("--size 16x16 --out " + tooLong.string());
+  EXPECT_NE(longName.exitCode, 0);
+  EXPECT_NE(longName.output.find("its name is longer than the 255 bytes the folder allows"), std::string::npos)
+      << longName.output;
+  EXPECT_EQ(longName.output.find("llvmpipe"), std::string::npos) << "refused only after the work: " << longName.output;
   const test::ToolRun missing = render("--size 16x16");
   EXPECT_NE(missing.exitCode, 0);
   EXPECT_NE(missing.output.find("--out FILE.exr|FILE.png is required"), std::string::npos) << missing.output;
@@ -184,6 +192,34 @@ TEST(RenderTool, AFileSizeLimitIsANamedErrorAndLeavesNoTemporary) {
   EXPECT_NE(run.output.find(out.string() + ": cannot write"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("File too large"), std::string::npos) << run.output;
   EXPECT_TRUE(fs::is_empty(dir)) << "no output, no temporary";
+}
+
+// Findings 11, 12, 14: the render's temporary is an unnamed file until the moment it is
+// renamed into place (nothing to swap a symlink into, nothing left by a kill mid-write); a
+// kill in the instant between naming and renaming leaves one, which the next write into
+// the folder removes (its writer's lock is gone); and a 250-byte name, which passed
+// NAME_MAX once ".<name>.prism-tmp-XXXXXX" was added to it, is written.
+TEST(RenderTool, NoTemporaryOutlivesAKilledRenderAndLongNamesAreWritten) {
+  const fs::path dir = fs::path(test::testOutputDir()) / "render_tool" / "temporaries";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto temporaries = [&] {
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) count += entry.path().filename().string().find("prism-tmp") != std::string::npos;
+    return count;
+  };
+  const std::string kill = "LD_PRELOAD=" + std::string(PRISM_KILL_AT_RENAME) +
+                           " PRISM_KILL_AT_RENAME=1 ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0 ";
+  test::ToolRun run = test::runTool(kill + PRISM_RENDER_PATH, "--size 16x16 --cube-size 8 --out " + (dir / "a.png").string());
+  EXPECT_NE(run.exitCode, 0) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+  EXPECT_EQ(temporaries(), 1) << "killed between naming and renaming: one temporary, unlocked";
+  std::ofstream(dir / ".old.png.prism-tmp-AbCdEf") << "an older version's, killed mid-write";
+  const fs::path longName = dir / (std::string(246, 'n') + ".png");  // 250 bytes
+  run = render("--size 16x16 --cube-size 8 --out " + longName.string());
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(longName));
+  EXPECT_EQ(temporaries(), 0) << "the dead temporaries were not removed";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // prism-render's picture of the same scene and camera, and against analytic cases.
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <unistd.h>
 
@@ -229,12 +230,15 @@ TEST(ViewerWindow, BadInputIsAnErrorNamingTheFileWithNoScreenshotLeft) {
   ASSERT_TRUE(writeExr(constant, ImageRgba32f::filled(64, 32, 1.0f, 1.0f, 1.0f), ExrPixelType::Float).ok());
   const fs::path badPath = dir / "bad.path";
   std::ofstream(badPath) << "1 0 0 5\n";
+  const fs::path fifo = dir / "path.fifo";  // issue 29, finding 26: it blocked the viewer forever
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const struct {
     std::string arguments, named;
   } cases[] = {
       {"--scene " + (dir / "missing.gltf").string(), "missing.gltf"},
       {"--env " + corrupt.string(), "corrupt.hdr"},
       {"--camera-path " + badPath.string(), "bad.path:1"},
+      {"--camera-path " + fifo.string(), fifo.string() + ": is a FIFO, not a regular file"},
       {"--scene classic --camera nowhere", "nowhere"},
       {"--size 0x10", "--size"},
       {"--resize-at 5", "--resize-at"},

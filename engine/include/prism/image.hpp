@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "prism/result.hpp"
@@ -25,10 +26,18 @@ struct ImageRgba32f {
 // linear). Grey and grey+alpha expand to RGBA; missing alpha is 1.
 Result<ImageRgba32f> loadImage(const std::filesystem::path& path);
 
+// The screen every file Prism reads goes through, for a host's or tool's own inputs too:
+// a regular file (a FIFO, device or folder is refused, never waited on), read whole, an
+// I/O error or an empty file named.
+Result<std::vector<uint8_t>> readInputFile(const std::filesystem::path& path);
+
 enum class ExrPixelType { Half, Float };
 
-// Writes are atomic: to a temporary file beside the target, renamed on success, so a
-// failed write leaves no partial file.
+// Writes are atomic: to an unnamed temporary file beside the target, renamed on success,
+// so a failed or killed write leaves no partial file (image/atomic_write.hpp).
+// Why a file cannot be written at `path` (its folder missing, its name too long for it);
+// empty when it can. Tools check their outputs with it before the work.
+std::string outputFileProblem(const std::filesystem::path& path);
 Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image,
                 ExrPixelType pixelType = ExrPixelType::Half);
 // 8-bit, sRGB-encoded (linear values are clamped to [0, 1] first), with alpha.

@@ -109,6 +109,10 @@ Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
   return decodeWithStb(path, std::move(bytes));
 }
 
+std::string outputFileProblem(const std::filesystem::path& path) { return image::outputPathProblem(path); }
+
+Result<std::vector<uint8_t>> readInputFile(const std::filesystem::path& path) { return image::readInputFile(path); }
+
 Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image, ExrPixelType pixelType) {
   PRISM_TRY(checkWritable(path, image));
   return image::writeExrPixels(path, image.width, image.height, image.pixels.data(), pixelType, false);

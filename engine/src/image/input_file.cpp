@@ -1,7 +1,11 @@
 #include "image/input_file.hpp"
 
-#include <fstream>
-#include <iterator>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 namespace prism::image {
 
@@ -30,15 +34,30 @@ std::string inputFileProblem(const std::filesystem::path& path) {
 Result<std::vector<uint8_t>> readInputFile(const std::filesystem::path& path) {
   const auto fail = [&](const std::string& problem) { return Error{path.string() + ": " + problem}; };
   if (const std::string problem = inputFileProblem(path); !problem.empty()) return fail(problem);
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return fail("cannot open for reading");
+  // O_NONBLOCK: a FIFO swapped in after the check must not block the open.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return fail(std::string("cannot open for reading: ") + std::strerror(errno));
+  struct stat info {};
   std::vector<uint8_t> bytes;
-  try {
-    bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-  } catch (const std::exception& error) {
-    return fail(std::string("read failed (") + error.what() + ")");
+  std::string problem;
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    problem = "is not a regular file";
+  } else {
+    // Read to the end, not to st_size: /proc files report 0.
+    uint8_t chunk[1 << 16];
+    for (;;) {
+      const ssize_t got = ::read(fd, chunk, sizeof chunk);
+      if (got == 0) break;
+      if (got < 0) {
+        if (errno == EINTR) continue;
+        problem = std::string("read failed: ") + std::strerror(errno);
+        break;
+      }
+      bytes.insert(bytes.end(), chunk, chunk + got);
+    }
   }
-  if (file.bad()) return fail("read failed");
+  ::close(fd);
+  if (!problem.empty()) return fail(problem);
   if (bytes.empty()) return fail("empty file");
   return bytes;
 }

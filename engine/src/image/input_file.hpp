@@ -14,9 +14,9 @@ namespace prism::image {
 // to one): "no such file", "is a folder, not a file", or "is not a regular file (...)".
 std::string inputFileProblem(const std::filesystem::path& path);
 
-// The whole of `path` (checked as above first); an error naming it when it cannot be read
-// (an I/O error included: libstdc++'s filebuf throws on EIO, /proc/self/mem's, whatever a
-// stream's exception mask says) or is empty.
+// The whole of `path` (checked as above first, opened without blocking); an error naming
+// it when it cannot be read (EIO: /proc/self/mem, where libstdc++'s filebuf threw) or is
+// empty. prism::readInputFile is its public face.
 Result<std::vector<uint8_t>> readInputFile(const std::filesystem::path& path);
 
 }  // namespace prism::image
