@@ -63,6 +63,7 @@ prism_add_test(prism_unit_tests LABEL unit SOURCES
   unit/gltf_hostile_test.cpp
   unit/gltf_loader_test.cpp
   unit/graph_barrier_test.cpp
+  unit/graph_barrier_oracle_test.cpp
   unit/graph_dot_test.cpp
   unit/graph_errors_test.cpp
   unit/graph_memory_test.cpp

@@ -45,6 +45,13 @@ TEST(ImageIoFuzzFinds, AJpegScanUsingAnUndefinedHuffmanTableIsANamedError) {
                 "corrupt JPEG: a scan uses DC Huffman table 3");
 }
 
+TEST(ImageIoFuzzFinds, AJpegWhoseFrameUsesAnUndefinedQuantizationTableIsANamedError) {
+  // Issue 29's fuzz round: a JPEG with no DQT segment made stb_image dequantize with
+  // uninitialised memory (UBSan: signed overflow in -64770 * 33279).
+  expectRefused("png", "regression_jpeg_quantization_table_undefined.jpg",
+                "corrupt JPEG: the frame uses quantization table 0, which no DQT segment defines");
+}
+
 TEST(ImageIoFuzzFinds, AJpegFrameLargerThanTheFileCanEncodeIsANamedError) {
   // Timeout: 653 bytes claiming 16400 x 2064, which stb_image decoded for seconds.
   expectRefused("png", "regression_jpeg_frame_larger_than_the_file.jpg",

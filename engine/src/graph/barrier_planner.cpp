@@ -165,7 +165,14 @@ void Planner::apply(SubState& state, const PendingUse& use, bool barrier) const 
     state.visibleStages = use.stage;
     state.visibleAccess = use.access;
   } else {
-    state.readStages |= use.stage;
+    // A barrier for this read waited for the last write's stages: reads there are now
+    // ordered before this stage, which stands for them from here on (a later exit or
+    // write waits for it alone, through the chain).
+    if (barrier && (state.readStages & ~state.writeStage) == 0) {
+      state.readStages = use.stage;
+    } else {
+      state.readStages |= use.stage;
+    }
     if (barrier) {
       state.visibleStages |= use.stage;
       state.visibleAccess |= use.access;
@@ -339,8 +346,15 @@ void Planner::planExit() {
       const SubState& state = states_[index];
       const bool touched = stamp_[index] != kInvalidIndex;
       const bool layoutChange = record.texture && state.layout != target.layout;
-      const bool needsOrdering =
-          touched && (state.writeAccess != 0 || (state.readStages & ~target.stage) != 0);
+      // The exit state is the host's view of Prism's last use: a write or reads it names
+      // (its stage and access cover them) need no barrier.
+      // So does a write an earlier barrier already made visible to the exit's stage and access.
+      const bool writeNamed =
+          (state.writeStage & ~target.stage) == 0 && (state.writeAccess & ~target.access) == 0;
+      const bool writeSeen =
+          (target.stage & ~state.visibleStages) == 0 && (target.access & ~state.visibleAccess) == 0;
+      const bool needsOrdering = touched && ((state.writeAccess != 0 && !writeNamed && !writeSeen) ||
+                                             (state.readStages & ~target.stage) != 0);
       if (!layoutChange && !needsOrdering) continue;
       const uint32_t local = index - firstSub_[r];
       const uint32_t layers = record.texture ? record.textureDesc.layers : 1;
