@@ -493,6 +493,77 @@ TEST_F(ForwardTest, DirectionalLightGivesLambertOnTheClassicDiffuseTerm) {
     EXPECT_NEAR(p[c], material.baseColor[c] * 3.0f * cosine, 2e-3f) << "channel " << c;
 }
 
+// Issue 29: the punctual lights' specular had no analytic test (a Schlick exponent of 4
+// instead of 5 failed only three goldens at the margin). A rough metal floor under a
+// directional and a point light, black sky, multi-scatter off: each pixel against the
+// closed form D(n.h) V(n.v, n.l) F(v.h) (n.l) E, written out here: GGX, Smith-GGX
+// height-correlated visibility, Schlick's Fresnel. The red channel's f0 is low, so its
+// value is mostly Fresnel; the camera looks along the floor so that v.h runs low. The
+// bound, 1e-4, is 3x the worst error the shader measures (3.3e-5).
+TEST_F(ForwardTest, PunctualSpecularMatchesClosedFormGgxAndSchlick) {
+  constexpr float kRoughness = 0.5f, kAlpha = kRoughness * kRoughness;
+  const glm::vec3 f0(0.04f, 0.5f, 0.9f);
+  scene::Scene scene;
+  scene::Material metal;
+  metal.baseColor = glm::vec4(f0, 1.0f);
+  metal.metallic = 1.0f;
+  metal.roughness = kRoughness;
+  scene.materials.push_back(metal);
+  scene::MeshBuilder builder(scene);
+  builder.quad({-6, 0, 6}, {12, 0, 0}, {0, 0, -12}, 0);
+  builder.finish("floor");
+  const CubeRgba32f black = test::uniformCube(16, glm::vec3(0.0f));
+  const math::ViewCamera camera = math::lookAtCamera({0, 1.0f, 4.0f}, {0, 0, -2.0f}, 1.0f, 1.0f, 0.1f, 30.0f);
+  constexpr uint32_t kSize = 48;
+  passes::ForwardSettings settings;
+  settings.multiScatter = false;
+  const auto closedForm = [&](const glm::vec3& p, const glm::vec3& l, float irradiance, int c) {
+    const glm::vec3 n(0, 1, 0), v = glm::normalize(camera.eye - p), h = glm::normalize(l + v);
+    const double noh = glm::dot(n, h), nov = glm::dot(n, v), nol = glm::dot(n, l), voh = glm::dot(v, h);
+    const double a2 = double(kAlpha) * kAlpha;
+    const double d = a2 / (3.14159265358979 * std::pow(noh * noh * (a2 - 1.0) + 1.0, 2.0));
+    const double vis = 0.5 / (nol * std::sqrt(nov * nov * (1.0 - a2) + a2) + nov * std::sqrt(nol * nol * (1.0 - a2) + a2));
+    const double fresnel = f0[c] + (1.0 - f0[c]) * std::pow(1.0 - voh, 5.0);
+    return d * vis * fresnel * nol * irradiance;
+  };
+  const auto floorPoint = [&](uint32_t x, uint32_t y) {
+    const glm::vec3 ray = test::pixelRay(camera, x, y, kSize, kSize);
+    return camera.eye + ray * (-camera.eye.y / ray.y);
+  };
+  scene::Light sun = test::directionalLight({0.0f, -0.35f, 1.0f}, 2.0f);  // low, facing the camera
+  scene::Light point;
+  point.type = scene::LightType::Point;
+  point.position = {0.0f, 0.6f, -4.0f};
+  point.intensity = 3.0f;
+  double worst = 0.0;
+  for (const scene::Light& light : {sun, point}) {
+    scene.lights = {light};
+    auto frame = renderLinear(scene, black, camera, kSize, kSize, settings);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    uint32_t compared = 0;
+    for (uint32_t y = kSize / 2 + 2; y < kSize; y += 3) {
+      for (uint32_t x = 2; x < kSize; x += 5) {
+        const glm::vec3 p = floorPoint(x, y);
+        const bool directional = light.type == scene::LightType::Directional;
+        const glm::vec3 toLight = directional ? -light.direction : light.position - p;
+        const glm::vec3 l = glm::normalize(toLight);
+        const float irradiance = directional ? light.intensity : light.intensity / glm::dot(toLight, toLight);
+        for (int c = 0; c < 3; ++c) {
+          const double expected = closedForm(p, l, irradiance, c);
+          if (expected < 1e-3) continue;
+          const double relative = std::abs(frame->image.at(x, y)[c] - expected) / expected;
+          worst = std::max(worst, relative);
+          EXPECT_LT(relative, 1e-4) << (directional ? "directional" : "point") << " light, pixel " << x << "," << y
+                                    << " channel " << c << ": " << frame->image.at(x, y)[c] << " vs " << expected;
+          ++compared;
+        }
+      }
+    }
+    EXPECT_GT(compared, 100u);
+  }
+  std::printf("punctual GGX + Schlick: worst relative error %.2e\n", worst);
+}
+
 }  // namespace
 }  // namespace prism
 

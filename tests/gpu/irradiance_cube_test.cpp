@@ -71,10 +71,11 @@ class IrradianceCubeTest : public test::GpuTest {
 TEST_F(IrradianceCubeTest, WhiteFurnaceIsPi) {
   expectMatchesReference(test::cubeFromDirections(
                              32, [](const glm::vec3&) { return glm::vec3(1.0f); }, test::Precision::Half),
-                         8, 0.001);
+                         8, 4e-4);  // measured 1.8e-4
 }
 
-TEST_F(IrradianceCubeTest, SmoothSkyWithinOnePercent) {
+// Bounds: 2x the worst error this code measures (printed), not round numbers.
+TEST_F(IrradianceCubeTest, SmoothSkyWithinItsMeasuredError) {
   expectMatchesReference(test::cubeFromDirections(
                              64,
                              [](const glm::vec3& d) {
@@ -82,7 +83,7 @@ TEST_F(IrradianceCubeTest, SmoothSkyWithinOnePercent) {
                                return glm::vec3(0.3f + 2.0f * up, 0.4f + 1.5f * up, 0.6f + up * up);
                              },
                              test::Precision::Half),
-                         16, 0.01);
+                         16, 0.003);  // measured 0.15%
 }
 
 CubeRgba32f skyWithSun(uint32_t size, float sunRadius) {
@@ -96,14 +97,14 @@ CubeRgba32f skyWithSun(uint32_t size, float sunRadius) {
       test::Precision::Half);
 }
 
-TEST_F(IrradianceCubeTest, SkyWithASmallBrightSunWithinOnePercent) {
-  expectMatchesReference(skyWithSun(64, 0.06f), 16, 0.01);
+TEST_F(IrradianceCubeTest, SkyWithASmallBrightSunWithinItsMeasuredError) {
+  expectMatchesReference(skyWithSun(64, 0.06f), 16, 2e-4);  // measured 6.7e-5 (3x: one ulp-scale)
 }
 
 // A 128 source: the sun (a few texels wide) straddles tiles
 // and, for some output texels, the horizon.
-TEST_F(IrradianceCubeTest, TiledSourceWithASmallBrightSunWithinOnePercent) {
-  expectMatchesReference(skyWithSun(128, 0.03f), 12, 0.01);
+TEST_F(IrradianceCubeTest, TiledSourceWithASmallBrightSunWithinItsMeasuredError) {
+  expectMatchesReference(skyWithSun(128, 0.03f), 12, 3e-4);  // measured 1.5e-4
 }
 
 TEST(EnvironmentTileTree, QuadtreeOverAMipOfAtMost256UpToFourRootsAFaceSide) {

@@ -51,17 +51,19 @@ TEST_F(SpecularPrefilterTest, WhiteFurnaceAtEveryLevel) {
 }
 
 TEST_F(SpecularPrefilterTest, SkyWithABrightSunMatchesTheBruteForceIntegral) {
-  expectLevelsMatch(test::skyWithSun(kSize), {}, 0.02);
+  // Bounds are 2x the worst level this code measures on lavapipe (here 0.14%), not round
+  // numbers: a GGX alpha 10% off passed a 2% bound at 1.85% (issue 29's mutation round).
+  expectLevelsMatch(test::skyWithSun(kSize), {}, 0.003);
 }
 
 TEST_F(SpecularPrefilterTest, HighFrequencyCheckerMatchesTheBruteForceIntegral) {
-  expectLevelsMatch(test::highFrequencyChecker(kSize), {}, 0.02);
+  expectLevelsMatch(test::highFrequencyChecker(kSize), {}, 0.0045);  // measured 0.22%
 }
 
 // No seams: the texels along the faces' edges (where lookups cross to the next face) are
 // as close to the brute force as anywhere.
 TEST_F(SpecularPrefilterTest, FaceEdgesMatchTheBruteForceIntegral) {
-  expectLevelsMatch(test::skyWithSun(kSize), {}, 0.02, test::Probes::FaceEdges);
+  expectLevelsMatch(test::skyWithSun(kSize), {}, 0.003, test::Probes::FaceEdges);  // measured 0.13%
 }
 
 TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral) {
@@ -77,7 +79,7 @@ TEST_F(SpecularPrefilterTest, PlainImportanceSamplingConvergesToTheSameIntegral)
   passes::SpecularSettings plain;
   plain.samplesPerLevel = {4096};
   plain.filtered = false;
-  expectLevelsMatch(sky, plain, 0.01);
+  expectLevelsMatch(sky, plain, 0.001);  // measured 0.038%
 }
 
 TEST_F(SpecularPrefilterTest, BadSettingsFailTheCompileNamingThePass) {
