@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -290,13 +291,16 @@ prism::Status writeOutputs(const fs::path& dir, const fs::path& out, const prism
   }
   std::vector<prism::Status> statuses(jobs.size());
   std::atomic<size_t> next = 0;
+  const auto work = [&] {
+    for (size_t job = next++; job < jobs.size() && interrupted == 0; job = next++) statuses[job] = jobs[job]();
+  };
   std::vector<std::thread> workers;
-  for (unsigned w = 0; w < std::max(2u, std::thread::hardware_concurrency()); ++w) {
-    workers.emplace_back([&] {
-      for (size_t job = next++; job < jobs.size() && interrupted == 0; job = next++)
-        statuses[job] = jobs[job]();
-    });
+  try {
+    for (unsigned w = 1; w < std::max(2u, std::thread::hardware_concurrency()); ++w) workers.emplace_back(work);
+  } catch (const std::system_error&) {
+    // Fewer threads than asked (a process or memory limit): this one does the rest.
   }
+  work();
   for (std::thread& worker : workers) worker.join();
   if (interrupted != 0) {
     return prism::Error{prism::cli::interruption(interrupted) + " while writing the bake into " + out.string() +

@@ -171,6 +171,30 @@ TEST(BakeFolderTool, AKillAtAnyRenameLeavesTheOldSetOrTheNewOneWhole) {
   EXPECT_EQ(sets(dir).size(), 1u) << "dead sets were left";
 }
 
+// Finding 9: a rename that failed mid-commit (an immutable old file) exited 1 having
+// deleted bake.json and replaced 12 of 16 files. Now any rename that fails leaves the old
+// set shown whole.
+TEST(BakeFolderTool, ARenameThatFailsAnywhereLeavesTheOldSetWhole) {
+  const fs::path dir = freshDir("rename_fails");
+  ASSERT_EQ(bake(dir, 32).exitCode, 0);
+  int failed = 0;
+  for (int at = 1; at <= 60; at += 2) {
+    const std::string inject = "LD_PRELOAD=" + std::string(PRISM_KILL_AT_RENAME) +
+                               " PRISM_FAIL_AT_RENAME=" + std::to_string(at) +
+                               " ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0 ";
+    const test::ToolRun run = bake(dir, 16, inject);
+    if (run.exitCode == 0) {  // past the last rename
+      expectOneBake(dir, 16);
+      break;
+    }
+    ++failed;
+    EXPECT_NE(run.output.find(dir.string()), std::string::npos) << "rename " << at << ": " << run.output;
+    expectOneBake(dir, 32);
+  }
+  EXPECT_GT(failed, 3);
+  EXPECT_EQ(sets(dir).size(), 1u) << "a failed run's set was left";
+}
+
 // Finding 13: a sun.json of an earlier bake with --extract-sun stayed beside a bake
 // without it, unlisted.
 TEST(BakeFolderTool, ARebakeWithoutTheSunLeavesNoSunJson) {

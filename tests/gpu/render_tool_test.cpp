@@ -222,5 +222,27 @@ TEST(RenderTool, NoTemporaryOutlivesAKilledRenderAndLongNamesAreWritten) {
   EXPECT_EQ(temporaries(), 0) << "the dead temporaries were not removed";
 }
 
+// Finding 25: under `ulimit -v` the tools aborted (bad_alloc, a thread that could not
+// start) or lavapipe crashed in pipeline creation. Below the measured minimum the context
+// is refused by name; at it, a frame renders.
+TEST(RenderTool, AnAddressSpaceBelowTheMeasuredMinimumIsRefusedByName) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves its shadow memory: no address-space limit applies";
+#else
+  const fs::path out = outputPath("limited.png");
+  test::ToolRun run = test::runTool("ulimit -v 600000; " + std::string(PRISM_RENDER_PATH),
+                                    "--size 16x16 --cube-size 8 --out " + out.string());
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("the address-space limit (RLIMIT_AS, ulimit -v) is 585 MiB; a headless Prism context "
+                            "needs at least 1024 MiB"),
+            std::string::npos)
+      << run.output;
+  EXPECT_FALSE(fs::exists(out));
+  run = test::runTool("ulimit -v 1200000; " + std::string(PRISM_RENDER_PATH),
+                      "--size 16x16 --cube-size 8 --out " + out.string());
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+#endif
+}
+
 }  // namespace
 }  // namespace prism

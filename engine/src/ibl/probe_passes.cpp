@@ -3,7 +3,6 @@
 #include <optional>
 #include <string>
 #include <utility>
-#include <thread>
 
 #include "passes/brdf_lut.hpp"
 #include "passes/environment_tiles.hpp"
@@ -14,6 +13,7 @@
 #include "prism/passes/mipgen.hpp"
 #include "prism/try.hpp"
 #include "vk/context_state.hpp"
+#include "vk/in_parallel.hpp"
 #include "vk/formats.hpp"
 
 namespace prism::ibl {
@@ -42,19 +42,23 @@ Result<ProbePasses> ProbePasses::create(Context& context) {
   std::optional<Result<passes::IrradianceSh>> sh;
   std::optional<Result<passes::BrdfLut>> lut;
   std::optional<Result<passes::EnvironmentTiles>> tiles;
-  std::thread second([&] {
-    irradiance = passes::IrradianceCube::create(state);
-    tiles = passes::EnvironmentTiles::create(state);
-    sh = passes::IrradianceSh::create(state);
-    lut = passes::BrdfLut::create(state);
-  });
-  auto mips = passes::MipChain::create(context);
-  auto specular = passes::SpecularPrefilter::create(state);
-  second.join();
+  std::optional<Result<passes::MipChain>> mips;
+  std::optional<Result<passes::SpecularPrefilter>> specular;
+  vk::inParallel(
+      [&] {
+        irradiance = passes::IrradianceCube::create(state);
+        tiles = passes::EnvironmentTiles::create(state);
+        sh = passes::IrradianceSh::create(state);
+        lut = passes::BrdfLut::create(state);
+      },
+      [&] {
+        mips = passes::MipChain::create(context);
+        specular = passes::SpecularPrefilter::create(state);
+      });
   auto impl = std::make_shared<Impl>();
   impl->state = &state;
-  PRISM_TRY_ASSIGN(impl->mips, std::move(mips));
-  PRISM_TRY_ASSIGN(impl->specular, std::move(specular));
+  PRISM_TRY_ASSIGN(impl->mips, std::move(*mips));
+  PRISM_TRY_ASSIGN(impl->specular, std::move(*specular));
   PRISM_TRY_ASSIGN(impl->irradiance, std::move(*irradiance));
   PRISM_TRY_ASSIGN(impl->sh, std::move(*sh));
   PRISM_TRY_ASSIGN(impl->lut, std::move(*lut));

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <new>
 #include <string>
 
 #include "image/atomic_write.hpp"
@@ -89,7 +90,9 @@ float linearToSrgb(float linear) {
   return linear <= 0.0031308f ? linear * 12.92f : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
 }
 
-Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
+namespace {
+
+Result<ImageRgba32f> loadImageOrThrow(const std::filesystem::path& path) {
   if (const std::string problem = image::inputFileProblem(path); !problem.empty())
     return fileError(path, problem);
   if (image::isExrFile(path)) {
@@ -107,6 +110,16 @@ Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
     return decoded;
   }
   return decodeWithStb(path, std::move(bytes));
+}
+
+}  // namespace
+
+Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
+  try {  // no exception crosses the API: an allocation under a memory limit is an error
+    return loadImageOrThrow(path);
+  } catch (const std::bad_alloc&) {
+    return fileError(path, "out of memory holding its pixels as float RGBA");
+  }
 }
 
 std::string outputFileProblem(const std::filesystem::path& path) { return image::outputPathProblem(path); }

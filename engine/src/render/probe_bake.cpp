@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstring>
 #include <optional>
-#include <thread>
 
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
@@ -19,6 +18,7 @@
 #include "prism/scene/gltf_loader.hpp"
 #include "prism/scene/gpu_scene.hpp"
 #include "prism/try.hpp"
+#include "vk/in_parallel.hpp"
 
 namespace prism::bake {
 namespace {
@@ -53,13 +53,14 @@ Result<Results> run(Context& context, const Settings& settings, void (*progress)
   std::optional<Result<passes::CubemapCapture>> captureCreated;
   std::optional<Result<passes::MipChain>> mipsCreated;
   std::optional<Result<passes::EnvironmentToCube>> toCubeCreated;
-  std::thread sources([&] {
-    captureCreated = passes::CubemapCapture::create(context);
-    mipsCreated = passes::MipChain::create(context);
-    toCubeCreated = passes::EnvironmentToCube::create(context);
-  });
-  Result<ibl::ProbePasses> probeCreated = ibl::ProbePasses::create(context);
-  sources.join();
+  Result<ibl::ProbePasses> probeCreated = Error{"not created"};
+  vk::inParallel(
+      [&] {
+        captureCreated = passes::CubemapCapture::create(context);
+        mipsCreated = passes::MipChain::create(context);
+        toCubeCreated = passes::EnvironmentToCube::create(context);
+      },
+      [&] { probeCreated = ibl::ProbePasses::create(context); });
   if (!probeCreated.ok()) return probeCreated.error();
   const ibl::ProbePasses probePasses = std::move(*probeCreated);
   PRISM_TRY_ASSIGN(const passes::MipChain mips, std::move(*mipsCreated));

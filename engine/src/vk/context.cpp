@@ -1,4 +1,6 @@
 // Context creation: headless (Prism owns instance and device) and from host handles.
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -162,7 +164,27 @@ void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
 
 DeviceRequirements Context::requirements() { return DeviceRequirements{}; }
 
+namespace {
+
+// The least address space a headless context runs in, measured with `ulimit -v` on
+// lavapipe (its JIT and device memory live in the process): prism-bake and prism-render
+// ran at 1,000,000 KiB; at 700,000 allocations failed by name, and below about 650,000
+// lavapipe crashed in pipeline creation. Below this, Prism refuses rather than crash.
+constexpr uint64_t kMinAddressSpaceBytes = uint64_t(1) << 30;
+
+Status checkAddressSpace() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return {};
+  if (uint64_t(limit.rlim_cur) >= kMinAddressSpaceBytes) return {};
+  return Error{"the address-space limit (RLIMIT_AS, ulimit -v) is " + std::to_string(limit.rlim_cur >> 20) +
+               " MiB; a headless Prism context needs at least " + std::to_string(kMinAddressSpaceBytes >> 20) +
+               " MiB (a CPU device such as lavapipe keeps its compiler and device memory in the process)"};
+}
+
+}  // namespace
+
 Result<Context> Context::createHeadless(const HeadlessContextOptions& options) {
+  PRISM_TRY(checkAddressSpace());
   auto state = std::make_unique<vk::ContextState>();
   state->ownsDevice = true;
   state->callbacks = options.allocationCallbacks;
