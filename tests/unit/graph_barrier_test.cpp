@@ -256,6 +256,53 @@ TEST_F(GraphBarriers, ImportedImageWithoutExitReturnsToItsEntryState) {
                                   kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)}));
 }
 
+// Issue 30: an image imported from UNDEFINED with no exit was returned to UNDEFINED, 30
+// validation errors a frame (VUID-VkImageMemoryBarrier2-newLayout-01198). It is left as
+// its last use left it.
+TEST_F(GraphBarriers, AnUndefinedEntryWithoutExitIsLeftAsItsLastUseLeftIt) {
+  ImportedTexture host;
+  host.image = reinterpret_cast<VkImage>(uintptr_t(0x9abc));
+  host.desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16);
+  host.usage = VK_IMAGE_USAGE_STORAGE_BIT;
+  host.entry = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
+  const Texture target = graph.importTexture("scratch", host);
+  writer("fill", target, Access::StorageWriteCompute, Subresource::all());
+  compile();
+  EXPECT_TRUE(imageBarriers(graph.compiled().exit).empty());
+  for (const ImageBarrierPlan& barrier : graph.compiled().imageBarriers)
+    EXPECT_NE(barrier.newLayout, VK_IMAGE_LAYOUT_UNDEFINED);
+}
+
+// An exit state of UNDEFINED (or PREINITIALIZED) is refused at compile, naming the image
+// and the pass that last uses it.
+TEST_F(GraphBarriers, AnUndefinedExitLayoutIsACompileErrorNamingTheImageAndItsPass) {
+  for (const VkImageLayout layout : {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_PREINITIALIZED}) {
+    FrameGraph local;
+    ImportedTexture host;
+    host.image = reinterpret_cast<VkImage>(uintptr_t(0xdef0));
+    host.desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16);
+    host.usage = VK_IMAGE_USAGE_STORAGE_BIT;
+    host.entry = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
+    host.hasExit = true;
+    host.exit = {layout, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
+    const Texture target = local.importTexture("host.color", host);
+    local.addPass<Handles>(
+        "shade",
+        [&](Builder& b, Handles& h) {
+          h.texture = b.write(target, Access::StorageWriteCompute, Subresource::all());
+        },
+        kNoExecute);
+    const Status status = local.compile(device);
+    ASSERT_FALSE(status.ok());
+    EXPECT_NE(status.error().message.find("resource 'host.color'"), std::string::npos) << status.error().message;
+    EXPECT_NE(status.error().message.find("its last pass is 'shade'"), std::string::npos) << status.error().message;
+    EXPECT_NE(status.error().message.find(layout == VK_IMAGE_LAYOUT_UNDEFINED ? "exit layout UNDEFINED"
+                                                                              : "exit layout PREINITIALIZED"),
+              std::string::npos)
+        << status.error().message;
+  }
+}
+
 TEST_F(GraphBarriers, UntouchedSubresourcesGetNoBarrier) {
   const Texture written = writer("face2", {}, Access::StorageWriteCompute, Subresource::mipLayer(1, 2),
                                  TextureDesc::cube(VK_FORMAT_R16G16B16A16_SFLOAT, 32, 3));

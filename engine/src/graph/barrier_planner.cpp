@@ -338,6 +338,9 @@ void Planner::planExit() {
       const bool texture = record.texture;
       const bool hasExit = texture ? record.importedTexture.hasExit : record.importedBuffer.hasExit;
       const ResourceState entry = texture ? record.importedTexture.entry : record.importedBuffer.entry;
+      // No content came in and no exit was asked for: left as the last use left it (an
+      // UNDEFINED exit would be invalid, VUID-VkImageMemoryBarrier2-newLayout-01198).
+      if (texture && !hasExit && entry.layout == VK_IMAGE_LAYOUT_UNDEFINED) continue;
       target = hasExit ? (texture ? record.importedTexture.exit : record.importedBuffer.exit) : entry;
     }
     initialize(r);

@@ -76,7 +76,10 @@ struct Subresource {
 };
 
 // A host image the graph uses but does not own. Prism barriers from `entry` and leaves
-// the image in `exit` (by default the state it came in).
+// the image in `exit` (by default the state it came in). An exit layout of UNDEFINED or
+// PREINITIALIZED is a compile error naming the image and its last pass (no image can be
+// left so). With an UNDEFINED entry (no content) and no exit, each subresource is left as
+// its last use left it: that access's state (prism::stateAfter(accessInfo(access))).
 struct ImportedTexture {
   VkImage image = VK_NULL_HANDLE;
   TextureDesc desc;
