@@ -14,7 +14,7 @@ class IrradianceSh {
 
   static Result<IrradianceSh> create(vk::ContextState& state);
 
-  // Projects `cube` (RGBA16F, mip 0) into `coefficients` (at least kCoefficientBytes);
+  // Projects `cube` (RGBA32F, mip 0) into `coefficients` (at least kCoefficientBytes);
   // returns the buffer's new version. The pass object must outlive the graph's execution.
   graph::Buffer add(graph::FrameGraph& graph, graph::Texture cube, graph::Buffer coefficients) const;
 

@@ -1,12 +1,14 @@
 #include "prism/passes/tonemap.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "passes/linear_sampler.hpp"
 #include "prism/try.hpp"
 #include "vk/compute_program.hpp"
 #include "vk/context_state.hpp"
+#include "vk/formats.hpp"
 #include "vk/pipelines.hpp"
 #include "vk/push_descriptors.hpp"
 #include "vk/resources.hpp"
@@ -19,14 +21,55 @@ struct TonemapPush {
   uint32_t mapping;
 };
 
+// The output formats, and whether the shader applies the sRGB curve (tonemap.frag's
+// kEncodeSrgb): UNORM display formats yes, SRGB formats encode in hardware, floats stay linear.
+struct Output {
+  VkFormat format;
+  bool encodeInShader;
+};
+constexpr Output kOutputs[] = {
+    {VK_FORMAT_R8G8B8A8_SRGB, false},           {VK_FORMAT_B8G8R8A8_SRGB, false},
+    {VK_FORMAT_R8G8B8A8_UNORM, true},           {VK_FORMAT_B8G8R8A8_UNORM, true},
+    {VK_FORMAT_A2B10G10R10_UNORM_PACK32, true}, {VK_FORMAT_R16G16B16A16_SFLOAT, false},
+    {VK_FORMAT_B10G11R11_UFLOAT_PACK32, false}, {VK_FORMAT_R32G32B32A32_SFLOAT, false}};
+constexpr size_t kOutputCount = std::size(kOutputs);
+
+// Which output `format` is, or kOutputCount.
+size_t outputOf(VkFormat format) {
+  for (size_t i = 0; i < kOutputCount; ++i)
+    if (kOutputs[i].format == format) return i;
+  return kOutputCount;
+}
+
+std::string outputProblem(VkFormat format) {
+  if (outputOf(format) < kOutputCount) return {};
+  std::string accepted;
+  for (size_t i = 0; i < kOutputCount; ++i)
+    accepted += (i == 0 ? "" : i + 1 == kOutputCount ? " or " : ", ") + vk::formatName(kOutputs[i].format);
+  return "output format " + vk::formatName(format) + ": expected " + accepted;
+}
+
 }  // namespace
 
 struct TonemapPass::Impl {
   vk::ContextState* state = nullptr;
   vk::DescriptorSetLayout setLayout;
   vk::PipelineLayout pipelineLayout;
-  vk::Pipeline display, linear;
+  vk::Pipeline pipelines[kOutputCount];  // made at first use (externally synchronized, as the Context)
   vk::Sampler sampler;
+
+  Result<VkPipeline> pipeline(size_t output) {
+    vk::Pipeline& made = pipelines[output];
+    if (made.get() != VK_NULL_HANDLE) return made.get();
+    vk::GraphicsPipelineDesc desc;
+    desc.vertexShader = "fullscreen.vert";
+    desc.fragmentShader = "tonemap.frag";
+    desc.colorFormats = {kOutputs[output].format};
+    desc.fragmentConstants = {kOutputs[output].encodeInShader ? 1u : 0u};
+    PRISM_TRY_ASSIGN(made, vk::createGraphicsPipeline(*state, pipelineLayout.get(), desc,
+                                                      "tonemap." + vk::formatName(kOutputs[output].format)));
+    return made.get();
+  }
 };
 
 Result<TonemapPass> TonemapPass::create(Context& context) {
@@ -42,15 +85,9 @@ Result<TonemapPass> TonemapPass::create(Context& context) {
   const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(TonemapPush)};
   PRISM_TRY_ASSIGN(pass.impl_->pipelineLayout,
                    vk::createPipelineLayout(state, {&setLayout, 1}, {&push, 1}, "tonemap.pipeline_layout"));
-  vk::GraphicsPipelineDesc desc;
-  desc.vertexShader = "fullscreen.vert";
-  desc.fragmentShader = "tonemap.frag";
-  desc.colorFormats = {kDisplayFormat};
-  PRISM_TRY_ASSIGN(pass.impl_->display, vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(),
-                                                                   desc, "tonemap.display"));
-  desc.colorFormats = {kLinearFormat};
-  PRISM_TRY_ASSIGN(pass.impl_->linear, vk::createGraphicsPipeline(state, pass.impl_->pipelineLayout.get(),
-                                                                  desc, "tonemap.linear"));
+  // Prism's own outputs, made now as before: no first-frame hitch for the tools.
+  PRISM_TRY(pass.impl_->pipeline(outputOf(kDisplayFormat)));
+  PRISM_TRY(pass.impl_->pipeline(outputOf(kLinearFormat)));
   PRISM_TRY_ASSIGN(pass.impl_->sampler, createLinearSampler(state, false, "tonemap.sampler"));
   return pass;
 }
@@ -62,13 +99,21 @@ graph::Texture TonemapPass::add(graph::FrameGraph& graph, graph::Texture hdr, gr
   };
   const graph::TextureDesc in = graph.textureDesc(hdr), out = graph.textureDesc(output);
   const TonemapPush push{std::exp2(settings.exposure), uint32_t(settings.mapping)};
-  const VkPipeline pipeline = out.format == kDisplayFormat ? impl_->display.get() : impl_->linear.get();
+  // Made before the pass is declared: its execute lambda keeps the handle.
+  std::string problem = outputProblem(out.format);
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  if (problem.empty()) {
+    if (auto made = impl_->pipeline(outputOf(out.format)); made) {
+      pipeline = *made;
+    } else {
+      problem = made.error().message;
+    }
+  }
   return graph
       .addPass<Data>(
           "tonemap",
           [&](graph::Builder& b, Data& d) {
-            if (out.format != kDisplayFormat && out.format != kLinearFormat)
-              b.fail("output format " + std::to_string(out.format) + ": expected R8G8B8A8_SRGB or RGBA16F");
+            if (!problem.empty()) b.fail(problem);
             if (in.width != out.width || in.height != out.height)
               b.fail("output size differs from the input's");
             if (!std::isfinite(settings.exposure) || std::abs(settings.exposure) > 64.0f)

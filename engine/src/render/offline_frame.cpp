@@ -15,7 +15,7 @@ namespace {
 
 using graph::TextureDesc;
 
-// The frame's output: 8-bit sRGB or RGBA16F, readable once the graph is done.
+// The frame's output: 8-bit sRGB or RGBA32F (linear), readable once the graph is done.
 Result<vk::Image> createOutput(vk::ContextState& state, const FrameSettings& settings) {
   if (settings.linearOutput) {
     return graph::createFloatTexture(

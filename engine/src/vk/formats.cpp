@@ -20,6 +20,7 @@ uint32_t bytesPerTexel(VkFormat format) {
     case VK_FORMAT_R32_SFLOAT:
     case VK_FORMAT_R32_UINT:
     case VK_FORMAT_B10G11R11_UFLOAT_PACK32:
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
     case VK_FORMAT_D32_SFLOAT:
     case VK_FORMAT_X8_D24_UNORM_PACK32:
       return 4;
@@ -36,6 +37,7 @@ uint32_t bytesPerTexel(VkFormat format) {
 
 std::string formatName(VkFormat format) {
   switch (format) {
+    case VK_FORMAT_R8_UNORM: return "R8_UNORM";
     case VK_FORMAT_R8G8B8A8_UNORM: return "R8G8B8A8_UNORM";
     case VK_FORMAT_R8G8B8A8_SRGB: return "R8G8B8A8_SRGB";
     case VK_FORMAT_B8G8R8A8_UNORM: return "B8G8R8A8_UNORM";

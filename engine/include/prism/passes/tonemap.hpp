@@ -1,7 +1,11 @@
 // Exposure and display mapping (frame graph pass "tonemap"): the forward pass's linear
-// radiance to an output image, either 8-bit sRGB for display (the format encodes on
-// store) or RGBA32F (with Tonemap::None: linear radiance x exposure, for numeric
-// comparisons). math/tonemap.hpp holds the CPU references of the operators.
+// radiance to an output image of the formats hosts present and Prism's tools write:
+// - R8G8B8A8 and B8G8R8A8 SRGB: the format encodes sRGB on store (hardware);
+// - R8G8B8A8 and B8G8R8A8 UNORM, A2B10G10R10_UNORM_PACK32: the shader applies the sRGB
+//   curve (a swapchain of these shows what it is given);
+// - R16G16B16A16_SFLOAT, B10G11R11_UFLOAT_PACK32, R32G32B32A32_SFLOAT: linear (with
+//   Tonemap::None: radiance x exposure, for numeric comparisons and HDR hosts).
+// Either sRGB path writes 0.18 as 118. math/tonemap.hpp holds the CPU references.
 #pragma once
 
 #include <memory>
@@ -19,13 +23,14 @@ struct TonemapSettings {
 
 class TonemapPass {
  public:
-  static constexpr VkFormat kDisplayFormat = VK_FORMAT_R8G8B8A8_SRGB;
+  static constexpr VkFormat kDisplayFormat = VK_FORMAT_R8G8B8A8_SRGB;  // Prism's tools' PNGs
   static constexpr VkFormat kLinearFormat = graph::kRadianceFormat;
 
   static Result<TonemapPass> create(Context& context);
 
-  // Writes mip 0 of `output` (kDisplayFormat or kLinearFormat, the size of `hdr`); returns
-  // its new version. The pass object must outlive the graph's execution.
+  // Writes mip 0 of `output` (any format above, the size of `hdr`); returns its new
+  // version. A pipeline per output format, made the first time a frame meets it. The pass
+  // object must outlive the graph's execution.
   graph::Texture add(graph::FrameGraph& graph, graph::Texture hdr, graph::Texture output,
                      const TonemapSettings& settings) const;
 
