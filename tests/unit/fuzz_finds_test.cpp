@@ -52,6 +52,12 @@ TEST(ImageIoFuzzFinds, AJpegWhoseFrameUsesAnUndefinedQuantizationTableIsANamedEr
                 "corrupt JPEG: the frame uses quantization table 0, which no DQT segment defines");
 }
 
+TEST(ImageIoFuzzFinds, AnExrDataWindowFarOffTheOriginIsANamedErrorWithoutUndefinedBehaviour) {
+  // Issue 29's fuzz round: a data window near -2^31 shifted the frame buffer's base
+  // pointer outside any object (UBSan: pointer index overflow). The base is an address now.
+  expectRefused("exr", "regression_data_window_far_off_the_origin.exr", "cannot read OpenEXR file");
+}
+
 TEST(ImageIoFuzzFinds, AJpegFrameLargerThanTheFileCanEncodeIsANamedError) {
   // Timeout: 653 bytes claiming 16400 x 2064, which stb_image decoded for seconds.
   expectRefused("png", "regression_jpeg_frame_larger_than_the_file.jpg",

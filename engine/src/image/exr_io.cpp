@@ -31,14 +31,23 @@ Error fileError(const std::filesystem::path& path, const std::string& problem) {
 // read but not on write, so written data must already have the file's type). `names`
 // lets a grey file's Y land in R; an empty name leaves its channel to the caller (OpenEXR
 // refuses a slice without a name: a grey file once failed to read).
+// `pixels` is an address, not a pointer into them: a data window's origin shifts it
+// anywhere (a pointer shifted outside its object is undefined behaviour; found by the
+// fuzzer with a window near -2^31), and OpenEXR adds the window's coordinates back.
 template <typename T>
-void insertSlices(Imf::FrameBuffer& frameBuffer, Imf::PixelType type, T* pixels, size_t width,
+void insertSlices(Imf::FrameBuffer& frameBuffer, Imf::PixelType type, uintptr_t pixels, size_t width,
                   const char* const (&names)[4]) {
   for (int c = 0; c < 4; ++c) {
     if (names[c][0] == '\0') continue;
-    frameBuffer.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(pixels + c), sizeof(T) * 4,
+    frameBuffer.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(pixels + c * sizeof(T)), sizeof(T) * 4,
                                             sizeof(T) * 4 * width, 1, 1, c == 3 ? 1.0 : 0.0));
   }
+}
+
+// The address of the data window's origin: pixel (0, 0) of the file's coordinates.
+uintptr_t windowOrigin(const void* pixels, const Imath::Box2i& window, int64_t width, size_t texelBytes) {
+  const int64_t texels = int64_t(window.min.y) * width + window.min.x;
+  return reinterpret_cast<uintptr_t>(pixels) - uintptr_t(texels) * texelBytes;
 }
 
 constexpr const char* kRgba[4] = {"R", "G", "B", "A"};
@@ -78,9 +87,9 @@ Result<ExrPixels> readExr(const std::filesystem::path& path, uint32_t maxDimensi
     pixels.rgba.reserve(size_t(width) * size_t(height) * 4);
     Imf::FrameBuffer frameBuffer;
     // Slices are addressed in data-window coordinates: shift the base to the window's origin.
-    float* origin = pixels.rgba.data() - (ptrdiff_t(window.min.y) * width + window.min.x) * 4;
+    const uintptr_t origin = windowOrigin(pixels.rgba.data(), window, width, 4 * sizeof(float));
     constexpr const char* kGrey[4] = {"Y", "", "", "A"};
-    insertSlices(frameBuffer, Imf::FLOAT, origin, size_t(width), grey ? kGrey : kRgba);
+    insertSlices<float>(frameBuffer, Imf::FLOAT, origin, size_t(width), grey ? kGrey : kRgba);
     file.setFrameBuffer(frameBuffer);
     constexpr int64_t kBandRows = 64;
     for (int64_t first = window.min.y; first <= window.max.y; first += kBandRows) {
@@ -123,10 +132,10 @@ Status writeExrPixels(const std::filesystem::path& path, uint32_t width, uint32_
       std::vector<float> floats;
       if (type == Imf::HALF) {
         halves.assign(rgba, rgba + count);
-        insertSlices(frameBuffer, Imf::HALF, halves.data(), width, kRgba);
+        insertSlices<half>(frameBuffer, Imf::HALF, reinterpret_cast<uintptr_t>(halves.data()), width, kRgba);
       } else {
         floats.assign(rgba, rgba + count);  // Slice wants a mutable base
-        insertSlices(frameBuffer, Imf::FLOAT, floats.data(), width, kRgba);
+        insertSlices<float>(frameBuffer, Imf::FLOAT, reinterpret_cast<uintptr_t>(floats.data()), width, kRgba);
       }
       file.setFrameBuffer(frameBuffer);
       file.writePixels(int(height));
