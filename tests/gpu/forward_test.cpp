@@ -618,5 +618,48 @@ TEST_F(ForwardPrewarm, LeavesTheFirstFrameNoPipelineToMake) {
   EXPECT_FALSE(warm->prewarm(view, twoSamples).ok()) << "2 samples is not a variant";
 }
 
+// Issue 30: a view with room for one transform and four draws drew with no error. Each
+// buffer too small for what the draws read is a compile error naming it.
+TEST_F(ForwardPrewarm, ASceneViewTooSmallForItsDrawsIsACompileErrorNamingTheBuffer) {
+  scene::Scene scene;
+  scene.materials.assign(4, Material{});  // one draw each
+  scene::MeshBuilder builder(scene);
+  for (uint32_t i = 0; i < 4; ++i) builder.sphere({float(i) - 1.5f, 0, 0}, 0.4f, 8, 16, i);
+  builder.finish("spheres");
+  auto gpu = scene::GpuScene::upload(context(), scene);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+  auto pass = ForwardPass::create(context());
+  ASSERT_TRUE(pass.ok()) << pass.error().message;
+  ASSERT_EQ(gpu->view().draws.size(), 4u);
+  const auto failure = [&](SceneView view) {
+    graph::FrameGraph graph;
+    using graph::TextureDesc;
+    ProbeLighting lighting;
+    lighting.specular = graph.create("specular", TextureDesc::cube(graph::kRadianceFormat, 8, 4));
+    lighting.irradiance = graph.create("irradiance", TextureDesc::cube(graph::kRadianceFormat, 4));
+    lighting.sh = graph.create("sh", graph::BufferDesc{144});
+    lighting.brdfLut = graph.create("lut", TextureDesc::image2D(VK_FORMAT_R16G16_SFLOAT, 8, 8));
+    ForwardSettings settings;
+    settings.camera = math::lookAtCamera({0, 0, 4}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
+    pass->add(graph, view, lighting, settings, 16, 16);
+    graph::GraphResources resources(context());
+    const Status status = graph.compile(resources);
+    return status.ok() ? std::string() : status.error().message;
+  };
+  SceneView view = gpu->view();
+  view.drawTransforms.size = sizeof(GpuDrawTransform);  // room for one of the four
+  EXPECT_NE(failure(view).find("SceneView::drawTransforms holds 128 bytes; the draws read 512"), std::string::npos)
+      << failure(view);
+  view = gpu->view();
+  view.indices.size = 12;
+  EXPECT_NE(failure(view).find("SceneView::indices holds 12 bytes"), std::string::npos) << failure(view);
+  view = gpu->view();
+  view.materialInfo = {};
+  EXPECT_NE(failure(view).find("SceneView::materialInfo has 0 entries; the draws use 4 materials"),
+            std::string::npos)
+      << failure(view);
+  EXPECT_EQ(failure(gpu->view()).find("SceneView::"), std::string::npos) << "the whole view fits";
+}
+
 }  // namespace
 }  // namespace prism::passes

@@ -42,7 +42,11 @@ class Stopwatch {
 
 }  // namespace
 
-Result<Results> run(Context& context, const Settings& settings, void (*progress)(const std::string&)) {
+Result<Results> run(Context& context, const Settings& settings, void (*report)(const std::string&)) {
+  // No callback: no progress lines (a null one once crashed the bake).
+  const auto progress = [report](const std::string& line) {
+    if (report != nullptr) report(line);
+  };
   vk::ContextState& state = vk::stateOf(context);
   Results results;
   Stopwatch stopwatch(results.timings);

@@ -129,8 +129,11 @@ Status finishState(vk::ContextState& state) {
   state.memory =
       std::make_unique<vk::DeviceMemory>(state.vk, state.device, state.memoryProperties, state.callbacks);
   state.memory->setBudget(state.memoryBudget);
-  vk::setName(state, state.device, "prism.device");
-  vk::setName(state, state.queue, "prism.queue");
+  // A host's device and queue keep the names the host gave them.
+  if (state.ownsDevice) {
+    vk::setName(state, state.device, "prism.device");
+    vk::setName(state, state.queue, "prism.queue");
+  }
   return {};
 }
 

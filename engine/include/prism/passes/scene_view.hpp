@@ -22,7 +22,9 @@
 namespace prism {
 
 // The vertex layout, binding 0 at this stride: locations 0 position, 1 normal, 2 uv,
-// 3 tangent, 4 uv1.
+// 3 tangent, 4 uv1. Triangles wind counter-clockwise seen from their front (glTF's
+// convention, in Prism's right-handed, +Y up world); back faces are culled unless the
+// material is double-sided.
 struct Vertex {
   glm::vec3 position;
   glm::vec3 normal;
@@ -123,30 +125,30 @@ struct GpuLight {
 
 // What a material's textures bind to (a white texel where it has none).
 struct MaterialTextures {
-  VkImageView baseColor;
-  VkSampler baseColorSampler;
-  VkImageView emissive;
-  VkSampler emissiveSampler;
-  VkImageView metallicRoughness;
-  VkSampler metallicRoughnessSampler;
-  VkImageView occlusion;
-  VkSampler occlusionSampler;
-  VkImageView normal;
-  VkSampler normalSampler;
-  VkImageView height;
-  VkSampler heightSampler;
-  VkImageView specular;
-  VkSampler specularSampler;
-  VkImageView lightMap;
-  VkSampler lightMapSampler;
-  VkImageView volume;  // 3D
-  VkSampler volumeSampler;
-  VkImageView specularColor;
-  VkSampler specularColorSampler;
-  VkImageView transmission;  // red: KHR_materials_transmission
-  VkSampler transmissionSampler;
-  VkImageView thickness;  // green: KHR_materials_volume
-  VkSampler thicknessSampler;
+  VkImageView baseColor = VK_NULL_HANDLE;
+  VkSampler baseColorSampler = VK_NULL_HANDLE;
+  VkImageView emissive = VK_NULL_HANDLE;
+  VkSampler emissiveSampler = VK_NULL_HANDLE;
+  VkImageView metallicRoughness = VK_NULL_HANDLE;
+  VkSampler metallicRoughnessSampler = VK_NULL_HANDLE;
+  VkImageView occlusion = VK_NULL_HANDLE;
+  VkSampler occlusionSampler = VK_NULL_HANDLE;
+  VkImageView normal = VK_NULL_HANDLE;
+  VkSampler normalSampler = VK_NULL_HANDLE;
+  VkImageView height = VK_NULL_HANDLE;
+  VkSampler heightSampler = VK_NULL_HANDLE;
+  VkImageView specular = VK_NULL_HANDLE;
+  VkSampler specularSampler = VK_NULL_HANDLE;
+  VkImageView lightMap = VK_NULL_HANDLE;
+  VkSampler lightMapSampler = VK_NULL_HANDLE;
+  VkImageView volume = VK_NULL_HANDLE;  // 3D
+  VkSampler volumeSampler = VK_NULL_HANDLE;
+  VkImageView specularColor = VK_NULL_HANDLE;
+  VkSampler specularColorSampler = VK_NULL_HANDLE;
+  VkImageView transmission = VK_NULL_HANDLE;  // red: KHR_materials_transmission
+  VkSampler transmissionSampler = VK_NULL_HANDLE;
+  VkImageView thickness = VK_NULL_HANDLE;  // green: KHR_materials_volume
+  VkSampler thicknessSampler = VK_NULL_HANDLE;
 };
 
 // What draw recording needs to know of a material on the CPU (pipeline and cull mode).
@@ -205,8 +207,16 @@ struct SceneView {
   std::span<const MaterialInfo> materialInfo;          // per material
   std::span<const SceneImage> images;  // every image MaterialTextures views (empty: not tracked)
 
-  const MaterialInfo& info(uint32_t material) const { return materialInfo[material]; }
-  const MaterialTextures& textures(uint32_t material) const { return materialTextures[material]; }
+  // A material past the spans reads as the defaults (a draw naming it fails the pass that
+  // draws it: its buffers and spans are checked against the draws).
+  const MaterialInfo& info(uint32_t material) const {
+    static const MaterialInfo none;
+    return material < materialInfo.size() ? materialInfo[material] : none;
+  }
+  const MaterialTextures& textures(uint32_t material) const {
+    static const MaterialTextures none;
+    return material < materialTextures.size() ? materialTextures[material] : none;
+  }
 };
 
 }  // namespace prism

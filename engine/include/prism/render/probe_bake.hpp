@@ -56,7 +56,8 @@ struct Results {
   std::optional<SunLight> sun;  // Settings::extractSun: the sun, taken out of `environment`
 };
 
-// Runs the whole bake on `context` (headless). `progress` gets one line per stage.
+// Runs the whole bake on `context` (headless). `progress` gets one line per stage (null:
+// none).
 Result<Results> run(Context& context, const Settings& settings, void (*progress)(const std::string&));
 
 }  // namespace prism::bake
