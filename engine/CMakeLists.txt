@@ -49,6 +49,7 @@ prism_add_layer(core
     src/vk/commands.cpp
     src/vk/compute_program.cpp
     src/vk/context.cpp
+    src/vk/device_features.cpp
     src/vk/debug_names.cpp
     src/vk/device_memory.cpp
     src/vk/dispatch.cpp

@@ -128,22 +128,18 @@ std::string HostDevice::create() {
   if (queueFamily == families) return "no graphics + compute queue family";
 
   // The host's features, with what Prism needs set on top (it leaves the host's alone).
-  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
-  VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v12};
-  VkPhysicalDeviceFeatures2 deviceFeatures{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v11};
-  prism::DeviceRequirements::enableFeatures(deviceFeatures, v11, v12, v13);
-  const prism::DeviceRequirements requirements = prism::Context::requirements();
+  prism::DeviceRequirements::enableFeatures(enabledFeatures, enabled11, enabled12, enabled13);
+  enabledExtensions = prism::Context::requirements().deviceExtensions;
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
   queueInfo.queueFamilyIndex = queueFamily;
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
-  VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &deviceFeatures};
+  VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &enabledFeatures};
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
-  deviceInfo.enabledExtensionCount = uint32_t(requirements.deviceExtensions.size());
-  deviceInfo.ppEnabledExtensionNames = requirements.deviceExtensions.data();
+  deviceInfo.enabledExtensionCount = uint32_t(enabledExtensions.size());
+  deviceInfo.ppEnabledExtensionNames = enabledExtensions.data();
   if (vkCreateDevice(physicalDevice, &deviceInfo, nullptr, &device) != VK_SUCCESS)
     return "vkCreateDevice with Prism's requirements";
   vkGetDeviceQueue(device, queueFamily, 0, &queue);

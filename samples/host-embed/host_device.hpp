@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 struct AllocationCounter {
   std::atomic<uint64_t> allocations{0};  // pfnAllocation calls
@@ -24,6 +25,13 @@ struct HostDevice {
   uint32_t queueFamily = 0;
   VkCommandPool commandPool = VK_NULL_HANDLE;
   std::atomic<uint32_t> validationMessages{0};  // errors and warnings seen by the messenger
+  // What the device was created with, for Context::createFromHost (HostContextInfo's
+  // enabledFeatureChain and enabledExtensions): Vulkan cannot be asked afterwards.
+  VkPhysicalDeviceVulkan13Features enabled13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan12Features enabled12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &enabled13};
+  VkPhysicalDeviceVulkan11Features enabled11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &enabled12};
+  VkPhysicalDeviceFeatures2 enabledFeatures{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enabled11};
+  std::vector<const char*> enabledExtensions;
 
   // Empty on success, else what failed.
   std::string create();

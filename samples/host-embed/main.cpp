@@ -169,6 +169,8 @@ bool run(HostDevice& device, const Options& o) {
   info.getInstanceProcAddr = vkGetInstanceProcAddr;
   info.allocationCallbacks = &callbacks;
   info.debugUtilsEnabled = true;
+  info.enabledFeatureChain = &device.enabledFeatures;  // what vkCreateDevice was given
+  info.enabledExtensions = device.enabledExtensions;
   prism::Context context = require(prism::Context::createFromHost(info));
 
   HostScene scene;

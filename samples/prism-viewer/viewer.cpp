@@ -147,6 +147,8 @@ bool Viewer::start() {
   info.queueFamilyIndex = device_.queueFamily;
   info.getInstanceProcAddr = vkGetInstanceProcAddr;
   info.debugUtilsEnabled = true;
+  info.enabledFeatureChain = &device_.enabledFeatures;  // what vkCreateDevice was given
+  info.enabledExtensions = device_.enabledExtensions;
   Result<Context> context = Context::createFromHost(info);
   if (!context) {
     error_ = context.error().message;

@@ -110,23 +110,19 @@ std::string WindowDevice::create(GLFWwindow* window, bool withValidation, const 
            " can present to this window";
 
   // The viewer's own features are none: Prism's set on top.
-  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
-  VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v12};
-  VkPhysicalDeviceFeatures2 deviceFeatures{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v11};
-  prism::DeviceRequirements::enableFeatures(deviceFeatures, v11, v12, v13);
-  std::vector<const char*> deviceExtensions = prism::Context::requirements().deviceExtensions;
-  deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  prism::DeviceRequirements::enableFeatures(enabledFeatures, enabled11, enabled12, enabled13);
+  enabledExtensions = prism::Context::requirements().deviceExtensions;
+  enabledExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
   queueInfo.queueFamilyIndex = queueFamily;
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
-  VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &deviceFeatures};
+  VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &enabledFeatures};
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
-  deviceInfo.enabledExtensionCount = uint32_t(deviceExtensions.size());
-  deviceInfo.ppEnabledExtensionNames = deviceExtensions.data();
+  deviceInfo.enabledExtensionCount = uint32_t(enabledExtensions.size());
+  deviceInfo.ppEnabledExtensionNames = enabledExtensions.data();
   if (vkCreateDevice(physicalDevice, &deviceInfo, nullptr, &device) != VK_SUCCESS)
     return "vkCreateDevice with Prism's requirements and VK_KHR_swapchain";
   vkGetDeviceQueue(device, queueFamily, 0, &queue);

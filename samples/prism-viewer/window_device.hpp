@@ -8,9 +8,10 @@
 #include <GLFW/glfw3.h>
 
 #include <atomic>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
 struct WindowDevice {
   VkInstance instance = VK_NULL_HANDLE;
@@ -24,6 +25,13 @@ struct WindowDevice {
   PFN_vkSetDebugUtilsObjectNameEXT setObjectName = nullptr;
   bool validation = false;
   std::atomic<uint32_t> validationMessages{0};
+  // What the device was created with, for Context::createFromHost (HostContextInfo's
+  // enabledFeatureChain and enabledExtensions): Vulkan cannot be asked afterwards.
+  VkPhysicalDeviceVulkan13Features enabled13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan12Features enabled12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &enabled13};
+  VkPhysicalDeviceVulkan11Features enabled11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &enabled12};
+  VkPhysicalDeviceFeatures2 enabledFeatures{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enabled11};
+  std::vector<const char*> enabledExtensions;
 
   // An empty string on success, else what failed. `deviceName`: a substring of the
   // device's name ("llvmpipe"), empty for the first device that can present.

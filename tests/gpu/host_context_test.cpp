@@ -86,6 +86,41 @@ TEST_F(HostEngine, HostContextNeverSubmits) {
   EXPECT_NE(status.error().message.find("headless"), std::string::npos) << status.error().message;
 }
 
+// Issue 30: a feature the host left out gave 24 validation errors and then a pipeline
+// failure naming no cause. Given what the host enabled, createFromHost names it and why.
+TEST_F(HostEngine, AFeatureOrExtensionTheHostLeftOutIsNamed) {
+  VkPhysicalDeviceVulkan13Features v13 = v13_;
+  VkPhysicalDeviceVulkan12Features v12 = v12_;
+  VkPhysicalDeviceVulkan11Features v11 = v11_;
+  VkPhysicalDeviceFeatures2 features = features_;
+  v12.pNext = &v13;
+  v11.pNext = &v12;
+  features.pNext = &v11;
+  features.features.tessellationShader = VK_FALSE;
+  v11.multiview = VK_FALSE;
+  HostContextInfo info = hostInfo();
+  info.enabledFeatureChain = &features;
+  auto context = Context::createFromHost(info);
+  ASSERT_FALSE(context.ok());
+  const std::string& message = context.error().message;
+  EXPECT_NE(message.find("the device was created without features Prism needs"), std::string::npos) << message;
+  EXPECT_NE(message.find("multiview (the cube capture draws six faces in one pass)"), std::string::npos) << message;
+  EXPECT_NE(message.find("tessellationShader (tessellated displacement mapping)"), std::string::npos) << message;
+
+  info = hostInfo();
+  info.enabledExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+  context = Context::createFromHost(info);
+  ASSERT_FALSE(context.ok());
+  EXPECT_NE(context.error().message.find("without the extension VK_KHR_push_descriptor"), std::string::npos)
+      << context.error().message;
+
+  // What enableFeatures sets is exactly what Prism checks for, and each has a reason.
+  EXPECT_TRUE(Context::createFromHost(hostInfo()).ok());
+  EXPECT_EQ(DeviceRequirements::features().size(), 10u);
+  for (const DeviceRequirements::Feature& feature : DeviceRequirements::features())
+    EXPECT_GT(std::string(feature.why).size(), 10u) << feature.name;
+}
+
 TEST_F(HostEngine, RejectsIncompleteOrOldHandles) {
   HostContextInfo missing = hostInfo();
   missing.device = VK_NULL_HANDLE;

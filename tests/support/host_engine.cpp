@@ -50,19 +50,15 @@ void HostEngine::SetUp() {
 
   // The host enables what Prism asks for, next to its own features (timeline semaphores:
   // the host's frame pacing).
-  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
-  VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v12};
-  VkPhysicalDeviceFeatures2 deviceFeatures{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v11};
-  DeviceRequirements::enableFeatures(deviceFeatures, v11, v12, v13);
-  v12.timelineSemaphore = VK_TRUE;
+  DeviceRequirements::enableFeatures(features_, v11_, v12_, v13_);
+  v12_.timelineSemaphore = VK_TRUE;
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
   queueInfo.queueFamilyIndex = 0;  // lavapipe's one family does graphics + compute
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
   const DeviceRequirements requirements = Context::requirements();
-  VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &deviceFeatures};
+  VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features_};
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
   deviceInfo.enabledExtensionCount = uint32_t(requirements.deviceExtensions.size());
@@ -103,6 +99,8 @@ HostContextInfo HostEngine::hostInfo() const {
   info.queueFamilyIndex = 0;
   info.getInstanceProcAddr = &::vkGetInstanceProcAddr;
   info.debugUtilsEnabled = true;
+  info.enabledFeatureChain = &features_;
+  info.enabledExtensions = Context::requirements().deviceExtensions;
   return info;
 }
 

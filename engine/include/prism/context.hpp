@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,16 @@ struct DeviceRequirements {
   // Push descriptors: passes bind per dispatch and keep no descriptor pools.
   std::vector<const char*> deviceExtensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
 
+  struct Feature {
+    const char* name;  // the VkPhysicalDevice*Features member
+    const char* why;   // what of Prism needs it
+  };
+  // Every feature enableFeatures sets, with why.
+  static std::span<const Feature> features();
+
   // Sets Prism's required feature bits in the host's feature structs (leaving the
-  // host's own bits alone); chain them into VkDeviceCreateInfo as usual.
+  // host's own bits alone); chain them into VkDeviceCreateInfo as usual, and give the same
+  // chain to createFromHost (HostContextInfo::enabledFeatureChain).
   static void enableFeatures(VkPhysicalDeviceFeatures2& features, VkPhysicalDeviceVulkan11Features& vulkan11,
                              VkPhysicalDeviceVulkan12Features& vulkan12,
                              VkPhysicalDeviceVulkan13Features& vulkan13);
@@ -65,6 +74,14 @@ struct HostContextInfo {
   VkPipelineCache pipelineCache = VK_NULL_HANDLE;
   bool debugUtilsEnabled = false;  // VK_EXT_debug_utils enabled on the instance
   uint64_t deviceMemoryBudget = 0;  // as HeadlessContextOptions::deviceMemoryBudget
+  // What the host enabled, exactly as it gave vkCreateDevice (Vulkan cannot be asked
+  // afterwards): VkDeviceCreateInfo's pNext chain and pEnabledFeatures, and its enabled
+  // extensions. createFromHost names each required feature or extension missing there;
+  // without them it can only check that the device supports them, and a pipeline using
+  // a feature the host left out fails without naming why.
+  const void* enabledFeatureChain = nullptr;
+  const VkPhysicalDeviceFeatures* enabledFeatures = nullptr;
+  std::vector<const char*> enabledExtensions;
 };
 
 struct DeviceInfo {

@@ -10,6 +10,7 @@
 #include "vk/check.hpp"
 #include "vk/context_state.hpp"
 #include "vk/debug_names.hpp"
+#include "vk/device_features.hpp"
 
 // The one loader entry point Prism links against; all else goes through Dispatch.
 extern "C" VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetInstanceProcAddr(VkInstance instance,
@@ -60,27 +61,8 @@ DeviceInfo describe(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice) {
 
 // Every feature Prism's passes use, checked against what the device offers.
 Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, const std::string& deviceName) {
-  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
-  VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &v12};
-  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v11};
-  vk.vkGetPhysicalDeviceFeatures2(physicalDevice, &features);
-  const std::pair<const char*, VkBool32> required[] = {
-      {"dynamicRendering", v13.dynamicRendering},
-      {"synchronization2", v13.synchronization2},
-      {"maintenance4", v13.maintenance4},  // SPIR-V 1.6 compute shaders use LocalSizeId
-      {"multiview", v11.multiview},
-      {"shaderOutputLayer", v12.shaderOutputLayer},  // single-pass layered cube capture
-      {"samplerAnisotropy", features.features.samplerAnisotropy},
-      {"tessellationShader", features.features.tessellationShader},  // displacement mapping
-      {"shaderStorageImageExtendedFormats", features.features.shaderStorageImageExtendedFormats},  // rg16f
-      {"imageCubeArray", features.features.imageCubeArray},  // runtime probe sets (ibl::ProbeSet)
-      // one prefilter pipeline writes float32 and half cubes (ibl/cube_storage.hpp)
-      {"shaderStorageImageWriteWithoutFormat", features.features.shaderStorageImageWriteWithoutFormat},
-  };
-  for (const auto& [name, supported] : required) {
-    if (!supported) return Error{deviceName + ": missing device feature " + name};
-  }
+  if (const std::string missing = vk::missingFeatures(vk::supportedFeatures(vk, physicalDevice)); !missing.empty())
+    return Error{deviceName + ": missing device features: " + missing};
   // The tile tree's walk (irradiance cube) votes and broadcasts across a subgroup.
   VkPhysicalDeviceVulkan11Properties properties11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
   VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &properties11};
@@ -166,6 +148,8 @@ void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
 }
 
 DeviceRequirements Context::requirements() { return DeviceRequirements{}; }
+
+std::span<const DeviceRequirements::Feature> DeviceRequirements::features() { return vk::requiredFeatureList(); }
 
 namespace {
 
@@ -331,6 +315,25 @@ Result<Context> Context::createFromHost(const HostContextInfo& host) {
   PRISM_TRY(vk.loadInstance(host.instance, host.debugUtilsEnabled));
   state->info = describe(vk, host.physicalDevice);
   PRISM_TRY(checkFeatures(vk, host.physicalDevice, state->info.name));
+  // What the host enabled, when it says: every missing one named.
+  if (host.enabledFeatureChain != nullptr || host.enabledFeatures != nullptr) {
+    const std::string missing =
+        vk::missingFeatures(vk::enabledFeatures(host.enabledFeatureChain, host.enabledFeatures));
+    if (!missing.empty()) {
+      return Error{"host context: the device was created without features Prism needs: " + missing +
+                   " (DeviceRequirements::enableFeatures sets them all)"};
+    }
+  }
+  if (!host.enabledExtensions.empty()) {
+    for (const char* wanted : DeviceRequirements{}.deviceExtensions) {
+      const bool enabled = std::any_of(host.enabledExtensions.begin(), host.enabledExtensions.end(),
+                                       [&](const char* e) { return e != nullptr && std::strcmp(e, wanted) == 0; });
+      if (!enabled) {
+        return Error{"host context: the device was created without the extension " + std::string(wanted) +
+                     " (DeviceRequirements::deviceExtensions lists what Prism needs)"};
+      }
+    }
+  }
   uint32_t familyCount = 0;
   vk.vkGetPhysicalDeviceQueueFamilyProperties(host.physicalDevice, &familyCount, nullptr);
   if (host.queueFamilyIndex >= familyCount) {
