@@ -58,6 +58,12 @@ TEST(ImageIoFuzzFinds, AnExrDataWindowFarOffTheOriginIsANamedErrorWithoutUndefin
   expectRefused("exr", "regression_data_window_far_off_the_origin.exr", "cannot read OpenEXR file");
 }
 
+TEST(ImageIoFuzzFinds, AnExrDataWindowWiderThanAnyImageIsRefusedBeforeOpenExrSizesItsBuffers) {
+  // Issue 29's fuzz round: a window of about 2^27 x 1 passed the pixel count and OpenEXR
+  // allocated a 2 GiB line buffer opening the file. Each side is capped too.
+  expectRefused("exr", "regression_data_window_wider_than_any_image.exr", "corrupt OpenEXR header: a data window of");
+}
+
 TEST(ImageIoFuzzFinds, AJpegFrameLargerThanTheFileCanEncodeIsANamedError) {
   // Timeout: 653 bytes claiming 16400 x 2064, which stb_image decoded for seconds.
   expectRefused("png", "regression_jpeg_frame_larger_than_the_file.jpg",
@@ -113,7 +119,7 @@ TEST(ImageIoFuzzFinds, AnExrDataWindowPastTheLimitIsRefusedBeforeOpenExrSizesIts
   // Timeout: a data window 2,162,944 pixels wide, for which OpenEXR sized its line buffers
   // on open (before Prism's own size check).
   expectRefused("exr", "regression_data_window_too_wide.exr",
-                "corrupt OpenEXR header: a data window of 2162944x257 (Prism reads up to 134217728 pixels)");
+                "corrupt OpenEXR header: a data window of 2162944x257 (Prism reads up to 32768 a side");
 }
 
 }  // namespace

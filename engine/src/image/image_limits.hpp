@@ -10,4 +10,9 @@ namespace prism::image {
 // took 14 GiB).
 inline constexpr uint64_t kMaxImagePixels = uint64_t(1) << 27;
 
+// The most pixels a side: anything larger is a corrupt header, not an image (a window of
+// 2^27 x 1 passed the pixel count, and OpenEXR sized a 2 GiB line buffer for it; found by
+// the fuzzer).
+inline constexpr uint32_t kMaxDimension = 32768;
+
 }  // namespace prism::image

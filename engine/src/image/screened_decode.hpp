@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "image/image_limits.hpp"
 #include "prism/result.hpp"
 
 namespace prism::image {
 
-inline constexpr uint32_t kMaxDimension = 32768;  // anything larger is a corrupt header, not an image
 
 struct StbPixels {
   int width = 0, height = 0;
