@@ -143,6 +143,7 @@ prism_add_layer(scene
     src/scene/confined_files.cpp
     src/scene/gltf_checks.cpp
     src/scene/gltf_loader.cpp
+    src/scene/gltf_materials.cpp
     src/scene/gltf_screen.cpp
     src/scene/gpu_scene.cpp
     src/scene/mesh_builder.cpp

@@ -14,8 +14,8 @@
 #include <limits>
 
 #include "prism/image.hpp"
-#include "prism/scene/accessor_span.hpp"
 #include "prism/passes/material.hpp"
+#include "prism/scene/accessor_span.hpp"
 
 namespace {
 

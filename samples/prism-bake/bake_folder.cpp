@@ -105,7 +105,8 @@ void removeDeadSets(const fs::path& out) {
     // A lock without its set: a run between making its lock and its set (moments), or one
     // killed there. Only an old one is dead.
     const auto age = fs::file_time_type::clock::now() - fs::last_write_time(entry.path(), ignored);
-    if (lockFile && !fs::exists(set, ignored) && age > std::chrono::minutes(1)) fs::remove(entry.path(), ignored);
+    if (lockFile && !fs::exists(set, ignored) && age > std::chrono::minutes(1))
+      fs::remove(entry.path(), ignored);
     if (!lockFile) {
       fs::remove_all(set, ignored);
       fs::remove(fs::path(set).concat(".lock"), ignored);
@@ -147,7 +148,8 @@ void removeDanglingLinks(const fs::path& out) {
   for (const auto& entry : fs::directory_iterator(out, error)) {
     const std::string name = entry.path().filename().string();
     std::error_code ignored;
-    if (BakeFolder::isBakeOutput(name) && isLinkTo(entry.path(), outputLink(name)) && !fs::exists(entry.path(), ignored))
+    if (BakeFolder::isBakeOutput(name) && isLinkTo(entry.path(), outputLink(name)) &&
+        !fs::exists(entry.path(), ignored))
       fs::remove(entry.path(), ignored);
   }
 }
@@ -180,7 +182,10 @@ BakeFolder::BakeFolder(fs::path out, fs::path set, int lock)
     : out_(std::move(out)), set_(std::move(set)), lock_(lock) {}
 
 BakeFolder::BakeFolder(BakeFolder&& other) noexcept
-    : out_(std::move(other.out_)), set_(std::move(other.set_)), lock_(other.lock_), committed_(other.committed_) {
+    : out_(std::move(other.out_)),
+      set_(std::move(other.set_)),
+      lock_(other.lock_),
+      committed_(other.committed_) {
   other.set_.clear();
   other.lock_ = -1;
 }

@@ -11,17 +11,17 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <sstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
 #include <thread>
 #include <vector>
 
-#include "guarded_main.hpp"
 #include "bake_folder.hpp"
 #include "cli_args.hpp"
+#include "guarded_main.hpp"
 #include "interrupts.hpp"
 #include "prism/image/cube_faces.hpp"
 #include "prism/image/ktx2.hpp"
@@ -292,19 +292,21 @@ prism::Status writeOutputs(const fs::path& dir, const fs::path& out, const prism
   std::vector<prism::Status> statuses(jobs.size());
   std::atomic<size_t> next = 0;
   const auto work = [&] {
-    for (size_t job = next++; job < jobs.size() && interrupted == 0; job = next++) statuses[job] = jobs[job]();
+    for (size_t job = next++; job < jobs.size() && interrupted == 0; job = next++)
+      statuses[job] = jobs[job]();
   };
   std::vector<std::thread> workers;
   try {
-    for (unsigned w = 1; w < std::max(2u, std::thread::hardware_concurrency()); ++w) workers.emplace_back(work);
+    for (unsigned w = 1; w < std::max(2u, std::thread::hardware_concurrency()); ++w)
+      workers.emplace_back(work);
   } catch (const std::system_error&) {
     // Fewer threads than asked (a process or memory limit): this one does the rest.
   }
   work();
   for (std::thread& worker : workers) worker.join();
   if (interrupted != 0) {
-    return prism::Error{prism::cli::interruption(interrupted) + " while writing the bake into " + out.string() +
-                        ": nothing was moved in"};
+    return prism::Error{prism::cli::interruption(interrupted) + " while writing the bake into " +
+                        out.string() + ": nothing was moved in"};
   }
   for (prism::Status& status : statuses) {
     if (!status) return status;

@@ -12,15 +12,15 @@
 #include <optional>
 #include <string>
 
-#include "guarded_main.hpp"
 #include "cli_args.hpp"
-#include "scene_choice.hpp"
+#include "guarded_main.hpp"
 #include "interrupts.hpp"
 #include "prism/image/sun_extraction.hpp"
 #include "prism/math/tonemap.hpp"
 #include "prism/render/offline_frame.hpp"
 #include "prism/scene/default_scene.hpp"
 #include "prism/try.hpp"
+#include "scene_choice.hpp"
 
 namespace {
 

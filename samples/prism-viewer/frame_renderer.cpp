@@ -114,7 +114,8 @@ passes::ProbeLighting FrameRenderer::globalProbe(graph::FrameGraph& graph) {
   sh.entry = kShWritten;
   ibl::ProbeTargets targets;
   targets.specular = graph.persistent(kSpecular, TextureDesc::cube(storage_.format, cubeSize_, mips));
-  targets.irradiance = graph.persistent(kIrradiance, TextureDesc::cube(storage_.format, settings.irradianceSize));
+  targets.irradiance =
+      graph.persistent(kIrradiance, TextureDesc::cube(storage_.format, settings.irradianceSize));
   targets.brdfLut = graph.persistent(
       kBrdfLut, TextureDesc::image2D(ibl::ProbeTargets::kLutFormat, settings.lutSize, settings.lutSize));
   targets.sh = graph.importBuffer("viewer.probe.sh9", sh);

@@ -8,8 +8,8 @@
 #include "cli_args.hpp"
 #include "prism/image.hpp"
 #include "prism/math/tonemap.hpp"
-#include "scene_choice.hpp"
 #include "prism/try.hpp"
+#include "scene_choice.hpp"
 
 using prism::Error;
 using prism::Result;

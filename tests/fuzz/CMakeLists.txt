@@ -11,6 +11,7 @@ set(PRISM_GLTF_LOADER_SOURCES
   ${PROJECT_SOURCE_DIR}/engine/src/scene/accessor_span.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/gltf_checks.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/gltf_loader.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/scene/gltf_materials.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/gltf_screen.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/confined_files.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/scene/tangents.cpp

@@ -107,8 +107,8 @@ TEST(BakeFolderTool, SetsOfRunsThatAreGoneAreRemovedButALockedOneStays) {
   std::ofstream(setsDir / "set-other0.lock") << "";
   const fs::path held = dir.parent_path() / "stale_staging.held";
   fs::remove(held);
-  const std::string holder = "flock " + (setsDir / "set-other0.lock").string() + " sh -c 'touch " + held.string() +
-                             "; sleep 30' > /dev/null 2>&1 &";
+  const std::string holder = "flock " + (setsDir / "set-other0.lock").string() + " sh -c 'touch " +
+                             held.string() + "; sleep 30' > /dev/null 2>&1 &";
   ASSERT_EQ(std::system(holder.c_str()), 0);
   for (int i = 0; i < 100 && !fs::exists(held); ++i) ::usleep(50000);
   ASSERT_TRUE(fs::exists(held)) << "flock(1) did not take the lock";
@@ -161,7 +161,7 @@ TEST(BakeFolderTool, AKillAtAnyRenameLeavesTheOldSetOrTheNewOneWhole) {
     expectOneBake(dir, isNew ? 16 : 32);
     (isNew ? newSeen : oldSeen)++;
     if (run.exitCode == 0) break;  // past the last rename: nothing was killed
-    if (isNew) {  // the new set went live; start over from a 32 bake
+    if (isNew) {                   // the new set went live; start over from a 32 bake
       ASSERT_EQ(bake(dir, 32).exitCode, 0);
     }
   }
@@ -209,8 +209,8 @@ TEST(BakeFolderTool, ARebakeWithoutTheSunLeavesNoSunJson) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   ASSERT_TRUE(fs::exists(dir / "sun.json"));
   EXPECT_TRUE(manifest(dir).count("sun.json"));
-  run = test::runTool(PRISM_BAKE_PATH, "--env " + sky.string() + " --size 16" + std::string(kFast) + " --out " +
-                                           dir.string());
+  run = test::runTool(PRISM_BAKE_PATH,
+                      "--env " + sky.string() + " --size 16" + std::string(kFast) + " --out " + dir.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_FALSE(fs::exists(dir / "sun.json"));
   expectOneBake(dir, 16);
@@ -221,7 +221,8 @@ TEST(BakeFolderTool, AnOlderVersionsBakeIsAdoptedAndReplaced) {
   const fs::path dir = freshDir("legacy");
   const fs::path source = freshDir("legacy_source");
   ASSERT_EQ(bake(source, 32).exitCode, 0);
-  for (const std::string& name : entries(source)) fs::copy_file(source / name, dir / name);  // through the links
+  for (const std::string& name : entries(source))
+    fs::copy_file(source / name, dir / name);  // through the links
   std::ofstream(dir / "showcase.png") << "a render beside the bake";
   ASSERT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "bake.json")));
   const test::ToolRun run = bake(dir, 16);

@@ -98,7 +98,8 @@ TEST(BakeTool, BakeJsonIsUtf8WhateverBytesTheInputPathHolds) {
   const fs::path sky = dir / "sky\xff\xc3(\xe2\x82.exr";  // a lone byte, a bad continuation, a cut sequence
   ASSERT_TRUE(writeExr(sky, ImageRgba32f::filled(16, 8, 0.5f, 0.5f, 0.5f, 1.0f)).ok());
   const test::ToolRun run =
-      bake("--env '" + sky.string() + "' --size 8 --irradiance-size 4 --samples 8 --out " + (dir / "out").string());
+      bake("--env '" + sky.string() + "' --size 8 --irradiance-size 4 --samples 8 --out " +
+           (dir / "out").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const std::string json = test::readText(dir / "out" / "bake.json");
   EXPECT_NE(json.find("sky\\ufffd\\ufffd(\\ufffd\\ufffd.exr"), std::string::npos) << json;

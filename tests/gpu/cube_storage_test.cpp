@@ -14,8 +14,8 @@
 #include "prism/graph/graph_resources.hpp"
 #include "prism/ibl/probe_passes.hpp"
 #include "prism/try.hpp"
-#include "vk/resources.hpp"
 #include "test_cubes.hpp"
+#include "vk/resources.hpp"
 
 namespace prism {
 namespace {
@@ -41,9 +41,11 @@ class CubeStorageTest : public test::GpuTest {
         TextureDesc::cube(VK_FORMAT_R32G32B32A32_SFLOAT, kSize, TextureDesc::fullMipCount(kSize));
     const TextureDesc specularDesc = TextureDesc::cube(targetFormat, kSize, 6);
     const TextureDesc irradianceDesc = TextureDesc::cube(targetFormat, kIrradiance);
-    PRISM_TRY_ASSIGN(vk::Image environmentImage,
-                     graph::createFloatTexture(state(), environmentDesc, environment.faces, "test.environment"));
-    PRISM_TRY_ASSIGN(vk::Image specular, graph::createFloatTexture(state(), specularDesc, {}, "test.specular"));
+    PRISM_TRY_ASSIGN(
+        vk::Image environmentImage,
+        graph::createFloatTexture(state(), environmentDesc, environment.faces, "test.environment"));
+    PRISM_TRY_ASSIGN(vk::Image specular,
+                     graph::createFloatTexture(state(), specularDesc, {}, "test.specular"));
     PRISM_TRY_ASSIGN(vk::Image irradiance,
                      graph::createFloatTexture(state(), irradianceDesc, {}, "test.irradiance"));
     PRISM_TRY_ASSIGN(vk::Buffer clamped,
@@ -67,7 +69,8 @@ class CubeStorageTest : public test::GpuTest {
     ibl::ProbeSettings settings;
     settings.storage = storage;
     settings.irradianceSize = kIrradiance;
-    passes.add(graph, graph.importTexture("environment", graph::importRested(environmentImage, environmentDesc)),
+    passes.add(graph,
+               graph.importTexture("environment", graph::importRested(environmentImage, environmentDesc)),
                settings, targets);
     PRISM_TRY(graph.compile(resources));
     PRISM_TRY(graph::executeOneShot(state(), graph, resources, "test.cube_storage"));
@@ -95,7 +98,8 @@ TEST_F(CubeStorageTest, AHalfProbeHoldsRadianceTimesItsScale) {
   auto baked = bake(3.0f, storage, storage.format);
   ASSERT_TRUE(baked.ok()) << baked.error().message;
   for (uint32_t level = 0; level < baked->levels; ++level)
-    forEachChannel(baked->specularLevels[level], [&](float v) { ASSERT_NEAR(v, 0.75f, 0.75f * 2e-3f) << level; });
+    forEachChannel(baked->specularLevels[level],
+                   [&](float v) { ASSERT_NEAR(v, 0.75f, 0.75f * 2e-3f) << level; });
   const float irradiance = float(3.0 * std::numbers::pi * 0.25);
   forEachChannel(baked->irradiance, [&](float v) { ASSERT_NEAR(v, irradiance, irradiance * 3e-3f); });
   EXPECT_EQ(baked->clamped, 0u);
@@ -123,9 +127,10 @@ TEST_F(CubeStorageTest, RadiancePastHalfIsWrittenAsItsLargestValueAndCounted) {
 TEST_F(CubeStorageTest, ATargetOfAnotherFormatThanTheStorageIsRefusedByName) {
   auto baked = bake(1.0f, {}, VK_FORMAT_R32G32B32A32_SFLOAT);
   ASSERT_FALSE(baked.ok());
-  EXPECT_NE(baked.error().message.find(
-                "the irradiance target is R32G32B32A32_SFLOAT, ProbeSettings::storage is R16G16B16A16_SFLOAT"),
-            std::string::npos)
+  EXPECT_NE(
+      baked.error().message.find(
+          "the irradiance target is R32G32B32A32_SFLOAT, ProbeSettings::storage is R16G16B16A16_SFLOAT"),
+      std::string::npos)
       << baked.error().message;
 }
 

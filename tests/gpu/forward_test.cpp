@@ -522,7 +522,8 @@ TEST_F(ForwardTest, PunctualSpecularMatchesClosedFormGgxAndSchlick) {
     const double noh = glm::dot(n, h), nov = glm::dot(n, v), nol = glm::dot(n, l), voh = glm::dot(v, h);
     const double a2 = double(kAlpha) * kAlpha;
     const double d = a2 / (3.14159265358979 * std::pow(noh * noh * (a2 - 1.0) + 1.0, 2.0));
-    const double vis = 0.5 / (nol * std::sqrt(nov * nov * (1.0 - a2) + a2) + nov * std::sqrt(nol * nol * (1.0 - a2) + a2));
+    const double vis =
+        0.5 / (nol * std::sqrt(nov * nov * (1.0 - a2) + a2) + nov * std::sqrt(nol * nol * (1.0 - a2) + a2));
     const double fresnel = f0[c] + (1.0 - f0[c]) * std::pow(1.0 - voh, 5.0);
     return d * vis * fresnel * nol * irradiance;
   };
@@ -553,8 +554,9 @@ TEST_F(ForwardTest, PunctualSpecularMatchesClosedFormGgxAndSchlick) {
           if (expected < 1e-3) continue;
           const double relative = std::abs(frame->image.at(x, y)[c] - expected) / expected;
           worst = std::max(worst, relative);
-          EXPECT_LT(relative, 1e-4) << (directional ? "directional" : "point") << " light, pixel " << x << "," << y
-                                    << " channel " << c << ": " << frame->image.at(x, y)[c] << " vs " << expected;
+          EXPECT_LT(relative, 1e-4) << (directional ? "directional" : "point") << " light, pixel " << x << ","
+                                    << y << " channel " << c << ": " << frame->image.at(x, y)[c] << " vs "
+                                    << expected;
           ++compared;
         }
       }
@@ -648,7 +650,8 @@ TEST_F(ForwardPrewarm, ASceneViewTooSmallForItsDrawsIsACompileErrorNamingTheBuff
   };
   SceneView view = gpu->view();
   view.drawTransforms.size = sizeof(GpuDrawTransform);  // room for one of the four
-  EXPECT_NE(failure(view).find("SceneView::drawTransforms holds 128 bytes; the draws read 512"), std::string::npos)
+  EXPECT_NE(failure(view).find("SceneView::drawTransforms holds 128 bytes; the draws read 512"),
+            std::string::npos)
       << failure(view);
   view = gpu->view();
   view.indices.size = 12;

@@ -103,9 +103,12 @@ TEST_F(HostEngine, AFeatureOrExtensionTheHostLeftOutIsNamed) {
   auto context = Context::createFromHost(info);
   ASSERT_FALSE(context.ok());
   const std::string& message = context.error().message;
-  EXPECT_NE(message.find("the device was created without features Prism needs"), std::string::npos) << message;
-  EXPECT_NE(message.find("multiview (the cube capture draws six faces in one pass)"), std::string::npos) << message;
-  EXPECT_NE(message.find("tessellationShader (tessellated displacement mapping)"), std::string::npos) << message;
+  EXPECT_NE(message.find("the device was created without features Prism needs"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("multiview (the cube capture draws six faces in one pass)"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("tessellationShader (tessellated displacement mapping)"), std::string::npos)
+      << message;
 
   info = hostInfo();
   info.enabledExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};

@@ -39,7 +39,8 @@ class IrradianceCubeTest : public test::GpuTest {
     graph::FrameGraph graph;
     const graph::Texture chain =
         mips->add(graph, graph.importTexture("source", graph::importRested(*sourceImage, sourceDesc)));
-    passes::RadianceStore store = passes::addRadianceStore(state(), graph, "test", ibl::CubeStorage::float32());
+    passes::RadianceStore store =
+        passes::addRadianceStore(state(), graph, "test", ibl::CubeStorage::float32());
     convolve->add(graph, chain, tileTree->add(graph, chain, "test"),
                   graph.importTexture("irradiance", graph::importRested(*outputImage, outputDesc)), store);
     const Status compiled = graph.compile(resources);

@@ -137,7 +137,8 @@ class ProbeSetTest : public test::ForwardRenderTest {
       if (half) {
         const auto* halves = reinterpret_cast<const uint16_t*>(buffer.mapped());
         // The copy wrote 8 bytes a texel into a buffer sized for 16.
-        for (size_t i = 0; i < buffer.size() / sizeof(float); ++i) values.push_back(glm::unpackHalf1x16(halves[i]));
+        for (size_t i = 0; i < buffer.size() / sizeof(float); ++i)
+          values.push_back(glm::unpackHalf1x16(halves[i]));
       } else {
         const auto* floats = reinterpret_cast<const float*>(buffer.mapped());
         values.assign(floats, floats + buffer.size() / sizeof(float));
@@ -480,9 +481,12 @@ TEST_F(ProbeSetTest, AStaticProbeFromABakeFolderShadesLikeTheBakeThatWroteIt) {
   ASSERT_TRUE(brightSet.ok()) << brightSet.error().message;
   auto tooBright = brightSet->addStaticProbe(everywhere, *probe);
   ASSERT_FALSE(tooBright.ok());
-  EXPECT_NE(tooBright.error().message.find("past the set's storage"), std::string::npos) << tooBright.error().message;
+  EXPECT_NE(tooBright.error().message.find("past the set's storage"), std::string::npos)
+      << tooBright.error().message;
   for (auto [shown, limit] : {std::pair{&*set, 1e-4}, std::pair{&*halfSet, 2e-3}}) {
-    frame.localProbes = [&, shown = shown](FrameGraph& graph) { return shown->add(graph, 1, gpu->view(), 0.0); };
+    frame.localProbes = [&, shown = shown](FrameGraph& graph) {
+      return shown->add(graph, 1, gpu->view(), 0.0);
+    };
     auto asStatic = renderer().render(context(), *gpu, none, frame);
     ASSERT_TRUE(asStatic.ok()) << asStatic.error().message;
     uint32_t compared = 0;
@@ -499,8 +503,8 @@ TEST_F(ProbeSetTest, AStaticProbeFromABakeFolderShadesLikeTheBakeThatWroteIt) {
     }
     EXPECT_GT(compared, 600u);
     EXPECT_LT(worst, limit) << shown->desc().name << " over " << compared << " sphere pixels";
-    std::printf("%s: %u sphere pixels, worst relative difference %.2e\n", shown->desc().name.c_str(), compared,
-                worst);
+    std::printf("%s: %u sphere pixels, worst relative difference %.2e\n", shown->desc().name.c_str(),
+                compared, worst);
   }
 }
 

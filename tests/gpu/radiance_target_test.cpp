@@ -122,7 +122,8 @@ TEST_F(RadianceTargetTest, RadiancePastAFormatsMaximumIsWrittenAsThatMaximumNeve
 // suns reach 1e5-1e9), past half's range, over a daylight sky.
 TEST_F(RadianceTargetTest, APhotographedSunThroughPreExposedHalfCubesMatchesFloat32InEveryFormat) {
   const std::filesystem::path city = "/usr/share/blender/datafiles/studiolights/world/city.exr";
-  ASSERT_TRUE(std::filesystem::exists(city)) << city << " is missing: third_party/install-deps.sh installs blender-data";
+  ASSERT_TRUE(std::filesystem::exists(city))
+      << city << " is missing: third_party/install-deps.sh installs blender-data";
   auto photograph = loadImage(city);
   ASSERT_TRUE(photograph.ok()) << photograph.error().message;
   for (float& v : photograph->pixels) v = 4.0f * std::max(v, 0.0f);  // less its few negative texels
@@ -154,7 +155,7 @@ TEST_F(RadianceTargetTest, APhotographedSunThroughPreExposedHalfCubesMatchesFloa
       frame.height = kHeight;
       frame.forward.camera = camera;
       frame.forward.colorFormat = format;
-      frame.forward.preExposure = cubes.scale;     // the frame at the cubes' exposure...
+      frame.forward.preExposure = cubes.scale;           // the frame at the cubes' exposure...
       frame.tonemap.exposure = -std::log2(cubes.scale);  // ...and the tonemap takes it back out
       frame.tonemap.mapping = math::Tonemap::None;
       frame.linearOutput = true;
@@ -184,13 +185,15 @@ TEST_F(RadianceTargetTest, APhotographedSunThroughPreExposedHalfCubesMatchesFloa
             worst = std::max(worst, relative);
             brightest = std::max(brightest, double(want[c]));
             ASSERT_LE(relative, target.tolerance)
-                << "format " << int(target.format) << " pixel " << x << "," << y << " channel " << c << ": " << got[c]
-                << " vs " << want[c];
+                << "format " << int(target.format) << " pixel " << x << "," << y << " channel " << c << ": "
+                << got[c] << " vs " << want[c];
           }
         }
       }
-      std::printf("city through half cubes at scale %.3g, format %d: worst relative difference %.2e (brightest %.3g)\n",
-                  storage->scale, int(target.format), worst, brightest);
+      std::printf(
+          "city through half cubes at scale %.3g, format %d: worst relative difference %.2e (brightest "
+          "%.3g)\n",
+          storage->scale, int(target.format), worst, brightest);
     }
   }
 }

@@ -92,7 +92,8 @@ TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
   // A sphere that requires an extension Prism does not implement (issue 29, finding 6).
   const fs::path draco = outputPath("draco.gltf");
   ASSERT_TRUE(test::writeSphereGltf(
-      draco, {.segments = 8, .rings = 4, .moreJson = R"("extensionsRequired": ["KHR_draco_mesh_compression"])"}));
+      draco,
+      {.segments = 8, .rings = 4, .moreJson = R"("extensionsRequired": ["KHR_draco_mesh_compression"])"}));
   struct Case {
     std::string arguments, message;
   };
@@ -140,9 +141,11 @@ TEST(RenderTool, BadInputNamesTheProblemAndWritesNothing) {
   const fs::path tooLong = outputPath(std::string(300, 'n') + ".png");
   const test::ToolRun longName = render("--size 16x16 --out " + tooLong.string());
   EXPECT_NE(longName.exitCode, 0);
-  EXPECT_NE(longName.output.find("its name is longer than the 255 bytes the folder allows"), std::string::npos)
+  EXPECT_NE(longName.output.find("its name is longer than the 255 bytes the folder allows"),
+            std::string::npos)
       << longName.output;
-  EXPECT_EQ(longName.output.find("llvmpipe"), std::string::npos) << "refused only after the work: " << longName.output;
+  EXPECT_EQ(longName.output.find("llvmpipe"), std::string::npos)
+      << "refused only after the work: " << longName.output;
   const test::ToolRun missing = render("--size 16x16");
   EXPECT_NE(missing.exitCode, 0);
   EXPECT_NE(missing.output.find("--out FILE.exr|FILE.png is required"), std::string::npos) << missing.output;
@@ -205,12 +208,14 @@ TEST(RenderTool, NoTemporaryOutlivesAKilledRenderAndLongNamesAreWritten) {
   fs::create_directories(dir);
   const auto temporaries = [&] {
     int count = 0;
-    for (const auto& entry : fs::directory_iterator(dir)) count += entry.path().filename().string().find("prism-tmp") != std::string::npos;
+    for (const auto& entry : fs::directory_iterator(dir))
+      count += entry.path().filename().string().find("prism-tmp") != std::string::npos;
     return count;
   };
   const std::string kill = "LD_PRELOAD=" + std::string(PRISM_KILL_AT_RENAME) +
                            " PRISM_KILL_AT_RENAME=1 ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0 ";
-  test::ToolRun run = test::runTool(kill + PRISM_RENDER_PATH, "--size 16x16 --cube-size 8 --out " + (dir / "a.png").string());
+  test::ToolRun run =
+      test::runTool(kill + PRISM_RENDER_PATH, "--size 16x16 --cube-size 8 --out " + (dir / "a.png").string());
   EXPECT_NE(run.exitCode, 0) << run.output;
   EXPECT_FALSE(fs::exists(dir / "a.png"));
   EXPECT_EQ(temporaries(), 1) << "killed between naming and renaming: one temporary, unlocked";
@@ -233,9 +238,10 @@ TEST(RenderTool, AnAddressSpaceBelowTheMeasuredMinimumIsRefusedByName) {
   test::ToolRun run = test::runTool("ulimit -v 600000; " + std::string(PRISM_RENDER_PATH),
                                     "--size 16x16 --cube-size 8 --out " + out.string());
   EXPECT_EQ(run.exitCode, 1) << run.output;
-  EXPECT_NE(run.output.find("the address-space limit (RLIMIT_AS, ulimit -v) is 585 MiB; a headless Prism context "
-                            "needs at least 1024 MiB"),
-            std::string::npos)
+  EXPECT_NE(
+      run.output.find("the address-space limit (RLIMIT_AS, ulimit -v) is 585 MiB; a headless Prism context "
+                      "needs at least 1024 MiB"),
+      std::string::npos)
       << run.output;
   EXPECT_FALSE(fs::exists(out));
   run = test::runTool("ulimit -v 1200000; " + std::string(PRISM_RENDER_PATH),

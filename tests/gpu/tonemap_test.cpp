@@ -106,10 +106,10 @@ TEST_F(TonemapTest, EveryHostFormatIsWrittenAndReadsBackAsItShould) {
   const auto inputDesc = graph::TextureDesc::image2D(graph::kRadianceFormat, 8, 4);
   auto source = graph::createFloatTexture(state(), inputDesc, {&grey, 1}, "test.grey");
   ASSERT_TRUE(source.ok());
-  for (const VkFormat format : {VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM,
-                                VK_FORMAT_B8G8R8A8_UNORM, VK_FORMAT_A2B10G10R10_UNORM_PACK32,
-                                VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_B10G11R11_UFLOAT_PACK32,
-                                VK_FORMAT_R32G32B32A32_SFLOAT}) {
+  for (const VkFormat format :
+       {VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_B8G8R8A8_UNORM,
+        VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_B10G11R11_UFLOAT_PACK32,
+        VK_FORMAT_R32G32B32A32_SFLOAT}) {
     vk::ImageDesc desc;
     desc.format = format;
     desc.extent = {8, 4, 1};
@@ -141,7 +141,8 @@ TEST_F(TonemapTest, EveryHostFormatIsWrittenAndReadsBackAsItShould) {
       case VK_FORMAT_B8G8R8A8_SRGB:
       case VK_FORMAT_R8G8B8A8_UNORM:
       case VK_FORMAT_B8G8R8A8_UNORM:
-        for (int c = 0; c < 3; ++c) EXPECT_EQ(int(texel[c]), 118) << vk::formatName(format) << " channel " << c;
+        for (int c = 0; c < 3; ++c)
+          EXPECT_EQ(int(texel[c]), 118) << vk::formatName(format) << " channel " << c;
         EXPECT_EQ(int(texel[3]), 255) << vk::formatName(format);
         break;
       case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
@@ -149,7 +150,8 @@ TEST_F(TonemapTest, EveryHostFormatIsWrittenAndReadsBackAsItShould) {
         break;
       case VK_FORMAT_R16G16B16A16_SFLOAT: {
         const auto* rgba = reinterpret_cast<const uint16_t*>(bytes->data()) + 4 * (8 + 3);
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(glm::unpackHalf1x16(rgba[c]), 0.18f, 2e-4f) << "channel " << c;
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(glm::unpackHalf1x16(rgba[c]), 0.18f, 2e-4f) << "channel " << c;
         break;
       }
       case VK_FORMAT_B10G11R11_UFLOAT_PACK32: {
@@ -179,10 +181,11 @@ TEST_F(TonemapTest, AbsurdExposureFailsTheCompileNamingThePass) {
   EXPECT_NE(compiled.error().message.find("pass 'tonemap'"), std::string::npos) << compiled.error().message;
   EXPECT_NE(compiled.error().message.find("exposure"), std::string::npos) << compiled.error().message;
   // The format by name, and what is accepted, truthfully (it once listed RGBA16F, refused too).
-  EXPECT_NE(compiled.error().message.find(
-                "output format R8_UNORM: expected R8G8B8A8_SRGB, B8G8R8A8_SRGB, R8G8B8A8_UNORM, B8G8R8A8_UNORM, "
-                "A2B10G10R10_UNORM_PACK32, R16G16B16A16_SFLOAT, B10G11R11_UFLOAT_PACK32 or R32G32B32A32_SFLOAT"),
-            std::string::npos)
+  EXPECT_NE(
+      compiled.error().message.find(
+          "output format R8_UNORM: expected R8G8B8A8_SRGB, B8G8R8A8_SRGB, R8G8B8A8_UNORM, B8G8R8A8_UNORM, "
+          "A2B10G10R10_UNORM_PACK32, R16G16B16A16_SFLOAT, B10G11R11_UFLOAT_PACK32 or R32G32B32A32_SFLOAT"),
+      std::string::npos)
       << compiled.error().message;
   EXPECT_NE(compiled.error().message.find("size"), std::string::npos) << compiled.error().message;
 }

@@ -1,5 +1,5 @@
-#include "image/exr_io.hpp"
 #include "bake_outputs.hpp"
+#include "image/exr_io.hpp"
 
 #include <gtest/gtest.h>
 

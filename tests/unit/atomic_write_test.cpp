@@ -61,10 +61,11 @@ TEST(AtomicWrite, AFailedWriteLeavesNothingAndTheOldFileAsItWas) {
 TEST(AtomicWrite, ANameTooLongIsRefusedBeforeTheWriterRuns) {
   const fs::path dir = freshDir("long");
   bool ran = false;
-  const Status status = writeAtomically(dir / (std::string(300, 'n') + ".txt"), [&](const fs::path&) -> Status {
-    ran = true;
-    return {};
-  });
+  const Status status =
+      writeAtomically(dir / (std::string(300, 'n') + ".txt"), [&](const fs::path&) -> Status {
+        ran = true;
+        return {};
+      });
   ASSERT_FALSE(status.ok());
   EXPECT_FALSE(ran);
   EXPECT_NE(status.error().message.find("its name is longer than the 255 bytes"), std::string::npos)

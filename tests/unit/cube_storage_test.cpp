@@ -58,7 +58,8 @@ TEST(CubeStorage, ASunPastHalfIsRefusedNamingTheChoices) {
 
 TEST(CubeStorage, RescaleLowersTheScaleUntilTheSunFits) {
   const ImageRgba32f sky = skyWithSun(1.0f, 2.0e5f);
-  auto storage = ibl::fitCubeStorage(sky, {VK_FORMAT_R16G16B16A16_SFLOAT, 2.0f}, "noon.exr", Overrange::Rescale);
+  auto storage =
+      ibl::fitCubeStorage(sky, {VK_FORMAT_R16G16B16A16_SFLOAT, 2.0f}, "noon.exr", Overrange::Rescale);
   ASSERT_TRUE(storage.ok()) << storage.error().message;
   EXPECT_LE(2.0e5f * storage->scale, CubeStorage::kHalfMax);
   EXPECT_GT(2.0e5f * storage->scale, 0.999f * CubeStorage::kHalfMax);
@@ -87,15 +88,17 @@ TEST(CubeStorage, Float32HoldsAnyFiniteSun) {
 }
 
 TEST(CubeStorage, FormatsAndScalesItCannotUseAreRefused) {
-  const CubeStorage packed{VK_FORMAT_B10G11R11_UFLOAT_PACK32, 1.0f}, zero{VK_FORMAT_R16G16B16A16_SFLOAT, 0.0f},
-      infinite{VK_FORMAT_R16G16B16A16_SFLOAT, INFINITY};
+  const CubeStorage packed{VK_FORMAT_B10G11R11_UFLOAT_PACK32, 1.0f},
+      zero{VK_FORMAT_R16G16B16A16_SFLOAT, 0.0f}, infinite{VK_FORMAT_R16G16B16A16_SFLOAT, INFINITY};
   EXPECT_NE(packed.problem(), "");
   EXPECT_NE(zero.problem(), "");
   EXPECT_NE(infinite.problem(), "");
   EXPECT_EQ(CubeStorage{}.problem(), "");
-  auto storage = ibl::fitCubeStorage(ImageRgba32f::filled(8, 4, 1, 1, 1), {VK_FORMAT_R8G8B8A8_UNORM, 1.0f}, "x.exr");
+  auto storage =
+      ibl::fitCubeStorage(ImageRgba32f::filled(8, 4, 1, 1, 1), {VK_FORMAT_R8G8B8A8_UNORM, 1.0f}, "x.exr");
   ASSERT_FALSE(storage.ok());
-  EXPECT_NE(storage.error().message.find("x.exr: a runtime cube is"), std::string::npos) << storage.error().message;
+  EXPECT_NE(storage.error().message.find("x.exr: a runtime cube is"), std::string::npos)
+      << storage.error().message;
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 // attribute, bad files are errors.
 #include <gtest/gtest.h>
 
-#include <ImfEnvmap.h>
 #include <ImfChannelList.h>
+#include <ImfEnvmap.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
@@ -221,8 +221,8 @@ TEST_F(ExrCube, AGreyExrIsReadAsGrey) {
     Imf::OutputFile file(grey.string().c_str(), header);
     const float values[6] = {0.5f, 1.0f, 2.0f, 4.0f, 8.0f, 16.0f};
     Imf::FrameBuffer frame;
-    frame.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(values)), sizeof(float),
-                                 3 * sizeof(float)));
+    frame.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(values)),
+                                 sizeof(float), 3 * sizeof(float)));
     file.setFrameBuffer(frame);
     file.writePixels(2);
   }

@@ -61,7 +61,8 @@ TEST(ImageIoFuzzFinds, AnExrDataWindowFarOffTheOriginIsANamedErrorWithoutUndefin
 TEST(ImageIoFuzzFinds, AnExrDataWindowWiderThanAnyImageIsRefusedBeforeOpenExrSizesItsBuffers) {
   // Issue 29's fuzz round: a window of about 2^27 x 1 passed the pixel count and OpenEXR
   // allocated a 2 GiB line buffer opening the file. Each side is capped too.
-  expectRefused("exr", "regression_data_window_wider_than_any_image.exr", "corrupt OpenEXR header: a data window of");
+  expectRefused("exr", "regression_data_window_wider_than_any_image.exr",
+                "corrupt OpenEXR header: a data window of");
 }
 
 TEST(ImageIoFuzzFinds, AJpegFrameLargerThanTheFileCanEncodeIsANamedError) {

@@ -12,8 +12,8 @@
 #include "image/screened_decode.hpp"
 #include "image_diff.hpp"
 #include "prism/image.hpp"
-#include "prism/scene/gltf_loader.hpp"
 #include "prism/image/radiance_policy.hpp"
+#include "prism/scene/gltf_loader.hpp"
 
 namespace prism::scene {
 namespace {
@@ -38,26 +38,29 @@ class HostileGltf : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    std::ofstream(dir_ / "triangle.bin", std::ios::binary).write(reinterpret_cast<const char*>(positions), 36);
+    std::ofstream(dir_ / "triangle.bin", std::ios::binary)
+        .write(reinterpret_cast<const char*>(positions), 36);
   }
 
   // The triangle with its placeholders replaced.
-  fs::path write(const std::string& offset = "0", const std::string& count = "3", const std::string& more = "",
-                 const std::string& nodes = R"("nodes": [{"mesh": 0}],)") {
+  fs::path write(const std::string& offset = "0", const std::string& count = "3",
+                 const std::string& more = "", const std::string& nodes = R"("nodes": [{"mesh": 0}],)") {
     std::string json = kTriangle;
-    for (const auto& [key, value] : {std::pair{std::string("OFFSET"), offset}, {"COUNT", count}, {"MORE", more},
-                                     {"NODES", nodes}})
+    for (const auto& [key, value] :
+         {std::pair{std::string("OFFSET"), offset}, {"COUNT", count}, {"MORE", more}, {"NODES", nodes}})
       json.replace(json.find(key), key.size(), value);
     const fs::path path = dir_ / "scene.gltf";
     std::ofstream(path) << json;
     return path;
   }
 
-  static void expectError(const fs::path& path, const std::string& part, const GltfLoadOptions& options = {}) {
+  static void expectError(const fs::path& path, const std::string& part,
+                          const GltfLoadOptions& options = {}) {
     const auto scene = loadGltf(path, options);
     ASSERT_FALSE(scene.ok()) << "loading should fail";
     EXPECT_NE(scene.error().message.find(path.string()), std::string::npos) << scene.error().message;
-    EXPECT_NE(scene.error().message.find(part), std::string::npos) << "no '" << part << "' in " << scene.error().message;
+    EXPECT_NE(scene.error().message.find(part), std::string::npos)
+        << "no '" << part << "' in " << scene.error().message;
   }
 
   fs::path dir_;
@@ -87,10 +90,12 @@ TEST_F(HostileGltf, JsonNestedPastTheDepthLimitIsRefusedBeforeParsing) {
 TEST_F(HostileGltf, ANodeGraphThatIsNotAForestIsRefused) {
   std::string nodes = R"("nodes": [)";
   for (int i = 0; i < 40; ++i)
-    nodes += "{\"mesh\": 0, \"children\": [" + (i < 39 ? std::to_string(i + 1) + ", " + std::to_string(i + 1) : "") +
-             "]}" + (i < 39 ? ", " : "");
+    nodes += "{\"mesh\": 0, \"children\": [" +
+             (i < 39 ? std::to_string(i + 1) + ", " + std::to_string(i + 1) : "") + "]}" +
+             (i < 39 ? ", " : "");
   nodes += "],";
-  expectError(write("0", "3", "", nodes), "node 1 is a child of node 0 and of node 0: glTF's nodes must form trees");
+  expectError(write("0", "3", "", nodes),
+              "node 1 is a child of node 0 and of node 0: glTF's nodes must form trees");
   // A scene listing a root twice, and a root that is someone's child.
   std::string twice = write("0", "3", "", R"("nodes": [{"mesh": 0}],)").string();
   std::string json;
@@ -148,19 +153,23 @@ std::string base64(const std::string& bytes) {
 // 10.5 GB); from a file and from a data uri alike they now take it.
 TEST_F(HostileGltf, TextureImagesTakeTheImageScreenFromAFileOrADataUri) {
   std::ofstream(dir_ / "huge.png", std::ios::binary) << pngClaiming(16384, 16384);
-  expectError(write("0", "3", R"(, "images": [{"uri": "huge.png"}])"), "PNG header claims 16384x16384 pixels");
-  expectError(write("0", "3", R"(, "images": [{"uri": "data:image/png;base64,)" + base64(pngClaiming(16384, 16384)) +
-                                  "\"}]"),
+  expectError(write("0", "3", R"(, "images": [{"uri": "huge.png"}])"),
               "PNG header claims 16384x16384 pixels");
+  expectError(
+      write("0", "3",
+            R"(, "images": [{"uri": "data:image/png;base64,)" + base64(pngClaiming(16384, 16384)) + "\"}]"),
+      "PNG header claims 16384x16384 pixels");
 }
 
 // Findings 16-20: numbers that are not a scene. A camera below the triangle's node.
 std::string withCamera(const std::string& camera, const std::string& node = R"("translation": [0, 0, 5])") {
-  return R"("nodes": [{"mesh": 0, "children": [1]}, {"camera": 0, )" + node + R"(}], "cameras": [)" + camera + "],";
+  return R"("nodes": [{"mesh": 0, "children": [1]}, {"camera": 0, )" + node + R"(}], "cameras": [)" + camera +
+         "],";
 }
 
 TEST_F(HostileGltf, ACameraWithoutZfarHasAnInfiniteProjection) {
-  auto scene = loadGltf(write("0", "3", "", withCamera(R"({"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}})")));
+  auto scene = loadGltf(write(
+      "0", "3", "", withCamera(R"({"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}})")));
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   ASSERT_EQ(scene->cameras.size(), 1u);
   EXPECT_TRUE(std::isinf(scene->cameras[0].zfar));
@@ -172,23 +181,27 @@ TEST_F(HostileGltf, ACameraWithoutZfarHasAnInfiniteProjection) {
 }
 
 TEST_F(HostileGltf, ANearPlaneBeyondTheWholeSceneIsRefused) {
-  expectError(write("0", "3", "", withCamera(R"({"type": "perspective", "perspective": {"yfov": 0.8, "znear": 2000}})")),
+  expectError(write("0", "3", "",
+                    withCamera(R"({"type": "perspective", "perspective": {"yfov": 0.8, "znear": 2000}})")),
               "znear 2000.000000 lies beyond everything in the scene");
 }
 
 TEST_F(HostileGltf, ACameraOrLightOnASingularTransformIsRefused) {
   const std::string camera = R"({"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}})";
-  expectError(write("0", "3", "", withCamera(camera, R"("scale": [0, 0, 0])")), "camera: its world transform is singular");
+  expectError(write("0", "3", "", withCamera(camera, R"("scale": [0, 0, 0])")),
+              "camera: its world transform is singular");
   expectError(write("0", "3", "", withCamera(camera, R"("matrix": [0,0,0,0, 0,0,0,0, 0,0,0,0, 0,0,0,0])")),
               "camera: its world transform is singular");
-  expectError(write("0", "3", R"(, "extensions": {"KHR_lights_punctual": {"lights": [{"type": "directional"}]}})",
-                    R"("nodes": [{"mesh": 0, "children": [1]}, {"scale": [0, 0, 0],
+  expectError(
+      write("0", "3", R"(, "extensions": {"KHR_lights_punctual": {"lights": [{"type": "directional"}]}})",
+            R"("nodes": [{"mesh": 0, "children": [1]}, {"scale": [0, 0, 0],
                         "extensions": {"KHR_lights_punctual": {"light": 0}}}],)"),
-              "KHR_lights_punctual: its world transform is singular");
+      "KHR_lights_punctual: its world transform is singular");
 }
 
 TEST_F(HostileGltf, GeometryPastTheLargestWorldCoordinateIsRefused) {
-  expectError(write("0", "3", "", R"("nodes": [{"mesh": 0, "scale": [1e30, 1e30, 1e30]}],)"), "in world space, past the");
+  expectError(write("0", "3", "", R"("nodes": [{"mesh": 0, "scale": [1e30, 1e30, 1e30]}],)"),
+              "in world space, past the");
   const float huge[9] = {-3e38f, 0, 0, 3e38f, 0, 0, 0, 3e38f, 0};
   std::ofstream(dir_ / "triangle.bin", std::ios::binary).write(reinterpret_cast<const char*>(huge), 36);
   expectError(write(), "in world space, past the");
@@ -204,8 +217,9 @@ TEST_F(HostileGltf, AMeshWithNoPrimitivesIsRefused) {
 }
 
 TEST_F(HostileGltf, MaterialFactorsOutsideGltfsRangesAreRefused) {
-  for (const char* material : {R"({"pbrMetallicRoughness": {"baseColorFactor": [1e38, 1, 1, 1]}})",
-                               R"({"emissiveFactor": [1e38, 0, 0]})", R"({"pbrMetallicRoughness": {"roughnessFactor": -1}})"}) {
+  for (const char* material :
+       {R"({"pbrMetallicRoughness": {"baseColorFactor": [1e38, 1, 1, 1]}})",
+        R"({"emissiveFactor": [1e38, 0, 0]})", R"({"pbrMetallicRoughness": {"roughnessFactor": -1}})"}) {
     expectError(write("0", "3", std::string(R"(, "materials": [)") + material + "]"), "must be in [0, 1]");
   }
   expectError(write("0", "3", R"(, "materials": [{"emissiveFactor": [1, 1, 1],

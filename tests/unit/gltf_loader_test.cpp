@@ -383,7 +383,8 @@ TEST_F(Gltf, MissingBufferIsAnError) { expectError(variant("quad.bin", "missing.
 
 TEST_F(Gltf, AccessorOutOfRangeIsAnError) {
   expectError(variant(R"("count": 4, "type": "VEC3", "min")", R"("count": 40, "type": "VEC3", "min")"),
-              {"accessor 0", "POSITION of mesh 0 'quad' primitive 0", "run past the buffer view's 128 bytes (buffer view 0)"});
+              {"accessor 0", "POSITION of mesh 0 'quad' primitive 0",
+               "run past the buffer view's 128 bytes (buffer view 0)"});
 }
 
 TEST_F(Gltf, IndexOutOfRangeIsAnError) {

@@ -39,20 +39,22 @@ Stages expandStages(Stages stages) {
 }
 
 constexpr Accesses kReads = VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT |
-                           VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT |
-                           VK_ACCESS_2_INPUT_ATTACHMENT_READ_BIT | VK_ACCESS_2_SHADER_READ_BIT |
-                           VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                           VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_HOST_READ_BIT |
-                           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+                            VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT |
+                            VK_ACCESS_2_INPUT_ATTACHMENT_READ_BIT | VK_ACCESS_2_SHADER_READ_BIT |
+                            VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT |
+                            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT |
+                            VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT |
+                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
 constexpr Accesses kWrites = VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-                            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT |
-                            VK_ACCESS_2_HOST_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+                             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT |
+                             VK_ACCESS_2_HOST_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
 
 Accesses expandAccesses(Accesses accesses) {
   if (accesses & VK_ACCESS_2_MEMORY_READ_BIT) accesses |= kReads;
   if (accesses & VK_ACCESS_2_MEMORY_WRITE_BIT) accesses |= kWrites;
   if (accesses & VK_ACCESS_2_SHADER_READ_BIT)
-    accesses |= VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT;
+    accesses |= VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                VK_ACCESS_2_UNIFORM_READ_BIT;
   if (accesses & VK_ACCESS_2_SHADER_WRITE_BIT) accesses |= VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
   return accesses;
 }
@@ -91,18 +93,21 @@ struct AccessRecord {
 // Whether `access` at (stage, access, layout) would be safe on `sub` now; why not, if not.
 // `exit`: the exit state, the host's view of Prism's last use: a use it names itself
 // (its stage and access cover it) needs nothing; any other must be ordered before it.
-std::string hazard(const Sub& sub, Stages stage, Accesses access, VkImageLayout layout, bool writes, bool image,
-                   bool exit = false) {
-  if (image && sub.layout != layout) return "in layout " + std::to_string(sub.layout) + ", used as " + std::to_string(layout);
+std::string hazard(const Sub& sub, Stages stage, Accesses access, VkImageLayout layout, bool writes,
+                   bool image, bool exit = false) {
+  if (image && sub.layout != layout)
+    return "in layout " + std::to_string(sub.layout) + ", used as " + std::to_string(layout);
   // (A read needs only its stage named: what waits on the exit stage waits on it.)
   const auto named = [&](const Use& use) {
-    return exit && covers(stage, use.stage) && (use.access == 0 || !(use.access & kWrites) || coversAccess(access, use.access));
+    return exit && covers(stage, use.stage) &&
+           (use.access == 0 || !(use.access & kWrites) || coversAccess(access, use.access));
   };
   const auto ordered = [&](const Use& use) { return covers(use.orderedAfter, stage) || named(use); };
   if (sub.written) {
     if (!ordered(sub.write)) return "not ordered after the last write";
     bool seen = named(sub.write);
-    for (const auto& [stages, accesses] : sub.visible) seen = seen || (covers(stages, stage) && coversAccess(accesses, access));
+    for (const auto& [stages, accesses] : sub.visible)
+      seen = seen || (covers(stages, stage) && coversAccess(accesses, access));
     if (!seen) return "the last write is not visible to it";
   }
   if (writes) {
@@ -199,8 +204,8 @@ class Oracle {
       for (uint32_t r = 0; r < isImage_.size(); ++r) {
         if (!used[r]) continue;
         const ResourceState& state = exits_[r];
-        visit(r, Subresource{0, isImage_[r] ? kMips : 1, 0, isImage_[r] ? kLayers : 1}, state.stage, state.access,
-              state.layout, true);
+        visit(r, Subresource{0, isImage_[r] ? kMips : 1, 0, isImage_[r] ? kLayers : 1}, state.stage,
+              state.access, state.layout, true);
       }
     });
     return problems_.str();
@@ -238,23 +243,27 @@ class Oracle {
     for (Applied& a : applied) {
       for (const uint32_t s : a.subs) {
         Sub& sub = subs_[{a.resource, s}];
-        if (isImage_[a.resource] && a.barrier.oldLayout != VK_IMAGE_LAYOUT_UNDEFINED && a.barrier.oldLayout != sub.layout)
+        if (isImage_[a.resource] && a.barrier.oldLayout != VK_IMAGE_LAYOUT_UNDEFINED &&
+            a.barrier.oldLayout != sub.layout)
           problems_ << where << ": resource " << a.resource << " sub " << s << ": a barrier from layout "
                     << a.barrier.oldLayout << " but it is in " << sub.layout << "\n";
         applyBarrier(sub, a.barrier, isImage_[a.resource]);
       }
     }
-    forEachAccess([&](uint32_t r, const Subresource& range, Stages stage, Accesses access, VkImageLayout layout,
-                      bool writes) {
+    forEachAccess([&](uint32_t r, const Subresource& range, Stages stage, Accesses access,
+                      VkImageLayout layout, bool writes) {
       for (uint32_t m = range.baseMip; m < range.baseMip + range.mipCount; ++m) {
         for (uint32_t l = range.baseLayer; l < range.baseLayer + range.layerCount; ++l) {
           const uint32_t s = isImage_[r] ? m * kLayers + l : 0;
           Sub& sub = subs_[{r, s}];
-          if (const std::string why = hazard(sub, stage, access, layout, writes, isImage_[r], exit); !why.empty())
+          if (const std::string why = hazard(sub, stage, access, layout, writes, isImage_[r], exit);
+              !why.empty())
             problems_ << where << ": resource " << r << " mip " << m << " layer " << l << ": " << why << "\n";
-          const bool needed = !hazard(before[{r, s}], stage, access, layout, writes, isImage_[r], exit).empty();
+          const bool needed =
+              !hazard(before[{r, s}], stage, access, layout, writes, isImage_[r], exit).empty();
           for (Applied& a : applied)
-            if (a.resource == r && std::find(a.subs.begin(), a.subs.end(), s) != a.subs.end() && needed) a.justified = true;
+            if (a.resource == r && std::find(a.subs.begin(), a.subs.end(), s) != a.subs.end() && needed)
+              a.justified = true;
           applyAccess(sub, stage, access, writes);
         }
       }
@@ -278,19 +287,24 @@ struct Handles {
 };
 constexpr auto kNoExecute = [](const Handles&, PassContext&) {};
 
-const Access kImageAccesses[] = {Access::SampledCompute, Access::SampledFragment, Access::StorageReadCompute,
-                                 Access::StorageWriteCompute, Access::StorageReadWriteCompute, Access::TransferSrc,
-                                 Access::TransferDst};
-const Access kBufferAccesses[] = {Access::StorageBufferReadCompute, Access::StorageBufferWriteCompute,
-                                  Access::StorageBufferReadWriteCompute, Access::UniformCompute,
-                                  Access::TransferSrc, Access::TransferDst};
+const Access kImageAccesses[] = {
+    Access::SampledCompute,      Access::SampledFragment,         Access::StorageReadCompute,
+    Access::StorageWriteCompute, Access::StorageReadWriteCompute, Access::TransferSrc,
+    Access::TransferDst};
+const Access kBufferAccesses[] = {Access::StorageBufferReadCompute,
+                                  Access::StorageBufferWriteCompute,
+                                  Access::StorageBufferReadWriteCompute,
+                                  Access::UniformCompute,
+                                  Access::TransferSrc,
+                                  Access::TransferDst};
 
 // A graph of imported resources (no aliasing, no culling: every pass has a side effect)
 // and the accesses it declared, checked by the oracle.
 class OracleGraph {
  public:
   OracleGraph(uint32_t images, uint32_t buffers) {
-    const ResourceState imageEntry{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+    const ResourceState imageEntry{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
     const ResourceState bufferEntry{VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                     VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
@@ -357,15 +371,15 @@ class OracleGraph {
     const auto barriers = [&](const PassPlan& pass) {
       for (uint32_t i = 0; i < pass.imageBarriers.count; ++i) {
         const ImageBarrierPlan& b = plan.imageBarriers[pass.imageBarriers.first + i];
-        text << "    image barrier r" << b.resource << " mips " << b.baseMip << "+" << b.mipCount << " layers "
-             << b.baseLayer << "+" << b.layerCount << " " << std::hex << b.srcStage << "/" << b.srcAccess << " -> "
-             << b.dstStage << "/" << b.dstAccess << std::dec << " layout " << b.oldLayout << " -> " << b.newLayout
-             << "\n";
+        text << "    image barrier r" << b.resource << " mips " << b.baseMip << "+" << b.mipCount
+             << " layers " << b.baseLayer << "+" << b.layerCount << " " << std::hex << b.srcStage << "/"
+             << b.srcAccess << " -> " << b.dstStage << "/" << b.dstAccess << std::dec << " layout "
+             << b.oldLayout << " -> " << b.newLayout << "\n";
       }
       for (uint32_t i = 0; i < pass.bufferBarriers.count; ++i) {
         const BufferBarrierPlan& b = plan.bufferBarriers[pass.bufferBarriers.first + i];
-        text << "    buffer barrier r" << b.resource << " " << std::hex << b.srcStage << "/" << b.srcAccess << " -> "
-             << b.dstStage << "/" << b.dstAccess << std::dec << "\n";
+        text << "    buffer barrier r" << b.resource << " " << std::hex << b.srcStage << "/" << b.srcAccess
+             << " -> " << b.dstStage << "/" << b.dstAccess << std::dec << "\n";
       }
     };
     for (const PassPlan& pass : plan.passes) {
@@ -373,8 +387,9 @@ class OracleGraph {
       barriers(pass);
       if (const auto it = declared.find(pass.pass); it != declared.end()) {
         for (const AccessRecord& a : it->second)
-          text << "    uses r" << a.resource << " mips " << a.range.baseMip << "+" << a.range.mipCount << " layers "
-               << a.range.baseLayer << "+" << a.range.layerCount << " " << accessInfo(a.access).name << "\n";
+          text << "    uses r" << a.resource << " mips " << a.range.baseMip << "+" << a.range.mipCount
+               << " layers " << a.range.baseLayer << "+" << a.range.layerCount << " "
+               << accessInfo(a.access).name << "\n";
       }
     }
     text << "  exit:\n";
@@ -397,8 +412,8 @@ class OracleGraph {
 TEST(GraphBarrierOracle, ASecondReadAfterWriteReadWriteInOneLayoutIsCovered) {
   OracleGraph g(1, 1);
   const Subresource all{0, kMips, 0, kLayers};
-  for (const Access access : {Access::StorageWriteCompute, Access::StorageReadCompute, Access::StorageWriteCompute,
-                              Access::StorageReadCompute})
+  for (const Access access : {Access::StorageWriteCompute, Access::StorageReadCompute,
+                              Access::StorageWriteCompute, Access::StorageReadCompute})
     g.pass({{0, all, access}}, {});
   for (const Access access : {Access::StorageBufferWriteCompute, Access::StorageBufferReadCompute,
                               Access::StorageBufferWriteCompute, Access::StorageBufferReadCompute})
@@ -412,7 +427,8 @@ TEST(GraphBarrierOracle, ASecondReadAfterWriteReadWriteInOneLayoutIsCovered) {
 TEST(GraphBarrierOracle, NonAdjacentMipsWithIdenticalTransitionsEachGetTheirBarrier) {
   OracleGraph g(1, 0);
   g.pass({{0, {0, kMips, 0, kLayers}, Access::StorageWriteCompute}}, {});
-  g.pass({{0, {0, 1, 0, kLayers}, Access::SampledCompute}, {0, {2, 1, 0, kLayers}, Access::SampledCompute}}, {});
+  g.pass({{0, {0, 1, 0, kLayers}, Access::SampledCompute}, {0, {2, 1, 0, kLayers}, Access::SampledCompute}},
+         {});
   g.pass({{0, {1, 1, 0, kLayers}, Access::StorageReadCompute}}, {});
   EXPECT_EQ(g.compileAndCheck(), "");
 }
@@ -443,15 +459,18 @@ TEST(GraphBarrierOracle, RandomGraphsAreCoveredExactly) {
       const uint32_t image = pick(images);
       const uint32_t split = 1 + pick(kMips - 1);
       const uint32_t baseLayer = pick(kLayers), layers = 1 + pick(kLayers - baseLayer);
-      imageUses.push_back({image, {pick(split), 1, baseLayer, layers}, kImageAccesses[pick(std::size(kImageAccesses))]});
+      imageUses.push_back(
+          {image, {pick(split), 1, baseLayer, layers}, kImageAccesses[pick(std::size(kImageAccesses))]});
       auto& first = std::get<1>(imageUses.back());
       first.mipCount = 1 + pick(split - first.baseMip);
       if (pick(2)) {
         const uint32_t base = split + pick(kMips - split);
-        imageUses.push_back({image, {base, 1 + pick(kMips - base), 0, kLayers},
+        imageUses.push_back({image,
+                             {base, 1 + pick(kMips - base), 0, kLayers},
                              kImageAccesses[pick(std::size(kImageAccesses))]});
       }
-      if (buffers > 0 && pick(2)) bufferUses.push_back({pick(buffers), kBufferAccesses[pick(std::size(kBufferAccesses))]});
+      if (buffers > 0 && pick(2))
+        bufferUses.push_back({pick(buffers), kBufferAccesses[pick(std::size(kBufferAccesses))]});
       g.pass(imageUses, bufferUses);
     }
     const std::string problems = g.compileAndCheck();

@@ -294,8 +294,10 @@ TEST_F(GraphBarriers, AnUndefinedExitLayoutIsACompileErrorNamingTheImageAndItsPa
         kNoExecute);
     const Status status = local.compile(device);
     ASSERT_FALSE(status.ok());
-    EXPECT_NE(status.error().message.find("resource 'host.color'"), std::string::npos) << status.error().message;
-    EXPECT_NE(status.error().message.find("its last pass is 'shade'"), std::string::npos) << status.error().message;
+    EXPECT_NE(status.error().message.find("resource 'host.color'"), std::string::npos)
+        << status.error().message;
+    EXPECT_NE(status.error().message.find("its last pass is 'shade'"), std::string::npos)
+        << status.error().message;
     EXPECT_NE(status.error().message.find(layout == VK_IMAGE_LAYOUT_UNDEFINED ? "exit layout UNDEFINED"
                                                                               : "exit layout PREINITIALIZED"),
               std::string::npos)

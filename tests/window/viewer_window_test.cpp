@@ -2,9 +2,9 @@
 // validation and synchronization validation on: its automation flags drive resize,
 // minimise and the screenshot; what it shows is checked against a golden, against
 // prism-render's picture of the same scene and camera, and against analytic cases.
-#include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <glm/vec3.hpp>
 
 #include <unistd.h>
 

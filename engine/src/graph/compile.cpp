@@ -138,15 +138,18 @@ Status FrameGraph::compile(const GraphDevice& device) {
   // Imported images must be left in a layout a host can use next.
   for (uint32_t r = 0; r < graph.resources.size(); ++r) {
     const detail::ResourceRecord& resource = graph.resources[r];
-    if (resource.kind != ResourceKind::Imported || !resource.texture || !resource.importedTexture.hasExit) continue;
+    if (resource.kind != ResourceKind::Imported || !resource.texture || !resource.importedTexture.hasExit)
+      continue;
     const VkImageLayout exit = resource.importedTexture.exit.layout;
     if (exit != VK_IMAGE_LAYOUT_UNDEFINED && exit != VK_IMAGE_LAYOUT_PREINITIALIZED) continue;
     const ResourcePlan& resourcePlan = plan.resources[r];
     const std::string last =
-        resourcePlan.culled ? std::string("no pass uses it")
-                            : "its last pass is '" + graph.passes[plan.passes[resourcePlan.lastPass].pass].name + "'";
-    errors.push_back("resource '" + resource.name + "' (imported at " + detail::formatLocation(resource.declaredAt) +
-                     "): exit layout " + (exit == VK_IMAGE_LAYOUT_UNDEFINED ? "UNDEFINED" : "PREINITIALIZED") +
+        resourcePlan.culled
+            ? std::string("no pass uses it")
+            : "its last pass is '" + graph.passes[plan.passes[resourcePlan.lastPass].pass].name + "'";
+    errors.push_back("resource '" + resource.name + "' (imported at " +
+                     detail::formatLocation(resource.declaredAt) + "): exit layout " +
+                     (exit == VK_IMAGE_LAYOUT_UNDEFINED ? "UNDEFINED" : "PREINITIALIZED") +
                      " is not a layout an image can be left in (" + last +
                      "); give the layout the host uses it in next, or no exit");
   }

@@ -38,7 +38,8 @@ Radiance measure(const ImageRgba32f& equirect) {
   std::nth_element(texels.begin(), texels.begin() + texels.size() / 2, texels.end());
   const double power = std::max({sums[0], sums[1], sums[2]});
   // E(n) = sum L max(0, n.d) dOmega is at most pi x the peak and at most the whole sum.
-  return {std::max(peak, std::min(std::numbers::pi * peak, power)), texels.empty() ? 0.0 : texels[texels.size() / 2]};
+  return {std::max(peak, std::min(std::numbers::pi * peak, power)),
+          texels.empty() ? 0.0 : texels[texels.size() / 2]};
 }
 
 std::string formatted(double value) {
@@ -60,18 +61,20 @@ std::string CubeStorage::problem() const {
 
 float brightestProbeValue(const ImageRgba32f& equirect) { return float(measure(equirect).brightest); }
 
-Result<CubeStorage> fitCubeStorage(const ImageRgba32f& equirect, CubeStorage wanted, const std::string& source,
-                                   Overrange overrange) {
+Result<CubeStorage> fitCubeStorage(const ImageRgba32f& equirect, CubeStorage wanted,
+                                   const std::string& source, Overrange overrange) {
   if (const std::string problem = wanted.problem(); !problem.empty()) return Error{source + ": " + problem};
   const Radiance radiance = measure(equirect);
   const double largest = wanted.largest();
   if (radiance.brightest * wanted.scale <= largest) return wanted;
   const double fits = largest / radiance.brightest;
   const std::string what = source + ": its probe reaches " + formatted(radiance.brightest) + ", " +
-                           formatted(radiance.brightest * wanted.scale) + " at scale " + formatted(wanted.scale) +
-                           ", past the cube format's largest value " + formatted(largest);
+                           formatted(radiance.brightest * wanted.scale) + " at scale " +
+                           formatted(wanted.scale) + ", past the cube format's largest value " +
+                           formatted(largest);
   if (overrange == Overrange::Refuse || radiance.sky * fits < kLowestSky) {
-    return Error{what + ": take its sun out as a light (extractSun, prism-bake --extract-sun), store it at scale " +
+    return Error{what +
+                 ": take its sun out as a light (extractSun, prism-bake --extract-sun), store it at scale " +
                  formatted(fits) + " or less" +
                  (radiance.sky * fits < kLowestSky ? " (which drops its sky into half's subnormals)" : "") +
                  ", or store it as float32"};

@@ -13,8 +13,8 @@
 #include "prism/passes/mipgen.hpp"
 #include "prism/try.hpp"
 #include "vk/context_state.hpp"
-#include "vk/in_parallel.hpp"
 #include "vk/formats.hpp"
+#include "vk/in_parallel.hpp"
 
 namespace prism::ibl {
 
@@ -94,7 +94,8 @@ ProbeResults ProbePasses::add(graph::FrameGraph& graph, graph::Texture environme
 
   // A target of another format than the storage's would be written past its range.
   std::string problem;
-  for (const auto& [cube, name] : {std::pair{targets.specular, "specular"}, {targets.irradiance, "irradiance"}}) {
+  for (const auto& [cube, name] :
+       {std::pair{targets.specular, "specular"}, {targets.irradiance, "irradiance"}}) {
     if (const VkFormat format = graph.textureDesc(cube).format; format != settings.storage.format) {
       problem = std::string("the ") + name + " target is " + vk::formatName(format) +
                 ", ProbeSettings::storage is " + vk::formatName(settings.storage.format);

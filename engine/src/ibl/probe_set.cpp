@@ -16,8 +16,8 @@
 #include "passes/irradiance_cube.hpp"
 #include "passes/radiance_store.hpp"
 #include "passes/specular_prefilter.hpp"
-#include "prism/passes/cubemap_capture.hpp"
 #include "prism/image/ktx2.hpp"
+#include "prism/passes/cubemap_capture.hpp"
 #include "prism/passes/mipgen.hpp"
 #include "prism/try.hpp"
 #include "vk/context_state.hpp"
@@ -119,9 +119,11 @@ void appendFaces(const CubeRgba32f& cube, const CubeStorage& storage, std::vecto
       const float value = i % 4 == 3 ? face.pixels[i] : face.pixels[i] * storage.scale;
       if (storage.format == VK_FORMAT_R16G16B16A16_SFLOAT) {
         const uint16_t half = glm::packHalf1x16(value);
-        bytes.insert(bytes.end(), reinterpret_cast<const uint8_t*>(&half), reinterpret_cast<const uint8_t*>(&half + 1));
+        bytes.insert(bytes.end(), reinterpret_cast<const uint8_t*>(&half),
+                     reinterpret_cast<const uint8_t*>(&half + 1));
       } else {
-        bytes.insert(bytes.end(), reinterpret_cast<const uint8_t*>(&value), reinterpret_cast<const uint8_t*>(&value + 1));
+        bytes.insert(bytes.end(), reinterpret_cast<const uint8_t*>(&value),
+                     reinterpret_cast<const uint8_t*>(&value + 1));
       }
     }
   }
@@ -253,8 +255,7 @@ void ProbeSet::Impl::upload(graph::FrameGraph& graph, uint32_t probe, const Bake
 
   const std::string name = desc.name + ".static" + std::to_string(probe);
   auto buffer = vk::createBuffer(
-      *state, {bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryUsage::Upload},
-      name + ".staging");
+      *state, {bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryUsage::Upload}, name + ".staging");
   struct Upload {
     graph::Texture specular, irradiance;
   };
@@ -346,8 +347,8 @@ passes::LocalProbes ProbeSet::add(graph::FrameGraph& graph, uint64_t frame, cons
       }
       case ProbeWork::MipChain:
         capture = impl.mips.add(graph, capture);
-        local.specular = impl.specular.addLevel(graph, capture, nullptr, local.specular, storeOf(), 0, desc.filter,
-                                                impl.baseLayer(item));
+        local.specular = impl.specular.addLevel(graph, capture, nullptr, local.specular, storeOf(), 0,
+                                                desc.filter, impl.baseLayer(item));
         break;
       case ProbeWork::PrefilterLevel: {
         std::optional<passes::EnvironmentTiles::Tiles> tiles;

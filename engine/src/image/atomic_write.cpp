@@ -77,7 +77,8 @@ Status nameTemporary(Temporary& temporary, const std::filesystem::path& destinat
   if (!temporary.name.empty()) return {};
   for (int attempt = 0; attempt < 16; ++attempt) {
     const std::filesystem::path name = randomTemporary(folderOf(destination));
-    if (::linkat(AT_FDCWD, descriptorPath(temporary.fd).c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0) {
+    if (::linkat(AT_FDCWD, descriptorPath(temporary.fd).c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) ==
+        0) {
       temporary.name = name;
       return {};
     }
@@ -91,7 +92,8 @@ Status nameTemporary(Temporary& temporary, const std::filesystem::path& destinat
 std::string outputPathProblem(const std::filesystem::path& destination) {
   const std::filesystem::path folder = folderOf(destination);
   std::error_code error;
-  if (!std::filesystem::is_directory(folder, error)) return "its folder " + folder.string() + " does not exist";
+  if (!std::filesystem::is_directory(folder, error))
+    return "its folder " + folder.string() + " does not exist";
   const long nameMax = ::pathconf(folder.c_str(), _PC_NAME_MAX);
   const size_t longest = nameMax > 0 ? size_t(nameMax) : size_t(NAME_MAX);
   if (destination.filename().string().size() > longest)

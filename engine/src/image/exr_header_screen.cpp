@@ -103,9 +103,9 @@ std::string readValue(HeaderReader& in, const std::string& attribute, const std:
     const int64_t height = int64_t(int32_t(corners[3])) - int32_t(corners[1]) + 1;
     if (width <= 0 || height <= 0 || width > kMaxDimension || height > kMaxDimension ||
         uint64_t(width) * uint64_t(height) > kMaxImagePixels) {
-      return "corrupt OpenEXR header: a data window of " + std::to_string(width) + "x" + std::to_string(height) +
-             " (Prism reads up to " + std::to_string(kMaxDimension) + " a side and " +
-             std::to_string(kMaxImagePixels) + " pixels)";
+      return "corrupt OpenEXR header: a data window of " + std::to_string(width) + "x" +
+             std::to_string(height) + " (Prism reads up to " + std::to_string(kMaxDimension) +
+             " a side and " + std::to_string(kMaxImagePixels) + " pixels)";
     }
     return "";
   }

@@ -39,8 +39,8 @@ void insertSlices(Imf::FrameBuffer& frameBuffer, Imf::PixelType type, uintptr_t 
                   const char* const (&names)[4]) {
   for (int c = 0; c < 4; ++c) {
     if (names[c][0] == '\0') continue;
-    frameBuffer.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(pixels + c * sizeof(T)), sizeof(T) * 4,
-                                            sizeof(T) * 4 * width, 1, 1, c == 3 ? 1.0 : 0.0));
+    frameBuffer.insert(names[c], Imf::Slice(type, reinterpret_cast<char*>(pixels + c * sizeof(T)),
+                                            sizeof(T) * 4, sizeof(T) * 4 * width, 1, 1, c == 3 ? 1.0 : 0.0));
   }
 }
 
@@ -135,7 +135,8 @@ Status writeExrPixels(const std::filesystem::path& path, uint32_t width, uint32_
         insertSlices<half>(frameBuffer, Imf::HALF, reinterpret_cast<uintptr_t>(halves.data()), width, kRgba);
       } else {
         floats.assign(rgba, rgba + count);  // Slice wants a mutable base
-        insertSlices<float>(frameBuffer, Imf::FLOAT, reinterpret_cast<uintptr_t>(floats.data()), width, kRgba);
+        insertSlices<float>(frameBuffer, Imf::FLOAT, reinterpret_cast<uintptr_t>(floats.data()), width,
+                            kRgba);
       }
       file.setFrameBuffer(frameBuffer);
       file.writePixels(int(height));

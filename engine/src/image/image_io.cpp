@@ -98,8 +98,9 @@ Result<ImageRgba32f> loadImageOrThrow(const std::filesystem::path& path) {
   if (image::isExrFile(path)) {
     PRISM_TRY_ASSIGN(image::ExrPixels exr, image::readExr(path, kMaxDimension));
     if (exr.cubeEnvmap) {
-      return fileError(path, "is a cube environment map (envmap ENVMAP_CUBE, as a bake's environment.exr), not "
-                             "an equirect or sphere-map image: read it with loadExrCube");
+      return fileError(path,
+                       "is a cube environment map (envmap ENVMAP_CUBE, as a bake's environment.exr), not "
+                       "an equirect or sphere-map image: read it with loadExrCube");
     }
     return ImageRgba32f{exr.width, exr.height, std::move(exr.rgba)};
   }
@@ -124,7 +125,9 @@ Result<ImageRgba32f> loadImage(const std::filesystem::path& path) {
 
 std::string outputFileProblem(const std::filesystem::path& path) { return image::outputPathProblem(path); }
 
-Result<std::vector<uint8_t>> readInputFile(const std::filesystem::path& path) { return image::readInputFile(path); }
+Result<std::vector<uint8_t>> readInputFile(const std::filesystem::path& path) {
+  return image::readInputFile(path);
+}
 
 Status writeExr(const std::filesystem::path& path, const ImageRgba32f& image, ExrPixelType pixelType) {
   PRISM_TRY(checkWritable(path, image));

@@ -11,8 +11,8 @@ std::string PixelRepairs::summary(const std::string& source) const {
     lines += source + ": " + std::to_string(negative) + " texels with negative radiance clamped to 0\n";
   if (nonFinite > 0) lines += source + ": " + std::to_string(nonFinite) + " NaN or infinite texels replaced with 0\n";
   if (tooBright > 0) {
-    lines += source + ": " + std::to_string(tooBright) + " texels brighter than " + std::to_string(kMaxRadiance) +
-             " clamped to it (the largest radiance Prism integrates)\n";
+    lines += source + ": " + std::to_string(tooBright) + " texels brighter than " +
+             std::to_string(kMaxRadiance) + " clamped to it (the largest radiance Prism integrates)\n";
   }
   return lines;
 }

@@ -82,8 +82,9 @@ Result<StbPixels> decodePngOrJpeg(std::vector<uint8_t> bytes, uint64_t* pixelBud
   }
   const bool sixteen = stbi_is_16_bit_from_memory(bytes.data(), length);
   int w = 0, h = 0, channels = 0;
-  void* decoded = sixteen ? static_cast<void*>(stbi_load_16_from_memory(bytes.data(), length, &w, &h, &channels, 0))
-                          : static_cast<void*>(stbi_load_from_memory(bytes.data(), length, &w, &h, &channels, 0));
+  void* decoded =
+      sixteen ? static_cast<void*>(stbi_load_16_from_memory(bytes.data(), length, &w, &h, &channels, 0))
+              : static_cast<void*>(stbi_load_from_memory(bytes.data(), length, &w, &h, &channels, 0));
   if (!decoded) return Error{std::string("cannot decode pixels (") + stbi_failure_reason() + ")"};
   pixels.bits = sixteen ? 16 : 8;
   pixels.width = w, pixels.height = h, pixels.channels = channels;

@@ -14,11 +14,10 @@
 
 namespace prism::image {
 
-
 struct StbPixels {
   int width = 0, height = 0;
-  int channels = 0;  // as stored: 1 grey .. 4 RGBA
-  int bits = 8;      // 8 or 16 a channel
+  int channels = 0;            // as stored: 1 grey .. 4 RGBA
+  int bits = 8;                // 8 or 16 a channel
   std::vector<uint8_t> bytes;  // row-major, channels x bits / 8 a pixel
 };
 

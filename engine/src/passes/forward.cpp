@@ -412,7 +412,8 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
   std::string localProblem = localProbesProblem(local, graph);
   const auto badScale = [](float scale) { return !(scale > 0.0f) || !std::isfinite(scale); };
   if (badScale(lighting.scale) || badScale(local.scale))
-    localProblem = "a probe's stored scale (ProbeLighting::scale, LocalProbes::scale) must be finite and above 0";
+    localProblem =
+        "a probe's stored scale (ProbeLighting::scale, LocalProbes::scale) must be finite and above 0";
   const std::vector<GpuLocalProbe> localTable = localProblem.empty() ? packLocalProbes(local) : packLocalProbes({});
 
   struct FrameData {

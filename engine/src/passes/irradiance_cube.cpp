@@ -35,28 +35,26 @@ graph::Texture IrradianceCube::add(graph::FrameGraph& graph, graph::Texture sour
   };
   const uint32_t size = graph.textureDesc(irradiance).width;
   const Convolve& convolved = graph.addPass<Convolve>(
-          "irradiance_cube.convolve",
-          [&](graph::Builder& b, Convolve& d) {
-            d.tiles = b.read(tiles.buffer, graph::Access::StorageBufferReadCompute);
-            d.source = b.read(source, graph::Access::SampledCompute, graph::Subresource::mip(tiles.tree.mip));
-            d.irradiance =
-                b.write(irradiance, graph::Access::StorageWriteCompute, faces);
-            d.store = b.write(store.buffer, graph::Access::StorageBufferReadWriteCompute);
-          },
-          [this, size, push, faces, mip = tiles.tree.mip](const Convolve& d, graph::PassContext& pass) {
-            convolve_.bind(
-                pass.commands(),
-                vk::PushDescriptors()
-                    .storageBuffer(0, pass.buffer(d.tiles))
-                    .sampledImage(
-                        1, pass.view(d.source, graph::Subresource::mip(mip), VK_IMAGE_VIEW_TYPE_2D_ARRAY),
-                        sampler_.get())
-                    .storageImage(
-                        2, pass.view(d.irradiance, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY))
-                    .storageBuffer(3, pass.buffer(d.store)),
-                &push);
-            convolve_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
-          });
+      "irradiance_cube.convolve",
+      [&](graph::Builder& b, Convolve& d) {
+        d.tiles = b.read(tiles.buffer, graph::Access::StorageBufferReadCompute);
+        d.source = b.read(source, graph::Access::SampledCompute, graph::Subresource::mip(tiles.tree.mip));
+        d.irradiance = b.write(irradiance, graph::Access::StorageWriteCompute, faces);
+        d.store = b.write(store.buffer, graph::Access::StorageBufferReadWriteCompute);
+      },
+      [this, size, push, faces, mip = tiles.tree.mip](const Convolve& d, graph::PassContext& pass) {
+        convolve_.bind(
+            pass.commands(),
+            vk::PushDescriptors()
+                .storageBuffer(0, pass.buffer(d.tiles))
+                .sampledImage(1,
+                              pass.view(d.source, graph::Subresource::mip(mip), VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                              sampler_.get())
+                .storageImage(2, pass.view(d.irradiance, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY))
+                .storageBuffer(3, pass.buffer(d.store)),
+            &push);
+        convolve_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+      });
   store.buffer = convolved.store;
   return convolved.irradiance;
 }

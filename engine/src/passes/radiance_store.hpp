@@ -28,7 +28,8 @@ struct RadianceStore {
 
 // Pass "<name>.store": `buffer` (a new transient buffer when invalid) set for writes of
 // `storage`, its count 0. The pass fails on `problem`, or when the storage cannot be used.
-RadianceStore addRadianceStore(const vk::ContextState& state, graph::FrameGraph& graph, const std::string& name, const ibl::CubeStorage& storage,
+RadianceStore addRadianceStore(const vk::ContextState& state, graph::FrameGraph& graph,
+                               const std::string& name, const ibl::CubeStorage& storage,
                                graph::Buffer buffer = {}, const std::string& problem = {});
 
 }  // namespace prism::passes

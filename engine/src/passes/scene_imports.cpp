@@ -36,8 +36,8 @@ std::string sizeProblem(const SceneView& scene, bool withLighting) {
     return tooSmall("SceneView::materials", scene.materials.size,
                     (materials - 1) * scene.materialStride + sizeof(GpuMaterial));
   if (scene.materialInfo.size() < materials)
-    return "SceneView::materialInfo has " + std::to_string(scene.materialInfo.size()) + " entries; the draws use " +
-           std::to_string(materials) + " materials";
+    return "SceneView::materialInfo has " + std::to_string(scene.materialInfo.size()) +
+           " entries; the draws use " + std::to_string(materials) + " materials";
   if (scene.materialTextures.size() < materials)
     return "SceneView::materialTextures has " + std::to_string(scene.materialTextures.size()) +
            " entries; the draws use " + std::to_string(materials) + " materials";

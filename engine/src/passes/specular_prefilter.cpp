@@ -30,19 +30,19 @@ struct TreePush {
 Result<SpecularPrefilter> SpecularPrefilter::create(vk::ContextState& state) {
   SpecularPrefilter pass;
   pass.state_ = &state;
-  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                                       VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                       VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
   PRISM_TRY_ASSIGN(pass.program_, vk::ComputeProgram::create(state, "specular_prefilter.comp", bindings,
                                                              sizeof(Push), "specular_prefilter"));
-  const VkDescriptorType tileBindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                           VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  const VkDescriptorType tileBindings[] = {
+      VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+      VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
   PRISM_TRY_ASSIGN(pass.tileProgram_, vk::ComputeProgram::create(state, "specular_tiles.comp", tileBindings,
                                                                  sizeof(TreePush), "specular_tiles"));
   PRISM_TRY_ASSIGN(pass.lobeProgram_, vk::ComputeProgram::create(state, "specular_lobe.comp", tileBindings,
                                                                  sizeof(TreePush), "specular_lobe"));
-  PRISM_TRY_ASSIGN(pass.storeProgram_,
-                   vk::ComputeProgram::create(state, "cube_store.comp", bindings, 0, "specular.level0_store"));
+  PRISM_TRY_ASSIGN(pass.storeProgram_, vk::ComputeProgram::create(state, "cube_store.comp", bindings, 0,
+                                                                  "specular.level0_store"));
   // FIS reads the nearest mip (bilinear): trilinear doubles the taps for a little less
   // error (the benchmark's level 1 with a bright sun: 1.06% instead of 1.31%, 28% slower).
   PRISM_TRY_ASSIGN(pass.sampler_, createLinearSampler(state, false, "specular_prefilter.sampler",
@@ -85,8 +85,8 @@ graph::Texture SpecularPrefilter::add(graph::FrameGraph& graph, graph::Texture e
 
 graph::Texture SpecularPrefilter::addLevel(graph::FrameGraph& graph, graph::Texture environment,
                                            const EnvironmentTiles::Tiles* tiles, graph::Texture chain,
-                                           RadianceStore& store, uint32_t mip, const SpecularSettings& settings,
-                                           uint32_t baseLayer) const {
+                                           RadianceStore& store, uint32_t mip,
+                                           const SpecularSettings& settings, uint32_t baseLayer) const {
   const graph::TextureDesc desc = graph.textureDesc(chain);
   const graph::Subresource faces{mip, 1, baseLayer, 6};
   const std::string name = "specular.level" + std::to_string(mip);
@@ -105,14 +105,14 @@ graph::Texture SpecularPrefilter::addLevel(graph::FrameGraph& graph, graph::Text
           d.store = b.write(store.buffer, graph::Access::StorageBufferReadWriteCompute);
         },
         [this, faces, size = desc.width](const Store& d, graph::PassContext& pass) {
-          storeProgram_.bind(pass.commands(),
-                             vk::PushDescriptors()
-                                 .sampledImage(0,
-                                               pass.view(d.environment, graph::Subresource::mip(0),
-                                                         VK_IMAGE_VIEW_TYPE_2D_ARRAY),
-                                               sampler_.get())
-                                 .storageImage(1, pass.view(d.chain, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY))
-                                 .storageBuffer(2, pass.buffer(d.store)));
+          storeProgram_.bind(
+              pass.commands(),
+              vk::PushDescriptors()
+                  .sampledImage(
+                      0, pass.view(d.environment, graph::Subresource::mip(0), VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                      sampler_.get())
+                  .storageImage(1, pass.view(d.chain, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY))
+                  .storageBuffer(2, pass.buffer(d.store)));
           storeProgram_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
         });
     store.buffer = stored.store;
@@ -159,26 +159,27 @@ graph::Texture SpecularPrefilter::addLevel(graph::FrameGraph& graph, graph::Text
     const vk::ComputeProgram* program = rough ? &tileProgram_ : &lobeProgram_;
     const uint32_t treeMip = tiles->tree.mip;
     const TileLevel& level = graph.addPass<TileLevel>(
-            name,
-            [&](graph::Builder& b, TileLevel& d) {
-              d.tiles = b.read(tiles->buffer, graph::Access::StorageBufferReadCompute);
-              d.environment = b.read(environment, graph::Access::SampledCompute, graph::Subresource::mip(treeMip));
-              d.chain = b.write(chain, graph::Access::StorageWriteCompute, faces);
-              d.store = b.write(store.buffer, graph::Access::StorageBufferReadWriteCompute);
-            },
-            [this, program, faces, size, push, treeMip](const TileLevel& d, graph::PassContext& pass) {
-              program->bind(pass.commands(),
-                            vk::PushDescriptors()
-                                .storageBuffer(0, pass.buffer(d.tiles))
-                                .sampledImage(1,
-                                              pass.view(d.environment, graph::Subresource::mip(treeMip),
-                                                        VK_IMAGE_VIEW_TYPE_2D_ARRAY),
-                                              sampler_.get())
-                                .storageImage(2, pass.view(d.chain, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY))
-                                .storageBuffer(3, pass.buffer(d.store)),
-                            &push);
-              program->dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
-            });
+        name,
+        [&](graph::Builder& b, TileLevel& d) {
+          d.tiles = b.read(tiles->buffer, graph::Access::StorageBufferReadCompute);
+          d.environment =
+              b.read(environment, graph::Access::SampledCompute, graph::Subresource::mip(treeMip));
+          d.chain = b.write(chain, graph::Access::StorageWriteCompute, faces);
+          d.store = b.write(store.buffer, graph::Access::StorageBufferReadWriteCompute);
+        },
+        [this, program, faces, size, push, treeMip](const TileLevel& d, graph::PassContext& pass) {
+          program->bind(pass.commands(),
+                        vk::PushDescriptors()
+                            .storageBuffer(0, pass.buffer(d.tiles))
+                            .sampledImage(1,
+                                          pass.view(d.environment, graph::Subresource::mip(treeMip),
+                                                    VK_IMAGE_VIEW_TYPE_2D_ARRAY),
+                                          sampler_.get())
+                            .storageImage(2, pass.view(d.chain, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY))
+                            .storageBuffer(3, pass.buffer(d.store)),
+                        &push);
+          program->dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+        });
     store.buffer = level.store;
     return level.chain;
   }
@@ -188,21 +189,22 @@ graph::Texture SpecularPrefilter::addLevel(graph::FrameGraph& graph, graph::Text
   };
   const Push push{roughness, settings.samplesFor(mip), settings.filtered ? 1u : 0u, settings.lodBias};
   const Level& level = graph.addPass<Level>(
-          name,
-          [&](graph::Builder& b, Level& d) {
-            d.environment = b.read(environment, graph::Access::SampledCompute);
-            d.chain = b.write(chain, graph::Access::StorageWriteCompute, faces);
-            d.store = b.write(store.buffer, graph::Access::StorageBufferReadWriteCompute);
-          },
-          [this, faces, size, push](const Level& d, graph::PassContext& pass) {
-            program_.bind(pass.commands(),
-                          vk::PushDescriptors()
-                              .sampledImage(0, pass.view(d.environment, {}, VK_IMAGE_VIEW_TYPE_CUBE), sampler_.get())
-                              .storageImage(1, pass.view(d.chain, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY))
-                              .storageBuffer(2, pass.buffer(d.store)),
-                          &push);
-            program_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
-          });
+      name,
+      [&](graph::Builder& b, Level& d) {
+        d.environment = b.read(environment, graph::Access::SampledCompute);
+        d.chain = b.write(chain, graph::Access::StorageWriteCompute, faces);
+        d.store = b.write(store.buffer, graph::Access::StorageBufferReadWriteCompute);
+      },
+      [this, faces, size, push](const Level& d, graph::PassContext& pass) {
+        program_.bind(
+            pass.commands(),
+            vk::PushDescriptors()
+                .sampledImage(0, pass.view(d.environment, {}, VK_IMAGE_VIEW_TYPE_CUBE), sampler_.get())
+                .storageImage(1, pass.view(d.chain, faces, VK_IMAGE_VIEW_TYPE_2D_ARRAY))
+                .storageBuffer(2, pass.buffer(d.store)),
+            &push);
+        program_.dispatch(pass.commands(), vk::groupsFor(size, 8), vk::groupsFor(size, 8), 6);
+      });
   store.buffer = level.store;
   return level.chain;
 }

@@ -36,10 +36,9 @@ class SpecularPrefilter {
   // One level of it (what add() does per level), into the cube at layers [baseLayer,
   // baseLayer + 6) of `chain` (a cube array: a runtime probe set). `tiles` may be null
   // when readsTiles says the level does not read them.
-  graph::Texture addLevel(graph::FrameGraph& graph, graph::Texture environment, const EnvironmentTiles::Tiles* tiles,
-                          graph::Texture chain, RadianceStore& store, uint32_t mip,
-                          const SpecularSettings& settings,
-                          uint32_t baseLayer = 0) const;
+  graph::Texture addLevel(graph::FrameGraph& graph, graph::Texture environment,
+                          const EnvironmentTiles::Tiles* tiles, graph::Texture chain, RadianceStore& store,
+                          uint32_t mip, const SpecularSettings& settings, uint32_t baseLayer = 0) const;
   static bool readsTiles(uint32_t mip, uint32_t levels, const SpecularSettings& settings);
 
  private:

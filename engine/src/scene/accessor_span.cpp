@@ -19,8 +19,9 @@ AccessorSpan accessorSpan(uint64_t byteOffset, uint64_t count, uint64_t byteStri
   }
   // The last element's end, byteOffset + stride (count - 1) + elementBytes, step by step.
   uint64_t steps = 0, end = 0;
-  if (__builtin_mul_overflow(stride, count - 1, &steps) || __builtin_add_overflow(steps, elementBytes, &end) ||
-      __builtin_add_overflow(end, byteOffset, &end) || end > viewBytes) {
+  if (__builtin_mul_overflow(stride, count - 1, &steps) ||
+      __builtin_add_overflow(steps, elementBytes, &end) || __builtin_add_overflow(end, byteOffset, &end) ||
+      end > viewBytes) {
     problem = describe() + " run past the buffer view's " + std::to_string(viewBytes) + " bytes";
     return {};
   }

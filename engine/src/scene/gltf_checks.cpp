@@ -20,7 +20,8 @@ bool inUnitRange(float v) { return v >= 0.0f && v <= 1.0f; }
 
 std::string orientingTransformProblem(const glm::mat4& world) {
   for (int column = 0; column < 4; ++column)
-    if (!finite(glm::vec3(world[column])) || !std::isfinite(world[column][3])) return "its world transform is not finite";
+    if (!finite(glm::vec3(world[column])) || !std::isfinite(world[column][3]))
+      return "its world transform is not finite";
   // Relative to its scale, so a tiny but uniform scale still orients.
   const glm::mat3 m(world);
   const float scale = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
@@ -55,7 +56,8 @@ std::string sceneExtentProblem(const Scene& scene) {
     const glm::vec3 corner = glm::max(glm::abs(bounds.lo - eye), glm::abs(bounds.hi - eye));
     if (camera.znear > glm::length(corner)) {
       return "camera '" + camera.name + "': znear " + std::to_string(camera.znear) +
-             " lies beyond everything in the scene (at most " + std::to_string(glm::length(corner)) + " away)";
+             " lies beyond everything in the scene (at most " + std::to_string(glm::length(corner)) +
+             " away)";
     }
   }
   return {};

@@ -13,8 +13,10 @@ std::string jsonNestingProblem(std::string_view json) {
   for (size_t i = 0; i < json.size(); ++i) {
     const char c = json[i];
     if (inString) {
-      if (c == '\\') ++i;  // an escaped character, '"' included
-      else if (c == '"') inString = false;
+      if (c == '\\')
+        ++i;  // an escaped character, '"' included
+      else if (c == '"')
+        inString = false;
     } else if (c == '"') {
       inString = true;
     } else if (c == '[' || c == '{') {
@@ -36,7 +38,8 @@ std::string_view glbJson(const std::vector<unsigned char>& bytes) {
   uint32_t length = 0;
   std::memcpy(&length, bytes.data() + kHeader, sizeof length);
   const size_t available = bytes.size() - kHeader - kChunkHeader;
-  return {reinterpret_cast<const char*>(bytes.data()) + kHeader + kChunkHeader, std::min<size_t>(length, available)};
+  return {reinterpret_cast<const char*>(bytes.data()) + kHeader + kChunkHeader,
+          std::min<size_t>(length, available)};
 }
 
 std::string nodeForestProblem(const tinygltf::Model& model) {
@@ -71,24 +74,26 @@ bool decodeScreenedImage(tinygltf::Image* image, int index, std::string* error, 
   if (pixels && ((width > 0 && pixels->width != width) || (height > 0 && pixels->height != height)))
     pixels = Error{"its size differs from the one asked for"};
   if (!pixels) {
-    if (error) *error += "image " + std::to_string(index) + " '" + image->name + "': " + pixels.error().message;
+    if (error)
+      *error += "image " + std::to_string(index) + " '" + image->name + "': " + pixels.error().message;
     return false;
   }
   image->width = pixels->width;
   image->height = pixels->height;
   image->component = pixels->channels;
   image->bits = pixels->bits;
-  image->pixel_type = pixels->bits == 16 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image->pixel_type =
+      pixels->bits == 16 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
   image->image = std::move(pixels->bytes);
   return true;
 }
 
 const std::vector<std::string>& supportedExtensions() {
   static const std::vector<std::string> extensions = {
-      "KHR_lights_punctual",          "KHR_materials_dispersion",        "KHR_materials_emissive_strength",
-      "KHR_materials_ior",            "KHR_materials_specular",          "KHR_materials_transmission",
-      "KHR_materials_volume",         "KHR_texture_transform",           "PRISM_materials_displacement",
-      "PRISM_materials_lightmap",     "PRISM_materials_procedural"};
+      "KHR_lights_punctual",      "KHR_materials_dispersion",  "KHR_materials_emissive_strength",
+      "KHR_materials_ior",        "KHR_materials_specular",    "KHR_materials_transmission",
+      "KHR_materials_volume",     "KHR_texture_transform",     "PRISM_materials_displacement",
+      "PRISM_materials_lightmap", "PRISM_materials_procedural"};
   return extensions;
 }
 

@@ -14,7 +14,7 @@
 
 namespace prism::scene {
 
-inline constexpr int kMaxJsonDepth = 64;          // real glTF nests about 8 deep
+inline constexpr int kMaxJsonDepth = 64;           // real glTF nests about 8 deep
 inline constexpr size_t kMaxInstances = 1u << 20;  // mesh instances a scene may make
 
 // Why `json` nests objects and arrays deeper than kMaxJsonDepth; empty when it does not.
@@ -28,8 +28,8 @@ std::string nodeForestProblem(const tinygltf::Model& model);
 
 // tinygltf's image decoder, replaced: every image through image::decodePngOrJpeg, its
 // pixels taken from `userData`, a uint64_t pixel budget shared by the file's images.
-bool decodeScreenedImage(tinygltf::Image* image, int index, std::string* error, std::string* warning, int width,
-                         int height, const unsigned char* bytes, int size, void* userData);
+bool decodeScreenedImage(tinygltf::Image* image, int index, std::string* error, std::string* warning,
+                         int width, int height, const unsigned char* bytes, int size, void* userData);
 
 // The glTF extensions Prism implements, and why `model` requires one it does not.
 const std::vector<std::string>& supportedExtensions();

@@ -61,7 +61,8 @@ DeviceInfo describe(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice) {
 
 // Every feature Prism's passes use, checked against what the device offers.
 Status checkFeatures(const vk::Dispatch& vk, VkPhysicalDevice physicalDevice, const std::string& deviceName) {
-  if (const std::string missing = vk::missingFeatures(vk::supportedFeatures(vk, physicalDevice)); !missing.empty())
+  if (const std::string missing = vk::missingFeatures(vk::supportedFeatures(vk, physicalDevice));
+      !missing.empty())
     return Error{deviceName + ": missing device features: " + missing};
   // The tile tree's walk (irradiance cube) votes and broadcasts across a subgroup.
   VkPhysicalDeviceVulkan11Properties properties11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
@@ -149,7 +150,9 @@ void DeviceRequirements::enableFeatures(VkPhysicalDeviceFeatures2& features,
 
 DeviceRequirements Context::requirements() { return DeviceRequirements{}; }
 
-std::span<const DeviceRequirements::Feature> DeviceRequirements::features() { return vk::requiredFeatureList(); }
+std::span<const DeviceRequirements::Feature> DeviceRequirements::features() {
+  return vk::requiredFeatureList();
+}
 
 namespace {
 
@@ -164,7 +167,8 @@ Status checkAddressSpace() {
   if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return {};
   if (uint64_t(limit.rlim_cur) >= kMinAddressSpaceBytes) return {};
   return Error{"the address-space limit (RLIMIT_AS, ulimit -v) is " + std::to_string(limit.rlim_cur >> 20) +
-               " MiB; a headless Prism context needs at least " + std::to_string(kMinAddressSpaceBytes >> 20) +
+               " MiB; a headless Prism context needs at least " +
+               std::to_string(kMinAddressSpaceBytes >> 20) +
                " MiB (a CPU device such as lavapipe keeps its compiler and device memory in the process)"};
 }
 
@@ -326,8 +330,9 @@ Result<Context> Context::createFromHost(const HostContextInfo& host) {
   }
   if (!host.enabledExtensions.empty()) {
     for (const char* wanted : DeviceRequirements{}.deviceExtensions) {
-      const bool enabled = std::any_of(host.enabledExtensions.begin(), host.enabledExtensions.end(),
-                                       [&](const char* e) { return e != nullptr && std::strcmp(e, wanted) == 0; });
+      const bool enabled =
+          std::any_of(host.enabledExtensions.begin(), host.enabledExtensions.end(),
+                      [&](const char* e) { return e != nullptr && std::strcmp(e, wanted) == 0; });
       if (!enabled) {
         return Error{"host context: the device was created without the extension " + std::string(wanted) +
                      " (DeviceRequirements::deviceExtensions lists what Prism needs)"};

@@ -10,8 +10,10 @@ struct Required {
   VkBool32& (*field)(CoreFeatures&);
 };
 
-#define PRISM_FEATURE(where, member, why) \
-  Required{{#member, why}, [](CoreFeatures& f) -> VkBool32& { return f.where.member; }}
+#define PRISM_FEATURE(where, member, why)                                       \
+  Required {                                                                    \
+    {#member, why}, [](CoreFeatures& f) -> VkBool32& { return f.where.member; } \
+  }
 
 const Required kRequired[] = {
     PRISM_FEATURE(v13, dynamicRendering, "every graphics pass renders without render pass objects"),
@@ -63,7 +65,8 @@ CoreFeatures enabledFeatures(const void* chain, const VkPhysicalDeviceFeatures* 
         f.v11.multiview |= reinterpret_cast<const VkPhysicalDeviceMultiviewFeatures*>(s)->multiview;
         break;
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DYNAMIC_RENDERING_FEATURES:
-        f.v13.dynamicRendering |= reinterpret_cast<const VkPhysicalDeviceDynamicRenderingFeatures*>(s)->dynamicRendering;
+        f.v13.dynamicRendering |=
+            reinterpret_cast<const VkPhysicalDeviceDynamicRenderingFeatures*>(s)->dynamicRendering;
         break;
       case VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SYNCHRONIZATION_2_FEATURES:
         f.v13.synchronization2 |=
@@ -85,7 +88,8 @@ std::string missingFeatures(const CoreFeatures& features) {
   std::string missing;
   for (const Required& required : kRequired) {
     if (required.field(copy)) continue;
-    missing += (missing.empty() ? "" : "; ") + std::string(required.feature.name) + " (" + required.feature.why + ")";
+    missing += (missing.empty() ? "" : "; ") + std::string(required.feature.name) + " (" +
+               required.feature.why + ")";
   }
   return missing;
 }

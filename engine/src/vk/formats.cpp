@@ -37,7 +37,8 @@ uint32_t bytesPerTexel(VkFormat format) {
 
 std::string formatName(VkFormat format) {
   switch (format) {
-    case VK_FORMAT_R8_UNORM: return "R8_UNORM";
+    case VK_FORMAT_R8_UNORM:
+      return "R8_UNORM";
     case VK_FORMAT_R8G8B8A8_UNORM: return "R8G8B8A8_UNORM";
     case VK_FORMAT_R8G8B8A8_SRGB: return "R8G8B8A8_SRGB";
     case VK_FORMAT_B8G8R8A8_UNORM: return "B8G8R8A8_UNORM";

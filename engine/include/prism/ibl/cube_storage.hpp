@@ -45,7 +45,7 @@ float brightestProbeValue(const ImageRgba32f& equirect);
 
 // The 65,504 rule: `wanted` when `equirect` x wanted.scale fits its format; otherwise, by
 // `overrange`, an error naming `source` or `wanted` with the largest scale that fits.
-Result<CubeStorage> fitCubeStorage(const ImageRgba32f& equirect, CubeStorage wanted, const std::string& source,
-                                   Overrange overrange = Overrange::Refuse);
+Result<CubeStorage> fitCubeStorage(const ImageRgba32f& equirect, CubeStorage wanted,
+                                   const std::string& source, Overrange overrange = Overrange::Refuse);
 
 }  // namespace prism::ibl

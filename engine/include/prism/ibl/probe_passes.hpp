@@ -46,7 +46,7 @@ struct ProbeTargets {
   static constexpr VkFormat kLutFormat = VK_FORMAT_R16G16_SFLOAT;         // (A, B)
   static constexpr VkFormat kAverageAlbedoFormat = VK_FORMAT_R32_SFLOAT;  // E_avg per LUT row
   static constexpr VkDeviceSize kShBytes = 9 * 4 * sizeof(float);         // 9 vec4
-  graph::Texture specular;       // cube of ProbeSettings::storage's format, the environment's size, any mip count
+  graph::Texture specular;  // cube of ProbeSettings::storage's format, the environment's size, any mip count
   graph::Texture irradiance;     // cube of ProbeSettings::storage's format
   graph::Buffer sh;              // at least kShBytes
   graph::Texture brdfLut;        // kLutFormat

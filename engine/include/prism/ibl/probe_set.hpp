@@ -2,12 +2,12 @@
 // re-captured while it runs, time-sliced under one GPU budget a frame (ProbeScheduler),
 // and blended by the forward pass (passes::LocalProbes, math/probe_blend.hpp).
 //
-// Storage: one cube array per kind (ProbeSetDesc::storage: half by default, pre-exposed), two cubes per probe (its two versions):
-// the specular chain (size x size, every level) and the irradiance (irradianceSize).
-// Cube 2 probe + slot holds version `slot` of probe `probe`. A cycle writes the version
-// that is not live; the forward pass reads the live one, named in the frame's own probe
-// table, so no frame shades from a half-updated probe. Each probe also keeps its capture
-// (a cube with its mip chain) between the frames of a cycle.
+// Storage: one cube array per kind (ProbeSetDesc::storage: half by default, pre-exposed), two cubes per probe
+// (its two versions): the specular chain (size x size, every level) and the irradiance (irradianceSize). Cube
+// 2 probe + slot holds version `slot` of probe `probe`. A cycle writes the version that is not live; the
+// forward pass reads the live one, named in the frame's own probe table, so no frame shades from a
+// half-updated probe. Each probe also keeps its capture (a cube with its mip chain) between the frames of a
+// cycle.
 //
 // A cycle's work items, one or more a frame as the budget allows: the six faces (each a
 // capture of the scene state snapshotted at the cycle's first face: the draws and their
@@ -31,9 +31,9 @@
 #include "prism/context.hpp"
 #include "prism/graph/frame_graph.hpp"
 #include "prism/graph/graph_resources.hpp"
-#include "prism/image.hpp"
 #include "prism/ibl/cube_storage.hpp"
 #include "prism/ibl/probe_scheduler.hpp"
+#include "prism/image.hpp"
 #include "prism/passes/probe_lighting.hpp"
 #include "prism/passes/scene_view.hpp"
 #include "prism/passes/specular_settings.hpp"

@@ -30,11 +30,12 @@ struct LocalProbe {
 // so a later change to it never reaches a frame already recorded.
 struct LocalProbes {
   static constexpr uint32_t kMaxProbes = 64;
-  graph::Texture specular;    // cube array: cube i level m prefiltered for roughness m / (levels - 1)
-  graph::Texture irradiance;  // cube array: E(n)
-  float scale = 1.0f;         // the arrays hold radiance x scale (ibl/cube_storage.hpp)
+  graph::Texture specular;         // cube array: cube i level m prefiltered for roughness m / (levels - 1)
+  graph::Texture irradiance;       // cube array: E(n)
+  float scale = 1.0f;              // the arrays hold radiance x scale (ibl/cube_storage.hpp)
   std::vector<LocalProbe> probes;  // none: the global probe alone
-  graph::Buffer clamped;  // the frame's writes to the arrays: a uint32 at offset 0, the texels clamped (invalid: none)
+  graph::Buffer
+      clamped;  // the frame's writes to the arrays: a uint32 at offset 0, the texels clamped (invalid: none)
 };
 
 // Both diffuse sources must be given; the one ForwardSettings::diffuse names is used.
