@@ -109,6 +109,7 @@ prism_add_layer(passes
     src/passes/brdf_lut.cpp
     src/passes/cube_to_environment.cpp
     src/passes/cubemap_capture.cpp
+    src/passes/default_textures.cpp
     src/passes/draw_probes.cpp
     src/passes/debug_triangle.cpp
     src/passes/environment_tiles.cpp

@@ -107,6 +107,7 @@ prism_add_test(prism_gpu_tests LABEL gpu SOURCES
   gpu/probe_set_test.cpp
   gpu/radiance_target_test.cpp
   gpu/cube_storage_test.cpp
+  gpu/default_textures_test.cpp
   gpu/specular_prefilter_test.cpp
   gpu/sun_render_tool_test.cpp
   gpu/surface_detail_test.cpp

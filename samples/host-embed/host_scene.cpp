@@ -359,7 +359,7 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
   if (!problem.empty()) return gltf.string() + ": " + problem;
 
   // Images in RGBA16F (Prism's scenes do the same): sRGB ones (base colour, emissive)
-  // decoded to linear first. Then a white texel for missing textures.
+  // decoded to linear first. Missing textures need none: Prism fills empty slots.
   std::vector<bool> srgb(model.images.size(), false);
   for (const tinygltf::Material& material : model.materials) {
     for (int t : {material.pbrMetallicRoughness.baseColorTexture.index, material.emissiveTexture.index}) {
@@ -384,36 +384,30 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
     pixels.push_back(std::move(rgba));
     extents.push_back({uint32_t(image.width), uint32_t(image.height)});
   }
-  pixels.push_back({1.0f, 1.0f, 1.0f, 1.0f});
-  extents.push_back({1, 1});
-
-  // Samplers: one per glTF texture, then the white texel's (linear, repeat).
+  // Samplers: one per glTF texture.
   auto wrap = [](int mode) {
     return mode == kGlClampToEdge      ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE
            : mode == kGlMirroredRepeat ? VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT
                                        : VK_SAMPLER_ADDRESS_MODE_REPEAT;
   };
   std::vector<uint32_t> textureImage;
-  for (size_t t = 0; t <= model.textures.size(); ++t) {
+  for (size_t t = 0; t < model.textures.size(); ++t) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = info.minFilter = VK_FILTER_LINEAR;
     info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
     info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    textureImage.push_back(uint32_t(model.images.size()));
-    if (t < model.textures.size()) {
-      textureImage.back() = uint32_t(model.textures[t].source);
-      if (model.textures[t].sampler >= 0) {
-        const tinygltf::Sampler& s = model.samplers[model.textures[t].sampler];
-        info.magFilter = s.magFilter == kGlNearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-        const bool nearestMin = s.minFilter == kGlNearest || s.minFilter == kGlNearestMipmapNearest ||
-                                s.minFilter == kGlNearestMipmapLinear;
-        info.minFilter = nearestMin ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-        info.mipmapMode = s.minFilter == kGlNearestMipmapNearest || s.minFilter == kGlLinearMipmapNearest
-                              ? VK_SAMPLER_MIPMAP_MODE_NEAREST
-                              : VK_SAMPLER_MIPMAP_MODE_LINEAR;
-        info.addressModeU = wrap(s.wrapS);
-        info.addressModeV = wrap(s.wrapT);
-      }
+    textureImage.push_back(uint32_t(model.textures[t].source));
+    if (model.textures[t].sampler >= 0) {
+      const tinygltf::Sampler& s = model.samplers[model.textures[t].sampler];
+      info.magFilter = s.magFilter == kGlNearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+      const bool nearestMin = s.minFilter == kGlNearest || s.minFilter == kGlNearestMipmapNearest ||
+                              s.minFilter == kGlNearestMipmapLinear;
+      info.minFilter = nearestMin ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+      info.mipmapMode = s.minFilter == kGlNearestMipmapNearest || s.minFilter == kGlLinearMipmapNearest
+                            ? VK_SAMPLER_MIPMAP_MODE_NEAREST
+                            : VK_SAMPLER_MIPMAP_MODE_LINEAR;
+      info.addressModeU = wrap(s.wrapS);
+      info.addressModeV = wrap(s.wrapT);
     }
     VkSampler sampler = VK_NULL_HANDLE;
     check(vkCreateSampler(device.device, &info, nullptr, &sampler), "vkCreateSampler");
@@ -429,27 +423,16 @@ std::string HostScene::load(const HostDevice& device, const std::filesystem::pat
   const VkDeviceSize stride = (sizeof(prism::GpuMaterial) + alignment - 1) / alignment * alignment;
   const size_t materialCount = std::max<size_t>(1, model.materials.size());
   materials_ = createBuffer(device, materialCount * stride, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
-  const auto whiteTexture = uint32_t(model.textures.size());
-  const VkImageView whiteVoxel = images_.back().view;
   for (size_t i = 0; i < model.materials.size(); ++i) {
     const prism::Material material = hostMaterial(model.materials[i]);
     const prism::GpuMaterial packed = prism::packMaterial(material);
     std::memcpy(static_cast<std::byte*>(materials_.mapped) + i * stride, &packed, sizeof(packed));
     info_.push_back(prism::materialInfo(material));
-    prism::MaterialTextures bound{};
-    const int base = material.baseColorTexture.texture;
-    const uint32_t baseTexture = base >= 0 ? uint32_t(base) : whiteTexture;
-    bound.baseColor = images_[textureImage[baseTexture]].view;
-    bound.baseColorSampler = samplers_[baseTexture];
-    const VkImageView white = images_[model.images.size()].view;
-    const VkSampler linear = samplers_[whiteTexture];
-    bound.emissive = bound.metallicRoughness = bound.occlusion = bound.normal = bound.height = white;
-    bound.specular = bound.lightMap = bound.specularColor = bound.transmission = bound.thickness = white;
-    bound.emissiveSampler = bound.metallicRoughnessSampler = bound.occlusionSampler = linear;
-    bound.normalSampler = bound.heightSampler = bound.specularSampler = linear;
-    bound.lightMapSampler = bound.specularColorSampler = bound.volumeSampler = linear;
-    bound.transmissionSampler = bound.thicknessSampler = linear;
-    bound.volume = whiteVoxel;
+    prism::MaterialTextures bound{};  // slots left empty take Prism's defaults
+    if (const int base = material.baseColorTexture.texture; base >= 0) {
+      bound.baseColor = images_[textureImage[base]].view;
+      bound.baseColorSampler = samplers_[base];
+    }
     textures_.push_back(bound);
   }
 
@@ -527,8 +510,6 @@ std::string HostScene::upload(const HostDevice& device, const std::vector<std::v
   for (size_t i = 0; i < rgba.size(); ++i) {
     uploadImage(rgba[i], VK_IMAGE_TYPE_2D, {extents[i].width, extents[i].height, 1}, VK_IMAGE_VIEW_TYPE_2D);
   }
-  uploadImage({1.0f, 1.0f, 1.0f, 1.0f}, VK_IMAGE_TYPE_3D, {1, 1, 1},
-              VK_IMAGE_VIEW_TYPE_3D);  // the white voxel
   once.submitAndWait();
   for (HostBuffer& buffer : staging) destroyBuffer(device, buffer);
   return {};

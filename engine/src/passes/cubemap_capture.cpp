@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "passes/default_textures.hpp"
 #include "passes/scene_imports.hpp"
 #include "prism/try.hpp"
 #include "vk/compute_program.hpp"
@@ -73,6 +74,7 @@ struct CubemapCapture::Impl {
   vk::PipelineLayout pipelineLayout;
   vk::Pipeline scenePipelines[3];  // by CaptureMode
   vk::Pipeline skyPipelines[3];
+  DefaultTextures defaults;  // for the slots a material leaves empty
 };
 
 Result<CubemapCapture> CubemapCapture::create(Context& context) {
@@ -80,6 +82,7 @@ Result<CubemapCapture> CubemapCapture::create(Context& context) {
   CubemapCapture pass;
   pass.impl_ = std::make_shared<Impl>();
   pass.impl_->state = &state;
+  PRISM_TRY_ASSIGN(pass.impl_->defaults, DefaultTextures::create(state, "capture"));
   const VkDescriptorSetLayoutBinding bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -150,7 +153,7 @@ void CubemapCapture::record(VkCommandBuffer commands, const SceneView& scene, co
   vk.vkCmdBindVertexBuffers(commands, 0, 1, &vertices, &offset);
   vk.vkCmdBindIndexBuffer(commands, scene.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
   for (const Draw& draw : scene.draws) {
-    const MaterialTextures& textures = scene.textures(draw.material);
+    const MaterialTextures textures = impl_->defaults.fill(scene.textures(draw.material));
     vk::PushDescriptors()
         .uniformBuffer(0, scene.materials.buffer, draw.material * scene.materialStride, sizeof(GpuMaterial))
         .sampledImage(1, textures.baseColor, textures.baseColorSampler)
@@ -175,6 +178,7 @@ graph::Texture CubemapCapture::add(graph::FrameGraph& graph, const SceneView& sc
       cube = addFace(graph, scene, settings, cube, face, face == 0 ? problem : std::string());
     return cube;
   }
+  impl_->defaults.addInitialization(graph);
   const uint32_t size = graph.textureDesc(cube).width;
   const graph::TextureDesc depthDesc{graph::TextureType::Array2D, kDepthFormat, size, size, 1, 1, 6};
   const bool multiview = settings.mode == CaptureMode::Multiview;
@@ -205,6 +209,7 @@ graph::Texture CubemapCapture::addFace(graph::FrameGraph& graph, const SceneView
 graph::Texture CubemapCapture::addFace(graph::FrameGraph& graph, const SceneView& scene,
                                        const CaptureSettings& settings, graph::Texture cube, uint32_t face,
                                        const std::string& problem) const {
+  impl_->defaults.addInitialization(graph);
   const uint32_t size = graph.textureDesc(cube).width;
   const graph::TextureDesc depthDesc = graph::TextureDesc::image2D(kDepthFormat, size, size);
   CaptureSettings perFace = settings;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "passes/default_textures.hpp"
 #include "passes/draw_probes.hpp"
 #include "passes/irradiance_sh.hpp"
 #include "passes/linear_sampler.hpp"
@@ -90,6 +91,7 @@ struct ForwardPass::Impl {
   vk::PipelineLayout pipelineLayout;
   std::map<uint64_t, vk::Pipeline> pipelines;  // externally synchronized, as the Context
   vk::Sampler sampler;
+  DefaultTextures defaults;  // for the slots a material leaves empty
 };
 
 ForwardPass::FrameVariant ForwardPass::frameVariant(const SceneView& scene, const ForwardSettings& settings,
@@ -205,6 +207,7 @@ Result<ForwardPass> ForwardPass::create(Context& context) {
   ForwardPass pass;
   pass.impl_ = std::make_shared<Impl>();
   pass.impl_->state = &state;
+  PRISM_TRY_ASSIGN(pass.impl_->defaults, DefaultTextures::create(state, "forward"));
   constexpr VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
   const VkDescriptorSetLayoutBinding bindings[] = {
       {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kGraphicsStages, nullptr},             // frame
@@ -345,7 +348,7 @@ void ForwardPass::record(graph::PassContext& pass, const Bindings& d, const Scen
       bound = variant;
     }
     vk.vkCmdSetCullMode(commands, info.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-    const MaterialTextures& textures = scene.textures(draw.material);
+    const MaterialTextures textures = impl_->defaults.fill(scene.textures(draw.material));
     vk::PushDescriptors()
         .uniformBuffer(0, pass.buffer(d.frame))
         .storageBuffer(1, pass.buffer(d.scene.drawTransforms))
@@ -416,6 +419,7 @@ ForwardPass::Targets ForwardPass::add(graph::FrameGraph& graph, const SceneView&
         "a probe's stored scale (ProbeLighting::scale, LocalProbes::scale) must be finite and above 0";
   const std::vector<GpuLocalProbe> localTable = localProblem.empty() ? packLocalProbes(local) : packLocalProbes({});
 
+  impl_->defaults.addInitialization(graph);
   struct FrameData {
     graph::Buffer frame, localProbes;
   };

@@ -38,9 +38,6 @@ std::string sizeProblem(const SceneView& scene, bool withLighting) {
   if (scene.materialInfo.size() < materials)
     return "SceneView::materialInfo has " + std::to_string(scene.materialInfo.size()) +
            " entries; the draws use " + std::to_string(materials) + " materials";
-  if (scene.materialTextures.size() < materials)
-    return "SceneView::materialTextures has " + std::to_string(scene.materialTextures.size()) +
-           " entries; the draws use " + std::to_string(materials) + " materials";
   if (!withLighting) return {};
   if (scene.drawTransforms.size < scene.draws.size() * sizeof(GpuDrawTransform))
     return tooSmall("SceneView::drawTransforms", scene.drawTransforms.size,
