@@ -576,9 +576,9 @@ namespace {
 // first frame makes none.
 class ForwardPrewarm : public test::GpuTest {
  protected:
-  // The pipelines one frame's add() creates on `pass`.
-  size_t pipelinesMadeByAFrame(const ForwardPass& pass, const SceneView& view) {
-    graph::FrameGraph graph;
+  // One frame of `view` declared in `graph`, lit by a probe no pass writes (the frame is
+  // declared, not compiled to run).
+  static void addFrame(graph::FrameGraph& graph, const ForwardPass& pass, const SceneView& view) {
     using graph::TextureDesc;
     ProbeLighting lighting;
     lighting.specular = graph.create("specular", TextureDesc::cube(graph::kRadianceFormat, 8, 4));
@@ -587,8 +587,14 @@ class ForwardPrewarm : public test::GpuTest {
     lighting.brdfLut = graph.create("lut", TextureDesc::image2D(VK_FORMAT_R16G16_SFLOAT, 8, 8));
     ForwardSettings settings;
     settings.camera = math::lookAtCamera({0, 0, 4}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
-    const size_t before = pass.pipelineCount();
     pass.add(graph, view, lighting, settings, 16, 16);
+  }
+
+  // The pipelines one frame's add() creates on `pass`.
+  size_t pipelinesMadeByAFrame(const ForwardPass& pass, const SceneView& view) {
+    graph::FrameGraph graph;
+    const size_t before = pass.pipelineCount();
+    addFrame(graph, pass, view);
     return pass.pipelineCount() - before;
   }
 };
@@ -633,17 +639,9 @@ TEST_F(ForwardPrewarm, ASceneViewTooSmallForItsDrawsIsACompileErrorNamingTheBuff
   auto pass = ForwardPass::create(context());
   ASSERT_TRUE(pass.ok()) << pass.error().message;
   ASSERT_EQ(gpu->view().draws.size(), 4u);
-  const auto failure = [&](SceneView view) {
+  const auto failure = [&](const SceneView& view) {
     graph::FrameGraph graph;
-    using graph::TextureDesc;
-    ProbeLighting lighting;
-    lighting.specular = graph.create("specular", TextureDesc::cube(graph::kRadianceFormat, 8, 4));
-    lighting.irradiance = graph.create("irradiance", TextureDesc::cube(graph::kRadianceFormat, 4));
-    lighting.sh = graph.create("sh", graph::BufferDesc{144});
-    lighting.brdfLut = graph.create("lut", TextureDesc::image2D(VK_FORMAT_R16G16_SFLOAT, 8, 8));
-    ForwardSettings settings;
-    settings.camera = math::lookAtCamera({0, 0, 4}, glm::vec3(0.0f), 0.8f, 1.0f, 0.1f, 20.0f);
-    pass->add(graph, view, lighting, settings, 16, 16);
+    addFrame(graph, *pass, view);
     graph::GraphResources resources(context());
     const Status status = graph.compile(resources);
     return status.ok() ? std::string() : status.error().message;
