@@ -123,6 +123,7 @@ prism_add_layer(passes
     src/passes/irradiance_cube.cpp
     src/passes/irradiance_sh.cpp
     src/passes/linear_sampler.cpp
+    src/passes/lit_view.cpp
     src/passes/mipgen.cpp
     src/passes/skybox.cpp
     src/passes/specular_prefilter.cpp

@@ -23,6 +23,7 @@
 #include "prism/image.hpp"
 #include "prism/passes/cubemap_capture.hpp"
 #include "prism/passes/forward.hpp"
+#include "prism/passes/lit_view.hpp"
 #include "prism/passes/skybox.hpp"
 #include "prism/passes/tonemap.hpp"
 
@@ -129,18 +130,6 @@ void addPrismFrame(prism::graph::FrameGraph& graph, const Passes& passes, const 
   depth.hasExit = true;
   depth.exit = {VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
-  passes::ForwardSettings forward;
-  forward.camera = scene.camera(float(o.width) / float(o.height));
-  forward.probe = o.probe;
-  forward.clearColor.reset();  // the skybox covers what the scene leaves
-  const graph::Texture hdr =
-      graph.create("host.hdr", TextureDesc::image2D(passes::ForwardPass::kColorFormat, o.width, o.height));
-  const passes::ForwardPass::Targets drawn = passes.forward.add(
-      graph, scene.view(), probe.lighting, forward, hdr, graph.importTexture("host.depth", depth));
-  const passes::Skybox::Targets sky =
-      passes.skybox.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
-                        {.camera = forward.camera, .cubeScale = probe.lighting.scale});
-
   // The host's colour image rests in TRANSFER_SRC between frames (it reads frames back);
   // Prism leaves it ready for the host's HUD copy.
   graph::ImportedTexture color;
@@ -152,7 +141,12 @@ void addPrismFrame(prism::graph::FrameGraph& graph, const Passes& passes, const 
   color.hasExit = true;
   color.exit = {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
                 VK_ACCESS_2_TRANSFER_WRITE_BIT};
-  passes.tonemap.add(graph, sky.color, graph.importTexture("host.color", color), {});
+  // The lit view: forward, the sky, alpha-blended draws over it, the tonemap.
+  passes::LitViewSettings view;
+  view.forward.camera = scene.camera(float(o.width) / float(o.height));
+  view.forward.probe = o.probe;
+  passes::addLitView(graph, {passes.forward, passes.skybox, passes.tonemap}, scene.view(), probe.lighting, view,
+                     graph.importTexture("host.color", color), graph.importTexture("host.depth", depth));
 }
 // README: end embedding-frame
 

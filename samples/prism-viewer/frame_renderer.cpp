@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "prism/passes/lit_view.hpp"
 #include "prism/scene/default_scene.hpp"
 #include "prism/try.hpp"
 
@@ -180,7 +181,10 @@ graph::Texture FrameRenderer::add(graph::FrameGraph& graph, const SceneView& sce
   passes::ProbeLighting lighting = globalProbe(graph);
   if (settings.localProbes) lighting.local = local;
   passes::TonemapSettings tonemap = settings.tonemap;
-  graph::Texture hdr;
+  const auto displayOf = [&](uint32_t width, uint32_t height) {
+    return graph.create("viewer.display", TextureDesc::image2D(passes::TonemapPass::kDisplayFormat, width, height));
+  };
+  graph::Texture display;
   if (settings.mode == ViewMode::Shaded) {
     passes::ForwardSettings forward;
     forward.camera = camera;
@@ -188,28 +192,18 @@ graph::Texture FrameRenderer::add(graph::FrameGraph& graph, const SceneView& sce
     forward.multiScatter = settings.multiScatter;
     forward.probe = probe;
     forward.debugView = settings.debugView;
-    forward.clearColor.reset();  // the skybox covers what the scene leaves
-    const passes::ForwardPass::Targets drawn =
-        forward_.add(graph, scene, lighting, forward, target.extent.width, target.extent.height);
-    const bool blended = std::any_of(scene.draws.begin(), scene.draws.end(), [&](const Draw& draw) {
-      return scene.info(draw.material).alphaMode == AlphaMode::Blend;
-    });
-    const passes::Skybox::Targets sky =
-        skybox_.add(graph, lighting.specular, drawn.color, drawn.depth,
-                    {camera, settings.skyboxLevel, !blended, sun_, forward.preExposure, lighting.scale});
-    hdr = forward_.addBlended(graph, scene, lighting, forward, {sky.color, sky.depth, drawn.frame, drawn.localProbes}, true)
-              .color;
     if (settings.debugView != passes::ForwardDebugView::None) tonemap = {0.0f, math::Tonemap::None};  // values as they are
+    display = passes::addLitView(graph, {forward_, skybox_, tonemap_}, scene, lighting,
+                                 {forward, settings.skyboxLevel, sun_, tonemap},
+                                 displayOf(target.extent.width, target.extent.height));
   } else {
-    hdr = cross(graph, settings.mode == ViewMode::SpecularCross ? lighting.specular : lighting.irradiance,
-                settings.mode == ViewMode::SpecularCross ? settings.crossLevel : 0);
+    const graph::Texture hdr =
+        cross(graph, settings.mode == ViewMode::SpecularCross ? lighting.specular : lighting.irradiance,
+              settings.mode == ViewMode::SpecularCross ? settings.crossLevel : 0);
     tonemap.exposure -= std::log2(lighting.scale);  // the texels as stored: radiance x the probe's scale
+    const TextureDesc hdrDesc = graph.textureDesc(hdr);
+    display = tonemap_.add(graph, hdr, displayOf(hdrDesc.width, hdrDesc.height), tonemap);
   }
-  const TextureDesc hdrDesc = graph.textureDesc(hdr);
-  graph::Texture display = tonemap_.add(
-      graph, hdr,
-      graph.create("viewer.display", TextureDesc::image2D(passes::TonemapPass::kDisplayFormat, hdrDesc.width, hdrDesc.height)),
-      tonemap);
 
   // The swapchain image: whatever it held is discarded; it leaves ready to present.
   graph::ImportedTexture swapchain;

@@ -155,8 +155,7 @@ TEST_F(RadianceTargetTest, APhotographedSunThroughPreExposedHalfCubesMatchesFloa
       frame.height = kHeight;
       frame.forward.camera = camera;
       frame.forward.colorFormat = format;
-      frame.forward.preExposure = cubes.scale;           // the frame at the cubes' exposure...
-      frame.tonemap.exposure = -std::log2(cubes.scale);  // ...and the tonemap takes it back out
+      frame.forward.preExposure = cubes.scale;  // the frame at the cubes' exposure (the view takes it back out)
       frame.tonemap.mapping = math::Tonemap::None;
       frame.linearOutput = true;
       frame.probe.storage = cubes;

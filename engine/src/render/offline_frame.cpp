@@ -8,6 +8,7 @@
 
 #include "graph/execute_one_shot.hpp"
 #include "graph/texture_io.hpp"
+#include "prism/passes/lit_view.hpp"
 #include "prism/try.hpp"
 
 namespace prism::render {
@@ -116,23 +117,6 @@ Result<Frame> OfflineRenderer::render(Context& context, graph::GraphResources& r
   passes::ProbeLighting lighting = probe.lighting;
   if (settings.localProbes) lighting.local = settings.localProbes(graph);
 
-  passes::ForwardSettings forward = settings.forward;
-  forward.clearColor.reset();  // the skybox fills every pixel the scene leaves
-  const passes::ForwardPass::Targets drawn =
-      forward_.add(graph, scene.view(), lighting, forward, settings.width, settings.height);
-  // The sky from the specular chain: level 0 is the environment, higher levels blur it
-  // (lod = roughness x last level), and the environment's own memory is free once the
-  // chain is built.
-  const bool blended = std::any_of(scene.draws().begin(), scene.draws().end(), [&](const Draw& draw) {
-    return scene.info(draw.material).alphaMode == AlphaMode::Blend;
-  });
-  const passes::Skybox::Targets sky =
-      skybox_.add(graph, probe.lighting.specular, drawn.color, drawn.depth,
-                  {settings.forward.camera, settings.skyboxLod, !blended, settings.skyboxSun,
-                   settings.forward.preExposure, probe.lighting.scale});
-  // Alpha-blended surfaces go over the sky; they resolve the targets instead.
-  const passes::ForwardPass::Targets composed = forward_.addBlended(
-      graph, scene.view(), lighting, forward, {sky.color, sky.depth, drawn.frame, drawn.localProbes}, true);
   PRISM_TRY_ASSIGN(const vk::Image output, createOutput(state, settings));
   graph::ImportedTexture outputImport;
   outputImport.image = output.get();
@@ -144,7 +128,12 @@ Result<Frame> OfflineRenderer::render(Context& context, graph::GraphResources& r
     outputImport.hasExit = true;  // from UNDEFINED to readable
     outputImport.exit = {graph::kSampledRest.layout, graph::kSampledRest.stage, graph::kSampledRest.access};
   }
-  tonemap_.add(graph, composed.color, graph.importTexture("output", outputImport), settings.tonemap);
+  // The sky from the specular chain: level 0 is the environment, higher levels blur it
+  // (lod = roughness x last level), and the environment's own memory is free once the
+  // chain is built.
+  passes::addLitView(graph, {forward_, skybox_, tonemap_}, scene.view(), lighting,
+                     {settings.forward, settings.skyboxLod, settings.skyboxSun, settings.tonemap},
+                     graph.importTexture("output", outputImport));
 
   PRISM_TRY(graph.compile(resources));
   PRISM_TRY(graph::executeOneShot(state, graph, resources, "frame"));
