@@ -11,6 +11,7 @@
 
 #include "camera_control.hpp"
 #include "frame_renderer.hpp"
+#include "frame_stats.hpp"
 #include "graph_panel.hpp"
 #include "panels.hpp"
 #include "prism/graph/graph_resources.hpp"
@@ -41,19 +42,6 @@ struct FrameSlot {
   VkFence done = VK_NULL_HANDLE;
   VkSemaphore acquired = VK_NULL_HANDLE;
   uint64_t frame = 0;  // the frame it last ran (0: none)
-};
-
-// What --stats measures (BENCHMARKS.md): the UI shown and hidden in alternating blocks of
-// frames, so the machine's drift lands on both alike and the UI's cost is a ratio within
-// one run. The first frames of each block are left out: the pass timings come from a
-// frame that completed one or two frames earlier.
-struct FrameStats {
-  static constexpr uint64_t kWarmUpFrames = 10, kBlockFrames = 10, kBlockSettle = 3;
-  struct Half {
-    double wallMs = 0.0, gpuMs = 0.0, uiMs = 0.0;
-    uint64_t frames = 0;
-  };
-  Half shown, hidden;
 };
 
 class Viewer {
@@ -543,16 +531,7 @@ int Viewer::run() {
       continue;
     }
     ++rendered;
-    if (o_.printStats && o_.ui) {
-      FrameStats::Half& measured = showUi_ ? stats_.shown : stats_.hidden;
-      if (tick > FrameStats::kWarmUpFrames && tick % FrameStats::kBlockFrames >= FrameStats::kBlockSettle) {
-        measured.wallMs += seconds * 1000.0;
-        measured.gpuMs += lastGpuMs_;
-        measured.uiMs += lastUiMs_;
-        ++measured.frames;
-      }
-      if (tick % FrameStats::kBlockFrames == 0) showUi_ = !showUi_;
-    }
+    if (o_.printStats && o_.ui) showUi_ = stats_.record(tick, showUi_, seconds * 1000.0, lastGpuMs_, lastUiMs_);
   }
   if (ok && o_.screenshot && device_.validationMessages > 0) {
     error_ = "validation reported problems; no screenshot written";
@@ -564,15 +543,7 @@ int Viewer::run() {
     }
   }
   if (o_.printStats) {
-    for (const FrameStats::Half* h : {&stats_.shown, &stats_.hidden}) {
-      if (h->frames == 0) continue;
-      const double n = double(h->frames);
-      std::fprintf(stderr,
-                   "prism-viewer: stats: UI %s, %llu frames at %ux%u: %.2f ms a frame (wall), %.2f ms GPU, of it "
-                   "the UI pass %.3f ms\n",
-                   h == &stats_.shown ? "on" : "off", (unsigned long long)h->frames, swapchain_.extent.width,
-                   swapchain_.extent.height, h->wallMs / n, h->gpuMs / n, h->uiMs / n);
-    }
+    stats_.print(swapchain_.extent);
     for (const GraphSnapshot::Pass& pass : graph_.passes)
       std::fprintf(stderr, "prism-viewer: stats: %-44s %8.3f ms GPU (smoothed)\n", pass.name.c_str(),
                    std::max(0.0, times_.milliseconds(pass.name)));
