@@ -40,47 +40,51 @@ class Stopwatch {
   Clock::time_point last_ = Clock::now();
 };
 
-}  // namespace
+// Every pass a bake records, made at once: the source passes on a thread of their own
+// while ProbePasses makes its two (a CPU device compiles every shader here; pipeline
+// creation is thread-safe in Vulkan).
+struct BakePasses {
+  ibl::ProbePasses probe;
+  passes::MipChain mips;
+  passes::EnvironmentToCube toCube;
+  passes::CubemapCapture capture;
 
-Result<Results> run(Context& context, const Settings& settings, void (*report)(const std::string&)) {
-  // No callback: no progress lines (a null one once crashed the bake).
-  const auto progress = [report](const std::string& line) {
-    if (report != nullptr) report(line);
-  };
-  vk::ContextState& state = vk::stateOf(context);
-  Results results;
-  Stopwatch stopwatch(results.timings);
+  static Result<BakePasses> create(Context& context) {
+    std::optional<Result<passes::CubemapCapture>> captureCreated;
+    std::optional<Result<passes::MipChain>> mipsCreated;
+    std::optional<Result<passes::EnvironmentToCube>> toCubeCreated;
+    Result<ibl::ProbePasses> probeCreated = Error{"not created"};
+    vk::inParallel(
+        [&] {
+          captureCreated = passes::CubemapCapture::create(context);
+          mipsCreated = passes::MipChain::create(context);
+          toCubeCreated = passes::EnvironmentToCube::create(context);
+        },
+        [&] { probeCreated = ibl::ProbePasses::create(context); });
+    if (!probeCreated.ok()) return probeCreated.error();
+    PRISM_TRY_ASSIGN(passes::MipChain mips, std::move(*mipsCreated));
+    PRISM_TRY_ASSIGN(passes::EnvironmentToCube toCube, std::move(*toCubeCreated));
+    PRISM_TRY_ASSIGN(passes::CubemapCapture capture, std::move(*captureCreated));
+    return BakePasses{std::move(*probeCreated), std::move(mips), std::move(toCube), std::move(capture)};
+  }
+};
 
-  progress("creating pipelines");
-  // The source passes on a thread of their own while ProbePasses makes its two: a CPU
-  // device compiles every shader here. (Pipeline creation is thread-safe in Vulkan.)
-  std::optional<Result<passes::CubemapCapture>> captureCreated;
-  std::optional<Result<passes::MipChain>> mipsCreated;
-  std::optional<Result<passes::EnvironmentToCube>> toCubeCreated;
-  Result<ibl::ProbePasses> probeCreated = Error{"not created"};
-  vk::inParallel(
-      [&] {
-        captureCreated = passes::CubemapCapture::create(context);
-        mipsCreated = passes::MipChain::create(context);
-        toCubeCreated = passes::EnvironmentToCube::create(context);
-      },
-      [&] { probeCreated = ibl::ProbePasses::create(context); });
-  if (!probeCreated.ok()) return probeCreated.error();
-  const ibl::ProbePasses probePasses = std::move(*probeCreated);
-  PRISM_TRY_ASSIGN(const passes::MipChain mips, std::move(*mipsCreated));
-  PRISM_TRY_ASSIGN(const passes::EnvironmentToCube toCube, std::move(*toCubeCreated));
-  PRISM_TRY_ASSIGN(const passes::CubemapCapture capture, std::move(*captureCreated));
-  stopwatch.lap("pipelines");
-
-  progress("loading the source");
-  uint32_t size = settings.size;
-  std::optional<scene::GpuScene> gpuScene;
-  std::optional<vk::Image> sourceImage;
-  TextureDesc sourceDesc;
-  glm::vec3 probe(0.0f);
+// What the bake prefilters, loaded and screened: a scene to capture, an environment image
+// (on the GPU) or six faces; the cube's size.
+struct BakeSource {
+  uint32_t size = 0;
+  std::optional<scene::GpuScene> scene;
+  glm::vec3 probe{0.0f};  // where the scene is captured
+  std::optional<vk::Image> image;
+  TextureDesc imageDesc;
   std::optional<CubeRgba32f> faces;
-  const auto imageLayout = settings.source == Source::Equirect ? passes::EnvironmentLayout::Equirect
-                                                               : passes::EnvironmentLayout::SphereMap;
+};
+
+Result<BakeSource> loadSource(Context& context, const Settings& settings, passes::EnvironmentLayout imageLayout,
+                              Results& results) {
+  vk::ContextState& state = vk::stateOf(context);
+  BakeSource source;
+  source.size = settings.size;
   if (settings.extractSun && settings.source != Source::Equirect)
     return Error{"the sun is taken out of an equirect environment image, not of a scene or faces"};
   switch (settings.source) {
@@ -92,8 +96,8 @@ Result<Results> run(Context& context, const Settings& settings, void (*report)(c
       } else {
         PRISM_TRY_ASSIGN(scene, scene::loadGltf(settings.input, {.allowedRoot = settings.assetRoot}));
       }
-      probe = settings.probe.value_or(scene.probe);
-      PRISM_TRY_ASSIGN(gpuScene, scene::GpuScene::upload(context, scene));
+      source.probe = settings.probe.value_or(scene.probe);
+      PRISM_TRY_ASSIGN(source.scene, scene::GpuScene::upload(context, scene));
       break;
     }
     case Source::Equirect:
@@ -108,23 +112,56 @@ Result<Results> run(Context& context, const Settings& settings, void (*report)(c
       if (settings.extractSun) {
         PRISM_TRY_ASSIGN(results.sun, extractSun(image, settings.input.string(), *settings.extractSun));
       }
-      sourceDesc = TextureDesc::image2D(graph::kRadianceFormat, image.width, image.height,
-                                        TextureDesc::fullMipCount(std::max(image.width, image.height)));
-      PRISM_TRY_ASSIGN(sourceImage, graph::createFloatTexture(state, sourceDesc, {&image, 1}, "bake.source"));
+      source.imageDesc = TextureDesc::image2D(graph::kRadianceFormat, image.width, image.height,
+                                              TextureDesc::fullMipCount(std::max(image.width, image.height)));
+      PRISM_TRY_ASSIGN(source.image,
+                       graph::createFloatTexture(state, source.imageDesc, {&image, 1}, "bake.source"));
       break;
     }
     case Source::Faces: {
-      PRISM_TRY_ASSIGN(faces, loadCubeFaces(settings.faces));
+      PRISM_TRY_ASSIGN(source.faces, loadCubeFaces(settings.faces));
       for (int face = 0; face < 6; ++face) {
         const std::string name = settings.faces[face].string();
         PRISM_TRY_ASSIGN(const PixelRepairs repairs,
-                         applyRadiancePolicy(faces->faces[face], name, settings.nonFinite));
+                         applyRadiancePolicy(source.faces->faces[face], name, settings.nonFinite));
         results.repairs += repairs.summary(name);
       }
-      size = faces->size;
+      source.size = source.faces->size;
       break;
     }
   }
+  return source;
+}
+
+}  // namespace
+
+Result<Results> run(Context& context, const Settings& settings, void (*report)(const std::string&)) {
+  // No callback: no progress lines (a null one once crashed the bake).
+  const auto progress = [report](const std::string& line) {
+    if (report != nullptr) report(line);
+  };
+  vk::ContextState& state = vk::stateOf(context);
+  Results results;
+  Stopwatch stopwatch(results.timings);
+
+  progress("creating pipelines");
+  PRISM_TRY_ASSIGN(const BakePasses passes, BakePasses::create(context));
+  const ibl::ProbePasses& probePasses = passes.probe;
+  const passes::MipChain& mips = passes.mips;
+  const passes::EnvironmentToCube& toCube = passes.toCube;
+  const passes::CubemapCapture& capture = passes.capture;
+  stopwatch.lap("pipelines");
+
+  progress("loading the source");
+  const auto imageLayout = settings.source == Source::Equirect ? passes::EnvironmentLayout::Equirect
+                                                               : passes::EnvironmentLayout::SphereMap;
+  PRISM_TRY_ASSIGN(BakeSource loaded, loadSource(context, settings, imageLayout, results));
+  const uint32_t size = loaded.size;
+  std::optional<scene::GpuScene>& gpuScene = loaded.scene;
+  std::optional<vk::Image>& sourceImage = loaded.image;
+  const TextureDesc& sourceDesc = loaded.imageDesc;
+  const glm::vec3 probe = loaded.probe;
+  const std::optional<CubeRgba32f>& faces = loaded.faces;
   stopwatch.lap("source");
 
   const TextureDesc cubeDesc =
