@@ -80,8 +80,8 @@ struct BakeSource {
   std::optional<CubeRgba32f> faces;
 };
 
-Result<BakeSource> loadSource(Context& context, const Settings& settings, passes::EnvironmentLayout imageLayout,
-                              Results& results) {
+Result<BakeSource> loadSource(Context& context, const Settings& settings,
+                              passes::EnvironmentLayout imageLayout, Results& results) {
   vk::ContextState& state = vk::stateOf(context);
   BakeSource source;
   source.size = settings.size;
