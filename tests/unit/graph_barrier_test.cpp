@@ -241,12 +241,19 @@ TEST_F(GraphBarriers, ImportedImageEndsInItsExitState) {
   EXPECT_EQ(graph.compiled().attachments[0].store, VK_ATTACHMENT_STORE_OP_STORE);
 }
 
-TEST_F(GraphBarriers, ImportedImageWithoutExitReturnsToItsEntryState) {
+// A host's 16 x 16 RGBA16F storage image entering in `entry`.
+ImportedTexture hostStorageImage(uintptr_t handle, const ResourceState& entry) {
   ImportedTexture host;
-  host.image = reinterpret_cast<VkImage>(uintptr_t(0x5678));
+  host.image = reinterpret_cast<VkImage>(handle);
   host.desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16);
   host.usage = VK_IMAGE_USAGE_STORAGE_BIT;
-  host.entry = {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment, kSampled};
+  host.entry = entry;
+  return host;
+}
+
+TEST_F(GraphBarriers, ImportedImageWithoutExitReturnsToItsEntryState) {
+  const ImportedTexture host =
+      hostStorageImage(0x5678, {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment, kSampled});
   const Texture target = graph.importTexture("host_env", host);
   writer("overwrite", target, Access::StorageWriteCompute, Subresource::all());
   compile();
@@ -260,11 +267,7 @@ TEST_F(GraphBarriers, ImportedImageWithoutExitReturnsToItsEntryState) {
 // validation errors a frame (VUID-VkImageMemoryBarrier2-newLayout-01198). It is left as
 // its last use left it.
 TEST_F(GraphBarriers, AnUndefinedEntryWithoutExitIsLeftAsItsLastUseLeftIt) {
-  ImportedTexture host;
-  host.image = reinterpret_cast<VkImage>(uintptr_t(0x9abc));
-  host.desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16);
-  host.usage = VK_IMAGE_USAGE_STORAGE_BIT;
-  host.entry = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
+  const ImportedTexture host = hostStorageImage(0x9abc, {});  // UNDEFINED, nothing pending
   const Texture target = graph.importTexture("scratch", host);
   writer("fill", target, Access::StorageWriteCompute, Subresource::all());
   compile();
@@ -278,11 +281,7 @@ TEST_F(GraphBarriers, AnUndefinedEntryWithoutExitIsLeftAsItsLastUseLeftIt) {
 TEST_F(GraphBarriers, AnUndefinedExitLayoutIsACompileErrorNamingTheImageAndItsPass) {
   for (const VkImageLayout layout : {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_PREINITIALIZED}) {
     FrameGraph local;
-    ImportedTexture host;
-    host.image = reinterpret_cast<VkImage>(uintptr_t(0xdef0));
-    host.desc = TextureDesc::image2D(VK_FORMAT_R16G16B16A16_SFLOAT, 16, 16);
-    host.usage = VK_IMAGE_USAGE_STORAGE_BIT;
-    host.entry = {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
+    ImportedTexture host = hostStorageImage(0xdef0, {});
     host.hasExit = true;
     host.exit = {layout, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE};
     const Texture target = local.importTexture("host.color", host);
